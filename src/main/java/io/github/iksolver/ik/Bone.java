@@ -1,0 +1,255 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * One segment of a serial chain: a length and a revolute joint at its start.
+ *
+ * <p>A bone has its own frame. The root bone's frame starts at its world position; a child's
+ * starts at its parent's end, {@code (L_parent, 0, 0)} in the parent's frame. The frame is turned
+ * by the joint angle about the axis of rotation, which is given in the parent's frame (the
+ * world's, for the root), by the right-hand rule; the bone extends along its own +X. So with
+ * every angle 0 a chain lies along the world +X axis from the root's position.
+ *
+ * <p><b>Angles are degrees</b> throughout this class. The limits default to the manual's
+ * {@code [0, 180]}. Limits bind the solvers: every step of {@link JointSystem} ends with every
+ * angle within its limits (an angle set outside them is moved onto the nearer limit by the next
+ * step); setting an angle or a limit by hand does not move the bone.
+ *
+ * <p>A bone is a view of its chain's engine, which holds every number in flat arrays: changing a
+ * bone changes the chain at once. The chain is serial, so a bone has at most one child. Bad input
+ * throws {@link IllegalArgumentException} naming the parameter and value, and changes nothing.
+ * Not thread-safe.
+ */
+public final class Bone {
+    /** The manual's default limits, in degrees. */
+    public static final double DEFAULT_MIN_ANGLE = 0;
+    /** The manual's default limits, in degrees. */
+    public static final double DEFAULT_MAX_ANGLE = 180;
+
+    private final KinematicChain chain;
+    /** The chain's bones in order, shared by all of them. */
+    private final List<Bone> bones;
+    private final int index;
+    private String name;
+    private BoneShape shape;
+
+    /**
+     * Creates the root bone of a new chain.
+     *
+     * @param position where the chain starts, in world coordinates
+     * @param length the bone's length, finite and {@code >= 0}
+     * @param angle the joint angle in <b>degrees</b>
+     * @param axis the axis of rotation in world coordinates, of any non-zero length
+     * @throws IllegalArgumentException on a null, a zero axis, a negative or non-finite length or angle
+     */
+    public Bone(Point3Df position, double length, double angle, Vector3f axis) {
+        Validation.point("position", position);
+        double[] unit = checked(length, angle, axis);
+        this.chain = new KinematicChain();
+        this.bones = new ArrayList<>();
+        chain.setBase(position.getX(), position.getY(), position.getZ());
+        this.index = append(length, angle, unit);
+    }
+
+    /**
+     * Creates a bone attached to the end of {@code parent}.
+     *
+     * @param parent the bone this one follows; it must not have a child yet
+     * @param length the bone's length, finite and {@code >= 0}
+     * @param angle the joint angle in <b>degrees</b>, relative to the parent's frame
+     * @param axis the axis of rotation in the parent's frame, of any non-zero length
+     * @throws IllegalArgumentException on a null, a parent that already has a child, a zero axis,
+     *     a negative or non-finite length or angle
+     */
+    public Bone(Bone parent, double length, double angle, Vector3f axis) {
+        Validation.notNull("parent", parent);
+        if (parent.getChild() != null) {
+            throw new IllegalArgumentException("parent '" + parent.name + "' already has a child ('"
+                    + parent.getChild().name + "'): a chain is serial");
+        }
+        double[] unit = checked(length, angle, axis);
+        this.chain = parent.chain;
+        this.bones = parent.bones;
+        this.index = append(length, angle, unit);
+    }
+
+    private static double[] checked(double length, double angle, Vector3f axis) {
+        Validation.length("length", length);
+        Validation.finite("angle", angle);
+        return Validation.unitAxis("axis", axis);
+    }
+
+    private int append(double length, double angle, double[] unit) {
+        int added = chain.add(length, unit[0], unit[1], unit[2], Math.toRadians(angle),
+                Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
+        bones.add(this);
+        name = "bone" + added;
+        return added;
+    }
+
+    KinematicChain chain() {
+        return chain;
+    }
+
+    List<Bone> bones() {
+        return bones;
+    }
+
+    /** @return this bone's place in its chain: 0 for the root */
+    public int getIndex() {
+        return index;
+    }
+
+    /** @return the bone this one is attached to, or null for the root */
+    public Bone getParent() {
+        return index == 0 ? null : bones.get(index - 1);
+    }
+
+    /** @return the bone attached to this one's end, or null for the last bone */
+    public Bone getChild() {
+        return index + 1 < bones.size() ? bones.get(index + 1) : null;
+    }
+
+    /** @return the name; {@code "bone" + index} unless set */
+    public String getName() {
+        return name;
+    }
+
+    /** @param name a name for this bone, not null */
+    public void setName(String name) {
+        this.name = Validation.notNull("name", name);
+    }
+
+    /** @return the length of this bone */
+    public float getLength() {
+        return (float) chain.length(index);
+    }
+
+    /**
+     * @param length the new length, finite and {@code >= 0}; the bones after this one move with its end
+     * @throws IllegalArgumentException if the length is negative or not finite
+     */
+    public void setLength(double length) {
+        chain.setLength(index, Validation.length("length", length));
+    }
+
+    /** @return the joint angle in <b>degrees</b>, relative to the parent's frame */
+    public float getJointAngle() {
+        return (float) Math.toDegrees(chain.angle(index));
+    }
+
+    /**
+     * Sets the joint angle, without clamping it to the limits.
+     *
+     * @param angle the angle in <b>degrees</b>
+     * @throws IllegalArgumentException if the angle is not finite
+     */
+    public void setJointAngle(double angle) {
+        chain.setAngle(index, Math.toRadians(Validation.finite("angle", angle)));
+    }
+
+    /** @return the unit axis of rotation, in the parent's frame (the world's, for the root) */
+    public Vector3f getAxisOfRotation() {
+        return Vector3f.of(chain.axis(index, 0), chain.axis(index, 1), chain.axis(index, 2));
+    }
+
+    /**
+     * @param axis the new axis of rotation in the parent's frame, of any non-zero length
+     * @throws IllegalArgumentException if the axis is null or zero
+     */
+    public void setAxisOfRotation(Vector3f axis) {
+        double[] unit = Validation.unitAxis("axis", axis);
+        chain.setAxis(index, unit[0], unit[1], unit[2]);
+    }
+
+    /**
+     * Limits the joint angle to {@code [min, max]}, in <b>degrees</b>. The manual's defaults are 0 and 180.
+     *
+     * @throws IllegalArgumentException if a bound is not finite or {@code min > max}
+     */
+    public void setAngleConstraint(double min, double max) {
+        Validation.limits(min, max);
+        chain.setLimits(index, Math.toRadians(min), Math.toRadians(max));
+    }
+
+    /**
+     * @param min the smallest allowed angle, in <b>degrees</b>
+     * @throws IllegalArgumentException if it is not finite or exceeds the current maximum
+     */
+    public void setMinAngle(double min) {
+        setAngleConstraint(min, getMaxAngle());
+    }
+
+    /**
+     * @param max the largest allowed angle, in <b>degrees</b>
+     * @throws IllegalArgumentException if it is not finite or is below the current minimum
+     */
+    public void setMaxAngle(double max) {
+        setAngleConstraint(getMinAngle(), max);
+    }
+
+    /** @return the smallest allowed angle, in <b>degrees</b> */
+    public float getMinAngle() {
+        return (float) Math.toDegrees(chain.minimum(index));
+    }
+
+    /** @return the largest allowed angle, in <b>degrees</b> */
+    public float getMaxAngle() {
+        return (float) Math.toDegrees(chain.maximum(index));
+    }
+
+    /** @return the start of this bone (its joint), in world coordinates */
+    public Point3Df getJointPos() {
+        return chainPoint(index);
+    }
+
+    /** @return the end of this bone, where its child starts, in world coordinates */
+    public Point3Df getEndPos() {
+        return chainPoint(index + 1);
+    }
+
+    /**
+     * The manual's forward kinematics: {@code rootBone.getEndEffector()}.
+     *
+     * @return the end of the <b>last</b> bone of this bone's chain, in world coordinates
+     */
+    public Point3Df getEndEffector() {
+        return chainPoint(chain.size());
+    }
+
+    private Point3Df chainPoint(int joint) {
+        chain.update();
+        return Point3Df.of(chain.position(joint, 0), chain.position(joint, 1), chain.position(joint, 2));
+    }
+
+    /** @return this bone's frame orientation in world coordinates: its +X is the bone's direction */
+    public Quaternion getWorldOrientation() {
+        chain.update();
+        return Rotations.toQuaternion(chain, index);
+    }
+
+    /** @return the shape drawn for this bone, or null */
+    public BoneShape getMesh() {
+        return shape;
+    }
+
+    /**
+     * Gives this bone a shape to draw, such as the viewer's {@code Mesh}.
+     *
+     * @param mesh the shape, or null for none
+     */
+    public void setMesh(BoneShape mesh) {
+        this.shape = mesh;
+    }
+
+    @Override
+    public String toString() {
+        return "Bone '" + name + "' (length " + getLength() + ", angle " + getJointAngle() + "°)";
+    }
+}

@@ -1,0 +1,75 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Vector3f;
+
+/** The checks every public entry of this package makes before it changes anything. */
+final class Validation {
+    private Validation() {
+    }
+
+    static <T> T notNull(String name, T value) {
+        if (value == null) {
+            throw new IllegalArgumentException(name + " must not be null");
+        }
+        return value;
+    }
+
+    static double finite(String name, double value) {
+        if (!Double.isFinite(value)) {
+            throw new IllegalArgumentException(name + " must be finite, was " + value);
+        }
+        return value;
+    }
+
+    /** A bone length: finite, not negative, and small enough that positions stay within float range. */
+    static double length(String name, double value) {
+        if (!(value >= 0) || value > Float.MAX_VALUE) {
+            throw new IllegalArgumentException(name + " must be a finite length >= 0, was " + value);
+        }
+        return value;
+    }
+
+    static double positive(String name, double value) {
+        if (!(value > 0) || !Double.isFinite(value)) {
+            throw new IllegalArgumentException(name + " must be positive and finite, was " + value);
+        }
+        return value;
+    }
+
+    static double notNegative(String name, double value) {
+        if (!(value >= 0) || !Double.isFinite(value)) {
+            throw new IllegalArgumentException(name + " must be finite and >= 0, was " + value);
+        }
+        return value;
+    }
+
+    /** @return the unit vector along {@code axis}, as three doubles */
+    static double[] unitAxis(String name, Vector3f axis) {
+        notNull(name, axis);
+        double length = Math.sqrt(axis.lengthSquared());
+        if (length == 0) {
+            throw new IllegalArgumentException(name + " must not be the zero vector, was " + axis);
+        }
+        return new double[] {axis.getX() / length, axis.getY() / length, axis.getZ() / length};
+    }
+
+    static Point3Df point(String name, Point3Df point) {
+        return notNull(name, point);
+    }
+
+    static void limits(double minimum, double maximum) {
+        finite("min", minimum);
+        finite("max", maximum);
+        if (minimum > maximum) {
+            throw new IllegalArgumentException("min must not exceed max, was min = " + minimum + ", max = " + maximum);
+        }
+    }
+
+    static int index(String name, int index, int size) {
+        if (index < 0 || index >= size) {
+            throw new IndexOutOfBoundsException(name + " must be in [0, " + size + "), was " + index);
+        }
+        return index;
+    }
+}
