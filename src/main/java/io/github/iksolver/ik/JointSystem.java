@@ -226,8 +226,14 @@ public final class JointSystem {
      */
     public SolveResult solve() {
         requireTarget();
+        long budgetNanos;
+        try {
+            budgetNanos = timeBudget.toNanos();
+        } catch (ArithmeticException beyondThreeCenturies) {
+            budgetNanos = Long.MAX_VALUE;
+        }
         return solver.solve(chain, targetX, targetY, targetZ, method, getDamping(), maxStep(), getTolerance(),
-                maxIterations, timeBudget.toNanos());
+                maxIterations, budgetNanos);
     }
 
     private double maxStep() {

@@ -28,7 +28,6 @@ class ConvergenceRatesTest {
                 reached++;
             }
         }
-        System.out.println("moveToTarget reached " + reached + " of " + chains);
         assertTrue(reached >= 0.97 * chains, "reached " + reached + " of " + chains);
     }
 
@@ -37,19 +36,17 @@ class ConvergenceRatesTest {
         Random random = new Random(20191202L);
         int chains = 400;
         int reached = 0;
-        long iterations = 0;
         for (int c = 0; c < chains; c++) {
             JointSystem system = RandomChains.chain(random, 2 + random.nextInt(11));
             Point3Df target = RandomChains.reachableTarget(random, system);
             system.setDesiredEndEffectorPos(target);
             system.setTimeBudget(java.time.Duration.ofSeconds(10));
             SolveResult result = system.solve();
-            iterations += result.iterations();
+            assertTrue(result.iterations() > 0, "the zero pose is not already at a random target");
             if (result.converged() && system.getError() <= REACH_FRACTION * system.getMaxReach()) {
                 reached++;
             }
         }
-        System.out.println("solve reached " + reached + " of " + chains + ", mean iterations " + iterations / chains);
         assertTrue(reached >= 0.99 * chains, "reached " + reached + " of " + chains);
     }
 }
