@@ -144,7 +144,9 @@ public final class JointSystem {
                     + values.length);
         }
         for (int j = 0; j < values.length; j++) {
-            Validation.finite("values[" + j + "]", values[j]);
+            if (!Double.isFinite(values[j])) {
+                throw new IllegalArgumentException("values[" + j + "] must be finite, was " + values[j]);
+            }
         }
         chain.setAngles(values);
     }

@@ -38,6 +38,7 @@ final class KinematicChain {
     private int validJoints;
     /** Counts changes, so that views of the chain can tell when they are stale. */
     private long revision;
+    private final SineCosine trigonometry = new SineCosine();
 
     int size() {
         return size;
@@ -185,8 +186,9 @@ final class KinematicChain {
         double ax = axis[3 * j];
         double ay = axis[3 * j + 1];
         double az = axis[3 * j + 2];
-        double c = Math.cos(angle[j]);
-        double s = Math.sin(angle[j]);
+        trigonometry.compute(angle[j]);
+        double c = trigonometry.cosine();
+        double s = trigonometry.sine();
         double t = 1 - c;
         // Rodrigues' rotation about the unit axis, row-major.
         double l00 = t * ax * ax + c;

@@ -1,5 +1,6 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.math.Matrix;
 import org.junit.jupiter.api.Test;
 

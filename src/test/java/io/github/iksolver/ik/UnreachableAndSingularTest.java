@@ -1,5 +1,6 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 import org.junit.jupiter.api.Test;

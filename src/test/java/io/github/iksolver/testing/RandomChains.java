@@ -1,17 +1,19 @@
-package io.github.iksolver.ik;
+package io.github.iksolver.testing;
 
+import io.github.iksolver.ik.Bone;
+import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 
 import java.util.Random;
 
 /** Random 3D test chains with mixed axes, built through the public API. */
-final class RandomChains {
+public final class RandomChains {
     private RandomChains() {
     }
 
-    /** A random axis: one of ±X, ±Y, ±Z half the time, otherwise a random direction (never X-only twists alone). */
-    static Vector3f axis(Random random) {
+    /** A random axis: one of ±X, ±Y, ±Z half the time, otherwise a random direction. */
+    public static Vector3f axis(Random random) {
         if (random.nextBoolean()) {
             int which = random.nextInt(3);
             float sign = random.nextBoolean() ? 1 : -1;
@@ -22,7 +24,7 @@ final class RandomChains {
     }
 
     /** A chain of {@code bones} bones with lengths in [0.5, 1.5], mixed axes, limits ±180°, all angles 0. */
-    static JointSystem chain(Random random, int bones) {
+    public static JointSystem chain(Random random, int bones) {
         Bone root = new Bone(new Point3Df(0.1f, -0.2f, 0.3f), 0.5 + random.nextDouble(), 0, axis(random));
         root.setAngleConstraint(-180, 180);
         Bone last = root;
@@ -34,7 +36,7 @@ final class RandomChains {
     }
 
     /** A reachable target: the end effector at random angles within ±180°. The chain is returned to all zeros. */
-    static Point3Df reachableTarget(Random random, JointSystem system) {
+    public static Point3Df reachableTarget(Random random, JointSystem system) {
         double[] angles = new double[system.getNumJoints()];
         for (int j = 0; j < angles.length; j++) {
             angles[j] = (random.nextDouble() * 2 - 1) * Math.PI;

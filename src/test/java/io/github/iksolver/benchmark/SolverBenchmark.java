@@ -1,0 +1,74 @@
+package io.github.iksolver.benchmark;
+
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.SolveResult;
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.testing.RandomChains;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+
+import java.util.Random;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * One DLS iteration ({@code moveToTarget()} chasing a moving target, so every call is a full step
+ * that moves) and one full {@code solve()} from the zero pose to a reachable target, on random 3D
+ * chains with mixed axes and ±180° limits (fixed seed).
+ */
+@State(Scope.Thread)
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.MICROSECONDS)
+@Warmup(iterations = 3, time = 1)
+@Measurement(iterations = 5, time = 1)
+@Fork(1)
+public class SolverBenchmark {
+    private static final int TARGETS = 64;
+
+    @Param({"3", "7", "30", "100", "1000"})
+    public int joints;
+
+    private JointSystem system;
+    private final Point3Df[] orbit = new Point3Df[TARGETS];
+    private final Point3Df[] reachable = new Point3Df[TARGETS];
+    private double[] zeros;
+    private int next;
+
+    @Setup
+    public void setUp() {
+        Random random = new Random(42);
+        system = RandomChains.chain(random, joints);
+        zeros = new double[joints];
+        for (int i = 0; i < TARGETS; i++) {
+            reachable[i] = RandomChains.reachableTarget(random, system);
+        }
+        // A circle of half the reach around the base, traversed faster than one step can follow.
+        float radius = system.getMaxReach() * 0.5f;
+        for (int i = 0; i < TARGETS; i++) {
+            double phase = 2 * Math.PI * i / TARGETS;
+            orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius * Math.sin(phase)));
+        }
+        system.setJointValues(zeros);
+    }
+
+    @Benchmark
+    public void dampedLeastSquaresIteration() {
+        system.setDesiredEndEffectorPos(orbit[next++ & (TARGETS - 1)]);
+        system.moveToTarget();
+    }
+
+    @Benchmark
+    public SolveResult solveFromZeroPose() {
+        system.setJointValues(zeros);
+        system.setDesiredEndEffectorPos(reachable[next++ & (TARGETS - 1)]);
+        return system.solve();
+    }
+}
