@@ -19,6 +19,11 @@ public final class Main {
     private Main() {
     }
 
+    /**
+     * Runs the demo.
+     *
+     * @param args nothing, or {@code --target x,y,z}
+     */
     public static void main(String[] args) {
         Point3Df target;
         try {
