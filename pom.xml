@@ -55,6 +55,13 @@
   </dependencies>
 
   <build>
+    <resources>
+      <!-- The bundled models, on the class path (and in the jar) under /assets/. -->
+      <resource>
+        <directory>assets</directory>
+        <targetPath>assets</targetPath>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
@@ -92,7 +99,7 @@
         <configuration>
           <archive>
             <manifest>
-              <mainClass>io.github.iksolver.demo.Main</mainClass>
+              <mainClass>io.github.iksolver.viewer.Main</mainClass>
             </manifest>
           </archive>
         </configuration>

@@ -1,0 +1,128 @@
+package io.github.iksolver.viewer;
+
+import javax.imageio.ImageIO;
+import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferInt;
+import java.awt.image.DirectColorModel;
+import java.awt.image.Raster;
+import java.awt.image.SinglePixelPackedSampleModel;
+import java.awt.image.WritableRaster;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+
+/**
+ * An off-screen render target: a colour and a depth value per pixel, owned by this buffer alone.
+ *
+ * <p>Pixel {@code (x, y)} counts from the top-left corner, x to the right and y down; its centre
+ * is at {@code (x + 0.5, y + 0.5)}. Colours are opaque {@code 0xRRGGBB}. Depth is the normalised
+ * device z in {@code [-1, 1]} (near to far); a cleared pixel is infinitely far.
+ */
+public final class FrameBuffer {
+    private final int width;
+    private final int height;
+    private final int[] colours;
+    private final float[] depths;
+    private BufferedImage image;
+
+    /**
+     * @param width the width in pixels, positive
+     * @param height the height in pixels, positive
+     * @throws IllegalArgumentException if a dimension is not positive or the buffer would be too large
+     */
+    public FrameBuffer(int width, int height) {
+        if (width <= 0 || height <= 0 || (long) width * height > Integer.MAX_VALUE / 2) {
+            throw new IllegalArgumentException("width and height must be positive and modest, were " + width + "×" + height);
+        }
+        this.width = width;
+        this.height = height;
+        this.colours = new int[width * height];
+        this.depths = new float[width * height];
+        Arrays.fill(depths, Float.POSITIVE_INFINITY);
+    }
+
+    /** @return the width in pixels */
+    public int getWidth() {
+        return width;
+    }
+
+    /** @return the height in pixels */
+    public int getHeight() {
+        return height;
+    }
+
+    /** Fills every pixel with {@code rgb} and makes it infinitely far. */
+    public void clear(int rgb) {
+        Arrays.fill(colours, rgb & 0xFFFFFF);
+        Arrays.fill(depths, Float.POSITIVE_INFINITY);
+    }
+
+    /**
+     * @return the colour of pixel {@code (x, y)} as {@code 0xRRGGBB}
+     * @throws IndexOutOfBoundsException if the pixel is outside the buffer
+     */
+    public int getPixel(int x, int y) {
+        return colours[index(x, y)];
+    }
+
+    /**
+     * @return the depth of pixel {@code (x, y)}: normalised device z, or +∞ where nothing was drawn
+     * @throws IndexOutOfBoundsException if the pixel is outside the buffer
+     */
+    public float getDepth(int x, int y) {
+        return depths[index(x, y)];
+    }
+
+    private int index(int x, int y) {
+        if (x < 0 || x >= width || y < 0 || y >= height) {
+            throw new IndexOutOfBoundsException("pixel (" + x + ", " + y + ") is outside " + width + "×" + height);
+        }
+        return y * width + x;
+    }
+
+    int[] colours() {
+        return colours;
+    }
+
+    float[] depths() {
+        return depths;
+    }
+
+    /**
+     * A {@link BufferedImage} that shares this buffer's colour array: it shows every later change
+     * without a copy. Its type is {@link BufferedImage#TYPE_INT_RGB}.
+     */
+    public BufferedImage asImage() {
+        if (image == null) {
+            DirectColorModel model = new DirectColorModel(24, 0xFF0000, 0x00FF00, 0x0000FF);
+            SinglePixelPackedSampleModel layout = new SinglePixelPackedSampleModel(
+                    java.awt.image.DataBuffer.TYPE_INT, width, height, model.getMasks());
+            WritableRaster raster = Raster.createWritableRaster(layout, new DataBufferInt(colours, colours.length), null);
+            image = new BufferedImage(model, raster, false, null);
+        }
+        return image;
+    }
+
+    /** @return a copy of the current colours as a new image */
+    public BufferedImage toImage() {
+        BufferedImage copy = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
+        copy.setRGB(0, 0, width, height, colours, 0, width);
+        return copy;
+    }
+
+    /**
+     * Writes the colours as a PNG file, creating missing parent folders.
+     *
+     * @throws IOException if the file cannot be written
+     */
+    public void savePng(Path file) throws IOException {
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        if (!ImageIO.write(asImage(), "png", file.toFile())) {
+            throw new IOException("no PNG writer is available");
+        }
+    }
+}

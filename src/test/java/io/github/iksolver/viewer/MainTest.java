@@ -1,0 +1,115 @@
+package io.github.iksolver.viewer;
+
+import io.github.iksolver.math.Point3Df;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.File;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+class MainTest {
+    @TempDir
+    Path folder;
+
+    private static final byte[] PNG_SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+
+    private String run(String... args) throws IOException {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        Main.run(Main.Options.parse(args), new PrintStream(bytes, true, StandardCharsets.UTF_8));
+        return bytes.toString(StandardCharsets.UTF_8);
+    }
+
+    @Test
+    void pngWithATargetShowsTheArmAtRestAtIt() throws IOException {
+        Path file = folder.resolve("out/frame.png");
+        String said = run("--png", file.toString(), "--target", "-2,0,-3");
+        assertTrue(said.contains(file.toAbsolutePath().toString()), said);
+        byte[] bytes = Files.readAllBytes(file);
+        assertTrue(bytes.length > 1000, "a real image: " + bytes.length + " bytes");
+        assertArrayEquals(PNG_SIGNATURE, Arrays.copyOf(bytes, 8));
+        BufferedImage image = ImageIO.read(file.toFile());
+        assertEquals(800, image.getWidth());
+        assertEquals(600, image.getHeight());
+        // Compare with the scene drawn here: the same frame, pixel for pixel.
+        DemoScene scene = new DemoScene();
+        scene.setTarget(new Point3Df(-2, 0, -3));
+        scene.settle(2000);
+        FrameBuffer expected = scene.render();
+        ScreenPoint target = scene.camera().project(scene.target());
+        assertEquals(0xFF0000, image.getRGB(target.pixelX(), target.pixelY()) & 0xFFFFFF);
+        for (int y = 0; y < 600; y += 7) {
+            for (int x = 0; x < 800; x += 7) {
+                assertEquals(expected.getPixel(x, y), image.getRGB(x, y) & 0xFFFFFF, "pixel " + x + ", " + y);
+            }
+        }
+    }
+
+    @Test
+    void gifRecordsTheRequestedFrames() throws IOException {
+        Path file = folder.resolve("arm.gif");
+        String said = run("--gif", file.toString(), "--frames", "5", "--target", "1,0,-4");
+        assertTrue(said.contains("5 frames"), said);
+        try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
+            ImageReader reader = ImageIO.getImageReaders(in).next();
+            reader.setInput(in);
+            assertEquals("gif", reader.getFormatName().toLowerCase());
+            assertEquals(5, reader.getNumImages(true));
+            BufferedImage first = reader.read(0);
+            BufferedImage last = reader.read(4);
+            assertEquals(800, first.getWidth());
+            boolean moved = false;
+            for (int y = 0; y < 600 && !moved; y += 3) {
+                for (int x = 0; x < 800 && !moved; x += 3) {
+                    moved = first.getRGB(x, y) != last.getRGB(x, y);
+                }
+            }
+            assertTrue(moved, "the arm moves between the first and the last frame");
+        }
+    }
+
+    @Test
+    void withoutADisplayTheJarsDefaultRendersAFileAndSaysWhere() throws Exception {
+        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        Process process = new ProcessBuilder(List.of(java, "-Djava.awt.headless=true", "-cp",
+                System.getProperty("java.class.path"), Main.class.getName()))
+                .directory(folder.toFile()).redirectErrorStream(true).start();
+        assertTrue(process.waitFor(60, TimeUnit.SECONDS), "the demo finished");
+        String said = new String(process.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertEquals(0, process.exitValue(), said);
+        File file = folder.resolve(Main.HEADLESS_FILE).toFile();
+        assertTrue(said.contains(file.getAbsolutePath()), said);
+        assertEquals(800, ImageIO.read(file).getWidth());
+    }
+
+    @Test
+    void badOptionsAreRefusedWithAReason() {
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--png"}));
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--frames", "3"}));
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--gif", "a", "--frames", "0"}));
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--target", "1,2"}));
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--target", "1,NaN,2"}));
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--png", "a", "--gif", "b"}));
+        assertThrows(IllegalArgumentException.class, () -> Main.Options.parse(new String[] {"--colour", "red"}));
+        Main.Options options = Main.Options.parse(new String[] {"--gif", "a.gif", "--target", "1, 0 ,-2"});
+        assertEquals(new Point3Df(1, 0, -2), options.target());
+        assertEquals(Main.DEFAULT_FRAMES, options.frames());
+        assertTrue(Main.Options.parse(new String[] {"--help"}).help());
+    }
+}
