@@ -145,7 +145,7 @@
         </plugins>
       </build>
       <properties>
-        <benchmark.include>io.github.iksolver.benchmark.*</benchmark.include>
+        <benchmark.include>io.github.iksolver</benchmark.include>
       </properties>
     </profile>
   </profiles>

@@ -20,24 +20,27 @@ public final class BenchmarkMain {
     }
 
     public static void main(String[] args) throws RunnerException {
-        String include = args.length > 0 ? args[0] : SolverBenchmark.class.getName();
+        String include = args.length > 0 ? args[0] : "io.github.iksolver";
         Options options = new OptionsBuilder()
                 .include(include)
                 .addProfiler(GCProfiler.class)
                 .build();
         Collection<RunResult> results = new Runner(options).run();
         System.out.println();
-        System.out.println("| benchmark | joints | time per op | bytes per op |");
-        System.out.println("|---|---:|---:|---:|");
+        System.out.println("| benchmark | parameters | time per op | bytes per op |");
+        System.out.println("|---|---|---:|---:|");
         for (RunResult run : results) {
             Result<?> primary = run.getPrimaryResult();
             Result<?> allocation = run.getSecondaryResults().get("gc.alloc.rate.norm");
             String name = run.getParams().getBenchmark();
+            StringBuilder parameters = new StringBuilder();
+            for (String key : run.getParams().getParamsKeys()) {
+                parameters.append(key).append('=').append(run.getParams().getParam(key)).append(' ');
+            }
             System.out.printf("| %s | %s | %.3f ± %.3f %s | %s |%n",
-                    name.substring(name.lastIndexOf('.') + 1),
-                    run.getParams().getParam("joints"),
+                    name.substring(name.lastIndexOf('.') + 1), parameters.toString().trim(),
                     primary.getScore(), primary.getScoreError(), primary.getScoreUnit(),
-                    allocation == null ? "n/a" : String.format("%.1f", allocation.getScore()));
+                    allocation == null ? "n/a" : String.format("%.0f", allocation.getScore()));
         }
     }
 }
