@@ -53,8 +53,11 @@ public final class Bone {
         double[] unit = checked(length, angle, axis);
         this.chain = new KinematicChain();
         this.bones = new ArrayList<>();
-        chain.setBase(position.getX(), position.getY(), position.getZ());
-        this.index = append(length, angle, unit);
+        this.index = chain.add(KinematicChain.REVOLUTE, null, position.getX(), position.getY(), position.getZ(),
+                unit[0], unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
+                Math.toRadians(DEFAULT_MAX_ANGLE));
+        chain.setTip(null, length, 0, 0);
+        register();
     }
 
     /**
@@ -73,10 +76,27 @@ public final class Bone {
             throw new IllegalArgumentException("parent '" + parent.name + "' already has a child ('"
                     + parent.getChild().name + "'): a chain is serial");
         }
+        if (parent.chain.type(parent.index) == KinematicChain.PRISMATIC || parent.index != parent.chain.size() - 1) {
+            throw new IllegalArgumentException("parent '" + parent.name + "' cannot take a bone: it is not the end of a bone chain");
+        }
         double[] unit = checked(length, angle, axis);
         this.chain = parent.chain;
         this.bones = parent.bones;
-        this.index = append(length, angle, unit);
+        // The parent's length moves from the tip to this joint's origin: (L_parent, 0, 0) in its frame.
+        this.index = chain.add(KinematicChain.REVOLUTE, null, chain.tipTranslation(0), chain.tipTranslation(1),
+                chain.tipTranslation(2), unit[0], unit[1], unit[2], Math.toRadians(angle),
+                Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
+        chain.setTip(null, length, 0, 0);
+        register();
+    }
+
+    /** A view of joint {@code index} of a chain built elsewhere (from a URDF file). */
+    Bone(KinematicChain chain, List<Bone> bones, int index, String name) {
+        this.chain = chain;
+        this.bones = bones;
+        this.index = index;
+        this.name = name;
+        bones.add(this);
     }
 
     private static double[] checked(double length, double angle, Vector3f axis) {
@@ -85,12 +105,9 @@ public final class Bone {
         return Validation.unitAxis("axis", axis);
     }
 
-    private int append(double length, double angle, double[] unit) {
-        int added = chain.add(length, unit[0], unit[1], unit[2], Math.toRadians(angle),
-                Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
+    private void register() {
         bones.add(this);
-        name = "bone" + added;
-        return added;
+        name = "bone" + index;
     }
 
     KinematicChain chain() {
@@ -126,22 +143,62 @@ public final class Bone {
         this.name = Validation.notNull("name", name);
     }
 
-    /** @return the length of this bone */
+    /** @return the length of this bone: the distance from its joint to the next joint (or the end effector) */
     public float getLength() {
-        return (float) chain.length(index);
+        double[] offset = nextOffset();
+        return (float) Math.sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
+    }
+
+    private double[] nextOffset() {
+        boolean last = index == chain.size() - 1;
+        double[] offset = new double[3];
+        for (int c = 0; c < 3; c++) {
+            offset[c] = last ? chain.tipTranslation(c) : chain.originTranslation(index + 1, c);
+        }
+        return offset;
     }
 
     /**
-     * @param length the new length, finite and {@code >= 0}; the bones after this one move with its end
+     * Sets the length, keeping the direction to the next joint (+X in this bone's frame for a bone
+     * chain); the bones after this one move with its end.
+     *
+     * @param length the new length, finite and {@code >= 0}
      * @throws IllegalArgumentException if the length is negative or not finite
      */
     public void setLength(double length) {
-        chain.setLength(index, Validation.length("length", length));
+        Validation.length("length", length);
+        double[] offset = nextOffset();
+        double old = Math.sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
+        double x = old == 0 ? length : offset[0] * length / old;
+        double y = old == 0 ? 0 : offset[1] * length / old;
+        double z = old == 0 ? 0 : offset[2] * length / old;
+        if (index == chain.size() - 1) {
+            chain.setTipTranslation(x, y, z);
+        } else {
+            chain.setOriginTranslation(index + 1, x, y, z);
+        }
     }
 
-    /** @return the joint angle in <b>degrees</b>, relative to the parent's frame */
+    /**
+     * @return the joint angle in <b>degrees</b>, relative to the parent's frame
+     * @throws IllegalStateException for a prismatic joint, which has a displacement, not an angle
+     */
     public float getJointAngle() {
-        return (float) Math.toDegrees(chain.angle(index));
+        requireRotating();
+        return (float) Math.toDegrees(chain.value(index));
+    }
+
+    private void requireRotating() {
+        if (chain.type(index) == KinematicChain.PRISMATIC) {
+            throw new IllegalStateException("joint '" + name + "' is prismatic: use JointSystem.getJointValues()");
+        }
+    }
+
+    private void requireLimited() {
+        requireRotating();
+        if (chain.type(index) == KinematicChain.CONTINUOUS) {
+            throw new IllegalStateException("joint '" + name + "' is continuous: it has no limits");
+        }
     }
 
     /**
@@ -149,12 +206,18 @@ public final class Bone {
      *
      * @param angle the angle in <b>degrees</b>
      * @throws IllegalArgumentException if the angle is not finite
+     * @throws IllegalStateException for a prismatic joint
      */
     public void setJointAngle(double angle) {
-        chain.setAngle(index, Math.toRadians(Validation.finite("angle", angle)));
+        Validation.finite("angle", angle);
+        requireRotating();
+        chain.setValue(index, Math.toRadians(angle));
     }
 
-    /** @return the unit axis of rotation, in the parent's frame (the world's, for the root) */
+    /**
+     * @return the unit axis of rotation (of travel, for a prismatic joint), in the joint's frame:
+     *     for a bone chain, the parent bone's frame (the world's, for the root)
+     */
     public Vector3f getAxisOfRotation() {
         return Vector3f.of(chain.axis(index, 0), chain.axis(index, 1), chain.axis(index, 2));
     }
@@ -172,9 +235,11 @@ public final class Bone {
      * Limits the joint angle to {@code [min, max]}, in <b>degrees</b>. The manual's defaults are 0 and 180.
      *
      * @throws IllegalArgumentException if a bound is not finite or {@code min > max}
+     * @throws IllegalStateException for a prismatic or continuous joint
      */
     public void setAngleConstraint(double min, double max) {
         Validation.limits(min, max);
+        requireLimited();
         chain.setLimits(index, Math.toRadians(min), Math.toRadians(max));
     }
 
@@ -183,6 +248,7 @@ public final class Bone {
      * @throws IllegalArgumentException if it is not finite or exceeds the current maximum
      */
     public void setMinAngle(double min) {
+        requireLimited();
         setAngleConstraint(min, getMaxAngle());
     }
 
@@ -191,20 +257,21 @@ public final class Bone {
      * @throws IllegalArgumentException if it is not finite or is below the current minimum
      */
     public void setMaxAngle(double max) {
+        requireLimited();
         setAngleConstraint(getMinAngle(), max);
     }
 
-    /** @return the smallest allowed angle, in <b>degrees</b> */
+    /** @return the smallest allowed angle, in <b>degrees</b>; -∞ for a continuous joint */
     public float getMinAngle() {
         return (float) Math.toDegrees(chain.minimum(index));
     }
 
-    /** @return the largest allowed angle, in <b>degrees</b> */
+    /** @return the largest allowed angle, in <b>degrees</b>; +∞ for a continuous joint */
     public float getMaxAngle() {
         return (float) Math.toDegrees(chain.maximum(index));
     }
 
-    /** @return the start of this bone (its joint), in world coordinates */
+    /** @return the start of this bone (its joint), in world coordinates; for a prismatic joint, after its travel */
     public Point3Df getJointPos() {
         return chainPoint(index);
     }
@@ -231,7 +298,7 @@ public final class Bone {
     /** @return this bone's frame orientation in world coordinates: its +X is the bone's direction */
     public Quaternion getWorldOrientation() {
         chain.update();
-        return Rotations.toQuaternion(chain, index);
+        return Orientations.link(chain, index);
     }
 
     /** @return the shape drawn for this bone, or null */
@@ -250,6 +317,6 @@ public final class Bone {
 
     @Override
     public String toString() {
-        return "Bone '" + name + "' (length " + getLength() + ", angle " + getJointAngle() + "°)";
+        return "Bone '" + name + "' (length " + getLength() + ", value " + (float) chain.value(index) + ")";
     }
 }

@@ -2,13 +2,17 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.math.Matrix;
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
 
+import java.io.IOException;
+import java.nio.file.Path;
 import java.time.Duration;
+import java.util.Collections;
 import java.util.List;
 
 /**
- * A whole chain of bones and the inverse kinematics that moves its end effector to a desired
- * position: the manual's {@code JointSystem}.
+ * A whole chain of joints and the inverse kinematics that moves its end effector to a desired
+ * position or pose: the manual's {@code JointSystem}.
  *
  * <pre>{@code
  * Bone rootBone = new Bone(new Point3Df(0, 0, 0), 2, 0, new Vector3f(0, 1, 0));
@@ -16,21 +20,26 @@ import java.util.List;
  * Bone b2 = new Bone(b1, 2, 0, new Vector3f(0, 1, 0));
  * JointSystem robotArm = new JointSystem(rootBone);
  * robotArm.setDesiredEndEffectorPos(new Point3Df(3, 4, 5));
- * robotArm.moveToTarget();          // one bounded step, e.g. once per frame
+ * robotArm.moveToTarget();                 // one bounded step, e.g. once per frame
  * SolveResult result = robotArm.solve();   // or: step until solved
  * }</pre>
  *
- * <p>Joint indices are 0-based, from the root. Angles are <b>degrees</b> at this API, except
- * {@link #getJointValues()}, {@link #setJointValues(double[])} and {@link #getJacobian()}, which
- * use radians. Lengths and positions are in whatever unit the bone lengths are given in.
+ * <p>A joint system is built from {@link Bone}s, as the manual does, or from a robot's URDF file
+ * ({@link #fromUrdf}). Joint indices are 0-based, from the root. Angles are <b>degrees</b> at the
+ * manual's methods; {@link #getJointValues()}, {@link #setJointValues(double[])},
+ * {@link #getJacobian()} and {@link #newSolver()} use radians (and length units for prismatic
+ * joints). Lengths and positions are in the unit the chain was given in (metres for URDF).
  *
  * <p>Defaults: {@link SolverMethod#DAMPED_LEAST_SQUARES}; damping {@value #DEFAULT_DAMPING_FRACTION}
  * of the maximum reach; a step's error clamped to {@value #DEFAULT_MAX_STEP_FRACTION} of the
- * maximum reach; tolerance {@value #DEFAULT_TOLERANCE_FRACTION} of the maximum reach;
- * {@value #DEFAULT_MAX_ITERATIONS} iterations and a {@value #DEFAULT_TIME_BUDGET_MILLIS} ms time
- * budget for {@link #solve()}. Bad input throws {@link IllegalArgumentException} (or
- * {@link IndexOutOfBoundsException}) naming the parameter and value, and changes nothing.
- * Not thread-safe.
+ * maximum reach; tolerance {@value #DEFAULT_TOLERANCE_FRACTION} of the maximum reach (and
+ * {@link Goal#DEFAULT_ANGLE_TOLERANCE} radians for an orientation); {@value #DEFAULT_MAX_ITERATIONS}
+ * iterations and a {@value #DEFAULT_TIME_BUDGET_MILLIS} ms time budget for {@link #solve()}.
+ * Orientation errors are weighed against position errors at
+ * {@value #ROTATION_WEIGHT_FRACTION} of the reach per radian. Bad input throws
+ * {@link IllegalArgumentException} (or {@link IndexOutOfBoundsException}) naming the parameter and
+ * value, and changes nothing. Not thread-safe; for many threads, give each its own
+ * {@link #newSolver()}.
  */
 public final class JointSystem {
     /** Default damping λ, as a fraction of the maximum reach. */
@@ -43,15 +52,19 @@ public final class JointSystem {
     public static final int DEFAULT_MAX_ITERATIONS = 10_000;
     /** Default time budget of one {@link #solve()}, in milliseconds. */
     public static final long DEFAULT_TIME_BUDGET_MILLIS = 50;
+    /** How much a radian of orientation error weighs, as a fraction of the reach. */
+    public static final double ROTATION_WEIGHT_FRACTION = 0.1;
 
-    private final Bone root;
     private final KinematicChain chain;
-    private final PositionStepper stepper = new PositionStepper();
+    private final List<Bone> bones;
+    private final TaskStepper stepper = new TaskStepper();
     private final RestartingSolver solver = new RestartingSolver(stepper);
-    private boolean hasTarget;
-    private double targetX;
-    private double targetY;
-    private double targetZ;
+    private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
+    private Point3Df targetPosition;
+    private Quaternion targetOrientation;
+    /** The goal for the current target and tolerance, rebuilt only when they change. */
+    private Goal goal;
+    private double goalTolerance = Double.NaN;
     private SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
     /** NaN while the default (a fraction of the reach) applies. */
     private double damping = Double.NaN;
@@ -72,13 +85,38 @@ public final class JointSystem {
             throw new IllegalArgumentException("rootBone must be the root of its chain, was '" + rootBone.getName()
                     + "' at index " + rootBone.getIndex());
         }
-        this.root = rootBone;
         this.chain = rootBone.chain();
+        this.bones = rootBone.bones();
     }
 
-    /** @return the root bone */
+    JointSystem(KinematicChain chain, List<Bone> bones) {
+        this.chain = chain;
+        this.bones = bones;
+    }
+
+    /**
+     * Builds the serial chain from {@code baseLink} to {@code tipLink} of a URDF robot description,
+     * read with the JDK's XML parser: revolute (limited), continuous and prismatic joints, with
+     * fixed joints folded into their neighbours. The end effector is {@code tipLink}'s origin;
+     * every value starts at 0 (clamped into its limits). Visuals, collisions, inertia, meshes,
+     * transmissions and Gazebo tags are accepted and ignored.
+     *
+     * @throws UrdfException if the file is not well-formed XML or not a usable URDF (naming the element)
+     * @throws IllegalArgumentException if a link is unknown or no chain leads from the base to the tip
+     * @throws IOException if the file cannot be read
+     */
+    public static JointSystem fromUrdf(Path file, String baseLink, String tipLink) throws IOException {
+        return UrdfReader.read(file, baseLink, tipLink);
+    }
+
+    /** @return the root bone: the first joint */
     public Bone getRoot() {
-        return root;
+        return bones.get(0);
+    }
+
+    /** @return the bones, root first, as an unmodifiable view */
+    public List<Bone> getBones() {
+        return Collections.unmodifiableList(bones);
     }
 
     /** @return the number of joints, which is the number of bones */
@@ -86,24 +124,22 @@ public final class JointSystem {
         return chain.size();
     }
 
-    /** @return the sum of the bone lengths: no farther point from the root's position can be reached */
+    /** @return the sum of the link lengths (and prismatic travel): no farther point from the first joint can be reached */
     public float getMaxReach() {
         return (float) chain.reach();
     }
 
     /**
      * @param i the bone's index, from 0 (the root) to {@code getNumJoints() - 1}
+     * @return the bone
      * @throws IndexOutOfBoundsException if {@code i} is out of that range
      */
     public Bone get(int i) {
-        return bones().get(Validation.index("i", i, chain.size()));
-    }
-
-    private List<Bone> bones() {
-        return root.bones();
+        return bones.get(Validation.index("i", i, chain.size()));
     }
 
     /**
+     * @param i the joint's index
      * @return the world position of joint {@code i}, the start of bone {@code i}
      * @throws IndexOutOfBoundsException if {@code i} is not in {@code [0, getNumJoints())}
      */
@@ -112,55 +148,58 @@ public final class JointSystem {
     }
 
     /**
+     * @param i the joint's index
      * @return the angle of joint {@code i} in <b>degrees</b>
      * @throws IndexOutOfBoundsException if {@code i} is not in {@code [0, getNumJoints())}
+     * @throws IllegalStateException if the joint is prismatic
      */
     public float getJointAngle(int i) {
         return get(i).getJointAngle();
     }
 
-    /** @return the end of the last bone, in world coordinates */
+    /** @return the end of the last bone (the tip link, for a URDF chain), in world coordinates */
     public Point3Df getEndEffectorPos() {
-        return root.getEndEffector();
+        chain.update();
+        return Point3Df.of(chain.effector(0), chain.effector(1), chain.effector(2));
     }
 
-    /** @return every joint angle in <b>radians</b>, root first */
+    /** @return the end effector's orientation in world coordinates: for a bone chain, the last bone's frame */
+    public Quaternion getEndEffectorOrientation() {
+        chain.update();
+        return Orientations.effector(chain);
+    }
+
+    /** @return every joint value in <b>radians</b> (length units for prismatic joints), root first */
     public double[] getJointValues() {
         double[] values = new double[chain.size()];
-        chain.copyAnglesTo(values);
+        chain.copyValuesTo(values);
         return values;
     }
 
     /**
-     * Sets every joint angle, without clamping to the limits.
+     * Sets every joint value, without clamping to the limits.
      *
-     * @param values one angle per joint in <b>radians</b>, root first
+     * @param values one value per joint in <b>radians</b> (length units for prismatic joints), root first
      * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a non-finite value
      */
     public void setJointValues(double[] values) {
-        Validation.notNull("values", values);
-        if (values.length != chain.size()) {
-            throw new IllegalArgumentException("values must have one entry per joint (" + chain.size() + "), had "
-                    + values.length);
-        }
-        for (int j = 0; j < values.length; j++) {
-            if (!Double.isFinite(values[j])) {
-                throw new IllegalArgumentException("values[" + j + "] must be finite, was " + values[j]);
-            }
-        }
-        chain.setAngles(values);
+        Validation.values("values", values, chain.size());
+        chain.setValues(values);
     }
 
     /**
      * The position Jacobian at the current pose: 3 rows (x, y, z of the end effector) by one
-     * column per joint, per <b>radian</b>. Column {@code j} is {@code a_j × (p_e − p_j)}, with
-     * {@code a_j} joint {@code j}'s axis in world coordinates.
+     * column per joint, per <b>radian</b> (per length unit for a prismatic joint). Column {@code j}
+     * is {@code a_j × (p_e − p_j)}, with {@code a_j} joint {@code j}'s axis in world coordinates
+     * ({@code a_j} itself for a prismatic joint).
+     *
+     * @return the 3 × N Jacobian
      */
     public Matrix getJacobian() {
         int n = chain.size();
         double[] columns = new double[3 * n];
         chain.update();
-        chain.jacobianColumns(columns);
+        chain.positionJacobian(columns, 3, 0);
         double[] rows = new double[3 * n];
         for (int j = 0; j < n; j++) {
             for (int r = 0; r < 3; r++) {
@@ -171,21 +210,56 @@ public final class JointSystem {
     }
 
     /**
-     * Sets the position the end effector should reach.
+     * Sets the position the end effector should reach, in any orientation.
      *
+     * @param p the position
      * @throws IllegalArgumentException if {@code p} is null
      */
     public void setDesiredEndEffectorPos(Point3Df p) {
-        Validation.point("p", p);
-        targetX = p.getX();
-        targetY = p.getY();
-        targetZ = p.getZ();
-        hasTarget = true;
+        targetPosition = Validation.point("p", p);
+        targetOrientation = null;
+        goal = null;
+    }
+
+    /**
+     * Sets the pose the end effector should reach: a position and an orientation.
+     *
+     * @param position the position
+     * @param orientation the orientation, normalised
+     * @throws IllegalArgumentException if an argument is null, or the quaternion is zero
+     */
+    public void setDesiredEndEffectorPose(Point3Df position, Quaternion orientation) {
+        Validation.point("position", position);
+        Quaternion unit = Orientations.checked("orientation", orientation);
+        targetPosition = position;
+        targetOrientation = unit;
+        goal = null;
     }
 
     /** @return the desired end-effector position, or null if none was set */
     public Point3Df getDesiredEndEffectorPos() {
-        return hasTarget ? Point3Df.of(targetX, targetY, targetZ) : null;
+        return targetPosition;
+    }
+
+    /** @return the desired end-effector orientation, or null if only a position (or nothing) was set */
+    public Quaternion getDesiredEndEffectorOrientation() {
+        return targetOrientation;
+    }
+
+    private Goal goal() {
+        if (targetPosition == null) {
+            throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
+        }
+        double currentTolerance = getTolerance();
+        if (goal == null || goalTolerance != currentTolerance) {
+            Goal position = Goal.position(targetPosition.getX(), targetPosition.getY(), targetPosition.getZ(),
+                    currentTolerance);
+            goal = targetOrientation == null ? position
+                    : Goal.pose(targetPosition, targetOrientation).withTolerances(currentTolerance,
+                            Goal.DEFAULT_ANGLE_TOLERANCE);
+            goalTolerance = currentTolerance;
+        }
+        return goal;
     }
 
     /**
@@ -193,27 +267,32 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getError() {
-        requireTarget();
-        chain.update();
-        double dx = targetX - chain.effector(0);
-        double dy = targetY - chain.effector(1);
-        double dz = targetZ - chain.effector(2);
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+        stepper.evaluate(chain, goal(), rotationScale());
+        return stepper.positionError();
     }
 
     /**
-     * Takes <b>one</b> bounded step toward the desired position, as the manual's main loop calls
-     * it once per frame. The step aims at most {@link #getMaxStepFraction()} of the reach toward
-     * the target, so the arm visibly travels; it is taken only if it brings the end effector
-     * closer. Within tolerance the arm no longer moves; where no step helps (an unreachable
-     * target, with the arm stretched toward it, or a local minimum) it stays at rest.
+     * @return the angle in radians between the end effector's orientation and the desired one; 0 without one
+     * @throws IllegalStateException if no desired position was set
+     */
+    public double getOrientationError() {
+        stepper.evaluate(chain, goal(), rotationScale());
+        return stepper.orientationError();
+    }
+
+    /**
+     * Takes <b>one</b> bounded step toward the desired position (or pose), as the manual's main
+     * loop calls it once per frame. The step aims at most {@link #getMaxStepFraction()} of the
+     * reach toward the target, so the arm visibly travels; it is taken only if it brings the end
+     * effector closer. Within tolerance the arm no longer moves; where no step helps (an
+     * unreachable target, with the arm stretched toward it, or a local minimum) it stays at rest.
      * Afterwards every angle lies within its limits.
      *
      * @throws IllegalStateException if no desired position was set
      */
     public void moveToTarget() {
-        requireTarget();
-        stepper.step(chain, targetX, targetY, targetZ, method, getDamping(), maxStep(), getTolerance());
+        Goal current = goal();
+        stepper.step(chain, current, method, getDamping(), false, maxStep(), rotationScale());
     }
 
     /**
@@ -227,25 +306,35 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public SolveResult solve() {
-        requireTarget();
-        long budgetNanos;
-        try {
-            budgetNanos = timeBudget.toNanos();
-        } catch (ArithmeticException beyondThreeCenturies) {
-            budgetNanos = Long.MAX_VALUE;
-        }
-        return solver.solve(chain, targetX, targetY, targetZ, method, getDamping(), maxStep(), getTolerance(),
-                maxIterations, budgetNanos);
+        Goal current = goal();
+        settings.method = method;
+        settings.damping = getDamping();
+        settings.adaptive = false;
+        settings.maxStep = maxStep();
+        settings.rotationScale = rotationScale();
+        settings.maxIterations = maxIterations;
+        settings.budgetNanos = Validation.nanos(timeBudget);
+        solver.solve(chain, current, settings);
+        return new SolveResult(solver.reached(), solver.positionError(), solver.iterations());
+    }
+
+    /**
+     * A solver for callers who solve many targets: it works on its own copy of this chain (later
+     * changes to the chain do not reach it), in SI units, and allocates nothing per call. Use one
+     * per thread.
+     *
+     * @return a new solver
+     */
+    public IkSolver newSolver() {
+        return new IkSolver(chain.copy());
     }
 
     private double maxStep() {
         return maxStepFraction * chain.reach();
     }
 
-    private void requireTarget() {
-        if (!hasTarget) {
-            throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
-        }
+    private double rotationScale() {
+        return Math.max(ROTATION_WEIGHT_FRACTION * chain.reach(), Double.MIN_NORMAL);
     }
 
     /** @return the solver method; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */
@@ -253,7 +342,10 @@ public final class JointSystem {
         return method;
     }
 
-    /** @throws IllegalArgumentException if {@code method} is null */
+    /**
+     * @param method the solver method
+     * @throws IllegalArgumentException if {@code method} is null
+     */
     public void setMethod(SolverMethod method) {
         this.method = Validation.notNull("method", method);
     }
@@ -303,12 +395,12 @@ public final class JointSystem {
         return maxIterations;
     }
 
-    /** @throws IllegalArgumentException if {@code maxIterations} is not positive */
+    /**
+     * @param maxIterations the cap on the steps of one {@link #solve()}, positive
+     * @throws IllegalArgumentException if {@code maxIterations} is not positive
+     */
     public void setMaxIterations(int maxIterations) {
-        if (maxIterations <= 0) {
-            throw new IllegalArgumentException("maxIterations must be positive, was " + maxIterations);
-        }
-        this.maxIterations = maxIterations;
+        this.maxIterations = Validation.positiveCount("maxIterations", maxIterations);
     }
 
     /** @return the time budget of one {@link #solve()} */
@@ -316,13 +408,12 @@ public final class JointSystem {
         return timeBudget;
     }
 
-    /** @throws IllegalArgumentException if {@code budget} is null, zero or negative */
+    /**
+     * @param budget the time budget of one {@link #solve()}, positive
+     * @throws IllegalArgumentException if {@code budget} is null, zero or negative
+     */
     public void setTimeBudget(Duration budget) {
-        Validation.notNull("budget", budget);
-        if (budget.isZero() || budget.isNegative()) {
-            throw new IllegalArgumentException("budget must be positive, was " + budget);
-        }
-        this.timeBudget = budget;
+        this.timeBudget = Validation.budget("budget", budget);
     }
 
     /**
@@ -336,7 +427,7 @@ public final class JointSystem {
     public void draw(double deltaTime, ChainView view) {
         Validation.notNull("view", view);
         chain.update();
-        for (Bone bone : bones()) {
+        for (Bone bone : bones) {
             view.drawBone(bone);
         }
     }

@@ -3,79 +3,149 @@ package io.github.iksolver.ik;
 import java.util.Arrays;
 
 /**
- * The engine behind {@link Bone} and {@link JointSystem}: a serial chain of revolute joints held in
- * flat {@code double} arrays, in radians, with cached forward kinematics.
+ * The engine behind {@link Bone}, {@link JointSystem} and {@link IkSolver}: a serial chain of
+ * joints held in flat {@code double} arrays, in radians and length units, with cached forward
+ * kinematics.
  *
- * <p>Joint {@code j} sits at the start of bone {@code j}. Bone {@code j}'s frame is its parent's
- * frame (the world, for the root), moved to the parent's end and rotated by {@code angle[j]} about
- * {@code axis[j]}, which is given in the parent's frame. The bone extends along its own +X by
- * {@code length[j]}. So {@code R_j = R_(j-1) · Rot(axis_j, angle_j)} and
- * {@code p_(j+1) = p_j + length_j · R_j x̂}.
+ * <p>Joint {@code j} has an origin: a rigid transform {@code O_j} (rotation and translation) from
+ * the frame of the link before it (the world, for the first joint) to the joint's frame. The joint
+ * then moves its child link by its value {@code q_j}: a rotation {@code Rot(axis_j, q_j)} for a
+ * revolute or continuous joint, a translation {@code q_j · axis_j} for a prismatic one, with the
+ * axis given in the joint's frame. After the last joint a fixed tip transform {@code T} leads to
+ * the end effector. So {@code F_j = F_(j-1) · O_j · Motion_j} and {@code E = F_(N-1) · T}.
+ *
+ * <p>A chain of {@link Bone}s is the case where every origin is a pure translation
+ * {@code (L_parent, 0, 0)} (the root's: its world position) and every joint is revolute.
  *
  * <p>Forward kinematics is recomputed only from the first joint that changed, in O(N), and
  * nothing here allocates once the arrays have grown to the chain's size. Not thread-safe.
  */
 final class KinematicChain {
+    static final byte REVOLUTE = 0;
+    static final byte CONTINUOUS = 1;
+    static final byte PRISMATIC = 2;
+
+    private static final double[] IDENTITY = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
     private int size;
-    private double baseX;
-    private double baseY;
-    private double baseZ;
-    private double[] length = new double[4];
-    /** Unit axes, three per joint, in the parent's frame. */
+    private byte[] type = new byte[4];
+    /** Origin of each joint: rotation (nine, row-major) and translation (three). */
+    private double[] originRotation = new double[36];
+    private double[] originTranslation = new double[12];
+    /** Whether an origin's rotation is the identity, which the bone chains always have. */
+    private boolean[] translationOnly = new boolean[4];
+    /** Unit axes, three per joint, in the joint's frame. */
     private double[] axis = new double[12];
-    private double[] angle = new double[4];
+    private double[] value = new double[4];
     private double[] minimum = new double[4];
     private double[] maximum = new double[4];
-    private double reach;
+    private final double[] tipRotation = IDENTITY.clone();
+    private final double[] tipTranslation = new double[3];
+    private boolean tipTranslationOnly = true;
 
-    /** World orientation of each bone, nine per joint, row-major. */
+    /** Frame of each joint's child link, nine per joint, row-major. */
     private double[] rotation = new double[36];
     /** World axis of each joint, three per joint. */
     private double[] worldAxis = new double[12];
-    /** Start of each bone, three per joint, then the end effector. */
+    /** Origin of each joint in the world, three per joint, then the end effector. */
     private double[] position = new double[15];
+    private final double[] effectorRotation = IDENTITY.clone();
     /** Frames of joints below this index are current. */
     private int validJoints;
-    /** Counts changes, so that views of the chain can tell when they are stale. */
-    private long revision;
+    private boolean effectorValid;
+    /** NaN while stale. */
+    private double reach = Double.NaN;
     private final SineCosine trigonometry = new SineCosine();
 
     int size() {
         return size;
     }
 
-    long revision() {
-        return revision;
+    /** An independent copy with the same joints, values and limits. */
+    KinematicChain copy() {
+        KinematicChain copy = new KinematicChain();
+        copy.size = size;
+        copy.type = type.clone();
+        copy.originRotation = originRotation.clone();
+        copy.originTranslation = originTranslation.clone();
+        copy.translationOnly = translationOnly.clone();
+        copy.axis = axis.clone();
+        copy.value = value.clone();
+        copy.minimum = minimum.clone();
+        copy.maximum = maximum.clone();
+        System.arraycopy(tipRotation, 0, copy.tipRotation, 0, 9);
+        System.arraycopy(tipTranslation, 0, copy.tipTranslation, 0, 3);
+        copy.tipTranslationOnly = tipTranslationOnly;
+        copy.reach = reach;
+        copy.rotation = new double[rotation.length];
+        copy.worldAxis = new double[worldAxis.length];
+        copy.position = new double[position.length];
+        return copy;
     }
 
-    /** The sum of the bone lengths: no point farther than this from the base can be reached. */
+    /**
+     * An upper bound on the distance from the first joint to the end effector: the lengths of the
+     * links between the joints and to the tip, plus each prismatic joint's longest travel.
+     */
     double reach() {
+        if (!(reach >= 0)) {
+            reach = computeReach();
+        }
         return reach;
     }
 
-    /** Appends a joint; the axis must be a unit vector and the angles radians. */
-    int add(double boneLength, double axisX, double axisY, double axisZ, double angleRadians,
-            double minimumRadians, double maximumRadians) {
-        if (size == length.length) {
+    private double computeReach() {
+        double sum = norm(tipTranslation, 0);
+        for (int j = 0; j < size; j++) {
+            if (j > 0) {
+                sum += norm(originTranslation, 3 * j);
+            }
+            if (type[j] == PRISMATIC) {
+                sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
+            }
+        }
+        return sum;
+    }
+
+    private static double norm(double[] v, int o) {
+        return Math.sqrt(v[o] * v[o] + v[o + 1] * v[o + 1] + v[o + 2] * v[o + 2]);
+    }
+
+    /**
+     * Appends a joint whose origin is {@code rotation} (row-major, or null for none) and
+     * {@code translation}; the axis must be a unit vector, values radians or length units.
+     */
+    int add(byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
+            double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
+        if (size == type.length) {
             grow(size * 2);
         }
         int j = size++;
-        length[j] = boneLength;
+        type[j] = jointType;
+        double[] r = originRotationRowMajor == null ? IDENTITY : originRotationRowMajor;
+        System.arraycopy(r, 0, originRotation, 9 * j, 9);
+        translationOnly[j] = Arrays.equals(r, IDENTITY);
+        originTranslation[3 * j] = tx;
+        originTranslation[3 * j + 1] = ty;
+        originTranslation[3 * j + 2] = tz;
         axis[3 * j] = axisX;
         axis[3 * j + 1] = axisY;
         axis[3 * j + 2] = axisZ;
-        angle[j] = angleRadians;
-        minimum[j] = minimumRadians;
-        maximum[j] = maximumRadians;
-        reach += boneLength;
+        value[j] = initial;
+        minimum[j] = lower;
+        maximum[j] = upper;
         changedFrom(j);
+        reach = Double.NaN;
         return j;
     }
 
     private void grow(int capacity) {
-        length = Arrays.copyOf(length, capacity);
+        type = Arrays.copyOf(type, capacity);
+        originRotation = Arrays.copyOf(originRotation, 9 * capacity);
+        originTranslation = Arrays.copyOf(originTranslation, 3 * capacity);
+        translationOnly = Arrays.copyOf(translationOnly, capacity);
         axis = Arrays.copyOf(axis, 3 * capacity);
-        angle = Arrays.copyOf(angle, capacity);
+        value = Arrays.copyOf(value, capacity);
         minimum = Arrays.copyOf(minimum, capacity);
         maximum = Arrays.copyOf(maximum, capacity);
         rotation = Arrays.copyOf(rotation, 9 * capacity);
@@ -85,24 +155,48 @@ final class KinematicChain {
 
     private void changedFrom(int joint) {
         validJoints = Math.min(validJoints, joint);
-        revision++;
+        effectorValid = false;
     }
 
-    void setBase(double x, double y, double z) {
-        baseX = x;
-        baseY = y;
-        baseZ = z;
-        changedFrom(0);
+    /** Sets the fixed transform from the last joint's child frame to the end effector. */
+    void setTip(double[] rotationRowMajor, double tx, double ty, double tz) {
+        double[] r = rotationRowMajor == null ? IDENTITY : rotationRowMajor;
+        System.arraycopy(r, 0, tipRotation, 0, 9);
+        tipTranslationOnly = Arrays.equals(r, IDENTITY);
+        tipTranslation[0] = tx;
+        tipTranslation[1] = ty;
+        tipTranslation[2] = tz;
+        effectorValid = false;
+        reach = Double.NaN;
     }
 
-    double length(int joint) {
-        return length[joint];
+    byte type(int joint) {
+        return type[joint];
     }
 
-    void setLength(int joint, double boneLength) {
-        reach += boneLength - length[joint];
-        length[joint] = boneLength;
+    /** Coordinate {@code component} of joint {@code joint}'s origin translation. */
+    double originTranslation(int joint, int component) {
+        return originTranslation[3 * joint + component];
+    }
+
+    void setOriginTranslation(int joint, double x, double y, double z) {
+        originTranslation[3 * joint] = x;
+        originTranslation[3 * joint + 1] = y;
+        originTranslation[3 * joint + 2] = z;
         changedFrom(joint);
+        reach = Double.NaN;
+    }
+
+    double tipTranslation(int component) {
+        return tipTranslation[component];
+    }
+
+    void setTipTranslation(double x, double y, double z) {
+        tipTranslation[0] = x;
+        tipTranslation[1] = y;
+        tipTranslation[2] = z;
+        effectorValid = false;
+        reach = Double.NaN;
     }
 
     double axis(int joint, int component) {
@@ -116,12 +210,12 @@ final class KinematicChain {
         changedFrom(joint);
     }
 
-    double angle(int joint) {
-        return angle[joint];
+    double value(int joint) {
+        return value[joint];
     }
 
-    void setAngle(int joint, double radians) {
-        angle[joint] = radians;
+    void setValue(int joint, double newValue) {
+        value[joint] = newValue;
         changedFrom(joint);
     }
 
@@ -133,60 +227,130 @@ final class KinematicChain {
         return maximum[joint];
     }
 
-    void setLimits(int joint, double minimumRadians, double maximumRadians) {
-        minimum[joint] = minimumRadians;
-        maximum[joint] = maximumRadians;
-        revision++;
+    void setLimits(int joint, double lower, double upper) {
+        minimum[joint] = lower;
+        maximum[joint] = upper;
+        reach = Double.NaN;
     }
 
-    void copyAnglesTo(double[] destination) {
-        System.arraycopy(angle, 0, destination, 0, size);
+    void copyValuesTo(double[] destination) {
+        System.arraycopy(value, 0, destination, 0, size);
     }
 
-    void setAngles(double[] source) {
-        System.arraycopy(source, 0, angle, 0, size);
+    void setValues(double[] source) {
+        System.arraycopy(source, 0, value, 0, size);
         changedFrom(0);
     }
 
-    /** Sets every angle to {@code base[j] + fraction * step[j]}. */
-    void setAngles(double[] base, double[] step, double fraction) {
+    /** Sets every value to {@code base[j] + fraction * step[j]}, wrapping continuous joints. */
+    void setValues(double[] base, double[] step, double fraction) {
         for (int j = 0; j < size; j++) {
-            angle[j] = base[j] + fraction * step[j];
+            double v = base[j] + fraction * step[j];
+            value[j] = type[j] == CONTINUOUS ? wrap(v) : v;
         }
         changedFrom(0);
     }
 
-    /** Moves every angle that lies outside its limits onto the nearer limit. */
+    /** An angle in {@code (-π, π]}. */
+    static double wrap(double angle) {
+        if (angle > -Math.PI && angle <= Math.PI) {
+            return angle;
+        }
+        double wrapped = Math.IEEEremainder(angle, 2 * Math.PI);
+        return wrapped <= -Math.PI ? wrapped + 2 * Math.PI : wrapped;
+    }
+
+    /** Moves every value outside its limits onto the nearer limit, and wraps continuous joints. */
     void clampIntoLimits() {
         for (int j = 0; j < size; j++) {
-            double clamped = Math.max(minimum[j], Math.min(maximum[j], angle[j]));
-            if (clamped != angle[j]) {
-                setAngle(j, clamped);
+            double v = type[j] == CONTINUOUS ? wrap(value[j]) : Math.max(minimum[j], Math.min(maximum[j], value[j]));
+            if (v != value[j]) {
+                setValue(j, v);
             }
         }
     }
 
     /** Brings the cached frames up to date, from the first joint that changed. */
     void update() {
-        if (validJoints == size) {
-            return;
-        }
-        if (validJoints == 0) {
-            position[0] = baseX;
-            position[1] = baseY;
-            position[2] = baseZ;
-        }
         for (int j = validJoints; j < size; j++) {
             frame(j);
         }
         validJoints = size;
+        if (!effectorValid) {
+            effector();
+            effectorValid = true;
+        }
     }
 
     private void frame(int j) {
-        double ax = axis[3 * j];
-        double ay = axis[3 * j + 1];
-        double az = axis[3 * j + 2];
-        trigonometry.compute(angle[j]);
+        int r = 9 * j;
+        int p = r - 9;
+        int o = 3 * j;
+        // A = F_(j-1) · O_j: the joint's frame. Rows of the parent rotation times the origin.
+        double a00, a01, a02, a10, a11, a12, a20, a21, a22;
+        double tx = originTranslation[o];
+        double ty = originTranslation[o + 1];
+        double tz = originTranslation[o + 2];
+        if (j == 0) {
+            if (translationOnly[0]) {
+                a00 = 1; a01 = 0; a02 = 0; a10 = 0; a11 = 1; a12 = 0; a20 = 0; a21 = 0; a22 = 1;
+            } else {
+                a00 = originRotation[0]; a01 = originRotation[1]; a02 = originRotation[2];
+                a10 = originRotation[3]; a11 = originRotation[4]; a12 = originRotation[5];
+                a20 = originRotation[6]; a21 = originRotation[7]; a22 = originRotation[8];
+            }
+            position[0] = tx;
+            position[1] = ty;
+            position[2] = tz;
+        } else {
+            double f00 = rotation[p], f01 = rotation[p + 1], f02 = rotation[p + 2];
+            double f10 = rotation[p + 3], f11 = rotation[p + 4], f12 = rotation[p + 5];
+            double f20 = rotation[p + 6], f21 = rotation[p + 7], f22 = rotation[p + 8];
+            double px = position[o - 3];
+            double py = position[o - 2];
+            double pz = position[o - 1];
+            position[o] = px + f00 * tx + f01 * ty + f02 * tz;
+            position[o + 1] = py + f10 * tx + f11 * ty + f12 * tz;
+            position[o + 2] = pz + f20 * tx + f21 * ty + f22 * tz;
+            if (translationOnly[j]) {
+                a00 = f00; a01 = f01; a02 = f02; a10 = f10; a11 = f11; a12 = f12; a20 = f20; a21 = f21; a22 = f22;
+            } else {
+                int q = 9 * j;
+                double o00 = originRotation[q], o01 = originRotation[q + 1], o02 = originRotation[q + 2];
+                double o10 = originRotation[q + 3], o11 = originRotation[q + 4], o12 = originRotation[q + 5];
+                double o20 = originRotation[q + 6], o21 = originRotation[q + 7], o22 = originRotation[q + 8];
+                a00 = f00 * o00 + f01 * o10 + f02 * o20;
+                a01 = f00 * o01 + f01 * o11 + f02 * o21;
+                a02 = f00 * o02 + f01 * o12 + f02 * o22;
+                a10 = f10 * o00 + f11 * o10 + f12 * o20;
+                a11 = f10 * o01 + f11 * o11 + f12 * o21;
+                a12 = f10 * o02 + f11 * o12 + f12 * o22;
+                a20 = f20 * o00 + f21 * o10 + f22 * o20;
+                a21 = f20 * o01 + f21 * o11 + f22 * o21;
+                a22 = f20 * o02 + f21 * o12 + f22 * o22;
+            }
+        }
+        double ax = axis[o];
+        double ay = axis[o + 1];
+        double az = axis[o + 2];
+        // The axis in the world; a rotation about it leaves it where it is.
+        double wx = a00 * ax + a01 * ay + a02 * az;
+        double wy = a10 * ax + a11 * ay + a12 * az;
+        double wz = a20 * ax + a21 * ay + a22 * az;
+        worldAxis[o] = wx;
+        worldAxis[o + 1] = wy;
+        worldAxis[o + 2] = wz;
+        if (type[j] == PRISMATIC) {
+            double q = value[j];
+            position[o] += wx * q;
+            position[o + 1] += wy * q;
+            position[o + 2] += wz * q;
+            rotation[r] = a00; rotation[r + 1] = a01; rotation[r + 2] = a02;
+            rotation[r + 3] = a10; rotation[r + 4] = a11; rotation[r + 5] = a12;
+            rotation[r + 6] = a20; rotation[r + 7] = a21; rotation[r + 8] = a22;
+            return;
+        }
+        trigonometry.compute(value[j]);
         double c = trigonometry.cosine();
         double s = trigonometry.sine();
         double t = 1 - c;
@@ -200,45 +364,46 @@ final class KinematicChain {
         double l20 = t * ax * az - s * ay;
         double l21 = t * ay * az + s * ax;
         double l22 = t * az * az + c;
-        int r = 9 * j;
-        if (j == 0) {
-            rotation[0] = l00;
-            rotation[1] = l01;
-            rotation[2] = l02;
-            rotation[3] = l10;
-            rotation[4] = l11;
-            rotation[5] = l12;
-            rotation[6] = l20;
-            rotation[7] = l21;
-            rotation[8] = l22;
-            worldAxis[0] = ax;
-            worldAxis[1] = ay;
-            worldAxis[2] = az;
-        } else {
-            int p = r - 9;
-            for (int row = 0; row < 3; row++) {
-                double p0 = rotation[p + 3 * row];
-                double p1 = rotation[p + 3 * row + 1];
-                double p2 = rotation[p + 3 * row + 2];
-                rotation[r + 3 * row] = p0 * l00 + p1 * l10 + p2 * l20;
-                rotation[r + 3 * row + 1] = p0 * l01 + p1 * l11 + p2 * l21;
-                rotation[r + 3 * row + 2] = p0 * l02 + p1 * l12 + p2 * l22;
-                // The axis is fixed by its own rotation, so its world direction is the parent's R times it.
-                worldAxis[3 * j + row] = p0 * ax + p1 * ay + p2 * az;
-            }
-        }
-        double bone = length[j];
-        position[3 * j + 3] = position[3 * j] + bone * rotation[r];
-        position[3 * j + 4] = position[3 * j + 1] + bone * rotation[r + 3];
-        position[3 * j + 5] = position[3 * j + 2] + bone * rotation[r + 6];
+        rotation[r] = a00 * l00 + a01 * l10 + a02 * l20;
+        rotation[r + 1] = a00 * l01 + a01 * l11 + a02 * l21;
+        rotation[r + 2] = a00 * l02 + a01 * l12 + a02 * l22;
+        rotation[r + 3] = a10 * l00 + a11 * l10 + a12 * l20;
+        rotation[r + 4] = a10 * l01 + a11 * l11 + a12 * l21;
+        rotation[r + 5] = a10 * l02 + a11 * l12 + a12 * l22;
+        rotation[r + 6] = a20 * l00 + a21 * l10 + a22 * l20;
+        rotation[r + 7] = a20 * l01 + a21 * l11 + a22 * l21;
+        rotation[r + 8] = a20 * l02 + a21 * l12 + a22 * l22;
     }
 
-    /** After {@link #update()}: coordinate {@code component} of the start of bone {@code joint}; {@code joint == size} is the end effector. */
+    /** E = F_(N-1) · T. */
+    private void effector() {
+        int e = 3 * size;
+        int r = 9 * (size - 1);
+        double[] f = rotation;
+        double tx = tipTranslation[0];
+        double ty = tipTranslation[1];
+        double tz = tipTranslation[2];
+        position[e] = position[e - 3] + f[r] * tx + f[r + 1] * ty + f[r + 2] * tz;
+        position[e + 1] = position[e - 2] + f[r + 3] * tx + f[r + 4] * ty + f[r + 5] * tz;
+        position[e + 2] = position[e - 1] + f[r + 6] * tx + f[r + 7] * ty + f[r + 8] * tz;
+        if (tipTranslationOnly) {
+            System.arraycopy(f, r, effectorRotation, 0, 9);
+            return;
+        }
+        for (int row = 0; row < 3; row++) {
+            for (int column = 0; column < 3; column++) {
+                effectorRotation[3 * row + column] = f[r + 3 * row] * tipRotation[column]
+                        + f[r + 3 * row + 1] * tipRotation[3 + column] + f[r + 3 * row + 2] * tipRotation[6 + column];
+            }
+        }
+    }
+
+    /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s origin; {@code joint == size} is the end effector. */
     double position(int joint, int component) {
         return position[3 * joint + component];
     }
 
-    /** After {@link #update()}: element {@code (row, column)} of bone {@code joint}'s world orientation. */
+    /** After {@link #update()}: element {@code (row, column)} of the frame of joint {@code joint}'s child link. */
     double rotation(int joint, int row, int column) {
         return rotation[9 * joint + 3 * row + column];
     }
@@ -247,25 +412,49 @@ final class KinematicChain {
         return position[3 * size + component];
     }
 
+    /** After {@link #update()}: element {@code (row, column)} of the end effector's orientation. */
+    double effectorRotation(int row, int column) {
+        return effectorRotation[3 * row + column];
+    }
+
     /**
-     * After {@link #update()}: writes the Jacobian of the end-effector position with respect to
-     * every joint angle (per radian) into {@code columns}, three per joint:
-     * {@code worldAxis_j × (effector − p_j)}.
+     * After {@link #update()}: writes the Jacobian of the end-effector position (per radian, or per
+     * length unit for a prismatic joint) into {@code columns}, {@code stride} values per joint
+     * from {@code offset}: {@code worldAxis_j × (effector − p_j)}, or {@code worldAxis_j} for a
+     * prismatic joint.
      */
-    void jacobianColumns(double[] columns) {
+    void positionJacobian(double[] columns, int stride, int offset) {
         double ex = position[3 * size];
         double ey = position[3 * size + 1];
         double ez = position[3 * size + 2];
         for (int j = 0; j < size; j++) {
+            int o = stride * j + offset;
             double wx = worldAxis[3 * j];
             double wy = worldAxis[3 * j + 1];
             double wz = worldAxis[3 * j + 2];
+            if (type[j] == PRISMATIC) {
+                columns[o] = wx;
+                columns[o + 1] = wy;
+                columns[o + 2] = wz;
+                continue;
+            }
             double dx = ex - position[3 * j];
             double dy = ey - position[3 * j + 1];
             double dz = ez - position[3 * j + 2];
-            columns[3 * j] = wy * dz - wz * dy;
-            columns[3 * j + 1] = wz * dx - wx * dz;
-            columns[3 * j + 2] = wx * dy - wy * dx;
+            columns[o] = wy * dz - wz * dy;
+            columns[o + 1] = wz * dx - wx * dz;
+            columns[o + 2] = wx * dy - wy * dx;
+        }
+    }
+
+    /** After {@link #update()}: the angular-velocity Jacobian, scaled: {@code scale · worldAxis_j}, 0 for prismatic joints. */
+    void orientationJacobian(double[] columns, int stride, int offset, double scale) {
+        for (int j = 0; j < size; j++) {
+            int o = stride * j + offset;
+            boolean prismatic = type[j] == PRISMATIC;
+            columns[o] = prismatic ? 0 : scale * worldAxis[3 * j];
+            columns[o + 1] = prismatic ? 0 : scale * worldAxis[3 * j + 1];
+            columns[o + 2] = prismatic ? 0 : scale * worldAxis[3 * j + 2];
         }
     }
 }

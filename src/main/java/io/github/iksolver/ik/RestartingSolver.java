@@ -3,90 +3,151 @@ package io.github.iksolver.ik;
 import java.util.Random;
 
 /**
- * Repeats {@link PositionStepper} steps until the target is within tolerance, restarting from a
- * pseudo-random pose within the limits whenever progress stalls (a local minimum, or a saddle
- * such as a stretched chain aimed along its own line), and keeps the best pose seen.
+ * Repeats {@link TaskStepper} steps until the goal is reached, restarting from a pseudo-random
+ * configuration within the limits whenever progress stalls (a local minimum, a joint pinned at a
+ * limit, or a saddle such as a stretched chain aimed along its own line), and keeps the best
+ * configuration seen. It stops at the goal, at the iteration cap, at the time budget, or when a
+ * position is out of reach and the chain already points straight at it.
  *
- * <p>Deterministic: the restart poses come from a generator reseeded at every solve, so the
- * same chain and target give the same answer, unless the time budget cuts the search short.
+ * <p>Deterministic: the restarts come from a generator reseeded at every solve, so the same chain,
+ * start and goal give the same answer, unless the time budget cuts the search short.
  */
 final class RestartingSolver {
-    static final long SEED = 0x1C5_01BE_2019L;
-    /** Steps between progress checks. */
-    private static final int WINDOW = 32;
-    /** A window that removes less than this fraction of the error counts as a stall. */
-    private static final double MIN_PROGRESS = 1e-3;
+    /** How one solve runs; mutable and reused, so that solving allocates nothing. */
+    static final class Settings {
+        SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
+        double damping;
+        boolean adaptive;
+        double maxStep = Double.POSITIVE_INFINITY;
+        double rotationScale = 1;
+        int maxIterations = 10_000;
+        long budgetNanos = Long.MAX_VALUE;
+        long seed = 0x1C5_01BE_2019L;
+        /** Steps between progress checks. */
+        int window = 32;
+        /** A window that removes less than this fraction of the error counts as a stall. */
+        double minimumProgress = 1e-3;
+    }
 
-    private final PositionStepper stepper;
-    private final Random random = new Random(SEED);
+    private final TaskStepper stepper;
+    private final Random random = new Random();
     private double[] best = new double[0];
+    private int iterations;
+    private int restarts;
+    private boolean reached;
+    private double weightedError;
+    private double positionError;
+    private double orientationError;
 
-    RestartingSolver(PositionStepper stepper) {
+    RestartingSolver(TaskStepper stepper) {
         this.stepper = stepper;
     }
 
-    SolveResult solve(KinematicChain chain, double targetX, double targetY, double targetZ, SolverMethod method,
-                      double damping, double maxStep, double tolerance, int maxIterations, long budgetNanos) {
+    int iterations() {
+        return iterations;
+    }
+
+    int restarts() {
+        return restarts;
+    }
+
+    boolean reached() {
+        return reached;
+    }
+
+    double weightedError() {
+        return weightedError;
+    }
+
+    double positionError() {
+        return positionError;
+    }
+
+    double orientationError() {
+        return orientationError;
+    }
+
+    /** Solves from the chain's current values; leaves the chain at the best configuration found. */
+    void solve(KinematicChain chain, Goal goal, Settings settings) {
         long started = System.nanoTime();
         int n = chain.size();
         if (best.length < n) {
             best = new double[n];
         }
-        random.setSeed(SEED);
+        random.setSeed(settings.seed);
+        iterations = 0;
+        restarts = 0;
         chain.clampIntoLimits();
-        chain.update();
-        // No pose is nearer than the distance from the base minus the reach.
-        double baseDistance = Math.sqrt(square(targetX - chain.position(0, 0))
-                + square(targetY - chain.position(0, 1)) + square(targetZ - chain.position(0, 2)));
-        double floor = Math.max(0, baseDistance - chain.reach()) + tolerance;
-        double bestError = distance(chain, targetX, targetY, targetZ);
-        chain.copyAnglesTo(best);
+        double floor = goal.hasPosition() ? unreachableFloor(chain, goal) : 0;
+        double bestError = stepper.evaluate(chain, goal, settings.rotationScale);
+        boolean bestReached = stepper.reached(goal, settings.rotationScale);
+        double bestPosition = stepper.positionError();
+        double bestOrientation = stepper.orientationError();
+        chain.copyValuesTo(best);
         double windowError = bestError;
-        int iterations = 0;
-        while (bestError > floor && iterations < maxIterations) {
-            PositionStepper.Outcome outcome = stepper.step(chain, targetX, targetY, targetZ, method, damping,
-                    maxStep, tolerance);
-            if (outcome == PositionStepper.Outcome.WITHIN_TOLERANCE) {
+        while (!bestReached && bestError > floor && iterations < settings.maxIterations) {
+            TaskStepper.Outcome outcome = stepper.step(chain, goal, settings.method, settings.damping,
+                    settings.adaptive, settings.maxStep, settings.rotationScale);
+            if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
+                bestReached = true;
+                bestError = stepper.weightedError();
+                bestPosition = stepper.positionError();
+                bestOrientation = stepper.orientationError();
+                chain.copyValuesTo(best);
                 break;
             }
             iterations++;
-            double error = stepper.error();
+            double error = stepper.weightedError();
             if (error < bestError) {
                 bestError = error;
-                chain.copyAnglesTo(best);
+                bestPosition = stepper.positionError();
+                bestOrientation = stepper.orientationError();
+                chain.copyValuesTo(best);
             }
-            boolean windowEnds = iterations % WINDOW == 0;
-            if (outcome == PositionStepper.Outcome.STALLED
-                    || (windowEnds && error > (1 - MIN_PROGRESS) * windowError)) {
+            boolean windowEnds = iterations % settings.window == 0;
+            if (outcome == TaskStepper.Outcome.STALLED
+                    || (windowEnds && error > (1 - settings.minimumProgress) * windowError)) {
                 restart(chain);
-                windowError = distance(chain, targetX, targetY, targetZ);
+                restarts++;
+                windowError = stepper.evaluate(chain, goal, settings.rotationScale);
             } else if (windowEnds) {
                 windowError = error;
             }
-            if ((iterations & 7) == 0 && System.nanoTime() - started > budgetNanos) {
+            if ((iterations & 3) == 0 && System.nanoTime() - started > settings.budgetNanos) {
                 break;
             }
         }
-        chain.setAngles(best);
+        chain.setValues(best);
         chain.update();
-        return new SolveResult(bestError <= tolerance, bestError, iterations);
+        reached = bestReached;
+        weightedError = bestError;
+        positionError = bestPosition;
+        orientationError = bestOrientation;
+    }
+
+    /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
+    private static double unreachableFloor(KinematicChain chain, Goal goal) {
+        double dx = goal.x() - chain.originTranslation(0, 0);
+        double dy = goal.y() - chain.originTranslation(0, 1);
+        double dz = goal.z() - chain.originTranslation(0, 2);
+        double beyond = Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.reach();
+        return beyond > 0 ? beyond + goal.getDistanceTolerance() : 0;
     }
 
     private void restart(KinematicChain chain) {
         for (int j = 0; j < chain.size(); j++) {
-            // Limits wider than a turn repeat themselves; one turn of them is enough to sample.
-            double low = chain.minimum(j);
-            double span = Math.min(chain.maximum(j) - low, 2 * Math.PI);
-            chain.setAngle(j, low + span * random.nextDouble());
+            double low;
+            double span;
+            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+                low = -Math.PI;
+                span = 2 * Math.PI;
+            } else {
+                // Limits wider than a turn repeat themselves; one turn of them is enough to sample.
+                low = chain.minimum(j);
+                double width = chain.maximum(j) - low;
+                span = chain.type(j) == KinematicChain.PRISMATIC ? width : Math.min(width, 2 * Math.PI);
+            }
+            chain.setValue(j, low + span * random.nextDouble());
         }
-        chain.update();
-    }
-
-    private static double distance(KinematicChain chain, double x, double y, double z) {
-        return Math.sqrt(square(x - chain.effector(0)) + square(y - chain.effector(1)) + square(z - chain.effector(2)));
-    }
-
-    private static double square(double value) {
-        return value * value;
     }
 }

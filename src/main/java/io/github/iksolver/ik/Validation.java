@@ -66,6 +66,43 @@ final class Validation {
         }
     }
 
+    static void values(String name, double[] values, int size) {
+        notNull(name, values);
+        if (values.length != size) {
+            throw new IllegalArgumentException(name + " must have one entry per joint (" + size + "), had "
+                    + values.length);
+        }
+        for (int j = 0; j < values.length; j++) {
+            if (!Double.isFinite(values[j])) {
+                throw new IllegalArgumentException(name + "[" + j + "] must be finite, was " + values[j]);
+            }
+        }
+    }
+
+    static int positiveCount(String name, int value) {
+        if (value <= 0) {
+            throw new IllegalArgumentException(name + " must be positive, was " + value);
+        }
+        return value;
+    }
+
+    static java.time.Duration budget(String name, java.time.Duration budget) {
+        notNull(name, budget);
+        if (budget.isZero() || budget.isNegative()) {
+            throw new IllegalArgumentException(name + " must be positive, was " + budget);
+        }
+        return budget;
+    }
+
+    /** The budget in nanoseconds, saturating instead of overflowing beyond three centuries. */
+    static long nanos(java.time.Duration budget) {
+        try {
+            return budget.toNanos();
+        } catch (ArithmeticException beyondThreeCenturies) {
+            return Long.MAX_VALUE;
+        }
+    }
+
     static int index(String name, int index, int size) {
         if (index < 0 || index >= size) {
             throw new IndexOutOfBoundsException(name + " must be in [0, " + size + "), was " + index);

@@ -40,7 +40,7 @@ class JacobianTest {
     private static double[] effectorAt(KinematicChain chain, double[] angles, int joint, double offset) {
         double[] moved = angles.clone();
         moved[joint] += offset;
-        chain.setAngles(moved);
+        chain.setValues(moved);
         chain.update();
         return new double[] {chain.effector(0), chain.effector(1), chain.effector(2)};
     }

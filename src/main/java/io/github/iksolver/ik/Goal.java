@@ -1,0 +1,187 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+
+import java.util.Arrays;
+
+/**
+ * What the end effector should reach: a position, an orientation, or both (a pose), in world
+ * coordinates, and how close counts as reached. Immutable; build goals ahead and reuse them, so
+ * that solving allocates nothing.
+ *
+ * <p>Errors are measured in the world frame: the position error is {@code target − effector}; the
+ * orientation error is the rotation vector (axis times angle, radians) that turns the effector's
+ * orientation into the target's. A goal is reached when the position error's length is within the
+ * distance tolerance, its angle within the angle tolerance, and each of the six components within
+ * its own tolerance ({@link #withAxisTolerances}): an infinite one leaves that axis free.
+ */
+public final class Goal {
+    /** Default distance tolerance, in length units (metres for a URDF robot). */
+    public static final double DEFAULT_DISTANCE_TOLERANCE = 1e-5;
+    /** Default angle tolerance, in radians. */
+    public static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
+
+    private final boolean hasPosition;
+    private final boolean hasOrientation;
+    private final double x;
+    private final double y;
+    private final double z;
+    private final double[] rotation;
+    private final Quaternion orientation;
+    private final double distanceTolerance;
+    private final double angleTolerance;
+    private final double[] axisTolerances;
+
+    private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double distanceTolerance,
+                 double angleTolerance, double[] axisTolerances) {
+        this.hasPosition = hasPosition;
+        this.hasOrientation = orientation != null;
+        this.x = x;
+        this.y = y;
+        this.z = z;
+        this.orientation = orientation;
+        this.rotation = orientation == null ? null : Orientations.matrix(orientation);
+        this.distanceTolerance = distanceTolerance;
+        this.angleTolerance = angleTolerance;
+        this.axisTolerances = axisTolerances;
+    }
+
+    private static double[] free() {
+        double[] tolerances = new double[6];
+        Arrays.fill(tolerances, Double.POSITIVE_INFINITY);
+        return tolerances;
+    }
+
+    /**
+     * @return the goal of reaching {@code position}, in any orientation
+     * @throws IllegalArgumentException if {@code position} is null
+     */
+    public static Goal position(Point3Df position) {
+        Validation.point("position", position);
+        return new Goal(true, position.getX(), position.getY(), position.getZ(), null, DEFAULT_DISTANCE_TOLERANCE,
+                DEFAULT_ANGLE_TOLERANCE, free());
+    }
+
+    /** A position goal within {@code tolerance}, from doubles: what {@link JointSystem} aims at. */
+    static Goal position(double x, double y, double z, double tolerance) {
+        return new Goal(true, x, y, z, null, tolerance, DEFAULT_ANGLE_TOLERANCE, free());
+    }
+
+    /**
+     * @return the goal of turning the end effector to {@code orientation}, anywhere
+     * @throws IllegalArgumentException if {@code orientation} is null or the zero quaternion
+     */
+    public static Goal orientation(Quaternion orientation) {
+        return new Goal(false, 0, 0, 0, Orientations.checked("orientation", orientation), DEFAULT_DISTANCE_TOLERANCE,
+                DEFAULT_ANGLE_TOLERANCE, free());
+    }
+
+    /**
+     * @return the goal of reaching {@code position} in {@code orientation} (normalised)
+     * @throws IllegalArgumentException if an argument is null, or the quaternion is zero
+     */
+    public static Goal pose(Point3Df position, Quaternion orientation) {
+        Validation.point("position", position);
+        return new Goal(true, position.getX(), position.getY(), position.getZ(),
+                Orientations.checked("orientation", orientation), DEFAULT_DISTANCE_TOLERANCE, DEFAULT_ANGLE_TOLERANCE,
+                free());
+    }
+
+    /**
+     * @param distance the largest position error that counts as reached, positive
+     * @param angle the largest orientation error that counts as reached, radians, positive
+     * @return this goal with those tolerances
+     * @throws IllegalArgumentException if a tolerance is not positive, or NaN
+     */
+    public Goal withTolerances(double distance, double angle) {
+        positiveOrInfinite("distance", distance);
+        positiveOrInfinite("angle", angle);
+        return new Goal(hasPosition, x, y, z, orientation, distance, angle, axisTolerances);
+    }
+
+    /**
+     * Per-axis tolerances in the world frame: position along x, y, z, and rotation about x, y, z
+     * (radians). {@code Double.POSITIVE_INFINITY} leaves an axis free.
+     *
+     * @return this goal with those tolerances
+     * @throws IllegalArgumentException if a tolerance is not positive, or NaN
+     */
+    public Goal withAxisTolerances(double positionX, double positionY, double positionZ, double rotationX,
+                                   double rotationY, double rotationZ) {
+        double[] tolerances = {positionX, positionY, positionZ, rotationX, rotationY, rotationZ};
+        String[] names = {"positionX", "positionY", "positionZ", "rotationX", "rotationY", "rotationZ"};
+        for (int i = 0; i < 6; i++) {
+            positiveOrInfinite(names[i], tolerances[i]);
+        }
+        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, tolerances);
+    }
+
+    private static void positiveOrInfinite(String name, double value) {
+        if (!(value > 0)) {
+            throw new IllegalArgumentException(name + " must be positive (or infinite, for free), was " + value);
+        }
+    }
+
+    /** @return whether the goal includes a position */
+    public boolean hasPosition() {
+        return hasPosition;
+    }
+
+    /** @return whether the goal includes an orientation */
+    public boolean hasOrientation() {
+        return hasOrientation;
+    }
+
+    /** @return the target position, or null for an orientation goal */
+    public Point3Df getPosition() {
+        return hasPosition ? Point3Df.of(x, y, z) : null;
+    }
+
+    /** @return the target orientation, or null for a position goal */
+    public Quaternion getOrientation() {
+        return orientation;
+    }
+
+    /** @return the distance tolerance */
+    public double getDistanceTolerance() {
+        return distanceTolerance;
+    }
+
+    /** @return the angle tolerance, in radians */
+    public double getAngleTolerance() {
+        return angleTolerance;
+    }
+
+    double x() {
+        return x;
+    }
+
+    double y() {
+        return y;
+    }
+
+    double z() {
+        return z;
+    }
+
+    /** The target orientation's rotation matrix, row-major. */
+    double[] rotation() {
+        return rotation;
+    }
+
+    double axisTolerance(int axis) {
+        return axisTolerances[axis];
+    }
+
+    /** @return how many error rows the goal has: 3 for a position or an orientation, 6 for a pose */
+    int rows() {
+        return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
+    }
+
+    @Override
+    public String toString() {
+        return "Goal(" + (hasPosition ? "position " + getPosition() : "") + (hasPosition && hasOrientation ? ", " : "")
+                + (hasOrientation ? "orientation " + orientation : "") + ")";
+    }
+}

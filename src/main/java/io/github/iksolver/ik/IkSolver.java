@@ -1,0 +1,191 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+
+import java.time.Duration;
+
+/**
+ * Inverse kinematics for callers who solve many targets: {@code IkSolver solver =
+ * robotArm.newSolver()}, then {@code solver.solve(start, goal, out)} as often as needed.
+ *
+ * <p>Joint values are {@code double[]} in SI units: radians, and metres for prismatic joints (in
+ * general, the chain's length unit). A solve allocates nothing. The solver owns a copy of its
+ * chain, so one instance per thread runs independently of every other.
+ *
+ * <p>The method is Levenberg-Marquardt: damped least squares whose damping grows with the error
+ * (Sugihara's choice, λ² = λ₀² + ½‖e‖²), with joint limits kept inside the step (a joint that would
+ * cross is fixed at its limit and the others solved again), a step taken only if it reduces the
+ * error, and, when progress stalls in a local minimum or at a limit, a restart from a
+ * pseudo-random configuration within the limits. Continuous joints wrap to (−π, π]; revolute and
+ * prismatic joints never leave their limits. It stops at the goal, or at the time budget (default
+ * {@value #DEFAULT_TIME_BUDGET_MILLIS} ms) with the best configuration found. The restarts are
+ * drawn from a generator reseeded with {@link #getSeed()} at every solve: the same start and goal
+ * give the same answer, unless the time budget cuts the search short.
+ */
+public final class IkSolver {
+    /** What a solve achieved. */
+    public enum Status {
+        /** The goal was reached within its tolerances. */
+        SOLVED,
+        /** The goal was not reached before the budget ran out (or it is out of reach): the answer is the closest configuration found. */
+        BEST_EFFORT
+    }
+
+    /** The default time budget of one solve, in milliseconds. */
+    public static final long DEFAULT_TIME_BUDGET_MILLIS = 5;
+    /** The default seed of the restart generator. */
+    public static final long DEFAULT_SEED = 42;
+    /** The smallest damping λ₀, as a fraction of the reach. */
+    static final double DAMPING_FRACTION = 0.01;
+
+    private final KinematicChain chain;
+    private final TaskStepper stepper = new TaskStepper();
+    private final RestartingSolver solver = new RestartingSolver(stepper);
+    private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
+    private Duration timeBudget = Duration.ofMillis(DEFAULT_TIME_BUDGET_MILLIS);
+
+    IkSolver(KinematicChain chain) {
+        this.chain = chain;
+        double reach = Math.max(chain.reach(), Double.MIN_NORMAL);
+        settings.method = SolverMethod.DAMPED_LEAST_SQUARES;
+        settings.adaptive = true;
+        settings.damping = DAMPING_FRACTION * reach;
+        settings.maxStep = Double.POSITIVE_INFINITY;
+        settings.rotationScale = JointSystem.ROTATION_WEIGHT_FRACTION * reach;
+        settings.maxIterations = Integer.MAX_VALUE;
+        settings.budgetNanos = Validation.nanos(timeBudget);
+        settings.seed = DEFAULT_SEED;
+        settings.window = 8;
+        settings.minimumProgress = 0.1;
+    }
+
+    /** @return the number of joints: the length of every values array */
+    public int getNumJoints() {
+        return chain.size();
+    }
+
+    /**
+     * @param joint the joint's index
+     * @return its lower limit in radians (metres for a prismatic joint); -∞ for a continuous joint
+     */
+    public double getMinValue(int joint) {
+        Validation.index("joint", joint, chain.size());
+        return chain.type(joint) == KinematicChain.CONTINUOUS ? Double.NEGATIVE_INFINITY : chain.minimum(joint);
+    }
+
+    /**
+     * @param joint the joint's index
+     * @return its upper limit in radians (metres for a prismatic joint); +∞ for a continuous joint
+     */
+    public double getMaxValue(int joint) {
+        Validation.index("joint", joint, chain.size());
+        return chain.type(joint) == KinematicChain.CONTINUOUS ? Double.POSITIVE_INFINITY : chain.maximum(joint);
+    }
+
+    /**
+     * Solves for {@code goal} from {@code start}.
+     *
+     * @param start the starting joint values; values outside the limits start on them
+     * @param goal what the end effector should reach
+     * @param out receives the answer, within the limits; may be {@code start} itself
+     * @return {@link Status#SOLVED}, or {@link Status#BEST_EFFORT} with the closest configuration found
+     * @throws IllegalArgumentException if an array is null, of the wrong length or holds a
+     *     non-finite value, or the goal is null
+     */
+    public Status solve(double[] start, Goal goal, double[] out) {
+        Validation.values("start", start, chain.size());
+        Validation.notNull("goal", goal);
+        Validation.notNull("out", out);
+        if (out.length != chain.size()) {
+            throw new IllegalArgumentException("out must have one entry per joint (" + chain.size() + "), had "
+                    + out.length);
+        }
+        chain.setValues(start);
+        solver.solve(chain, goal, settings);
+        chain.copyValuesTo(out);
+        return solver.reached() ? Status.SOLVED : Status.BEST_EFFORT;
+    }
+
+    /** @return the distance from the end effector to the goal's position after the last solve; 0 without one */
+    public double getPositionError() {
+        return solver.positionError();
+    }
+
+    /** @return the angle in radians between the end effector's and the goal's orientation after the last solve; 0 without one */
+    public double getOrientationError() {
+        return solver.orientationError();
+    }
+
+    /** @return the steps the last solve took */
+    public int getIterations() {
+        return solver.iterations();
+    }
+
+    /** @return the restarts the last solve made */
+    public int getRestarts() {
+        return solver.restarts();
+    }
+
+    /**
+     * Forward kinematics.
+     *
+     * @param values joint values in SI units
+     * @return where the end effector is at {@code values}
+     * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a non-finite value
+     */
+    public Point3Df getEndEffectorPos(double[] values) {
+        pose(values);
+        return Point3Df.of(chain.effector(0), chain.effector(1), chain.effector(2));
+    }
+
+    /**
+     * Forward kinematics.
+     *
+     * @param values joint values in SI units
+     * @return the end effector's orientation at {@code values}
+     * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a non-finite value
+     */
+    public Quaternion getEndEffectorOrientation(double[] values) {
+        pose(values);
+        return Orientations.effector(chain);
+    }
+
+    private void pose(double[] values) {
+        Validation.values("values", values, chain.size());
+        chain.setValues(values);
+        chain.update();
+    }
+
+    /** @return the seed of the restart generator */
+    public long getSeed() {
+        return settings.seed;
+    }
+
+    /** @param seed the seed of the restart generator, used afresh by every solve */
+    public void setSeed(long seed) {
+        settings.seed = seed;
+    }
+
+    /** @return the time budget of one solve */
+    public Duration getTimeBudget() {
+        return timeBudget;
+    }
+
+    /**
+     * @param budget the time budget of one solve, positive
+     * @throws IllegalArgumentException if {@code budget} is null, zero or negative
+     */
+    public void setTimeBudget(Duration budget) {
+        timeBudget = Validation.budget("budget", budget);
+        settings.budgetNanos = Validation.nanos(budget);
+    }
+
+    /**
+     * @param maxIterations a cap on the steps of one solve, positive; by default only the budget limits them
+     * @throws IllegalArgumentException if it is not positive
+     */
+    public void setMaxIterations(int maxIterations) {
+        settings.maxIterations = Validation.positiveCount("maxIterations", maxIterations);
+    }
+}

@@ -1,0 +1,299 @@
+package io.github.iksolver.ik;
+
+/**
+ * One bounded Jacobian step of a chain toward a {@link Goal}: the heart of
+ * {@link JointSystem#moveToTarget()}, {@link JointSystem#solve()} and {@link IkSolver}.
+ *
+ * <p>The error has three rows for a position or an orientation goal and six for a pose; the
+ * orientation rows are weighted by a length per radian so that both kinds of error compare. The
+ * step aims at most {@code maxStep} of that error toward the goal (target clamping, Buss and Kim),
+ * solves for the joint change by the chosen method as an {@code m × m} system ({@code m <= 6}),
+ * keeps every joint within its limits by fixing a joint that would cross at its limit and solving
+ * again for the rest, and is taken only if it reduces the weighted error (halving it otherwise,
+ * then trying the gradient direction). Accepted steps strictly reduce the error, so a chain never
+ * oscillates: it converges, or comes to rest where no step helps. O(N) per step and allocation-free
+ * once the work arrays fit the chain.
+ */
+final class TaskStepper {
+    /** What a step did. */
+    enum Outcome {
+        /** The goal was already reached; nothing moved. */
+        WITHIN_TOLERANCE,
+        /** The joints moved and the error fell. */
+        MOVED,
+        /** No step in the solved directions reduces the error; nothing moved. */
+        STALLED
+    }
+
+    /** Largest change of a rotating joint in one step (radians): a linear model means little beyond it. */
+    private static final double MAX_JOINT_STEP = Math.PI / 4;
+    /** Largest change of a prismatic joint in one step, as a fraction of the reach. */
+    private static final double MAX_SLIDE_FRACTION = 0.25;
+    /** Each pass fixes at least one more joint at a limit; past this many the rest just clamp. */
+    private static final int MAX_LIMIT_PASSES = 6;
+    private static final int MAX_HALVINGS = 8;
+
+    private double[] columns = new double[0];
+    private double[] delta = new double[0];
+    private double[] saved = new double[0];
+    private boolean[] free = new boolean[0];
+    private final SymmetricSystem system = new SymmetricSystem();
+    private final double[] error = new double[6];
+    private final double[] residual = new double[6];
+    private final double[] sum = new double[6];
+    private final double[] quaternion = new double[4];
+    private int rows;
+    private double weightedError;
+    private double positionError;
+    private double orientationError;
+
+    /** The weighted error (metres, with orientation rows scaled) after the last step or evaluation. */
+    double weightedError() {
+        return weightedError;
+    }
+
+    /** The distance from the end effector to the goal's position after the last step; 0 without one. */
+    double positionError() {
+        return positionError;
+    }
+
+    /** The angle between the end effector's and the goal's orientation after the last step; 0 without one. */
+    double orientationError() {
+        return orientationError;
+    }
+
+    /** Evaluates the error of the chain's current pose; returns the weighted error. */
+    double evaluate(KinematicChain chain, Goal goal, double rotationScale) {
+        chain.update();
+        rows = goal.rows();
+        int row = 0;
+        positionError = 0;
+        orientationError = 0;
+        double squared = 0;
+        if (goal.hasPosition()) {
+            error[0] = goal.x() - chain.effector(0);
+            error[1] = goal.y() - chain.effector(1);
+            error[2] = goal.z() - chain.effector(2);
+            double p = error[0] * error[0] + error[1] * error[1] + error[2] * error[2];
+            positionError = Math.sqrt(p);
+            squared += p;
+            row = 3;
+        }
+        if (goal.hasOrientation()) {
+            orientationError = Orientations.error(goal.rotation(), chain, error, row, rotationScale, quaternion);
+            squared += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
+        }
+        weightedError = Math.sqrt(squared);
+        return weightedError;
+    }
+
+    /** After {@link #evaluate}: whether the goal counts as reached. */
+    boolean reached(Goal goal, double rotationScale) {
+        if (positionError > goal.getDistanceTolerance() || orientationError > goal.getAngleTolerance()) {
+            return false;
+        }
+        int row = 0;
+        if (goal.hasPosition()) {
+            for (int i = 0; i < 3; i++) {
+                if (Math.abs(error[i]) > goal.axisTolerance(i)) {
+                    return false;
+                }
+            }
+            row = 3;
+        }
+        if (goal.hasOrientation()) {
+            for (int i = 0; i < 3; i++) {
+                if (Math.abs(error[row + i]) > goal.axisTolerance(3 + i) * rotationScale) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /**
+     * Takes one step.
+     *
+     * @param damping λ of damped least squares (ignored by the other methods)
+     * @param adaptive whether λ² grows by half the squared weighted error (Sugihara's
+     *     Levenberg-Marquardt damping: strong far from the goal, light near it)
+     * @param maxStep the largest weighted error one step aims to remove
+     * @param rotationScale the length per radian that weights orientation rows
+     */
+    Outcome step(KinematicChain chain, Goal goal, SolverMethod method, double damping, boolean adaptive,
+                 double maxStep, double rotationScale) {
+        int n = chain.size();
+        if (delta.length < n) {
+            columns = new double[6 * n];
+            delta = new double[n];
+            saved = new double[n];
+            free = new boolean[n];
+        }
+        chain.clampIntoLimits();
+        double start = evaluate(chain, goal, rotationScale);
+        if (reached(goal, rotationScale)) {
+            return Outcome.WITHIN_TOLERANCE;
+        }
+        double scale = start > maxStep ? maxStep / start : 1;
+        for (int i = 0; i < rows; i++) {
+            residual[i] = error[i] * scale;
+        }
+        int row = 0;
+        if (goal.hasPosition()) {
+            chain.positionJacobian(columns, rows, 0);
+            row = 3;
+        }
+        if (goal.hasOrientation()) {
+            chain.orientationJacobian(columns, rows, row, rotationScale);
+        }
+        double lambda = adaptive ? Math.sqrt(damping * damping + 0.5 * start * start) : damping;
+        solveWithinLimits(chain, n, method, lambda);
+        Outcome outcome = lineSearch(chain, goal, rotationScale, start);
+        if (outcome == Outcome.STALLED && method != SolverMethod.JACOBIAN_TRANSPOSE) {
+            // The gradient is a descent direction wherever the error can fall at all; a
+            // (pseudo)inverse step that overshoots its linear model may not be.
+            for (int i = 0; i < rows; i++) {
+                residual[i] = error[i] * scale;
+            }
+            solveWithinLimits(chain, n, SolverMethod.JACOBIAN_TRANSPOSE, lambda);
+            outcome = lineSearch(chain, goal, rotationScale, start);
+        }
+        return outcome;
+    }
+
+    private void solveWithinLimits(KinematicChain chain, int n, SolverMethod method, double lambda) {
+        for (int j = 0; j < n; j++) {
+            free[j] = true;
+            delta[j] = 0;
+        }
+        double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
+        for (int pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
+            direction(n, method, lambda);
+            limitJointStep(chain, n, maxSlide);
+            boolean clamped = false;
+            for (int j = 0; j < n; j++) {
+                if (!free[j] || chain.type(j) == KinematicChain.CONTINUOUS) {
+                    continue;
+                }
+                double value = chain.value(j);
+                double wanted = value + delta[j];
+                double limited = Math.max(chain.minimum(j), Math.min(chain.maximum(j), wanted));
+                if (limited != wanted) {
+                    // Fix this joint at its limit and let the free joints take up what it cannot do.
+                    delta[j] = limited - value;
+                    free[j] = false;
+                    int o = rows * j;
+                    for (int i = 0; i < rows; i++) {
+                        residual[i] -= columns[o + i] * delta[j];
+                    }
+                    clamped = true;
+                }
+            }
+            if (!clamped) {
+                return;
+            }
+        }
+    }
+
+    /** Fills delta for the free joints, so that J_free · delta ≈ residual. */
+    private void direction(int n, SolverMethod method, double lambda) {
+        if (method == SolverMethod.JACOBIAN_TRANSPOSE) {
+            transposeDirection(n);
+            return;
+        }
+        system.reset(rows);
+        for (int j = 0; j < n; j++) {
+            if (!free[j]) {
+                continue;
+            }
+            int o = rows * j;
+            for (int a = 0; a < rows; a++) {
+                double ca = columns[o + a];
+                for (int b = a; b < rows; b++) {
+                    system.add(a, b, ca * columns[o + b]);
+                }
+            }
+        }
+        // J⁺ = Jᵀ (J Jᵀ)⁺ and J* = (JᵀJ + λ²I)⁻¹ Jᵀ = Jᵀ (J Jᵀ + λ²I)⁻¹: an m × m solve either way.
+        system.solve(method == SolverMethod.DAMPED_LEAST_SQUARES ? lambda : 0, residual);
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                int o = rows * j;
+                double d = 0;
+                for (int a = 0; a < rows; a++) {
+                    d += columns[o + a] * system.y(a);
+                }
+                delta[j] = d;
+            }
+        }
+    }
+
+    /** Jacobian transpose with Buss's step length α = ⟨r, J Jᵀ r⟩ / ⟨J Jᵀ r, J Jᵀ r⟩. */
+    private void transposeDirection(int n) {
+        for (int a = 0; a < rows; a++) {
+            sum[a] = 0;
+        }
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                int o = rows * j;
+                double g = 0;
+                for (int a = 0; a < rows; a++) {
+                    g += columns[o + a] * residual[a];
+                }
+                delta[j] = g;
+                for (int a = 0; a < rows; a++) {
+                    sum[a] += columns[o + a] * g;
+                }
+            }
+        }
+        double along = 0;
+        double squared = 0;
+        for (int a = 0; a < rows; a++) {
+            along += residual[a] * sum[a];
+            squared += sum[a] * sum[a];
+        }
+        double alpha = squared > 0 ? along / squared : 0;
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                delta[j] *= alpha;
+            }
+        }
+    }
+
+    /** Scales the free joints' change so that none exceeds its cap; zeroes it if it is not finite. */
+    private void limitJointStep(KinematicChain chain, int n, double maxSlide) {
+        double scale = 1;
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                double cap = chain.type(j) == KinematicChain.PRISMATIC ? maxSlide : MAX_JOINT_STEP;
+                double size = Math.abs(delta[j]);
+                if (!(size <= cap)) {
+                    scale = Double.isFinite(size) ? Math.min(scale, cap / size) : 0;
+                }
+            }
+        }
+        if (scale == 1) {
+            return;
+        }
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                delta[j] = Double.isFinite(delta[j]) ? delta[j] * scale : 0;
+            }
+        }
+    }
+
+    private Outcome lineSearch(KinematicChain chain, Goal goal, double rotationScale, double start) {
+        chain.copyValuesTo(saved);
+        double fraction = 1;
+        for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
+            chain.setValues(saved, delta, fraction);
+            if (evaluate(chain, goal, rotationScale) < start) {
+                return Outcome.MOVED;
+            }
+            fraction *= 0.5;
+        }
+        chain.setValues(saved);
+        evaluate(chain, goal, rotationScale);
+        return Outcome.STALLED;
+    }
+}

@@ -1,0 +1,16 @@
+package io.github.iksolver.ik;
+
+import java.io.IOException;
+
+/** A URDF file that is not well-formed XML, or not a robot description iksolver can use; the message names the element. */
+public final class UrdfException extends IOException {
+    private static final long serialVersionUID = 1L;
+
+    UrdfException(String message) {
+        super(message);
+    }
+
+    UrdfException(String message, Throwable cause) {
+        super(message, cause);
+    }
+}
