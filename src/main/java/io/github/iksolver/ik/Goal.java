@@ -63,11 +63,6 @@ public final class Goal {
                 DEFAULT_ANGLE_TOLERANCE, free());
     }
 
-    /** A position goal within {@code tolerance}, from doubles: what {@link JointSystem} aims at. */
-    static Goal position(double x, double y, double z, double tolerance) {
-        return new Goal(true, x, y, z, null, tolerance, DEFAULT_ANGLE_TOLERANCE, free());
-    }
-
     /**
      * @return the goal of turning the end effector to {@code orientation}, anywhere
      * @throws IllegalArgumentException if {@code orientation} is null or the zero quaternion
@@ -172,11 +167,6 @@ public final class Goal {
 
     double axisTolerance(int axis) {
         return axisTolerances[axis];
-    }
-
-    /** @return how many error rows the goal has: 3 for a position or an orientation, 6 for a pose */
-    int rows() {
-        return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
     }
 
     @Override

@@ -43,6 +43,7 @@ public final class IkSolver {
     private final TaskStepper stepper = new TaskStepper();
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
+    private final Target target = new Target();
     private Duration timeBudget = Duration.ofMillis(DEFAULT_TIME_BUDGET_MILLIS);
 
     IkSolver(KinematicChain chain) {
@@ -102,7 +103,8 @@ public final class IkSolver {
                     + out.length);
         }
         chain.setValues(start);
-        solver.solve(chain, goal, settings);
+        target.set(goal);
+        solver.solve(chain, target, settings);
         chain.copyValuesTo(out);
         return solver.reached() ? Status.SOLVED : Status.BEST_EFFORT;
     }

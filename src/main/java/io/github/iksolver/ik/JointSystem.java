@@ -62,9 +62,11 @@ public final class JointSystem {
     private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
     private Point3Df targetPosition;
     private Quaternion targetOrientation;
-    /** The goal for the current target and tolerance, rebuilt only when they change. */
-    private Goal goal;
-    private double goalTolerance = Double.NaN;
+    /** The engine's target, refilled in place whenever the target or the tolerance changes. */
+    private final Target target = new Target();
+    private boolean targetStale = true;
+    private double[] orientationMatrix;
+    private double targetTolerance = Double.NaN;
     private SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
     /** NaN while the default (a fraction of the reach) applies. */
     private double damping = Double.NaN;
@@ -218,7 +220,7 @@ public final class JointSystem {
     public void setDesiredEndEffectorPos(Point3Df p) {
         targetPosition = Validation.point("p", p);
         targetOrientation = null;
-        goal = null;
+        targetStale = true;
     }
 
     /**
@@ -233,7 +235,8 @@ public final class JointSystem {
         Quaternion unit = Orientations.checked("orientation", orientation);
         targetPosition = position;
         targetOrientation = unit;
-        goal = null;
+        orientationMatrix = Orientations.matrix(unit);
+        targetStale = true;
     }
 
     /** @return the desired end-effector position, or null if none was set */
@@ -246,20 +249,20 @@ public final class JointSystem {
         return targetOrientation;
     }
 
-    private Goal goal() {
+    private Target target() {
         if (targetPosition == null) {
             throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
         }
         double currentTolerance = getTolerance();
-        if (goal == null || goalTolerance != currentTolerance) {
-            Goal position = Goal.position(targetPosition.getX(), targetPosition.getY(), targetPosition.getZ(),
-                    currentTolerance);
-            goal = targetOrientation == null ? position
-                    : Goal.pose(targetPosition, targetOrientation).withTolerances(currentTolerance,
-                            Goal.DEFAULT_ANGLE_TOLERANCE);
-            goalTolerance = currentTolerance;
+        if (targetStale || targetTolerance != currentTolerance) {
+            target.setPosition(targetPosition.getX(), targetPosition.getY(), targetPosition.getZ(), currentTolerance);
+            if (targetOrientation != null) {
+                target.setOrientation(orientationMatrix, Goal.DEFAULT_ANGLE_TOLERANCE);
+            }
+            targetTolerance = currentTolerance;
+            targetStale = false;
         }
-        return goal;
+        return target;
     }
 
     /**
@@ -267,7 +270,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getError() {
-        stepper.evaluate(chain, goal(), rotationScale());
+        stepper.evaluate(chain, target(), rotationScale());
         return stepper.positionError();
     }
 
@@ -276,7 +279,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getOrientationError() {
-        stepper.evaluate(chain, goal(), rotationScale());
+        stepper.evaluate(chain, target(), rotationScale());
         return stepper.orientationError();
     }
 
@@ -291,7 +294,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public void moveToTarget() {
-        Goal current = goal();
+        Target current = target();
         stepper.step(chain, current, method, getDamping(), false, maxStep(), rotationScale());
     }
 
@@ -306,7 +309,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public SolveResult solve() {
-        Goal current = goal();
+        Target current = target();
         settings.method = method;
         settings.damping = getDamping();
         settings.adaptive = false;

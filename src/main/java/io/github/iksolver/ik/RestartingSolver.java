@@ -68,7 +68,7 @@ final class RestartingSolver {
     }
 
     /** Solves from the chain's current values; leaves the chain at the best configuration found. */
-    void solve(KinematicChain chain, Goal goal, Settings settings) {
+    void solve(KinematicChain chain, Target goal, Settings settings) {
         long started = System.nanoTime();
         int n = chain.size();
         if (best.length < n) {
@@ -78,7 +78,7 @@ final class RestartingSolver {
         iterations = 0;
         restarts = 0;
         chain.clampIntoLimits();
-        double floor = goal.hasPosition() ? unreachableFloor(chain, goal) : 0;
+        double floor = goal.hasPosition ? unreachableFloor(chain, goal) : 0;
         double bestError = stepper.evaluate(chain, goal, settings.rotationScale);
         boolean bestReached = stepper.reached(goal, settings.rotationScale);
         double bestPosition = stepper.positionError();
@@ -126,12 +126,12 @@ final class RestartingSolver {
     }
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
-    private static double unreachableFloor(KinematicChain chain, Goal goal) {
-        double dx = goal.x() - chain.originTranslation(0, 0);
-        double dy = goal.y() - chain.originTranslation(0, 1);
-        double dz = goal.z() - chain.originTranslation(0, 2);
+    private static double unreachableFloor(KinematicChain chain, Target goal) {
+        double dx = goal.x - chain.originTranslation(0, 0);
+        double dy = goal.y - chain.originTranslation(0, 1);
+        double dz = goal.z - chain.originTranslation(0, 2);
         double beyond = Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.reach();
-        return beyond > 0 ? beyond + goal.getDistanceTolerance() : 0;
+        return beyond > 0 ? beyond + goal.distanceTolerance : 0;
     }
 
     private void restart(KinematicChain chain) {

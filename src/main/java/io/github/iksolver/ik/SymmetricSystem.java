@@ -44,10 +44,39 @@ final class SymmetricSystem {
         for (int i = 0; i < n; i++) {
             trace += a[i * n + i];
         }
-        if (d > SINGULAR * trace && cholesky(d, r)) {
+        if (d > SINGULAR * trace && (n == 3 ? cholesky3(d, r) : cholesky(d, r))) {
             return;
         }
         eigenSolve(d, r);
+    }
+
+    /** The 3 × 3 case unrolled: every step toward a position takes it. */
+    private boolean cholesky3(double d, double[] r) {
+        double a00 = a[0] + d;
+        if (!(a00 > 0)) {
+            return false;
+        }
+        double l00 = Math.sqrt(a00);
+        double l10 = a[3] / l00;
+        double l20 = a[6] / l00;
+        double s11 = a[4] + d - l10 * l10;
+        if (!(s11 > 0)) {
+            return false;
+        }
+        double l11 = Math.sqrt(s11);
+        double l21 = (a[7] - l20 * l10) / l11;
+        double s22 = a[8] + d - l20 * l20 - l21 * l21;
+        if (!(s22 > 0)) {
+            return false;
+        }
+        double l22 = Math.sqrt(s22);
+        double z0 = r[0] / l00;
+        double z1 = (r[1] - l10 * z0) / l11;
+        double z2 = (r[2] - l20 * z0 - l21 * z1) / l22;
+        y[2] = z2 / l22;
+        y[1] = (z1 - l21 * y[2]) / l11;
+        y[0] = (z0 - l10 * y[1] - l20 * y[2]) / l00;
+        return true;
     }
 
     private boolean cholesky(double d, double[] r) {

@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
 /**
- * One bounded Jacobian step of a chain toward a {@link Goal}: the heart of
+ * One bounded Jacobian step of a chain toward a {@link Target} (a {@link Goal}): the heart of
  * {@link JointSystem#moveToTarget()}, {@link JointSystem#solve()} and {@link IkSolver}.
  *
  * <p>The error has three rows for a position or an orientation goal and six for a pose; the
@@ -63,24 +63,24 @@ final class TaskStepper {
     }
 
     /** Evaluates the error of the chain's current pose; returns the weighted error. */
-    double evaluate(KinematicChain chain, Goal goal, double rotationScale) {
+    double evaluate(KinematicChain chain, Target goal, double rotationScale) {
         chain.update();
         rows = goal.rows();
         int row = 0;
         positionError = 0;
         orientationError = 0;
         double squared = 0;
-        if (goal.hasPosition()) {
-            error[0] = goal.x() - chain.effector(0);
-            error[1] = goal.y() - chain.effector(1);
-            error[2] = goal.z() - chain.effector(2);
+        if (goal.hasPosition) {
+            error[0] = goal.x - chain.effector(0);
+            error[1] = goal.y - chain.effector(1);
+            error[2] = goal.z - chain.effector(2);
             double p = error[0] * error[0] + error[1] * error[1] + error[2] * error[2];
             positionError = Math.sqrt(p);
             squared += p;
             row = 3;
         }
-        if (goal.hasOrientation()) {
-            orientationError = Orientations.error(goal.rotation(), chain, error, row, rotationScale, quaternion);
+        if (goal.hasOrientation) {
+            orientationError = Orientations.error(goal.rotation, chain, error, row, rotationScale, quaternion);
             squared += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
         }
         weightedError = Math.sqrt(squared);
@@ -88,22 +88,22 @@ final class TaskStepper {
     }
 
     /** After {@link #evaluate}: whether the goal counts as reached. */
-    boolean reached(Goal goal, double rotationScale) {
-        if (positionError > goal.getDistanceTolerance() || orientationError > goal.getAngleTolerance()) {
+    boolean reached(Target goal, double rotationScale) {
+        if (positionError > goal.distanceTolerance || orientationError > goal.angleTolerance) {
             return false;
         }
         int row = 0;
-        if (goal.hasPosition()) {
+        if (goal.hasPosition) {
             for (int i = 0; i < 3; i++) {
-                if (Math.abs(error[i]) > goal.axisTolerance(i)) {
+                if (Math.abs(error[i]) > goal.axisTolerances[i]) {
                     return false;
                 }
             }
             row = 3;
         }
-        if (goal.hasOrientation()) {
+        if (goal.hasOrientation) {
             for (int i = 0; i < 3; i++) {
-                if (Math.abs(error[row + i]) > goal.axisTolerance(3 + i) * rotationScale) {
+                if (Math.abs(error[row + i]) > goal.axisTolerances[3 + i] * rotationScale) {
                     return false;
                 }
             }
@@ -120,7 +120,7 @@ final class TaskStepper {
      * @param maxStep the largest weighted error one step aims to remove
      * @param rotationScale the length per radian that weights orientation rows
      */
-    Outcome step(KinematicChain chain, Goal goal, SolverMethod method, double damping, boolean adaptive,
+    Outcome step(KinematicChain chain, Target goal, SolverMethod method, double damping, boolean adaptive,
                  double maxStep, double rotationScale) {
         int n = chain.size();
         if (delta.length < n) {
@@ -139,11 +139,11 @@ final class TaskStepper {
             residual[i] = error[i] * scale;
         }
         int row = 0;
-        if (goal.hasPosition()) {
+        if (goal.hasPosition) {
             chain.positionJacobian(columns, rows, 0);
             row = 3;
         }
-        if (goal.hasOrientation()) {
+        if (goal.hasOrientation) {
             chain.orientationJacobian(columns, rows, row, rotationScale);
         }
         double lambda = adaptive ? Math.sqrt(damping * damping + 0.5 * start * start) : damping;
@@ -201,6 +201,10 @@ final class TaskStepper {
             transposeDirection(n);
             return;
         }
+        if (rows == 3) {
+            threeRowDirection(n, method, lambda);
+            return;
+        }
         system.reset(rows);
         for (int j = 0; j < n; j++) {
             if (!free[j]) {
@@ -224,6 +228,45 @@ final class TaskStepper {
                     d += columns[o + a] * system.y(a);
                 }
                 delta[j] = d;
+            }
+        }
+    }
+
+    /** The same for a position or an orientation goal, with the 3 × 3 sums kept in registers: the common case, and the hot one. */
+    private void threeRowDirection(int n, SolverMethod method, double lambda) {
+        double a00 = 0;
+        double a01 = 0;
+        double a02 = 0;
+        double a11 = 0;
+        double a12 = 0;
+        double a22 = 0;
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                double cx = columns[3 * j];
+                double cy = columns[3 * j + 1];
+                double cz = columns[3 * j + 2];
+                a00 += cx * cx;
+                a01 += cx * cy;
+                a02 += cx * cz;
+                a11 += cy * cy;
+                a12 += cy * cz;
+                a22 += cz * cz;
+            }
+        }
+        system.reset(3);
+        system.add(0, 0, a00);
+        system.add(0, 1, a01);
+        system.add(0, 2, a02);
+        system.add(1, 1, a11);
+        system.add(1, 2, a12);
+        system.add(2, 2, a22);
+        system.solve(method == SolverMethod.DAMPED_LEAST_SQUARES ? lambda : 0, residual);
+        double y0 = system.y(0);
+        double y1 = system.y(1);
+        double y2 = system.y(2);
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                delta[j] = columns[3 * j] * y0 + columns[3 * j + 1] * y1 + columns[3 * j + 2] * y2;
             }
         }
     }
@@ -282,7 +325,7 @@ final class TaskStepper {
         }
     }
 
-    private Outcome lineSearch(KinematicChain chain, Goal goal, double rotationScale, double start) {
+    private Outcome lineSearch(KinematicChain chain, Target goal, double rotationScale, double start) {
         chain.copyValuesTo(saved);
         double fraction = 1;
         for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {

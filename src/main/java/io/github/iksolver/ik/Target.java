@@ -1,0 +1,57 @@
+package io.github.iksolver.ik;
+
+/**
+ * The engine's mutable copy of a {@link Goal}: what {@link TaskStepper} aims at. A solver owns one
+ * and refills it for every goal, so that changing targets allocates nothing.
+ */
+final class Target {
+    boolean hasPosition;
+    boolean hasOrientation;
+    double x;
+    double y;
+    double z;
+    /** The target orientation, row-major. */
+    final double[] rotation = new double[9];
+    double distanceTolerance;
+    double angleTolerance;
+    final double[] axisTolerances = new double[6];
+
+    int rows() {
+        return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
+    }
+
+    void set(Goal goal) {
+        hasPosition = goal.hasPosition();
+        hasOrientation = goal.hasOrientation();
+        x = goal.x();
+        y = goal.y();
+        z = goal.z();
+        if (hasOrientation) {
+            System.arraycopy(goal.rotation(), 0, rotation, 0, 9);
+        }
+        distanceTolerance = goal.getDistanceTolerance();
+        angleTolerance = goal.getAngleTolerance();
+        for (int i = 0; i < 6; i++) {
+            axisTolerances[i] = goal.axisTolerance(i);
+        }
+    }
+
+    /** A position, in any orientation, within {@code tolerance}. */
+    void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
+        hasPosition = true;
+        hasOrientation = false;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+        distanceTolerance = tolerance;
+        angleTolerance = Goal.DEFAULT_ANGLE_TOLERANCE;
+        java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+    }
+
+    /** Adds an orientation, a row-major rotation, within {@code tolerance} radians. */
+    void setOrientation(double[] rowMajor, double tolerance) {
+        hasOrientation = true;
+        System.arraycopy(rowMajor, 0, rotation, 0, 9);
+        angleTolerance = tolerance;
+    }
+}

@@ -1,0 +1,116 @@
+package io.github.iksolver.testing;
+
+import io.github.iksolver.ik.Bone;
+import io.github.iksolver.ik.IkSolver;
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.net.URISyntaxException;
+import java.nio.file.Path;
+import java.util.Random;
+
+/** The robots the tests and benchmarks use: the shipped URDFs and a 100-joint snake. */
+public final class Robots {
+    private Robots() {
+    }
+
+    /** A shipped URDF under {@code src/test/resources/robots}. */
+    public static Path urdf(String name) {
+        try {
+            return Path.of(Robots.class.getResource("/robots/" + name + ".urdf").toURI());
+        } catch (URISyntaxException | NullPointerException e) {
+            throw new IllegalStateException("no shipped robot " + name, e);
+        }
+    }
+
+    public static JointSystem ur5() {
+        return load("ur5", "base_link", "ee_link");
+    }
+
+    public static JointSystem panda() {
+        return load("panda", "panda_link0", "panda_link8");
+    }
+
+    public static JointSystem iiwa14() {
+        return load("iiwa14", "iiwa_link_0", "iiwa_link_ee");
+    }
+
+    private static JointSystem load(String name, String base, String tip) {
+        try {
+            return JointSystem.fromUrdf(urdf(name), base, tip);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /** A snake of 100 links of 0.1 m, axes alternating z and y, each within ±90°. */
+    public static JointSystem snake() {
+        Bone root = new Bone(Point3Df.ORIGIN, 0.1, 0, Vector3f.UNIT_Z);
+        root.setAngleConstraint(-90, 90);
+        Bone last = root;
+        for (int i = 1; i < 100; i++) {
+            last = new Bone(last, 0.1, 0, i % 2 == 0 ? Vector3f.UNIT_Z : Vector3f.UNIT_Y);
+            last.setAngleConstraint(-90, 90);
+        }
+        return new JointSystem(root);
+    }
+
+    /** Uniformly random values within the solver's limits (continuous joints within ±π). */
+    public static double[] randomValues(Random random, IkSolver solver) {
+        double[] values = new double[solver.getNumJoints()];
+        for (int j = 0; j < values.length; j++) {
+            double low = Math.max(solver.getMinValue(j), -Math.PI);
+            double high = Math.min(solver.getMaxValue(j), Math.PI);
+            if (Double.isInfinite(solver.getMinValue(j)) || solver.getMaxValue(j) - solver.getMinValue(j) < 2 * Math.PI) {
+                low = Double.isInfinite(solver.getMinValue(j)) ? -Math.PI : solver.getMinValue(j);
+                high = Double.isInfinite(solver.getMaxValue(j)) ? Math.PI : solver.getMaxValue(j);
+            } else {
+                low = solver.getMinValue(j);
+                high = solver.getMaxValue(j);
+            }
+            values[j] = low + (high - low) * random.nextDouble();
+        }
+        return values;
+    }
+
+    /** All zeros, clamped into the solver's limits: the benchmark's start. */
+    public static double[] zerosWithinLimits(IkSolver solver) {
+        double[] values = new double[solver.getNumJoints()];
+        for (int j = 0; j < values.length; j++) {
+            values[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
+        }
+        return values;
+    }
+
+    /** The angle between two orientations, computed as 2 atan2(|v|, |w|) of their relative quaternion: precise near zero. */
+    public static double angleBetween(Quaternion a, Quaternion b) {
+        double aw = a.getW();
+        double ax = a.getX();
+        double ay = a.getY();
+        double az = a.getZ();
+        double bw = b.getW();
+        double bx = b.getX();
+        double by = b.getY();
+        double bz = b.getZ();
+        // conj(a) · b
+        double w = aw * bw + ax * bx + ay * by + az * bz;
+        double x = aw * bx - ax * bw - ay * bz + az * by;
+        double y = aw * by + ax * bz - ay * bw - az * bx;
+        double z = aw * bz - ax * by + ay * bx - az * bw;
+        return 2 * Math.atan2(Math.sqrt(x * x + y * y + z * z), Math.abs(w));
+    }
+
+    /** Whether every value lies within the solver's limits. */
+    public static boolean withinLimits(IkSolver solver, double[] values) {
+        for (int j = 0; j < values.length; j++) {
+            if (values[j] < solver.getMinValue(j) || values[j] > solver.getMaxValue(j)) {
+                return false;
+            }
+        }
+        return true;
+    }
+}
