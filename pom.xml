@@ -113,7 +113,8 @@
   </build>
 
   <profiles>
-    <!-- mvn -q -P benchmark -DskipTests test : runs the JMH benchmarks and prints the README's table. -->
+    <!-- mvn -q -P benchmark -DskipTests test : runs the JMH benchmarks and prints the README's table.
+         -Dbenchmark.main=io.github.iksolver.benchmark.RobotBenchmark runs the robot protocol instead. -->
     <profile>
       <id>benchmark</id>
       <build>
@@ -135,7 +136,7 @@
                   <arguments>
                     <argument>-classpath</argument>
                     <classpath/>
-                    <argument>io.github.iksolver.benchmark.BenchmarkMain</argument>
+                    <argument>${benchmark.main}</argument>
                     <argument>${benchmark.include}</argument>
                   </arguments>
                 </configuration>
@@ -145,6 +146,7 @@
         </plugins>
       </build>
       <properties>
+        <benchmark.main>io.github.iksolver.benchmark.BenchmarkMain</benchmark.main>
         <benchmark.include>io.github.iksolver</benchmark.include>
       </properties>
     </profile>

@@ -14,7 +14,7 @@ import java.time.Duration;
  * chain, so one instance per thread runs independently of every other.
  *
  * <p>The method is Levenberg-Marquardt: damped least squares whose damping grows with the error
- * (Sugihara's choice, λ² = λ₀² + ½‖e‖²), with joint limits kept inside the step (a joint that would
+ * (after Sugihara, λ² = λ₀² + ‖e‖²/5), with joint limits kept inside the step (a joint that would
  * cross is fixed at its limit and the others solved again), a step taken only if it reduces the
  * error, and, when progress stalls in a local minimum or at a limit, a restart from a
  * pseudo-random configuration within the limits. Continuous joints wrap to (−π, π]; revolute and
@@ -37,7 +37,7 @@ public final class IkSolver {
     /** The default seed of the restart generator. */
     public static final long DEFAULT_SEED = 42;
     /** The smallest damping λ₀, as a fraction of the reach. */
-    static final double DAMPING_FRACTION = 0.01;
+    static final double DAMPING_FRACTION = 0.001;
 
     private final KinematicChain chain;
     private final TaskStepper stepper = new TaskStepper();
@@ -57,6 +57,7 @@ public final class IkSolver {
         settings.maxIterations = Integer.MAX_VALUE;
         settings.budgetNanos = Validation.nanos(timeBudget);
         settings.seed = DEFAULT_SEED;
+        // Levenberg-Marquardt converges in a handful of steps or not at all: judge progress often.
         settings.window = 8;
         settings.minimumProgress = 0.1;
     }

@@ -55,6 +55,7 @@ final class KinematicChain {
     private boolean effectorValid;
     /** NaN while stale. */
     private double reach = Double.NaN;
+    private long revision;
     private final SineCosine trigonometry = new SineCosine();
 
     int size() {
@@ -156,6 +157,12 @@ final class KinematicChain {
     private void changedFrom(int joint) {
         validJoints = Math.min(validJoints, joint);
         effectorValid = false;
+        revision++;
+    }
+
+    /** Counts changes that move the end effector, so that an evaluation of it can be reused. */
+    long revision() {
+        return revision;
     }
 
     /** Sets the fixed transform from the last joint's child frame to the end effector. */
@@ -167,6 +174,7 @@ final class KinematicChain {
         tipTranslation[1] = ty;
         tipTranslation[2] = tz;
         effectorValid = false;
+        revision++;
         reach = Double.NaN;
     }
 
@@ -196,6 +204,7 @@ final class KinematicChain {
         tipTranslation[1] = y;
         tipTranslation[2] = z;
         effectorValid = false;
+        revision++;
         reach = Double.NaN;
     }
 

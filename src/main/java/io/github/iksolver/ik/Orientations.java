@@ -121,8 +121,18 @@ final class Orientations {
             z = -z;
         }
         double sine = Math.sqrt(x * x + y * y + z * z);
-        double angle = 2 * Math.atan2(sine, w);
-        double factor = sine > 1e-12 ? angle / sine : 2 / Math.max(w, 1e-12);
+        double angle;
+        double factor;
+        if (sine < 0.125) {
+            // 2 asin(s) by its series, exact to 1e-10 here, spares an atan2 in every step near the goal.
+            double s2 = sine * sine;
+            double half = 1 + s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112 + s2 * (35.0 / 1152))));
+            angle = 2 * sine * half;
+            factor = 2 * half;
+        } else {
+            angle = 2 * Math.atan2(sine, w);
+            factor = angle / sine;
+        }
         out[offset] = scale * factor * x;
         out[offset + 1] = scale * factor * y;
         out[offset + 2] = scale * factor * z;

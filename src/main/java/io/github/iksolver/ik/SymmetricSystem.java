@@ -38,6 +38,27 @@ final class SymmetricSystem {
         return y[component];
     }
 
+    /** Clears the matrix for size {@code size} and returns it, row-major, for the caller to fill its upper triangle. */
+    double[] matrix(int size) {
+        reset(size);
+        return a;
+    }
+
+    /** Solves after the caller filled only the upper triangle of {@link #matrix}: mirrors it first. */
+    void solveUpper(double damping, double[] r) {
+        for (int i = 1; i < n; i++) {
+            for (int j = 0; j < i; j++) {
+                a[i * n + j] = a[j * n + i];
+            }
+        }
+        solve(damping, r);
+    }
+
+    /** The solution of the last solve, valid in its first n entries; do not change it. */
+    double[] solution() {
+        return y;
+    }
+
     void solve(double damping, double[] r) {
         double d = damping * damping;
         double trace = 0;

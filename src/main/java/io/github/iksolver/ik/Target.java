@@ -15,12 +15,15 @@ final class Target {
     double distanceTolerance;
     double angleTolerance;
     final double[] axisTolerances = new double[6];
+    /** Counts changes, so that an evaluation against this target can be reused. */
+    long revision;
 
     int rows() {
         return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
     }
 
     void set(Goal goal) {
+        revision++;
         hasPosition = goal.hasPosition();
         hasOrientation = goal.hasOrientation();
         x = goal.x();
@@ -38,6 +41,7 @@ final class Target {
 
     /** A position, in any orientation, within {@code tolerance}. */
     void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
+        revision++;
         hasPosition = true;
         hasOrientation = false;
         x = targetX;
@@ -50,6 +54,7 @@ final class Target {
 
     /** Adds an orientation, a row-major rotation, within {@code tolerance} radians. */
     void setOrientation(double[] rowMajor, double tolerance) {
+        revision++;
         hasOrientation = true;
         System.arraycopy(rowMajor, 0, rotation, 0, 9);
         angleTolerance = tolerance;

@@ -1,0 +1,125 @@
+package io.github.iksolver.benchmark;
+
+import io.github.iksolver.ik.Goal;
+import io.github.iksolver.ik.IkSolver;
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.testing.Robots;
+
+import java.time.Duration;
+import java.util.Arrays;
+import java.util.Locale;
+import java.util.Random;
+
+/**
+ * The issue's protocol: per robot, 1,000 random reachable targets (forward kinematics of random
+ * configurations within the limits, seed 42); every solve starts from all zeros clamped into the
+ * limits; success is a position error under 1e-4 m, an orientation error under 1e-3 rad (full pose),
+ * joints within limits, and at most 5 ms. Each robot's targets are solved once to warm up, then
+ * timed one by one with {@link System#nanoTime()}. Errors are checked again by forward
+ * kinematics through the {@link JointSystem}, independently of what the solver reports.
+ */
+public final class RobotBenchmark {
+    private static final int TARGETS = 1000;
+    private static final long BUDGET_NANOS = 5_000_000;
+
+    private RobotBenchmark() {
+    }
+
+    public static void main(String[] args) {
+        System.out.println("| robot, goal | success | median µs | p95 µs | max µs |");
+        System.out.println("|---|---:|---:|---:|---:|");
+        String[] names = {"UR5", "Panda", "iiwa 14"};
+        JointSystem[] robots = {Robots.ur5(), Robots.panda(), Robots.iiwa14()};
+        for (int r = 0; r < robots.length; r++) {
+            run(names[r] + ", full pose", robots[r], true);
+        }
+        for (int r = 0; r < robots.length; r++) {
+            run(names[r] + ", position", robots[r], false);
+        }
+        run("100-joint snake, position", Robots.snake(), false);
+        unreachable(names, robots);
+    }
+
+    private static void run(String label, JointSystem robot, boolean pose) {
+        IkSolver solver = robot.newSolver();
+        Random random = new Random(42);
+        Goal[] goals = new Goal[TARGETS];
+        for (int i = 0; i < TARGETS; i++) {
+            double[] values = Robots.randomValues(random, solver);
+            Point3Df position = solver.getEndEffectorPos(values);
+            goals[i] = pose ? Goal.pose(position, solver.getEndEffectorOrientation(values)) : Goal.position(position);
+        }
+        double[] start = Robots.zerosWithinLimits(solver);
+        double[] out = new double[start.length];
+        for (Goal goal : goals) {
+            solver.solve(start, goal, out);
+        }
+        long[] times = new long[TARGETS];
+        int successes = 0;
+        for (int i = 0; i < TARGETS; i++) {
+            long begin = System.nanoTime();
+            solver.solve(start, goals[i], out);
+            times[i] = System.nanoTime() - begin;
+            if (times[i] <= BUDGET_NANOS && succeeded(robot, solver, goals[i], out)) {
+                successes++;
+            }
+        }
+        Arrays.sort(times);
+        System.out.printf(Locale.ROOT, "| %s | %.1f%% | %.1f | %.1f | %.0f |%n", label, 100.0 * successes / TARGETS,
+                times[TARGETS / 2] / 1e3, times[TARGETS * 95 / 100] / 1e3, times[TARGETS - 1] / 1e3);
+    }
+
+    static boolean succeeded(JointSystem robot, IkSolver solver, Goal goal, double[] out) {
+        if (!Robots.withinLimits(solver, out)) {
+            return false;
+        }
+        robot.setJointValues(out);
+        if (robot.getEndEffectorPos().distance(goal.getPosition()) >= 1e-4) {
+            return false;
+        }
+        Quaternion wanted = goal.getOrientation();
+        return wanted == null || Robots.angleBetween(wanted, robot.getEndEffectorOrientation()) < 1e-3;
+    }
+
+    /** Targets at 1.5 × the reach: is the answer within 1e-3 of the best found with twenty times the budget? */
+    private static void unreachable(String[] names, JointSystem[] robots) {
+        System.out.println();
+        System.out.println("| robot, unreachable position (1.5 × reach) | within 1e-3 of the best found | median µs | max µs |");
+        System.out.println("|---|---:|---:|---:|");
+        int count = 200;
+        for (int r = 0; r < robots.length; r++) {
+            IkSolver solver = robots[r].newSolver();
+            IkSolver reference = robots[r].newSolver();
+            reference.setTimeBudget(Duration.ofMillis(100));
+            Random random = new Random(42);
+            double[] start = Robots.zerosWithinLimits(solver);
+            double[] out = new double[start.length];
+            double[] best = new double[start.length];
+            Point3Df base = robots[r].getJointPos(0);
+            double reach = robots[r].getMaxReach();
+            long[] times = new long[count];
+            int close = 0;
+            for (int i = 0; i < count; i++) {
+                double[] direction = {random.nextGaussian(), random.nextGaussian(), random.nextGaussian()};
+                double length = Math.sqrt(direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2]);
+                Point3Df target = Point3Df.of(base.getX() + 1.5 * reach * direction[0] / length,
+                        base.getY() + 1.5 * reach * direction[1] / length, base.getZ() + 1.5 * reach * direction[2] / length);
+                Goal goal = Goal.position(target);
+                long begin = System.nanoTime();
+                solver.solve(start, goal, out);
+                times[i] = System.nanoTime() - begin;
+                double ours = solver.getPositionError();
+                reference.solve(start, goal, best);
+                double theirs = Math.min(ours, reference.getPositionError());
+                if (ours <= theirs + 1e-3 && times[i] <= BUDGET_NANOS * 2) {
+                    close++;
+                }
+            }
+            Arrays.sort(times);
+            System.out.printf(Locale.ROOT, "| %s | %d of %d | %.0f | %.0f |%n", names[r], close, count,
+                    times[count / 2] / 1e3, times[count - 1] / 1e3);
+        }
+    }
+}
