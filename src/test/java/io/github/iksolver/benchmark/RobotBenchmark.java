@@ -13,15 +13,16 @@ import java.util.Locale;
 import java.util.Random;
 
 /**
- * The issue's protocol: per robot, 1,000 random reachable targets (forward kinematics of random
- * configurations within the limits, seed 42); every solve starts from all zeros clamped into the
+ * The issue's protocol: per robot, 1,000 random reachable targets (10,000 for position goals, so
+ * that 99.99% can show; forward kinematics of random configurations within the limits, seed 42); every solve starts from all zeros clamped into the
  * limits; success is a position error under 1e-4 m, an orientation error under 1e-3 rad (full pose),
  * joints within limits, and at most 5 ms. Each robot's targets are solved once to warm up, then
  * timed one by one with {@link System#nanoTime()}. Errors are checked again by forward
  * kinematics through the {@link JointSystem}, independently of what the solver reports.
  */
 public final class RobotBenchmark {
-    private static final int TARGETS = 1000;
+    private static final int POSE_TARGETS = 1000;
+    private static final int POSITION_TARGETS = 10_000;
     private static final long BUDGET_NANOS = 5_000_000;
 
     private RobotBenchmark() {
@@ -45,8 +46,9 @@ public final class RobotBenchmark {
     private static void run(String label, JointSystem robot, boolean pose) {
         IkSolver solver = robot.newSolver();
         Random random = new Random(42);
-        Goal[] goals = new Goal[TARGETS];
-        for (int i = 0; i < TARGETS; i++) {
+        int targets = pose ? POSE_TARGETS : POSITION_TARGETS;
+        Goal[] goals = new Goal[targets];
+        for (int i = 0; i < targets; i++) {
             double[] values = Robots.randomValues(random, solver);
             Point3Df position = solver.getEndEffectorPos(values);
             goals[i] = pose ? Goal.pose(position, solver.getEndEffectorOrientation(values)) : Goal.position(position);
@@ -56,9 +58,9 @@ public final class RobotBenchmark {
         for (Goal goal : goals) {
             solver.solve(start, goal, out);
         }
-        long[] times = new long[TARGETS];
+        long[] times = new long[targets];
         int successes = 0;
-        for (int i = 0; i < TARGETS; i++) {
+        for (int i = 0; i < targets; i++) {
             long begin = System.nanoTime();
             solver.solve(start, goals[i], out);
             times[i] = System.nanoTime() - begin;
@@ -67,8 +69,9 @@ public final class RobotBenchmark {
             }
         }
         Arrays.sort(times);
-        System.out.printf(Locale.ROOT, "| %s | %.1f%% | %.1f | %.1f | %.0f |%n", label, 100.0 * successes / TARGETS,
-                times[TARGETS / 2] / 1e3, times[TARGETS * 95 / 100] / 1e3, times[TARGETS - 1] / 1e3);
+        System.out.printf(Locale.ROOT, "| %s | %d of %d (%.2f%%) | %.1f | %.1f | %.0f |%n", label, successes, targets,
+                100.0 * successes / targets, times[targets / 2] / 1e3, times[targets * 95 / 100] / 1e3,
+                times[targets - 1] / 1e3);
     }
 
     static boolean succeeded(JointSystem robot, IkSolver solver, Goal goal, double[] out) {
