@@ -22,7 +22,8 @@ import java.util.List;
  * step); setting an angle or a limit by hand does not move the bone.
  *
  * <p>A bone is a view of its chain's engine, which holds every number in flat arrays: changing a
- * bone changes the chain at once. The chain is serial, so a bone has at most one child. Bad input
+ * bone changes the chain at once. A chain read from a URDF file has a bone for each of its
+ * joints, named after the joint; its length is the distance to the next joint. The chain is serial, so a bone has at most one child. Bad input
  * throws {@link IllegalArgumentException} naming the parameter and value, and changes nothing.
  * Not thread-safe.
  */
@@ -76,8 +77,9 @@ public final class Bone {
             throw new IllegalArgumentException("parent '" + parent.name + "' already has a child ('"
                     + parent.getChild().name + "'): a chain is serial");
         }
-        if (parent.chain.type(parent.index) == KinematicChain.PRISMATIC || parent.index != parent.chain.size() - 1) {
-            throw new IllegalArgumentException("parent '" + parent.name + "' cannot take a bone: it is not the end of a bone chain");
+        if (!parent.chain.tipIsTranslationOnly()) {
+            throw new IllegalArgumentException("parent '" + parent.name
+                    + "' cannot take a bone: its chain ends in a rotated tip frame (read from URDF)");
         }
         double[] unit = checked(length, angle, axis);
         this.chain = parent.chain;
@@ -261,13 +263,21 @@ public final class Bone {
         setAngleConstraint(getMinAngle(), max);
     }
 
-    /** @return the smallest allowed angle, in <b>degrees</b>; -∞ for a continuous joint */
+    /**
+     * @return the smallest allowed angle, in <b>degrees</b>; -∞ for a continuous joint
+     * @throws IllegalStateException for a prismatic joint
+     */
     public float getMinAngle() {
+        requireRotating();
         return (float) Math.toDegrees(chain.minimum(index));
     }
 
-    /** @return the largest allowed angle, in <b>degrees</b>; +∞ for a continuous joint */
+    /**
+     * @return the largest allowed angle, in <b>degrees</b>; +∞ for a continuous joint
+     * @throws IllegalStateException for a prismatic joint
+     */
     public float getMaxAngle() {
+        requireRotating();
         return (float) Math.toDegrees(chain.maximum(index));
     }
 

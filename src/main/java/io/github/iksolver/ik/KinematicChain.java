@@ -178,6 +178,10 @@ final class KinematicChain {
         reach = Double.NaN;
     }
 
+    boolean tipIsTranslationOnly() {
+        return tipTranslationOnly;
+    }
+
     byte type(int joint) {
         return type[joint];
     }
