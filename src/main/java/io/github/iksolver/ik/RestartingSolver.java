@@ -81,18 +81,12 @@ final class RestartingSolver {
         double floor = goal.hasPosition ? unreachableFloor(chain, goal) : 0;
         double bestError = stepper.evaluate(chain, goal, settings.rotationScale);
         boolean bestReached = stepper.reached(goal, settings.rotationScale);
-        double bestPosition = stepper.positionError();
-        double bestOrientation = stepper.orientationError();
         chain.copyValuesTo(best);
         double windowError = bestError;
         while (!bestReached && bestError > floor && iterations < settings.maxIterations) {
             TaskStepper.Outcome outcome = stepper.step(chain, goal, settings.method, settings.damping,
                     settings.adaptive, settings.maxStep, settings.rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
-                bestReached = true;
-                bestError = stepper.weightedError();
-                bestPosition = stepper.positionError();
-                bestOrientation = stepper.orientationError();
                 chain.copyValuesTo(best);
                 break;
             }
@@ -100,8 +94,6 @@ final class RestartingSolver {
             double error = stepper.weightedError();
             if (error < bestError) {
                 bestError = error;
-                bestPosition = stepper.positionError();
-                bestOrientation = stepper.orientationError();
                 chain.copyValuesTo(best);
             }
             boolean windowEnds = iterations % settings.window == 0;
@@ -117,12 +109,13 @@ final class RestartingSolver {
                 break;
             }
         }
+        // Judge the best configuration itself: the search may also have ended at the unreachable
+        // floor, or at a cap, with the goal met.
         chain.setValues(best);
-        chain.update();
-        reached = bestReached;
-        weightedError = bestError;
-        positionError = bestPosition;
-        orientationError = bestOrientation;
+        weightedError = stepper.evaluate(chain, goal, settings.rotationScale);
+        reached = stepper.reached(goal, settings.rotationScale);
+        positionError = stepper.positionError();
+        orientationError = stepper.orientationError();
     }
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
@@ -131,7 +124,8 @@ final class RestartingSolver {
         double dy = goal.y - chain.originTranslation(0, 1);
         double dz = goal.z - chain.originTranslation(0, 2);
         double beyond = Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.reach();
-        return beyond > 0 ? beyond + goal.distanceTolerance : 0;
+        // Only a position clearly out of reach: one within tolerance of the reach can still be met.
+        return beyond > goal.distanceTolerance ? beyond + goal.distanceTolerance : 0;
     }
 
     private void restart(KinematicChain chain) {

@@ -89,6 +89,23 @@ class UnreachableAndSingularTest {
     }
 
     @Test
+    void aTargetAtFullReachThatRoundingPutsJustBeyondItStillCountsAsReached() {
+        int beyond = 0;
+        for (int i = 1; i < 40; i++) {
+            double angle = 0.05 * i;
+            Point3Df target = Point3Df.of(7 * Math.cos(angle), 0, -7 * Math.sin(angle));
+            if (target.distance(Point3Df.ORIGIN) > 7) {
+                beyond++;
+            }
+            JointSystem arm = planarArm();
+            arm.setDesiredEndEffectorPos(target);
+            SolveResult result = arm.solve();
+            assertTrue(result.converged(), "angle " + angle + ": " + result);
+        }
+        assertTrue(beyond > 0, "some float targets lie beyond the reach");
+    }
+
+    @Test
     void withinToleranceTheArmDoesNotMoveAtAll() {
         JointSystem arm = planarArm();
         arm.setJointValues(new double[] {0.3, -0.4, 0.5});
