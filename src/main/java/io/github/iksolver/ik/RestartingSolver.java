@@ -80,10 +80,10 @@ final class RestartingSolver {
         chain.clampIntoLimits();
         double floor = goal.hasPosition ? unreachableFloor(chain, goal) : 0;
         double bestError = stepper.evaluate(chain, goal, settings.rotationScale);
-        boolean bestReached = stepper.reached(goal, settings.rotationScale);
+        boolean reachedAtStart = stepper.reached(goal, settings.rotationScale);
         chain.copyValuesTo(best);
         double windowError = bestError;
-        while (!bestReached && bestError > floor && iterations < settings.maxIterations) {
+        while (!reachedAtStart && bestError > floor && iterations < settings.maxIterations) {
             TaskStepper.Outcome outcome = stepper.step(chain, goal, settings.method, settings.damping,
                     settings.adaptive, settings.maxStep, settings.rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
