@@ -75,7 +75,6 @@ class UnreachableAndSingularTest {
             float far = arm.getMaxReach() * (1.2f + random.nextFloat());
             arm.setDesiredEndEffectorPos(new Point3Df(far * 0.6f, -far * 0.48f, far * 0.64f));
             moveUntilRest(arm, 3000);
-            double[] settled = arm.getJointValues();
             Point3Df before = arm.getEndEffectorPos();
             moveUntilRest(arm, 50);
             double drift = before.distance(arm.getEndEffectorPos());
@@ -84,7 +83,8 @@ class UnreachableAndSingularTest {
                 assertTrue(Double.isFinite(angle));
             }
             assertTrue(Double.isFinite(arm.getError()));
-            assertTrue(settled.length == arm.getNumJoints());
+            assertTrue(arm.getError() >= arm.getJointPos(0).distance(arm.getDesiredEndEffectorPos()) - arm.getMaxReach() - 1e-4,
+                    "no closer than the reach allows");
         }
     }
 

@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 class BoneAssetTest {
     @Test
@@ -33,6 +34,6 @@ class BoneAssetTest {
                     + p[a + 2] * (p[b] * p[c + 1] - p[b + 1] * p[c])) / 6;
         }
         double ball = 4.0 / 3 * Math.PI * Math.pow(BoneModelGenerator.BALL_RADIUS, 3);
-        assertEquals(true, volume > 0.8 * ball, "volume " + volume);
+        assertTrue(volume > 0.8 * ball, "volume " + volume);
     }
 }
