@@ -134,6 +134,24 @@ class IkSolverTest {
     }
 
     @Test
+    void extremeGoalsNeverProduceNaN() {
+        IkSolver solver = Robots.ur5().newSolver();
+        solver.setTimeBudget(Duration.ofMillis(2));
+        double[] out = new double[6];
+        io.github.iksolver.math.Quaternion skewed = new io.github.iksolver.math.Quaternion(3, -1e-30f, 7, 1e30f);
+        Goal[] goals = {Goal.position(new Point3Df(1e30f, -1e30f, 1e30f)), Goal.position(Point3Df.ORIGIN),
+            Goal.pose(new Point3Df(0, 0, 0.089159f), skewed), Goal.orientation(skewed)};
+        for (Goal goal : goals) {
+            solver.solve(new double[] {1e6, -1e6, 3, 0, 0, 0}, goal, out);
+            for (double value : out) {
+                assertTrue(Double.isFinite(value), goal + ": " + java.util.Arrays.toString(out));
+            }
+            assertTrue(Robots.withinLimits(solver, out));
+            assertTrue(Double.isFinite(solver.getPositionError()) && Double.isFinite(solver.getOrientationError()));
+        }
+    }
+
+    @Test
     void badArgumentsAreRefused() {
         IkSolver solver = Robots.ur5().newSolver();
         Goal goal = Goal.position(new Point3Df(0.3f, 0.2f, 0.4f));
