@@ -1,6 +1,8 @@
 /**
  * Inverse kinematics: the manual's {@link io.github.iksolver.ik.Bone} and
- * {@link io.github.iksolver.ik.JointSystem}, and the solvers behind them.
+ * {@link io.github.iksolver.ik.JointSystem}, chains read from URDF robot descriptions, position,
+ * orientation and pose {@link io.github.iksolver.ik.Goal}s, and the engine API
+ * {@link io.github.iksolver.ik.IkSolver} for callers who solve many targets.
  *
  * <h2>Conventions</h2>
  * The axes, vectors and quaternions follow {@link io.github.iksolver.math}: right-handed, column
@@ -11,9 +13,16 @@
  *       parent's frame turned by the joint angle about the bone's axis of rotation, given in the
  *       parent's frame (the world's, for the root); the bone extends along its own +X. The end
  *       effector is the end of the last bone.</li>
+ *   <li><b>A chain from URDF</b> is more general: each joint's origin is any rigid transform from
+ *       the previous link's frame, its motion a rotation (revolute, limited; continuous, wrapping
+ *       to (−π, π]) or a translation (prismatic) about or along an axis in its own frame; fixed
+ *       joints are folded away; the end effector is the tip link's frame.</li>
  *   <li><b>Angles are degrees</b> in {@code Bone} and {@code JointSystem}, as in the manual, except
  *       where a method says radians ({@code getJointValues}, {@code setJointValues},
- *       {@code getJacobian}, whose columns are per radian).</li>
+ *       {@code getJacobian}, whose columns are per radian). {@code IkSolver} and {@code Goal} use SI
+ *       units throughout: radians, and metres (the chain's length unit).</li>
+ *   <li><b>Orientation errors</b> are rotation vectors in the world frame, from the end effector's
+ *       orientation to the target's.</li>
  *   <li><b>Indices</b> are 0-based from the root.</li>
  *   <li><b>Limits</b> bind every solver step: after a step every angle lies within its limits.</li>
  *   <li><b>Bad input</b> throws {@link java.lang.IllegalArgumentException} (or
