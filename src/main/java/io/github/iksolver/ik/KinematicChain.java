@@ -56,6 +56,8 @@ final class KinematicChain {
     /** NaN while stale. */
     private double reach = Double.NaN;
     private long revision;
+    /** Whether every value is known to lie within its limits, so that clamping can be skipped. */
+    private boolean withinLimits;
     private final SineCosine trigonometry = new SineCosine();
 
     int size() {
@@ -133,6 +135,7 @@ final class KinematicChain {
         axis[3 * j + 1] = axisY;
         axis[3 * j + 2] = axisZ;
         value[j] = initial;
+        withinLimits = false;
         minimum[j] = lower;
         maximum[j] = upper;
         changedFrom(j);
@@ -229,6 +232,7 @@ final class KinematicChain {
 
     void setValue(int joint, double newValue) {
         value[joint] = newValue;
+        withinLimits = false;
         changedFrom(joint);
     }
 
@@ -243,6 +247,7 @@ final class KinematicChain {
     void setLimits(int joint, double lower, double upper) {
         minimum[joint] = lower;
         maximum[joint] = upper;
+        withinLimits = false;
         reach = Double.NaN;
     }
 
@@ -252,15 +257,20 @@ final class KinematicChain {
 
     void setValues(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
+        withinLimits = false;
         changedFrom(0);
     }
 
-    /** Sets every value to {@code base[j] + fraction * step[j]}, wrapping continuous joints. */
+    /**
+     * Sets every value to {@code base[j] + fraction * step[j]}, within the limits (the solvers'
+     * steps aim inside them; this also absorbs the last ulp of rounding), wrapping continuous joints.
+     */
     void setValues(double[] base, double[] step, double fraction) {
         for (int j = 0; j < size; j++) {
             double v = base[j] + fraction * step[j];
-            value[j] = type[j] == CONTINUOUS ? wrap(v) : v;
+            value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
         }
+        withinLimits = true;
         changedFrom(0);
     }
 
@@ -275,12 +285,16 @@ final class KinematicChain {
 
     /** Moves every value outside its limits onto the nearer limit, and wraps continuous joints. */
     void clampIntoLimits() {
+        if (withinLimits) {
+            return;
+        }
         for (int j = 0; j < size; j++) {
             double v = type[j] == CONTINUOUS ? wrap(value[j]) : Math.max(minimum[j], Math.min(maximum[j], value[j]));
             if (v != value[j]) {
                 setValue(j, v);
             }
         }
+        withinLimits = true;
     }
 
     /** Brings the cached frames up to date, from the first joint that changed. */
