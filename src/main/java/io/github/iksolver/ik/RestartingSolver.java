@@ -35,7 +35,6 @@ final class RestartingSolver {
     private int iterations;
     private int restarts;
     private boolean reached;
-    private double weightedError;
     private double positionError;
     private double orientationError;
 
@@ -53,10 +52,6 @@ final class RestartingSolver {
 
     boolean reached() {
         return reached;
-    }
-
-    double weightedError() {
-        return weightedError;
     }
 
     double positionError() {
@@ -112,7 +107,7 @@ final class RestartingSolver {
         // Judge the best configuration itself: the search may also have ended at the unreachable
         // floor, or at a cap, with the goal met.
         chain.setValues(best);
-        weightedError = stepper.evaluate(chain, goal, settings.rotationScale);
+        stepper.evaluate(chain, goal, settings.rotationScale);
         reached = stepper.reached(goal, settings.rotationScale);
         positionError = stepper.positionError();
         orientationError = stepper.orientationError();
