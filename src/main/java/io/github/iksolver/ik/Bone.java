@@ -50,7 +50,7 @@ public final class Bone {
      * @throws IllegalArgumentException on a null, a zero axis, a negative or non-finite length or angle
      */
     public Bone(Point3Df position, double length, double angle, Vector3f axis) {
-        Validation.point("position", position);
+        Validation.notNull("position", position);
         double[] unit = checked(length, angle, axis);
         this.chain = new KinematicChain();
         this.bones = new ArrayList<>();

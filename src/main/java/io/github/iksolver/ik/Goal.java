@@ -41,7 +41,7 @@ public final class Goal {
         this.y = y;
         this.z = z;
         this.orientation = orientation;
-        this.rotation = orientation == null ? null : Orientations.matrix(orientation);
+        this.rotation = orientation == null ? null : orientation.toRotationMatrix();
         this.distanceTolerance = distanceTolerance;
         this.angleTolerance = angleTolerance;
         this.axisTolerances = axisTolerances;
@@ -58,7 +58,7 @@ public final class Goal {
      * @throws IllegalArgumentException if {@code position} is null
      */
     public static Goal position(Point3Df position) {
-        Validation.point("position", position);
+        Validation.notNull("position", position);
         return new Goal(true, position.getX(), position.getY(), position.getZ(), null, DEFAULT_DISTANCE_TOLERANCE,
                 DEFAULT_ANGLE_TOLERANCE, free());
     }
@@ -77,7 +77,7 @@ public final class Goal {
      * @throws IllegalArgumentException if an argument is null, or the quaternion is zero
      */
     public static Goal pose(Point3Df position, Quaternion orientation) {
-        Validation.point("position", position);
+        Validation.notNull("position", position);
         return new Goal(true, position.getX(), position.getY(), position.getZ(),
                 Orientations.checked("orientation", orientation), DEFAULT_DISTANCE_TOLERANCE, DEFAULT_ANGLE_TOLERANCE,
                 free());

@@ -53,7 +53,7 @@ public final class IkSolver {
         settings.adaptive = true;
         settings.damping = DAMPING_FRACTION * reach;
         settings.maxStep = Double.POSITIVE_INFINITY;
-        settings.rotationScale = JointSystem.ROTATION_WEIGHT_FRACTION * reach;
+        settings.rotationScale = JointSystem.rotationScale(chain);
         settings.maxIterations = Integer.MAX_VALUE;
         settings.budgetNanos = Validation.nanos(timeBudget);
         settings.seed = DEFAULT_SEED;

@@ -218,7 +218,7 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code p} is null
      */
     public void setDesiredEndEffectorPos(Point3Df p) {
-        targetPosition = Validation.point("p", p);
+        targetPosition = Validation.notNull("p", p);
         targetOrientation = null;
         targetStale = true;
     }
@@ -231,11 +231,11 @@ public final class JointSystem {
      * @throws IllegalArgumentException if an argument is null, or the quaternion is zero
      */
     public void setDesiredEndEffectorPose(Point3Df position, Quaternion orientation) {
-        Validation.point("position", position);
+        Validation.notNull("position", position);
         Quaternion unit = Orientations.checked("orientation", orientation);
         targetPosition = position;
         targetOrientation = unit;
-        orientationMatrix = Orientations.matrix(unit);
+        orientationMatrix = unit.toRotationMatrix();
         targetStale = true;
     }
 
@@ -337,6 +337,11 @@ public final class JointSystem {
     }
 
     private double rotationScale() {
+        return rotationScale(chain);
+    }
+
+    /** The length per radian that weighs orientation errors against position errors on a chain. */
+    static double rotationScale(KinematicChain chain) {
         return Math.max(ROTATION_WEIGHT_FRACTION * chain.reach(), Double.MIN_NORMAL);
     }
 

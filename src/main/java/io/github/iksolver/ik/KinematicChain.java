@@ -138,8 +138,7 @@ final class KinematicChain {
         withinLimits = false;
         minimum[j] = lower;
         maximum[j] = upper;
-        changedFrom(j);
-        reach = Double.NaN;
+        geometryChangedFrom(j);
         return j;
     }
 
@@ -157,10 +156,17 @@ final class KinematicChain {
         position = Arrays.copyOf(position, 3 * capacity + 3);
     }
 
+    /** Frames from {@code joint} on (and the end effector) are stale; {@code size} means the tip alone. */
     private void changedFrom(int joint) {
         validJoints = Math.min(validJoints, joint);
         effectorValid = false;
         revision++;
+    }
+
+    /** A length or the tip changed from {@code joint} on: the frames and the reach are stale. */
+    private void geometryChangedFrom(int joint) {
+        changedFrom(joint);
+        reach = Double.NaN;
     }
 
     /** Counts changes that move the end effector, so that an evaluation of it can be reused. */
@@ -176,9 +182,7 @@ final class KinematicChain {
         tipTranslation[0] = tx;
         tipTranslation[1] = ty;
         tipTranslation[2] = tz;
-        effectorValid = false;
-        revision++;
-        reach = Double.NaN;
+        geometryChangedFrom(size);
     }
 
     boolean tipIsTranslationOnly() {
@@ -198,8 +202,7 @@ final class KinematicChain {
         originTranslation[3 * joint] = x;
         originTranslation[3 * joint + 1] = y;
         originTranslation[3 * joint + 2] = z;
-        changedFrom(joint);
-        reach = Double.NaN;
+        geometryChangedFrom(joint);
     }
 
     double tipTranslation(int component) {
@@ -207,12 +210,7 @@ final class KinematicChain {
     }
 
     void setTipTranslation(double x, double y, double z) {
-        tipTranslation[0] = x;
-        tipTranslation[1] = y;
-        tipTranslation[2] = z;
-        effectorValid = false;
-        revision++;
-        reach = Double.NaN;
+        setTip(tipRotation, x, y, z);
     }
 
     double axis(int joint, int component) {

@@ -68,24 +68,6 @@ final class Orientations {
         return orientation.normalize();
     }
 
-    /** The row-major rotation matrix of a unit quaternion. */
-    static double[] matrix(Quaternion q) {
-        double w = q.getW();
-        double x = q.getX();
-        double y = q.getY();
-        double z = q.getZ();
-        double n = Math.sqrt(w * w + x * x + y * y + z * z);
-        w /= n;
-        x /= n;
-        y /= n;
-        z /= n;
-        return new double[] {
-            1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-            2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-            2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
-        };
-    }
-
     /**
      * Writes the rotation vector of {@code target · effectorᵀ} (the world-frame rotation that turns
      * the effector's orientation into the target's) into {@code out[offset..offset + 2]}, scaled by

@@ -91,7 +91,22 @@ final class UrdfReader {
             factory.setExpandEntityReferences(false);
             factory.setXIncludeAware(false);
             DocumentBuilder builder = factory.newDocumentBuilder();
-            builder.setErrorHandler(null);
+            // Fail on errors, ignore warnings, and never let the parser's default handler print.
+            builder.setErrorHandler(new org.xml.sax.ErrorHandler() {
+                @Override
+                public void warning(org.xml.sax.SAXParseException e) {
+                }
+
+                @Override
+                public void error(org.xml.sax.SAXParseException e) throws SAXException {
+                    throw e;
+                }
+
+                @Override
+                public void fatalError(org.xml.sax.SAXParseException e) throws SAXException {
+                    throw e;
+                }
+            });
             Document document = builder.parse(new java.io.ByteArrayInputStream(bytes), file.toUri().toString());
             Element root = document.getDocumentElement();
             if (!root.getTagName().equals("robot")) {
@@ -261,8 +276,7 @@ final class UrdfReader {
         if (text.isEmpty()) {
             return fallback;
         }
-        double value = parse(text, where + " " + attribute);
-        return value;
+        return parse(text, where + " " + attribute);
     }
 
     private static double[] triple(Element element, String attribute, double[] fallback, String where) throws UrdfException {

@@ -1,6 +1,5 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 
 /** The checks every public entry of this package makes before it changes anything. */
@@ -52,10 +51,6 @@ final class Validation {
             throw new IllegalArgumentException(name + " must not be the zero vector, was " + axis);
         }
         return new double[] {axis.getX() / length, axis.getY() / length, axis.getZ() / length};
-    }
-
-    static Point3Df point(String name, Point3Df point) {
-        return notNull(name, point);
     }
 
     static void limits(double minimum, double maximum) {

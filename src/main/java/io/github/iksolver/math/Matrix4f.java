@@ -74,7 +74,7 @@ public final class Matrix4f {
      */
     public static Matrix4f rotation(Quaternion rotation) {
         Arguments.notNull("rotation", rotation);
-        double[] r = rotation.rotationMatrix();
+        double[] r = rotation.toRotationMatrix();
         return new Matrix4f(new float[] {
             (float) r[0], (float) r[1], (float) r[2], 0,
             (float) r[3], (float) r[4], (float) r[5], 0,

@@ -119,7 +119,7 @@ public final class Quaternion {
      */
     public Vector3f rotate(Vector3f vector) {
         Arguments.notNull("vector", vector);
-        double[] m = rotationMatrix();
+        double[] m = toRotationMatrix();
         double vx = vector.getX();
         double vy = vector.getY();
         double vz = vector.getZ();
@@ -145,24 +145,30 @@ public final class Quaternion {
     }
 
     /**
-     * The 3×3 rotation matrix of this quaternion after normalisation, row-major, for column
-     * vectors.
+     * @return the 3×3 rotation matrix of this quaternion after normalisation, row-major, for
+     *     column vectors, in double precision
+     * @throws IllegalStateException if this is the zero quaternion
      */
-    double[] rotationMatrix() {
+    public double[] toRotationMatrix() {
         double n = normSquared();
         if (n == 0) {
             throw new IllegalStateException("the zero quaternion is not a rotation");
         }
         double s = 2 / n;
-        double xx = x * x * s;
-        double yy = y * y * s;
-        double zz = z * z * s;
-        double xy = x * y * s;
-        double xz = x * z * s;
-        double yz = y * z * s;
-        double wx = w * x * s;
-        double wy = w * y * s;
-        double wz = w * z * s;
+        // Widen first: float products would round to float before meeting s.
+        double qw = w;
+        double qx = x;
+        double qy = y;
+        double qz = z;
+        double xx = qx * qx * s;
+        double yy = qy * qy * s;
+        double zz = qz * qz * s;
+        double xy = qx * qy * s;
+        double xz = qx * qz * s;
+        double yz = qy * qz * s;
+        double wx = qw * qx * s;
+        double wy = qw * qy * s;
+        double wz = qw * qz * s;
         return new double[] {
             1 - yy - zz, xy - wz, xz + wy,
             xy + wz, 1 - xx - zz, yz - wx,

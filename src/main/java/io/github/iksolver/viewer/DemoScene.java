@@ -22,6 +22,21 @@ final class DemoScene {
     static final int MARKER_SIZE = 7;
     static final Point3Df DEFAULT_TARGET = new Point3Df(3, 0, -4);
     private static final int[] AXES = {0xFF0000, 0x00FF00, 0x0000FF};
+    private static final Point3Df[] AXIS_ENDS = {new Point3Df(5, 0, 0), new Point3Df(0, 5, 0), new Point3Df(0, 0, 5)};
+    /** Pairs of ends: 11 lines along z, then 11 along x, from -5 to 5. */
+    private static final Point3Df[] GRID_LINES = gridLines();
+
+    private static Point3Df[] gridLines() {
+        Point3Df[] ends = new Point3Df[44];
+        for (int i = -5; i <= 5; i++) {
+            int k = 2 * (i + 5);
+            ends[k] = new Point3Df(i, 0, -5);
+            ends[k + 1] = new Point3Df(i, 0, 5);
+            ends[22 + k] = new Point3Df(-5, 0, i);
+            ends[22 + k + 1] = new Point3Df(5, 0, i);
+        }
+        return ends;
+    }
 
     private final Camera camera;
     private final JointSystem arm;
@@ -94,13 +109,12 @@ final class DemoScene {
     /** Draws the whole scene into the camera's render target. */
     FrameBuffer render() {
         camera.clear(BACKGROUND);
-        for (int i = -5; i <= 5; i++) {
-            camera.drawLine(new Point3Df(i, 0, -5), new Point3Df(i, 0, 5), GRID);
-            camera.drawLine(new Point3Df(-5, 0, i), new Point3Df(5, 0, i), GRID);
+        for (int i = 0; i < GRID_LINES.length; i += 2) {
+            camera.drawLine(GRID_LINES[i], GRID_LINES[i + 1], GRID);
         }
-        camera.drawLine(Point3Df.ORIGIN, new Point3Df(5, 0, 0), AXES[0]);
-        camera.drawLine(Point3Df.ORIGIN, new Point3Df(0, 5, 0), AXES[1]);
-        camera.drawLine(Point3Df.ORIGIN, new Point3Df(0, 0, 5), AXES[2]);
+        for (int axis = 0; axis < 3; axis++) {
+            camera.drawLine(Point3Df.ORIGIN, AXIS_ENDS[axis], AXES[axis]);
+        }
         arm.draw(0.01, camera);
         if (cursor != null) {
             camera.drawPoint(cursor, CURSOR, MARKER_SIZE);

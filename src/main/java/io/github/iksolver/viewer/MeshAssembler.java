@@ -37,27 +37,38 @@ final class MeshAssembler {
         computeSmoothNormals(faces, corners);
         IntTripleMap vertices = new IntTripleMap(corners);
         int[] cornerVertex = new int[corners];
+        // Each vertex is written once, from the first corner that makes it: its face, corner and normal key.
+        IntList firstFace = new IntList();
+        IntList firstCorner = new IntList();
+        IntList firstKey = new IntList();
         int triangleCount = 0;
         for (int f = 0; f < faces; f++) {
             int start = obj.faceStarts.get(f);
             int end = f + 1 < faces ? obj.faceStarts.get(f + 1) : corners;
             triangleCount += end - start - 2;
             for (int c = start; c < end; c++) {
-                cornerVertex[c] = vertices.indexOf(obj.cornerPositions.get(c), normalKey(f, c), obj.faceMaterials.get(f));
+                int key = normalKey(f, c);
+                int vertex = vertices.indexOf(obj.cornerPositions.get(c), key, obj.faceMaterials.get(f));
+                if (vertex == firstCorner.size()) {
+                    firstFace.add(f);
+                    firstCorner.add(c);
+                    firstKey.add(key);
+                }
+                cornerVertex[c] = vertex;
             }
         }
         int count = vertices.size();
         positions = new float[3 * count];
         normals = new float[3 * count];
         colours = new float[3 * count];
+        for (int v = 0; v < count; v++) {
+            writeVertex(v, firstFace.get(v), firstCorner.get(v), firstKey.get(v));
+        }
         triangles = new int[3 * triangleCount];
         int t = 0;
         for (int f = 0; f < faces; f++) {
             int start = obj.faceStarts.get(f);
             int end = f + 1 < faces ? obj.faceStarts.get(f + 1) : corners;
-            for (int c = start; c < end; c++) {
-                writeVertex(cornerVertex[c], f, c);
-            }
             for (int c = start + 1; c + 1 < end; c++) {
                 triangles[t++] = cornerVertex[start];
                 triangles[t++] = cornerVertex[c];
@@ -91,13 +102,12 @@ final class MeshAssembler {
         return x * x + y * y + z * z > 0;
     }
 
-    private void writeVertex(int vertex, int face, int corner) {
+    private void writeVertex(int vertex, int face, int corner, int key) {
         int p = obj.cornerPositions.get(corner);
         int o = 3 * vertex;
         positions[o] = obj.positions.get(3 * p);
         positions[o + 1] = obj.positions.get(3 * p + 1);
         positions[o + 2] = obj.positions.get(3 * p + 2);
-        int key = normalKey(face, corner);
         if (key >= 0) {
             setUnit(o, obj.normals.get(3 * key), obj.normals.get(3 * key + 1), obj.normals.get(3 * key + 2));
         } else if (-2 - key < smoothKeys.size()) {

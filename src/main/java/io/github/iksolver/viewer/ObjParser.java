@@ -217,30 +217,29 @@ final class ObjParser {
         int digits = 0;
         int scale = 0;
         boolean any = false;
-        while (position < data.length && data[position] >= '0' && data[position] <= '9') {
+        boolean fraction = false;
+        for (; position < data.length; position++) {
+            byte b = data[position];
+            if (b == '.' && !fraction) {
+                fraction = true;
+                continue;
+            }
+            if (b < '0' || b > '9') {
+                break;
+            }
             any = true;
+            // Past 18 significant digits a long would overflow: integer digits then only scale the
+            // value and fraction digits are dropped (such a number takes the JDK's parser anyway).
             if (digits < 18) {
-                mantissa = mantissa * 10 + (data[position] - '0');
+                mantissa = mantissa * 10 + (b - '0');
                 if (mantissa != 0) {
                     digits++;
                 }
-            } else {
-                scale++;
-            }
-            position++;
-        }
-        if (position < data.length && data[position] == '.') {
-            position++;
-            while (position < data.length && data[position] >= '0' && data[position] <= '9') {
-                any = true;
-                if (digits < 18) {
-                    mantissa = mantissa * 10 + (data[position] - '0');
-                    if (mantissa != 0) {
-                        digits++;
-                    }
+                if (fraction) {
                     scale--;
                 }
-                position++;
+            } else if (!fraction) {
+                scale++;
             }
         }
         if (!any) {

@@ -63,15 +63,8 @@ public final class Robots {
     public static double[] randomValues(Random random, IkSolver solver) {
         double[] values = new double[solver.getNumJoints()];
         for (int j = 0; j < values.length; j++) {
-            double low = Math.max(solver.getMinValue(j), -Math.PI);
-            double high = Math.min(solver.getMaxValue(j), Math.PI);
-            if (Double.isInfinite(solver.getMinValue(j)) || solver.getMaxValue(j) - solver.getMinValue(j) < 2 * Math.PI) {
-                low = Double.isInfinite(solver.getMinValue(j)) ? -Math.PI : solver.getMinValue(j);
-                high = Double.isInfinite(solver.getMaxValue(j)) ? Math.PI : solver.getMaxValue(j);
-            } else {
-                low = solver.getMinValue(j);
-                high = solver.getMaxValue(j);
-            }
+            double low = Double.isInfinite(solver.getMinValue(j)) ? -Math.PI : solver.getMinValue(j);
+            double high = Double.isInfinite(solver.getMaxValue(j)) ? Math.PI : solver.getMaxValue(j);
             values[j] = low + (high - low) * random.nextDouble();
         }
         return values;
