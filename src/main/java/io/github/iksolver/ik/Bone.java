@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * One segment of a serial chain: a length and a revolute joint at its start.
+ * One segment of a serial chain: a length and the joint at its start.
  *
  * <p>A bone has its own frame. The root bone's frame starts at its world position; a child's
  * starts at its parent's end, {@code (L_parent, 0, 0)} in the parent's frame. The frame is turned
@@ -16,16 +16,23 @@ import java.util.List;
  * world's, for the root), by the right-hand rule; the bone extends along its own +X. So with
  * every angle 0 a chain lies along the world +X axis from the root's position.
  *
- * <p><b>Angles are degrees</b> throughout this class. The limits default to the manual's
- * {@code [0, 180]}. Limits bind the solvers: every step of {@link JointSystem} ends with every
- * angle within its limits (an angle set outside them is moved onto the nearer limit by the next
- * step); setting an angle or a limit by hand does not move the bone.
+ * <p>The joint of a bone built with the manual's constructors is <b>revolute</b>: it turns within
+ * limits, by default the manual's {@code [0, 180]} degrees ({@link #setAngleConstraint}). It can
+ * instead be made <b>unlimited</b> ({@link #setUnlimited()}): a continuous joint, free to turn any
+ * number of times, its angle kept in {@code (-180, 180]}. A bone of a chain read from a URDF file
+ * has the joint the file gives: revolute, continuous or prismatic (which slides along its axis
+ * and has no angle); it is named after the joint, and its length is the distance to the next
+ * joint.
+ *
+ * <p><b>Angles are degrees</b> throughout this class. Limits bind the solvers: every step of
+ * {@link JointSystem} ends with every angle within its limits (an angle set outside them is moved
+ * onto the nearer limit by the next step); setting an angle or a limit by hand does not move the
+ * bone.
  *
  * <p>A bone is a view of its chain's engine, which holds every number in flat arrays: changing a
- * bone changes the chain at once. A chain read from a URDF file has a bone for each of its
- * joints, named after the joint; its length is the distance to the next joint. The chain is serial, so a bone has at most one child. Bad input
+ * bone changes the chain at once. The chain is serial, so a bone has at most one child. Bad input
  * throws {@link IllegalArgumentException} naming the parameter and value, and changes nothing.
- * Not thread-safe.
+ * Confined to one thread at a time, with its {@link JointSystem}.
  */
 public final class Bone {
     /** The manual's default limits, in degrees. */
@@ -199,7 +206,7 @@ public final class Bone {
     private void requireLimited() {
         requireRotating();
         if (chain.type(index) == KinematicChain.CONTINUOUS) {
-            throw new IllegalStateException("joint '" + name + "' is continuous: it has no limits");
+            throw new IllegalStateException("joint '" + name + "' is unlimited (continuous): set both limits with setAngleConstraint");
         }
     }
 
@@ -234,51 +241,85 @@ public final class Bone {
     }
 
     /**
-     * Limits the joint angle to {@code [min, max]}, in <b>degrees</b>. The manual's defaults are 0 and 180.
+     * Limits the joint angle to {@code [min, max]}, in <b>degrees</b>. The manual's defaults are 0
+     * and 180. An unlimited (continuous) joint becomes a limited one.
      *
      * @throws IllegalArgumentException if a bound is not finite or {@code min > max}
-     * @throws IllegalStateException for a prismatic or continuous joint
+     * @throws IllegalStateException for a prismatic joint
      */
     public void setAngleConstraint(double min, double max) {
         Validation.limits(min, max);
-        requireLimited();
+        requireRotating();
         chain.setLimits(index, Math.toRadians(min), Math.toRadians(max));
+        chain.setType(index, KinematicChain.REVOLUTE);
     }
 
     /**
+     * Frees the joint to turn without limit: a continuous joint, whose angle the solvers keep in
+     * {@code (-180, 180]} degrees. {@link #setAngleConstraint} limits it again.
+     *
+     * @throws IllegalStateException for a prismatic joint
+     */
+    public void setUnlimited() {
+        requireRotating();
+        chain.setType(index, KinematicChain.CONTINUOUS);
+    }
+
+    /** @return whether the joint turns without limit (a continuous joint) */
+    public boolean isUnlimited() {
+        return chain.type(index) == KinematicChain.CONTINUOUS;
+    }
+
+    /**
+     * Sets the lower limit alone; the upper one stays exactly as it is.
+     *
      * @param min the smallest allowed angle, in <b>degrees</b>
      * @throws IllegalArgumentException if it is not finite or exceeds the current maximum
+     * @throws IllegalStateException for a prismatic or unlimited joint
      */
     public void setMinAngle(double min) {
         requireLimited();
-        setAngleConstraint(min, getMaxAngle());
+        Validation.finite("min", min);
+        double lower = Math.toRadians(min);
+        if (lower > chain.maximum(index)) {
+            throw new IllegalArgumentException("min must not exceed the maximum " + getMaxAngle() + ", was " + min);
+        }
+        chain.setLimits(index, lower, chain.maximum(index));
     }
 
     /**
+     * Sets the upper limit alone; the lower one stays exactly as it is.
+     *
      * @param max the largest allowed angle, in <b>degrees</b>
      * @throws IllegalArgumentException if it is not finite or is below the current minimum
+     * @throws IllegalStateException for a prismatic or unlimited joint
      */
     public void setMaxAngle(double max) {
         requireLimited();
-        setAngleConstraint(getMinAngle(), max);
+        Validation.finite("max", max);
+        double upper = Math.toRadians(max);
+        if (upper < chain.minimum(index)) {
+            throw new IllegalArgumentException("max must not be below the minimum " + getMinAngle() + ", was " + max);
+        }
+        chain.setLimits(index, chain.minimum(index), upper);
     }
 
     /**
-     * @return the smallest allowed angle, in <b>degrees</b>; -∞ for a continuous joint
+     * @return the smallest allowed angle, in <b>degrees</b>; -∞ for an unlimited (continuous) joint
      * @throws IllegalStateException for a prismatic joint
      */
     public float getMinAngle() {
         requireRotating();
-        return (float) Math.toDegrees(chain.minimum(index));
+        return isUnlimited() ? Float.NEGATIVE_INFINITY : (float) Math.toDegrees(chain.minimum(index));
     }
 
     /**
-     * @return the largest allowed angle, in <b>degrees</b>; +∞ for a continuous joint
+     * @return the largest allowed angle, in <b>degrees</b>; +∞ for an unlimited (continuous) joint
      * @throws IllegalStateException for a prismatic joint
      */
     public float getMaxAngle() {
         requireRotating();
-        return (float) Math.toDegrees(chain.maximum(index));
+        return isUnlimited() ? Float.POSITIVE_INFINITY : (float) Math.toDegrees(chain.maximum(index));
     }
 
     /** @return the start of this bone (its joint), in world coordinates; for a prismatic joint, after its travel */

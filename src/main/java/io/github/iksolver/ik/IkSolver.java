@@ -34,7 +34,11 @@ public final class IkSolver {
 
     /** The default time budget of one solve, in milliseconds. */
     public static final long DEFAULT_TIME_BUDGET_MILLIS = 5;
-    /** The default seed of the restart generator. */
+    /**
+     * The default seed of the restart generator, of {@link IkSolver} and {@link JointSystem#solve()}
+     * alike. Every solve reseeds its generator with the solver's seed, so a solve depends only on
+     * the chain, the start, the goal and the seed (and on the time budget, where that cuts it short).
+     */
     public static final long DEFAULT_SEED = 42;
     /** The smallest damping λ₀, as a fraction of the reach. */
     static final double DAMPING_FRACTION = 0.001;
@@ -42,24 +46,15 @@ public final class IkSolver {
     private final KinematicChain chain;
     private final TaskStepper stepper = new TaskStepper();
     private final RestartingSolver solver = new RestartingSolver(stepper);
-    private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
+    private final RestartingSolver.Settings settings;
     private final Target target = new Target();
     private Duration timeBudget = Duration.ofMillis(DEFAULT_TIME_BUDGET_MILLIS);
 
-    IkSolver(KinematicChain chain) {
+    IkSolver(KinematicChain chain, long seed) {
         this.chain = chain;
-        double reach = Math.max(chain.reach(), Double.MIN_NORMAL);
-        settings.method = SolverMethod.DAMPED_LEAST_SQUARES;
-        settings.adaptive = true;
-        settings.damping = DAMPING_FRACTION * reach;
-        settings.maxStep = Double.POSITIVE_INFINITY;
-        settings.rotationScale = JointSystem.rotationScale(chain);
-        settings.maxIterations = Integer.MAX_VALUE;
+        settings = RestartingSolver.Settings.levenbergMarquardt(chain);
         settings.budgetNanos = Validation.nanos(timeBudget);
-        settings.seed = DEFAULT_SEED;
-        // Levenberg-Marquardt converges in a handful of steps or not at all: judge progress often.
-        settings.window = 8;
-        settings.minimumProgress = 0.1;
+        settings.seed = seed;
     }
 
     /** @return the number of joints: the length of every values array */

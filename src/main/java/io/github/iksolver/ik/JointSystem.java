@@ -19,9 +19,9 @@ import java.util.List;
  * Bone b1 = new Bone(rootBone, 3, 0, new Vector3f(0, 1, 0));
  * Bone b2 = new Bone(b1, 2, 0, new Vector3f(0, 1, 0));
  * JointSystem robotArm = new JointSystem(rootBone);
- * robotArm.setDesiredEndEffectorPos(new Point3Df(3, 4, 5));
+ * robotArm.setDesiredEndEffectorPos(new Point3Df(3, 0, -4));   // every axis is +Y: targets lie in y = 0
  * robotArm.moveToTarget();                 // one bounded step, e.g. once per frame
- * SolveResult result = robotArm.solve();   // or: step until solved
+ * SolveResult result = robotArm.solve();   // or: solve outright
  * }</pre>
  *
  * <p>A joint system is built from {@link Bone}s, as the manual does, or from a robot's URDF file
@@ -38,8 +38,12 @@ import java.util.List;
  * Orientation errors are weighed against position errors at
  * {@value #ROTATION_WEIGHT_FRACTION} of the reach per radian. Bad input throws
  * {@link IllegalArgumentException} (or {@link IndexOutOfBoundsException}) naming the parameter and
- * value, and changes nothing. Not thread-safe; for many threads, give each its own
- * {@link #newSolver()}.
+ * value, and changes nothing.
+ *
+ * <p><b>Thread confinement.</b> A joint system, its bones and its chain are one mutable object
+ * graph: confine each to one thread at a time (in the viewer, the Swing event thread). Even the
+ * getters write caches (forward kinematics, the last evaluation), so a read from another thread
+ * while one thread steps is a data race. For many threads, give each its own {@link #newSolver()}.
  */
 public final class JointSystem {
     /** Default damping λ, as a fraction of the maximum reach. */
@@ -58,8 +62,10 @@ public final class JointSystem {
     private final KinematicChain chain;
     private final List<Bone> bones;
     private final TaskStepper stepper = new TaskStepper();
+    private final TargetFollower follower = new TargetFollower(stepper);
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
+    private long seed = IkSolver.DEFAULT_SEED;
     private Point3Df targetPosition;
     private Quaternion targetOrientation;
     /** The engine's target, refilled in place whenever the target or the tolerance changes. */
@@ -285,51 +291,76 @@ public final class JointSystem {
 
     /**
      * Takes <b>one</b> bounded step toward the desired position (or pose), as the manual's main
-     * loop calls it once per frame. The step aims at most {@link #getMaxStepFraction()} of the
-     * reach toward the target, so the arm visibly travels; it is taken only if it brings the end
-     * effector closer. Within tolerance the arm no longer moves; where no step helps (an
-     * unreachable target, with the arm stretched toward it, or a local minimum) it stays at rest.
-     * Afterwards every angle lies within its limits.
+     * loop calls it once per frame. No joint turns more than 45° and the end effector moves at
+     * most {@link #getMaxStepFraction()} of the reach in one call, so the arm visibly travels and
+     * never jumps.
      *
+     * <p>The step is the Jacobian step of {@link #getMethod()}, taken only if it brings the end
+     * effector closer. When such steps stop making progress (a joint pinned at a limit, a local
+     * minimum, a stretched chain aimed along its own line), the full solver of {@link #solve()}
+     * finds a configuration that reaches the target, the nearest of those it finds to the current
+     * one, and later calls head for it along a straight line in joint space: so the loop never
+     * rests short of a target the chain can reach. On the way round a limit the error may grow
+     * for a while; the arm never oscillates. A target out of reach leaves the arm at rest in the
+     * closest pose found (stretched toward it). Deterministic, and allocation-free per call; a
+     * call that makes a plan costs a few solves (at most {@value TargetFollower#PLAN_ATTEMPTS} of
+     * {@value TargetFollower#PLAN_ITERATIONS} steps), once per stall. Afterwards every angle lies
+     * within its limits.
+     *
+     * @return {@link StepStatus#REACHED} within tolerance, {@link StepStatus#MOVING} on the way, or
+     *     {@link StepStatus#UNREACHABLE} at rest in the closest pose found
      * @throws IllegalStateException if no desired position was set
      */
-    public void moveToTarget() {
+    public StepStatus moveToTarget() {
         Target current = target();
-        stepper.step(chain, current, method, getDamping(), false, maxStep(), rotationScale());
+        return follower.step(chain, current, method, getDamping(), maxStep(), rotationScale(), seed);
     }
 
     /**
-     * Repeats steps until the end effector is within tolerance, or the iteration cap or time
-     * budget runs out. When progress stalls (a local minimum, or a saddle such as a stretched
-     * chain aimed along its own line) it restarts from other poses within the limits, chosen by a
-     * fixed-seed generator, so the result is deterministic unless the time budget cuts it short.
-     * It leaves the chain in the best pose found.
+     * Solves outright: the engine of {@link IkSolver} (Levenberg-Marquardt with restarts, see
+     * there), for every chain, bone-built or URDF, position or pose. It starts from the current
+     * pose, stops when the end effector is within {@link #getTolerance()} (and
+     * {@link Goal#DEFAULT_ANGLE_TOLERANCE} for an orientation), or when {@link #getMaxIterations()}
+     * steps or the {@link #getTimeBudget()} run out, and leaves the chain in the best pose found.
+     * {@link #getMethod()}, {@link #getDamping()} and {@link #getMaxStepFraction()} shape
+     * {@link #moveToTarget()}'s frames only: {@code solve()} has no frames to shape. Restarts are
+     * drawn from a generator reseeded with {@link #getSeed()} at every call, so the answer depends
+     * only on the chain, its pose, the target and the seed, unless the time budget cuts the search
+     * short (the iteration cap is the bound that does not depend on the machine).
      *
-     * @return whether it converged, the final error and the number of steps
+     * @return the status, the final position and orientation errors and the number of steps
      * @throws IllegalStateException if no desired position was set
      */
     public SolveResult solve() {
         Target current = target();
-        settings.method = method;
-        settings.damping = getDamping();
-        settings.adaptive = false;
-        settings.maxStep = maxStep();
-        settings.rotationScale = rotationScale();
+        settings.useLevenbergMarquardt(chain);
         settings.maxIterations = maxIterations;
         settings.budgetNanos = Validation.nanos(timeBudget);
+        settings.seed = seed;
         solver.solve(chain, current, settings);
-        return new SolveResult(solver.reached(), solver.positionError(), solver.iterations());
+        return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
+                solver.positionError(), solver.orientationError(), solver.iterations());
     }
 
     /**
      * A solver for callers who solve many targets: it works on its own copy of this chain (later
-     * changes to the chain do not reach it), in SI units, and allocates nothing per call. Use one
-     * per thread.
+     * changes to the chain do not reach it), in SI units, with this system's seed, and allocates
+     * nothing per call. Use one per thread.
      *
      * @return a new solver
      */
     public IkSolver newSolver() {
-        return new IkSolver(chain.copy());
+        return new IkSolver(chain.copy(), seed);
+    }
+
+    /** @return the seed that {@link #solve()} and the plans of {@link #moveToTarget()} reseed their generator with; {@link IkSolver#DEFAULT_SEED} by default */
+    public long getSeed() {
+        return seed;
+    }
+
+    /** @param seed the seed of the restart generator, used afresh by every {@link #solve()} and by {@link #newSolver()} */
+    public void setSeed(long seed) {
+        this.seed = seed;
     }
 
     private double maxStep() {
@@ -345,13 +376,14 @@ public final class JointSystem {
         return Math.max(ROTATION_WEIGHT_FRACTION * chain.reach(), Double.MIN_NORMAL);
     }
 
-    /** @return the solver method; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */
+    /** @return the step rule of {@link #moveToTarget()}; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */
     public SolverMethod getMethod() {
         return method;
     }
 
     /**
-     * @param method the solver method
+     * @param method the step rule of {@link #moveToTarget()}; {@link #solve()} always runs the
+     *     Levenberg-Marquardt engine of {@link IkSolver}
      * @throws IllegalArgumentException if {@code method} is null
      */
     public void setMethod(SolverMethod method) {

@@ -56,6 +56,8 @@ final class KinematicChain {
     /** NaN while stale. */
     private double reach = Double.NaN;
     private long revision;
+    /** Counts changes to the joints themselves (geometry, axes, types, limits), not to their values. */
+    private long structureRevision;
     /** Whether every value is known to lie within its limits, so that clamping can be skipped. */
     private boolean withinLimits;
     private final SineCosine trigonometry = new SineCosine();
@@ -167,6 +169,12 @@ final class KinematicChain {
     private void geometryChangedFrom(int joint) {
         changedFrom(joint);
         reach = Double.NaN;
+        structureRevision++;
+    }
+
+    /** Counts changes to the joints other than their values, so that a copy can tell it is out of date. */
+    long structureRevision() {
+        return structureRevision;
     }
 
     /** Counts changes that move the end effector, so that an evaluation of it can be reused. */
@@ -191,6 +199,32 @@ final class KinematicChain {
 
     byte type(int joint) {
         return type[joint];
+    }
+
+    /** Makes a rotating joint revolute (limited) or continuous (wrapping); its value stays as it is until the next clamp. */
+    void setType(int joint, byte jointType) {
+        type[joint] = jointType;
+        withinLimits = false;
+        geometryChangedFrom(joint);
+    }
+
+    /**
+     * Writes, for each joint, an upper bound on the distance from that joint's origin to the end
+     * effector in any configuration: the links after it, the tip and the travel of the prismatic
+     * joints after it. A rotation of joint {@code j} by {@code Δ} moves the end effector at most
+     * {@code Δ · beyond[j]}.
+     */
+    void reachesBeyond(double[] beyond) {
+        double sum = norm(tipTranslation, 0);
+        for (int j = size - 1; j >= 0; j--) {
+            beyond[j] = sum;
+            if (j > 0) {
+                sum += norm(originTranslation, 3 * j);
+            }
+            if (type[j] == PRISMATIC) {
+                sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
+            }
+        }
     }
 
     /** Coordinate {@code component} of joint {@code joint}'s origin translation. */
@@ -222,6 +256,7 @@ final class KinematicChain {
         axis[3 * joint + 1] = y;
         axis[3 * joint + 2] = z;
         changedFrom(joint);
+        structureRevision++;
     }
 
     double value(int joint) {
@@ -247,6 +282,7 @@ final class KinematicChain {
         maximum[joint] = upper;
         withinLimits = false;
         reach = Double.NaN;
+        structureRevision++;
     }
 
     void copyValuesTo(double[] destination) {

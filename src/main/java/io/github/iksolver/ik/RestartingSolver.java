@@ -22,11 +22,36 @@ final class RestartingSolver {
         double rotationScale = 1;
         int maxIterations = 10_000;
         long budgetNanos = Long.MAX_VALUE;
-        long seed = 0x1C5_01BE_2019L;
+        long seed = IkSolver.DEFAULT_SEED;
         /** Steps between progress checks. */
         int window = 32;
         /** A window that removes less than this fraction of the error counts as a stall. */
         double minimumProgress = 1e-3;
+
+        /**
+         * The engine that wins the robot benchmarks, for every solve of every chain:
+         * Levenberg-Marquardt (λ² = λ₀² + ‖e‖²/5 with λ₀ = {@value IkSolver#DAMPING_FRACTION} of
+         * the reach), no clamp on a step's error, and progress judged every eight steps, since it
+         * converges in a handful of steps or not at all. Unbounded in work and time until the
+         * caller sets {@link #maxIterations} or {@link #budgetNanos}.
+         */
+        static Settings levenbergMarquardt(KinematicChain chain) {
+            return new Settings().useLevenbergMarquardt(chain);
+        }
+
+        /** Refills these settings as {@link #levenbergMarquardt} makes them (the seed stays): for a chain whose reach changed. */
+        Settings useLevenbergMarquardt(KinematicChain chain) {
+            method = SolverMethod.DAMPED_LEAST_SQUARES;
+            adaptive = true;
+            damping = IkSolver.DAMPING_FRACTION * Math.max(chain.reach(), Double.MIN_NORMAL);
+            maxStep = Double.POSITIVE_INFINITY;
+            rotationScale = JointSystem.rotationScale(chain);
+            maxIterations = Integer.MAX_VALUE;
+            budgetNanos = Long.MAX_VALUE;
+            window = 8;
+            minimumProgress = 0.1;
+            return this;
+        }
     }
 
     private final TaskStepper stepper;

@@ -57,6 +57,11 @@ final class TaskStepper {
     private double weightedError;
     private double positionError;
     private double orientationError;
+    /** Where the end effector was before the step under way, and how far the step may move it. */
+    private double startX;
+    private double startY;
+    private double startZ;
+    private double maxDisplacement;
 
     /** The weighted error (metres, with orientation rows scaled) after the last step or evaluation. */
     double weightedError() {
@@ -154,6 +159,10 @@ final class TaskStepper {
         if (reached(goal, rotationScale)) {
             return Outcome.WITHIN_TOLERANCE;
         }
+        startX = chain.effector(0);
+        startY = chain.effector(1);
+        startZ = chain.effector(2);
+        maxDisplacement = maxStep;
         double scale = start > maxStep ? maxStep / start : 1;
         for (int i = 0; i < rows; i++) {
             residual[i] = error[i] * scale;
@@ -347,12 +356,26 @@ final class TaskStepper {
         }
     }
 
+    /**
+     * Whether the end effector moved no farther than {@code maxStep} in this step: the error clamp
+     * aims there, and this holds the nonlinear remainder to it too, so that a frame never jumps.
+     */
+    private boolean withinDisplacement(KinematicChain chain) {
+        if (maxDisplacement == Double.POSITIVE_INFINITY) {
+            return true;
+        }
+        double dx = chain.effector(0) - startX;
+        double dy = chain.effector(1) - startY;
+        double dz = chain.effector(2) - startZ;
+        return dx * dx + dy * dy + dz * dz <= maxDisplacement * maxDisplacement;
+    }
+
     private Outcome lineSearch(KinematicChain chain, Target goal, double rotationScale, double start) {
         chain.copyValuesTo(saved);
         double fraction = 1;
         for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
             chain.setValues(saved, delta, fraction);
-            if (evaluate(chain, goal, rotationScale) < start) {
+            if (evaluate(chain, goal, rotationScale) < start && withinDisplacement(chain)) {
                 return Outcome.MOVED;
             }
             fraction *= 0.5;

@@ -50,7 +50,7 @@ final class DemoScene {
         arm.setDesiredEndEffectorPos(DEFAULT_TARGET);
     }
 
-    /** The manual's arm. Its joints turn a full turn either way, so any point within reach on the plane can be picked. */
+    /** The manual's arm. Its joints are unlimited (free to turn, as the demo means them), so any point within reach on the plane can be picked. */
     static JointSystem manualArm() {
         Mesh boneMesh = new Mesh("Bone.obj");
         Bone root = new Bone(new Point3Df(0, 0, 0), 2, 0, new Vector3f(0, 1, 0));
@@ -60,7 +60,7 @@ final class DemoScene {
         bicep.setName("bicep");
         forearm.setName("forearm");
         for (Bone bone : new Bone[] {root, bicep, forearm}) {
-            bone.setAngleConstraint(-180, 180);
+            bone.setUnlimited();
             bone.setMesh(boneMesh);
         }
         return new JointSystem(root);

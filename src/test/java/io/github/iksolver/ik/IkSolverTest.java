@@ -36,8 +36,7 @@ class IkSolverTest {
     }
 
     private static void assertRoundTrips(String name, JointSystem robot, boolean orientation) {
-        IkSolver solver = robot.newSolver();
-        solver.setTimeBudget(Duration.ofSeconds(1));
+        IkSolver solver = Robots.workBounded(robot.newSolver());
         double[] start = Robots.zerosWithinLimits(solver);
         double[] out = new double[start.length];
         int solved = 0;
@@ -74,8 +73,8 @@ class IkSolverTest {
     @Test
     void aSeedGivesTheSameAnswerTwiceAndTwoThreadsMatchOne() throws Exception {
         JointSystem panda = Robots.panda();
-        List<Goal> first = poses(panda.newSolver(), 7, 60, true);
-        List<Goal> second = poses(panda.newSolver(), 8, 60, true);
+        List<Goal> first = poses(Robots.workBounded(panda.newSolver()), 7, 60, true);
+        List<Goal> second = poses(Robots.workBounded(panda.newSolver()), 8, 60, true);
         double[][] alone = solveAll(panda, first);
         double[][] aloneSecond = solveAll(panda, second);
         assertArrayEquals(alone, solveAll(panda, first), "the same seed, the same answers");
@@ -91,9 +90,8 @@ class IkSolverTest {
     }
 
     private static double[][] solveAll(JointSystem robot, List<Goal> goals) {
-        IkSolver solver = robot.newSolver();
+        IkSolver solver = Robots.workBounded(robot.newSolver());
         // Far more time than needed: only an unbudgeted search is reproducible.
-        solver.setTimeBudget(Duration.ofSeconds(30));
         double[] start = Robots.zerosWithinLimits(solver);
         double[][] answers = new double[goals.size()][start.length];
         for (int i = 0; i < goals.size(); i++) {
@@ -105,7 +103,7 @@ class IkSolverTest {
     @Test
     void unreachableTargetsGetTheClosestConfigurationAndSaySo() {
         JointSystem iiwa = Robots.iiwa14();
-        IkSolver solver = iiwa.newSolver();
+        IkSolver solver = Robots.workBounded(iiwa.newSolver());
         double[] out = new double[7];
         Point3Df far = new Point3Df(0, 0, 0.1575f + 1.5f * iiwa.getMaxReach());
         IkSolver.Status status = solver.solve(new double[7], Goal.position(far), out);
@@ -120,8 +118,7 @@ class IkSolverTest {
     @Test
     void axisTolerancesCanLeaveARotationFree() {
         JointSystem ur5 = Robots.ur5();
-        IkSolver solver = ur5.newSolver();
-        solver.setTimeBudget(Duration.ofSeconds(1));
+        IkSolver solver = Robots.workBounded(ur5.newSolver());
         double[] values = {0.3, -1.2, 1.4, -0.5, 1.1, 0.7};
         Goal exact = Goal.pose(solver.getEndEffectorPos(values), solver.getEndEffectorOrientation(values));
         Goal freeRoll = exact.withAxisTolerances(1e-5, 1e-5, 1e-5, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
@@ -135,8 +132,7 @@ class IkSolverTest {
 
     @Test
     void extremeGoalsNeverProduceNaN() {
-        IkSolver solver = Robots.ur5().newSolver();
-        solver.setTimeBudget(Duration.ofMillis(2));
+        IkSolver solver = Robots.workBounded(Robots.ur5().newSolver(), 2_000);
         double[] out = new double[6];
         io.github.iksolver.math.Quaternion skewed = new io.github.iksolver.math.Quaternion(3, -1e-30f, 7, 1e30f);
         Goal[] goals = {Goal.position(new Point3Df(1e30f, -1e30f, 1e30f)), Goal.position(Point3Df.ORIGIN),
@@ -153,7 +149,7 @@ class IkSolverTest {
 
     @Test
     void badArgumentsAreRefused() {
-        IkSolver solver = Robots.ur5().newSolver();
+        IkSolver solver = Robots.workBounded(Robots.ur5().newSolver());
         Goal goal = Goal.position(new Point3Df(0.3f, 0.2f, 0.4f));
         assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[5], goal, new double[6]));
         assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[6], goal, new double[7]));

@@ -123,10 +123,11 @@ class UrdfTest {
         robot.setJointValues(new double[] {0.25, Math.PI / 2});
         assertPoint(0.25, 0.3, 0.2, robot.getEndEffectorPos(), 1e-6);
         assertThrows(IllegalStateException.class, () -> robot.getJointAngle(0), "a slide has no angle");
-        assertThrows(IllegalStateException.class, () -> robot.get(1).setAngleConstraint(-1, 1), "continuous: no limits");
+        assertThrows(IllegalStateException.class, () -> robot.get(1).setMinAngle(-1), "continuous: no limit to move");
         assertEquals(Float.NEGATIVE_INFINITY, robot.get(1).getMinAngle());
+        assertTrue(robot.get(1).isUnlimited());
 
-        IkSolver solver = robot.newSolver();
+        IkSolver solver = Robots.workBounded(robot.newSolver());
         double[] out = new double[2];
         // (-0.2, -0.3 sin 60°, 0.2): the slide at -0.35 with the spin at -60°, or at -0.05 with -120°;
         // from a start seven turns round, the spin must come back wrapped into (-π, π].

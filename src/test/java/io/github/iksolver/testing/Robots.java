@@ -59,6 +59,21 @@ public final class Robots {
         return new JointSystem(root);
     }
 
+    /**
+     * The tests' solver: bounded by work alone ({@code iterations} steps), its time budget far
+     * beyond that, so that no assertion depends on how fast or how loaded the machine is.
+     */
+    public static IkSolver workBounded(IkSolver solver, int iterations) {
+        solver.setTimeBudget(java.time.Duration.ofMinutes(10));
+        solver.setMaxIterations(iterations);
+        return solver;
+    }
+
+    /** {@link #workBounded(IkSolver, int)} with 20,000 steps: far more than any reachable goal here needs. */
+    public static IkSolver workBounded(IkSolver solver) {
+        return workBounded(solver, 20_000);
+    }
+
     /** Uniformly random values within the solver's limits (continuous joints within ±π). */
     public static double[] randomValues(Random random, IkSolver solver) {
         double[] values = new double[solver.getNumJoints()];

@@ -1,0 +1,270 @@
+package io.github.iksolver.ik;
+
+/**
+ * The manual's main loop made reliable: {@link JointSystem#moveToTarget()} one bounded frame at a
+ * time, which never rests short of a target the chain can reach.
+ *
+ * <p>Each frame is a Jacobian step ({@link TaskStepper}, by the facade's method) while that makes
+ * progress. When it stops making progress (a step that helps no more, a joint pinned at a limit,
+ * a local minimum, a stretched chain aimed along its own line, or a window of frames that removes
+ * too little of the error), the full solver finds configurations that reach the target, from the
+ * current one, and the nearest becomes a <i>plan</i>: the arm then heads for it along the straight
+ * line in joint space (the short way round for continuous joints), in frames bounded like the
+ * Jacobian's (no joint turns more than 45°, the end effector moves at most the facade's step).
+ * That line is monotone in every joint, so the arm never oscillates on its way, though the error
+ * may grow for a while as it goes round a limit. When no plan reaches the target, the arm heads
+ * for the closest configuration found (if it is closer than where it is) and then rests there.
+ *
+ * <p>Deterministic (the plans use a work bound and a fixed seed, never the clock) and
+ * allocation-free per frame once its arrays fit the chain; a plan is made at most once per stall.
+ */
+final class TargetFollower {
+    /** Frames over which progress is judged. */
+    static final int PROGRESS_WINDOW = 12;
+    /** A window of Jacobian frames that removes less than this fraction of the error is a stall. */
+    static final double MINIMUM_PROGRESS = 0.05;
+    /**
+     * The most solves made for one plan, each with its own seed, to find a solution near the
+     * current pose; one found by descent from the current pose, without a restart, ends the search.
+     */
+    static final int PLAN_ATTEMPTS = 4;
+    /** The work bound of one of those solves, in steps: a plan never depends on the clock. */
+    static final int PLAN_ITERATIONS = 4_000;
+    private static final double MAX_JOINT_STEP = Math.PI / 4;
+    private static final double MAX_SLIDE_FRACTION = 0.25;
+    private static final int MAX_HALVINGS = 30;
+
+    private final TaskStepper stepper;
+    private final TaskStepper planStepper = new TaskStepper();
+    private final RestartingSolver planner = new RestartingSolver(planStepper);
+    private KinematicChain planChain;
+    private RestartingSolver.Settings planSettings;
+    private long planGeometry = -1;
+    private double[] plan = new double[0];
+    private double[] start = new double[0];
+    private double[] direction = new double[0];
+    private double[] beyond = new double[0];
+    private double[] resting = new double[0];
+    private boolean following;
+    private boolean atRest;
+    /** Whether a plan was sought for this target and none was found: seeking again would find none again. */
+    private boolean planFailed;
+    private Target lastTarget;
+    private long lastTargetRevision;
+    private int windowFrames;
+    private double windowError;
+
+    TargetFollower(TaskStepper stepper) {
+        this.stepper = stepper;
+    }
+
+    /** Forgets the plan and the progress so far: the target, or the chain's geometry, changed. */
+    void reset() {
+        following = false;
+        atRest = false;
+        planFailed = false;
+        windowFrames = 0;
+        windowError = Double.POSITIVE_INFINITY;
+        lastTarget = null;
+    }
+
+    StepStatus step(KinematicChain chain, Target target, SolverMethod method, double damping, double maxStep,
+                    double rotationScale, long seed) {
+        int n = chain.size();
+        if (plan.length < n) {
+            plan = new double[n];
+            start = new double[n];
+            direction = new double[n];
+            beyond = new double[n];
+            resting = new double[n];
+        }
+        if (target != lastTarget || target.revision != lastTargetRevision
+                || following && chain.structureRevision() != planGeometry) {
+            reset();
+            lastTarget = target;
+            lastTargetRevision = target.revision;
+        }
+        chain.clampIntoLimits();
+        double error = stepper.evaluate(chain, target, rotationScale);
+        if (stepper.reached(target, rotationScale)) {
+            following = false;
+            return StepStatus.REACHED;
+        }
+        if (atRest) {
+            if (sameValues(chain, resting)) {
+                return StepStatus.UNREACHABLE;
+            }
+            // Moved by hand: look again from here.
+            atRest = false;
+            windowFrames = 0;
+            windowError = Double.POSITIVE_INFINITY;
+        }
+        if (following) {
+            if (!headForPlan(chain, maxStep)) {
+                return stepper.reached(target, rotationScale) ? StepStatus.REACHED : StepStatus.MOVING;
+            }
+            following = false;
+            windowFrames = 0;
+            windowError = Double.POSITIVE_INFINITY;
+            if (stepper.reached(target, rotationScale)) {
+                return StepStatus.REACHED;
+            }
+            // The plan was the closest pose, not a solution: it is where the arm rests.
+            return rest(chain);
+        }
+        TaskStepper.Outcome outcome = stepper.step(chain, target, method, damping, false, maxStep, rotationScale);
+        if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
+            return StepStatus.REACHED;
+        }
+        if (stepper.reached(target, rotationScale)) {
+            return StepStatus.REACHED;
+        }
+        boolean stalled = outcome == TaskStepper.Outcome.STALLED;
+        if (windowError == Double.POSITIVE_INFINITY) {
+            windowError = error;
+        }
+        if (++windowFrames >= PROGRESS_WINDOW) {
+            stalled |= stepper.weightedError() > (1 - MINIMUM_PROGRESS) * windowError;
+            windowFrames = 0;
+            windowError = stepper.weightedError();
+        }
+        if (!stalled) {
+            return StepStatus.MOVING;
+        }
+        if (!planFailed && makePlan(chain, target, rotationScale, seed)) {
+            following = true;
+            return StepStatus.MOVING;
+        }
+        planFailed = true;
+        return outcome == TaskStepper.Outcome.STALLED ? rest(chain) : StepStatus.MOVING;
+    }
+
+    private StepStatus rest(KinematicChain chain) {
+        atRest = true;
+        chain.copyValuesTo(resting);
+        return StepStatus.UNREACHABLE;
+    }
+
+    private static boolean sameValues(KinematicChain chain, double[] values) {
+        for (int j = 0; j < chain.size(); j++) {
+            if (chain.value(j) != values[j]) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * Solves for the target from the current configuration, a few times with different seeds, and
+     * keeps the solution nearest the current configuration; failing that, the closest configuration
+     * found, if it is clearly closer to the target than the current one.
+     */
+    private boolean makePlan(KinematicChain chain, Target target, double rotationScale, long seed) {
+        if (planChain == null || planGeometry != chain.structureRevision()) {
+            // Only when the bones themselves changed: a plan per stall allocates nothing.
+            planChain = chain.copy();
+            planGeometry = chain.structureRevision();
+            planSettings = RestartingSolver.Settings.levenbergMarquardt(planChain);
+            planSettings.maxIterations = PLAN_ITERATIONS;
+        }
+        planSettings.rotationScale = rotationScale;
+        int n = chain.size();
+        chain.copyValuesTo(start);
+        double current = stepper.weightedError();
+        double bestDistance = Double.POSITIVE_INFINITY;
+        double bestError = current;
+        boolean solved = false;
+        boolean found = false;
+        for (int attempt = 0; attempt < PLAN_ATTEMPTS; attempt++) {
+            planChain.setValues(start);
+            planSettings.seed = seed + attempt;
+            planner.solve(planChain, target, planSettings);
+            double error = planStepper.evaluate(planChain, target, rotationScale);
+            double distance = distance(planChain, start);
+            if (planner.reached()) {
+                if (!solved || distance < bestDistance) {
+                    bestDistance = distance;
+                    planChain.copyValuesTo(plan);
+                }
+                solved = true;
+                found = true;
+                if (planner.restarts() == 0) {
+                    // Found by descent from here: as near as a solution comes.
+                    break;
+                }
+            } else {
+                // Out of reach, most likely: other seeds would search as long to find the same.
+                if (error < bestError - target.distanceTolerance) {
+                    planChain.copyValuesTo(plan);
+                    found = true;
+                }
+                break;
+            }
+        }
+        return found && n > 0;
+    }
+
+    /** The joint-space distance from {@code values} to the chain's configuration, the short way round for continuous joints. */
+    private static double distance(KinematicChain chain, double[] values) {
+        double sum = 0;
+        for (int j = 0; j < chain.size(); j++) {
+            double d = chain.value(j) - values[j];
+            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+                d = KinematicChain.wrap(d);
+            }
+            sum += d * d;
+        }
+        return sum;
+    }
+
+    /**
+     * One bounded frame along the straight joint-space line to the plan; returns whether it arrived.
+     * The first fraction tried is the most the joint caps allow; it is halved until the end
+     * effector moves no farther than {@code maxStep}, never below the fraction that the
+     * per-joint bound {@code Σ |Δ_j| · beyond_j} already guarantees.
+     */
+    private boolean headForPlan(KinematicChain chain, double maxStep) {
+        int n = chain.size();
+        chain.copyValuesTo(start);
+        chain.reachesBeyond(beyond);
+        double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
+        double fraction = 1;
+        double bound = 0;
+        for (int j = 0; j < n; j++) {
+            double d = plan[j] - start[j];
+            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+                d = KinematicChain.wrap(d);
+            }
+            direction[j] = d;
+            double size = Math.abs(d);
+            boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
+            double cap = prismatic ? maxSlide : MAX_JOINT_STEP;
+            if (size > cap) {
+                fraction = Math.min(fraction, cap / size);
+            }
+            bound += prismatic ? size : size * beyond[j];
+        }
+        double guaranteed = bound > maxStep ? maxStep / bound : 1;
+        double sx = chain.effector(0);
+        double sy = chain.effector(1);
+        double sz = chain.effector(2);
+        for (int halving = 0; halving < MAX_HALVINGS && fraction > guaranteed; halving++) {
+            chain.setValues(start, direction, fraction);
+            chain.update();
+            double dx = chain.effector(0) - sx;
+            double dy = chain.effector(1) - sy;
+            double dz = chain.effector(2) - sz;
+            if (dx * dx + dy * dy + dz * dz <= maxStep * maxStep) {
+                break;
+            }
+            fraction = Math.max(guaranteed, fraction * 0.5);
+        }
+        if (fraction >= 1) {
+            chain.setValues(plan);
+            chain.clampIntoLimits();
+            return true;
+        }
+        chain.setValues(start, direction, fraction);
+        return false;
+    }
+}
