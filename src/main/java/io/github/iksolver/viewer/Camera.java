@@ -17,12 +17,18 @@ import io.github.iksolver.math.Vector3f;
  * default and as high as the projection's aspect asks. A perspective or frustum camera follows the
  * aspect of a new viewport; a camera given its own projection matrix keeps it.
  *
- * <p>Not thread-safe; draw from one thread.
+ * <p>Anti-aliasing is by supersampling ({@link #setSupersampling}): the scene is drawn at a
+ * multiple of the render target's size, lines and markers as wide as they would be in the
+ * target, and each pixel of the target is the mean of its samples.
+ *
+ * <p>Confined to one thread at a time (the viewer's: the Swing event thread).
  */
 public final class Camera implements ChainView {
     /** The default width of the render target, in pixels. */
     public static final int DEFAULT_WIDTH = 800;
     private static final double MAX_ELEVATION = Math.toRadians(89);
+    /** The largest supersampling factor: 16 samples a pixel. */
+    public static final int MAX_SUPERSAMPLING = 4;
     private static final int BONE_LINE_COLOUR = 0xDDD5C0;
 
     private enum Kind { PERSPECTIVE, FRUSTUM, GIVEN }
@@ -39,7 +45,14 @@ public final class Camera implements ChainView {
     private Point3Df eye = Point3Df.ORIGIN;
     private Point3Df target = new Point3Df(0, 0, -1);
     private FrameBuffer buffer;
+    /** Where the scene is drawn: {@link #buffer} itself without supersampling. */
+    private FrameBuffer samples;
     private Renderer renderer;
+    private int supersampling = 1;
+    /** Whether {@link #samples} holds drawing that {@link #buffer} does not show yet. */
+    private boolean unresolved;
+    private double minimumElevation = -MAX_ELEVATION;
+    private double maximumElevation = MAX_ELEVATION;
     private double[] viewProjection;
 
     /**
@@ -129,7 +142,9 @@ public final class Camera implements ChainView {
     }
 
     /**
-     * Places the camera at {@code eye} looking at {@code target}, with +Y up.
+     * Places the camera at {@code eye} looking at {@code target}, with +Y up. The view matrix is
+     * built once here only to refuse a view it cannot make, before anything changes; the camera
+     * builds it again when it draws.
      *
      * @throws IllegalArgumentException if a point is null, they coincide, or the view is straight up or down
      */
@@ -143,7 +158,8 @@ public final class Camera implements ChainView {
     /**
      * Turns the camera around its target: by {@code yaw} about the world's vertical axis through
      * the target, then by {@code pitch} up (positive) or down, keeping the distance. The elevation
-     * stays within ±89°.
+     * (the angle of the eye above the target's horizontal plane) stays within the limits of
+     * {@link #setElevationLimits}, ±89° by default.
      *
      * @param yaw radians, counter-clockwise seen from above
      * @param pitch radians
@@ -154,11 +170,115 @@ public final class Camera implements ChainView {
         double dz = (double) eye.getZ() - target.getZ();
         double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
         double azimuth = Math.atan2(dx, dz) + yaw;
-        double elevation = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION,
+        double elevation = Math.max(minimumElevation, Math.min(maximumElevation,
                 Math.atan2(dy, Math.sqrt(dx * dx + dz * dz)) + pitch));
+        place(azimuth, elevation, distance);
+    }
+
+    private void place(double azimuth, double elevation, double distance) {
         double horizontal = distance * Math.cos(elevation);
         lookAt(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance * Math.sin(elevation),
                 target.getZ() + horizontal * Math.cos(azimuth)), target);
+    }
+
+    /**
+     * Bounds the elevation that {@link #orbit} keeps, in radians; for example a minimum of a few
+     * degrees keeps a camera that looks at the floor from going under it.
+     *
+     * @throws IllegalArgumentException if a bound is outside ±89° or {@code minimum > maximum}
+     */
+    public void setElevationLimits(double minimum, double maximum) {
+        if (!(minimum >= -MAX_ELEVATION && maximum <= MAX_ELEVATION && minimum <= maximum)) {
+            throw new IllegalArgumentException("elevation limits must lie within ±89° with minimum <= maximum, were "
+                    + minimum + " and " + maximum + " rad");
+        }
+        minimumElevation = minimum;
+        maximumElevation = maximum;
+    }
+
+    /**
+     * Moves the eye toward its target (a factor below 1) or away from it, keeping the direction.
+     *
+     * @param factor the new distance over the old, positive and finite; the distance stays
+     *     between twice the near plane and half the far plane
+     * @throws IllegalArgumentException if the factor is not positive and finite
+     */
+    public void zoom(double factor) {
+        if (!(factor > 0 && factor < Double.POSITIVE_INFINITY)) {
+            throw new IllegalArgumentException("factor must be positive and finite, was " + factor);
+        }
+        double dx = (double) eye.getX() - target.getX();
+        double dy = (double) eye.getY() - target.getY();
+        double dz = (double) eye.getZ() - target.getZ();
+        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        double limitNear = kind == Kind.GIVEN ? 0 : 2 * near;
+        double limitFar = kind == Kind.GIVEN ? Double.POSITIVE_INFINITY : far / 2;
+        double wanted = Math.max(limitNear, Math.min(limitFar, distance * factor));
+        place(Math.atan2(dx, dz), Math.atan2(dy, Math.sqrt(dx * dx + dz * dz)), wanted);
+    }
+
+    /**
+     * Frames {@code points}: looks at the centre of their bounding box from the current direction,
+     * from just far enough that every point lies inside the view with {@code margin} of the view
+     * to spare on each side (exact for this camera's projection, which must be symmetric).
+     *
+     * @param points the points to show, at least one
+     * @param margin the fraction of the half-width and half-height kept free, in [0, 0.9]
+     * @throws IllegalArgumentException if there are no points, a point is null or the margin is out of range
+     */
+    public void frame(Iterable<Point3Df> points, double margin) {
+        if (points == null || !(margin >= 0 && margin <= 0.9)) {
+            throw new IllegalArgumentException("points must not be null and margin must lie in [0, 0.9], was " + margin);
+        }
+        double[] low = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
+        double[] high = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (Point3Df p : points) {
+            if (p == null) {
+                throw new IllegalArgumentException("points must not hold a null");
+            }
+            double[] c = {p.getX(), p.getY(), p.getZ()};
+            for (int i = 0; i < 3; i++) {
+                low[i] = Math.min(low[i], c[i]);
+                high[i] = Math.max(high[i], c[i]);
+            }
+        }
+        if (low[0] > high[0]) {
+            throw new IllegalArgumentException("points must hold at least one point");
+        }
+        double cx = (low[0] + high[0]) / 2;
+        double cy = (low[1] + high[1]) / 2;
+        double cz = (low[2] + high[2]) / 2;
+        // Forward f, right r = f × up, true up u = r × f.
+        double fx = (double) target.getX() - eye.getX();
+        double fy = (double) target.getY() - eye.getY();
+        double fz = (double) target.getZ() - eye.getZ();
+        double fl = Math.sqrt(fx * fx + fy * fy + fz * fz);
+        fx /= fl;
+        fy /= fl;
+        fz /= fl;
+        double rx = -fz;
+        double rz = fx;
+        double rl = Math.sqrt(rx * rx + rz * rz);
+        rx /= rl;
+        rz /= rl;
+        double ux = -rz * fy;
+        double uy = rz * fx - rx * fz;
+        double uz = rx * fy;
+        double[] m = Matrices.of(projection);
+        double tanHorizontal = (1 - margin) / m[0];
+        double tanVertical = (1 - margin) / m[5];
+        double distance = kind == Kind.GIVEN ? 0 : 2 * near;
+        for (Point3Df p : points) {
+            double qx = p.getX() - cx;
+            double qy = p.getY() - cy;
+            double qz = p.getZ() - cz;
+            double depth = qx * fx + qy * fy + qz * fz;
+            double across = Math.abs(qx * rx + qz * rz);
+            double up = Math.abs(qx * ux + qy * uy + qz * uz);
+            distance = Math.max(distance, Math.max(across / tanHorizontal, up / tanVertical) - depth);
+            distance = Math.max(distance, 2 * near - depth);
+        }
+        lookAt(Point3Df.of(cx - distance * fx, cy - distance * fy, cz - distance * fz), Point3Df.of(cx, cy, cz));
     }
 
     /**
@@ -210,12 +330,40 @@ public final class Camera implements ChainView {
 
     private void resize(int width, int height) {
         buffer = new FrameBuffer(width, height);
-        renderer = new Renderer(buffer);
+        samples = supersampling == 1 ? buffer : new FrameBuffer(width * supersampling, height * supersampling);
+        renderer = new Renderer(samples);
+        renderer.setLineWidth(supersampling);
+        unresolved = false;
         viewProjection = null;
     }
 
-    /** @return the image this camera draws into */
+    /**
+     * Sets the anti-aliasing: {@code factor × factor} samples a pixel, 1 for none (the default).
+     * The render target keeps its size (its depth is that of each pixel's first sample); what was
+     * drawn is cleared.
+     *
+     * @param factor 1, 2 or {@value #MAX_SUPERSAMPLING}
+     * @throws IllegalArgumentException for any other factor
+     */
+    public void setSupersampling(int factor) {
+        if (factor != 1 && factor != 2 && factor != MAX_SUPERSAMPLING) {
+            throw new IllegalArgumentException("factor must be 1, 2 or " + MAX_SUPERSAMPLING + ", was " + factor);
+        }
+        supersampling = factor;
+        resize(buffer.getWidth(), buffer.getHeight());
+    }
+
+    /** @return the samples a pixel along each axis: 1 without anti-aliasing */
+    public int getSupersampling() {
+        return supersampling;
+    }
+
+    /** @return the image this camera draws into, with everything drawn so far (averaged, when supersampled) */
     public FrameBuffer getRenderTarget() {
+        if (unresolved) {
+            samples.downsampleInto(buffer, supersampling);
+            unresolved = false;
+        }
         return buffer;
     }
 
@@ -265,9 +413,19 @@ public final class Camera implements ChainView {
         return ray(x, y).intersectGround();
     }
 
+    /**
+     * The point of the horizontal plane {@code y = height} seen at screen position {@code (x, y)}.
+     *
+     * @return the point, or null where the plane is not seen there
+     */
+    public Point3Df unproject(double x, double y, double height) {
+        return ray(x, y).intersectLevel(height);
+    }
+
     /** Fills the render target with {@code rgb} ({@code 0xRRGGBB}) and clears its depth. */
     public void clear(int rgb) {
-        buffer.clear(rgb);
+        samples.clear(rgb);
+        unresolved = samples != buffer;
     }
 
     /**
@@ -281,6 +439,7 @@ public final class Camera implements ChainView {
         }
         renderer.drawMesh(mesh, Matrices.of(model), viewProjection(),
                 new double[] {eye.getX(), eye.getY(), eye.getZ()});
+        unresolved = samples != buffer;
     }
 
     /** Draws a depth-tested line of colour {@code rgb}; a later line over an earlier one wins. */
@@ -289,17 +448,19 @@ public final class Camera implements ChainView {
             throw new IllegalArgumentException("a and b must not be null");
         }
         renderer.drawLine(viewProjection(), a, b, rgb, Renderer.LINE_BIAS);
+        unresolved = samples != buffer;
     }
 
     /**
-     * Draws a square marker of {@code size × size} pixels, depth-tested but favoured over a surface
-     * through it.
+     * Draws a square marker of {@code size × size} pixels of the render target, depth-tested but
+     * favoured over a surface through it.
      */
     public void drawPoint(Point3Df point, int rgb, int size) {
         if (point == null) {
             throw new IllegalArgumentException("point must not be null");
         }
-        renderer.drawPoint(viewProjection(), point, rgb, size, Renderer.MARKER_BIAS);
+        renderer.drawPoint(viewProjection(), point, rgb, size * supersampling, Renderer.MARKER_BIAS);
+        unresolved = samples != buffer;
     }
 
     /**

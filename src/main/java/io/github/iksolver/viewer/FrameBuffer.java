@@ -81,6 +81,57 @@ public final class FrameBuffer {
         return y * width + x;
     }
 
+    /**
+     * Writes the mean of each {@code factor × factor} block of this buffer into the pixel of
+     * {@code target} it covers (a box filter, rounded to nearest), with the depth of the block's
+     * first sample. This buffer is {@code factor} times the target's size; the factor is 1, 2 or 4,
+     * so that the mean is a shift.
+     */
+    void downsampleInto(FrameBuffer target, int factor) {
+        int shift = Integer.numberOfTrailingZeros(factor * factor);
+        // Red and blue are summed in one int, green in another: at most 16 × 255 a channel, no overlap.
+        int halfRedBlue = (factor * factor / 2) * 0x010001;
+        int halfGreen = (factor * factor / 2) << 8;
+        int[] out = target.colours;
+        float[] outDepths = target.depths;
+        int outWidth = target.width;
+        for (int y = 0; y < target.height; y++) {
+            int row = y * factor * width;
+            int outRow = y * outWidth;
+            if (factor == 2) {
+                int below = row + width;
+                for (int x = 0; x < outWidth; x++) {
+                    int i = row + 2 * x;
+                    int j = below + 2 * x;
+                    int c0 = colours[i];
+                    int c1 = colours[i + 1];
+                    int c2 = colours[j];
+                    int c3 = colours[j + 1];
+                    int redBlue = (c0 & 0xFF00FF) + (c1 & 0xFF00FF) + (c2 & 0xFF00FF) + (c3 & 0xFF00FF) + halfRedBlue;
+                    int green = (c0 & 0xFF00) + (c1 & 0xFF00) + (c2 & 0xFF00) + (c3 & 0xFF00) + halfGreen;
+                    out[outRow + x] = (redBlue >>> 2 & 0xFF00FF) | (green >>> 2 & 0xFF00);
+                    outDepths[outRow + x] = depths[i];
+                }
+                continue;
+            }
+            for (int x = 0; x < outWidth; x++) {
+                int first = row + x * factor;
+                int redBlue = halfRedBlue;
+                int green = halfGreen;
+                for (int dy = 0; dy < factor; dy++) {
+                    int o = first + dy * width;
+                    for (int dx = 0; dx < factor; dx++) {
+                        int c = colours[o + dx];
+                        redBlue += c & 0xFF00FF;
+                        green += c & 0xFF00;
+                    }
+                }
+                out[outRow + x] = (redBlue >>> shift & 0xFF00FF) | (green >>> shift & 0xFF00);
+                outDepths[outRow + x] = depths[first];
+            }
+        }
+    }
+
     int[] colours() {
         return colours;
     }

@@ -2,27 +2,42 @@ package io.github.iksolver.viewer;
 
 import io.github.iksolver.math.Point3Df;
 
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.StepStatus;
+
+import javax.imageio.ImageIO;
 import java.awt.GraphicsEnvironment;
+import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 
 /**
  * Starts the viewer: a window where there is a display; otherwise, or when asked, it renders the
- * demo to an image file and prints where.
+ * demo to an image file and prints where, whether the target was reached and the final error.
  *
  * <pre>
  * java -jar iksolver.jar                       a window (or, without a display, iksolver-demo.png)
  * java -jar iksolver.jar --png FILE            one frame
- * java -jar iksolver.jar --gif FILE --frames N the arm moving, one step a frame
+ * java -jar iksolver.jar --gif FILE            the arm moving, one step a frame, until a second after it rests
  * ... --target x,y,z                           the target first (a PNG then shows the arm come to rest)
+ * ... --hud                                    the heads-up display drawn into the image
  * </pre>
+ *
+ * <p>An image's view fits the grid, the arm (in every pose it takes, for a GIF) and the target, so
+ * a target off the grid or out of reach is still in the picture.
  */
 public final class Main {
     static final String HEADLESS_FILE = "iksolver-demo.png";
-    static final int DEFAULT_FRAMES = 60;
-    private static final int FRAME_MILLIS = 40;
+    /** The most frames of a GIF by default: 24 seconds. */
+    static final int DEFAULT_FRAMES = 600;
+    static final int FRAME_MILLIS = 40;
+    /** Frames a GIF goes on after the arm comes to rest: about one second. */
+    static final int REST_FRAMES = 1000 / FRAME_MILLIS;
     private static final int SETTLE_STEPS = 2000;
 
     private Main() {
@@ -61,70 +76,121 @@ public final class Main {
             scene.setTarget(options.target());
         }
         if (options.gif() != null) {
-            Path file = recordGif(scene, options.gif(), options.frames());
-            out.println("Recorded " + options.frames() + " frames of the arm moving to " + file);
+            int frames = recordGif(scene, options.gif(), options.frames(), options.hud());
+            out.println("Recorded " + frames + " frames of the arm moving to " + options.gif().toAbsolutePath());
         } else if (options.png() != null) {
-            Path file = renderPng(scene, options.png(), options.target() != null);
+            Path file = renderPng(scene, options.png(), options.target() != null, options.hud());
             out.println("Rendered the demo to " + file);
         } else if (GraphicsEnvironment.isHeadless()) {
-            Path file = renderPng(scene, Path.of(HEADLESS_FILE), true);
+            Path file = renderPng(scene, Path.of(HEADLESS_FILE), true, options.hud());
             out.println("No display: rendered the demo, the arm at rest at its target, to " + file);
-            out.printf(Locale.ROOT, "Target %s, end effector %s, error %.2e%n", options.target() == null
-                    ? DemoScene.DEFAULT_TARGET : options.target(), scene.arm().getEndEffectorPos(), scene.arm().getError());
         } else {
             ViewerWindow.open(scene);
+            return;
         }
+        out.println(report(scene));
     }
 
-    static Path renderPng(DemoScene scene, Path file, boolean settleFirst) throws IOException {
+    /** One line: the target, whether it was reached, and the final error. */
+    static String report(DemoScene scene) {
+        JointSystem arm = scene.arm();
+        boolean reached = arm.getError() <= arm.getTolerance();
+        String outcome = reached ? "reached" : scene.status() == StepStatus.UNREACHABLE
+                ? "not reached: out of reach, the arm rests at the closest pose" : "not reached yet";
+        return String.format(Locale.ROOT, "Target %s %s; end effector %s, error %.2e", scene.target(), outcome,
+                arm.getEndEffectorPos(), arm.getError());
+    }
+
+    static Path renderPng(DemoScene scene, Path file, boolean settleFirst, boolean hud) throws IOException {
         if (settleFirst) {
             scene.settle(SETTLE_STEPS);
         }
-        scene.render().savePng(file);
-        return file.toAbsolutePath();
-    }
-
-    static Path recordGif(DemoScene scene, Path file, int frames) throws IOException {
-        try (AnimatedGif gif = new AnimatedGif(file, FRAME_MILLIS)) {
-            for (int frame = 0; frame < frames; frame++) {
-                gif.add(scene.render().toImage());
-                scene.step();
-            }
+        scene.frameView(List.of());
+        BufferedImage image = scene.render().asImage();
+        if (hud) {
+            image = Hud.onto(image, scene.hudLines(Double.NaN, false));
+        }
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        if (!ImageIO.write(image, "png", file.toFile())) {
+            throw new IOException("no PNG writer is available");
         }
         return file.toAbsolutePath();
     }
 
+    /**
+     * Records the arm moving, one step a frame, until {@value #REST_FRAMES} frames after it comes
+     * to rest (reached, or out of reach) or {@code maxFrames} frames; returns how many frames.
+     * The motion is simulated first, so that the view can fit every pose of it, then drawn.
+     */
+    static int recordGif(DemoScene scene, Path file, int maxFrames, boolean hud) throws IOException {
+        JointSystem arm = scene.arm();
+        List<double[]> poses = new ArrayList<>();
+        List<StepStatus> statuses = new ArrayList<>();
+        List<Point3Df> shown = new ArrayList<>();
+        poses.add(arm.getJointValues());
+        statuses.add(scene.status());
+        int restedAt = -1;
+        while (poses.size() < maxFrames && (restedAt < 0 || poses.size() - restedAt < REST_FRAMES)) {
+            if (restedAt < 0 && scene.step() != StepStatus.MOVING) {
+                restedAt = poses.size();
+            }
+            poses.add(arm.getJointValues());
+            statuses.add(scene.status());
+            scene.addArm(shown);
+        }
+        scene.frameView(shown);
+        try (AnimatedGif gif = new AnimatedGif(file, FRAME_MILLIS)) {
+            for (int i = 0; i < poses.size(); i++) {
+                scene.show(poses.get(i), statuses.get(i));
+                BufferedImage image = scene.render().toImage();
+                gif.add(hud ? Hud.onto(image, scene.hudLines(Double.NaN, true)) : image);
+            }
+        }
+        return poses.size();
+    }
+
     /** The command line. */
-    record Options(Path png, Path gif, int frames, Point3Df target, boolean help) {
+    record Options(Path png, Path gif, int frames, Point3Df target, boolean hud, boolean help) {
         static final String USAGE = String.join("\n",
-                "usage: java -jar iksolver.jar [--png FILE | --gif FILE [--frames N]] [--target x,y,z]",
+                "usage: java -jar iksolver.jar [--png FILE | --gif FILE [--frames N]] [--target x,y,z] [--hud]",
                 "  (no options)    open the viewer window; without a display, render " + HEADLESS_FILE,
                 "  --png FILE      render one frame of the demo to a PNG",
-                "  --gif FILE      record the arm moving as an animated GIF, one step a frame",
-                "  --frames N      how many frames the GIF has (default " + DEFAULT_FRAMES + ")",
-                "  --target x,y,z  set the target first; a PNG then shows the arm after it came to rest");
+                "  --gif FILE      record the arm moving as an animated GIF, one step a frame, until a second after it rests",
+                "  --frames N      the most frames the GIF has (default " + DEFAULT_FRAMES + ")",
+                "  --target x,y,z  set the target first; a PNG then shows the arm after it came to rest",
+                "  --hud           draw the heads-up display (target, error, joint angles, status) into the image;",
+                "                  the window always shows it");
 
         static Options parse(String[] args) {
             Path png = null;
             Path gif = null;
             Integer frames = null;
             Point3Df target = null;
+            boolean hud = false;
             for (int i = 0; i < args.length; i++) {
                 String option = args[i];
                 if (option.equals("--help") || option.equals("-h")) {
-                    return new Options(null, null, DEFAULT_FRAMES, null, true);
+                    return new Options(null, null, DEFAULT_FRAMES, null, false, true);
+                }
+                if (option.equals("--hud")) {
+                    hud = true;
+                    continue;
+                }
+                if (!List.of("--png", "--gif", "--frames", "--target").contains(option)) {
+                    throw new IllegalArgumentException("unknown option " + option);
                 }
                 if (i + 1 >= args.length) {
-                    throw new IllegalArgumentException(option.startsWith("--") ? option + " needs a value"
-                            : "unknown argument " + option);
+                    throw new IllegalArgumentException(option + " needs a value");
                 }
                 String value = args[++i];
                 switch (option) {
                     case "--png" -> png = Path.of(value);
                     case "--gif" -> gif = Path.of(value);
                     case "--frames" -> frames = frames(value);
-                    case "--target" -> target = point(value);
-                    default -> throw new IllegalArgumentException("unknown option " + option);
+                    default -> target = point(value);
                 }
             }
             if (png != null && gif != null) {
@@ -133,9 +199,8 @@ public final class Main {
             if (frames != null && gif == null) {
                 throw new IllegalArgumentException("--frames goes with --gif");
             }
-            return new Options(png, gif, frames == null ? DEFAULT_FRAMES : frames, target, false);
+            return new Options(png, gif, frames == null ? DEFAULT_FRAMES : frames, target, hud, false);
         }
-
         private static int frames(String value) {
             try {
                 int frames = Integer.parseInt(value);

@@ -26,6 +26,7 @@ public final class Rasterizer {
     private final int[] colours;
     private final float[] depths;
     private boolean culling = true;
+    private int lineWidth = 1;
 
     private final float[] triangle = new float[3 * STRIDE];
     private float[] polygon = new float[MAX_POLYGON * STRIDE];
@@ -48,6 +49,18 @@ public final class Rasterizer {
     /** @return the buffer drawn into */
     public FrameBuffer getTarget() {
         return target;
+    }
+
+    /**
+     * @param width how many pixels wide lines are drawn, at least 1; 1 by default (a supersampled
+     *     target draws them as wide as one pixel of the image it resolves to)
+     * @throws IllegalArgumentException if it is below 1
+     */
+    public void setLineWidth(int width) {
+        if (width < 1) {
+            throw new IllegalArgumentException("width must be at least 1, was " + width);
+        }
+        this.lineWidth = width;
     }
 
     /** @param enabled whether triangles that face away are skipped; on by default */
@@ -309,7 +322,7 @@ public final class Rasterizer {
     }
 
     /**
-     * Draws a one-pixel line with a depth test that passes at equal depth, so a line drawn later
+     * Draws a line of {@link #setLineWidth} pixels with a depth test that passes at equal depth, so a line drawn later
      * over an earlier one at the same place wins.
      *
      * @param a one end, seven floats
@@ -354,15 +367,17 @@ public final class Rasterizer {
         float dx = screen[STRIDE] - screen[0];
         float dy = screen[STRIDE + 1] - screen[1];
         int steps = Math.max(1, (int) Math.ceil(Math.max(Math.abs(dx), Math.abs(dy))));
+        float half = lineWidth / 2f - 0.5f;
         for (int i = 0; i <= steps; i++) {
             float t = (float) i / steps;
-            int x = (int) Math.floor(screen[0] + t * dx);
-            int y = (int) Math.floor(screen[1] + t * dy);
-            if (x < 0 || x >= width || y < 0 || y >= height) {
-                continue;
+            int x0 = (int) Math.floor(screen[0] + t * dx - half);
+            int y0 = (int) Math.floor(screen[1] + t * dy - half);
+            float z = screen[2] + t * (screen[STRIDE + 2] - screen[2]) - depthBias;
+            for (int y = Math.max(0, y0); y < Math.min(height, y0 + lineWidth); y++) {
+                for (int x = Math.max(0, x0); x < Math.min(width, x0 + lineWidth); x++) {
+                    plot(x, y, z, 1 - t, t, 0, STRIDE);
+                }
             }
-            float z = screen[2] + t * (screen[STRIDE + 2] - screen[2]);
-            plot(x, y, z - depthBias, 1 - t, t, 0, STRIDE);
         }
     }
 

@@ -18,10 +18,19 @@ public record Ray(double originX, double originY, double originZ, double directi
      * @return where this ray meets the x-z plane (y = 0), or null if it runs parallel to the plane or away from it
      */
     public Point3Df intersectGround() {
+        return intersectLevel(0);
+    }
+
+    /**
+     * @param height the plane's y
+     * @return where this ray meets the horizontal plane {@code y = height}, or null if it runs
+     *     parallel to the plane or away from it
+     */
+    public Point3Df intersectLevel(double height) {
         if (directionY == 0) {
             return null;
         }
-        double t = -originY / directionY;
+        double t = (height - originY) / directionY;
         if (!(t >= 0)) {
             return null;
         }
@@ -31,6 +40,6 @@ public record Ray(double originX, double originY, double originZ, double directi
         if (!(Math.abs(x) <= Float.MAX_VALUE && Math.abs(z) <= Float.MAX_VALUE)) {
             return null;
         }
-        return Point3Df.of(x, 0, z);
+        return Point3Df.of(x, height, z);
     }
 }

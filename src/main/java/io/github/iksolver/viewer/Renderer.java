@@ -28,6 +28,10 @@ final class Renderer {
         this.rasterizer = new Rasterizer(target);
     }
 
+    void setLineWidth(int width) {
+        rasterizer.setLineWidth(width);
+    }
+
     /**
      * @param model the mesh's model matrix, row-major
      * @param viewProjection projection · view, row-major

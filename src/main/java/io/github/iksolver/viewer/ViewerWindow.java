@@ -7,31 +7,46 @@ import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.WindowConstants;
-import java.awt.Color;
 import java.awt.Dimension;
-import java.awt.Font;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
-import java.awt.RenderingHints;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
 import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
-import java.util.Locale;
+import java.awt.event.MouseWheelEvent;
 
 /**
- * The interactive window: left-drag turns the camera about the world's vertical axis
- * (horizontally) and up or down (vertically); a right click sets the target to the point of the
- * x-z plane under the cursor, shown red; the spacebar starts and stops the simulation (one
- * {@code moveToTarget()} a frame); the arrow keys move the camera forward, back, left and right;
- * Esc closes. A heads-up display shows the target, the end effector, the error and the frame rate.
+ * The interactive window, with the manual's controls and a few more:
+ *
+ * <table>
+ * <caption>Controls</caption>
+ * <tr><td>left-drag</td><td>turn the camera about the world's vertical axis (horizontally) and up or
+ *     down (vertically); it never goes under the floor</td></tr>
+ * <tr><td>right-click, right-drag</td><td>set (drag) the target on the picking plane, shown red</td></tr>
+ * <tr><td>mouse wheel</td><td>zoom</td></tr>
+ * <tr><td>Shift + wheel, Page Up / Page Down</td><td>move the picking plane up or down (drawn faintly off the floor)</td></tr>
+ * <tr><td>space</td><td>start or stop the simulation: one {@code moveToTarget()} a frame</td></tr>
+ * <tr><td>arrow keys</td><td>move the camera forward, back, left and right</td></tr>
+ * <tr><td>R</td><td>reset the camera, the arm, the target and the picking plane</td></tr>
+ * <tr><td>Esc</td><td>close</td></tr>
+ * </table>
+ *
+ * <p>A heads-up display on a backing panel shows the target, the end effector, the error, each
+ * joint's angle, the status (moving, reached, or unreachable: closest pose), the frame rate and
+ * whether the simulation runs.
+ *
+ * <p>Thread confinement: the window, its {@link DemoScene} and so the arm are touched only on the
+ * Swing event thread (the frame timer and the input listeners run there). Anyone else, a test
+ * included, reads them through {@link SwingUtilities#invokeAndWait}.
  */
 final class ViewerWindow extends JComponent {
     private static final long serialVersionUID = 1L;
     private static final double RADIANS_PER_PIXEL = 0.01;
     private static final double MOVE_STEP = 0.25;
+    private static final double ZOOM_PER_NOTCH = 1.1;
     private static final int FRAME_MILLIS = 16;
 
     private final transient DemoScene scene;
@@ -41,6 +56,7 @@ final class ViewerWindow extends JComponent {
     private int dragY;
     private long lastFrame = System.nanoTime();
     private double framesPerSecond;
+    private long frames;
 
     private ViewerWindow(DemoScene scene, JFrame frame) {
         this.scene = scene;
@@ -50,6 +66,7 @@ final class ViewerWindow extends JComponent {
         MouseAdapter mouse = new Mouse();
         addMouseListener(mouse);
         addMouseMotionListener(mouse);
+        addMouseWheelListener(mouse);
         addKeyListener(new Keys());
         addComponentListener(new ComponentAdapter() {
             @Override
@@ -95,6 +112,11 @@ final class ViewerWindow extends JComponent {
         return simulating;
     }
 
+    /** @return how many frames were painted: a test waits on it to know the screen shows the latest state */
+    long paintedFrames() {
+        return frames;
+    }
+
     private void tick() {
         if (simulating) {
             scene.step();
@@ -113,25 +135,15 @@ final class ViewerWindow extends JComponent {
     protected void paintComponent(Graphics g) {
         FrameBuffer buffer = scene.render();
         g.drawImage(buffer.asImage(), 0, 0, null);
-        Graphics2D hud = (Graphics2D) g.create();
-        hud.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        hud.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 13));
-        hud.setColor(new Color(0xC8C8C8));
-        String[] lines = {
-            "target        " + format(scene.target()),
-            "end effector  " + format(scene.arm().getEndEffectorPos()),
-            String.format(Locale.ROOT, "error         %.4f", scene.arm().getError()),
-            String.format(Locale.ROOT, "fps           %.0f", framesPerSecond),
-            "simulation    " + (simulating ? "on" : "off") + " (space)",
-        };
-        for (int i = 0; i < lines.length; i++) {
-            hud.drawString(lines[i], 10, getHeight() - 12 - 16 * (lines.length - 1 - i));
-        }
-        hud.dispose();
+        Hud.draw((Graphics2D) g, scene.hudLines(framesPerSecond, simulating), getHeight());
+        frames++;
     }
 
-    private static String format(Point3Df p) {
-        return String.format(Locale.ROOT, "(%6.2f, %6.2f, %6.2f)", p.getX(), p.getY(), p.getZ());
+    private void pickTarget(MouseEvent e) {
+        Point3Df picked = scene.pick(e.getX() + 0.5, e.getY() + 0.5);
+        if (picked != null) {
+            scene.setTarget(picked);
+        }
     }
 
     private final class Mouse extends MouseAdapter {
@@ -141,12 +153,9 @@ final class ViewerWindow extends JComponent {
             dragX = e.getX();
             dragY = e.getY();
             if (SwingUtilities.isRightMouseButton(e)) {
-                Point3Df picked = scene.camera().unproject(e.getX() + 0.5, e.getY() + 0.5);
-                if (picked != null) {
-                    scene.setTarget(picked);
-                }
-                repaint();
+                pickTarget(e);
             }
+            repaint();
         }
 
         @Override
@@ -156,18 +165,36 @@ final class ViewerWindow extends JComponent {
                 dragX = e.getX();
                 dragY = e.getY();
             }
+            if (SwingUtilities.isRightMouseButton(e)) {
+                pickTarget(e);
+            }
             mouseMoved(e);
         }
 
         @Override
         public void mouseMoved(MouseEvent e) {
-            scene.setCursor(scene.camera().unproject(e.getX() + 0.5, e.getY() + 0.5));
+            scene.setCursor(scene.pick(e.getX() + 0.5, e.getY() + 0.5));
             repaint();
         }
 
         @Override
         public void mouseExited(MouseEvent e) {
             scene.setCursor(null);
+            repaint();
+        }
+
+        @Override
+        public void mouseWheelMoved(MouseWheelEvent e) {
+            int notches = e.getWheelRotation();
+            if (notches == 0) {
+                return;
+            }
+            if (e.isShiftDown()) {
+                // Wheel away from the user raises the plane.
+                scene.raisePickingPlane(-notches);
+            } else {
+                scene.camera().zoom(Math.pow(ZOOM_PER_NOTCH, notches));
+            }
             repaint();
         }
     }
@@ -181,6 +208,9 @@ final class ViewerWindow extends JComponent {
                 case KeyEvent.VK_DOWN -> scene.camera().move(-MOVE_STEP, 0);
                 case KeyEvent.VK_LEFT -> scene.camera().move(0, -MOVE_STEP);
                 case KeyEvent.VK_RIGHT -> scene.camera().move(0, MOVE_STEP);
+                case KeyEvent.VK_PAGE_UP -> scene.raisePickingPlane(1);
+                case KeyEvent.VK_PAGE_DOWN -> scene.raisePickingPlane(-1);
+                case KeyEvent.VK_R -> scene.reset();
                 case KeyEvent.VK_ESCAPE -> frame.dispose();
                 default -> {
                     return;

@@ -10,6 +10,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 class CameraTest {
     private static void assertMatrix(double[] rowMajor, Matrix4f actual) {
@@ -108,5 +109,46 @@ class CameraTest {
         assertEquals(2, camera.getPosition().getX(), 1e-5);
         assertEquals(4, camera.getPosition().getZ(), 1e-5);
         assertEquals(-1, camera.getTarget().getZ(), 1e-5);
+    }
+
+    @Test
+    void frameFitsEveryPointWithTheMarginAndTouchesIt() {
+        Camera camera = new Camera((float) Math.toRadians(70), 4f / 3, 0.4f, 100);
+        camera.setViewport(800, 600);
+        camera.lookAt(new Point3Df(0, 5, 5), Point3Df.ORIGIN);
+        Random random = new Random(3);
+        java.util.List<Point3Df> points = new java.util.ArrayList<>();
+        for (int i = 0; i < 30; i++) {
+            points.add(Point3Df.of(random.nextGaussian() * 4 + 10, random.nextGaussian(), random.nextGaussian() * 2));
+        }
+        double margin = 0.1;
+        camera.frame(points, margin);
+        double slack = Double.POSITIVE_INFINITY;
+        for (Point3Df p : points) {
+            ScreenPoint s = camera.project(p);
+            double fromLeft = s.x() / 800;
+            double fromTop = s.y() / 600;
+            double nearest = Math.min(Math.min(fromLeft, 1 - fromLeft), Math.min(fromTop, 1 - fromTop));
+            assertTrue(nearest >= margin / 2 - 1e-4, p + " inside the margin: " + nearest);
+            slack = Math.min(slack, nearest);
+        }
+        assertEquals(margin / 2, slack, 1e-4, "no farther than needed: one point touches the margin");
+        assertThrows(IllegalArgumentException.class, () -> camera.frame(java.util.List.of(), 0.1));
+        assertThrows(IllegalArgumentException.class, () -> camera.frame(points, 1.5));
+    }
+
+    @Test
+    void supersamplingTakesOneTwoOrFourAndKeepsTheTargetsSize() {
+        Camera camera = new Camera((float) Math.toRadians(70), 4f / 3, 0.4f, 100);
+        assertThrows(IllegalArgumentException.class, () -> camera.setSupersampling(3));
+        assertThrows(IllegalArgumentException.class, () -> camera.setSupersampling(0));
+        camera.setSupersampling(4);
+        assertEquals(800, camera.getRenderTarget().getWidth());
+        camera.lookAt(new Point3Df(0, 0, 5), Point3Df.ORIGIN);
+        camera.clear(0x102030);
+        camera.drawPoint(Point3Df.ORIGIN, 0xFFFFFF, 3);
+        FrameBuffer target = camera.getRenderTarget();
+        assertEquals(0xFFFFFF, target.getPixel(400, 300), "a marker keeps its size in target pixels");
+        assertEquals(0x102030, target.getPixel(403, 300), "and no more");
     }
 }

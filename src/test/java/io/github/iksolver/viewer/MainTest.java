@@ -51,6 +51,7 @@ class MainTest {
         DemoScene scene = new DemoScene();
         scene.setTarget(new Point3Df(-2, 0, -3));
         scene.settle(2000);
+        scene.frameView(List.of());
         FrameBuffer expected = scene.render();
         ScreenPoint target = scene.camera().project(scene.target());
         assertEquals(0xFF0000, image.getRGB(target.pixelX(), target.pixelY()) & 0xFFFFFF);
@@ -59,6 +60,77 @@ class MainTest {
                 assertEquals(expected.getPixel(x, y), image.getRGB(x, y) & 0xFFFFFF, "pixel " + x + ", " + y);
             }
         }
+    }
+
+    @Test
+    void pngSaysWhetherTheTargetWasReachedAndShowsATargetOutOfReach() throws IOException {
+        Path file = folder.resolve("far.png");
+        String said = run("--png", file.toString(), "--target", "12,0,9");
+        assertTrue(said.contains("not reached: out of reach"), said);
+        assertTrue(said.contains("error 8.00e+00"), "15 from the root, 7 of reach: " + said);
+        DemoScene scene = new DemoScene();
+        scene.setTarget(new Point3Df(12, 0, 9));
+        scene.settle(2000);
+        scene.frameView(List.of());
+        ScreenPoint target = scene.camera().project(scene.target());
+        assertTrue(target.x() > 0 && target.x() < 800 && target.y() > 0 && target.y() < 600, "in view: " + target);
+        assertEquals(DemoScene.TARGET, ImageIO.read(file.toFile()).getRGB(target.pixelX(), target.pixelY()) & 0xFFFFFF);
+
+        String reached = run("--png", folder.resolve("near.png").toString(), "--target", "-2,0,-3");
+        assertTrue(reached.contains("reached; end effector"), reached);
+    }
+
+    @Test
+    void hudDrawsThePanelIntoTheImage() throws IOException {
+        Path plain = folder.resolve("plain.png");
+        Path withHud = folder.resolve("hud.png");
+        run("--png", plain.toString(), "--target", "-2,0,-3");
+        run("--png", withHud.toString(), "--target", "-2,0,-3", "--hud");
+        BufferedImage a = ImageIO.read(plain.toFile());
+        BufferedImage b = ImageIO.read(withHud.toFile());
+        int changed = 0;
+        for (int y = 450; y < 590; y++) {
+            for (int x = 10; x < 300; x++) {
+                changed += a.getRGB(x, y) != b.getRGB(x, y) ? 1 : 0;
+            }
+        }
+        assertTrue(changed > 2000, "the panel and its text in the bottom-left corner: " + changed + " pixels");
+        assertEquals(a.getRGB(700, 20), b.getRGB(700, 20), "the rest untouched");
+    }
+
+    @Test
+    void aGifStopsASecondAfterTheArmComesToRest() throws IOException {
+        Path file = folder.resolve("rest.gif");
+        String said = run("--gif", file.toString(), "--target", "1,0,-4");
+        assertTrue(said.contains("reached"), said);
+        DemoScene scene = new DemoScene();
+        scene.setTarget(new Point3Df(1, 0, -4));
+        int moving = scene.settle(Main.DEFAULT_FRAMES);
+        // Frame 0 is the start; the step of frame moving + 1 finds the arm at rest.
+        int expected = moving + 1 + Main.REST_FRAMES;
+        assertTrue(said.contains("Recorded " + expected + " frames"), said);
+        try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
+            ImageReader reader = ImageIO.getImageReaders(in).next();
+            reader.setInput(in);
+            int count = reader.getNumImages(true);
+            assertEquals(expected, count);
+            BufferedImage last = reader.read(count - 1);
+            BufferedImage stillFrame = reader.read(count - Main.REST_FRAMES);
+            BufferedImage start = reader.read(0);
+            assertTrue(samePixels(last, stillFrame), "still for the last second");
+            assertTrue(!samePixels(last, start), "moving before");
+        }
+    }
+
+    private static boolean samePixels(BufferedImage a, BufferedImage b) {
+        for (int y = 0; y < a.getHeight(); y += 2) {
+            for (int x = 0; x < a.getWidth(); x += 2) {
+                if (a.getRGB(x, y) != b.getRGB(x, y)) {
+                    return false;
+                }
+            }
+        }
+        return true;
     }
 
     @Test
