@@ -1,8 +1,11 @@
 package io.github.iksolver.ik;
 
 /**
- * How a step turns the end-effector error {@code e} into a joint change {@code Δθ}, with {@code J}
- * the 3×N position Jacobian (per radian).
+ * How a step of {@link JointSystem#moveToTarget()} turns the end-effector error {@code e} into a
+ * joint change {@code Δθ}, with {@code J} the Jacobian (per radian) of the goal's rows: 3×N for a
+ * position or an orientation, 6×N for a pose (the orientation rows weighted by a length per
+ * radian, see {@link JointSystem}). {@link JointSystem#solve()} and {@link IkSolver} always use
+ * Levenberg-Marquardt, which is damped least squares with a damping that follows the error.
  */
 public enum SolverMethod {
     /**

@@ -13,7 +13,10 @@ final class SymmetricSystem {
     private static final double SINGULAR = 1e-12;
     private static final int MAX_SWEEPS = 40;
 
-    /** The matrix, row-major n × n; callers fill it with {@link #set} before solving. */
+    /**
+     * The matrix, row-major n × n; callers fill it after {@link #reset}, through {@link #add} or
+     * by writing the upper triangle of {@link #matrix} directly, before solving.
+     */
     private final double[] a = new double[MAX * MAX];
     private final double[] work = new double[MAX * MAX];
     private final double[] v = new double[MAX * MAX];

@@ -12,7 +12,8 @@
  *       parent's end, {@code (L_parent, 0, 0)} in the parent's frame. A bone's frame is its
  *       parent's frame turned by the joint angle about the bone's axis of rotation, given in the
  *       parent's frame (the world's, for the root); the bone extends along its own +X. The end
- *       effector is the end of the last bone.</li>
+ *       effector is the end of the last bone. A bone's joint is revolute (limited, by default to
+ *       the manual's 0..180°) or unlimited ({@code Bone.setUnlimited()}: continuous, wrapping).</li>
  *   <li><b>A chain from URDF</b> is more general: each joint's origin is any rigid transform from
  *       the previous link's frame, its motion a rotation (revolute, limited; continuous, wrapping
  *       to (−π, π]) or a translation (prismatic) about or along an axis in its own frame; fixed
@@ -30,7 +31,13 @@
  *       nothing. No step produces a NaN or an infinity. Nothing here prints, and nothing here
  *       depends on graphics: a viewer plugs in through {@link io.github.iksolver.ik.BoneShape} and
  *       {@link io.github.iksolver.ik.ChainView}.</li>
- *   <li><b>Threads</b>: a chain and its joint system are not thread-safe; use one per thread.</li>
+ *   <li><b>Threads</b>: a joint system, its bones and its chain are one object graph confined to one
+ *       thread at a time; even its getters write caches. An {@code IkSolver} owns a copy of the
+ *       chain: one per thread, and threads share nothing.</li>
+ *   <li><b>Seeds</b>: every solve, of {@code JointSystem} and of {@code IkSolver}, reseeds its restart
+ *       generator with the solver's seed ({@code IkSolver.DEFAULT_SEED} unless set), so its answer
+ *       depends only on the chain, the start, the goal and the seed, unless a time budget cuts it
+ *       short. {@code moveToTarget()} uses the same seed and a work bound: it never depends on the clock.</li>
  * </ul>
  */
 package io.github.iksolver.ik;

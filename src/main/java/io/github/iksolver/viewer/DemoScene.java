@@ -49,7 +49,7 @@ final class DemoScene {
      */
     private static final Point3Df[] GRID_LINES = gridLines();
     private static final List<Point3Df> GRID_CORNERS = List.of(new Point3Df(-5, 0, -5), new Point3Df(5, 0, -5),
-            new Point3Df(-5, 0, 5), new Point3Df(5, 0, 5), new Point3Df(0, 5, 0));
+            new Point3Df(-5, 0, 5), new Point3Df(5, 0, 5));
 
     private static Point3Df[] gridLines() {
         Point3Df[] ends = new Point3Df[44];
@@ -112,7 +112,7 @@ final class DemoScene {
         camera.frame(shown, FRAME_MARGIN);
     }
 
-    /** The grid's corners and the top of the y axis, with the joints and the end of the arm as it is now. */
+    /** The grid's corners, with the joints and the end of the arm as it is now. */
     List<Point3Df> sceneAndArm() {
         List<Point3Df> points = new ArrayList<>(GRID_CORNERS);
         addArm(points);

@@ -32,20 +32,22 @@ public final class MoveToTargetBenchmark {
                 () -> FollowingScenarios.manualArm(new Random(seed + 1), 400),
                 () -> FollowingScenarios.randomChains(new Random(seed + 2), 40, 30),
                 () -> FollowingScenarios.straightChains(new Random(seed + 3), 40, 5));
-        System.out.println("| chains | targets | reached, Jacobian steps alone | reached, moveToTarget() | mean frames, steps alone | mean frames, moveToTarget() (same targets) | largest move of a frame / reach | largest joint turn | mean / max frame time |");
-        System.out.println("|---|---|---|---|---|---|---|---|---|");
+        System.out.println("| chains | targets | reached, steps alone, own sequence | reached, steps alone, same starts | reached, moveToTarget() | mean frames, steps alone | mean frames, moveToTarget() (same targets) | largest move of a frame / reach | largest joint turn | mean / max frame time |");
+        System.out.println("|---|---|---|---|---|---|---|---|---|---|");
         for (Supplier<Scenario> kind : kinds) {
             Scenario scenario = kind.get();
             long[] time = new long[2];
             Result now = FollowingScenarios.run(scenario, timed(time));
             Result old = FollowingScenarios.replay(kind.get(), now, MoveToTargetBenchmark::jacobianStepAlone);
+            Result oldAlone = FollowingScenarios.run(kind.get(), MoveToTargetBenchmark::jacobianStepAlone);
             int frames = 0;
             for (int f : now.frames()) {
                 frames += f < 0 ? FollowingScenarios.MAX_FRAMES : f;
             }
             int n = scenario.targets().size();
-            System.out.printf(Locale.ROOT, "| %s | %d | %d (%.1f%%) | %d (%.2f%%) | %.1f | %.1f | %.3f | %.1f° | %.2f µs / %.2f ms |%n",
-                    scenario.name(), n, old.reached(), 100.0 * old.reached() / n, now.reached(),
+            System.out.printf(Locale.ROOT, "| %s | %d | %d (%.1f%%) | %d (%.1f%%) | %d (%.2f%%) | %.1f | %.1f | %.3f | %.1f° | %.2f µs / %.2f ms |%n",
+                    scenario.name(), n, oldAlone.reached(), 100.0 * oldAlone.reached() / n, old.reached(),
+                    100.0 * old.reached() / n, now.reached(),
                     100.0 * now.reached() / n, old.meanFrames(null), now.meanFrames(old), now.maxDisplacement(),
                     Math.toDegrees(now.maxJointTurn()), time[0] / 1e3 / frames, time[1] / 1e6);
         }

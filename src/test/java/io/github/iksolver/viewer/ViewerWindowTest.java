@@ -1,6 +1,8 @@
 package io.github.iksolver.viewer;
 
 import io.github.iksolver.math.Point3Df;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
 import javax.swing.SwingUtilities;
@@ -8,22 +10,35 @@ import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
+import java.awt.Toolkit;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
+import java.lang.reflect.InvocationTargetException;
+import java.util.concurrent.Callable;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
+import java.util.concurrent.locks.LockSupport;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
- * A real window under a real display (Xvfb in CI): a right click and the spacebar through
- * {@link Robot}, checked on screenshots.
+ * A real window under a real display (Xvfb in CI), driven through {@link Robot} and checked on
+ * screenshots. The scene belongs to the Swing event thread, so every read of it goes through
+ * {@link SwingUtilities#invokeAndWait}; every wait polls a condition until a deadline.
  */
 class ViewerWindowTest {
     private static final Point3Df PICKED = new Point3Df(-3, 0, -2);
+    private static final long DEADLINE_NANOS = TimeUnit.SECONDS.toNanos(20);
+
+    private DemoScene scene;
+    private ViewerWindow window;
+    private Robot robot;
+    private Point origin;
 
     /** Lit bone pixels: warm greys, neither black, nor a pure grid, axis or marker colour. */
     private static int bonePixelsAround(BufferedImage shot, int cx, int cy, int radius) {
@@ -34,7 +49,7 @@ class ViewerWindowTest {
                 int r = rgb >> 16 & 255;
                 int g = rgb >> 8 & 255;
                 int b = rgb & 255;
-                if (rgb != 0xFFFFFF && r > 40 && g > 35 && b > 25 && r >= b && Math.abs(r - g) < 40) {
+                if (rgb != 0xFFFFFF && r > 40 && g > 35 && b > 25 && r >= b && Math.abs(r - g) < 40 && r - b > 4) {
                     count++;
                 }
             }
@@ -42,59 +57,155 @@ class ViewerWindowTest {
         return count;
     }
 
-    @Test
-    void rightClickSetsTheTargetAndSpaceMovesTheArmThere() throws Exception {
+    /** Runs {@code read} on the event thread, which owns the scene, and returns what it read. */
+    private static <T> T onEventThread(Callable<T> read) throws InterruptedException, InvocationTargetException {
+        AtomicReference<T> result = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                result.set(read.call());
+            } catch (Exception e) {
+                throw new IllegalStateException(e);
+            }
+        });
+        return result.get();
+    }
+
+    /** Polls {@code condition} on the event thread until it holds, failing at the deadline. */
+    private void await(String what, Callable<Boolean> condition) throws Exception {
+        long deadline = System.nanoTime() + DEADLINE_NANOS;
+        while (!onEventThread(condition)) {
+            if (System.nanoTime() > deadline) {
+                fail("gave up waiting for " + what);
+            }
+            robot.waitForIdle();
+            // A short pause between polls, so as not to starve the event thread on two cores.
+            LockSupport.parkNanos(TimeUnit.MILLISECONDS.toNanos(10));
+        }
+    }
+
+    /** Waits until the window has painted twice more, so the screen shows the state as it is now. */
+    private void awaitRepaint() throws Exception {
+        long painted = onEventThread(window::paintedFrames);
+        await("two more frames painted", () -> window.paintedFrames() >= painted + 2);
+        Toolkit.getDefaultToolkit().sync();
+        robot.waitForIdle();
+    }
+
+    private BufferedImage screenshot() {
+        return robot.createScreenCapture(new Rectangle(origin.x, origin.y, DemoScene.WIDTH, DemoScene.HEIGHT));
+    }
+
+    private void click(Point3Df at, int button) throws Exception {
+        ScreenPoint pixel = onEventThread(() -> scene.camera().project(at));
+        robot.mouseMove(origin.x + pixel.pixelX(), origin.y + pixel.pixelY());
+        robot.mousePress(button);
+        robot.mouseRelease(button);
+    }
+
+    private void key(int code) {
+        robot.keyPress(code);
+        robot.keyRelease(code);
+    }
+
+    @BeforeEach
+    void open() throws Exception {
         if (GraphicsEnvironment.isHeadless()) {
             if ("true".equals(System.getenv("CI"))) {
                 fail("CI must provide a display: .ci/run starts Xvfb");
             }
             assumeTrue(false, "no display here; CI runs this under Xvfb");
         }
-        DemoScene scene = new DemoScene();
-        AtomicReference<ViewerWindow> window = new AtomicReference<>();
-        SwingUtilities.invokeAndWait(() -> window.set(ViewerWindow.show(scene)));
-        try {
-            Robot robot = new Robot();
-            robot.setAutoDelay(40);
-            robot.waitForIdle();
-            Thread.sleep(500);
-            AtomicReference<Point> origin = new AtomicReference<>();
-            SwingUtilities.invokeAndWait(() -> origin.set(window.get().getLocationOnScreen()));
-            ScreenPoint pixel = scene.camera().project(PICKED);
-            int sx = origin.get().x + pixel.pixelX();
-            int sy = origin.get().y + pixel.pixelY();
+        scene = new DemoScene();
+        AtomicReference<ViewerWindow> shown = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> shown.set(ViewerWindow.show(scene)));
+        window = shown.get();
+        robot = new Robot();
+        robot.setAutoDelay(20);
+        await("the window on screen and painted", () -> window.isShowing() && window.paintedFrames() > 0);
+        origin = onEventThread(window::getLocationOnScreen);
+    }
 
-            robot.mouseMove(sx, sy);
-            robot.mousePress(InputEvent.BUTTON3_DOWN_MASK);
-            robot.mouseRelease(InputEvent.BUTTON3_DOWN_MASK);
-            robot.waitForIdle();
-            Thread.sleep(300);
-            Point3Df target = scene.target();
-            assertEquals(PICKED.getX(), target.getX(), 0.05, "picked x on the x-z plane");
-            assertEquals(0, target.getY(), 1e-6);
-            assertEquals(PICKED.getZ(), target.getZ(), 0.05, "picked z on the x-z plane");
-
-            Rectangle area = new Rectangle(origin.get().x, origin.get().y, DemoScene.WIDTH, DemoScene.HEIGHT);
-            BufferedImage before = robot.createScreenCapture(area);
-            assertEquals(DemoScene.TARGET, before.getRGB(pixel.pixelX(), pixel.pixelY()) & 0xFFFFFF,
-                    "the red marker where the click was");
-            assertEquals(0, bonePixelsAround(before, pixel.pixelX(), pixel.pixelY(), 14), "no bone there yet");
-
-            robot.keyPress(KeyEvent.VK_SPACE);
-            robot.keyRelease(KeyEvent.VK_SPACE);
-            long deadline = System.currentTimeMillis() + 10_000;
-            while (scene.arm().getError() > 1e-3 && System.currentTimeMillis() < deadline) {
-                Thread.sleep(100);
-            }
-            assertTrue(window.get().isSimulating(), "space started the simulation");
-            Thread.sleep(300);
-            BufferedImage after = robot.createScreenCapture(area);
-            assertTrue(bonePixelsAround(after, pixel.pixelX(), pixel.pixelY(), 14) > 20,
-                    "the arm reached the marker on screen");
-            assertEquals(DemoScene.TARGET, after.getRGB(pixel.pixelX(), pixel.pixelY()) & 0xFFFFFF);
-            assertTrue(scene.arm().getError() < 1e-3, "the arm moved to the target: " + scene.arm().getError());
-        } finally {
-            SwingUtilities.invokeAndWait(() -> window.get().frame().dispose());
+    @AfterEach
+    void close() throws Exception {
+        if (window != null) {
+            SwingUtilities.invokeAndWait(() -> window.frame().dispose());
         }
+    }
+
+    @Test
+    void rightClickSetsTheTargetAndSpaceMovesTheArmThere() throws Exception {
+        click(PICKED, InputEvent.BUTTON3_DOWN_MASK);
+        await("the target picked", () -> scene.target().distance(PICKED) < 0.05);
+        assertEquals(0, onEventThread(() -> scene.target().getY()), 1e-6, "on the floor");
+        awaitRepaint();
+        ScreenPoint pixel = onEventThread(() -> scene.camera().project(PICKED));
+        BufferedImage before = screenshot();
+        assertEquals(DemoScene.TARGET, before.getRGB(pixel.pixelX(), pixel.pixelY()) & 0xFFFFFF,
+                "the red marker where the click was");
+        assertEquals(0, bonePixelsAround(before, pixel.pixelX(), pixel.pixelY(), 14), "no bone there yet");
+
+        key(KeyEvent.VK_SPACE);
+        await("the arm at the target", () -> window.isSimulating() && scene.arm().getError() < 1e-3);
+        awaitRepaint();
+        BufferedImage after = screenshot();
+        assertTrue(bonePixelsAround(after, pixel.pixelX(), pixel.pixelY(), 14) > 20, "the arm reached the marker on screen");
+        assertEquals(DemoScene.TARGET, after.getRGB(pixel.pixelX(), pixel.pixelY()) & 0xFFFFFF);
+    }
+
+    @Test
+    void wheelZoomsPageKeysAndShiftWheelMoveThePickingPlaneRightDragDragsAndRResets() throws Exception {
+        Point3Df home = onEventThread(() -> scene.camera().getPosition());
+        double distance = onEventThread(() -> home.distance(scene.camera().getTarget()));
+        ScreenPoint middle = onEventThread(() -> scene.camera().project(Point3Df.ORIGIN));
+        robot.mouseMove(origin.x + middle.pixelX(), origin.y + middle.pixelY());
+        robot.mouseWheel(2);
+        await("zoomed out two notches", () -> Math.abs(scene.camera().getPosition().distance(scene.camera().getTarget())
+                - distance * 1.21) < 1e-3 * distance);
+
+        key(KeyEvent.VK_PAGE_UP);
+        key(KeyEvent.VK_PAGE_UP);
+        await("the picking plane up two steps", () -> scene.pickingHeight() == 2 * DemoScene.PICKING_STEP);
+        robot.keyPress(KeyEvent.VK_SHIFT);
+        robot.mouseWheel(-1);
+        robot.keyRelease(KeyEvent.VK_SHIFT);
+        await("and one more by Shift + wheel", () -> scene.pickingHeight() == 3 * DemoScene.PICKING_STEP);
+
+        // Right-drag from one point of the raised plane to another: the target follows.
+        float height = 3 * (float) DemoScene.PICKING_STEP;
+        Point3Df from = new Point3Df(-2, height, 1);
+        Point3Df to = new Point3Df(2, height, 2);
+        ScreenPoint a = onEventThread(() -> scene.camera().project(from));
+        ScreenPoint b = onEventThread(() -> scene.camera().project(to));
+        robot.mouseMove(origin.x + a.pixelX(), origin.y + a.pixelY());
+        robot.mousePress(InputEvent.BUTTON3_DOWN_MASK);
+        await("the target set on the raised plane", () -> scene.target().distance(from) < 0.1);
+        for (int step = 1; step <= 10; step++) {
+            robot.mouseMove(origin.x + a.pixelX() + (b.pixelX() - a.pixelX()) * step / 10,
+                    origin.y + a.pixelY() + (b.pixelY() - a.pixelY()) * step / 10);
+        }
+        robot.mouseRelease(InputEvent.BUTTON3_DOWN_MASK);
+        await("the target dragged", () -> scene.target().distance(to) < 0.1);
+        assertEquals(height, onEventThread(() -> scene.target().getY()), 1e-6, "off the floor");
+        awaitRepaint();
+        ScreenPoint marker = onEventThread(() -> scene.camera().project(scene.target()));
+        assertEquals(DemoScene.TARGET, screenshot().getRGB(marker.pixelX(), marker.pixelY()) & 0xFFFFFF);
+
+        // Left-drag far downward: the camera stops above the floor.
+        robot.mouseMove(origin.x + 400, origin.y + 100);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseMove(origin.x + 400, origin.y + 550);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        await("the camera orbited", () -> !scene.camera().getPosition().equals(home));
+        assertTrue(onEventThread(() -> scene.camera().getPosition().getY() > scene.camera().getTarget().getY()),
+                "never under the floor");
+
+        key(KeyEvent.VK_SPACE);
+        await("the arm moved", () -> scene.arm().getJointValues()[0] != 0);
+        key(KeyEvent.VK_SPACE);
+        await("the simulation stopped", () -> !window.isSimulating());
+        key(KeyEvent.VK_R);
+        await("reset", () -> scene.camera().getPosition().equals(home) && scene.pickingHeight() == 0
+                && scene.target().equals(DemoScene.DEFAULT_TARGET));
+        assertArrayEquals(new double[3], onEventThread(() -> scene.arm().getJointValues()), 0, "the arm at rest again");
     }
 }
