@@ -49,7 +49,8 @@ class DemoScenePolishTest {
         scene.arm().setJointValues(new double[] {0.75 * Math.PI, 0, 0});
         FrameBuffer frame = scene.render();
         Camera camera = scene.camera();
-        for (double t = 0.25; t < 5; t += 0.5) {
+        // From 0.75 on: the root joint's ball covers the axes' first half unit.
+        for (double t = 0.75; t < 5; t += 0.5) {
             // Between the grid's crossings, so that no other grid line is near. A line of one pixel
             // may fall across two (anti-aliased, half each), so its colour need not be full; but it
             // is the axis's own, with none of the grid's white mixed in.

@@ -28,6 +28,25 @@ class DemoSceneTest {
         return false;
     }
 
+    /**
+     * Whether a pixel within {@code radius} is of the single channel {@code shift} (16 red, 8
+     * green, 0 blue): at least half strength, the others dark. A one-pixel line drawn with
+     * anti-aliasing may fall across two pixels, half its colour in each.
+     */
+    private static boolean nearChannel(FrameBuffer frame, ScreenPoint at, int shift, int radius) {
+        for (int dy = -radius; dy <= radius; dy++) {
+            for (int dx = -radius; dx <= radius; dx++) {
+                int rgb = frame.getPixel(at.pixelX() + dx, at.pixelY() + dy);
+                int others = (rgb & ~(255 << shift)) & 0xFFFFFF;
+                if ((rgb >> shift & 255) >= 120 && (others >> 16 & 255) < 40 && (others >> 8 & 255) < 40
+                        && (others & 255) < 40) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
     @Test
     void theFrameHasTheOriginalsSizeGridAxesAndTargetMarker() {
         DemoScene scene = new DemoScene();
@@ -40,9 +59,15 @@ class DemoSceneTest {
         assertEquals(DemoScene.TARGET, frame.getPixel(target.pixelX(), target.pixelY()), "the red target marker");
         assertTrue(near(frame, camera.project(new Point3Df(-4, 0, -4)), DemoScene.GRID, 1), "a grid crossing");
         assertTrue(near(frame, camera.project(new Point3Df(-5, 0, -2.5f)), DemoScene.GRID, 1), "the grid's edge");
-        assertTrue(near(frame, camera.project(new Point3Df(0, 0, 3)), 0x0000FF, 1), "the blue z axis");
-        assertTrue(near(frame, camera.project(new Point3Df(0, 3, 0)), 0x00FF00, 1), "the green y axis");
-        assertTrue(!near(frame, camera.project(new Point3Df(-5.5f, 0, 0)), DemoScene.GRID, 2), "no grid beyond 5");
+        assertTrue(nearChannel(frame, camera.project(new Point3Df(0, 0, 3)), 0, 1), "the blue z axis");
+        assertTrue(nearChannel(frame, camera.project(new Point3Df(0, 3, 0)), 8, 1), "the green y axis");
+        ScreenPoint beyond = camera.project(new Point3Df(-5.5f, 0, 0));
+        for (int dy = -2; dy <= 2; dy++) {
+            for (int dx = -2; dx <= 2; dx++) {
+                assertEquals(DemoScene.BACKGROUND, frame.getPixel(beyond.pixelX() + dx, beyond.pixelY() + dy),
+                        "no grid beyond 5, not even a faint edge");
+            }
+        }
     }
 
     @Test
@@ -57,7 +82,7 @@ class DemoSceneTest {
         assertEquals(target.x(), effector.x(), 1.0);
         assertEquals(target.y(), effector.y(), 1.0);
         assertEquals(DemoScene.TARGET, frame.getPixel(target.pixelX(), target.pixelY()));
-        assertTrue(near(frame, camera.project(new Point3Df(3, 0, 0)), 0xFF0000, 1), "the red x axis, uncovered now");
+        assertTrue(nearChannel(frame, camera.project(new Point3Df(3, 0, 0)), 16, 1), "the red x axis, uncovered now");
 
         // Sample the middle of each bone: lit (bright, not black), and shaded (several tones).
         Set<Integer> tones = new HashSet<>();
