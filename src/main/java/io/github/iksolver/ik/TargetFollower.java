@@ -63,9 +63,13 @@ final class TargetFollower {
         following = false;
         atRest = false;
         planFailed = false;
+        lastTarget = null;
+        restartWindow();
+    }
+
+    private void restartWindow() {
         windowFrames = 0;
         windowError = Double.POSITIVE_INFINITY;
-        lastTarget = null;
     }
 
     StepStatus step(KinematicChain chain, Target target, SolverMethod method, double damping, double maxStep,
@@ -96,16 +100,16 @@ final class TargetFollower {
             }
             // Moved by hand: look again from here.
             atRest = false;
-            windowFrames = 0;
-            windowError = Double.POSITIVE_INFINITY;
+            restartWindow();
         }
         if (following) {
-            if (!headForPlan(chain, maxStep)) {
+            boolean arrived = headForPlan(chain, maxStep);
+            stepper.evaluate(chain, target, rotationScale);
+            if (!arrived) {
                 return stepper.reached(target, rotationScale) ? StepStatus.REACHED : StepStatus.MOVING;
             }
             following = false;
-            windowFrames = 0;
-            windowError = Double.POSITIVE_INFINITY;
+            restartWindow();
             if (stepper.reached(target, rotationScale)) {
                 return StepStatus.REACHED;
             }
@@ -168,7 +172,6 @@ final class TargetFollower {
             planSettings.maxIterations = PLAN_ITERATIONS;
         }
         planSettings.rotationScale = rotationScale;
-        int n = chain.size();
         chain.copyValuesTo(start);
         double current = stepper.weightedError();
         double bestDistance = Double.POSITIVE_INFINITY;
@@ -201,7 +204,7 @@ final class TargetFollower {
                 break;
             }
         }
-        return found && n > 0;
+        return found;
     }
 
     /** The joint-space distance from {@code values} to the chain's configuration, the short way round for continuous joints. */
