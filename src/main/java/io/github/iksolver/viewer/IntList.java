@@ -22,6 +22,11 @@ final class IntList {
         return size;
     }
 
+    /** Forgets every value from {@code newSize} on. */
+    void truncate(int newSize) {
+        size = newSize;
+    }
+
     int[] toArray() {
         return Arrays.copyOf(values, size);
     }

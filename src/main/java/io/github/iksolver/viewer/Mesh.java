@@ -9,6 +9,9 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
 
 /**
  * A triangle mesh read from a Wavefront OBJ file, to draw for a bone or on its own.
@@ -21,6 +24,12 @@ import java.nio.file.Path;
 public final class Mesh implements BoneShape {
     /** Where bundled models live on the class path. */
     static final String ASSETS = "/assets/";
+    /** The largest OBJ file read, in bytes (1 GiB): a larger one is refused with an {@link ObjFormatException}. */
+    public static final long MAX_FILE_BYTES = 1L << 30;
+    /** The largest material library read, in bytes (16 MiB): a larger one is skipped with a warning. */
+    public static final long MAX_LIBRARY_BYTES = 16L << 20;
+    /** The most warnings a mesh keeps; past them one {@link MeshWarning.Kind#MORE} counts the rest. */
+    public static final int MAX_WARNINGS = 1000;
 
     private final String name;
     private final int positionCount;
@@ -29,6 +38,7 @@ public final class Mesh implements BoneShape {
     private final float[] normals;
     private final float[] colours;
     private final int[] triangles;
+    private final List<MeshWarning> warnings;
 
     /**
      * The manual's {@code new Mesh("Bone.obj")}: a bundled model by its bare name (from the class
@@ -51,11 +61,12 @@ public final class Mesh implements BoneShape {
         this.normals = data.normals;
         this.colours = data.colours;
         this.triangles = data.triangles;
+        this.warnings = data.warnings;
     }
 
     /** What a mesh is built from. */
     private record MeshData(String name, int positionCount, Bounds bounds, float[] positions, float[] normals,
-                            float[] colours, int[] triangles) {
+                            float[] colours, int[] triangles, List<MeshWarning> warnings) {
     }
 
     private static MeshData read(String name) {
@@ -66,40 +77,92 @@ public final class Mesh implements BoneShape {
             if (!name.contains("/") && !name.contains("\\")) {
                 byte[] bundled = resource(name);
                 if (bundled != null) {
-                    return parse(bundled, name, Mesh::resource);
+                    return parse(bundled, name, (library, line, warnings) -> bundledLibrary(library));
                 }
             }
-            return readFile(Path.of(name));
+            Path file = Path.of(name);
+            return readFile(file, file.toAbsolutePath().getParent());
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
     }
 
     /**
-     * Reads an OBJ file; an {@code mtllib} it names is looked for beside it.
+     * Reads an OBJ file; a material library ({@code mtllib}) it names is read only from inside the
+     * file's own folder (see {@link #load(Path, Path)}).
      *
-     * @throws ObjFormatException if the file is malformed, naming the line
-     * @throws IOException if it cannot be read
+     * @throws ObjFormatException if the file is malformed (naming the line), not text, or larger
+     *     than {@link #MAX_FILE_BYTES}
+     * @throws IOException if it is not a regular file or cannot be read
      */
     public static Mesh load(Path file) throws IOException {
         if (file == null) {
             throw new IllegalArgumentException("file must not be null");
         }
-        return new Mesh(readFile(file));
+        return new Mesh(readFile(file, file.toAbsolutePath().getParent()));
     }
 
-    private static MeshData readFile(Path file) throws IOException {
-        byte[] bytes = Files.readAllBytes(file);
+    /**
+     * Reads an OBJ file whose material libraries may lie anywhere inside {@code libraryFolder} (a
+     * robot's package, say), named as the file names them: relative to the file's own folder. A
+     * library named outside that folder (an absolute path, {@code ..} climbing out, a link leading out) is
+     * never read, and nor is one larger than {@link #MAX_LIBRARY_BYTES}; each such library, and
+     * one that is missing or unreadable, is skipped with a {@link MeshWarning}, its materials
+     * drawn in the default colour. Each library is read at most once, however often it is named.
+     *
+     * @throws ObjFormatException if the file is malformed (naming the line), not text, or larger
+     *     than {@link #MAX_FILE_BYTES}
+     * @throws IOException if it is not a regular file or cannot be read
+     * @throws IllegalArgumentException if an argument is null
+     */
+    public static Mesh load(Path file, Path libraryFolder) throws IOException {
+        if (file == null || libraryFolder == null) {
+            throw new IllegalArgumentException("file and libraryFolder must not be null");
+        }
+        return new Mesh(readFile(file, libraryFolder));
+    }
+
+    private static MeshData readFile(Path file, Path root) throws IOException {
         Path folder = file.toAbsolutePath().getParent();
-        return parse(bytes, file.toString(), library -> {
-            Path mtl = folder.resolve(library);
-            return Files.isRegularFile(mtl) ? Files.readAllBytes(mtl) : null;
+        byte[] bytes;
+        try {
+            bytes = ModelFiles.read(file, MAX_FILE_BYTES);
+        } catch (ModelFiles.TooLargeException e) {
+            throw new ObjFormatException(file.toString(), 0, "", "the file is larger than the limit of "
+                    + MAX_FILE_BYTES + " bytes");
+        }
+        String fileName = file.toString();
+        return parse(bytes, fileName, (library, line, warnings) -> {
+            Path mtl = ModelFiles.inside(root, folder, library);
+            if (mtl == null) {
+                warnings.add(MeshWarning.Kind.LIBRARY_OUTSIDE_FOLDER, fileName, line,
+                        "mtllib " + library + " lies outside " + root + ": not read");
+                return null;
+            }
+            if (!Files.isRegularFile(mtl)) {
+                warnings.add(MeshWarning.Kind.LIBRARY_MISSING, fileName, line, "mtllib " + library + ": no such file");
+                return null;
+            }
+            try {
+                return ModelFiles.read(mtl, MAX_LIBRARY_BYTES);
+            } catch (ModelFiles.TooLargeException e) {
+                warnings.add(MeshWarning.Kind.LIBRARY_TOO_LARGE, fileName, line, "mtllib " + library
+                        + " is larger than " + MAX_LIBRARY_BYTES + " bytes: not read");
+            } catch (IOException e) {
+                warnings.add(MeshWarning.Kind.LIBRARY_UNREADABLE, fileName, line, "mtllib " + library + ": "
+                        + e.getMessage());
+            }
+            return null;
         });
     }
 
-    /** Finds a material library by name; null if there is none. */
+    /** Finds a material library by name, saying what it could not read as warnings; null if none. */
     private interface LibraryResolver {
-        byte[] find(String name) throws IOException;
+        byte[] find(String name, int line, MeshWarnings warnings) throws IOException;
+    }
+
+    private static byte[] bundledLibrary(String name) throws IOException {
+        return name.contains("/") || name.contains("\\") || name.contains("..") ? null : resource(name);
     }
 
     private static byte[] resource(String name) throws IOException {
@@ -109,24 +172,24 @@ public final class Mesh implements BoneShape {
     }
 
     private static MeshData parse(byte[] bytes, String name, LibraryResolver libraries) throws IOException {
-        ObjParser obj = new ObjParser(bytes, name).parse();
+        MeshWarnings warnings = new MeshWarnings();
+        ObjParser obj = new ObjParser(ObjParser.text(bytes, name), name, warnings).parse();
         MaterialLibrary materials = new MaterialLibrary();
-        for (String library : obj.materialLibraries) {
-            byte[] mtl;
-            try {
-                mtl = libraries.find(library);
-            } catch (IOException | RuntimeException unreadable) {
-                // A material library that cannot be read leaves the default colour, as a missing one does.
-                mtl = null;
+        Set<String> seen = new HashSet<>();
+        for (int i = 0; i < obj.materialLibraries.size(); i++) {
+            String library = obj.materialLibraries.get(i);
+            if (!seen.add(library)) {
+                continue;
             }
+            byte[] mtl = libraries.find(library, obj.materialLibraryLines.get(i), warnings);
             if (mtl != null) {
                 materials.read(mtl);
             }
         }
-        MeshAssembler assembled = new MeshAssembler(obj, materials).assemble();
+        MeshAssembler assembled = new MeshAssembler(obj, materials, warnings, name).assemble();
         int count = obj.positions.size() / 3;
         return new MeshData(name, count, bounds(obj.positions, count), assembled.positions, assembled.normals,
-                assembled.colours, assembled.triangles);
+                assembled.colours, assembled.triangles, warnings.list());
     }
 
     /**
@@ -141,7 +204,8 @@ public final class Mesh implements BoneShape {
         if (positions == null || triangles == null || positions.length % 3 != 0 || triangles.length % 3 != 0) {
             throw new IllegalArgumentException("positions and triangles must be non-null and hold triples");
         }
-        ObjParser raw = new ObjParser(new byte[0], "triangles");
+        MeshWarnings warnings = new MeshWarnings();
+        ObjParser raw = new ObjParser(new byte[0], "triangles", warnings);
         for (int i = 0; i < positions.length; i++) {
             if (!Float.isFinite(positions[i])) {
                 throw new IllegalArgumentException("positions[" + i + "] must be finite, was " + positions[i]);
@@ -158,27 +222,35 @@ public final class Mesh implements BoneShape {
                 raw.faceStarts.add(i);
                 raw.faceMaterials.add(-1);
                 raw.faceSmoothing.add(1);
+                raw.faceLines.add(0);
             }
             raw.cornerPositions.add(triangles[i]);
             raw.cornerNormals.add(-1);
         }
-        MeshAssembler assembled = new MeshAssembler(raw, new MaterialLibrary()).assemble();
+        MeshAssembler assembled = new MeshAssembler(raw, new MaterialLibrary(), warnings, "triangles").assemble();
         return new Mesh(new MeshData("triangles", count, bounds(raw.positions, count), assembled.positions,
-                assembled.normals, assembled.colours, assembled.triangles));
+                assembled.normals, assembled.colours, assembled.triangles, warnings.list()));
     }
 
+    /** The box of the finite positions; at the origin where there are none. */
     private static Bounds bounds(FloatList positions, int count) {
-        if (count == 0) {
-            return new Bounds(Point3Df.ORIGIN, Point3Df.ORIGIN);
-        }
         float[] min = {Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY};
         float[] max = {Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY};
+        boolean any = false;
         for (int i = 0; i < count; i++) {
+            if (!(Float.isFinite(positions.get(3 * i)) && Float.isFinite(positions.get(3 * i + 1))
+                    && Float.isFinite(positions.get(3 * i + 2)))) {
+                continue;
+            }
+            any = true;
             for (int k = 0; k < 3; k++) {
                 float value = positions.get(3 * i + k);
                 min[k] = Math.min(min[k], value);
                 max[k] = Math.max(max[k], value);
             }
+        }
+        if (!any) {
+            return new Bounds(Point3Df.ORIGIN, Point3Df.ORIGIN);
         }
         return new Bounds(new Point3Df(min[0], min[1], min[2]), new Point3Df(max[0], max[1], max[2]));
     }
@@ -188,7 +260,7 @@ public final class Mesh implements BoneShape {
         return name;
     }
 
-    /** @return the number of {@code v} lines of the file */
+    /** @return the number of {@code v} lines of the file, non-finite ones included */
     public int positionCount() {
         return positionCount;
     }
@@ -203,9 +275,14 @@ public final class Mesh implements BoneShape {
         return positions.length / 3;
     }
 
-    /** @return the box of all positions in the file; at the origin for a file without any */
+    /** @return the box of the finite positions in the file; at the origin for a file without any */
     public Bounds bounds() {
         return bounds;
+    }
+
+    /** @return what the loader read leniently (see {@link MeshWarning}), in the order found; unmodifiable, empty for a clean file */
+    public List<MeshWarning> warnings() {
+        return warnings;
     }
 
     float[] positions() {

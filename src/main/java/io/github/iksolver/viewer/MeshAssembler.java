@@ -5,7 +5,9 @@ package io.github.iksolver.viewer;
  * each carry a position, a unit normal and a diffuse colour. Corners that share a position, a
  * normal and a material share a vertex. Where the file gives no normal, the corner gets its face's
  * normal (flat), or, in a smoothing group, the area-weighted average of the normals of the faces
- * around its position in that group (smooth).
+ * around its position in that group (smooth). Normals are computed in double, so that
+ * coordinates near the float range do not overflow them; a face that uses a non-finite position
+ * is left out (with a warning), so that no NaN reaches the rasteriser.
  */
 final class MeshAssembler {
     /** The colour of faces without a material or whose material has no readable Kd. */
@@ -13,17 +15,23 @@ final class MeshAssembler {
 
     private final ObjParser obj;
     private final float[][] materialColours;
-    private float[] faceNormals;
+    private final MeshWarnings warnings;
+    private final String fileName;
+    private double[] faceNormals;
     private IntTripleMap smoothKeys;
-    private float[] smoothNormals;
+    private double[] smoothNormals;
+    /** Whether each face is drawn: false for one that uses a non-finite position. */
+    private boolean[] drawn;
 
     float[] positions;
     float[] normals;
     float[] colours;
     int[] triangles;
 
-    MeshAssembler(ObjParser obj, MaterialLibrary materials) {
+    MeshAssembler(ObjParser obj, MaterialLibrary materials, MeshWarnings warnings, String fileName) {
         this.obj = obj;
+        this.warnings = warnings;
+        this.fileName = fileName;
         this.materialColours = new float[obj.materialNames.size()][];
         for (int m = 0; m < materialColours.length; m++) {
             materialColours[m] = materials.diffuse(obj.materialNames.get(m), DEFAULT_COLOUR);
@@ -33,6 +41,7 @@ final class MeshAssembler {
     MeshAssembler assemble() {
         int faces = obj.faceStarts.size();
         int corners = obj.cornerPositions.size();
+        findDrawnFaces(faces, corners);
         computeFaceNormals(faces, corners);
         computeSmoothNormals(faces, corners);
         IntTripleMap vertices = new IntTripleMap(corners);
@@ -43,6 +52,9 @@ final class MeshAssembler {
         IntList firstKey = new IntList();
         int triangleCount = 0;
         for (int f = 0; f < faces; f++) {
+            if (!drawn[f]) {
+                continue;
+            }
             int start = obj.faceStarts.get(f);
             int end = f + 1 < faces ? obj.faceStarts.get(f + 1) : corners;
             triangleCount += end - start - 2;
@@ -67,6 +79,9 @@ final class MeshAssembler {
         triangles = new int[3 * triangleCount];
         int t = 0;
         for (int f = 0; f < faces; f++) {
+            if (!drawn[f]) {
+                continue;
+            }
             int start = obj.faceStarts.get(f);
             int end = f + 1 < faces ? obj.faceStarts.get(f + 1) : corners;
             for (int c = start + 1; c + 1 < end; c++) {
@@ -96,10 +111,30 @@ final class MeshAssembler {
     }
 
     private boolean fileNormalUsable(int normal) {
-        float x = obj.normals.get(3 * normal);
-        float y = obj.normals.get(3 * normal + 1);
-        float z = obj.normals.get(3 * normal + 2);
-        return x * x + y * y + z * z > 0;
+        double x = obj.normals.get(3 * normal);
+        double y = obj.normals.get(3 * normal + 1);
+        double z = obj.normals.get(3 * normal + 2);
+        double squared = x * x + y * y + z * z;
+        return squared > 0 && squared < Double.POSITIVE_INFINITY;
+    }
+
+    private void findDrawnFaces(int faces, int corners) {
+        drawn = new boolean[faces];
+        for (int f = 0; f < faces; f++) {
+            int start = obj.faceStarts.get(f);
+            int end = f + 1 < faces ? obj.faceStarts.get(f + 1) : corners;
+            boolean finite = true;
+            for (int c = start; c < end && finite; c++) {
+                int p = 3 * obj.cornerPositions.get(c);
+                finite = Float.isFinite(obj.positions.get(p)) && Float.isFinite(obj.positions.get(p + 1))
+                        && Float.isFinite(obj.positions.get(p + 2));
+            }
+            drawn[f] = finite;
+            if (!finite) {
+                warnings.add(MeshWarning.Kind.FACE_WITH_NON_FINITE_VERTEX, fileName, obj.faceLines.get(f),
+                        "a face that uses a non-finite vertex: skipped");
+            }
+        }
     }
 
     private void writeVertex(int vertex, int face, int corner, int key) {
@@ -123,9 +158,16 @@ final class MeshAssembler {
         colours[o + 2] = colour[2];
     }
 
-    private void setUnit(int o, float x, float y, float z) {
-        double length = Math.sqrt((double) x * x + (double) y * y + (double) z * z);
-        if (length > 0) {
+    private void setUnit(int o, double x, double y, double z) {
+        // Scaled first: a normal of coordinates near the float range squares beyond even a double.
+        double largest = Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)));
+        if (largest > 0 && largest < Double.POSITIVE_INFINITY) {
+            x /= largest;
+            y /= largest;
+            z /= largest;
+        }
+        double length = Math.sqrt(x * x + y * y + z * z);
+        if (length > 0 && length < Double.POSITIVE_INFINITY) {
             normals[o] = (float) (x / length);
             normals[o + 1] = (float) (y / length);
             normals[o + 2] = (float) (z / length);
@@ -136,8 +178,11 @@ final class MeshAssembler {
 
     /** Newell's method: a polygon's normal, with length twice its area, robust for non-planar faces. */
     private void computeFaceNormals(int faces, int corners) {
-        faceNormals = new float[3 * faces];
+        faceNormals = new double[3 * faces];
         for (int f = 0; f < faces; f++) {
+            if (!drawn[f]) {
+                continue;
+            }
             int start = obj.faceStarts.get(f);
             int end = f + 1 < faces ? obj.faceStarts.get(f + 1) : corners;
             double nx = 0;
@@ -156,18 +201,18 @@ final class MeshAssembler {
                 ny += (az - bz) * (ax + bx);
                 nz += (ax - bx) * (ay + by);
             }
-            faceNormals[3 * f] = (float) nx;
-            faceNormals[3 * f + 1] = (float) ny;
-            faceNormals[3 * f + 2] = (float) nz;
+            faceNormals[3 * f] = nx;
+            faceNormals[3 * f + 1] = ny;
+            faceNormals[3 * f + 2] = nz;
         }
     }
 
     private void computeSmoothNormals(int faces, int corners) {
         smoothKeys = new IntTripleMap(16);
-        float[] accumulated = new float[0];
+        double[] accumulated = new double[0];
         for (int f = 0; f < faces; f++) {
             int group = obj.faceSmoothing.get(f);
-            if (group == 0) {
+            if (group == 0 || !drawn[f]) {
                 continue;
             }
             int start = obj.faceStarts.get(f);

@@ -14,8 +14,14 @@ import java.util.Map;
  * forms ({@code v}, {@code v/vt}, {@code v//vn}, {@code v/vt/vn}) and with negative (relative)
  * indices; {@code s}, {@code usemtl} and {@code mtllib}. {@code o}, {@code g} and other statements
  * are accepted and ignored. Comments, blank lines, leading white space, LF, CRLF and CR line
- * ends, a missing final line end, exponents and {@code \} line continuations are all fine.
- * Anything malformed throws {@link ObjFormatException} with the line.
+ * ends, a missing final line end, a UTF-8 byte-order mark, exponents and {@code \} line
+ * continuations (a backslash right before the line end, anywhere white space may stand, even
+ * straight after a number or a keyword) are all fine. Numbers are read exactly: each is the float
+ * {@link Float#parseFloat} gives for its text. Real files are read leniently where widely used
+ * loaders are, and each leniency is recorded as a {@link MeshWarning}: {@code nan} and
+ * {@code inf} coordinates (and numbers beyond the float range) are kept, to be left out of the
+ * drawing; a face of fewer than three corners is skipped. Anything else malformed throws
+ * {@link ObjFormatException} with the line.
  */
 final class ObjParser {
     private static final byte NEWLINE = '\n';
@@ -23,6 +29,7 @@ final class ObjParser {
 
     private final byte[] data;
     private final String fileName;
+    private final MeshWarnings warnings;
     private int position;
     private int lineNumber = 1;
     private int lineStartOffset;
@@ -38,15 +45,52 @@ final class ObjParser {
     final IntList faceStarts = new IntList();
     final IntList faceMaterials = new IntList();
     final IntList faceSmoothing = new IntList();
+    /** Per face: the line it was read from, for warnings about it. */
+    final IntList faceLines = new IntList();
     final List<String> materialNames = new ArrayList<>();
     final List<String> materialLibraries = new ArrayList<>();
+    /** The line of each entry of {@link #materialLibraries}. */
+    final IntList materialLibraryLines = new IntList();
     private final Map<String, Integer> materialIndex = new HashMap<>();
     private int currentMaterial = -1;
     private int currentSmoothing;
 
-    ObjParser(byte[] data, String fileName) {
+    /**
+     * @param data the file's bytes: ASCII or UTF-8, with or without a byte-order mark (see
+     *     {@link #text} for other encodings)
+     */
+    ObjParser(byte[] data, String fileName, MeshWarnings warnings) {
         this.data = data;
         this.fileName = fileName;
+        this.warnings = warnings;
+        if (data.length >= 3 && (data[0] & 0xFF) == 0xEF && (data[1] & 0xFF) == 0xBB && (data[2] & 0xFF) == 0xBF) {
+            position = 3;
+        }
+    }
+
+    /**
+     * The bytes to parse: {@code bytes} themselves for ASCII or UTF-8; UTF-16 with a byte-order
+     * mark, decoded into UTF-8.
+     *
+     * @throws ObjFormatException for UTF-16 without a byte-order mark, or any text with NUL bytes
+     *     at its start (a binary file, or an encoding this loader cannot tell)
+     */
+    static byte[] text(byte[] bytes, String fileName) throws ObjFormatException {
+        if (bytes.length >= 2) {
+            int first = bytes[0] & 0xFF;
+            int second = bytes[1] & 0xFF;
+            if (first == 0xFF && second == 0xFE || first == 0xFE && second == 0xFF) {
+                java.nio.charset.Charset utf16 = first == 0xFF ? StandardCharsets.UTF_16LE : StandardCharsets.UTF_16BE;
+                return new String(bytes, 2, bytes.length - 2, utf16).getBytes(StandardCharsets.UTF_8);
+            }
+        }
+        for (int i = 0; i < Math.min(bytes.length, 4096); i++) {
+            if (bytes[i] == 0) {
+                throw new ObjFormatException(fileName, 1, "", "NUL bytes: not ASCII or UTF-8 text (UTF-16 without a "
+                        + "byte-order mark, or a binary file); save it as UTF-8");
+            }
+        }
+        return bytes;
     }
 
     ObjParser parse() throws ObjFormatException {
@@ -59,7 +103,8 @@ final class ObjParser {
                 continue;
             }
             int start = position;
-            while (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])) {
+            while (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])
+                    && !continuationAt(position)) {
                 position++;
             }
             statement(start, position - start);
@@ -78,8 +123,14 @@ final class ObjParser {
         } else if (is(start, length, "v")) {
             vertex();
         } else if (is(start, length, "vn")) {
+            boolean finite = true;
             for (int i = 0; i < 3; i++) {
-                normals.add(number("a normal needs three numbers"));
+                float value = number("a normal needs three numbers");
+                finite &= Float.isFinite(value);
+                normals.add(value);
+            }
+            if (!finite) {
+                warn(MeshWarning.Kind.NON_FINITE_NORMAL, "normal " + normals.size() / 3 + " is not finite");
             }
         } else if (is(start, length, "vt")) {
             number("a texture coordinate needs at least one number");
@@ -102,6 +153,7 @@ final class ObjParser {
             for (String library : restOfLine().split("\\s+")) {
                 if (!library.isEmpty()) {
                     materialLibraries.add(library);
+                    materialLibraryLines.add(lineStartNumber);
                 }
             }
         } else {
@@ -111,10 +163,20 @@ final class ObjParser {
     }
 
     private void vertex() throws ObjFormatException {
+        boolean finite = true;
         for (int i = 0; i < 3; i++) {
-            positions.add(number("a vertex needs three numbers"));
+            float value = number("a vertex needs three numbers");
+            finite &= Float.isFinite(value);
+            positions.add(value);
         }
         skipOptionalNumbers(3);
+        if (!finite) {
+            warn(MeshWarning.Kind.NON_FINITE_VERTEX, "vertex " + positions.size() / 3 + " is not finite: kept, not drawn");
+        }
+    }
+
+    private void warn(MeshWarning.Kind kind, String detail) {
+        warnings.add(kind, fileName, lineStartNumber, detail);
     }
 
     private void skipOptionalNumbers(int most) throws ObjFormatException {
@@ -146,18 +208,24 @@ final class ObjParser {
                     normal = index(normals.size() / 3, "normal");
                 }
             }
-            if (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])) {
+            if (!atTokenEnd()) {
                 throw error("a face corner is v, v/vt, v//vn or v/vt/vn");
             }
             cornerPositions.add(vertex);
             cornerNormals.add(normal);
         }
-        if (cornerPositions.size() - first < 3) {
-            throw error("a face needs at least three corners");
+        int corners = cornerPositions.size() - first;
+        if (corners < 3) {
+            cornerPositions.truncate(first);
+            cornerNormals.truncate(first);
+            warn(MeshWarning.Kind.DEGENERATE_FACE, "a face of " + corners + (corners == 1 ? " corner" : " corners")
+                    + ": skipped");
+            return;
         }
         faceStarts.add(first);
         faceMaterials.add(currentMaterial);
         faceSmoothing.add(currentSmoothing);
+        faceLines.add(lineStartNumber);
     }
 
     private void smoothing() throws ObjFormatException {
@@ -205,13 +273,24 @@ final class ObjParser {
         return (int) resolved;
     }
 
-    /** A decimal number, with the exact fast path where it applies and the JDK's parser elsewhere. */
+    /**
+     * A decimal number, exactly as {@link Float#parseFloat} reads its text: Clinger's fast paths
+     * where both factors are exact (in float for up to 7 digits and a power of ten up to 10, in
+     * double for up to 15 digits and a power up to 22, with a check that the double is not a
+     * float's halfway point, where a second rounding could go the other way), the JDK's parser
+     * elsewhere. {@code nan} and {@code inf} (any case, {@code nan(...)} and {@code infinity}
+     * too) are read as such; so is a number beyond the float range, as an infinity.
+     */
     private float number(String expectation) throws ObjFormatException {
         skipSpace();
-        int start = position;
         boolean negative = false;
         if (position < data.length && (data[position] == '-' || data[position] == '+')) {
             negative = data[position++] == '-';
+        }
+        int unsigned = position;
+        if (position < data.length && ((data[position] | 0x20) == 'n' || (data[position] | 0x20) == 'i')) {
+            float special = special(expectation);
+            return negative ? -special : special;
         }
         long mantissa = 0;
         int digits = 0;
@@ -261,23 +340,62 @@ final class ObjParser {
             }
             scale += negativeExponent ? -exponent : exponent;
         }
-        if (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])
-                && data[position] != '#') {
+        if (!atTokenEnd()) {
             throw error(expectation);
         }
-        double value;
-        if (digits <= 15 && scale >= -22 && scale <= 22) {
-            // Both factors are exact doubles, so one rounding: the correctly rounded value.
-            value = scale < 0 ? mantissa / POWERS[-scale] : mantissa * POWERS[scale];
+        float value;
+        if (digits <= 7 && scale >= -10 && scale <= 10) {
+            value = scale < 0 ? (float) mantissa / FLOAT_POWERS[-scale] : (float) mantissa * FLOAT_POWERS[scale];
+        } else if (digits <= 15 && scale >= -22 && scale <= 22) {
+            double exact = scale < 0 ? mantissa / POWERS[-scale] : mantissa * POWERS[scale];
+            value = roundsOnce(exact) ? (float) exact : Float.parseFloat(text(unsigned));
         } else {
-            value = Double.parseDouble(new String(data, start, position - start, StandardCharsets.US_ASCII));
+            value = Float.parseFloat(text(unsigned));
         }
-        float result = (float) (negative ? -value : value);
-        if (!Float.isFinite(result)) {
-            throw error("a number beyond the float range");
-        }
-        return result;
+        return negative ? -value : value;
     }
+
+    /**
+     * Whether rounding the correctly rounded double {@code value} to float gives the float nearest
+     * the decimal itself: always, unless the double is exactly halfway between two floats (or in
+     * the subnormal or overflowing ranges, which the JDK's parser takes).
+     */
+    private static boolean roundsOnce(double value) {
+        double magnitude = Math.abs(value);
+        if (magnitude != 0 && (magnitude < 2.0 * Float.MIN_NORMAL || magnitude > Float.MAX_VALUE / 2)) {
+            return false;
+        }
+        return (Double.doubleToRawLongBits(value) & 0x1FFF_FFFFL) != 0x1000_0000L;
+    }
+
+    private String text(int from) {
+        return new String(data, from, position - from, StandardCharsets.US_ASCII);
+    }
+
+    /** {@code nan}, {@code nan(...)}, {@code inf} or {@code infinity}, in any case. */
+    private float special(String expectation) throws ObjFormatException {
+        int start = position;
+        while (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])
+                && data[position] != '#' && !continuationAt(position)) {
+            position++;
+        }
+        String word = text(start).toLowerCase(java.util.Locale.ROOT);
+        if (word.equals("inf") || word.equals("infinity")) {
+            return Float.POSITIVE_INFINITY;
+        }
+        if (word.equals("nan") || word.startsWith("nan(") && word.endsWith(")")) {
+            return Float.NaN;
+        }
+        throw error(expectation);
+    }
+
+    /** Whether the token read so far ends here: at white space, a line end, a comment or a continuation. */
+    private boolean atTokenEnd() {
+        return position >= data.length || isSpace(data[position]) || isLineEnd(data[position]) || data[position] == '#'
+                || continuationAt(position);
+    }
+
+    private static final float[] FLOAT_POWERS = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
 
     private static final double[] POWERS = new double[23];
 

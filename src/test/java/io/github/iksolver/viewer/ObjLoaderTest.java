@@ -148,16 +148,16 @@ class ObjLoaderTest {
         assertMalformed(SQUARE + "f 1 2 5\n", 5, "f 1 2 5");
         assertMalformed(SQUARE + "f 1 2 0\n", 5, "f 1 2 0");
         assertMalformed(SQUARE + "f -5 1 2\n", 5, "f -5 1 2");
-        assertMalformed(SQUARE + "f 1 2\n", 5, "f 1 2");
         assertMalformed("v 0 0\n", 1, "v 0 0");
         assertMalformed("v 0 0 zero\n", 1, "v 0 0 zero");
         assertMalformed("\n\nv 1 2 3\nv 1 2 3 x\n", 4, "v 1 2 3 x");
         assertMalformed("v 1e 2 3\n", 1, "v 1e 2 3");
-        assertMalformed("v 1e999 2 3\n", 1, "v 1e999 2 3");
         assertMalformed(SQUARE + "vn 0 0 1\nf 1//2 2//1 3//1\n", 6, "f 1//2 2//1 3//1");
         assertMalformed(SQUARE + "f 1/x 2 3\n", 5, "f 1/x 2 3");
         assertMalformed("v 0 0 0\r\nv 1 0 0\r\nv 0 1 \\\r\n 0 0 0 0 9\r\n", 3, "v 0 1   0 0 0 0 9");
         assertMalformed(SQUARE + "s maybe\n", 5, "s maybe");
+        assertMalformed("v nano 0 0\n", 1, "v nano 0 0");
+        assertMalformed("v 0 0 0\\x\n", 1, "v 0 0 0\\x");
     }
 
     @Test

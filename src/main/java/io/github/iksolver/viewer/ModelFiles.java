@@ -1,0 +1,101 @@
+package io.github.iksolver.viewer;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
+import java.nio.file.LinkOption;
+import java.nio.file.Path;
+import java.util.Arrays;
+
+/**
+ * File access for model loaders, contained and bounded: a file is read only if it is a regular
+ * file no larger than a cap (read as a stream, so a file that grows while read, or a device that
+ * claims no size, cannot exceed it), and a file that a model names (a material library, a mesh of
+ * a robot) is found only inside the folder the model allows.
+ */
+final class ModelFiles {
+    private ModelFiles() {
+    }
+
+    /** Thrown when a file is larger than the cap, so that callers can say so in their own terms. */
+    static final class TooLargeException extends IOException {
+        private static final long serialVersionUID = 1L;
+
+        TooLargeException(Path file, long cap) {
+            super(file + ": larger than the limit of " + cap + " bytes");
+        }
+    }
+
+    /**
+     * @return the file's bytes
+     * @throws TooLargeException if it holds more than {@code cap} bytes
+     * @throws IOException if it is not a regular file or cannot be read
+     */
+    static byte[] read(Path file, long cap) throws IOException {
+        if (!Files.exists(file)) {
+            throw new java.nio.file.NoSuchFileException(file.toString());
+        }
+        if (!Files.isRegularFile(file)) {
+            throw new IOException(file + ": not a regular file");
+        }
+        if (Files.size(file) > cap) {
+            throw new TooLargeException(file, cap);
+        }
+        try (InputStream in = Files.newInputStream(file)) {
+            int expected = (int) Math.min(cap, Math.max(0, Files.size(file)));
+            byte[] bytes = new byte[Math.max(expected, 1)];
+            int length = 0;
+            while (true) {
+                if (length == bytes.length) {
+                    if (length >= cap) {
+                        if (in.read() >= 0) {
+                            throw new TooLargeException(file, cap);
+                        }
+                        break;
+                    }
+                    bytes = Arrays.copyOf(bytes, (int) Math.min(cap, 2L * length));
+                }
+                int read = in.read(bytes, length, bytes.length - length);
+                if (read < 0) {
+                    break;
+                }
+                length += read;
+            }
+            return length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
+        }
+    }
+
+    /**
+     * The file that {@code name} names, as a model wrote it relative to its own folder
+     * {@code base}, if that lies inside {@code root}; null if it names a place outside: an
+     * absolute path, a path that climbs out with {@code ..}, or a symbolic link that leads out.
+     */
+    static Path inside(Path root, Path base, String name) {
+        Path relative;
+        try {
+            relative = Path.of(name);
+        } catch (InvalidPathException e) {
+            return null;
+        }
+        if (relative.isAbsolute() || relative.getRoot() != null || name.startsWith("/") || name.startsWith("\\")
+                || name.matches("^[A-Za-z]:.*")) {
+            return null;
+        }
+        Path allowed = root.toAbsolutePath().normalize();
+        Path resolved = base.toAbsolutePath().normalize().resolve(relative).normalize();
+        if (!resolved.startsWith(allowed)) {
+            return null;
+        }
+        if (Files.exists(resolved, LinkOption.NOFOLLOW_LINKS)) {
+            try {
+                if (!resolved.toRealPath().startsWith(allowed.toRealPath())) {
+                    return null;
+                }
+            } catch (IOException e) {
+                return null;
+            }
+        }
+        return resolved;
+    }
+}
