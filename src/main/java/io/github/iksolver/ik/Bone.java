@@ -51,10 +51,11 @@ public final class Bone {
      * Creates the root bone of a new chain.
      *
      * @param position where the chain starts, in world coordinates
-     * @param length the bone's length, finite and {@code >= 0}
+     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH} (the whole chain's
+     *     reach stays within that bound too)
      * @param angle the joint angle in <b>degrees</b>
      * @param axis the axis of rotation in world coordinates, of any non-zero length
-     * @throws IllegalArgumentException on a null, a zero axis, a negative or non-finite length or angle
+     * @throws IllegalArgumentException on a null, a zero axis, a non-finite angle, or a length out of range
      */
     public Bone(Point3Df position, double length, double angle, Vector3f axis) {
         Validation.notNull("position", position);
@@ -72,11 +73,12 @@ public final class Bone {
      * Creates a bone attached to the end of {@code parent}.
      *
      * @param parent the bone this one follows; it must not have a child yet
-     * @param length the bone's length, finite and {@code >= 0}
+     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH} (the whole chain's
+     *     reach stays within that bound too)
      * @param angle the joint angle in <b>degrees</b>, relative to the parent's frame
      * @param axis the axis of rotation in the parent's frame, of any non-zero length
      * @throws IllegalArgumentException on a null, a parent that already has a child, a zero axis,
-     *     a negative or non-finite length or angle
+     *     a non-finite angle, or a length out of range
      */
     public Bone(Bone parent, double length, double angle, Vector3f axis) {
         Validation.notNull("parent", parent);
@@ -89,6 +91,7 @@ public final class Bone {
                     + "' cannot take a bone: its chain ends in a rotated tip frame (read from URDF)");
         }
         double[] unit = checked(length, angle, axis);
+        Validation.reach("length", length, parent.chain.reach() + length);
         this.chain = parent.chain;
         this.bones = parent.bones;
         // The parent's length moves from the tip to this joint's origin: (L_parent, 0, 0) in its frame.
@@ -171,13 +174,14 @@ public final class Bone {
      * Sets the length, keeping the direction to the next joint (+X in this bone's frame for a bone
      * chain); the bones after this one move with its end.
      *
-     * @param length the new length, finite and {@code >= 0}
-     * @throws IllegalArgumentException if the length is negative or not finite
+     * @param length the new length, from 0 to {@link JointSystem#MAX_REACH}, the chain's reach staying within it
+     * @throws IllegalArgumentException if the length is out of that range
      */
     public void setLength(double length) {
         Validation.length("length", length);
         double[] offset = nextOffset();
         double old = Math.sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
+        Validation.reach("length", length, chain.reach() - old + length);
         double x = old == 0 ? length : offset[0] * length / old;
         double y = old == 0 ? 0 : offset[1] * length / old;
         double z = old == 0 ? 0 : offset[2] * length / old;

@@ -56,6 +56,13 @@ public final class JointSystem {
     public static final int DEFAULT_MAX_ITERATIONS = 10_000;
     /** Default time budget of one {@link #solve()}, in milliseconds. */
     public static final long DEFAULT_TIME_BUDGET_MILLIS = 50;
+    /**
+     * The largest reach a chain may have, in its length unit, and so the largest bone length,
+     * joint offset or prismatic travel: 10¹² (a billion kilometres in metres). Within it every
+     * position a chain reaches is a float and every squared error a double; a bone or a URDF file
+     * beyond it is refused when it is built or read.
+     */
+    public static final double MAX_REACH = 1e12;
     /** How much a radian of orientation error weighs, as a fraction of the reach. */
     public static final double ROTATION_WEIGHT_FRACTION = 0.1;
 

@@ -115,6 +115,9 @@ final class UrdfReader {
             return root;
         } catch (SAXException e) {
             throw new UrdfException(file + " is not well-formed XML: " + e.getMessage(), e);
+        } catch (java.io.IOException e) {
+            // From the bytes in memory, only their content can fail: an unknown or wrong encoding.
+            throw new UrdfException(file + " cannot be decoded as XML text: " + e, e);
         } catch (ParserConfigurationException e) {
             throw new IllegalStateException("the JDK's XML parser cannot be configured", e);
         }
@@ -132,6 +135,9 @@ final class UrdfReader {
         String child = required(child(element, "child", where), "link", where + " <child>");
         Element origin = optionalChild(element, "origin");
         double[] xyz = origin == null ? new double[3] : triple(origin, "xyz", new double[3], where + " <origin>");
+        for (double offset : xyz) {
+            withinReach(offset, where + " <origin> xyz");
+        }
         double[] rpy = origin == null ? new double[3] : triple(origin, "rpy", new double[3], where + " <origin>");
         Element axisElement = optionalChild(element, "axis");
         double[] axis = axisElement == null ? new double[] {1, 0, 0}
@@ -151,6 +157,10 @@ final class UrdfReader {
             upper = number(limit, "upper", 0, where + " <limit>");
             if (lower > upper) {
                 throw new UrdfException(where + " <limit> has lower " + lower + " above upper " + upper);
+            }
+            if (type.equals("prismatic")) {
+                withinReach(lower, where + " <limit> lower");
+                withinReach(upper, where + " <limit> upper");
             }
         }
         double[] unit = length == 0 ? axis : new double[] {axis[0] / length, axis[1] / length, axis[2] / length};
@@ -215,6 +225,10 @@ final class UrdfReader {
             throw new UrdfException(file + ": no movable joint between link '" + base + "' and link '" + tip + "'");
         }
         chain.setTip(pendingRotation, pendingTranslation[0], pendingTranslation[1], pendingTranslation[2]);
+        if (chain.reach() > JointSystem.MAX_REACH) {
+            throw new UrdfException(file + ": the chain from link '" + base + "' to link '" + tip + "' reaches "
+                    + chain.reach() + ", beyond the largest reach iksolver takes (" + JointSystem.MAX_REACH + ")");
+        }
         for (int j = 0; j < names.size(); j++) {
             new Bone(chain, bones, j, names.get(j));
         }
@@ -293,6 +307,14 @@ final class UrdfReader {
             values[i] = parse(parts[i], where + " " + attribute + " '" + text + "'");
         }
         return values;
+    }
+
+    /** A length (an offset, a travel) within what the float API can represent: see {@link JointSystem#MAX_REACH}. */
+    private static void withinReach(double value, String where) throws UrdfException {
+        if (Math.abs(value) > JointSystem.MAX_REACH) {
+            throw new UrdfException(where + " is " + value + ", beyond the largest length iksolver takes ("
+                    + JointSystem.MAX_REACH + ")");
+        }
     }
 
     private static double parse(String text, String where) throws UrdfException {

@@ -21,12 +21,21 @@ final class Validation {
         return value;
     }
 
-    /** A bone length: finite, not negative, and small enough that positions stay within float range. */
+    /** A bone length: finite, not negative, and at most {@link JointSystem#MAX_REACH}, so that positions stay floats. */
     static double length(String name, double value) {
-        if (!(value >= 0) || value > Float.MAX_VALUE) {
-            throw new IllegalArgumentException(name + " must be a finite length >= 0, was " + value);
+        if (!(value >= 0) || value > JointSystem.MAX_REACH) {
+            throw new IllegalArgumentException(name + " must be a length from 0 to " + JointSystem.MAX_REACH + ", was "
+                    + value);
         }
         return value;
+    }
+
+    /** A chain's reach after a change: at most {@link JointSystem#MAX_REACH}. */
+    static void reach(String name, double value, double reach) {
+        if (!(reach <= JointSystem.MAX_REACH)) {
+            throw new IllegalArgumentException(name + " " + value + " would make the chain's reach " + reach
+                    + ", beyond " + JointSystem.MAX_REACH);
+        }
     }
 
     static double positive(String name, double value) {

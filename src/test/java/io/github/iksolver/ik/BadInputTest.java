@@ -101,4 +101,20 @@ class BadInputTest {
         arm.setDesiredEndEffectorPos(new Point3Df(0, 0, -1));
         assertTrue(arm.solve().converged());
     }
+
+    @Test
+    void lengthsBeyondTheLargestReachAreRefusedAndChangeNothing() {
+        refused("length", "3.0E38", () -> new Bone(Point3Df.ORIGIN, 3e38, 0, Vector3f.UNIT_Y));
+        Bone root = new Bone(Point3Df.ORIGIN, 0.6e12, 0, Vector3f.UNIT_Y);
+        refused("length", "6.0E11", () -> new Bone(root, 0.6e12, 0, Vector3f.UNIT_Y));
+        JointSystem arm = new JointSystem(root);
+        assertEquals(1, arm.getNumJoints(), "the refused bone was not added");
+        assertEquals(0.6e12, arm.getMaxReach(), 1e6);
+        refused("length", "2.0E12", () -> root.setLength(2e12));
+        assertEquals(0.6e12, root.getLength(), 1e6);
+        arm.setDesiredEndEffectorPos(new Point3Df(0, 0, 0.6e12f));
+        arm.solve();
+        assertTrue(Float.isFinite(arm.getEndEffectorPos().getZ()));
+        assertTrue(Double.isFinite(arm.getError()));
+    }
 }

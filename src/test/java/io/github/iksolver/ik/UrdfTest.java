@@ -153,7 +153,7 @@ class UrdfTest {
 
     @Test
     void brokenDescriptionsAreRefusedNamingTheElement() throws IOException {
-        String links = "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>";
+        String links = "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/><link name=\"d\"/>";
         String limit = "<limit lower=\"-1\" upper=\"1\"/>";
         String ab = joint("j1", "revolute", "a", "b", limit);
         assertRefused(UrdfException.class, "not well-formed", "<link name=\"a\">", "a", "b");
@@ -179,5 +179,39 @@ class UrdfTest {
                 "b", "c");
         assertRefused(IllegalArgumentException.class, "cycle", links + joint("j1", "revolute", "b", "c", limit)
                 + joint("j2", "revolute", "c", "b", limit), "a", "c");
+    }
+
+    @Test
+    void valuesBeyondWhatTheFloatApiCanHoldAreRefusedAtTheDoorNamingTheElement() throws IOException {
+        String links = "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/><link name=\"d\"/>";
+        String spin = "<axis xyz=\"0 0 1\"/>";
+        String[][] cases = {
+            {joint("j1", "continuous", "a", "b", "<origin xyz=\"1e39 0 0\"/>" + spin), "joint 'j1' <origin> xyz"},
+            {joint("j1", "continuous", "a", "b", "<origin xyz=\"0 1e300 0\"/>" + spin), "joint 'j1' <origin> xyz"},
+            {joint("j1", "continuous", "a", "b", "<origin xyz=\"3e38 0 0\"/>" + spin)
+                + joint("j2", "continuous", "b", "c", "<origin xyz=\"3e38 0 0\"/>" + spin), "joint 'j1' <origin> xyz"},
+            {joint("j1", "prismatic", "a", "b", "<axis xyz=\"1 0 0\"/><limit lower=\"-1e308\" upper=\"1e308\"/>"),
+                "joint 'j1' <limit> lower"},
+            {joint("j1", "continuous", "a", "b", spin)
+                + joint("j2", "continuous", "b", "c", "<origin xyz=\"0.6e12 0 0\"/>" + spin)
+                + joint("j3", "fixed", "c", "d", "<origin xyz=\"0 0.6e12 0\"/>"), "reaches"},
+        };
+        for (String[] c : cases) {
+            Path file = write("huge.urdf", links + c[0]);
+            String tip = c[0].contains("j3") ? "d" : c[0].contains("j2") ? "c" : "b";
+            UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(file, "a", tip), c[0]);
+            assertTrue(e.getMessage().contains(c[1]), e.getMessage());
+        }
+        Path fine = write("fine.urdf", links + joint("j1", "continuous", "a", "b", "<origin xyz=\"1e11 0 0\"/>" + spin));
+        assertEquals(1e11, JointSystem.fromUrdf(fine, "a", "b").getJointPos(0).getX(), 1e5);
+    }
+
+    @Test
+    void anUnknownEncodingIsAUrdfExceptionNamingTheFile() throws IOException {
+        Path file = folder.resolve("encoding.urdf");
+        Files.writeString(file, "<?xml version=\"1.0\" encoding=\"utf-9\"?>\n<robot name=\"x\"><link name=\"a\"/></robot>\n");
+        UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(file, "a", "a"));
+        assertTrue(e.getMessage().contains(file.toString()), e.getMessage());
+        assertTrue(e.getMessage().contains("utf-9"), e.getMessage());
     }
 }
