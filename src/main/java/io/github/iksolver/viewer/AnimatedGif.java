@@ -10,7 +10,6 @@ import javax.imageio.stream.ImageOutputStream;
 import java.awt.image.BufferedImage;
 import java.io.Closeable;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 
 /** Writes frames to an animated GIF that loops forever, with the JDK's own GIF writer. */
@@ -20,13 +19,9 @@ final class AnimatedGif implements Closeable {
     private final int delayHundredths;
     private boolean first = true;
 
+    /** @param file a new, empty regular file to write (see {@link OutputFile}) */
     AnimatedGif(Path file, int frameMillis) throws IOException {
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
-        }
         writer = ImageIO.getImageWritersByFormatName("gif").next();
-        Files.deleteIfExists(file);
         output = ImageIO.createImageOutputStream(file.toFile());
         if (output == null) {
             throw new IOException("cannot write " + file);

@@ -15,7 +15,7 @@ import java.util.Locale;
  * and forearm, drawn with Bone.obj, its joints unlimited) over a white 10 × 10 grid on the x-z
  * plane with red, green and blue x, y and z axes of length 5, the target as a red point and the
  * cursor's point on the picking plane as a green one; 800 × 600 on black, 2 × 2 supersampled, with
- * a 70° vertical field of view, near 0.4 and far 100, seen from the original's direction (from
+ * a 70° vertical field of view, near 0.4 and far 1000 (so that a far target still fits), seen from the original's direction (from
  * (0, 5, 5) toward the origin) and just far enough that the grid and the arm at rest fit.
  *
  * <p>The picking plane is the horizontal plane where a click puts the target: the floor, or
@@ -71,7 +71,7 @@ final class DemoScene {
     private StepStatus status;
 
     DemoScene() {
-        camera = new Camera((float) Math.toRadians(70), (float) WIDTH / HEIGHT, 0.4f, 100);
+        camera = new Camera((float) Math.toRadians(70), (float) WIDTH / HEIGHT, 0.4f, 1000);
         camera.setViewport(WIDTH, HEIGHT);
         camera.setSupersampling(SUPERSAMPLING);
         camera.setElevationLimits(MINIMUM_ELEVATION, Math.toRadians(89));

@@ -10,7 +10,10 @@ import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintStream;
-import java.nio.file.Files;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileSystemException;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.NotDirectoryException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -39,35 +42,73 @@ public final class Main {
     /** Frames a GIF goes on after the arm comes to rest: about one second. */
     static final int REST_FRAMES = 1000 / FRAME_MILLIS;
     private static final int SETTLE_STEPS = 2000;
+    /** The farthest target the command line takes in each coordinate: far beyond the arm, still in the view that fits it. */
+    static final double MAX_TARGET = 100;
 
     private Main() {
     }
 
+    /** The one-line hint after an error. */
+    static final String HINT = "Run with --help for the usage.";
+
     /**
-     * Runs the viewer.
+     * Runs the viewer. An error is one line naming the option and the value, then a one-line
+     * hint, with exit status 2.
      *
      * @param args see the class description
      */
     public static void main(String[] args) {
+        int status = run(args, System.out, System.err);
+        if (status != 0) {
+            System.exit(status);
+        }
+    }
+
+    /** Runs the command line; returns the exit status. */
+    static int run(String[] args, PrintStream out, PrintStream err) {
         Options options;
         try {
             options = Options.parse(args);
         } catch (IllegalArgumentException e) {
-            System.err.println("iksolver: " + e.getMessage());
-            System.err.println(Options.USAGE);
-            System.exit(2);
-            return;
+            return fail(err, e.getMessage());
         }
         if (options.help()) {
-            System.out.println(Options.USAGE);
-            return;
+            out.println(Options.USAGE);
+            return 0;
         }
+        String option = options.gif() != null ? "--gif" : options.png() != null ? "--png" : "the demo image";
+        Path file = options.gif() != null ? options.gif() : options.png() != null ? options.png() : Path.of(HEADLESS_FILE);
         try {
-            run(options, System.out);
+            run(options, out);
+            return 0;
         } catch (IOException e) {
-            System.err.println("iksolver: " + e.getMessage());
-            System.exit(1);
+            return fail(err, option + " " + file + ": " + describe(e));
         }
+    }
+
+    private static int fail(PrintStream err, String problem) {
+        err.println("iksolver: " + problem);
+        err.println(HINT);
+        return 2;
+    }
+
+    /** What went wrong with a file, in a few words. */
+    static String describe(IOException e) {
+        if (e instanceof FileSystemException failure) {
+            if (failure.getReason() != null) {
+                return failure.getReason();
+            }
+            if (e instanceof AccessDeniedException) {
+                return "permission denied";
+            }
+            if (e instanceof NoSuchFileException) {
+                return "no such file or folder: " + failure.getFile();
+            }
+            if (e instanceof NotDirectoryException) {
+                return "not a folder: " + failure.getFile();
+            }
+        }
+        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 
     static void run(Options options, PrintStream out) throws IOException {
@@ -106,18 +147,13 @@ public final class Main {
             scene.settle(SETTLE_STEPS);
         }
         scene.frameView(List.of());
-        BufferedImage image = scene.render().asImage();
-        if (hud) {
-            image = Hud.onto(image, scene.hudLines(Double.NaN, false));
-        }
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
-        }
-        if (!ImageIO.write(image, "png", file.toFile())) {
-            throw new IOException("no PNG writer is available");
-        }
-        return file.toAbsolutePath();
+        BufferedImage image = hud ? Hud.onto(scene.render().asImage(), scene.hudLines(Double.NaN, false))
+                : scene.render().asImage();
+        return OutputFile.write(file, written -> {
+            if (!ImageIO.write(image, "png", written.toFile())) {
+                throw new IOException("no PNG writer is available");
+            }
+        });
     }
 
     /**
@@ -142,13 +178,15 @@ public final class Main {
             scene.addArm(shown);
         }
         scene.frameView(shown);
-        try (AnimatedGif gif = new AnimatedGif(file, FRAME_MILLIS)) {
-            for (int i = 0; i < poses.size(); i++) {
-                scene.show(poses.get(i), statuses.get(i));
-                BufferedImage image = scene.render().toImage();
-                gif.add(hud ? Hud.onto(image, scene.hudLines(Double.NaN, true)) : image);
+        OutputFile.write(file, written -> {
+            try (AnimatedGif gif = new AnimatedGif(written, FRAME_MILLIS)) {
+                for (int i = 0; i < poses.size(); i++) {
+                    scene.show(poses.get(i), statuses.get(i));
+                    BufferedImage image = scene.render().toImage();
+                    gif.add(hud ? Hud.onto(image, scene.hudLines(Double.NaN, true)) : image);
+                }
             }
-        }
+        });
         return poses.size();
     }
 
@@ -218,12 +256,19 @@ public final class Main {
             if (parts.length != 3) {
                 throw new IllegalArgumentException("--target takes x,y,z, was " + value);
             }
-            try {
-                return Point3Df.of(Double.parseDouble(parts[0].trim()), Double.parseDouble(parts[1].trim()),
-                        Double.parseDouble(parts[2].trim()));
-            } catch (NumberFormatException e) {
-                throw new IllegalArgumentException("--target takes three numbers, was " + value, e);
+            double[] xyz = new double[3];
+            for (int i = 0; i < 3; i++) {
+                try {
+                    xyz[i] = Double.parseDouble(parts[i].trim());
+                } catch (NumberFormatException e) {
+                    throw new IllegalArgumentException("--target takes three numbers x,y,z, was " + value, e);
+                }
+                if (!(Math.abs(xyz[i]) <= MAX_TARGET)) {
+                    throw new IllegalArgumentException("--target takes finite numbers within ±" + MAX_TARGET + ", was "
+                            + value);
+                }
             }
+            return Point3Df.of(xyz[0], xyz[1], xyz[2]);
         }
     }
 }

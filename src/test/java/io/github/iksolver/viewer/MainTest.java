@@ -184,4 +184,74 @@ class MainTest {
         assertEquals(Main.DEFAULT_FRAMES, options.frames());
         assertTrue(Main.Options.parse(new String[] {"--help"}).help());
     }
+
+    /** Runs the command line as main() does; returns the exit status, with what it printed. */
+    private static int status(StringBuilder out, StringBuilder err, String... args) {
+        ByteArrayOutputStream o = new ByteArrayOutputStream();
+        ByteArrayOutputStream e = new ByteArrayOutputStream();
+        int status = Main.run(args, new PrintStream(o, true, StandardCharsets.UTF_8), new PrintStream(e, true,
+                StandardCharsets.UTF_8));
+        out.append(o.toString(StandardCharsets.UTF_8));
+        err.append(e.toString(StandardCharsets.UTF_8));
+        return status;
+    }
+
+    /** An error: status 2, one line naming the problem, then the one-line hint, and nothing on standard output. */
+    private static String assertError(String... args) {
+        StringBuilder out = new StringBuilder();
+        StringBuilder err = new StringBuilder();
+        assertEquals(2, status(out, err, args), err.toString());
+        String[] lines = err.toString().split("\\R");
+        assertEquals(2, lines.length, "one line and a hint: " + err);
+        assertTrue(lines[0].startsWith("iksolver: "), lines[0]);
+        assertEquals(Main.HINT, lines[1]);
+        assertEquals("", out.toString());
+        return lines[0];
+    }
+
+    @Test
+    void theCommandLineNeverReplacesAFolderOrAPipeAndSaysWhyInOneLine() throws Exception {
+        Path empty = Files.createDirectory(folder.resolve("empty"));
+        assertTrue(assertError("--png", empty.toString()).contains("--png " + empty), "names the option and value");
+        assertTrue(Files.isDirectory(empty), "the folder is still there");
+        assertTrue(assertError("--gif", empty.toString()).contains("folder"));
+        assertTrue(Files.isDirectory(empty));
+
+        Path pipe = folder.resolve("pipe");
+        Process mkfifo = new ProcessBuilder("mkfifo", pipe.toString()).start();
+        assertEquals(0, mkfifo.waitFor());
+        assertTrue(assertError("--png", pipe.toString()).contains("not a regular file"));
+        assertTrue(!Files.isRegularFile(pipe) && Files.exists(pipe), "the pipe is still a pipe");
+
+        Path underFile = folder.resolve("plain.txt");
+        Files.writeString(underFile, "text");
+        assertTrue(assertError("--png", underFile.resolve("x.png").toString()).contains("not a folder"));
+        assertEquals("text", Files.readString(underFile));
+
+        try (java.util.stream.Stream<Path> left = Files.list(folder)) {
+            assertTrue(left.noneMatch(p -> p.getFileName().toString().endsWith(".part")), "no temporary file left");
+        }
+    }
+
+    @Test
+    void anExistingImageIsReplacedWhole() throws IOException {
+        Path file = folder.resolve("old.png");
+        Files.writeString(file, "not a png yet");
+        StringBuilder out = new StringBuilder();
+        assertEquals(0, status(out, new StringBuilder(), "--png", file.toString()));
+        assertArrayEquals(PNG_SIGNATURE, Arrays.copyOf(Files.readAllBytes(file), 8));
+    }
+
+    @Test
+    void badValuesAndUnknownOptionsAreOneLineErrors() {
+        assertTrue(assertError("--target", "1e39,0,0").contains("--target"));
+        assertTrue(assertError("--target", "1,2").contains("--target"));
+        assertTrue(assertError("--colour", "red").contains("unknown option --colour"));
+        assertTrue(assertError("stray").contains("unknown option stray"));
+        assertTrue(assertError("--frames", "x", "--gif", "a.gif").contains("--frames"));
+        assertTrue(assertError("--png").contains("--png needs a value"));
+        StringBuilder out = new StringBuilder();
+        assertEquals(0, status(out, new StringBuilder(), "--help"));
+        assertTrue(out.toString().startsWith("usage:"), out.toString());
+    }
 }

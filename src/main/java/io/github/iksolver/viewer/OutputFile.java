@@ -1,0 +1,62 @@
+package io.github.iksolver.viewer;
+
+import java.io.IOException;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.NotDirectoryException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+
+/**
+ * Writes an image the command line names without harming what is there: only a regular file (or
+ * a link to one) is replaced, or a new path created; never a folder, a named pipe or a device.
+ * The image is written to a temporary file beside the target and moved into place, so a failed
+ * write leaves the old file as it was.
+ */
+final class OutputFile {
+    /** Writes the whole content into a fresh file. */
+    interface Content {
+        void writeTo(Path file) throws IOException;
+    }
+
+    private OutputFile() {
+    }
+
+    /**
+     * @return the absolute path written
+     * @throws IOException naming the reason: a folder, not a regular file, a parent that is not a
+     *     folder, or the write itself failing
+     */
+    static Path write(Path target, Content content) throws IOException {
+        Path file = target.toAbsolutePath();
+        if (Files.isSymbolicLink(file) && Files.isRegularFile(file)) {
+            file = file.toRealPath();
+        }
+        if (Files.isDirectory(file)) {
+            throw new FileAlreadyExistsException(file.toString(), null, "is a folder, not a file");
+        }
+        if (Files.exists(file, LinkOption.NOFOLLOW_LINKS) && !Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)) {
+            throw new FileAlreadyExistsException(file.toString(), null, "is not a regular file (a pipe, a device "
+                    + "or a broken link); it is left alone");
+        }
+        Path parent = file.getParent();
+        if (Files.exists(parent) && !Files.isDirectory(parent)) {
+            throw new NotDirectoryException(parent.toString());
+        }
+        Files.createDirectories(parent);
+        Path temporary = Files.createTempFile(parent, "." + file.getFileName() + ".", ".part");
+        try {
+            content.writeTo(temporary);
+            try {
+                Files.move(temporary, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(temporary, file, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } finally {
+            Files.deleteIfExists(temporary);
+        }
+        return file;
+    }
+}
