@@ -40,6 +40,13 @@
       <version>${jqwik.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- The best-known Java OBJ library, as the reference in the OBJ benchmark only; never at runtime. -->
+    <dependency>
+      <groupId>de.javagl</groupId>
+      <artifactId>obj</artifactId>
+      <version>0.4.0</version>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <groupId>org.openjdk.jmh</groupId>
       <artifactId>jmh-core</artifactId>

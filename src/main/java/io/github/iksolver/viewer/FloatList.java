@@ -4,8 +4,12 @@ import java.util.Arrays;
 
 /** A growable array of floats, without boxing. */
 final class FloatList {
-    private float[] values = new float[64];
+    private float[] values;
     private int size;
+
+    FloatList(int capacity) {
+        values = new float[Math.max(capacity, 4)];
+    }
 
     void add(float value) {
         if (size == values.length) {

@@ -4,8 +4,12 @@ import java.util.Arrays;
 
 /** A growable array of ints, without boxing. */
 final class IntList {
-    private int[] values = new int[64];
+    private int[] values;
     private int size;
+
+    IntList(int capacity) {
+        values = new int[Math.max(capacity, 4)];
+    }
 
     void add(int value) {
         if (size == values.length) {

@@ -18,7 +18,9 @@ import java.util.Set;
  *
  * <p>Every vertex has a position, a unit normal and a diffuse colour (from the {@code Kd} of its
  * face's material, or a bone-like default). Faces of any size are fan-triangulated. A mesh is
- * immutable. For drawing a bone, model it along +X from the joint at the origin, as
+ * immutable and safe to share between threads; loading it parses the file into indexed form
+ * (about as compact as the text), and the vertex arrays it is drawn from are built once, when it
+ * is first drawn. For drawing a bone, model it along +X from the joint at the origin, as
  * {@code Bone.obj} is: {@link Camera} scales it so that its largest x reaches the bone's end.
  */
 public final class Mesh implements BoneShape {
@@ -33,12 +35,19 @@ public final class Mesh implements BoneShape {
 
     private final String name;
     private final int positionCount;
+    private final int triangleCount;
     private final Bounds bounds;
-    private final float[] positions;
-    private final float[] normals;
-    private final float[] colours;
-    private final int[] triangles;
     private final List<MeshWarning> warnings;
+    /** What the file said, until the vertex arrays are built from it; then null. Guarded by this. */
+    private ObjParser parsed;
+    /** The materials' colours, until the vertex arrays are built; then null. Guarded by this. */
+    private MaterialLibrary materials;
+    /**
+     * The vertex arrays the renderer draws, built on first use: a mesh that is loaded and never
+     * drawn (a collision mesh, a file read for its bounds) never pays for them. Volatile, and built
+     * under this object's lock, so that a mesh is safe to share between threads.
+     */
+    private volatile MeshAssembler assembled;
 
     /**
      * The manual's {@code new Mesh("Bone.obj")}: a bundled model by its bare name (from the class
@@ -55,18 +64,32 @@ public final class Mesh implements BoneShape {
 
     private Mesh(MeshData data) {
         this.name = data.name;
-        this.positionCount = data.positionCount;
-        this.bounds = data.bounds;
-        this.positions = data.positions;
-        this.normals = data.normals;
-        this.colours = data.colours;
-        this.triangles = data.triangles;
+        this.parsed = data.parsed;
+        this.materials = data.materials;
+        this.positionCount = data.parsed.positions.size() / 3;
+        this.triangleCount = data.parsed.cornerPositions.size() - 2 * data.parsed.faceStarts.size();
+        this.bounds = bounds(data.parsed.positions, positionCount);
         this.warnings = data.warnings;
     }
 
     /** What a mesh is built from. */
-    private record MeshData(String name, int positionCount, Bounds bounds, float[] positions, float[] normals,
-                            float[] colours, int[] triangles, List<MeshWarning> warnings) {
+    private record MeshData(String name, ObjParser parsed, MaterialLibrary materials, List<MeshWarning> warnings) {
+    }
+
+    private MeshAssembler assembled() {
+        MeshAssembler result = assembled;
+        if (result == null) {
+            synchronized (this) {
+                result = assembled;
+                if (result == null) {
+                    result = new MeshAssembler(parsed, materials).assemble();
+                    assembled = result;
+                    parsed = null;
+                    materials = null;
+                }
+            }
+        }
+        return result;
     }
 
     private static MeshData read(String name) {
@@ -77,7 +100,7 @@ public final class Mesh implements BoneShape {
             if (!name.contains("/") && !name.contains("\\")) {
                 byte[] bundled = resource(name);
                 if (bundled != null) {
-                    return parse(bundled, name, (library, line, warnings) -> bundledLibrary(library));
+                    return parse(bundled, bundled.length, name, (library, line, warnings) -> bundledLibrary(library));
                 }
             }
             Path file = Path.of(name);
@@ -124,15 +147,15 @@ public final class Mesh implements BoneShape {
 
     private static MeshData readFile(Path file, Path root) throws IOException {
         Path folder = file.toAbsolutePath().getParent();
-        byte[] bytes;
+        ModelFiles.Contents contents;
         try {
-            bytes = ModelFiles.read(file, MAX_FILE_BYTES);
+            contents = ModelFiles.readReusing(file, MAX_FILE_BYTES);
         } catch (ModelFiles.TooLargeException e) {
             throw new ObjFormatException(file.toString(), 0, "", "the file is larger than the limit of "
                     + MAX_FILE_BYTES + " bytes");
         }
         String fileName = file.toString();
-        return parse(bytes, fileName, (library, line, warnings) -> {
+        return parse(contents.bytes(), contents.length(), fileName, (library, line, warnings) -> {
             Path mtl = ModelFiles.inside(root, folder, library);
             if (mtl == null) {
                 warnings.add(MeshWarning.Kind.LIBRARY_OUTSIDE_FOLDER, fileName, line,
@@ -171,9 +194,10 @@ public final class Mesh implements BoneShape {
         }
     }
 
-    private static MeshData parse(byte[] bytes, String name, LibraryResolver libraries) throws IOException {
+    private static MeshData parse(byte[] bytes, int length, String name, LibraryResolver libraries) throws IOException {
         MeshWarnings warnings = new MeshWarnings();
-        ObjParser obj = new ObjParser(ObjParser.text(bytes, name), name, warnings).parse();
+        byte[] text = ObjParser.text(bytes, length, name);
+        ObjParser obj = new ObjParser(text, text == bytes ? length : text.length, name, warnings).parse();
         MaterialLibrary materials = new MaterialLibrary();
         Set<String> seen = new HashSet<>();
         for (int i = 0; i < obj.materialLibraries.size(); i++) {
@@ -186,10 +210,7 @@ public final class Mesh implements BoneShape {
                 materials.read(mtl);
             }
         }
-        MeshAssembler assembled = new MeshAssembler(obj, materials, warnings, name).assemble();
-        int count = obj.positions.size() / 3;
-        return new MeshData(name, count, bounds(obj.positions, count), assembled.positions, assembled.normals,
-                assembled.colours, assembled.triangles, warnings.list());
+        return new MeshData(name, obj, materials, warnings.list());
     }
 
     /**
@@ -205,7 +226,7 @@ public final class Mesh implements BoneShape {
             throw new IllegalArgumentException("positions and triangles must be non-null and hold triples");
         }
         MeshWarnings warnings = new MeshWarnings();
-        ObjParser raw = new ObjParser(new byte[0], "triangles", warnings);
+        ObjParser raw = new ObjParser(new byte[0], 0, "triangles", warnings);
         for (int i = 0; i < positions.length; i++) {
             if (!Float.isFinite(positions[i])) {
                 throw new IllegalArgumentException("positions[" + i + "] must be finite, was " + positions[i]);
@@ -213,6 +234,9 @@ public final class Mesh implements BoneShape {
             raw.positions.add(positions[i]);
         }
         int count = positions.length / 3;
+        raw.runStarts.add(0);
+        raw.runMaterials.add(-1);
+        raw.runSmoothing.add(1);
         for (int i = 0; i < triangles.length; i++) {
             if (triangles[i] < 0 || triangles[i] >= count) {
                 throw new IllegalArgumentException("triangles[" + i + "] must be in [0, " + count + "), was "
@@ -220,16 +244,11 @@ public final class Mesh implements BoneShape {
             }
             if (i % 3 == 0) {
                 raw.faceStarts.add(i);
-                raw.faceMaterials.add(-1);
-                raw.faceSmoothing.add(1);
-                raw.faceLines.add(0);
             }
             raw.cornerPositions.add(triangles[i]);
             raw.cornerNormals.add(-1);
         }
-        MeshAssembler assembled = new MeshAssembler(raw, new MaterialLibrary(), warnings, "triangles").assemble();
-        return new Mesh(new MeshData("triangles", count, bounds(raw.positions, count), assembled.positions,
-                assembled.normals, assembled.colours, assembled.triangles, warnings.list()));
+        return new Mesh(new MeshData("triangles", raw, new MaterialLibrary(), warnings.list()));
     }
 
     /** The box of the finite positions; at the origin where there are none. */
@@ -267,12 +286,12 @@ public final class Mesh implements BoneShape {
 
     /** @return the number of triangles after fan-triangulating every face */
     public int triangleCount() {
-        return triangles.length / 3;
+        return triangleCount;
     }
 
     /** @return the number of distinct vertices drawn (position, normal and colour together) */
     public int vertexCount() {
-        return positions.length / 3;
+        return assembled().positions.length / 3;
     }
 
     /** @return the box of the finite positions in the file; at the origin for a file without any */
@@ -286,19 +305,19 @@ public final class Mesh implements BoneShape {
     }
 
     float[] positions() {
-        return positions;
+        return assembled().positions;
     }
 
     float[] normals() {
-        return normals;
+        return assembled().normals;
     }
 
     float[] colours() {
-        return colours;
+        return assembled().colours;
     }
 
     int[] triangles() {
-        return triangles;
+        return assembled().triangles;
     }
 
     @Override

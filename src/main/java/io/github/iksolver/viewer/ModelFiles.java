@@ -2,6 +2,7 @@ package io.github.iksolver.viewer;
 
 import java.io.IOException;
 import java.io.InputStream;
+import java.lang.ref.SoftReference;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
 import java.nio.file.LinkOption;
@@ -27,12 +28,60 @@ final class ModelFiles {
         }
     }
 
+    /** The largest buffer kept for reuse between reads (64 MiB): a larger file gets a buffer of its own. */
+    static final int REUSED_BUFFER_BYTES = 64 << 20;
     /**
-     * @return the file's bytes
+     * One buffer per thread, reused from one read to the next, so that loading many model files
+     * allocates no new buffer for each; held softly, so that the collector may take it back. Its
+     * contents are valid until the thread's next {@link #readReusing}, and never leave the loader.
+     */
+    private static final ThreadLocal<SoftReference<byte[]>> BUFFER = new ThreadLocal<>();
+
+    /** A file's bytes: the first {@code length} of {@code bytes}. */
+    record Contents(byte[] bytes, int length) {
+    }
+
+    /**
+     * Reads a file into this thread's reused buffer (see {@link #BUFFER}).
+     *
      * @throws TooLargeException if it holds more than {@code cap} bytes
      * @throws IOException if it is not a regular file or cannot be read
      */
-    static byte[] read(Path file, long cap) throws IOException {
+    static Contents readReusing(Path file, long cap) throws IOException {
+        check(file, cap);
+        long size = Files.size(file);
+        SoftReference<byte[]> kept = BUFFER.get();
+        byte[] buffer = kept == null ? null : kept.get();
+        if (buffer == null || buffer.length < size + 1) {
+            buffer = new byte[(int) Math.min(Integer.MAX_VALUE - 8, Math.max(size + 1, 1 << 16))];
+            if (buffer.length <= REUSED_BUFFER_BYTES) {
+                BUFFER.set(new SoftReference<>(buffer));
+            }
+        }
+        try (InputStream in = Files.newInputStream(file)) {
+            int length = 0;
+            while (true) {
+                if (length == buffer.length) {
+                    if (length >= cap) {
+                        throw new TooLargeException(file, cap);
+                    }
+                    // The file grew since its size was read: a buffer of its own.
+                    buffer = Arrays.copyOf(buffer, (int) Math.min(Math.min(cap + 1, Integer.MAX_VALUE - 8), 2L * length));
+                }
+                int read = in.read(buffer, length, buffer.length - length);
+                if (read < 0) {
+                    break;
+                }
+                length += read;
+            }
+            if (length > cap) {
+                throw new TooLargeException(file, cap);
+            }
+            return new Contents(buffer, length);
+        }
+    }
+
+    private static void check(Path file, long cap) throws IOException {
         if (!Files.exists(file)) {
             throw new java.nio.file.NoSuchFileException(file.toString());
         }
@@ -42,6 +91,15 @@ final class ModelFiles {
         if (Files.size(file) > cap) {
             throw new TooLargeException(file, cap);
         }
+    }
+
+    /**
+     * @return the file's bytes
+     * @throws TooLargeException if it holds more than {@code cap} bytes
+     * @throws IOException if it is not a regular file or cannot be read
+     */
+    static byte[] read(Path file, long cap) throws IOException {
+        check(file, cap);
         try (InputStream in = Files.newInputStream(file)) {
             int expected = (int) Math.min(cap, Math.max(0, Files.size(file)));
             byte[] bytes = new byte[Math.max(expected, 1)];

@@ -28,6 +28,8 @@ final class ObjParser {
     private static final byte RETURN = '\r';
 
     private final byte[] data;
+    /** The end of the text in {@link #data}, which may be a reused buffer longer than the file. */
+    private final int limit;
     private final String fileName;
     private final MeshWarnings warnings;
     private int position;
@@ -35,22 +37,28 @@ final class ObjParser {
     private int lineStartOffset;
     private int lineStartNumber;
 
-    final FloatList positions = new FloatList();
-    final FloatList normals = new FloatList();
+    final FloatList positions;
+    final FloatList normals;
     int textureCoordinateCount;
+    /** Whether some position is not finite: only then do faces check their corners for it. */
+    private boolean nonFinitePositions;
     /** Per face corner: 0-based position index and normal index (-1 for none). */
-    final IntList cornerPositions = new IntList();
-    final IntList cornerNormals = new IntList();
-    /** Per face: its first corner, material (index into materialNames, -1 for none) and smoothing group (0 = off). */
-    final IntList faceStarts = new IntList();
-    final IntList faceMaterials = new IntList();
-    final IntList faceSmoothing = new IntList();
-    /** Per face: the line it was read from, for warnings about it. */
-    final IntList faceLines = new IntList();
+    final IntList cornerPositions;
+    final IntList cornerNormals;
+    /** Per face: its first corner. */
+    final IntList faceStarts;
+    /**
+     * Runs of faces with one material (index into materialNames, -1 for none) and one smoothing
+     * group (0 = off): the first face of each run. Materials and groups change rarely, so a run
+     * costs far less than a value per face.
+     */
+    final IntList runStarts = new IntList(4);
+    final IntList runMaterials = new IntList(4);
+    final IntList runSmoothing = new IntList(4);
     final List<String> materialNames = new ArrayList<>();
     final List<String> materialLibraries = new ArrayList<>();
     /** The line of each entry of {@link #materialLibraries}. */
-    final IntList materialLibraryLines = new IntList();
+    final IntList materialLibraryLines = new IntList(4);
     private final Map<String, Integer> materialIndex = new HashMap<>();
     private int currentMaterial = -1;
     private int currentSmoothing;
@@ -59,12 +67,58 @@ final class ObjParser {
      * @param data the file's bytes: ASCII or UTF-8, with or without a byte-order mark (see
      *     {@link #text} for other encodings)
      */
-    ObjParser(byte[] data, String fileName, MeshWarnings warnings) {
+    ObjParser(byte[] data, int length, String fileName, MeshWarnings warnings) {
         this.data = data;
+        this.limit = length;
         this.fileName = fileName;
         this.warnings = warnings;
-        if (data.length >= 3 && (data[0] & 0xFF) == 0xEF && (data[1] & 0xFF) == 0xBB && (data[2] & 0xFF) == 0xBF) {
+        if (length >= 3 && (data[0] & 0xFF) == 0xEF && (data[1] & 0xFF) == 0xBB && (data[2] & 0xFF) == 0xBF) {
             position = 3;
+        }
+        // One quick pass sizes every list exactly, so that none grows (and copies) while parsing.
+        Counts counts = Counts.of(data, position, length);
+        positions = new FloatList(3 * counts.vertices);
+        normals = new FloatList(3 * counts.normals);
+        cornerPositions = new IntList(counts.corners);
+        cornerNormals = new IntList(counts.corners);
+        faceStarts = new IntList(counts.faces);
+    }
+
+    /** How many {@code v}, {@code vn} and {@code f} lines, and face corners, a text has: an estimate where lines are continued. */
+    private record Counts(int vertices, int normals, int faces, int corners) {
+        static Counts of(byte[] data, int from, int to) {
+            int vertices = 0;
+            int normals = 0;
+            int faces = 0;
+            int corners = 0;
+            int i = from;
+            while (i < to) {
+                while (i < to && (data[i] == ' ' || data[i] == '\t')) {
+                    i++;
+                }
+                if (i + 1 < to && data[i] == 'v' && (data[i + 1] == ' ' || data[i + 1] == '\t')) {
+                    vertices++;
+                } else if (i + 2 < to && data[i] == 'v' && data[i + 1] == 'n' && (data[i + 2] == ' ' || data[i + 2] == '\t')) {
+                    normals++;
+                } else if (i + 1 < to && data[i] == 'f' && (data[i + 1] == ' ' || data[i + 1] == '\t')) {
+                    faces++;
+                    i++;
+                    boolean inToken = false;
+                    while (i < to && data[i] != '\n' && data[i] != '\r') {
+                        boolean space = data[i] == ' ' || data[i] == '\t';
+                        if (!space && !inToken) {
+                            corners++;
+                        }
+                        inToken = !space;
+                        i++;
+                    }
+                }
+                while (i < to && data[i] != '\n' && data[i] != '\r') {
+                    i++;
+                }
+                i++;
+            }
+            return new Counts(vertices, normals, faces, corners);
         }
     }
 
@@ -75,16 +129,16 @@ final class ObjParser {
      * @throws ObjFormatException for UTF-16 without a byte-order mark, or any text with NUL bytes
      *     at its start (a binary file, or an encoding this loader cannot tell)
      */
-    static byte[] text(byte[] bytes, String fileName) throws ObjFormatException {
-        if (bytes.length >= 2) {
+    static byte[] text(byte[] bytes, int length, String fileName) throws ObjFormatException {
+        if (length >= 2) {
             int first = bytes[0] & 0xFF;
             int second = bytes[1] & 0xFF;
             if (first == 0xFF && second == 0xFE || first == 0xFE && second == 0xFF) {
                 java.nio.charset.Charset utf16 = first == 0xFF ? StandardCharsets.UTF_16LE : StandardCharsets.UTF_16BE;
-                return new String(bytes, 2, bytes.length - 2, utf16).getBytes(StandardCharsets.UTF_8);
+                return new String(bytes, 2, length - 2, utf16).getBytes(StandardCharsets.UTF_8);
             }
         }
-        for (int i = 0; i < Math.min(bytes.length, 4096); i++) {
+        for (int i = 0; i < Math.min(length, 4096); i++) {
             if (bytes[i] == 0) {
                 throw new ObjFormatException(fileName, 1, "", "NUL bytes: not ASCII or UTF-8 text (UTF-16 without a "
                         + "byte-order mark, or a binary file); save it as UTF-8");
@@ -94,7 +148,7 @@ final class ObjParser {
     }
 
     ObjParser parse() throws ObjFormatException {
-        while (position < data.length) {
+        while (position < limit) {
             lineStartOffset = position;
             lineStartNumber = lineNumber;
             skipSpace();
@@ -103,7 +157,7 @@ final class ObjParser {
                 continue;
             }
             int start = position;
-            while (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])
+            while (position < limit && !isSpace(data[position]) && !isLineEnd(data[position])
                     && !continuationAt(position)) {
                 position++;
             }
@@ -171,6 +225,7 @@ final class ObjParser {
         }
         skipOptionalNumbers(3);
         if (!finite) {
+            nonFinitePositions = true;
             warn(MeshWarning.Kind.NON_FINITE_VERTEX, "vertex " + positions.size() / 3 + " is not finite: kept, not drawn");
         }
     }
@@ -198,12 +253,12 @@ final class ObjParser {
             }
             int vertex = index(positions.size() / 3, "position");
             int normal = -1;
-            if (position < data.length && data[position] == '/') {
+            if (position < limit && data[position] == '/') {
                 position++;
-                if (position < data.length && data[position] != '/') {
+                if (position < limit && data[position] != '/') {
                     index(textureCoordinateCount, "texture coordinate");
                 }
-                if (position < data.length && data[position] == '/') {
+                if (position < limit && data[position] == '/') {
                     position++;
                     normal = index(normals.size() / 3, "normal");
                 }
@@ -222,10 +277,30 @@ final class ObjParser {
                     + ": skipped");
             return;
         }
+        if (nonFinitePositions && usesNonFinitePosition(first)) {
+            cornerPositions.truncate(first);
+            cornerNormals.truncate(first);
+            warn(MeshWarning.Kind.FACE_WITH_NON_FINITE_VERTEX, "a face that uses a non-finite vertex: skipped");
+            return;
+        }
+        int runs = runStarts.size();
+        if (runs == 0 || runMaterials.get(runs - 1) != currentMaterial || runSmoothing.get(runs - 1) != currentSmoothing) {
+            runStarts.add(faceStarts.size());
+            runMaterials.add(currentMaterial);
+            runSmoothing.add(currentSmoothing);
+        }
         faceStarts.add(first);
-        faceMaterials.add(currentMaterial);
-        faceSmoothing.add(currentSmoothing);
-        faceLines.add(lineStartNumber);
+    }
+
+    private boolean usesNonFinitePosition(int firstCorner) {
+        for (int c = firstCorner; c < cornerPositions.size(); c++) {
+            int p = 3 * cornerPositions.get(c);
+            if (!(Float.isFinite(positions.get(p)) && Float.isFinite(positions.get(p + 1))
+                    && Float.isFinite(positions.get(p + 2)))) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private void smoothing() throws ObjFormatException {
@@ -250,13 +325,13 @@ final class ObjParser {
 
     /** A 1-based or negative (relative) index, returned 0-based and checked against {@code count}. */
     private int index(int count, String what) throws ObjFormatException {
-        boolean negative = position < data.length && data[position] == '-';
+        boolean negative = position < limit && data[position] == '-';
         if (negative) {
             position++;
         }
         int start = position;
         long value = 0;
-        while (position < data.length && data[position] >= '0' && data[position] <= '9') {
+        while (position < limit && data[position] >= '0' && data[position] <= '9') {
             value = value * 10 + (data[position++] - '0');
             if (value > Integer.MAX_VALUE) {
                 throw error(what + " index too large");
@@ -284,11 +359,11 @@ final class ObjParser {
     private float number(String expectation) throws ObjFormatException {
         skipSpace();
         boolean negative = false;
-        if (position < data.length && (data[position] == '-' || data[position] == '+')) {
+        if (position < limit && (data[position] == '-' || data[position] == '+')) {
             negative = data[position++] == '-';
         }
         int unsigned = position;
-        if (position < data.length && ((data[position] | 0x20) == 'n' || (data[position] | 0x20) == 'i')) {
+        if (position < limit && ((data[position] | 0x20) == 'n' || (data[position] | 0x20) == 'i')) {
             float special = special(expectation);
             return negative ? -special : special;
         }
@@ -297,7 +372,7 @@ final class ObjParser {
         int scale = 0;
         boolean any = false;
         boolean fraction = false;
-        for (; position < data.length; position++) {
+        for (; position < limit; position++) {
             byte b = data[position];
             if (b == '.' && !fraction) {
                 fraction = true;
@@ -324,15 +399,15 @@ final class ObjParser {
         if (!any) {
             throw error(expectation);
         }
-        if (position < data.length && (data[position] == 'e' || data[position] == 'E')) {
+        if (position < limit && (data[position] == 'e' || data[position] == 'E')) {
             position++;
             boolean negativeExponent = false;
-            if (position < data.length && (data[position] == '-' || data[position] == '+')) {
+            if (position < limit && (data[position] == '-' || data[position] == '+')) {
                 negativeExponent = data[position++] == '-';
             }
             int exponent = 0;
             int exponentStart = position;
-            while (position < data.length && data[position] >= '0' && data[position] <= '9') {
+            while (position < limit && data[position] >= '0' && data[position] <= '9') {
                 exponent = Math.min(100_000, exponent * 10 + (data[position++] - '0'));
             }
             if (position == exponentStart) {
@@ -375,7 +450,7 @@ final class ObjParser {
     /** {@code nan}, {@code nan(...)}, {@code inf} or {@code infinity}, in any case. */
     private float special(String expectation) throws ObjFormatException {
         int start = position;
-        while (position < data.length && !isSpace(data[position]) && !isLineEnd(data[position])
+        while (position < limit && !isSpace(data[position]) && !isLineEnd(data[position])
                 && data[position] != '#' && !continuationAt(position)) {
             position++;
         }
@@ -391,7 +466,7 @@ final class ObjParser {
 
     /** Whether the token read so far ends here: at white space, a line end, a comment or a continuation. */
     private boolean atTokenEnd() {
-        return position >= data.length || isSpace(data[position]) || isLineEnd(data[position]) || data[position] == '#'
+        return position >= limit || isSpace(data[position]) || isLineEnd(data[position]) || data[position] == '#'
                 || continuationAt(position);
     }
 
@@ -410,7 +485,7 @@ final class ObjParser {
         skipSpace();
         int start = position;
         StringBuilder text = new StringBuilder();
-        while (position < data.length && !isLineEnd(data[position]) && data[position] != '#') {
+        while (position < limit && !isLineEnd(data[position]) && data[position] != '#') {
             if (continuationAt(position)) {
                 text.append(new String(data, start, position - start, StandardCharsets.UTF_8)).append(' ');
                 skipContinuation();
@@ -424,7 +499,7 @@ final class ObjParser {
     }
 
     private void skipToLineEnd() {
-        while (position < data.length && !isLineEnd(data[position])) {
+        while (position < limit && !isLineEnd(data[position])) {
             if (continuationAt(position)) {
                 skipContinuation();
             } else {
@@ -435,7 +510,7 @@ final class ObjParser {
 
     /** Skips spaces, tabs and line continuations ({@code \} at the end of a line). */
     private void skipSpace() {
-        while (position < data.length) {
+        while (position < limit) {
             byte b = data[position];
             if (isSpace(b)) {
                 position++;
@@ -448,31 +523,31 @@ final class ObjParser {
     }
 
     private boolean continuationAt(int at) {
-        return data[at] == '\\' && (at + 1 == data.length || isLineEnd(data[at + 1]));
+        return data[at] == '\\' && (at + 1 == limit || isLineEnd(data[at + 1]));
     }
 
     private void skipContinuation() {
         position++;
-        if (position < data.length) {
+        if (position < limit) {
             skipLineEnd();
         }
     }
 
     private boolean atLineEnd() {
-        if (position < data.length && data[position] == '#') {
+        if (position < limit && data[position] == '#') {
             skipToLineEnd();
         }
-        return position >= data.length || isLineEnd(data[position]);
+        return position >= limit || isLineEnd(data[position]);
     }
 
     private void endLine() {
-        if (position < data.length) {
+        if (position < limit) {
             skipLineEnd();
         }
     }
 
     private void skipLineEnd() {
-        if (data[position] == RETURN && position + 1 < data.length && data[position + 1] == NEWLINE) {
+        if (data[position] == RETURN && position + 1 < limit && data[position + 1] == NEWLINE) {
             position++;
         }
         position++;
@@ -503,12 +578,12 @@ final class ObjParser {
         int end = lineStartOffset;
         StringBuilder line = new StringBuilder();
         int segment = lineStartOffset;
-        while (end < data.length && !isLineEnd(data[end])) {
+        while (end < limit && !isLineEnd(data[end])) {
             if (continuationAt(end)) {
                 line.append(new String(data, segment, end - segment, StandardCharsets.UTF_8)).append(' ');
                 end++;
-                if (end < data.length) {
-                    end += data[end] == RETURN && end + 1 < data.length && data[end + 1] == NEWLINE ? 2 : 1;
+                if (end < limit) {
+                    end += data[end] == RETURN && end + 1 < limit && data[end + 1] == NEWLINE ? 2 : 1;
                 }
                 segment = end;
             } else {

@@ -28,7 +28,8 @@ class ObjHardeningTest {
     Path folder;
 
     private static float parsed(String number) throws ObjFormatException {
-        ObjParser parser = new ObjParser(("v " + number + " 0 0\n").getBytes(StandardCharsets.US_ASCII), "n.obj",
+        byte[] text = ("v " + number + " 0 0\n").getBytes(StandardCharsets.US_ASCII);
+        ObjParser parser = new ObjParser(text, text.length, "n.obj",
                 new MeshWarnings()).parse();
         return parser.positions.get(0);
     }
@@ -195,13 +196,14 @@ class ObjHardeningTest {
             assertTrue(Float.isFinite(value));
         }
         assertEquals(List.of(MeshWarning.Kind.NON_FINITE_VERTEX, MeshWarning.Kind.NON_FINITE_VERTEX,
-                MeshWarning.Kind.NON_FINITE_VERTEX, MeshWarning.Kind.DEGENERATE_FACE, MeshWarning.Kind.DEGENERATE_FACE,
-                MeshWarning.Kind.FACE_WITH_NON_FINITE_VERTEX, MeshWarning.Kind.FACE_WITH_NON_FINITE_VERTEX), kinds(mesh));
+                MeshWarning.Kind.NON_FINITE_VERTEX, MeshWarning.Kind.FACE_WITH_NON_FINITE_VERTEX,
+                MeshWarning.Kind.FACE_WITH_NON_FINITE_VERTEX, MeshWarning.Kind.DEGENERATE_FACE,
+                MeshWarning.Kind.DEGENERATE_FACE), kinds(mesh), "in the order of the file");
         MeshWarning nan = mesh.warnings().get(0);
         assertEquals(4, nan.line());
         assertTrue(nan.file().endsWith("nan.obj"));
-        assertEquals(10, mesh.warnings().get(3).line(), "the two-corner face's line");
-        assertEquals(8, mesh.warnings().get(5).line(), "the face that used the NaN vertex");
+        assertEquals(8, mesh.warnings().get(3).line(), "the face that used the NaN vertex");
+        assertEquals(10, mesh.warnings().get(5).line(), "the two-corner face's line");
     }
 
     @Test
