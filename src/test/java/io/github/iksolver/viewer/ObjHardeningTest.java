@@ -232,4 +232,33 @@ class ObjHardeningTest {
         assertEquals(MeshWarning.Kind.MORE, last.kind());
         assertTrue(last.detail().startsWith("500 more"), last.detail());
     }
+
+    @Test
+    void aSmallFileAfterALargeOneReadsOnlyItsOwnBytes() throws IOException {
+        StringBuilder large = new StringBuilder();
+        for (int i = 0; i < 5000; i++) {
+            large.append("v ").append(i).append(" 1 2\n");
+        }
+        assertEquals(5000, Mesh.load(write("large.obj", large.toString())).positionCount());
+        Mesh small = Mesh.load(write("small.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3"));
+        assertEquals(3, small.positionCount(), "the reused buffer's old bytes are not read");
+        assertEquals(1, small.triangleCount());
+        ObjFormatException e = assertThrows(ObjFormatException.class, () -> Mesh.load(write("cut.obj", "v 0 0")));
+        assertEquals("v 0 0", e.getLine(), "the line ends where the file does");
+    }
+
+    @Test
+    void aMeshSharedBetweenThreadsBuildsItsVertexArraysOnce() throws Exception {
+        Mesh mesh = Mesh.load(write("shared.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"));
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
+        try {
+            java.util.concurrent.Future<float[]> a = pool.submit(mesh::positions);
+            java.util.concurrent.Future<float[]> b = pool.submit(mesh::positions);
+            assertTrue(a.get() == b.get(), "one set of arrays, published safely");
+        } finally {
+            pool.shutdownNow();
+        }
+        assertEquals(4, mesh.vertexCount());
+        assertEquals(2, mesh.triangleCount());
+    }
 }
