@@ -95,7 +95,7 @@ public final class Rasterizer {
         int oa = outcode(vertices, a * STRIDE);
         int ob = outcode(vertices, b * STRIDE);
         int oc = outcode(vertices, c * STRIDE);
-        if ((oa & ob & oc) != 0) {
+        if ((oa & ob & oc) != 0 || ((oa | ob | oc) & INVALID) != 0) {
             return;
         }
         if (((oa | ob | oc) & MUST_CLIP) == 0) {
@@ -129,12 +129,18 @@ public final class Rasterizer {
     private static final int GUARD_BITS = 2 | 4 | 8 | 16;
     private static final int MUST_CLIP = NEAR | GUARD_BITS;
     private static final int PLANES = 5;
+    /** A vertex with a coordinate or colour that is not finite: whatever uses it is not drawn. */
+    private static final int INVALID = 1 << 30;
 
     private static int outcode(float[] v, int o) {
         float x = v[o];
         float y = v[o + 1];
         float z = v[o + 2];
         float w = v[o + 3];
+        // x - x is 0 for a finite x and NaN otherwise: one test for all seven values.
+        if (x - x + (y - y) + (z - z) + (w - w) + (v[o + 4] - v[o + 4]) + (v[o + 5] - v[o + 5]) + (v[o + 6] - v[o + 6]) != 0) {
+            return INVALID;
+        }
         int code = 0;
         if (z < -w) {
             code |= NEAR;
@@ -339,6 +345,9 @@ public final class Rasterizer {
     void drawLine(float[] vertices, int a, int b, float depthBias) {
         int oa = a * STRIDE;
         int ob = b * STRIDE;
+        if (((outcode(vertices, oa) | outcode(vertices, ob)) & INVALID) != 0) {
+            return;
+        }
         float t0 = 0;
         float t1 = 1;
         for (int plane = 0; plane < PLANES; plane++) {
@@ -410,7 +419,7 @@ public final class Rasterizer {
             throw new IllegalArgumentException("size must be at least 1, was " + size);
         }
         int o = index * STRIDE;
-        if ((outcode(vertices, o) & NEAR) != 0 || !(vertices[o + 3] > 0)) {
+        if ((outcode(vertices, o) & (NEAR | INVALID)) != 0 || !(vertices[o + 3] > 0)) {
             return;
         }
         toScreen(vertices, o, 0);

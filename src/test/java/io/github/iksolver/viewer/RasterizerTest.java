@@ -203,4 +203,29 @@ class RasterizerTest {
         assertEquals(0, buffer.getPixel(22, 35));
         assertEquals(0, buffer.getPixel(20, 37));
     }
+
+    @Test
+    void aVertexThatIsNotFiniteDrawsNothingAndHarmsNothing() {
+        FrameBuffer buffer = new FrameBuffer(SIZE, SIZE);
+        Rasterizer rasterizer = new Rasterizer(buffer);
+        float[] good = at(5, 5, 0, RED);
+        float[] other = at(35, 5, 0, RED);
+        for (float bad : new float[] {Float.NaN, Float.POSITIVE_INFINITY, Float.NEGATIVE_INFINITY}) {
+            for (int k = 0; k < Rasterizer.STRIDE; k++) {
+                float[] broken = at(5, 35, 0, RED);
+                broken[k] = bad;
+                rasterizer.drawTriangle(good, broken, other);
+                rasterizer.drawLine(good, broken, 0);
+                rasterizer.drawPoint(broken, 3, 0);
+            }
+        }
+        for (int y = 0; y < SIZE; y++) {
+            for (int x = 0; x < SIZE; x++) {
+                assertEquals(0, buffer.getPixel(x, y), "pixel " + x + ", " + y);
+                assertEquals(Float.POSITIVE_INFINITY, buffer.getDepth(x, y));
+            }
+        }
+        rasterizer.drawTriangle(good, at(5, 35, 0, RED), other);
+        assertEquals(0xFF0000, buffer.getPixel(10, 10) & 0xFF0000, "a finite triangle still draws");
+    }
 }
