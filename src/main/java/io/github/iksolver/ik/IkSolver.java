@@ -4,6 +4,7 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 
 import java.time.Duration;
+import java.util.Optional;
 
 /**
  * Inverse kinematics for callers who solve many targets: {@code IkSolver solver =
@@ -18,10 +19,12 @@ import java.time.Duration;
  * cross is fixed at its limit and the others solved again), a step taken only if it reduces the
  * error, and, when progress stalls in a local minimum or at a limit, a restart from a
  * pseudo-random configuration within the limits. Continuous joints wrap to (−π, π]; revolute and
- * prismatic joints never leave their limits. It stops at the goal, or at the time budget (default
- * {@value #DEFAULT_TIME_BUDGET_MILLIS} ms) with the best configuration found. The restarts are
- * drawn from a generator reseeded with {@link #getSeed()} at every solve: the same start and goal
- * give the same answer, unless the time budget cuts the search short.
+ * prismatic joints never leave their limits. It stops at the goal, or when its work bound runs out
+ * ({@link #getMaxIterations()}, {@value #DEFAULT_MAX_ITERATIONS} steps by default) with the best
+ * configuration found. The restarts are drawn from a generator reseeded with {@link #getSeed()}
+ * at every solve, so the same start, goal and seed give the same answer, to the bit, cold or warm,
+ * on any machine. A time budget ({@link #setTimeBudget}) is an optional cap on top; an answer the
+ * clock cut short depends on the machine.
  */
 public final class IkSolver {
     /** What a solve achieved. */
@@ -32,8 +35,13 @@ public final class IkSolver {
         BEST_EFFORT
     }
 
-    /** The default time budget of one solve, in milliseconds. */
-    public static final long DEFAULT_TIME_BUDGET_MILLIS = 5;
+    /**
+     * The default work bound of one solve, in steps (restarts included): more than five times the
+     * most any of 33,000 reachable targets on the shipped robots and the 100-joint snake needed
+     * (386). An unreachable target spends all of it: about 2 to 3 ms warm on a 6- or 7-joint arm
+     * (1 to 1.5 µs a step), 10 ms on the snake.
+     */
+    public static final int DEFAULT_MAX_ITERATIONS = 2_000;
     /**
      * The default seed of the restart generator, of {@link IkSolver} and {@link JointSystem#solve()}
      * alike. Every solve reseeds its generator with the solver's seed, so a solve depends only on
@@ -48,12 +56,13 @@ public final class IkSolver {
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final RestartingSolver.Settings settings;
     private final Target target = new Target();
-    private Duration timeBudget = Duration.ofMillis(DEFAULT_TIME_BUDGET_MILLIS);
+    /** Null for none, the default. */
+    private Duration timeBudget;
 
     IkSolver(KinematicChain chain, long seed) {
         this.chain = chain;
         settings = RestartingSolver.Settings.levenbergMarquardt(chain);
-        settings.budgetNanos = Validation.nanos(timeBudget);
+        settings.maxIterations = DEFAULT_MAX_ITERATIONS;
         settings.seed = seed;
     }
 
@@ -165,12 +174,16 @@ public final class IkSolver {
         settings.seed = seed;
     }
 
-    /** @return the time budget of one solve */
-    public Duration getTimeBudget() {
-        return timeBudget;
+    /** @return the optional cap on the time of one solve; empty (no cap) by default */
+    public Optional<Duration> getTimeBudget() {
+        return Optional.ofNullable(timeBudget);
     }
 
     /**
+     * Caps the time of one solve, on top of its work bound ({@link #getMaxIterations()}). A solve
+     * that the clock cuts short answers with the best configuration found so far, so its answer
+     * then depends on the machine's speed (and on how warm the JIT is); without a cap it does not.
+     *
      * @param budget the time budget of one solve, positive
      * @throws IllegalArgumentException if {@code budget} is null, zero or negative
      */
@@ -179,8 +192,19 @@ public final class IkSolver {
         settings.budgetNanos = Validation.nanos(budget);
     }
 
+    /** Removes the time cap: solves are bounded by work alone, as by default. */
+    public void clearTimeBudget() {
+        timeBudget = null;
+        settings.budgetNanos = Long.MAX_VALUE;
+    }
+
+    /** @return the work bound of one solve: the most steps it takes, restarts included; {@value #DEFAULT_MAX_ITERATIONS} by default */
+    public int getMaxIterations() {
+        return settings.maxIterations;
+    }
+
     /**
-     * @param maxIterations a cap on the steps of one solve, positive; by default only the budget limits them
+     * @param maxIterations the work bound of one solve: the most steps it takes, restarts included; positive
      * @throws IllegalArgumentException if it is not positive
      */
     public void setMaxIterations(int maxIterations) {

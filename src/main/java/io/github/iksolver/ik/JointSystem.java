@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.Collections;
 import java.util.List;
+import java.util.Optional;
 
 /**
  * A whole chain of joints and the inverse kinematics that moves its end effector to a desired
@@ -34,7 +35,8 @@ import java.util.List;
  * of the maximum reach; a step's error clamped to {@value #DEFAULT_MAX_STEP_FRACTION} of the
  * maximum reach; tolerance {@value #DEFAULT_TOLERANCE_FRACTION} of the maximum reach (and
  * {@link Goal#DEFAULT_ANGLE_TOLERANCE} radians for an orientation); {@value #DEFAULT_MAX_ITERATIONS}
- * iterations and a {@value #DEFAULT_TIME_BUDGET_MILLIS} ms time budget for {@link #solve()}.
+ * steps as the work bound of {@link #solve()}, and no time cap (so that a solve depends on nothing
+ * but its input and seed; {@link #setTimeBudget} adds one).
  * Orientation errors are weighed against position errors at
  * {@value #ROTATION_WEIGHT_FRACTION} of the reach per radian. Bad input throws
  * {@link IllegalArgumentException} (or {@link IndexOutOfBoundsException}) naming the parameter and
@@ -54,8 +56,6 @@ public final class JointSystem {
     public static final double DEFAULT_TOLERANCE_FRACTION = 1e-5;
     /** Default cap on the steps of one {@link #solve()}. */
     public static final int DEFAULT_MAX_ITERATIONS = 10_000;
-    /** Default time budget of one {@link #solve()}, in milliseconds. */
-    public static final long DEFAULT_TIME_BUDGET_MILLIS = 50;
     /**
      * The largest reach a chain may have, in its length unit, and so the largest bone length,
      * joint offset or prismatic travel: 10¹² (a billion kilometres in metres). Within it every
@@ -86,7 +86,8 @@ public final class JointSystem {
     private double tolerance = Double.NaN;
     private double maxStepFraction = DEFAULT_MAX_STEP_FRACTION;
     private int maxIterations = DEFAULT_MAX_ITERATIONS;
-    private Duration timeBudget = Duration.ofMillis(DEFAULT_TIME_BUDGET_MILLIS);
+    /** Null for none, the default. */
+    private Duration timeBudget;
 
     /**
      * Creates the joint system of the chain that starts at {@code rootBone}. Bones attached to the
@@ -328,12 +329,12 @@ public final class JointSystem {
      * there), for every chain, bone-built or URDF, position or pose. It starts from the current
      * pose, stops when the end effector is within {@link #getTolerance()} (and
      * {@link Goal#DEFAULT_ANGLE_TOLERANCE} for an orientation), or when {@link #getMaxIterations()}
-     * steps or the {@link #getTimeBudget()} run out, and leaves the chain in the best pose found.
+     * steps (or the optional {@link #getTimeBudget()}) run out, and leaves the chain in the best pose found.
      * {@link #getMethod()}, {@link #getDamping()} and {@link #getMaxStepFraction()} shape
      * {@link #moveToTarget()}'s frames only: {@code solve()} has no frames to shape. Restarts are
      * drawn from a generator reseeded with {@link #getSeed()} at every call, so the answer depends
-     * only on the chain, its pose, the target and the seed, unless the time budget cuts the search
-     * short (the iteration cap is the bound that does not depend on the machine).
+     * only on the chain, its pose, the target and the seed, cold or warm, unless a time budget set
+     * with {@link #setTimeBudget} cuts the search short.
      *
      * @return the status, the final position and orientation errors and the number of steps
      * @throws IllegalStateException if no desired position was set
@@ -342,7 +343,7 @@ public final class JointSystem {
         Target current = target();
         settings.useLevenbergMarquardt(chain);
         settings.maxIterations = maxIterations;
-        settings.budgetNanos = Validation.nanos(timeBudget);
+        settings.budgetNanos = timeBudget == null ? Long.MAX_VALUE : Validation.nanos(timeBudget);
         settings.seed = seed;
         solver.solve(chain, current, settings);
         return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
@@ -450,17 +451,25 @@ public final class JointSystem {
         this.maxIterations = Validation.positiveCount("maxIterations", maxIterations);
     }
 
-    /** @return the time budget of one {@link #solve()} */
-    public Duration getTimeBudget() {
-        return timeBudget;
+    /** @return the optional cap on the time of one {@link #solve()}; empty (no cap) by default */
+    public Optional<Duration> getTimeBudget() {
+        return Optional.ofNullable(timeBudget);
     }
 
     /**
+     * Caps the time of one {@link #solve()}, on top of its work bound ({@link #getMaxIterations()});
+     * an answer the clock cuts short depends on the machine's speed.
+     *
      * @param budget the time budget of one {@link #solve()}, positive
      * @throws IllegalArgumentException if {@code budget} is null, zero or negative
      */
     public void setTimeBudget(Duration budget) {
         this.timeBudget = Validation.budget("budget", budget);
+    }
+
+    /** Removes the time cap: {@link #solve()} is bounded by work alone, as by default. */
+    public void clearTimeBudget() {
+        this.timeBudget = null;
     }
 
     /**

@@ -10,7 +10,7 @@ import java.util.Random;
  * position is out of reach and the chain already points straight at it.
  *
  * <p>Deterministic: the restarts come from a generator reseeded at every solve, so the same chain,
- * start and goal give the same answer, unless the time budget cuts the search short.
+ * start and goal give the same answer, unless an optional time budget cuts the search short.
  */
 final class RestartingSolver {
     /** How one solve runs; mutable and reused, so that solving allocates nothing. */
@@ -89,7 +89,9 @@ final class RestartingSolver {
 
     /** Solves from the chain's current values; leaves the chain at the best configuration found. */
     void solve(KinematicChain chain, Target goal, Settings settings) {
-        long started = System.nanoTime();
+        // Without a budget the clock is never read: the answer cannot depend on it.
+        boolean timed = settings.budgetNanos != Long.MAX_VALUE;
+        long started = timed ? System.nanoTime() : 0;
         int n = chain.size();
         if (best.length < n) {
             best = new double[n];
@@ -125,7 +127,7 @@ final class RestartingSolver {
             } else if (windowEnds) {
                 windowError = error;
             }
-            if ((iterations & 3) == 0 && System.nanoTime() - started > settings.budgetNanos) {
+            if (timed && (iterations & 3) == 0 && System.nanoTime() - started > settings.budgetNanos) {
                 break;
             }
         }

@@ -96,6 +96,7 @@ public final class RobotBenchmark {
             IkSolver solver = robots[r].newSolver();
             IkSolver reference = robots[r].newSolver();
             reference.setTimeBudget(Duration.ofMillis(100));
+            reference.setMaxIterations(Integer.MAX_VALUE);
             Random random = new Random(42);
             double[] start = Robots.zerosWithinLimits(solver);
             double[] out = new double[start.length];
