@@ -77,6 +77,9 @@
         <configuration>
           <compilerArgs>
             <arg>-Xlint:all,-processing</arg>
+            <!-- String concatenation as StringBuilder calls, not invokedynamic: each distinct concatenation
+                 would otherwise spin method-handle classes on first use, 30 ms of a cold robot load. -->
+            <arg>-XDstringConcat=inline</arg>
           </compilerArgs>
         </configuration>
         <executions>

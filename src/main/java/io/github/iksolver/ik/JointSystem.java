@@ -68,10 +68,8 @@ public final class JointSystem {
 
     private final KinematicChain chain;
     private final List<Bone> bones;
-    private final TaskStepper stepper = new TaskStepper();
-    private final TargetFollower follower = new TargetFollower(stepper);
-    private final RestartingSolver solver = new RestartingSolver(stepper);
-    private final RestartingSolver.Settings settings = new RestartingSolver.Settings();
+    /** The solving machinery, made on first use: a robot loaded only to be drawn or copied never loads it. */
+    private Engine engine;
     private long seed = IkSolver.DEFAULT_SEED;
     private Point3Df targetPosition;
     private Quaternion targetOrientation;
@@ -112,7 +110,7 @@ public final class JointSystem {
 
     /**
      * Builds the serial chain from {@code baseLink} to {@code tipLink} of a URDF robot description,
-     * read with the JDK's XML parser: revolute (limited), continuous and prismatic joints, with
+     * read with a small XML reader of our own (no DTD, no entities, nothing fetched): revolute (limited), continuous and prismatic joints, with
      * fixed joints folded into their neighbours. The end effector is {@code tipLink}'s origin;
      * every value starts at 0 (clamped into its limits). Visuals, collisions, inertia, meshes,
      * transmissions and Gazebo tags are accepted and ignored.
@@ -284,6 +282,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getError() {
+        TaskStepper stepper = engine().stepper;
         stepper.evaluate(chain, target(), rotationScale());
         return stepper.positionError();
     }
@@ -293,6 +292,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getOrientationError() {
+        TaskStepper stepper = engine().stepper;
         stepper.evaluate(chain, target(), rotationScale());
         return stepper.orientationError();
     }
@@ -321,7 +321,7 @@ public final class JointSystem {
      */
     public StepStatus moveToTarget() {
         Target current = target();
-        return follower.step(chain, current, method, getDamping(), maxStep(), rotationScale(), seed);
+        return engine().follower.step(chain, current, method, getDamping(), maxStep(), rotationScale(), seed);
     }
 
     /**
@@ -341,6 +341,8 @@ public final class JointSystem {
      */
     public SolveResult solve() {
         Target current = target();
+        RestartingSolver.Settings settings = engine().settings;
+        RestartingSolver solver = engine().solver;
         settings.useLevenbergMarquardt(chain);
         settings.maxIterations = maxIterations;
         settings.budgetNanos = timeBudget == null ? Long.MAX_VALUE : Validation.nanos(timeBudget);
@@ -369,6 +371,21 @@ public final class JointSystem {
     /** @param seed the seed of the restart generator, used afresh by every {@link #solve()} and by {@link #newSolver()} */
     public void setSeed(long seed) {
         this.seed = seed;
+    }
+
+    private Engine engine() {
+        if (engine == null) {
+            engine = new Engine();
+        }
+        return engine;
+    }
+
+    /** One step rule's state, one plan's state and one solver's, sharing the evaluation cache. */
+    private static final class Engine {
+        final TaskStepper stepper = new TaskStepper();
+        final TargetFollower follower = new TargetFollower(stepper);
+        final RestartingSolver solver = new RestartingSolver(stepper);
+        final RestartingSolver.Settings settings = new RestartingSolver.Settings();
     }
 
     private double maxStep() {

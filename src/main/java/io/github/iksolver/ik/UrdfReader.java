@@ -1,16 +1,10 @@
 package io.github.iksolver.ik;
 
-import org.w3c.dom.Document;
-import org.w3c.dom.Element;
-import org.w3c.dom.Node;
-import org.xml.sax.SAXException;
-
-import javax.xml.XMLConstants;
-import javax.xml.parsers.DocumentBuilder;
-import javax.xml.parsers.DocumentBuilderFactory;
-import javax.xml.parsers.ParserConfigurationException;
+import java.io.FileInputStream;
+import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -21,8 +15,8 @@ import java.util.Map;
 import java.util.Set;
 
 /**
- * Reads the serial chain between two links of a URDF robot description with the JDK's DOM
- * parser. Only the {@code link} and {@code joint} children of {@code robot} matter; of a joint,
+ * Reads the serial chain between two links of a URDF robot description with our own small XML
+ * reader ({@link XmlElement}: no DTD, no entities, nothing fetched, and no start-up cost). Only the {@code link} and {@code joint} children of {@code robot} matter; of a joint,
  * its {@code type}, {@code parent}, {@code child}, {@code origin} ({@code xyz}, and {@code rpy}:
  * roll about x, then pitch about y, then yaw about z, in fixed axes), {@code axis} (default
  * {@code 1 0 0}) and the {@code lower} and {@code upper} of {@code limit}. Everything else is
@@ -41,25 +35,23 @@ final class UrdfReader {
         Validation.notNull("file", file);
         Validation.notNull("baseLink", baseLink);
         Validation.notNull("tipLink", tipLink);
-        Element robot = parse(file);
+        XmlElement robot = parse(file);
         Set<String> links = new HashSet<>();
         Map<String, JointElement> parentJointOf = new HashMap<>();
         Set<String> jointNames = new HashSet<>();
         List<JointElement> joints = new ArrayList<>();
-        for (Node node = robot.getFirstChild(); node != null; node = node.getNextSibling()) {
-            if (node instanceof Element element) {
-                if (element.getTagName().equals("link")) {
-                    String name = required(element, "name", "a <link>");
-                    if (!links.add(name)) {
-                        throw new UrdfException("link '" + name + "' is defined twice");
-                    }
-                } else if (element.getTagName().equals("joint")) {
-                    JointElement joint = joint(element);
-                    if (!jointNames.add(joint.name())) {
-                        throw new UrdfException("joint '" + joint.name() + "' is defined twice");
-                    }
-                    joints.add(joint);
+        for (XmlElement element : robot.children()) {
+            if (element.tag().equals("link")) {
+                String name = required(element, "name", "a <link>");
+                if (!links.add(name)) {
+                    throw new UrdfException("link '" + name + "' is defined twice");
                 }
+            } else if (element.tag().equals("joint")) {
+                JointElement joint = joint(element);
+                if (!jointNames.add(joint.name())) {
+                    throw new UrdfException("joint '" + joint.name() + "' is defined twice");
+                }
+                joints.add(joint);
             }
         }
         for (JointElement joint : joints) {
@@ -82,48 +74,28 @@ final class UrdfReader {
         return build(path(parentJointOf, baseLink, tipLink), file, baseLink, tipLink);
     }
 
-    private static Element parse(Path file) throws IOException {
-        byte[] bytes = Files.readAllBytes(file);
-        try {
-            DocumentBuilderFactory factory = DocumentBuilderFactory.newInstance();
-            factory.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
-            factory.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
-            factory.setExpandEntityReferences(false);
-            factory.setXIncludeAware(false);
-            DocumentBuilder builder = factory.newDocumentBuilder();
-            // Fail on errors, ignore warnings, and never let the parser's default handler print.
-            builder.setErrorHandler(new org.xml.sax.ErrorHandler() {
-                @Override
-                public void warning(org.xml.sax.SAXParseException e) {
-                }
-
-                @Override
-                public void error(org.xml.sax.SAXParseException e) throws SAXException {
-                    throw e;
-                }
-
-                @Override
-                public void fatalError(org.xml.sax.SAXParseException e) throws SAXException {
-                    throw e;
-                }
-            });
-            Document document = builder.parse(new java.io.ByteArrayInputStream(bytes), file.toUri().toString());
-            Element root = document.getDocumentElement();
-            if (!root.getTagName().equals("robot")) {
-                throw new UrdfException(file + ": the root element is <" + root.getTagName() + ">, not <robot>");
-            }
-            return root;
-        } catch (SAXException e) {
-            throw new UrdfException(file + " is not well-formed XML: " + e.getMessage(), e);
-        } catch (java.io.IOException e) {
-            // From the bytes in memory, only their content can fail: an unknown or wrong encoding.
-            throw new UrdfException(file + " cannot be decoded as XML text: " + e, e);
-        } catch (ParserConfigurationException e) {
-            throw new IllegalStateException("the JDK's XML parser cannot be configured", e);
+    private static XmlElement parse(Path file) throws IOException {
+        byte[] bytes;
+        // A FileInputStream, not Files.readAllBytes: its classes are in the JDK's shared archive,
+        // where the NIO channels' are not (5 ms of a cold load).
+        try (FileInputStream in = new FileInputStream(file.toFile())) {
+            bytes = in.readAllBytes();
+        } catch (FileNotFoundException e) {
+            throw Files.exists(file) ? e : new NoSuchFileException(file.toString());
         }
+        XmlElement root;
+        try {
+            root = XmlElement.parse(bytes);
+        } catch (XmlElement.XmlFormatException e) {
+            throw new UrdfException(file + " is not well-formed XML: " + e.getMessage(), e);
+        }
+        if (!root.tag().equals("robot")) {
+            throw new UrdfException(file + ": the root element is <" + root.tag() + ">, not <robot>");
+        }
+        return root;
     }
 
-    private static JointElement joint(Element element) throws UrdfException {
+    private static JointElement joint(XmlElement element) throws UrdfException {
         String name = required(element, "name", "a <joint>");
         String type = required(element, "type", "joint '" + name + "'");
         String where = "joint '" + name + "'";
@@ -133,13 +105,13 @@ final class UrdfReader {
         }
         String parent = required(child(element, "parent", where), "link", where + " <parent>");
         String child = required(child(element, "child", where), "link", where + " <child>");
-        Element origin = optionalChild(element, "origin");
+        XmlElement origin = optionalChild(element, "origin");
         double[] xyz = origin == null ? new double[3] : triple(origin, "xyz", new double[3], where + " <origin>");
         for (double offset : xyz) {
             withinReach(offset, where + " <origin> xyz");
         }
         double[] rpy = origin == null ? new double[3] : triple(origin, "rpy", new double[3], where + " <origin>");
-        Element axisElement = optionalChild(element, "axis");
+        XmlElement axisElement = optionalChild(element, "axis");
         double[] axis = axisElement == null ? new double[] {1, 0, 0}
                 : triple(axisElement, "xyz", new double[] {1, 0, 0}, where + " <axis>");
         double length = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
@@ -149,7 +121,7 @@ final class UrdfReader {
         double lower = Double.NEGATIVE_INFINITY;
         double upper = Double.POSITIVE_INFINITY;
         if (type.equals("revolute") || type.equals("prismatic")) {
-            Element limit = optionalChild(element, "limit");
+            XmlElement limit = optionalChild(element, "limit");
             if (limit == null) {
                 throw new UrdfException(where + " is " + type + " and needs a <limit>");
             }
@@ -260,45 +232,40 @@ final class UrdfReader {
         return product;
     }
 
-    private static Element child(Element parent, String tag, String where) throws UrdfException {
-        Element child = optionalChild(parent, tag);
+    private static XmlElement child(XmlElement parent, String tag, String where) throws UrdfException {
+        XmlElement child = optionalChild(parent, tag);
         if (child == null) {
             throw new UrdfException(where + " has no <" + tag + ">");
         }
         return child;
     }
 
-    private static Element optionalChild(Element parent, String tag) {
-        for (Node node = parent.getFirstChild(); node != null; node = node.getNextSibling()) {
-            if (node instanceof Element element && element.getTagName().equals(tag)) {
-                return element;
-            }
-        }
-        return null;
+    private static XmlElement optionalChild(XmlElement parent, String tag) {
+        return parent.child(tag);
     }
 
-    private static String required(Element element, String attribute, String where) throws UrdfException {
-        String value = element.getAttribute(attribute).trim();
+    private static String required(XmlElement element, String attribute, String where) throws UrdfException {
+        String value = element.attribute(attribute).trim();
         if (value.isEmpty()) {
             throw new UrdfException(where + " has no '" + attribute + "' attribute");
         }
         return value;
     }
 
-    private static double number(Element element, String attribute, double fallback, String where) throws UrdfException {
-        String text = element.getAttribute(attribute).trim();
+    private static double number(XmlElement element, String attribute, double fallback, String where) throws UrdfException {
+        String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
         }
         return parse(text, where + " " + attribute);
     }
 
-    private static double[] triple(Element element, String attribute, double[] fallback, String where) throws UrdfException {
-        String text = element.getAttribute(attribute).trim();
+    private static double[] triple(XmlElement element, String attribute, double[] fallback, String where) throws UrdfException {
+        String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
         }
-        String[] parts = text.split("\\s+");
+        String[] parts = words(text);
         if (parts.length != 3) {
             throw new UrdfException(where + " " + attribute + " needs three numbers, was '" + text + "'");
         }
@@ -307,6 +274,28 @@ final class UrdfReader {
             values[i] = parse(parts[i], where + " " + attribute + " '" + text + "'");
         }
         return values;
+    }
+
+    /**
+     * The white-space separated words of a trimmed text. By hand, not {@code String.split}: a
+     * regular expression would set up the JDK's method-handle machinery, milliseconds of a cold load.
+     */
+    private static String[] words(String text) {
+        List<String> words = new ArrayList<>(3);
+        int i = 0;
+        while (i < text.length()) {
+            while (i < text.length() && Character.isWhitespace(text.charAt(i))) {
+                i++;
+            }
+            int start = i;
+            while (i < text.length() && !Character.isWhitespace(text.charAt(i))) {
+                i++;
+            }
+            if (i > start) {
+                words.add(text.substring(start, i));
+            }
+        }
+        return words.toArray(new String[0]);
     }
 
     /** A length (an offset, a travel) within what the float API can represent: see {@link JointSystem#MAX_REACH}. */

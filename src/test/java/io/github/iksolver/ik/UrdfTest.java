@@ -214,4 +214,22 @@ class UrdfTest {
         assertTrue(e.getMessage().contains(file.toString()), e.getMessage());
         assertTrue(e.getMessage().contains("utf-9"), e.getMessage());
     }
+
+    @Test
+    void documentsWithADtdOrEntitiesAreRefusedAndNothingIsFetched() throws IOException {
+        Path secret = folder.resolve("secret.txt");
+        Files.writeString(secret, "s3cret");
+        String[] hostile = {
+            "<!DOCTYPE robot [<!ENTITY x SYSTEM \"" + secret.toUri() + "\">]><robot name=\"&x;\"><link name=\"a\"/></robot>",
+            "<!DOCTYPE robot [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;\">"
+                + "<!ENTITY c \"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\">]><robot name=\"&c;\"><link name=\"a\"/></robot>",
+            "<robot name=\"r\"><link name=\"&undefined;\"/></robot>",
+        };
+        for (String text : hostile) {
+            Path file = folder.resolve("hostile.urdf");
+            Files.writeString(file, "<?xml version=\"1.0\"?>\n" + text);
+            UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(file, "a", "a"), text);
+            assertTrue(!e.getMessage().contains("s3cret"), e.getMessage());
+        }
+    }
 }
