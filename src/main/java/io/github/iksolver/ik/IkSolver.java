@@ -58,6 +58,8 @@ public final class IkSolver {
     private final Target target = new Target();
     /** Null for none, the default. */
     private Duration timeBudget;
+    /** Made on the first {@link #solveAll}. */
+    private BatchSolver batch;
 
     IkSolver(KinematicChain chain, long seed) {
         this.chain = chain;
@@ -100,13 +102,70 @@ public final class IkSolver {
      *     non-finite value, or the goal is null
      */
     public Status solve(double[] start, Goal goal, double[] out) {
-        Validation.values("start", start, chain.size());
-        Validation.notNull("goal", goal);
-        Validation.notNull("out", out);
+        check("start", start, "goal", goal, "out", out);
+        return solveChecked(start, goal, out);
+    }
+
+    private void check(String startName, double[] start, String goalName, Goal goal, String outName, double[] out) {
+        Validation.values(startName, start, chain.size());
+        Validation.notNull(goalName, goal);
+        Validation.notNull(outName, out);
         if (out.length != chain.size()) {
-            throw new IllegalArgumentException("out must have one entry per joint (" + chain.size() + "), had "
+            throw new IllegalArgumentException(outName + " must have one entry per joint (" + chain.size() + "), had "
                     + out.length);
         }
+    }
+
+    /**
+     * Solves every goal, over {@code threads} threads (the calling one among them), each with its
+     * own copy of this solver and its settings; the answers are those {@link #solve} would give one
+     * by one, in any order of work. Nothing is allocated per goal: the copies are made once (and
+     * kept for later calls), the threads once per call. Use one solver per calling thread, as for
+     * {@link #solve}.
+     *
+     * @param starts one starting configuration per goal
+     * @param goals the goals
+     * @param out receives one answer per goal; {@code out[i]} may be {@code starts[i]}
+     * @param threads how many threads to solve on, at least 1; for every core,
+     *     {@code Runtime.getRuntime().availableProcessors()}
+     * @return the status of each goal, in order
+     * @throws IllegalArgumentException if an array is null or of the wrong length, a start holds a
+     *     non-finite value, a goal is null, or {@code threads < 1}; nothing is solved then
+     */
+    public Status[] solveAll(double[][] starts, Goal[] goals, double[][] out, int threads) {
+        Validation.notNull("starts", starts);
+        Validation.notNull("goals", goals);
+        Validation.notNull("out", out);
+        if (starts.length != goals.length || out.length != goals.length) {
+            throw new IllegalArgumentException("starts, goals and out must be as long, were " + starts.length + ", "
+                    + goals.length + " and " + out.length);
+        }
+        Validation.positiveCount("threads", threads);
+        for (int i = 0; i < goals.length; i++) {
+            check("starts[" + i + "]", starts[i], "goals[" + i + "]", goals[i], "out[" + i + "]", out[i]);
+        }
+        if (batch == null) {
+            batch = new BatchSolver();
+        }
+        return batch.solveAll(this, starts, goals, out, threads);
+    }
+
+    /** A solver on its own copy of the chain, with this one's settings. */
+    IkSolver copy() {
+        IkSolver copy = new IkSolver(chain.copy(), settings.seed);
+        copySettingsTo(copy);
+        return copy;
+    }
+
+    void copySettingsTo(IkSolver other) {
+        other.settings.seed = settings.seed;
+        other.settings.maxIterations = settings.maxIterations;
+        other.settings.budgetNanos = settings.budgetNanos;
+        other.timeBudget = timeBudget;
+    }
+
+    /** {@link #solve} once its arguments are known to be good. */
+    Status solveChecked(double[] start, Goal goal, double[] out) {
         chain.setValues(start);
         target.set(goal);
         solver.solve(chain, target, settings);
