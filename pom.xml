@@ -109,7 +109,7 @@
         <configuration>
           <archive>
             <manifest>
-              <mainClass>io.github.iksolver.viewer.Main</mainClass>
+              <mainClass>io.github.iksolver.cli.Launcher</mainClass>
             </manifest>
           </archive>
         </configuration>

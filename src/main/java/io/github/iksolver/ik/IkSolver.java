@@ -183,6 +183,37 @@ public final class IkSolver {
         return solver.orientationError();
     }
 
+    /**
+     * Measures a configuration against a goal, in double precision (the float points of
+     * {@link #getEndEffectorPos} would round small errors away).
+     *
+     * @return the distance from the end effector at {@code values} to the goal's position; 0 for a goal without one
+     * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
+     *     non-finite value, or the goal is null
+     */
+    public double getPositionError(double[] values, Goal goal) {
+        measure(values, goal);
+        return stepper.positionError();
+    }
+
+    /**
+     * @return the angle in radians between the end effector's orientation at {@code values} and the goal's; 0 for a goal without one
+     * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
+     *     non-finite value, or the goal is null
+     */
+    public double getOrientationError(double[] values, Goal goal) {
+        measure(values, goal);
+        return stepper.orientationError();
+    }
+
+    private void measure(double[] values, Goal goal) {
+        Validation.values("values", values, chain.size());
+        Validation.notNull("goal", goal);
+        chain.setValues(values);
+        target.set(goal);
+        stepper.evaluate(chain, target, settings.rotationScale);
+    }
+
     /** @return the steps the last solve took */
     public int getIterations() {
         return solver.iterations();

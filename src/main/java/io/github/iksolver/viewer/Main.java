@@ -200,7 +200,8 @@ public final class Main {
                 "  --frames N      the most frames the GIF has (default " + DEFAULT_FRAMES + ")",
                 "  --target x,y,z  set the target first; a PNG then shows the arm after it came to rest",
                 "  --hud           draw the heads-up display (target, error, joint angles, status) into the image;",
-                "                  the window always shows it");
+                "                  the window always shows it",
+                "java -jar iksolver.jar solve --help   the command-line solver for URDF robots");
 
         static Options parse(String[] args) {
             Path png = null;

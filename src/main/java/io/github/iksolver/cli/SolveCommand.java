@@ -1,0 +1,211 @@
+package io.github.iksolver.cli;
+
+import io.github.iksolver.ik.Goal;
+import io.github.iksolver.ik.IkSolver;
+import io.github.iksolver.ik.JointSystem;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * {@code java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK (--position x,y,z |
+ * --pose x,y,z,qw,qx,qy,qz) [--start v1,...] [--tolerance METRES,RADIANS] [--json]}, or with
+ * {@code --batch FILE|-} one goal a line (the same goal syntax) and one answer a line, in order,
+ * solved on every core ({@code --threads N} to choose).
+ *
+ * <p>An answer is the status ({@code SOLVED}, or {@code BEST_EFFORT} with the closest
+ * configuration found), every joint value named after its URDF joint, in the URDF's joint order,
+ * in radians or metres, and the final position and orientation errors (by forward kinematics):
+ * as one line of {@code name=value} words, or as one JSON object with {@code --json}. Every
+ * solve is bounded by work, not time, so the same command gives the same answer, cold or warm.
+ */
+public final class SolveCommand {
+    /** The command's name, the first argument. */
+    public static final String NAME = "solve";
+    static final String HINT = "Run java -jar iksolver.jar solve --help for the usage.";
+    static final String USAGE = String.join("\n",
+            "usage: java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK GOAL [--json]",
+            "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK --batch FILE|- [--threads N] [--json]",
+            "  GOAL is --position x,y,z | --pose x,y,z,qw,qx,qy,qz (metres; a quaternion w first),",
+            "          with optional --start v1,... (radians or metres, one per joint; default zeros within the limits)",
+            "          and --tolerance METRES,RADIANS (default 1e-5,1e-4)",
+            "  --batch FILE|-  one GOAL a line (# starts a comment), one answer a line, in order, on every core",
+            "  --threads N     how many threads a batch solves on (default: every core)",
+            "  --json          one JSON object an answer instead of a line of name=value words",
+            "An answer: the status (SOLVED, or BEST_EFFORT: the closest configuration found), each joint's value",
+            "in the URDF's joint order, and the final position and orientation errors.");
+    private static final List<String> COMMAND_OPTIONS = List.of("--urdf", "--base", "--tip", "--batch", "--threads");
+
+    private SolveCommand() {
+    }
+
+    /** What the command line said. */
+    private record Options(Path urdf, String base, String tip, String batch, int threads, boolean json,
+                           List<String> goalWords) {
+    }
+
+    /**
+     * Runs the command.
+     *
+     * @return the exit status: 0, or 2 after a one-line error and a one-line hint on {@code err}
+     */
+    public static int run(String[] args, InputStream in, PrintStream out, PrintStream err) {
+        if (Arrays.asList(args).contains("--help") || Arrays.asList(args).contains("-h")) {
+            out.println(USAGE);
+            return 0;
+        }
+        try {
+            Options options = parse(args);
+            JointSystem robot = load(options);
+            IkSolver solver = robot.newSolver();
+            List<GoalLine> goals = options.batch == null ? List.of(GoalLine.parse(options.goalWords))
+                    : batch(options.batch, in);
+            solve(robot, solver, goals, options, out);
+            return 0;
+        } catch (UsageException e) {
+            err.println("iksolver solve: " + e.getMessage());
+            err.println(HINT);
+            return 2;
+        }
+    }
+
+    private static Options parse(String[] args) throws UsageException {
+        Path urdf = null;
+        String base = null;
+        String tip = null;
+        String batch = null;
+        int threads = Runtime.getRuntime().availableProcessors();
+        boolean json = false;
+        List<String> goalWords = new ArrayList<>();
+        for (int i = 0; i < args.length; i++) {
+            String option = args[i];
+            if (option.equals("--json")) {
+                json = true;
+                continue;
+            }
+            boolean goalOption = GoalLine.OPTIONS.contains(option);
+            if (!goalOption && !COMMAND_OPTIONS.contains(option)) {
+                throw new UsageException("unknown option " + option);
+            }
+            if (i + 1 >= args.length) {
+                throw new UsageException(option + " needs a value");
+            }
+            String value = args[++i];
+            if (goalOption) {
+                goalWords.add(option);
+                goalWords.add(value);
+                continue;
+            }
+            switch (option) {
+                case "--urdf" -> urdf = Path.of(value);
+                case "--base" -> base = value;
+                case "--tip" -> tip = value;
+                case "--batch" -> batch = value;
+                default -> threads = threads(value);
+            }
+        }
+        if (urdf == null || base == null || tip == null) {
+            throw new UsageException("--urdf FILE, --base LINK and --tip LINK are all needed");
+        }
+        if (batch != null && !goalWords.isEmpty()) {
+            throw new UsageException("--batch " + batch + ": the goals come from the batch, not from " + goalWords.get(0));
+        }
+        return new Options(urdf, base, tip, batch, threads, json, goalWords);
+    }
+
+    private static int threads(String value) throws UsageException {
+        try {
+            int threads = Integer.parseInt(value);
+            if (threads >= 1 && threads <= 1024) {
+                return threads;
+            }
+        } catch (NumberFormatException e) {
+            // Said below.
+        }
+        throw new UsageException("--threads takes a whole number from 1 to 1024, was " + value);
+    }
+
+    private static JointSystem load(Options options) throws UsageException {
+        try {
+            return JointSystem.fromUrdf(options.urdf, options.base, options.tip);
+        } catch (IOException e) {
+            String reason = e instanceof java.nio.file.NoSuchFileException ? "no such file" : e.getMessage();
+            throw new UsageException("--urdf " + options.urdf + ": " + reason);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("--base " + options.base + " --tip " + options.tip + ": " + e.getMessage());
+        }
+    }
+
+    private static List<GoalLine> batch(String source, InputStream in) throws UsageException {
+        List<GoalLine> goals = new ArrayList<>();
+        try (BufferedReader reader = source.equals("-")
+                ? new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8))
+                : Files.newBufferedReader(Path.of(source), StandardCharsets.UTF_8)) {
+            int number = 0;
+            for (String line = reader.readLine(); line != null; line = reader.readLine()) {
+                number++;
+                String text = line.strip();
+                if (text.isEmpty() || text.startsWith("#")) {
+                    continue;
+                }
+                try {
+                    goals.add(GoalLine.parse(Arrays.asList(text.split("\\s+"))));
+                } catch (UsageException e) {
+                    throw new UsageException("--batch " + source + " line " + number + ": " + e.getMessage());
+                }
+            }
+        } catch (IOException e) {
+            throw new UsageException("--batch " + source + ": " + (e instanceof java.nio.file.NoSuchFileException
+                    ? "no such file" : e.getMessage()));
+        }
+        return goals;
+    }
+
+    private static void solve(JointSystem robot, IkSolver solver, List<GoalLine> lines, Options options,
+                              PrintStream out) throws UsageException {
+        int n = solver.getNumJoints();
+        double[] zeros = new double[n];
+        for (int j = 0; j < n; j++) {
+            zeros[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
+        }
+        double[][] starts = new double[lines.size()][];
+        Goal[] goals = new Goal[lines.size()];
+        for (int i = 0; i < lines.size(); i++) {
+            double[] start = lines.get(i).start();
+            if (start != null && start.length != n) {
+                throw new UsageException((options.batch == null ? "" : "--batch " + options.batch + " goal " + (i + 1)
+                        + ": ") + "--start takes " + n + " values (one per joint), had " + start.length);
+            }
+            starts[i] = start == null ? zeros : start;
+            goals[i] = lines.get(i).goal();
+        }
+        double[][] answers = new double[lines.size()][n];
+        IkSolver.Status[] statuses = lines.size() == 1
+                ? new IkSolver.Status[] {solver.solve(starts[0], goals[0], answers[0])}
+                : solver.solveAll(starts, goals, answers, options.threads);
+        String[] names = new String[n];
+        for (int j = 0; j < n; j++) {
+            names[j] = robot.get(j).getName();
+        }
+        StringBuilder text = new StringBuilder();
+        for (int i = 0; i < lines.size(); i++) {
+            Answers.write(text, options.json, statuses[i], names, answers[i], goals[i], solver);
+            text.append('\n');
+            if (text.length() > 1 << 16) {
+                out.print(text);
+                text.setLength(0);
+            }
+        }
+        out.print(text);
+        out.flush();
+    }
+}

@@ -1,0 +1,10 @@
+package io.github.iksolver.cli;
+
+/** A command line that cannot be run: its message is the one line the user sees, naming the option and the value. */
+final class UsageException extends Exception {
+    private static final long serialVersionUID = 1L;
+
+    UsageException(String message) {
+        super(message);
+    }
+}

@@ -1,0 +1,168 @@
+package io.github.iksolver.cli;
+
+import io.github.iksolver.ik.IkSolver;
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.testing.Robots;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Random;
+import java.util.concurrent.TimeUnit;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** The command-line solver, checked by forward kinematics of what it prints. */
+class SolveCommandTest {
+    @TempDir
+    Path folder;
+
+    private static final String[] UR5 = {"--urdf", Robots.urdf("ur5").toString(), "--base", "base_link", "--tip", "ee_link"};
+
+    /** Runs the command; returns {status, standard output, standard error}. */
+    private static String[] run(String input, String... args) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int status = SolveCommand.run(args, new ByteArrayInputStream(input.getBytes(StandardCharsets.UTF_8)),
+                new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
+        return new String[] {Integer.toString(status), out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8)};
+    }
+
+    private static String[] with(String[] first, String... more) {
+        String[] all = new String[first.length + more.length];
+        System.arraycopy(first, 0, all, 0, first.length);
+        System.arraycopy(more, 0, all, first.length, more.length);
+        return all;
+    }
+
+    /** The values of a text answer, in order, checking the names are the URDF's joints. */
+    private static double[] values(String line, JointSystem robot) {
+        String[] words = line.trim().split(" ");
+        double[] values = new double[robot.getNumJoints()];
+        for (int j = 0; j < values.length; j++) {
+            String[] pair = words[1 + j].split("=");
+            assertEquals(robot.get(j).getName(), pair[0], "in the URDF's joint order");
+            values[j] = Double.parseDouble(pair[1]);
+        }
+        return values;
+    }
+
+    private static String pose(double[] values, IkSolver solver) {
+        Point3Df p = solver.getEndEffectorPos(values);
+        Quaternion q = solver.getEndEffectorOrientation(values);
+        return String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%s", p.getX(), p.getY(), p.getZ(), q.getW(), q.getX(), q.getY(), q.getZ());
+    }
+
+    @Test
+    void aPoseIsSolvedAndTheAnswerReachesItByForwardKinematics() {
+        JointSystem robot = Robots.ur5();
+        IkSolver solver = robot.newSolver();
+        double[] truth = Robots.randomValues(new Random(4), solver);
+        String[] result = run("", with(UR5, "--pose", pose(truth, solver)));
+        assertEquals("0", result[0], result[2]);
+        String line = result[1].trim();
+        assertTrue(line.startsWith("SOLVED "), line);
+        double[] answer = values(line, robot);
+        robot.setJointValues(answer);
+        assertTrue(robot.getEndEffectorPos().distance(solver.getEndEffectorPos(truth)) < 1e-4, line);
+        assertTrue(robot.getEndEffectorOrientation().angleTo(solver.getEndEffectorOrientation(truth)) < 1e-3, line);
+        assertTrue(line.contains(" position_error=") && line.contains(" orientation_error="), line);
+
+        String json = run("", with(UR5, "--pose", pose(truth, solver), "--json"))[1].trim();
+        assertTrue(json.startsWith("{\"status\":\"SOLVED\",\"joints\":{\"shoulder_pan_joint\":"), json);
+        assertTrue(json.contains("\"values\":[" + answer[0] + ","), "the same answer as the text: " + json);
+        assertTrue(json.endsWith("}") && json.contains("\"orientation_error\":"), json);
+    }
+
+    @Test
+    void aBatchAnswersEveryLineInOrderAsSingleSolvesWould() throws Exception {
+        IkSolver solver = Robots.ur5().newSolver();
+        Random random = new Random(8);
+        List<String> goals = new ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+            double[] values = Robots.randomValues(random, solver);
+            String[] pose = pose(values, solver).split(",");
+            goals.add(i % 4 == 0 ? "--position " + pose[0] + "," + pose[1] + "," + pose[2] : "--pose " + String.join(",", pose));
+        }
+        goals.add("--position 5,0,0 --start 0.1,0.2,0.3,0.4,0.5,0.6 --tolerance 1e-6,1e-5");
+        Path file = folder.resolve("goals.txt");
+        Files.writeString(file, "# goals\n\n" + String.join("\n", goals) + "\n");
+        String[] fromFile = run("", with(UR5, "--batch", file.toString(), "--threads", "2"));
+        assertEquals("0", fromFile[0], fromFile[2]);
+        String[] lines = fromFile[1].split("\n");
+        assertEquals(goals.size(), lines.length);
+        for (int i = 0; i < goals.size(); i++) {
+            String single = run("", with(UR5, goals.get(i).split(" ")))[1].trim();
+            assertEquals(single, lines[i], "line " + i + ": the same answer as alone");
+        }
+        assertTrue(lines[goals.size() - 1].startsWith("BEST_EFFORT "), "out of reach: " + lines[goals.size() - 1]);
+        String[] fromInput = run(String.join("\n", goals), with(UR5, "--batch", "-", "--json"));
+        assertEquals(goals.size(), fromInput[1].split("\n").length);
+    }
+
+    @Test
+    void everyErrorIsOneLineAndAHintWithStatusTwo() throws Exception {
+        Path bad = folder.resolve("bad.txt");
+        Files.writeString(bad, "--position 1,2,3\n--position 1,x,3\n");
+        String[][] cases = {
+            {"--urdf " + folder.resolve("none.urdf"), "no such file"},
+            {"--tip nolink", "nolink"},
+            {"--position 1,2", "--position takes 3"},
+            {"--pose 0,0,0,0,0,0,0", "non-zero quaternion"},
+            {"--position 1e9,0,0", "within"},
+            {"--position 0.3,0,0.3 --start 1,2", "--start takes 6 values"},
+            {"--position 0.3,0,0.3 --colour red", "unknown option --colour"},
+            {"--batch " + bad, "line 2"},
+            {"--batch " + bad + " --position 1,2,3", "the goals come from the batch"},
+            {"--threads 0 --position 1,2,3", "--threads"},
+            {"", "a goal needs"},
+        };
+        for (String[] c : cases) {
+            List<String> args = new ArrayList<>(List.of(UR5));
+            if (c[0].startsWith("--urdf") || c[0].startsWith("--tip")) {
+                int at = args.indexOf(c[0].split(" ")[0]);
+                args.set(at + 1, c[0].split(" ")[1]);
+                args.addAll(List.of("--position", "0.3,0,0.3"));
+            } else if (!c[0].isEmpty()) {
+                args.addAll(List.of(c[0].split(" ")));
+            }
+            String[] result = run("", args.toArray(new String[0]));
+            assertEquals("2", result[0], c[0] + ": " + result[1]);
+            String[] lines = result[2].split("\\R");
+            assertEquals(2, lines.length, result[2]);
+            assertTrue(lines[0].startsWith("iksolver solve: ") && lines[0].contains(c[1]), c[0] + ": " + lines[0]);
+            assertEquals(SolveCommand.HINT, lines[1]);
+            assertEquals("", result[1], "nothing on standard output");
+        }
+        assertTrue(run("", "--help")[1].startsWith("usage:"));
+    }
+
+    @Test
+    void theJarsEntryPointRunsTheSolverInAFreshJvm() throws Exception {
+        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        List<String> command = new ArrayList<>(List.of(java, "-cp", System.getProperty("java.class.path"),
+                Launcher.class.getName(), "solve"));
+        command.addAll(List.of(UR5));
+        command.addAll(List.of("--position", "0.4,0.2,0.3"));
+        Process process = new ProcessBuilder(command).redirectErrorStream(true).start();
+        assertTrue(process.waitFor(60, TimeUnit.SECONDS));
+        String said = new String(process.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertEquals(0, process.exitValue(), said);
+        assertTrue(said.startsWith("SOLVED shoulder_pan_joint="), said);
+        Process failing = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), Launcher.class.getName(),
+                "solve", "--urdf", "missing.urdf", "--base", "a", "--tip", "b", "--position", "1,2,3").start();
+        assertTrue(failing.waitFor(60, TimeUnit.SECONDS));
+        assertEquals(2, failing.exitValue());
+    }
+}
