@@ -34,6 +34,12 @@ final class KinematicChain {
     private double[] originTranslation = new double[12];
     /** Whether an origin's rotation is the identity, which the bone chains always have. */
     private boolean[] translationOnly = new boolean[4];
+    /**
+     * Per joint: 1, 2 or 3 where the axis is +x, +y or +z, the negatives for -x, -y, -z, 0 for any
+     * other. Robot descriptions almost always turn joints about a coordinate axis, and a rotation
+     * about one touches two columns of the frame with four products each, not nine with three.
+     */
+    private byte[] axisKind = new byte[4];
     /** Unit axes, three per joint, in the joint's frame. */
     private double[] axis = new double[12];
     private double[] value = new double[4];
@@ -74,6 +80,7 @@ final class KinematicChain {
         copy.originRotation = originRotation.clone();
         copy.originTranslation = originTranslation.clone();
         copy.translationOnly = translationOnly.clone();
+        copy.axisKind = axisKind.clone();
         copy.axis = axis.clone();
         copy.value = value.clone();
         copy.minimum = minimum.clone();
@@ -136,6 +143,7 @@ final class KinematicChain {
         axis[3 * j] = axisX;
         axis[3 * j + 1] = axisY;
         axis[3 * j + 2] = axisZ;
+        axisKind[j] = axisKind(axisX, axisY, axisZ);
         value[j] = initial;
         withinLimits = false;
         minimum[j] = lower;
@@ -149,6 +157,7 @@ final class KinematicChain {
         originRotation = Arrays.copyOf(originRotation, 9 * capacity);
         originTranslation = Arrays.copyOf(originTranslation, 3 * capacity);
         translationOnly = Arrays.copyOf(translationOnly, capacity);
+        axisKind = Arrays.copyOf(axisKind, capacity);
         axis = Arrays.copyOf(axis, 3 * capacity);
         value = Arrays.copyOf(value, capacity);
         minimum = Arrays.copyOf(minimum, capacity);
@@ -251,10 +260,24 @@ final class KinematicChain {
         return axis[3 * joint + component];
     }
 
+    private static byte axisKind(double x, double y, double z) {
+        if (y == 0 && z == 0 && Math.abs(x) == 1) {
+            return (byte) (x > 0 ? 1 : -1);
+        }
+        if (x == 0 && z == 0 && Math.abs(y) == 1) {
+            return (byte) (y > 0 ? 2 : -2);
+        }
+        if (x == 0 && y == 0 && Math.abs(z) == 1) {
+            return (byte) (z > 0 ? 3 : -3);
+        }
+        return 0;
+    }
+
     void setAxis(int joint, double x, double y, double z) {
         axis[3 * joint] = x;
         axis[3 * joint + 1] = y;
         axis[3 * joint + 2] = z;
+        axisKind[joint] = axisKind(x, y, z);
         changedFrom(joint);
         structureRevision++;
     }
@@ -414,6 +437,46 @@ final class KinematicChain {
         trigonometry.compute(value[j]);
         double c = trigonometry.cosine();
         double s = trigonometry.sine();
+        int kind = axisKind[j];
+        if (kind != 0) {
+            // R = A · Rot(axis, q) about a coordinate axis: the axis's column stays, the other two turn.
+            if (kind < 0) {
+                s = -s;
+                kind = -kind;
+            }
+            if (kind == 3) {
+                rotation[r] = c * a00 + s * a01;
+                rotation[r + 1] = c * a01 - s * a00;
+                rotation[r + 2] = a02;
+                rotation[r + 3] = c * a10 + s * a11;
+                rotation[r + 4] = c * a11 - s * a10;
+                rotation[r + 5] = a12;
+                rotation[r + 6] = c * a20 + s * a21;
+                rotation[r + 7] = c * a21 - s * a20;
+                rotation[r + 8] = a22;
+            } else if (kind == 2) {
+                rotation[r] = c * a00 - s * a02;
+                rotation[r + 1] = a01;
+                rotation[r + 2] = c * a02 + s * a00;
+                rotation[r + 3] = c * a10 - s * a12;
+                rotation[r + 4] = a11;
+                rotation[r + 5] = c * a12 + s * a10;
+                rotation[r + 6] = c * a20 - s * a22;
+                rotation[r + 7] = a21;
+                rotation[r + 8] = c * a22 + s * a20;
+            } else {
+                rotation[r] = a00;
+                rotation[r + 1] = c * a01 + s * a02;
+                rotation[r + 2] = c * a02 - s * a01;
+                rotation[r + 3] = a10;
+                rotation[r + 4] = c * a11 + s * a12;
+                rotation[r + 5] = c * a12 - s * a11;
+                rotation[r + 6] = a20;
+                rotation[r + 7] = c * a21 + s * a22;
+                rotation[r + 8] = c * a22 - s * a21;
+            }
+            return;
+        }
         double t = 1 - c;
         // Rodrigues' rotation about the unit axis, row-major.
         double l00 = t * ax * ax + c;

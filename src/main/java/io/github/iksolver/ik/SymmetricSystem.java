@@ -22,6 +22,7 @@ final class SymmetricSystem {
     private final double[] v = new double[MAX * MAX];
     private final double[] y = new double[MAX];
     private final double[] z = new double[MAX];
+    private final double[] z2 = new double[MAX];
     private int n;
 
     void reset(int size) {
@@ -104,36 +105,43 @@ final class SymmetricSystem {
     }
 
     private boolean cholesky(double d, double[] r) {
-        // work holds L, lower triangle, row-major.
+        // work holds L, lower triangle, row-major; inverse[j] = 1 / L[j][j], so that the factor and
+        // both substitutions multiply where they would divide (n divisions instead of n(n+3)/2).
+        double[] inverse = z2;
         for (int i = 0; i < n; i++) {
-            for (int j = 0; j <= i; j++) {
-                double sum = a[i * n + j] + (i == j ? d : 0);
+            int row = i * n;
+            for (int j = 0; j < i; j++) {
+                int other = j * n;
+                double sum = a[row + j];
                 for (int k = 0; k < j; k++) {
-                    sum -= work[i * n + k] * work[j * n + k];
+                    sum -= work[row + k] * work[other + k];
                 }
-                if (i == j) {
-                    if (!(sum > 0)) {
-                        return false;
-                    }
-                    work[i * n + i] = Math.sqrt(sum);
-                } else {
-                    work[i * n + j] = sum / work[j * n + j];
-                }
+                work[row + j] = sum * inverse[j];
             }
+            double sum = a[row + i] + d;
+            for (int k = 0; k < i; k++) {
+                sum -= work[row + k] * work[row + k];
+            }
+            if (!(sum > 0)) {
+                return false;
+            }
+            double diagonal = Math.sqrt(sum);
+            work[row + i] = diagonal;
+            inverse[i] = 1 / diagonal;
         }
         for (int i = 0; i < n; i++) {
             double sum = r[i];
             for (int k = 0; k < i; k++) {
                 sum -= work[i * n + k] * z[k];
             }
-            z[i] = sum / work[i * n + i];
+            z[i] = sum * inverse[i];
         }
         for (int i = n - 1; i >= 0; i--) {
             double sum = z[i];
             for (int k = i + 1; k < n; k++) {
                 sum -= work[k * n + i] * y[k];
             }
-            y[i] = sum / work[i * n + i];
+            y[i] = sum * inverse[i];
         }
         return true;
     }

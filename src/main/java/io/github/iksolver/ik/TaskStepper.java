@@ -234,6 +234,10 @@ final class TaskStepper {
             threeRowDirection(n, method, lambda);
             return;
         }
+        if (rows == 6) {
+            sixRowDirection(n, method, lambda);
+            return;
+        }
         double[] gram = system.matrix(rows);
         for (int j = 0; j < n; j++) {
             if (!free[j]) {
@@ -298,6 +302,86 @@ final class TaskStepper {
         for (int j = 0; j < n; j++) {
             if (free[j]) {
                 delta[j] = columns[3 * j] * y0 + columns[3 * j + 1] * y1 + columns[3 * j + 2] * y2;
+            }
+        }
+    }
+
+    /** The same for a pose, with the 21 sums of the 6 × 6 upper triangle kept in registers: the hot path of full-pose solves. */
+    private void sixRowDirection(int n, SolverMethod method, double lambda) {
+        double s00 = 0, s01 = 0, s02 = 0, s03 = 0, s04 = 0, s05 = 0;
+        double s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
+        double s22 = 0, s23 = 0, s24 = 0, s25 = 0;
+        double s33 = 0, s34 = 0, s35 = 0;
+        double s44 = 0, s45 = 0;
+        double s55 = 0;
+        for (int j = 0; j < n; j++) {
+            if (!free[j]) {
+                continue;
+            }
+            int o = 6 * j;
+            double c0 = columns[o];
+            double c1 = columns[o + 1];
+            double c2 = columns[o + 2];
+            double c3 = columns[o + 3];
+            double c4 = columns[o + 4];
+            double c5 = columns[o + 5];
+            s00 += c0 * c0;
+            s01 += c0 * c1;
+            s02 += c0 * c2;
+            s03 += c0 * c3;
+            s04 += c0 * c4;
+            s05 += c0 * c5;
+            s11 += c1 * c1;
+            s12 += c1 * c2;
+            s13 += c1 * c3;
+            s14 += c1 * c4;
+            s15 += c1 * c5;
+            s22 += c2 * c2;
+            s23 += c2 * c3;
+            s24 += c2 * c4;
+            s25 += c2 * c5;
+            s33 += c3 * c3;
+            s34 += c3 * c4;
+            s35 += c3 * c5;
+            s44 += c4 * c4;
+            s45 += c4 * c5;
+            s55 += c5 * c5;
+        }
+        double[] g = system.matrix(6);
+        g[0] = s00;
+        g[1] = s01;
+        g[2] = s02;
+        g[3] = s03;
+        g[4] = s04;
+        g[5] = s05;
+        g[7] = s11;
+        g[8] = s12;
+        g[9] = s13;
+        g[10] = s14;
+        g[11] = s15;
+        g[14] = s22;
+        g[15] = s23;
+        g[16] = s24;
+        g[17] = s25;
+        g[21] = s33;
+        g[22] = s34;
+        g[23] = s35;
+        g[28] = s44;
+        g[29] = s45;
+        g[35] = s55;
+        system.solveUpper(method == SolverMethod.DAMPED_LEAST_SQUARES ? lambda : 0, residual);
+        double[] y = system.solution();
+        double y0 = y[0];
+        double y1 = y[1];
+        double y2 = y[2];
+        double y3 = y[3];
+        double y4 = y[4];
+        double y5 = y[5];
+        for (int j = 0; j < n; j++) {
+            if (free[j]) {
+                int o = 6 * j;
+                delta[j] = columns[o] * y0 + columns[o + 1] * y1 + columns[o + 2] * y2 + columns[o + 3] * y3
+                        + columns[o + 4] * y4 + columns[o + 5] * y5;
             }
         }
     }
