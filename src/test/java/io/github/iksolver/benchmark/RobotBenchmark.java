@@ -29,8 +29,8 @@ public final class RobotBenchmark {
     }
 
     public static void main(String[] args) {
-        System.out.println("| robot, goal | success | median µs | p95 µs | max µs |");
-        System.out.println("|---|---:|---:|---:|---:|");
+        System.out.println("| robot, goal | success | median µs | p95 µs | p99 µs | max µs |");
+        System.out.println("|---|---:|---:|---:|---:|---:|");
         String[] names = {"UR5", "Panda", "iiwa 14"};
         JointSystem[] robots = {Robots.ur5(), Robots.panda(), Robots.iiwa14()};
         for (int r = 0; r < robots.length; r++) {
@@ -69,9 +69,9 @@ public final class RobotBenchmark {
             }
         }
         Arrays.sort(times);
-        System.out.printf(Locale.ROOT, "| %s | %d of %d (%.2f%%) | %.1f | %.1f | %.0f |%n", label, successes, targets,
-                100.0 * successes / targets, times[targets / 2] / 1e3, times[targets * 95 / 100] / 1e3,
-                times[targets - 1] / 1e3);
+        System.out.printf(Locale.ROOT, "| %s | %d of %d (%.2f%%) | %.1f | %.1f | %.1f | %.0f |%n", label, successes,
+                targets, 100.0 * successes / targets, times[targets / 2] / 1e3, times[targets * 95 / 100] / 1e3,
+                times[targets * 99 / 100] / 1e3, times[targets - 1] / 1e3);
     }
 
     static boolean succeeded(JointSystem robot, IkSolver solver, Goal goal, double[] out) {
