@@ -56,6 +56,7 @@ final class RestartingSolver {
 
     private final TaskStepper stepper;
     private final Random random = new Random();
+    private boolean seeded;
     private double[] best = new double[0];
     private int iterations;
     private int restarts;
@@ -96,7 +97,8 @@ final class RestartingSolver {
         if (best.length < n) {
             best = new double[n];
         }
-        random.setSeed(settings.seed);
+        // Seeded at the first restart, not here: most solves never draw, and the draws are the same.
+        seeded = false;
         iterations = 0;
         restarts = 0;
         chain.clampIntoLimits();
@@ -104,24 +106,29 @@ final class RestartingSolver {
         double bestError = stepper.evaluate(chain, goal, settings.rotationScale);
         boolean reachedAtStart = stepper.reached(goal, settings.rotationScale);
         chain.copyValuesTo(best);
+        // Whether the chain is at the best configuration (and the stepper's evaluation is of it).
+        boolean atBest = true;
         double windowError = bestError;
         while (!reachedAtStart && bestError > floor && iterations < settings.maxIterations) {
             TaskStepper.Outcome outcome = stepper.step(chain, goal, settings.method, settings.damping,
                     settings.adaptive, settings.maxStep, settings.rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
                 chain.copyValuesTo(best);
+                atBest = true;
                 break;
             }
             iterations++;
             double error = stepper.weightedError();
-            if (error < bestError) {
+            atBest = error < bestError;
+            if (atBest) {
                 bestError = error;
                 chain.copyValuesTo(best);
             }
             boolean windowEnds = iterations % settings.window == 0;
             if (outcome == TaskStepper.Outcome.STALLED
                     || (windowEnds && error > (1 - settings.minimumProgress) * windowError)) {
-                restart(chain);
+                restart(chain, settings.seed);
+                atBest = false;
                 restarts++;
                 windowError = stepper.evaluate(chain, goal, settings.rotationScale);
             } else if (windowEnds) {
@@ -132,8 +139,10 @@ final class RestartingSolver {
             }
         }
         // Judge the best configuration itself: the search may also have ended at the unreachable
-        // floor, or at a cap, with the goal met.
-        chain.setValues(best);
+        // floor, or at a cap, with the goal met. Usually the chain is there already, evaluated.
+        if (!atBest) {
+            chain.setValues(best);
+        }
         stepper.evaluate(chain, goal, settings.rotationScale);
         reached = stepper.reached(goal, settings.rotationScale);
         positionError = stepper.positionError();
@@ -150,7 +159,11 @@ final class RestartingSolver {
         return beyond > goal.distanceTolerance ? beyond + goal.distanceTolerance : 0;
     }
 
-    private void restart(KinematicChain chain) {
+    private void restart(KinematicChain chain, long seed) {
+        if (!seeded) {
+            random.setSeed(seed);
+            seeded = true;
+        }
         for (int j = 0; j < chain.size(); j++) {
             double low;
             double span;
