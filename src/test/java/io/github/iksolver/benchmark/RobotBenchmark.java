@@ -16,14 +16,20 @@ import java.util.Random;
  * The issue's protocol: per robot, 1,000 random reachable targets (10,000 for position goals, so
  * that 99.99% can show; forward kinematics of random configurations within the limits, seed 42); every solve starts from all zeros clamped into the
  * limits; success is a position error under 1e-4 m, an orientation error under 1e-3 rad (full pose),
- * joints within limits, and at most 5 ms. Each robot's targets are solved once to warm up, then
- * timed one by one with {@link System#nanoTime()}. Errors are checked again by forward
+ * joints within limits, and at most 5 ms. Each robot's targets are solved twenty times over to
+ * warm up ({@link #WARM_UP_PASSES}), then timed one by one with {@link System#nanoTime()}. Errors are checked again by forward
  * kinematics through the {@link JointSystem}, independently of what the solver reports.
  */
 public final class RobotBenchmark {
     private static final int POSE_TARGETS = 1000;
     private static final int POSITION_TARGETS = 10_000;
     private static final long BUDGET_NANOS = 5_000_000;
+    /**
+     * Passes over a robot's targets before they are timed. One pass leaves the JIT short of its
+     * steady state (medians about twice the steady ones on UR5); twenty reach it, as JMH's warm-up
+     * iterations would. {@code -Dwarmup=1} shows the short warm-up.
+     */
+    private static final int WARM_UP_PASSES = Integer.getInteger("warmup", 20);
 
     private RobotBenchmark() {
     }
@@ -55,8 +61,10 @@ public final class RobotBenchmark {
         }
         double[] start = Robots.zerosWithinLimits(solver);
         double[] out = new double[start.length];
-        for (Goal goal : goals) {
-            solver.solve(start, goal, out);
+        for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
+            for (Goal goal : goals) {
+                solver.solve(start, goal, out);
+            }
         }
         long[] times = new long[targets];
         int successes = 0;
