@@ -23,6 +23,9 @@ import java.util.Set;
  * accepted and ignored.
  */
 final class UrdfReader {
+    /** The largest URDF file read (64 MiB: the largest published descriptions are a few MB), so that a wrong file cannot exhaust the memory. */
+    static final int MAX_FILE_BYTES = 64 << 20;
+
     private UrdfReader() {
     }
 
@@ -79,7 +82,13 @@ final class UrdfReader {
         // A FileInputStream, not Files.readAllBytes: its classes are in the JDK's shared archive,
         // where the NIO channels' are not (5 ms of a cold load).
         try (FileInputStream in = new FileInputStream(file.toFile())) {
-            bytes = in.readAllBytes();
+            if (file.toFile().length() > MAX_FILE_BYTES) {
+                throw new UrdfException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
+            }
+            bytes = in.readNBytes(MAX_FILE_BYTES + 1);
+            if (bytes.length > MAX_FILE_BYTES) {
+                throw new UrdfException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
+            }
         } catch (FileNotFoundException e) {
             throw Files.exists(file) ? e : new NoSuchFileException(file.toString());
         }

@@ -232,4 +232,14 @@ class UrdfTest {
             assertTrue(!e.getMessage().contains("s3cret"), e.getMessage());
         }
     }
+
+    @Test
+    void aFileFarLargerThanAnyRobotDescriptionIsRefusedWithoutReadingIt() throws IOException {
+        Path huge = folder.resolve("huge.urdf");
+        try (java.io.RandomAccessFile file = new java.io.RandomAccessFile(huge.toFile(), "rw")) {
+            file.setLength(UrdfReader.MAX_FILE_BYTES + 1L);
+        }
+        UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(huge, "a", "b"));
+        assertTrue(e.getMessage().contains("larger than"), e.getMessage());
+    }
 }

@@ -151,4 +151,25 @@ class CameraTest {
         assertEquals(0xFFFFFF, target.getPixel(400, 300), "a marker keeps its size in target pixels");
         assertEquals(0x102030, target.getPixel(403, 300), "and no more");
     }
+
+    @Test
+    void zoomAndElevationLimitsRefuseBadValuesAndChangeNothing() {
+        Camera camera = new Camera((float) Math.toRadians(70), 4f / 3, 0.4f, 100);
+        camera.lookAt(new Point3Df(0, 5, 5), Point3Df.ORIGIN);
+        Point3Df eye = camera.getPosition();
+        for (double bad : new double[] {0, -1, Double.NaN, Double.POSITIVE_INFINITY}) {
+            assertThrows(IllegalArgumentException.class, () -> camera.zoom(bad), "factor " + bad);
+        }
+        assertThrows(IllegalArgumentException.class, () -> camera.setElevationLimits(0.5, 0.1), "min above max");
+        assertThrows(IllegalArgumentException.class, () -> camera.setElevationLimits(-2, 0), "below -89°");
+        assertThrows(IllegalArgumentException.class, () -> camera.setElevationLimits(Double.NaN, 0));
+        assertEquals(eye, camera.getPosition(), "nothing moved");
+        camera.setElevationLimits(Math.toRadians(10), Math.toRadians(20));
+        camera.orbit(0, 5);
+        Point3Df up = camera.getPosition();
+        assertEquals(Math.toRadians(20), Math.atan2(up.getY(), Math.hypot(up.getX(), up.getZ())), 1e-5, "held at the maximum");
+        camera.orbit(0, -5);
+        Point3Df down = camera.getPosition();
+        assertEquals(Math.toRadians(10), Math.atan2(down.getY(), Math.hypot(down.getX(), down.getZ())), 1e-5, "and at the minimum");
+    }
 }
