@@ -6,8 +6,8 @@ import java.util.concurrent.atomic.AtomicInteger;
 
 /**
  * Solves many goals over several threads for {@link IkSolver#solveAll}: one solver copy per
- * thread, the goals handed out one at a time from a shared counter (so a slow goal does not hold
- * up a whole share), every answer written to its own slot. A solve depends only on its start,
+ * thread, the goals handed out sixteen at a time from a shared counter (so a slow goal does not
+ * hold up a whole share), every answer written to its own slot. A solve depends only on its start,
  * goal and the seed, so the answers are those of one thread, whichever thread solves which goal.
  * The calling thread works too; the others are started for the call and joined before it returns.
  */
@@ -63,10 +63,15 @@ final class BatchSolver {
         return statuses;
     }
 
+    /** Goals a thread claims at a time: few enough to balance the load, enough that the counter is rarely contended. */
+    private static final int CHUNK = 16;
+
     private static void work(IkSolver solver, double[][] starts, Goal[] goals, double[][] out,
                              IkSolver.Status[] statuses, AtomicInteger next) {
-        for (int i = next.getAndIncrement(); i < goals.length; i = next.getAndIncrement()) {
-            statuses[i] = solver.solveChecked(starts[i], goals[i], out[i]);
+        for (int first = next.getAndAdd(CHUNK); first < goals.length; first = next.getAndAdd(CHUNK)) {
+            for (int i = first; i < Math.min(goals.length, first + CHUNK); i++) {
+                statuses[i] = solver.solveChecked(starts[i], goals[i], out[i]);
+            }
         }
     }
 }

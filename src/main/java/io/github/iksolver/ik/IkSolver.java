@@ -15,7 +15,7 @@ import java.util.Optional;
  * chain, so one instance per thread runs independently of every other.
  *
  * <p>The method is Levenberg-Marquardt: damped least squares whose damping grows with the error
- * (after Sugihara, λ² = λ₀² + ‖e‖²/5), with joint limits kept inside the step (a joint that would
+ * (after Sugihara, λ² = λ₀² + 0.15 ‖e‖²), with joint limits kept inside the step (a joint that would
  * cross is fixed at its limit and the others solved again), a step taken only if it reduces the
  * error, and, when progress stalls in a local minimum or at a limit, a restart from a
  * pseudo-random configuration within the limits. Continuous joints wrap to (−π, π]; revolute and
@@ -36,10 +36,10 @@ public final class IkSolver {
     }
 
     /**
-     * The default work bound of one solve, in steps (restarts included): more than five times the
-     * most any of 33,000 reachable targets on the shipped robots and the 100-joint snake needed
-     * (386). An unreachable target spends all of it: about 2 to 3 ms warm on a 6- or 7-joint arm
-     * (1 to 1.5 µs a step), 10 ms on the snake.
+     * The default work bound of one solve, in steps (restarts included): almost nine times the
+     * most that any of 33,000 reachable targets on the shipped robots and the 100-joint snake
+     * needed (226). An unreachable target spends all of it: about 0.8 to 0.9 ms warm on a 6- or
+     * 7-joint arm, 7 ms on the snake.
      */
     public static final int DEFAULT_MAX_ITERATIONS = 2_000;
     /**

@@ -33,10 +33,11 @@ final class TaskStepper {
     private static final int MAX_LIMIT_PASSES = 6;
     private static final int MAX_HALVINGS = 8;
     /**
-     * With adaptive damping, λ² = λ₀² + ERROR_DAMPING · ‖e‖². Sugihara's choice is one half; a
-     * fifth took a third fewer steps on the UR5, Panda and iiwa benchmarks, with no fewer solved.
+     * With adaptive damping, λ² = λ₀² + ERROR_DAMPING · ‖e‖². Sugihara's choice is one half;
+     * swept from 0.005 to 0.4 on the robot protocol at the JIT's steady state, 0.12 to 0.15 gave
+     * the lowest medians (0.2, the value before, was 5% slower on Panda), with no fewer solved.
      */
-    static final double ERROR_DAMPING = 0.2;
+    static final double ERROR_DAMPING = 0.15;
 
     private double[] columns = new double[0];
     private double[] delta = new double[0];
