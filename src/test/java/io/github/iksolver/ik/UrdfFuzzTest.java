@@ -1,0 +1,57 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.testing.Robots;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.IntRange;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Random;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/**
+ * Mutated URDF text, as a fuzzer makes it: reading either refuses it with a {@link UrdfException}
+ * (or an {@link IllegalArgumentException} for links that are not there) or gives a chain within
+ * {@link JointSystem#MAX_REACH} whose solves answer with finite values; never another exception.
+ */
+class UrdfFuzzTest {
+    private static final byte[] ALPHABET = " \n<>/=\"'&;!-?#.e0123456789xyzrpjointlinkaxisoriginlimit"
+            .getBytes(StandardCharsets.US_ASCII);
+
+    @Property(tries = 2000, seed = "20261214")
+    void mutatedRobotsAreRefusedOrSolvable(@ForAll long mutation, @ForAll @IntRange(min = 1, max = 8) int edits)
+            throws IOException {
+        byte[] bytes = Files.readAllBytes(Robots.urdf("ur5"));
+        Random random = new Random(mutation);
+        for (int e = 0; e < edits; e++) {
+            int at = random.nextInt(bytes.length);
+            bytes[at] = random.nextInt(5) == 0 ? (byte) random.nextInt(256) : ALPHABET[random.nextInt(ALPHABET.length)];
+        }
+        Path file = Files.createTempFile("fuzz", ".urdf");
+        try {
+            Files.write(file, bytes);
+            JointSystem robot;
+            try {
+                robot = JointSystem.fromUrdf(file, "base_link", "ee_link");
+            } catch (UrdfException | IllegalArgumentException refused) {
+                assertTrue(refused.getMessage() != null && !refused.getMessage().isEmpty());
+                return;
+            }
+            assertTrue(robot.getMaxReach() <= JointSystem.MAX_REACH);
+            IkSolver solver = robot.newSolver();
+            solver.setMaxIterations(200);
+            double[] out = new double[solver.getNumJoints()];
+            solver.solve(new double[out.length], Goal.position(robot.getEndEffectorPos()), out);
+            for (double value : out) {
+                assertTrue(Double.isFinite(value));
+            }
+            assertTrue(Double.isFinite(solver.getPositionError()));
+        } finally {
+            Files.delete(file);
+        }
+    }
+}
