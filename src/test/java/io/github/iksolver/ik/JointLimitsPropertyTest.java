@@ -2,7 +2,6 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.math.Point3Df;
-import io.github.iksolver.math.Vector3f;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
