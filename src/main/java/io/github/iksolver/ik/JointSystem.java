@@ -282,9 +282,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getError() {
-        TaskStepper stepper = engine().stepper;
-        stepper.evaluate(chain, target(), rotationScale());
-        return stepper.positionError();
+        return evaluated().positionError();
     }
 
     /**
@@ -292,9 +290,14 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public double getOrientationError() {
+        return evaluated().orientationError();
+    }
+
+    /** The stepper, with the current pose evaluated against the target (a cached evaluation when nothing changed). */
+    private TaskStepper evaluated() {
         TaskStepper stepper = engine().stepper;
         stepper.evaluate(chain, target(), rotationScale());
-        return stepper.orientationError();
+        return stepper;
     }
 
     /**
@@ -385,6 +388,7 @@ public final class JointSystem {
         final TaskStepper stepper = new TaskStepper();
         final TargetFollower follower = new TargetFollower(stepper);
         final RestartingSolver solver = new RestartingSolver(stepper);
+        /** Refilled for the chain at every solve: its reach may have changed since. */
         final RestartingSolver.Settings settings = new RestartingSolver.Settings();
     }
 

@@ -107,8 +107,19 @@ final class KinematicChain {
     }
 
     private double computeReach() {
+        return reachFromTip(null);
+    }
+
+    /**
+     * Sums the reach from the tip back to the first joint; on the way, if {@code beyond} is not
+     * null, writes into it the reach beyond each joint (see {@link #reachesBeyond}).
+     */
+    private double reachFromTip(double[] beyond) {
         double sum = norm(tipTranslation, 0);
-        for (int j = 0; j < size; j++) {
+        for (int j = size - 1; j >= 0; j--) {
+            if (beyond != null) {
+                beyond[j] = sum;
+            }
             if (j > 0) {
                 sum += norm(originTranslation, 3 * j);
             }
@@ -224,16 +235,7 @@ final class KinematicChain {
      * {@code Δ · beyond[j]}.
      */
     void reachesBeyond(double[] beyond) {
-        double sum = norm(tipTranslation, 0);
-        for (int j = size - 1; j >= 0; j--) {
-            beyond[j] = sum;
-            if (j > 0) {
-                sum += norm(originTranslation, 3 * j);
-            }
-            if (type[j] == PRISMATIC) {
-                sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
-            }
-        }
+        reachFromTip(beyond);
     }
 
     /** Coordinate {@code component} of joint {@code joint}'s origin translation. */

@@ -13,44 +13,40 @@ import java.util.Random;
  * start and goal give the same answer, unless an optional time budget cuts the search short.
  */
 final class RestartingSolver {
-    /** How one solve runs; mutable and reused, so that solving allocates nothing. */
-    static final class Settings {
-        SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
-        double damping;
-        boolean adaptive;
-        double maxStep = Double.POSITIVE_INFINITY;
-        double rotationScale = 1;
-        int maxIterations = 10_000;
-        long budgetNanos = Long.MAX_VALUE;
-        long seed = IkSolver.DEFAULT_SEED;
-        /** Steps between progress checks. */
-        int window = 32;
-        /** A window that removes less than this fraction of the error counts as a stall. */
-        double minimumProgress = 1e-3;
+    /**
+     * Steps between progress checks, and the fraction of the error a window must remove: a window
+     * that removes less is a stall, and the solve restarts. Levenberg-Marquardt converges in a
+     * handful of steps or not at all, so judging early (four steps, a fifth) cut the slow tail (p95)
+     * of the robot protocol by a third, at no cost to success.
+     */
+    static final int WINDOW = 4;
+    static final double MINIMUM_PROGRESS = 0.2;
 
-        /**
-         * The engine that wins the robot benchmarks, for every solve of every chain:
-         * Levenberg-Marquardt (λ² = λ₀² + 0.15 ‖e‖² with λ₀ = {@value IkSolver#DAMPING_FRACTION} of
-         * the reach), no clamp on a step's error, and a restart whenever four steps remove less than
-         * a fifth of the error: it converges in a handful of steps or not at all, and an early
-         * restart cut the slow tail (p95) of the robot protocol by a third, at no cost to success. Unbounded in work and time until the
-         * caller sets {@link #maxIterations} or {@link #budgetNanos}.
-         */
+    /**
+     * How one solve runs; mutable and reused, so that solving allocates nothing. Every solve is
+     * Levenberg-Marquardt (λ² = λ₀² + {@value TaskStepper#ERROR_DAMPING} ‖e‖², λ₀ =
+     * {@link #damping}) with no clamp on a step's error; what varies is the chain's scale, the work
+     * bound, the optional time cap and the seed.
+     */
+    static final class Settings {
+        /** λ₀, {@value IkSolver#DAMPING_FRACTION} of the reach. */
+        double damping;
+        double rotationScale;
+        int maxIterations;
+        long budgetNanos;
+        long seed = IkSolver.DEFAULT_SEED;
+
+        /** Settings for a chain, unbounded in work and time until the caller sets {@link #maxIterations} or {@link #budgetNanos}. */
         static Settings levenbergMarquardt(KinematicChain chain) {
             return new Settings().useLevenbergMarquardt(chain);
         }
 
         /** Refills these settings as {@link #levenbergMarquardt} makes them (the seed stays): for a chain whose reach changed. */
         Settings useLevenbergMarquardt(KinematicChain chain) {
-            method = SolverMethod.DAMPED_LEAST_SQUARES;
-            adaptive = true;
             damping = IkSolver.DAMPING_FRACTION * Math.max(chain.reach(), Double.MIN_NORMAL);
-            maxStep = Double.POSITIVE_INFINITY;
             rotationScale = JointSystem.rotationScale(chain);
             maxIterations = Integer.MAX_VALUE;
             budgetNanos = Long.MAX_VALUE;
-            window = 4;
-            minimumProgress = 0.2;
             return this;
         }
     }
@@ -111,8 +107,8 @@ final class RestartingSolver {
         boolean atBest = true;
         double windowError = bestError;
         while (!reachedAtStart && bestError > floor && iterations < settings.maxIterations) {
-            TaskStepper.Outcome outcome = stepper.step(chain, goal, settings.method, settings.damping,
-                    settings.adaptive, settings.maxStep, settings.rotationScale);
+            TaskStepper.Outcome outcome = stepper.step(chain, goal, SolverMethod.DAMPED_LEAST_SQUARES, settings.damping,
+                    true, Double.POSITIVE_INFINITY, settings.rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
                 chain.copyValuesTo(best);
                 atBest = true;
@@ -125,9 +121,8 @@ final class RestartingSolver {
                 bestError = error;
                 chain.copyValuesTo(best);
             }
-            boolean windowEnds = iterations % settings.window == 0;
-            if (outcome == TaskStepper.Outcome.STALLED
-                    || (windowEnds && error > (1 - settings.minimumProgress) * windowError)) {
+            boolean windowEnds = iterations % WINDOW == 0;
+            if (outcome == TaskStepper.Outcome.STALLED || (windowEnds && error > (1 - MINIMUM_PROGRESS) * windowError)) {
                 restart(chain, settings.seed);
                 atBest = false;
                 restarts++;

@@ -22,7 +22,8 @@ final class SymmetricSystem {
     private final double[] v = new double[MAX * MAX];
     private final double[] y = new double[MAX];
     private final double[] z = new double[MAX];
-    private final double[] z2 = new double[MAX];
+    /** The reciprocals of L's diagonal in {@link #cholesky}. */
+    private final double[] inverse = new double[MAX];
     private int n;
 
     void reset(int size) {
@@ -107,7 +108,6 @@ final class SymmetricSystem {
     private boolean cholesky(double d, double[] r) {
         // work holds L, lower triangle, row-major; inverse[j] = 1 / L[j][j], so that the factor and
         // both substitutions multiply where they would divide (n divisions instead of n(n+3)/2).
-        double[] inverse = z2;
         for (int i = 0; i < n; i++) {
             int row = i * n;
             for (int j = 0; j < i; j++) {

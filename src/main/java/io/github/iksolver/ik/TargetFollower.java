@@ -30,8 +30,6 @@ final class TargetFollower {
     static final int PLAN_ATTEMPTS = 4;
     /** The work bound of one of those solves, in steps: a plan never depends on the clock. */
     static final int PLAN_ITERATIONS = 4_000;
-    private static final double MAX_JOINT_STEP = Math.PI / 4;
-    private static final double MAX_SLIDE_FRACTION = 0.25;
     private static final int MAX_HALVINGS = 30;
 
     private final TaskStepper stepper;
@@ -171,7 +169,6 @@ final class TargetFollower {
             planSettings = RestartingSolver.Settings.levenbergMarquardt(planChain);
             planSettings.maxIterations = PLAN_ITERATIONS;
         }
-        planSettings.rotationScale = rotationScale;
         chain.copyValuesTo(start);
         double current = stepper.weightedError();
         double bestDistance = Double.POSITIVE_INFINITY;
@@ -183,7 +180,7 @@ final class TargetFollower {
             planSettings.seed = seed + attempt;
             planner.solve(planChain, target, planSettings);
             double error = planStepper.evaluate(planChain, target, rotationScale);
-            double distance = distance(planChain, start);
+            double distance = squaredDistance(planChain, start);
             if (planner.reached()) {
                 if (!solved || distance < bestDistance) {
                     bestDistance = distance;
@@ -207,8 +204,8 @@ final class TargetFollower {
         return found;
     }
 
-    /** The joint-space distance from {@code values} to the chain's configuration, the short way round for continuous joints. */
-    private static double distance(KinematicChain chain, double[] values) {
+    /** The squared joint-space distance from {@code values} to the chain's configuration, the short way round for continuous joints. */
+    private static double squaredDistance(KinematicChain chain, double[] values) {
         double sum = 0;
         for (int j = 0; j < chain.size(); j++) {
             double d = chain.value(j) - values[j];
@@ -230,7 +227,7 @@ final class TargetFollower {
         int n = chain.size();
         chain.copyValuesTo(start);
         chain.reachesBeyond(beyond);
-        double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
+        double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
         double fraction = 1;
         double bound = 0;
         for (int j = 0; j < n; j++) {
@@ -241,7 +238,7 @@ final class TargetFollower {
             direction[j] = d;
             double size = Math.abs(d);
             boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
-            double cap = prismatic ? maxSlide : MAX_JOINT_STEP;
+            double cap = prismatic ? maxSlide : TaskStepper.MAX_JOINT_STEP;
             if (size > cap) {
                 fraction = Math.min(fraction, cap / size);
             }
@@ -251,6 +248,8 @@ final class TargetFollower {
         double sx = chain.effector(0);
         double sy = chain.effector(1);
         double sz = chain.effector(2);
+        // Whether the chain already stands at start + fraction · direction (a trial that passed).
+        boolean placed = false;
         for (int halving = 0; halving < MAX_HALVINGS && fraction > guaranteed; halving++) {
             chain.setValues(start, direction, fraction);
             chain.update();
@@ -258,16 +257,20 @@ final class TargetFollower {
             double dy = chain.effector(1) - sy;
             double dz = chain.effector(2) - sz;
             if (dx * dx + dy * dy + dz * dz <= maxStep * maxStep) {
+                placed = true;
                 break;
             }
             fraction = Math.max(guaranteed, fraction * 0.5);
         }
         if (fraction >= 1) {
+            // Exactly at the plan, not a rounding short of it.
             chain.setValues(plan);
             chain.clampIntoLimits();
             return true;
         }
-        chain.setValues(start, direction, fraction);
+        if (!placed) {
+            chain.setValues(start, direction, fraction);
+        }
         return false;
     }
 }

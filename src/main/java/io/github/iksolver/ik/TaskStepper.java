@@ -26,9 +26,9 @@ final class TaskStepper {
     }
 
     /** Largest change of a rotating joint in one step (radians): a linear model means little beyond it. */
-    private static final double MAX_JOINT_STEP = Math.PI / 4;
+    static final double MAX_JOINT_STEP = Math.PI / 4;
     /** Largest change of a prismatic joint in one step, as a fraction of the reach. */
-    private static final double MAX_SLIDE_FRACTION = 0.25;
+    static final double MAX_SLIDE_FRACTION = 0.25;
     /** Each pass fixes at least one more joint at a limit; past this many the rest just clamp. */
     private static final int MAX_LIMIT_PASSES = 6;
     private static final int MAX_HALVINGS = 8;

@@ -82,11 +82,9 @@ final class UrdfReader {
         // A FileInputStream, not Files.readAllBytes: its classes are in the JDK's shared archive,
         // where the NIO channels' are not (5 ms of a cold load).
         try (FileInputStream in = new FileInputStream(file.toFile())) {
-            if (file.toFile().length() > MAX_FILE_BYTES) {
-                throw new UrdfException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
-            }
-            bytes = in.readNBytes(MAX_FILE_BYTES + 1);
-            if (bytes.length > MAX_FILE_BYTES) {
+            // Refused by its size before reading, and by what was read should it grow meanwhile.
+            bytes = file.toFile().length() > MAX_FILE_BYTES ? null : in.readNBytes(MAX_FILE_BYTES + 1);
+            if (bytes == null || bytes.length > MAX_FILE_BYTES) {
                 throw new UrdfException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
             }
         } catch (FileNotFoundException e) {
@@ -114,13 +112,13 @@ final class UrdfReader {
         }
         String parent = required(child(element, "parent", where), "link", where + " <parent>");
         String child = required(child(element, "child", where), "link", where + " <child>");
-        XmlElement origin = optionalChild(element, "origin");
+        XmlElement origin = element.child("origin");
         double[] xyz = origin == null ? new double[3] : triple(origin, "xyz", new double[3], where + " <origin>");
         for (double offset : xyz) {
             withinReach(offset, where + " <origin> xyz");
         }
         double[] rpy = origin == null ? new double[3] : triple(origin, "rpy", new double[3], where + " <origin>");
-        XmlElement axisElement = optionalChild(element, "axis");
+        XmlElement axisElement = element.child("axis");
         double[] axis = axisElement == null ? new double[] {1, 0, 0}
                 : triple(axisElement, "xyz", new double[] {1, 0, 0}, where + " <axis>");
         double length = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
@@ -130,7 +128,7 @@ final class UrdfReader {
         double lower = Double.NEGATIVE_INFINITY;
         double upper = Double.POSITIVE_INFINITY;
         if (type.equals("revolute") || type.equals("prismatic")) {
-            XmlElement limit = optionalChild(element, "limit");
+            XmlElement limit = element.child("limit");
             if (limit == null) {
                 throw new UrdfException(where + " is " + type + " and needs a <limit>");
             }
@@ -242,15 +240,11 @@ final class UrdfReader {
     }
 
     private static XmlElement child(XmlElement parent, String tag, String where) throws UrdfException {
-        XmlElement child = optionalChild(parent, tag);
+        XmlElement child = parent.child(tag);
         if (child == null) {
             throw new UrdfException(where + " has no <" + tag + ">");
         }
         return child;
-    }
-
-    private static XmlElement optionalChild(XmlElement parent, String tag) {
-        return parent.child(tag);
     }
 
     private static String required(XmlElement element, String attribute, String where) throws UrdfException {

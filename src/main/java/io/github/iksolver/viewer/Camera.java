@@ -213,8 +213,8 @@ public final class Camera implements ChainView {
         double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
         double limitNear = kind == Kind.GIVEN ? 0 : 2 * near;
         double limitFar = kind == Kind.GIVEN ? Double.POSITIVE_INFINITY : far / 2;
-        double wanted = Math.max(limitNear, Math.min(limitFar, distance * factor));
-        place(Math.atan2(dx, dz), Math.atan2(dy, Math.sqrt(dx * dx + dz * dz)), wanted);
+        double scale = Math.max(limitNear, Math.min(limitFar, distance * factor)) / distance;
+        lookAt(Point3Df.of(target.getX() + dx * scale, target.getY() + dy * scale, target.getZ() + dz * scale), target);
     }
 
     /**

@@ -101,7 +101,7 @@ final class DemoScene {
         setTarget(DEFAULT_TARGET);
         pickingHeight = 0;
         camera.lookAt(VIEW_FROM, Point3Df.ORIGIN);
-        camera.frame(sceneAndArm(), FRAME_MARGIN);
+        frameView(List.of());
     }
 
     /** Frames the view on the grid, the arm as it is now, the target and {@code more} points. */
@@ -211,8 +211,13 @@ final class DemoScene {
         return lines;
     }
 
+    /** @return whether the end effector is within tolerance of the target */
+    boolean reached() {
+        return arm.getError() <= arm.getTolerance();
+    }
+
     private String statusText(boolean simulating) {
-        if (arm.getError() <= arm.getTolerance()) {
+        if (reached()) {
             return "reached";
         }
         if (status == StepStatus.UNREACHABLE) {

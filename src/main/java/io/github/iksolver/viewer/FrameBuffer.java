@@ -1,6 +1,5 @@
 package io.github.iksolver.viewer;
 
-import javax.imageio.ImageIO;
 import java.awt.image.BufferedImage;
 import java.awt.image.DataBufferInt;
 import java.awt.image.DirectColorModel;
@@ -8,7 +7,6 @@ import java.awt.image.Raster;
 import java.awt.image.SinglePixelPackedSampleModel;
 import java.awt.image.WritableRaster;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 
@@ -163,17 +161,13 @@ public final class FrameBuffer {
     }
 
     /**
-     * Writes the colours as a PNG file, creating missing parent folders.
+     * Writes the colours as a PNG file, creating missing parent folders. Only a regular file (or a
+     * link to one) is replaced, through a temporary file moved into place; a folder, a pipe or a
+     * device at that path is left alone.
      *
-     * @throws IOException if the file cannot be written
+     * @throws IOException if the file cannot be written, naming why
      */
     public void savePng(Path file) throws IOException {
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
-        }
-        if (!ImageIO.write(asImage(), "png", file.toFile())) {
-            throw new IOException("no PNG writer is available");
-        }
+        OutputFile.png(asImage(), file);
     }
 }

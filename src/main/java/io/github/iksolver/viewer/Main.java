@@ -5,7 +5,6 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.StepStatus;
 
-import javax.imageio.ImageIO;
 import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -135,8 +134,7 @@ public final class Main {
     /** One line: the target, whether it was reached, and the final error. */
     static String report(DemoScene scene) {
         JointSystem arm = scene.arm();
-        boolean reached = arm.getError() <= arm.getTolerance();
-        String outcome = reached ? "reached" : scene.status() == StepStatus.UNREACHABLE
+        String outcome = scene.reached() ? "reached" : scene.status() == StepStatus.UNREACHABLE
                 ? "not reached: out of reach, the arm rests at the closest pose" : "not reached yet";
         return String.format(Locale.ROOT, "Target %s %s; end effector %s, error %.2e", scene.target(), outcome,
                 arm.getEndEffectorPos(), arm.getError());
@@ -149,11 +147,7 @@ public final class Main {
         scene.frameView(List.of());
         BufferedImage image = hud ? Hud.onto(scene.render().asImage(), scene.hudLines(Double.NaN, false))
                 : scene.render().asImage();
-        return OutputFile.write(file, written -> {
-            if (!ImageIO.write(image, "png", written.toFile())) {
-                throw new IOException("no PNG writer is available");
-            }
-        });
+        return OutputFile.png(image, file);
     }
 
     /**

@@ -196,8 +196,7 @@ public final class Mesh implements BoneShape {
 
     private static MeshData parse(byte[] bytes, int length, String name, LibraryResolver libraries) throws IOException {
         MeshWarnings warnings = new MeshWarnings();
-        byte[] text = ObjParser.text(bytes, length, name);
-        ObjParser obj = new ObjParser(text, text == bytes ? length : text.length, name, warnings).parse();
+        ObjParser obj = ObjParser.parse(bytes, length, name, warnings);
         MaterialLibrary materials = new MaterialLibrary();
         Set<String> seen = new HashSet<>();
         for (int i = 0; i < obj.materialLibraries.size(); i++) {

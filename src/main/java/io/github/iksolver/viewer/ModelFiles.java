@@ -48,24 +48,56 @@ final class ModelFiles {
      * @throws IOException if it is not a regular file or cannot be read
      */
     static Contents readReusing(Path file, long cap) throws IOException {
-        check(file, cap);
-        long size = Files.size(file);
+        long size = check(file, cap);
         SoftReference<byte[]> kept = BUFFER.get();
         byte[] buffer = kept == null ? null : kept.get();
         if (buffer == null || buffer.length < size + 1) {
-            buffer = new byte[(int) Math.min(Integer.MAX_VALUE - 8, Math.max(size + 1, 1 << 16))];
+            buffer = new byte[(int) Math.max(size + 1, 1 << 16)];
             if (buffer.length <= REUSED_BUFFER_BYTES) {
                 BUFFER.set(new SoftReference<>(buffer));
             }
         }
+        return fill(file, buffer, cap);
+    }
+
+    /**
+     * @return the file's bytes, in an array of their own
+     * @throws TooLargeException if it holds more than {@code cap} bytes
+     * @throws IOException if it is not a regular file or cannot be read
+     */
+    static byte[] read(Path file, long cap) throws IOException {
+        long size = check(file, cap);
+        Contents contents = fill(file, new byte[(int) size + 1], cap);
+        return Arrays.copyOf(contents.bytes(), contents.length());
+    }
+
+    /** @return the file's size, once it is known to be a regular file no larger than {@code cap} */
+    private static long check(Path file, long cap) throws IOException {
+        if (!Files.exists(file)) {
+            throw new java.nio.file.NoSuchFileException(file.toString());
+        }
+        if (!Files.isRegularFile(file)) {
+            throw new IOException(file + ": not a regular file");
+        }
+        long size = Files.size(file);
+        if (size > cap) {
+            throw new TooLargeException(file, cap);
+        }
+        return size;
+    }
+
+    /**
+     * Reads the whole file into {@code buffer}, growing it (into an array of its own) only if the
+     * file grew since its size was read, and never past {@code cap}.
+     */
+    private static Contents fill(Path file, byte[] buffer, long cap) throws IOException {
         try (InputStream in = Files.newInputStream(file)) {
             int length = 0;
             while (true) {
                 if (length == buffer.length) {
-                    if (length >= cap) {
+                    if (length > cap) {
                         throw new TooLargeException(file, cap);
                     }
-                    // The file grew since its size was read: a buffer of its own.
                     buffer = Arrays.copyOf(buffer, (int) Math.min(Math.min(cap + 1, Integer.MAX_VALUE - 8), 2L * length));
                 }
                 int read = in.read(buffer, length, buffer.length - length);
@@ -78,49 +110,6 @@ final class ModelFiles {
                 throw new TooLargeException(file, cap);
             }
             return new Contents(buffer, length);
-        }
-    }
-
-    private static void check(Path file, long cap) throws IOException {
-        if (!Files.exists(file)) {
-            throw new java.nio.file.NoSuchFileException(file.toString());
-        }
-        if (!Files.isRegularFile(file)) {
-            throw new IOException(file + ": not a regular file");
-        }
-        if (Files.size(file) > cap) {
-            throw new TooLargeException(file, cap);
-        }
-    }
-
-    /**
-     * @return the file's bytes
-     * @throws TooLargeException if it holds more than {@code cap} bytes
-     * @throws IOException if it is not a regular file or cannot be read
-     */
-    static byte[] read(Path file, long cap) throws IOException {
-        check(file, cap);
-        try (InputStream in = Files.newInputStream(file)) {
-            int expected = (int) Math.min(cap, Math.max(0, Files.size(file)));
-            byte[] bytes = new byte[Math.max(expected, 1)];
-            int length = 0;
-            while (true) {
-                if (length == bytes.length) {
-                    if (length >= cap) {
-                        if (in.read() >= 0) {
-                            throw new TooLargeException(file, cap);
-                        }
-                        break;
-                    }
-                    bytes = Arrays.copyOf(bytes, (int) Math.min(cap, 2L * length));
-                }
-                int read = in.read(bytes, length, bytes.length - length);
-                if (read < 0) {
-                    break;
-                }
-                length += read;
-            }
-            return length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
         }
     }
 

@@ -27,7 +27,8 @@ final class ObjParser {
     private static final byte NEWLINE = '\n';
     private static final byte RETURN = '\r';
 
-    private final byte[] data;
+    /** The text, while parsing; released afterwards, so that a mesh keeping the lists until it is drawn does not keep a reused read buffer. */
+    private byte[] data;
     /** The end of the text in {@link #data}, which may be a reused buffer longer than the file. */
     private final int limit;
     private final String fileName;
@@ -123,19 +124,20 @@ final class ObjParser {
     }
 
     /**
-     * The bytes to parse: {@code bytes} themselves for ASCII or UTF-8; UTF-16 with a byte-order
-     * mark, decoded into UTF-8.
+     * Parses a file's first {@code length} bytes: ASCII or UTF-8 as they are, UTF-16 with a
+     * byte-order mark decoded into UTF-8 first.
      *
-     * @throws ObjFormatException for UTF-16 without a byte-order mark, or any text with NUL bytes
-     *     at its start (a binary file, or an encoding this loader cannot tell)
+     * @throws ObjFormatException for malformed text, for UTF-16 without a byte-order mark, or any
+     *     text with NUL bytes at its start (a binary file, or an encoding this loader cannot tell)
      */
-    static byte[] text(byte[] bytes, int length, String fileName) throws ObjFormatException {
+    static ObjParser parse(byte[] bytes, int length, String fileName, MeshWarnings warnings) throws ObjFormatException {
         if (length >= 2) {
             int first = bytes[0] & 0xFF;
             int second = bytes[1] & 0xFF;
             if (first == 0xFF && second == 0xFE || first == 0xFE && second == 0xFF) {
                 java.nio.charset.Charset utf16 = first == 0xFF ? StandardCharsets.UTF_16LE : StandardCharsets.UTF_16BE;
-                return new String(bytes, 2, length - 2, utf16).getBytes(StandardCharsets.UTF_8);
+                byte[] utf8 = new String(bytes, 2, length - 2, utf16).getBytes(StandardCharsets.UTF_8);
+                return new ObjParser(utf8, utf8.length, fileName, warnings).parse();
             }
         }
         for (int i = 0; i < Math.min(length, 4096); i++) {
@@ -144,7 +146,7 @@ final class ObjParser {
                         + "byte-order mark, or a binary file); save it as UTF-8");
             }
         }
-        return bytes;
+        return new ObjParser(bytes, length, fileName, warnings).parse();
     }
 
     ObjParser parse() throws ObjFormatException {
@@ -168,6 +170,7 @@ final class ObjParser {
             }
             endLine();
         }
+        data = null;
         return this;
     }
 

@@ -24,6 +24,15 @@ final class OutputFile {
     private OutputFile() {
     }
 
+    /** Writes {@code image} as a PNG file (see {@link #write}); returns the absolute path written. */
+    static Path png(java.awt.image.BufferedImage image, Path target) throws IOException {
+        return write(target, written -> {
+            if (!javax.imageio.ImageIO.write(image, "png", written.toFile())) {
+                throw new IOException("no PNG writer is available");
+            }
+        });
+    }
+
     /**
      * @return the absolute path written
      * @throws IOException naming the reason: a folder, not a regular file, a parent that is not a

@@ -47,11 +47,17 @@ class CameraTest {
         assertEquals(Float.NaN, camera.getFieldOfView());
     }
 
-    @Test
-    void projectAndUnprojectRoundTripOnTheGroundPlane() {
+    /** The original program's camera: 70°, 800 × 600, from (0, 5, 5) toward the origin. */
+    private static Camera originalView() {
         Camera camera = new Camera((float) Math.toRadians(70), 800f / 600, 0.4f, 100);
         camera.setViewport(800, 600);
         camera.lookAt(new Point3Df(0, 5, 5), Point3Df.ORIGIN);
+        return camera;
+    }
+
+    @Test
+    void projectAndUnprojectRoundTripOnTheGroundPlane() {
+        Camera camera = originalView();
         Random random = new Random(3);
         for (int i = 0; i < 500; i++) {
             Point3Df p = new Point3Df((float) (random.nextDouble() * 10 - 5), 0, (float) (random.nextDouble() * 10 - 5));
@@ -113,9 +119,7 @@ class CameraTest {
 
     @Test
     void frameFitsEveryPointWithTheMarginAndTouchesIt() {
-        Camera camera = new Camera((float) Math.toRadians(70), 4f / 3, 0.4f, 100);
-        camera.setViewport(800, 600);
-        camera.lookAt(new Point3Df(0, 5, 5), Point3Df.ORIGIN);
+        Camera camera = originalView();
         Random random = new Random(3);
         java.util.List<Point3Df> points = new java.util.ArrayList<>();
         for (int i = 0; i < 30; i++) {
@@ -154,8 +158,7 @@ class CameraTest {
 
     @Test
     void zoomAndElevationLimitsRefuseBadValuesAndChangeNothing() {
-        Camera camera = new Camera((float) Math.toRadians(70), 4f / 3, 0.4f, 100);
-        camera.lookAt(new Point3Df(0, 5, 5), Point3Df.ORIGIN);
+        Camera camera = originalView();
         Point3Df eye = camera.getPosition();
         for (double bad : new double[] {0, -1, Double.NaN, Double.POSITIVE_INFINITY}) {
             assertThrows(IllegalArgumentException.class, () -> camera.zoom(bad), "factor " + bad);
