@@ -4,29 +4,18 @@ import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.testing.Robots;
+import io.github.iksolver.testing.JmhDefaults;
 import org.openjdk.jmh.annotations.Benchmark;
-import org.openjdk.jmh.annotations.BenchmarkMode;
-import org.openjdk.jmh.annotations.Fork;
-import org.openjdk.jmh.annotations.Measurement;
-import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
 import org.openjdk.jmh.annotations.Param;
-import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
-import org.openjdk.jmh.annotations.State;
-import org.openjdk.jmh.annotations.Warmup;
 
 import java.util.Random;
 import java.util.concurrent.TimeUnit;
 
 /** The engine API's mean time and, above all, its allocation per solve: a full pose on each shipped robot. */
-@State(Scope.Thread)
-@BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
-@Warmup(iterations = 3, time = 1)
-@Measurement(iterations = 5, time = 1)
-@Fork(1)
-public class IkSolverBenchmark {
+public class IkSolverBenchmark extends JmhDefaults {
     private static final int TARGETS = 256;
 
     @Param({"ur5", "panda", "iiwa14"})

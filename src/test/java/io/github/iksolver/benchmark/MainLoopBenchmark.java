@@ -4,17 +4,11 @@ import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.StepStatus;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.FollowingScenarios;
+import io.github.iksolver.testing.JmhDefaults;
 import org.openjdk.jmh.annotations.Benchmark;
-import org.openjdk.jmh.annotations.BenchmarkMode;
-import org.openjdk.jmh.annotations.Fork;
-import org.openjdk.jmh.annotations.Measurement;
-import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
 import org.openjdk.jmh.annotations.Param;
-import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
-import org.openjdk.jmh.annotations.State;
-import org.openjdk.jmh.annotations.Warmup;
 
 import java.util.List;
 import java.util.Random;
@@ -25,13 +19,8 @@ import java.util.concurrent.TimeUnit;
  * reachable targets, the next one set when the arm reaches the last (or after 600 frames), so the
  * mean includes the frames that make a plan. Allocation per frame is the point as much as time.
  */
-@State(Scope.Thread)
-@BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
-@Warmup(iterations = 3, time = 1)
-@Measurement(iterations = 5, time = 1)
-@Fork(1)
-public class MainLoopBenchmark {
+public class MainLoopBenchmark extends JmhDefaults {
     @Param({"demo arm ±180°", "random 3D chains"})
     public String chains;
 

@@ -4,17 +4,11 @@ import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.SolveResult;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.RandomChains;
+import io.github.iksolver.testing.JmhDefaults;
 import org.openjdk.jmh.annotations.Benchmark;
-import org.openjdk.jmh.annotations.BenchmarkMode;
-import org.openjdk.jmh.annotations.Fork;
-import org.openjdk.jmh.annotations.Measurement;
-import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
 import org.openjdk.jmh.annotations.Param;
-import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
-import org.openjdk.jmh.annotations.State;
-import org.openjdk.jmh.annotations.Warmup;
 
 import java.util.Random;
 import java.util.concurrent.TimeUnit;
@@ -24,13 +18,8 @@ import java.util.concurrent.TimeUnit;
  * that moves) and one full {@code solve()} from the zero pose to a reachable target, on random 3D
  * chains with mixed axes and ±180° limits (fixed seed).
  */
-@State(Scope.Thread)
-@BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
-@Warmup(iterations = 3, time = 1)
-@Measurement(iterations = 5, time = 1)
-@Fork(1)
-public class SolverBenchmark {
+public class SolverBenchmark extends JmhDefaults {
     private static final int TARGETS = 64;
 
     @Param({"3", "7", "30", "100", "1000"})

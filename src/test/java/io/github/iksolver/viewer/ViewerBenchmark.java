@@ -2,18 +2,17 @@ package io.github.iksolver.viewer;
 
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
-import org.openjdk.jmh.annotations.Benchmark;
+import io.github.iksolver.testing.JmhDefaults;
 import org.openjdk.jmh.annotations.BenchmarkMode;
-import org.openjdk.jmh.annotations.Fork;
-import org.openjdk.jmh.annotations.Level;
 import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
-import org.openjdk.jmh.annotations.OutputTimeUnit;
-import org.openjdk.jmh.annotations.Scope;
-import org.openjdk.jmh.annotations.Setup;
-import org.openjdk.jmh.annotations.State;
-import org.openjdk.jmh.annotations.TearDown;
 import org.openjdk.jmh.annotations.Warmup;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.Level;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.TearDown;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -24,13 +23,8 @@ import java.util.concurrent.TimeUnit;
  * The viewer on one thread: the demo frame at 800 × 600, a 100,000-triangle mesh at 800 × 600, and
  * loading a generated 50 MB OBJ file.
  */
-@State(Scope.Thread)
-@BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
-@Warmup(iterations = 3, time = 1)
-@Measurement(iterations = 5, time = 1)
-@Fork(1)
-public class ViewerBenchmark {
+public class ViewerBenchmark extends JmhDefaults {
     /** The size of the generated OBJ file. */
     public static final long OBJ_BYTES = 50L * 1000 * 1000;
 
