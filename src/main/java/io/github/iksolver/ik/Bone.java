@@ -342,7 +342,8 @@ public final class Bone {
      * @return the end of the <b>last</b> bone of this bone's chain, in world coordinates
      */
     public Point3Df getEndEffector() {
-        return chainPoint(chain.size());
+        chain.update();
+        return Point3Df.of(chain.effector(0), chain.effector(1), chain.effector(2));
     }
 
     private Point3Df chainPoint(int joint) {

@@ -15,12 +15,21 @@ import java.util.Arrays;
  * orientation into the target's. A goal is reached when the position error's length is within the
  * distance tolerance, its angle within the angle tolerance, and each of the six components within
  * its own tolerance ({@link #withAxisTolerances}): an infinite one leaves that axis free.
+ *
+ * <p>Where several end effectors have goals at once (a tree, {@link IkSolver#solve(double[],
+ * Goal[], double[])}), each goal also has a <b>priority</b> ({@link #withPriority}, level 0, the
+ * default, is met first; each lower level moves the joints only within the null space of the
+ * levels above) and a <b>weight</b> ({@link #withWeight}, 1 by default): goals of one level that
+ * cannot all be met trade off as weighted least squares, minimising Σ weight·|error|² (the
+ * orientation error in radians times the solver's length per radian).
  */
 public final class Goal {
     /** Default distance tolerance, in length units (metres for a URDF robot). */
     public static final double DEFAULT_DISTANCE_TOLERANCE = 1e-5;
     /** Default angle tolerance, in radians. */
     public static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
+    /** The lowest priority level a goal may have (levels run from 0, the highest, to this). */
+    public static final int MAX_PRIORITY = 15;
 
     private final boolean hasPosition;
     private final boolean hasOrientation;
@@ -32,9 +41,18 @@ public final class Goal {
     private final double distanceTolerance;
     private final double angleTolerance;
     private final double[] axisTolerances;
+    private final double weight;
+    private final int priority;
 
     private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double distanceTolerance,
                  double angleTolerance, double[] axisTolerances) {
+        this(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, axisTolerances, 1, 0);
+    }
+
+    private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double distanceTolerance,
+                 double angleTolerance, double[] axisTolerances, double weight, int priority) {
+        this.weight = weight;
+        this.priority = priority;
         this.hasPosition = hasPosition;
         this.hasOrientation = orientation != null;
         this.x = x;
@@ -92,7 +110,7 @@ public final class Goal {
     public Goal withTolerances(double distance, double angle) {
         positiveOrInfinite("distance", distance);
         positiveOrInfinite("angle", angle);
-        return new Goal(hasPosition, x, y, z, orientation, distance, angle, axisTolerances);
+        return new Goal(hasPosition, x, y, z, orientation, distance, angle, axisTolerances, weight, priority);
     }
 
     /**
@@ -109,7 +127,47 @@ public final class Goal {
         for (int i = 0; i < 6; i++) {
             positiveOrInfinite(names[i], tolerances[i]);
         }
-        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, tolerances);
+        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, tolerances, weight,
+                priority);
+    }
+
+    /**
+     * @param weight how much this goal counts against the others of its priority level when they
+     *     cannot all be met: positive and finite; 1 by default
+     * @return this goal with that weight
+     * @throws IllegalArgumentException if the weight is not positive and finite
+     */
+    public Goal withWeight(double weight) {
+        if (!(weight > 0) || weight == Double.POSITIVE_INFINITY) {
+            throw new IllegalArgumentException("weight must be positive and finite, was " + weight);
+        }
+        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, axisTolerances, weight,
+                priority);
+    }
+
+    /**
+     * @param priority this goal's level: 0 (the default) is met first, and a goal of level
+     *     {@code k + 1} is pursued only in the null space of levels 0 to {@code k}; from 0 to
+     *     {@value #MAX_PRIORITY}
+     * @return this goal with that priority
+     * @throws IllegalArgumentException if the priority is out of that range
+     */
+    public Goal withPriority(int priority) {
+        if (priority < 0 || priority > MAX_PRIORITY) {
+            throw new IllegalArgumentException("priority must be from 0 to " + MAX_PRIORITY + ", was " + priority);
+        }
+        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, axisTolerances, weight,
+                priority);
+    }
+
+    /** @return the weight within its priority level, 1 unless set */
+    public double getWeight() {
+        return weight;
+    }
+
+    /** @return the priority level, 0 (the highest) unless set */
+    public int getPriority() {
+        return priority;
     }
 
     private static void positiveOrInfinite(String name, double value) {
@@ -172,6 +230,7 @@ public final class Goal {
     @Override
     public String toString() {
         return "Goal(" + (hasPosition ? "position " + getPosition() : "") + (hasPosition && hasOrientation ? ", " : "")
-                + (hasOrientation ? "orientation " + orientation : "") + ")";
+                + (hasOrientation ? "orientation " + orientation : "")
+                + (weight != 1 ? ", weight " + weight : "") + (priority != 0 ? ", priority " + priority : "") + ")";
     }
 }

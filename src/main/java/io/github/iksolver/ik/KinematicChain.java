@@ -3,22 +3,29 @@ package io.github.iksolver.ik;
 import java.util.Arrays;
 
 /**
- * The engine behind {@link Bone}, {@link JointSystem} and {@link IkSolver}: a serial chain of
- * joints held in flat {@code double} arrays, in radians and length units, with cached forward
- * kinematics.
+ * The engine behind {@link Bone}, {@link JointSystem} and {@link IkSolver}: a tree of joints
+ * held in flat {@code double} arrays, in radians and length units, with cached forward
+ * kinematics. A serial chain is the tree in which each joint's parent is the joint before it.
  *
- * <p>Joint {@code j} has an origin: a rigid transform {@code O_j} (rotation and translation) from
- * the frame of the link before it (the world, for the first joint) to the joint's frame. The joint
- * then moves its child link by its value {@code q_j}: a rotation {@code Rot(axis_j, q_j)} for a
- * revolute or continuous joint, a translation {@code q_j · axis_j} for a prismatic one, with the
- * axis given in the joint's frame. After the last joint a fixed tip transform {@code T} leads to
- * the end effector. So {@code F_j = F_(j-1) · O_j · Motion_j} and {@code E = F_(N-1) · T}.
+ * <p>Joints are numbered so that a parent comes before its children ({@code parent(j) < j}, or
+ * -1 for a joint on the base). Joint {@code j} has an origin: a rigid transform {@code O_j}
+ * (rotation and translation) from the frame of its parent's child link (the world, for a joint on
+ * the base) to the joint's frame. The joint then moves its child link by its value {@code q_j}: a
+ * rotation {@code Rot(axis_j, q_j)} for a revolute or continuous joint, a translation
+ * {@code q_j · axis_j} for a prismatic one, with the axis given in the joint's frame. So
+ * {@code F_j = F_parent(j) · O_j · Motion_j}.
+ *
+ * <p>End effectors are points on links: effector {@code k} sits on the child link of joint
+ * {@code effectorJoint(k)} at a fixed tip transform {@code T_k}, so {@code E_k = F_joint · T_k}.
+ * Until {@link #addEffector} is called the chain has one effector, on the last joint, whose tip
+ * {@link #setTip} sets: the manual's chains never name one.
  *
  * <p>A chain of {@link Bone}s is the case where every origin is a pure translation
  * {@code (L_parent, 0, 0)} (the root's: its world position) and every joint is revolute.
  *
- * <p>Forward kinematics is recomputed only from the first joint that changed, in O(N), and
- * nothing here allocates once the arrays have grown to the chain's size. Not thread-safe.
+ * <p>Forward kinematics is recomputed only for the subtrees of the joints that changed (joints
+ * {@code [j, subtreeEnd(j))} hold joint {@code j}'s subtree, since descendants come later), in
+ * O(N), and nothing here allocates once the arrays have grown to the tree's size. Not thread-safe.
  */
 final class KinematicChain {
     static final byte REVOLUTE = 0;
@@ -45,19 +52,34 @@ final class KinematicChain {
     private double[] value = new double[4];
     private double[] minimum = new double[4];
     private double[] maximum = new double[4];
-    private final double[] tipRotation = IDENTITY.clone();
-    private final double[] tipTranslation = new double[3];
-    private boolean tipTranslationOnly = true;
+    /** The joint whose child link each joint is on; -1 for the base. */
+    private int[] parent = new int[4];
+    /** One past the last joint of each joint's subtree. */
+    private int[] subtreeEnd = new int[4];
+    /** Whether every joint's parent is the joint before it: a chain, whose hot loops need no ancestry. */
+    private boolean serial = true;
+
+    /** Whether the single effector follows the last joint (no {@link #addEffector} call yet). */
+    private boolean chainTip = true;
+    private int effectorCount = 1;
+    private int[] effectorJoint = {-1};
+    /** Each effector's tip transform: rotation (nine, row-major), translation (three). */
+    private double[] tipRotation = IDENTITY.clone();
+    private double[] tipTranslation = new double[3];
+    private boolean[] tipTranslationOnly = {true};
 
     /** Frame of each joint's child link, nine per joint, row-major. */
     private double[] rotation = new double[36];
     /** World axis of each joint, three per joint. */
     private double[] worldAxis = new double[12];
-    /** Origin of each joint in the world, three per joint, then the end effector. */
-    private double[] position = new double[15];
-    private final double[] effectorRotation = IDENTITY.clone();
-    /** Frames of joints below this index are current. */
-    private int validJoints;
+    /** Origin of each joint in the world, three per joint. */
+    private double[] position = new double[12];
+    /** Each end effector's position (three) and orientation (nine, row-major) in the world. */
+    private double[] effectorPosition = new double[3];
+    private double[] effectorRotation = IDENTITY.clone();
+    /** The frames of joints in {@code [staleFrom, staleTo)} may be out of date; the rest are current. */
+    private int staleFrom;
+    private int staleTo;
     private boolean effectorValid;
     /** NaN while stale. */
     private double reach = Double.NaN;
@@ -85,49 +107,62 @@ final class KinematicChain {
         copy.value = value.clone();
         copy.minimum = minimum.clone();
         copy.maximum = maximum.clone();
-        System.arraycopy(tipRotation, 0, copy.tipRotation, 0, 9);
-        System.arraycopy(tipTranslation, 0, copy.tipTranslation, 0, 3);
-        copy.tipTranslationOnly = tipTranslationOnly;
+        copy.parent = parent.clone();
+        copy.subtreeEnd = subtreeEnd.clone();
+        copy.serial = serial;
+        copy.chainTip = chainTip;
+        copy.effectorCount = effectorCount;
+        copy.effectorJoint = effectorJoint.clone();
+        copy.tipRotation = tipRotation.clone();
+        copy.tipTranslation = tipTranslation.clone();
+        copy.tipTranslationOnly = tipTranslationOnly.clone();
         copy.reach = reach;
         copy.rotation = new double[rotation.length];
         copy.worldAxis = new double[worldAxis.length];
         copy.position = new double[position.length];
+        copy.effectorPosition = new double[effectorPosition.length];
+        copy.effectorRotation = new double[effectorRotation.length];
+        copy.staleTo = size;
         return copy;
     }
 
     /**
-     * An upper bound on the distance from the first joint to the end effector: the lengths of the
-     * links between the joints and to the tip, plus each prismatic joint's longest travel.
+     * An upper bound on the distance from the base's first joint to any end effector: the lengths
+     * of the links between the joints and to the tip, plus each prismatic joint's longest travel,
+     * the largest over the effectors.
      */
     double reach() {
         if (!(reach >= 0)) {
-            reach = computeReach();
+            reach = reaches(null);
         }
         return reach;
     }
 
-    private double computeReach() {
-        return reachFromTip(null);
-    }
-
     /**
-     * Sums the reach from the tip back to the first joint; on the way, if {@code beyond} is not
-     * null, writes into it the reach beyond each joint (see {@link #reachesBeyond}).
+     * Sums the reach from each tip back to the base; on the way, if {@code beyond} is not null,
+     * writes into it the reach beyond each joint (see {@link #reachesBeyond}). Returns the largest.
      */
-    private double reachFromTip(double[] beyond) {
-        double sum = norm(tipTranslation, 0);
-        for (int j = size - 1; j >= 0; j--) {
-            if (beyond != null) {
-                beyond[j] = sum;
-            }
-            if (j > 0) {
-                sum += norm(originTranslation, 3 * j);
-            }
-            if (type[j] == PRISMATIC) {
-                sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
-            }
+    private double reaches(double[] beyond) {
+        if (beyond != null) {
+            Arrays.fill(beyond, 0, size, 0);
         }
-        return sum;
+        double largest = 0;
+        for (int k = 0; k < effectorCount; k++) {
+            double sum = norm(tipTranslation, 3 * k);
+            for (int j = effectorJoint(k); j >= 0; j = parent[j]) {
+                if (beyond != null) {
+                    beyond[j] = Math.max(beyond[j], sum);
+                }
+                if (parent[j] >= 0) {
+                    sum += norm(originTranslation, 3 * j);
+                }
+                if (type[j] == PRISMATIC) {
+                    sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
+                }
+            }
+            largest = Math.max(largest, sum);
+        }
+        return largest;
     }
 
     private static double norm(double[] v, int o) {
@@ -140,10 +175,25 @@ final class KinematicChain {
      */
     int add(byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
             double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
+        return add(size - 1, jointType, originRotationRowMajor, tx, ty, tz, axisX, axisY, axisZ, initial, lower, upper);
+    }
+
+    /** Appends a joint on the child link of joint {@code parentJoint} (-1: on the base); otherwise as {@link #add}. */
+    int add(int parentJoint, byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
+            double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
+        if (parentJoint < -1 || parentJoint >= size) {
+            throw new IllegalArgumentException("parentJoint must be -1 or a joint before this one, was " + parentJoint);
+        }
         if (size == type.length) {
             grow(size * 2);
         }
         int j = size++;
+        parent[j] = parentJoint;
+        serial &= parentJoint == j - 1;
+        subtreeEnd[j] = j + 1;
+        for (int a = parentJoint; a >= 0; a = parent[a]) {
+            subtreeEnd[a] = j + 1;
+        }
         type[j] = jointType;
         double[] r = originRotationRowMajor == null ? IDENTITY : originRotationRowMajor;
         System.arraycopy(r, 0, originRotation, 9 * j, 9);
@@ -173,14 +223,83 @@ final class KinematicChain {
         value = Arrays.copyOf(value, capacity);
         minimum = Arrays.copyOf(minimum, capacity);
         maximum = Arrays.copyOf(maximum, capacity);
+        parent = Arrays.copyOf(parent, capacity);
+        subtreeEnd = Arrays.copyOf(subtreeEnd, capacity);
         rotation = Arrays.copyOf(rotation, 9 * capacity);
         worldAxis = Arrays.copyOf(worldAxis, 3 * capacity);
-        position = Arrays.copyOf(position, 3 * capacity + 3);
+        position = Arrays.copyOf(position, 3 * capacity);
     }
 
-    /** Frames from {@code joint} on (and the end effector) are stale; {@code size} means the tip alone. */
+    /** The joint whose child link joint {@code joint} is on, or -1 for the base. */
+    int parent(int joint) {
+        return parent[joint];
+    }
+
+    /** Whether the joints form one chain, each on the one before it. */
+    boolean isSerial() {
+        return serial;
+    }
+
+    /**
+     * Adds an end effector on the child link of joint {@code joint} at the tip transform given
+     * ({@code rotationRowMajor} may be null for none); returns its index. The first call replaces
+     * the chain's single effector on the last joint.
+     */
+    int addEffector(int joint, double[] rotationRowMajor, double tx, double ty, double tz) {
+        if (joint < 0 || joint >= size) {
+            throw new IllegalArgumentException("joint must be a joint of the tree, was " + joint);
+        }
+        if (chainTip) {
+            chainTip = false;
+            effectorCount = 0;
+        }
+        int k = effectorCount++;
+        if (effectorJoint.length < effectorCount) {
+            int capacity = 2 * effectorCount;
+            effectorJoint = Arrays.copyOf(effectorJoint, capacity);
+            tipRotation = Arrays.copyOf(tipRotation, 9 * capacity);
+            tipTranslation = Arrays.copyOf(tipTranslation, 3 * capacity);
+            tipTranslationOnly = Arrays.copyOf(tipTranslationOnly, capacity);
+            effectorPosition = Arrays.copyOf(effectorPosition, 3 * capacity);
+            effectorRotation = Arrays.copyOf(effectorRotation, 9 * capacity);
+        }
+        effectorJoint[k] = joint;
+        setTip(k, rotationRowMajor, tx, ty, tz);
+        return k;
+    }
+
+    int effectorCount() {
+        return effectorCount;
+    }
+
+    /** The joint whose child link effector {@code effector} is on. */
+    int effectorJoint(int effector) {
+        return chainTip ? size - 1 : effectorJoint[effector];
+    }
+
+    /** Whether effector {@code effector} moves with every joint (the chain's case), so that its Jacobian has no zero column. */
+    private boolean dependsOnAll(int effector) {
+        return serial && effectorJoint(effector) == size - 1;
+    }
+
+    /**
+     * The frames of joint {@code joint}'s subtree (and the end effectors) are stale; {@code size}
+     * means the tips alone, -1 every joint (a tree may have several joints on its base).
+     */
     private void changedFrom(int joint) {
-        validJoints = Math.min(validJoints, joint);
+        if (joint < 0) {
+            staleFrom = 0;
+            staleTo = size;
+        } else if (joint < size) {
+            int end = subtreeEnd[joint];
+            if (staleFrom >= staleTo) {
+                staleFrom = joint;
+                staleTo = end;
+            } else {
+                staleFrom = Math.min(staleFrom, joint);
+                staleTo = Math.max(staleTo, end);
+            }
+        }
         effectorValid = false;
         revision++;
     }
@@ -202,19 +321,24 @@ final class KinematicChain {
         return revision;
     }
 
-    /** Sets the fixed transform from the last joint's child frame to the end effector. */
+    /** Sets the fixed transform from the last joint's child frame to the end effector (effector 0). */
     void setTip(double[] rotationRowMajor, double tx, double ty, double tz) {
+        setTip(0, rotationRowMajor, tx, ty, tz);
+    }
+
+    /** Sets the fixed transform from effector {@code effector}'s link frame to the effector. */
+    void setTip(int effector, double[] rotationRowMajor, double tx, double ty, double tz) {
         double[] r = rotationRowMajor == null ? IDENTITY : rotationRowMajor;
-        System.arraycopy(r, 0, tipRotation, 0, 9);
-        tipTranslationOnly = Arrays.equals(r, IDENTITY);
-        tipTranslation[0] = tx;
-        tipTranslation[1] = ty;
-        tipTranslation[2] = tz;
+        System.arraycopy(r, 0, tipRotation, 9 * effector, 9);
+        tipTranslationOnly[effector] = Arrays.equals(r, IDENTITY);
+        tipTranslation[3 * effector] = tx;
+        tipTranslation[3 * effector + 1] = ty;
+        tipTranslation[3 * effector + 2] = tz;
         geometryChangedFrom(size);
     }
 
     boolean tipIsTranslationOnly() {
-        return tipTranslationOnly;
+        return tipTranslationOnly[0];
     }
 
     byte type(int joint) {
@@ -231,11 +355,11 @@ final class KinematicChain {
     /**
      * Writes, for each joint, an upper bound on the distance from that joint's origin to the end
      * effector in any configuration: the links after it, the tip and the travel of the prismatic
-     * joints after it. A rotation of joint {@code j} by {@code Δ} moves the end effector at most
-     * {@code Δ · beyond[j]}.
+     * joints after it, the largest over the effectors it moves. A rotation of joint {@code j} by
+     * {@code Δ} moves an end effector at most {@code Δ · beyond[j]}.
      */
     void reachesBeyond(double[] beyond) {
-        reachFromTip(beyond);
+        reaches(beyond);
     }
 
     /** Coordinate {@code component} of joint {@code joint}'s origin translation. */
@@ -254,8 +378,22 @@ final class KinematicChain {
         return tipTranslation[component];
     }
 
+    /** Coordinate {@code component} of effector {@code effector}'s tip translation. */
+    double tipTranslation(int effector, int component) {
+        return tipTranslation[3 * effector + component];
+    }
+
     void setTipTranslation(double x, double y, double z) {
-        setTip(tipRotation, x, y, z);
+        setTipTranslation(0, x, y, z);
+    }
+
+    void setTipTranslation(int effector, double x, double y, double z) {
+        int r = 9 * effector;
+        tipTranslation[3 * effector] = x;
+        tipTranslation[3 * effector + 1] = y;
+        tipTranslation[3 * effector + 2] = z;
+        tipTranslationOnly[effector] = Arrays.equals(tipRotation, r, r + 9, IDENTITY, 0, 9);
+        geometryChangedFrom(size);
     }
 
     double axis(int joint, int component) {
@@ -317,7 +455,7 @@ final class KinematicChain {
     void setValues(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
         withinLimits = false;
-        changedFrom(0);
+        changedFrom(-1);
     }
 
     /**
@@ -330,7 +468,7 @@ final class KinematicChain {
             value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
         }
         withinLimits = true;
-        changedFrom(0);
+        changedFrom(-1);
     }
 
     /** An angle in {@code (-π, π]}. */
@@ -356,45 +494,55 @@ final class KinematicChain {
         withinLimits = true;
     }
 
-    /** Brings the cached frames up to date, from the first joint that changed. */
+    /**
+     * Brings the cached frames up to date: those of the subtrees that changed. A joint in the range
+     * whose parent lies before it was not changed, so that parent's frame is current already.
+     */
     void update() {
-        for (int j = validJoints; j < size; j++) {
+        int end = Math.min(staleTo, size);
+        for (int j = staleFrom; j < end; j++) {
             frame(j);
         }
-        validJoints = size;
+        staleFrom = size;
+        staleTo = size;
         if (!effectorValid) {
-            effector();
+            for (int k = 0; k < effectorCount; k++) {
+                computeEffector(k);
+            }
             effectorValid = true;
         }
     }
 
     private void frame(int j) {
         int r = 9 * j;
-        int p = r - 9;
+        int up = parent[j];
+        int p = 9 * up;
         int o = 3 * j;
         // A = F_(j-1) · O_j: the joint's frame. Rows of the parent rotation times the origin.
         double a00, a01, a02, a10, a11, a12, a20, a21, a22;
         double tx = originTranslation[o];
         double ty = originTranslation[o + 1];
         double tz = originTranslation[o + 2];
-        if (j == 0) {
-            if (translationOnly[0]) {
+        if (up < 0) {
+            if (translationOnly[j]) {
                 a00 = 1; a01 = 0; a02 = 0; a10 = 0; a11 = 1; a12 = 0; a20 = 0; a21 = 0; a22 = 1;
             } else {
-                a00 = originRotation[0]; a01 = originRotation[1]; a02 = originRotation[2];
-                a10 = originRotation[3]; a11 = originRotation[4]; a12 = originRotation[5];
-                a20 = originRotation[6]; a21 = originRotation[7]; a22 = originRotation[8];
+                int q = 9 * j;
+                a00 = originRotation[q]; a01 = originRotation[q + 1]; a02 = originRotation[q + 2];
+                a10 = originRotation[q + 3]; a11 = originRotation[q + 4]; a12 = originRotation[q + 5];
+                a20 = originRotation[q + 6]; a21 = originRotation[q + 7]; a22 = originRotation[q + 8];
             }
-            position[0] = tx;
-            position[1] = ty;
-            position[2] = tz;
+            position[o] = tx;
+            position[o + 1] = ty;
+            position[o + 2] = tz;
         } else {
             double f00 = rotation[p], f01 = rotation[p + 1], f02 = rotation[p + 2];
             double f10 = rotation[p + 3], f11 = rotation[p + 4], f12 = rotation[p + 5];
             double f20 = rotation[p + 6], f21 = rotation[p + 7], f22 = rotation[p + 8];
-            double px = position[o - 3];
-            double py = position[o - 2];
-            double pz = position[o - 1];
+            int u = 3 * up;
+            double px = position[u];
+            double py = position[u + 1];
+            double pz = position[u + 2];
             position[o] = px + f00 * tx + f01 * ty + f02 * tz;
             position[o + 1] = py + f10 * tx + f11 * ty + f12 * tz;
             position[o + 2] = pz + f20 * tx + f21 * ty + f22 * tz;
@@ -501,30 +649,34 @@ final class KinematicChain {
         rotation[r + 8] = a20 * l02 + a21 * l12 + a22 * l22;
     }
 
-    /** E = F_(N-1) · T. */
-    private void effector() {
-        int e = 3 * size;
-        int r = 9 * (size - 1);
+    /** E_k = F_joint · T_k. */
+    private void computeEffector(int k) {
+        int e = 3 * k;
+        int j = effectorJoint(k);
+        int r = 9 * j;
+        int p = 3 * j;
         double[] f = rotation;
-        double tx = tipTranslation[0];
-        double ty = tipTranslation[1];
-        double tz = tipTranslation[2];
-        position[e] = position[e - 3] + f[r] * tx + f[r + 1] * ty + f[r + 2] * tz;
-        position[e + 1] = position[e - 2] + f[r + 3] * tx + f[r + 4] * ty + f[r + 5] * tz;
-        position[e + 2] = position[e - 1] + f[r + 6] * tx + f[r + 7] * ty + f[r + 8] * tz;
-        if (tipTranslationOnly) {
-            System.arraycopy(f, r, effectorRotation, 0, 9);
+        double tx = tipTranslation[e];
+        double ty = tipTranslation[e + 1];
+        double tz = tipTranslation[e + 2];
+        effectorPosition[e] = position[p] + f[r] * tx + f[r + 1] * ty + f[r + 2] * tz;
+        effectorPosition[e + 1] = position[p + 1] + f[r + 3] * tx + f[r + 4] * ty + f[r + 5] * tz;
+        effectorPosition[e + 2] = position[p + 2] + f[r + 6] * tx + f[r + 7] * ty + f[r + 8] * tz;
+        int out = 9 * k;
+        if (tipTranslationOnly[k]) {
+            System.arraycopy(f, r, effectorRotation, out, 9);
             return;
         }
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {
-                effectorRotation[3 * row + column] = f[r + 3 * row] * tipRotation[column]
-                        + f[r + 3 * row + 1] * tipRotation[3 + column] + f[r + 3 * row + 2] * tipRotation[6 + column];
+                effectorRotation[out + 3 * row + column] = f[r + 3 * row] * tipRotation[out + column]
+                        + f[r + 3 * row + 1] * tipRotation[out + 3 + column]
+                        + f[r + 3 * row + 2] * tipRotation[out + 6 + column];
             }
         }
     }
 
-    /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s origin; {@code joint == size} is the end effector. */
+    /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s origin. */
     double position(int joint, int component) {
         return position[3 * joint + component];
     }
@@ -534,53 +686,103 @@ final class KinematicChain {
         return rotation[9 * joint + 3 * row + column];
     }
 
+    /** After {@link #update()}: coordinate {@code component} of the (first) end effector's position. */
     double effector(int component) {
-        return position[3 * size + component];
+        return effectorPosition[component];
     }
 
-    /** After {@link #update()}: element {@code (row, column)} of the end effector's orientation. */
+    /** After {@link #update()}: coordinate {@code component} of effector {@code effector}'s position. */
+    double effector(int effector, int component) {
+        return effectorPosition[3 * effector + component];
+    }
+
+    /** After {@link #update()}: element {@code (row, column)} of the (first) end effector's orientation. */
     double effectorRotation(int row, int column) {
         return effectorRotation[3 * row + column];
     }
 
+    /** After {@link #update()}: element {@code (row, column)} of effector {@code effector}'s orientation. */
+    double effectorRotation(int effector, int row, int column) {
+        return effectorRotation[9 * effector + 3 * row + column];
+    }
+
     /**
-     * After {@link #update()}: writes the Jacobian of the end-effector position (per radian, or per
-     * length unit for a prismatic joint) into {@code columns}, {@code stride} values per joint
+     * After {@link #update()}: writes the Jacobian of the (first) end-effector position (per radian,
+     * or per length unit for a prismatic joint) into {@code columns}, {@code stride} values per joint
      * from {@code offset}: {@code worldAxis_j × (effector − p_j)}, or {@code worldAxis_j} for a
-     * prismatic joint.
+     * prismatic joint; zero for a joint that does not move the effector.
      */
     void positionJacobian(double[] columns, int stride, int offset) {
-        double ex = position[3 * size];
-        double ey = position[3 * size + 1];
-        double ez = position[3 * size + 2];
-        for (int j = 0; j < size; j++) {
-            int o = stride * j + offset;
-            double wx = worldAxis[3 * j];
-            double wy = worldAxis[3 * j + 1];
-            double wz = worldAxis[3 * j + 2];
-            if (type[j] == PRISMATIC) {
-                columns[o] = wx;
-                columns[o + 1] = wy;
-                columns[o + 2] = wz;
-                continue;
+        positionJacobian(0, columns, stride, offset);
+    }
+
+    /** The same for effector {@code effector}. */
+    void positionJacobian(int effector, double[] columns, int stride, int offset) {
+        double ex = effectorPosition[3 * effector];
+        double ey = effectorPosition[3 * effector + 1];
+        double ez = effectorPosition[3 * effector + 2];
+        if (dependsOnAll(effector)) {
+            for (int j = 0; j < size; j++) {
+                positionColumn(j, ex, ey, ez, columns, stride * j + offset);
             }
-            double dx = ex - position[3 * j];
-            double dy = ey - position[3 * j + 1];
-            double dz = ez - position[3 * j + 2];
-            columns[o] = wy * dz - wz * dy;
-            columns[o + 1] = wz * dx - wx * dz;
-            columns[o + 2] = wx * dy - wy * dx;
+            return;
+        }
+        clearColumns(columns, stride, offset);
+        for (int j = effectorJoint(effector); j >= 0; j = parent[j]) {
+            positionColumn(j, ex, ey, ez, columns, stride * j + offset);
         }
     }
 
-    /** After {@link #update()}: the angular-velocity Jacobian, scaled: {@code scale · worldAxis_j}, 0 for prismatic joints. */
-    void orientationJacobian(double[] columns, int stride, int offset, double scale) {
+    private void positionColumn(int j, double ex, double ey, double ez, double[] columns, int o) {
+        double wx = worldAxis[3 * j];
+        double wy = worldAxis[3 * j + 1];
+        double wz = worldAxis[3 * j + 2];
+        if (type[j] == PRISMATIC) {
+            columns[o] = wx;
+            columns[o + 1] = wy;
+            columns[o + 2] = wz;
+            return;
+        }
+        double dx = ex - position[3 * j];
+        double dy = ey - position[3 * j + 1];
+        double dz = ez - position[3 * j + 2];
+        columns[o] = wy * dz - wz * dy;
+        columns[o + 1] = wz * dx - wx * dz;
+        columns[o + 2] = wx * dy - wy * dx;
+    }
+
+    private void clearColumns(double[] columns, int stride, int offset) {
         for (int j = 0; j < size; j++) {
             int o = stride * j + offset;
-            boolean prismatic = type[j] == PRISMATIC;
-            columns[o] = prismatic ? 0 : scale * worldAxis[3 * j];
-            columns[o + 1] = prismatic ? 0 : scale * worldAxis[3 * j + 1];
-            columns[o + 2] = prismatic ? 0 : scale * worldAxis[3 * j + 2];
+            columns[o] = 0;
+            columns[o + 1] = 0;
+            columns[o + 2] = 0;
         }
+    }
+
+    /** After {@link #update()}: the (first) effector's angular-velocity Jacobian, scaled: {@code scale · worldAxis_j}, 0 for prismatic joints. */
+    void orientationJacobian(double[] columns, int stride, int offset, double scale) {
+        orientationJacobian(0, columns, stride, offset, scale);
+    }
+
+    /** The same for effector {@code effector}; zero for a joint that does not turn it. */
+    void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
+        if (dependsOnAll(effector)) {
+            for (int j = 0; j < size; j++) {
+                orientationColumn(j, columns, stride * j + offset, scale);
+            }
+            return;
+        }
+        clearColumns(columns, stride, offset);
+        for (int j = effectorJoint(effector); j >= 0; j = parent[j]) {
+            orientationColumn(j, columns, stride * j + offset, scale);
+        }
+    }
+
+    private void orientationColumn(int j, double[] columns, int o, double scale) {
+        boolean prismatic = type[j] == PRISMATIC;
+        columns[o] = prismatic ? 0 : scale * worldAxis[3 * j];
+        columns[o + 1] = prismatic ? 0 : scale * worldAxis[3 * j + 1];
+        columns[o + 2] = prismatic ? 0 : scale * worldAxis[3 * j + 2];
     }
 }

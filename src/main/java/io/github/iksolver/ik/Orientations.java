@@ -9,10 +9,16 @@ final class Orientations {
 
     /** The unit quaternion of the end effector's world orientation. */
     static Quaternion effector(KinematicChain chain) {
+        return effector(chain, 0);
+    }
+
+    /** The orientation of end effector {@code effector}, after an update. */
+    static Quaternion effector(KinematicChain chain, int effector) {
         double[] q = new double[4];
-        quaternion(chain.effectorRotation(0, 0), chain.effectorRotation(0, 1), chain.effectorRotation(0, 2),
-                chain.effectorRotation(1, 0), chain.effectorRotation(1, 1), chain.effectorRotation(1, 2),
-                chain.effectorRotation(2, 0), chain.effectorRotation(2, 1), chain.effectorRotation(2, 2), q);
+        int e = effector;
+        quaternion(chain.effectorRotation(e, 0, 0), chain.effectorRotation(e, 0, 1), chain.effectorRotation(e, 0, 2),
+                chain.effectorRotation(e, 1, 0), chain.effectorRotation(e, 1, 1), chain.effectorRotation(e, 1, 2),
+                chain.effectorRotation(e, 2, 0), chain.effectorRotation(e, 2, 1), chain.effectorRotation(e, 2, 2), q);
         return unit(q);
     }
 
@@ -74,12 +80,18 @@ final class Orientations {
      * {@code scale}; returns its angle, in {@code [0, π]}. {@code q} is scratch for four values.
      */
     static double error(double[] target, KinematicChain chain, double[] out, int offset, double scale, double[] q) {
+        return error(target, chain, 0, out, offset, scale, q);
+    }
+
+    /** The same for end effector {@code effector}. */
+    static double error(double[] target, KinematicChain chain, int effector, double[] out, int offset, double scale,
+                        double[] q) {
         // m = target · effectorᵀ
         double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;
         for (int k = 0; k < 3; k++) {
-            double e0 = chain.effectorRotation(0, k);
-            double e1 = chain.effectorRotation(1, k);
-            double e2 = chain.effectorRotation(2, k);
+            double e0 = chain.effectorRotation(effector, 0, k);
+            double e1 = chain.effectorRotation(effector, 1, k);
+            double e2 = chain.effectorRotation(effector, 2, k);
             m00 += target[k] * e0;
             m01 += target[k] * e1;
             m02 += target[k] * e2;

@@ -24,7 +24,7 @@ final class RestartingSolver {
 
     /**
      * How one solve runs; mutable and reused, so that solving allocates nothing. Every solve is
-     * Levenberg-Marquardt (λ² = λ₀² + {@value TaskStepper#ERROR_DAMPING} ‖e‖², λ₀ =
+     * Levenberg-Marquardt (λ² = λ₀² + {@value LevenbergMarquardtRule#ERROR_DAMPING} ‖e‖², λ₀ =
      * {@link #damping}) with no clamp on a step's error; what varies is the chain's scale, the work
      * bound, the optional time cap and the seed.
      */
@@ -52,7 +52,11 @@ final class RestartingSolver {
     }
 
     private final TaskStepper stepper;
+    private final TargetSet single = new TargetSet();
     private final Random random = new Random();
+    /** With several priority levels, the best configuration is the lexicographically least one. */
+    private double[] bestLevels = new double[1];
+    private double[] levels = new double[1];
     private boolean seeded;
     private double[] best = new double[0];
     private int iterations;
@@ -87,6 +91,12 @@ final class RestartingSolver {
 
     /** Solves from the chain's current values; leaves the chain at the best configuration found. */
     void solve(KinematicChain chain, Target goal, Settings settings) {
+        single.setOnly(goal);
+        solve(chain, single, settings);
+    }
+
+    /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
+    void solve(KinematicChain chain, TargetSet goals, Settings settings) {
         // Without a budget the clock is never read: the answer cannot depend on it.
         boolean timed = settings.budgetNanos != Long.MAX_VALUE;
         long started = timed ? System.nanoTime() : 0;
@@ -99,16 +109,23 @@ final class RestartingSolver {
         iterations = 0;
         restarts = 0;
         chain.clampIntoLimits();
-        double floor = goal.hasPosition ? unreachableFloor(chain, goal) : 0;
-        double bestError = stepper.evaluate(chain, goal, settings.rotationScale);
-        boolean reachedAtStart = stepper.reached(goal, settings.rotationScale);
+        double floor = goals.count() == 1 && chain.isSerial() && goals.get(0).hasPosition
+                ? unreachableFloor(chain, goals.get(0)) : 0;
+        double bestError = stepper.evaluate(chain, goals, settings.rotationScale);
+        boolean reachedAtStart = stepper.allReached();
+        int levelCount = stepper.levels();
+        if (bestLevels.length < levelCount) {
+            bestLevels = new double[levelCount];
+            levels = new double[levelCount];
+        }
+        stepper.levelErrors(bestLevels);
         chain.copyValuesTo(best);
         // Whether the chain is at the best configuration (and the stepper's evaluation is of it).
         boolean atBest = true;
         double windowError = bestError;
         while (!reachedAtStart && bestError > floor && iterations < settings.maxIterations) {
-            TaskStepper.Outcome outcome = stepper.step(chain, goal, SolverMethod.DAMPED_LEAST_SQUARES, settings.damping,
-                    true, Double.POSITIVE_INFINITY, settings.rotationScale);
+            TaskStepper.Outcome outcome = stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, settings.damping,
+                    Double.POSITIVE_INFINITY, settings.rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
                 chain.copyValuesTo(best);
                 atBest = true;
@@ -116,7 +133,15 @@ final class RestartingSolver {
             }
             iterations++;
             double error = stepper.weightedError();
-            atBest = error < bestError;
+            if (levelCount == 1) {
+                atBest = error < bestError;
+            } else {
+                stepper.levelErrors(levels);
+                atBest = TaskStepper.lexicographicallyBelow(levels, bestLevels, levelCount);
+                if (atBest) {
+                    System.arraycopy(levels, 0, bestLevels, 0, levelCount);
+                }
+            }
             if (atBest) {
                 bestError = error;
                 chain.copyValuesTo(best);
@@ -126,7 +151,7 @@ final class RestartingSolver {
                 restart(chain, settings.seed);
                 atBest = false;
                 restarts++;
-                windowError = stepper.evaluate(chain, goal, settings.rotationScale);
+                windowError = stepper.evaluate(chain, goals, settings.rotationScale);
             } else if (windowEnds) {
                 windowError = error;
             }
@@ -139,8 +164,8 @@ final class RestartingSolver {
         if (!atBest) {
             chain.setValues(best);
         }
-        stepper.evaluate(chain, goal, settings.rotationScale);
-        reached = stepper.reached(goal, settings.rotationScale);
+        stepper.evaluate(chain, goals, settings.rotationScale);
+        reached = stepper.allReached();
         positionError = stepper.positionError();
         orientationError = stepper.orientationError();
     }

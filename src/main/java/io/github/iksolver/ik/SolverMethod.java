@@ -13,15 +13,26 @@ public enum SolverMethod {
      * pose; it takes large, poor steps near singular ones (a stretched chain), which the step
      * limits then cut short.
      */
-    JACOBIAN_PSEUDOINVERSE,
+    JACOBIAN_PSEUDOINVERSE(PseudoinverseRule.INSTANCE),
     /**
      * JT: {@code Δθ = α Jᵀ e}, with Buss's step length {@code α = ⟨e, JJᵀe⟩ / |JJᵀe|²}. Cheap and
      * never unstable, but slow to converge.
      */
-    JACOBIAN_TRANSPOSE,
+    JACOBIAN_TRANSPOSE(TransposeRule.INSTANCE),
     /**
      * DLS: {@code Δθ = (JᵀJ + λ²I)⁻¹ Jᵀ e = Jᵀ (JJᵀ + λ²I)⁻¹ e}. The damping λ trades a little
      * speed for stability near singular poses. The default.
      */
-    DAMPED_LEAST_SQUARES
+    DAMPED_LEAST_SQUARES(DampedLeastSquaresRule.INSTANCE);
+
+    private final StepRule rule;
+
+    SolverMethod(StepRule rule) {
+        this.rule = rule;
+    }
+
+    /** The rule that takes this method's steps: a new method is a new {@link StepRule} class and a constant here. */
+    StepRule rule() {
+        return rule;
+    }
 }

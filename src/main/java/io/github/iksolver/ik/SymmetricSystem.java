@@ -70,7 +70,7 @@ final class SymmetricSystem {
         for (int i = 0; i < n; i++) {
             trace += a[i * n + i];
         }
-        if (d > SINGULAR * trace && (n == 3 ? cholesky3(d, r) : cholesky(d, r))) {
+        if (d > SINGULAR * trace && (n == 3 ? cholesky3(d, r) : n == 6 ? cholesky6(d, r) : cholesky(d, r))) {
             return;
         }
         eigenSolve(d, r);
@@ -102,6 +102,77 @@ final class SymmetricSystem {
         y[2] = z2 / l22;
         y[1] = (z1 - l21 * y[2]) / l11;
         y[0] = (z0 - l10 * y[1] - l20 * y[2]) / l00;
+        return true;
+    }
+
+    /**
+     * The 6 × 6 case unrolled, every pose step takes it: the factor's 21 entries stay in
+     * registers. The same operations in the same order as {@link #cholesky}, so the same bits.
+     */
+    private boolean cholesky6(double d, double[] r) {
+        double s = a[0] + d;
+        if (!(s > 0)) {
+            return false;
+        }
+        double l00 = Math.sqrt(s);
+        double i0 = 1 / l00;
+        double l10 = a[6] * i0;
+        double l20 = a[12] * i0;
+        double l30 = a[18] * i0;
+        double l40 = a[24] * i0;
+        double l50 = a[30] * i0;
+        s = a[7] + d - l10 * l10;
+        if (!(s > 0)) {
+            return false;
+        }
+        double i1 = 1 / Math.sqrt(s);
+        double l21 = (a[13] - l20 * l10) * i1;
+        double l31 = (a[19] - l30 * l10) * i1;
+        double l41 = (a[25] - l40 * l10) * i1;
+        double l51 = (a[31] - l50 * l10) * i1;
+        s = a[14] + d - l20 * l20 - l21 * l21;
+        if (!(s > 0)) {
+            return false;
+        }
+        double i2 = 1 / Math.sqrt(s);
+        double l32 = (a[20] - l30 * l20 - l31 * l21) * i2;
+        double l42 = (a[26] - l40 * l20 - l41 * l21) * i2;
+        double l52 = (a[32] - l50 * l20 - l51 * l21) * i2;
+        s = a[21] + d - l30 * l30 - l31 * l31 - l32 * l32;
+        if (!(s > 0)) {
+            return false;
+        }
+        double i3 = 1 / Math.sqrt(s);
+        double l43 = (a[27] - l40 * l30 - l41 * l31 - l42 * l32) * i3;
+        double l53 = (a[33] - l50 * l30 - l51 * l31 - l52 * l32) * i3;
+        s = a[28] + d - l40 * l40 - l41 * l41 - l42 * l42 - l43 * l43;
+        if (!(s > 0)) {
+            return false;
+        }
+        double i4 = 1 / Math.sqrt(s);
+        double l54 = (a[34] - l50 * l40 - l51 * l41 - l52 * l42 - l53 * l43) * i4;
+        s = a[35] + d - l50 * l50 - l51 * l51 - l52 * l52 - l53 * l53 - l54 * l54;
+        if (!(s > 0)) {
+            return false;
+        }
+        double i5 = 1 / Math.sqrt(s);
+        double z0 = r[0] * i0;
+        double z1 = (r[1] - l10 * z0) * i1;
+        double z2 = (r[2] - l20 * z0 - l21 * z1) * i2;
+        double z3 = (r[3] - l30 * z0 - l31 * z1 - l32 * z2) * i3;
+        double z4 = (r[4] - l40 * z0 - l41 * z1 - l42 * z2 - l43 * z3) * i4;
+        double z5 = (r[5] - l50 * z0 - l51 * z1 - l52 * z2 - l53 * z3 - l54 * z4) * i5;
+        double y5 = z5 * i5;
+        double y4 = (z4 - l54 * y5) * i4;
+        double y3 = (z3 - l43 * y4 - l53 * y5) * i3;
+        double y2 = (z2 - l32 * y3 - l42 * y4 - l52 * y5) * i2;
+        double y1 = (z1 - l21 * y2 - l31 * y3 - l41 * y4 - l51 * y5) * i1;
+        y[0] = (z0 - l10 * y1 - l20 * y2 - l30 * y3 - l40 * y4 - l50 * y5) * i0;
+        y[1] = y1;
+        y[2] = y2;
+        y[3] = y3;
+        y[4] = y4;
+        y[5] = y5;
         return true;
     }
 

@@ -15,6 +15,10 @@ final class Target {
     double distanceTolerance;
     double angleTolerance;
     final double[] axisTolerances = new double[6];
+    /** The end effector this goal is for. */
+    int effector;
+    double weight = 1;
+    int priority;
     /** Counts changes, so that an evaluation against this target can be reused. */
     long revision;
 
@@ -37,6 +41,8 @@ final class Target {
         for (int i = 0; i < 6; i++) {
             axisTolerances[i] = goal.axisTolerance(i);
         }
+        weight = goal.getWeight();
+        priority = goal.getPriority();
     }
 
     /** A position, in any orientation, within {@code tolerance}. */
@@ -50,6 +56,8 @@ final class Target {
         distanceTolerance = tolerance;
         angleTolerance = Goal.DEFAULT_ANGLE_TOLERANCE;
         java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+        weight = 1;
+        priority = 0;
     }
 
     /** Adds an orientation, a row-major rotation, within {@code tolerance} radians. */

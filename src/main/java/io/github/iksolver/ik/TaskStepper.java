@@ -1,23 +1,25 @@
 package io.github.iksolver.ik;
 
 /**
- * One bounded Jacobian step of a chain toward a {@link Target} (a {@link Goal}): the heart of
- * {@link JointSystem#moveToTarget()}, {@link JointSystem#solve()} and {@link IkSolver}.
+ * One bounded Jacobian step of a tree toward its goals (a {@link TargetSet}, one {@link Target}
+ * per end effector with a goal): the heart of {@link JointSystem#moveToTarget()},
+ * {@link JointSystem#solve()} and {@link IkSolver}.
  *
- * <p>The error has three rows for a position or an orientation goal and six for a pose; the
- * orientation rows are weighted by a length per radian so that both kinds of error compare. The
- * step aims at most {@code maxStep} of that error toward the goal (target clamping, Buss and Kim),
- * solves for the joint change by the chosen method as an {@code m × m} system ({@code m <= 6}),
+ * <p>Each goal has three rows for a position or an orientation and six for a pose; orientation
+ * rows are weighted by a length per radian so that both kinds of error compare, and each goal's
+ * rows by the square root of its weight. The step aims at most {@code maxStep} of that error
+ * toward the goals (target clamping, Buss and Kim), asks a {@link StepRule} for the joint change,
  * keeps every joint within its limits by fixing a joint that would cross at its limit and solving
- * again for the rest, and is taken only if it reduces the weighted error (halving it otherwise,
- * then trying the gradient direction). Accepted steps strictly reduce the error, so a chain never
- * oscillates: it converges, or comes to rest where no step helps. O(N) per step and allocation-free
- * once the work arrays fit the chain.
+ * again for the rest, and is taken only if it reduces the error (halving it otherwise, then trying
+ * the gradient direction). With several priority levels, "reduces" is lexicographic: the first
+ * level not yet reached must fall while every level above stays reached. Accepted steps strictly
+ * reduce the error, so a tree never oscillates: it converges, or comes to rest where no step
+ * helps. O(N) per step for a chain and allocation-free once the work arrays fit the tree.
  */
 final class TaskStepper {
     /** What a step did. */
     enum Outcome {
-        /** The goal was already reached; nothing moved. */
+        /** Every goal was already reached; nothing moved. */
         WITHIN_TOLERANCE,
         /** The joints moved and the error fell. */
         MOVED,
@@ -33,99 +35,199 @@ final class TaskStepper {
     private static final int MAX_LIMIT_PASSES = 6;
     private static final int MAX_HALVINGS = 8;
     /**
-     * With adaptive damping, λ² = λ₀² + ERROR_DAMPING · ‖e‖². Sugihara's choice is one half;
-     * swept from 0.005 to 0.4 on the robot protocol at the JIT's steady state, 0.12 to 0.15 gave
-     * the lowest medians (0.2, the value before, was 5% slower on Panda), with no fewer solved.
+     * How much a level above the one a step works on may worsen when it cannot itself improve (it
+     * is at its least-squares best): the null space is a first-order notion, and second-order
+     * drift of a hundredth of a percent lets the lower levels progress.
      */
-    static final double ERROR_DAMPING = 0.15;
+    private static final double HOLD_SLACK = 1e-4;
 
-    private double[] columns = new double[0];
-    private double[] delta = new double[0];
+    private final StepSystem system = new StepSystem();
+    private final TargetSet single = new TargetSet();
+    private final TargetLayout layout = new TargetLayout();
     private double[] saved = new double[0];
-    private boolean[] free = new boolean[0];
-    private final SymmetricSystem system = new SymmetricSystem();
-    private final double[] error = new double[6];
-    private final double[] residual = new double[6];
-    private final double[] sum = new double[6];
+    /** Unweighted error rows of the last evaluation, in the layout's order. */
+    private double[] error = new double[6];
     private final double[] quaternion = new double[4];
-    private int rows;
     /** What the last evaluation was of, so that the next step can reuse it. */
     private KinematicChain evaluatedChain;
     private long evaluatedChainRevision;
-    private Target evaluatedTarget;
-    private long evaluatedTargetRevision;
+    private TargetSet evaluatedTargets;
+    private long evaluatedTargetsRevision;
     private double evaluatedScale;
     private double weightedError;
     private double positionError;
     private double orientationError;
-    /** Where the end effector was before the step under way, and how far the step may move it. */
-    private double startX;
-    private double startY;
-    private double startZ;
+    private double[] levelError = new double[1];
+    private boolean[] levelReached = new boolean[1];
+    private double[] startLevelError = new double[1];
+    private boolean[] startLevelReached = new boolean[1];
+    /** Where each goal's effector was before the step under way, and how far the step may move it. */
+    private double[] startPosition = new double[3];
     private double maxDisplacement;
 
-    /** The weighted error (metres, with orientation rows scaled) after the last step or evaluation. */
+    /** The weighted error (length units, orientation rows scaled) after the last step or evaluation. */
     double weightedError() {
         return weightedError;
     }
 
-    /** The distance from the end effector to the goal's position after the last step; 0 without one. */
+    /** The largest distance from an end effector to its goal's position after the last step; 0 without one. */
     double positionError() {
         return positionError;
     }
 
-    /** The angle between the end effector's and the goal's orientation after the last step; 0 without one. */
+    /** The largest angle between an end effector's and its goal's orientation after the last step; 0 without one. */
     double orientationError() {
         return orientationError;
     }
 
-    /** Evaluates the error of the chain's current pose; returns the weighted error. */
+    /** After an evaluation: the distance of goal {@code i}'s effector from its position (0 without one). */
+    double positionError(int i) {
+        return layout.positionError[i];
+    }
+
+    /** After an evaluation: the orientation error of goal {@code i} in radians (0 without one). */
+    double orientationError(int i) {
+        return layout.orientationError[i];
+    }
+
+    /** After an evaluation: whether goal {@code i} (in the layout's order) is reached. */
+    boolean reached(int i) {
+        return reached(layout.target(i), layout.rowStart[i], layout.positionError[i], layout.orientationError[i],
+                evaluatedScale);
+    }
+
+    /** After an evaluation: how many priority levels the goals have. */
+    int levels() {
+        return layout.levels;
+    }
+
+    /**
+     * After an evaluation: writes each level's weighted error into {@code out}, 0 for a level
+     * whose goals are all reached, so that two configurations compare lexicographically.
+     */
+    void levelErrors(double[] out) {
+        allReached();
+        for (int l = 0; l < layout.levels; l++) {
+            out[l] = levelReached[l] ? 0 : levelError[l];
+        }
+    }
+
+    /** Whether {@code a} comes before {@code b} lexicographically in their first {@code levels} entries. */
+    static boolean lexicographicallyBelow(double[] a, double[] b, int levels) {
+        for (int l = 0; l < levels; l++) {
+            if (a[l] != b[l]) {
+                return a[l] < b[l];
+            }
+        }
+        return false;
+    }
+
+    /** Evaluates the error of the chain's current pose against one goal; returns the weighted error. */
     double evaluate(KinematicChain chain, Target goal, double rotationScale) {
-        if (chain == evaluatedChain && chain.revision() == evaluatedChainRevision && goal == evaluatedTarget
-                && goal.revision == evaluatedTargetRevision && rotationScale == evaluatedScale) {
+        single.setOnly(goal);
+        return evaluate(chain, single, rotationScale);
+    }
+
+    /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */
+    double evaluate(KinematicChain chain, TargetSet goals, double rotationScale) {
+        long goalsRevision = goals.revision();
+        if (chain == evaluatedChain && chain.revision() == evaluatedChainRevision && goals == evaluatedTargets
+                && goalsRevision == evaluatedTargetsRevision && rotationScale == evaluatedScale) {
             return weightedError;
         }
         evaluatedChain = chain;
         evaluatedChainRevision = chain.revision();
-        evaluatedTarget = goal;
-        evaluatedTargetRevision = goal.revision;
+        evaluatedTargets = goals;
+        evaluatedTargetsRevision = goalsRevision;
         evaluatedScale = rotationScale;
         chain.update();
-        rows = goal.rows();
-        int row = 0;
+        layout.arrange(chain, goals, goalsRevision);
+        int rows = layout.rows;
+        if (error.length < rows) {
+            error = new double[rows];
+        }
+        int levels = layout.levels;
+        if (levelError.length < levels) {
+            levelError = new double[levels];
+            levelReached = new boolean[levels];
+            startLevelError = new double[levels];
+            startLevelReached = new boolean[levels];
+        }
+        for (int l = 0; l < levels; l++) {
+            levelError[l] = 0;
+            levelReached[l] = true;
+        }
         positionError = 0;
         orientationError = 0;
         double squared = 0;
-        if (goal.hasPosition) {
-            error[0] = goal.x - chain.effector(0);
-            error[1] = goal.y - chain.effector(1);
-            error[2] = goal.z - chain.effector(2);
-            double p = error[0] * error[0] + error[1] * error[1] + error[2] * error[2];
-            positionError = Math.sqrt(p);
-            squared += p;
-            row = 3;
+        for (int k = 0; k < layout.count; k++) {
+            Target goal = layout.target(k);
+            double own = goalError(chain, goal, layout.rowStart[k], rotationScale);
+            layout.positionError[k] = lastDistance;
+            layout.orientationError[k] = lastAngle;
+            positionError = Math.max(positionError, lastDistance);
+            orientationError = Math.max(orientationError, lastAngle);
+            squared += goal.weight * own;
+            if (levels > 1) {
+                // Reached-ness is judged lazily with one level; the line search needs it per level with several.
+                int level = layout.level[k];
+                levelError[level] += goal.weight * own;
+                levelReached[level] &= reached(goal, layout.rowStart[k], lastDistance, lastAngle, rotationScale);
+            }
         }
-        if (goal.hasOrientation) {
-            orientationError = Orientations.error(goal.rotation, chain, error, row, rotationScale, quaternion);
-            squared += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
+        if (levels > 1) {
+            for (int l = 0; l < levels; l++) {
+                levelError[l] = Math.sqrt(levelError[l]);
+            }
         }
         weightedError = Math.sqrt(squared);
+        if (levels == 1) {
+            levelError[0] = weightedError;
+            judged = false;
+        }
         return weightedError;
     }
 
-    /** After {@link #evaluate}: whether the goal counts as reached. */
-    boolean reached(Target goal, double rotationScale) {
-        if (positionError > goal.distanceTolerance || orientationError > goal.angleTolerance) {
+    private double lastDistance;
+    private double lastAngle;
+    /** With one level, whether {@link #levelReached} has been judged since the last evaluation. */
+    private boolean judged;
+
+    /** Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle in the fields. */
+    private double goalError(KinematicChain chain, Target goal, int row, double rotationScale) {
+        int e = goal.effector;
+        double own = 0;
+        lastDistance = 0;
+        lastAngle = 0;
+        if (goal.hasPosition) {
+            double ex = goal.x - chain.effector(e, 0);
+            double ey = goal.y - chain.effector(e, 1);
+            double ez = goal.z - chain.effector(e, 2);
+            error[row] = ex;
+            error[row + 1] = ey;
+            error[row + 2] = ez;
+            own = ex * ex + ey * ey + ez * ez;
+            lastDistance = Math.sqrt(own);
+            row += 3;
+        }
+        if (goal.hasOrientation) {
+            lastAngle = Orientations.error(goal.rotation, chain, e, error, row, rotationScale, quaternion);
+            own += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
+        }
+        return own;
+    }
+
+    private boolean reached(Target goal, int row, double distance, double angle, double rotationScale) {
+        if (distance > goal.distanceTolerance || angle > goal.angleTolerance) {
             return false;
         }
-        int row = 0;
         if (goal.hasPosition) {
             for (int i = 0; i < 3; i++) {
-                if (Math.abs(error[i]) > goal.axisTolerances[i]) {
+                if (Math.abs(error[row + i]) > goal.axisTolerances[i]) {
                     return false;
                 }
             }
-            row = 3;
+            row += 3;
         }
         if (goal.hasOrientation) {
             for (int i = 0; i < 3; i++) {
@@ -137,68 +239,154 @@ final class TaskStepper {
         return true;
     }
 
+    /** After {@link #evaluate}: whether the goal counts as reached. */
+    boolean reached(Target goal, double rotationScale) {
+        return allReached();
+    }
+
+    /** After {@link #evaluate}: whether every goal counts as reached. */
+    boolean allReached() {
+        if (layout.levels == 1 && !judged) {
+            boolean all = true;
+            for (int k = 0; k < layout.count; k++) {
+                all &= reached(layout.target(k), layout.rowStart[k], layout.positionError[k],
+                        layout.orientationError[k], evaluatedScale);
+            }
+            levelReached[0] = all;
+            judged = true;
+        }
+        for (int l = 0; l < layout.levels; l++) {
+            if (!levelReached[l]) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** One step toward one goal by one of the manual's methods; see {@link #step(KinematicChain, TargetSet, StepRule, double, double, double)}. */
+    Outcome step(KinematicChain chain, Target goal, SolverMethod method, double damping, boolean adaptive,
+                 double maxStep, double rotationScale) {
+        single.setOnly(goal);
+        return step(chain, single, adaptive ? LevenbergMarquardtRule.INSTANCE : method.rule(), damping, maxStep,
+                rotationScale);
+    }
+
     /**
      * Takes one step.
      *
-     * @param damping λ of damped least squares (ignored by the other methods)
-     * @param adaptive whether λ² grows with the squared weighted error (Levenberg-Marquardt
-     *     damping after Sugihara: strong far from the goal, light near it)
-     * @param maxStep the largest weighted error one step aims to remove
+     * @param rule how the error becomes a joint change
+     * @param damping λ of the damped rules (their base, for Levenberg-Marquardt)
+     * @param maxStep the largest weighted error one step aims to remove, and the farthest it may
+     *     move any end effector with a goal
      * @param rotationScale the length per radian that weights orientation rows
      */
-    Outcome step(KinematicChain chain, Target goal, SolverMethod method, double damping, boolean adaptive,
-                 double maxStep, double rotationScale) {
+    Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
+                 double rotationScale) {
         int n = chain.size();
-        if (delta.length < n) {
-            columns = new double[6 * n];
-            delta = new double[n];
+        if (saved.length < n) {
             saved = new double[n];
-            free = new boolean[n];
         }
         chain.clampIntoLimits();
-        double start = evaluate(chain, goal, rotationScale);
-        if (reached(goal, rotationScale)) {
+        double start = evaluate(chain, goals, rotationScale);
+        if (allReached()) {
             return Outcome.WITHIN_TOLERANCE;
         }
-        startX = chain.effector(0);
-        startY = chain.effector(1);
-        startZ = chain.effector(2);
-        maxDisplacement = maxStep;
+        int rows = layout.rows;
+        system.resize(n, rows);
+        rememberStart(chain, maxStep);
         double scale = start > maxStep ? maxStep / start : 1;
-        for (int i = 0; i < rows; i++) {
-            residual[i] = error[i] * scale;
-        }
-        int row = 0;
-        if (goal.hasPosition) {
-            chain.positionJacobian(columns, rows, 0);
-            row = 3;
-        }
-        if (goal.hasOrientation) {
-            chain.orientationJacobian(columns, rows, row, rotationScale);
-        }
-        double lambda = adaptive ? Math.sqrt(damping * damping + ERROR_DAMPING * start * start) : damping;
-        solveWithinLimits(chain, n, method, lambda);
-        Outcome outcome = lineSearch(chain, goal, rotationScale, start);
-        if (outcome == Outcome.STALLED && method != SolverMethod.JACOBIAN_TRANSPOSE) {
+        fillJacobian(chain, rotationScale);
+        double lambda = rule.damping(damping, start);
+        solveWithinLimits(chain, n, rule, lambda, scale);
+        Outcome outcome = lineSearch(chain, goals, rotationScale, start);
+        if (outcome == Outcome.STALLED && rule != TransposeRule.INSTANCE) {
             // The gradient is a descent direction wherever the error can fall at all; a
             // (pseudo)inverse step that overshoots its linear model may not be.
-            for (int i = 0; i < rows; i++) {
-                residual[i] = error[i] * scale;
-            }
-            solveWithinLimits(chain, n, SolverMethod.JACOBIAN_TRANSPOSE, lambda);
-            outcome = lineSearch(chain, goal, rotationScale, start);
+            solveWithinLimits(chain, n, TransposeRule.INSTANCE, lambda, scale);
+            outcome = lineSearch(chain, goals, rotationScale, start);
         }
         return outcome;
     }
 
-    private void solveWithinLimits(KinematicChain chain, int n, SolverMethod method, double lambda) {
+    private void rememberStart(KinematicChain chain, double maxStep) {
+        maxDisplacement = maxStep;
+        for (int l = 0; l < layout.levels; l++) {
+            startLevelError[l] = levelError[l];
+            startLevelReached[l] = levelReached[l];
+        }
+        if (maxStep == Double.POSITIVE_INFINITY) {
+            return;
+        }
+        if (startPosition.length < 3 * layout.count) {
+            startPosition = new double[3 * layout.count];
+        }
+        for (int k = 0; k < layout.count; k++) {
+            int e = layout.target(k).effector;
+            startPosition[3 * k] = chain.effector(e, 0);
+            startPosition[3 * k + 1] = chain.effector(e, 1);
+            startPosition[3 * k + 2] = chain.effector(e, 2);
+        }
+    }
+
+    /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */
+    private void fillJacobian(KinematicChain chain, double rotationScale) {
+        int rows = layout.rows;
+        double[] columns = system.columns;
+        for (int k = 0; k < layout.count; k++) {
+            Target goal = layout.target(k);
+            int row = layout.rowStart[k];
+            int first = row;
+            if (goal.hasPosition) {
+                chain.positionJacobian(goal.effector, columns, rows, row);
+                row += 3;
+            }
+            if (goal.hasOrientation) {
+                chain.orientationJacobian(goal.effector, columns, rows, row, rotationScale);
+                row += 3;
+            }
+            if (goal.weight != 1) {
+                double root = Math.sqrt(goal.weight);
+                for (int j = 0; j < chain.size(); j++) {
+                    for (int i = first; i < row; i++) {
+                        columns[rows * j + i] *= root;
+                    }
+                }
+            }
+            for (int i = first; i < row; i++) {
+                system.rowLevel[i] = layout.level[k];
+            }
+        }
+        system.levels = layout.levels;
+        if (rows > SymmetricSystem.MAX) {
+            layout.rowRanges(chain, system.rowFrom, system.rowTo);
+        }
+    }
+
+    /** The weighted, clamped error the step aims to remove, in the system's residual. */
+    private void fillResidual(double scale) {
+        for (int k = 0; k < layout.count; k++) {
+            Target goal = layout.target(k);
+            double factor = goal.weight == 1 ? scale : scale * Math.sqrt(goal.weight);
+            int end = layout.rowStart[k] + goal.rows();
+            for (int i = layout.rowStart[k]; i < end; i++) {
+                system.residual[i] = error[i] * factor;
+            }
+        }
+    }
+
+    private void solveWithinLimits(KinematicChain chain, int n, StepRule rule, double lambda, double scale) {
+        fillResidual(scale);
+        int rows = system.rows;
+        double[] columns = system.columns;
+        boolean[] free = system.free;
+        double[] delta = system.delta;
         for (int j = 0; j < n; j++) {
             free[j] = true;
             delta[j] = 0;
         }
         double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
         for (int pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
-            direction(n, method, lambda);
+            rule.direction(system, lambda);
             limitJointStep(chain, n, maxSlide);
             boolean clamped = false;
             for (int j = 0; j < n; j++) {
@@ -214,7 +402,7 @@ final class TaskStepper {
                     free[j] = false;
                     int o = rows * j;
                     for (int i = 0; i < rows; i++) {
-                        residual[i] -= columns[o + i] * delta[j];
+                        system.residual[i] -= columns[o + i] * delta[j];
                     }
                     clamped = true;
                 }
@@ -225,202 +413,10 @@ final class TaskStepper {
         }
     }
 
-    /** Fills delta for the free joints, so that J_free · delta ≈ residual. */
-    private void direction(int n, SolverMethod method, double lambda) {
-        if (method == SolverMethod.JACOBIAN_TRANSPOSE) {
-            transposeDirection(n);
-            return;
-        }
-        if (rows == 3) {
-            threeRowDirection(n, method, lambda);
-            return;
-        }
-        if (rows == 6) {
-            sixRowDirection(n, method, lambda);
-            return;
-        }
-        double[] gram = system.matrix(rows);
-        for (int j = 0; j < n; j++) {
-            if (!free[j]) {
-                continue;
-            }
-            int o = rows * j;
-            for (int a = 0; a < rows; a++) {
-                double ca = columns[o + a];
-                int row = a * rows;
-                for (int b = a; b < rows; b++) {
-                    gram[row + b] += ca * columns[o + b];
-                }
-            }
-        }
-        // J⁺ = Jᵀ (J Jᵀ)⁺ and J* = (JᵀJ + λ²I)⁻¹ Jᵀ = Jᵀ (J Jᵀ + λ²I)⁻¹: an m × m solve either way.
-        system.solveUpper(method == SolverMethod.DAMPED_LEAST_SQUARES ? lambda : 0, residual);
-        double[] y = system.solution();
-        for (int j = 0; j < n; j++) {
-            if (free[j]) {
-                int o = rows * j;
-                double d = 0;
-                for (int a = 0; a < rows; a++) {
-                    d += columns[o + a] * y[a];
-                }
-                delta[j] = d;
-            }
-        }
-    }
-
-    /** The same for a position or an orientation goal, with the 3 × 3 sums kept in registers: the common case, and the hot one. */
-    private void threeRowDirection(int n, SolverMethod method, double lambda) {
-        double a00 = 0;
-        double a01 = 0;
-        double a02 = 0;
-        double a11 = 0;
-        double a12 = 0;
-        double a22 = 0;
-        for (int j = 0; j < n; j++) {
-            if (free[j]) {
-                double cx = columns[3 * j];
-                double cy = columns[3 * j + 1];
-                double cz = columns[3 * j + 2];
-                a00 += cx * cx;
-                a01 += cx * cy;
-                a02 += cx * cz;
-                a11 += cy * cy;
-                a12 += cy * cz;
-                a22 += cz * cz;
-            }
-        }
-        system.reset(3);
-        system.add(0, 0, a00);
-        system.add(0, 1, a01);
-        system.add(0, 2, a02);
-        system.add(1, 1, a11);
-        system.add(1, 2, a12);
-        system.add(2, 2, a22);
-        system.solve(method == SolverMethod.DAMPED_LEAST_SQUARES ? lambda : 0, residual);
-        double y0 = system.y(0);
-        double y1 = system.y(1);
-        double y2 = system.y(2);
-        for (int j = 0; j < n; j++) {
-            if (free[j]) {
-                delta[j] = columns[3 * j] * y0 + columns[3 * j + 1] * y1 + columns[3 * j + 2] * y2;
-            }
-        }
-    }
-
-    /** The same for a pose, with the 21 sums of the 6 × 6 upper triangle kept in registers: the hot path of full-pose solves. */
-    private void sixRowDirection(int n, SolverMethod method, double lambda) {
-        double s00 = 0, s01 = 0, s02 = 0, s03 = 0, s04 = 0, s05 = 0;
-        double s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
-        double s22 = 0, s23 = 0, s24 = 0, s25 = 0;
-        double s33 = 0, s34 = 0, s35 = 0;
-        double s44 = 0, s45 = 0;
-        double s55 = 0;
-        for (int j = 0; j < n; j++) {
-            if (!free[j]) {
-                continue;
-            }
-            int o = 6 * j;
-            double c0 = columns[o];
-            double c1 = columns[o + 1];
-            double c2 = columns[o + 2];
-            double c3 = columns[o + 3];
-            double c4 = columns[o + 4];
-            double c5 = columns[o + 5];
-            s00 += c0 * c0;
-            s01 += c0 * c1;
-            s02 += c0 * c2;
-            s03 += c0 * c3;
-            s04 += c0 * c4;
-            s05 += c0 * c5;
-            s11 += c1 * c1;
-            s12 += c1 * c2;
-            s13 += c1 * c3;
-            s14 += c1 * c4;
-            s15 += c1 * c5;
-            s22 += c2 * c2;
-            s23 += c2 * c3;
-            s24 += c2 * c4;
-            s25 += c2 * c5;
-            s33 += c3 * c3;
-            s34 += c3 * c4;
-            s35 += c3 * c5;
-            s44 += c4 * c4;
-            s45 += c4 * c5;
-            s55 += c5 * c5;
-        }
-        double[] g = system.matrix(6);
-        g[0] = s00;
-        g[1] = s01;
-        g[2] = s02;
-        g[3] = s03;
-        g[4] = s04;
-        g[5] = s05;
-        g[7] = s11;
-        g[8] = s12;
-        g[9] = s13;
-        g[10] = s14;
-        g[11] = s15;
-        g[14] = s22;
-        g[15] = s23;
-        g[16] = s24;
-        g[17] = s25;
-        g[21] = s33;
-        g[22] = s34;
-        g[23] = s35;
-        g[28] = s44;
-        g[29] = s45;
-        g[35] = s55;
-        system.solveUpper(method == SolverMethod.DAMPED_LEAST_SQUARES ? lambda : 0, residual);
-        double[] y = system.solution();
-        double y0 = y[0];
-        double y1 = y[1];
-        double y2 = y[2];
-        double y3 = y[3];
-        double y4 = y[4];
-        double y5 = y[5];
-        for (int j = 0; j < n; j++) {
-            if (free[j]) {
-                int o = 6 * j;
-                delta[j] = columns[o] * y0 + columns[o + 1] * y1 + columns[o + 2] * y2 + columns[o + 3] * y3
-                        + columns[o + 4] * y4 + columns[o + 5] * y5;
-            }
-        }
-    }
-
-    /** Jacobian transpose with Buss's step length α = ⟨r, J Jᵀ r⟩ / ⟨J Jᵀ r, J Jᵀ r⟩. */
-    private void transposeDirection(int n) {
-        for (int a = 0; a < rows; a++) {
-            sum[a] = 0;
-        }
-        for (int j = 0; j < n; j++) {
-            if (free[j]) {
-                int o = rows * j;
-                double g = 0;
-                for (int a = 0; a < rows; a++) {
-                    g += columns[o + a] * residual[a];
-                }
-                delta[j] = g;
-                for (int a = 0; a < rows; a++) {
-                    sum[a] += columns[o + a] * g;
-                }
-            }
-        }
-        double along = 0;
-        double squared = 0;
-        for (int a = 0; a < rows; a++) {
-            along += residual[a] * sum[a];
-            squared += sum[a] * sum[a];
-        }
-        double alpha = squared > 0 ? along / squared : 0;
-        for (int j = 0; j < n; j++) {
-            if (free[j]) {
-                delta[j] *= alpha;
-            }
-        }
-    }
-
     /** Scales the free joints' change so that none exceeds its cap; zeroes it if it is not finite. */
     private void limitJointStep(KinematicChain chain, int n, double maxSlide) {
+        boolean[] free = system.free;
+        double[] delta = system.delta;
         double scale = 1;
         for (int j = 0; j < n; j++) {
             if (free[j]) {
@@ -442,31 +438,63 @@ final class TaskStepper {
     }
 
     /**
-     * Whether the end effector moved no farther than {@code maxStep} in this step: the error clamp
-     * aims there, and this holds the nonlinear remainder to it too, so that a frame never jumps.
+     * Whether no end effector with a goal moved farther than {@code maxStep} in this step: the
+     * error clamp aims there, and this holds the nonlinear remainder to it too, so that a frame
+     * never jumps.
      */
     private boolean withinDisplacement(KinematicChain chain) {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
-        double dx = chain.effector(0) - startX;
-        double dy = chain.effector(1) - startY;
-        double dz = chain.effector(2) - startZ;
-        return dx * dx + dy * dy + dz * dz <= maxDisplacement * maxDisplacement;
+        for (int k = 0; k < layout.count; k++) {
+            int e = layout.target(k).effector;
+            double dx = chain.effector(e, 0) - startPosition[3 * k];
+            double dy = chain.effector(e, 1) - startPosition[3 * k + 1];
+            double dz = chain.effector(e, 2) - startPosition[3 * k + 2];
+            if (dx * dx + dy * dy + dz * dz > maxDisplacement * maxDisplacement) {
+                return false;
+            }
+        }
+        return true;
     }
 
-    private Outcome lineSearch(KinematicChain chain, Target goal, double rotationScale, double start) {
+    private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start) {
         chain.copyValuesTo(saved);
-        double fraction = 1;
-        for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
-            chain.setValues(saved, delta, fraction);
-            if (evaluate(chain, goal, rotationScale) < start && withinDisplacement(chain)) {
-                return Outcome.MOVED;
+        int levels = layout.levels;
+        // With one level: the error must fall. With several: the first level not reached must fall
+        // with those above staying reached; if it cannot (it is at its least-squares best), the next
+        // level may, with this one held.
+        int focus = 0;
+        while (focus < levels && startLevelReached[focus]) {
+            focus++;
+        }
+        for (int working = focus; working < levels; working++) {
+            double fraction = 1;
+            for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
+                chain.setValues(saved, system.delta, fraction);
+                double error = evaluate(chain, goals, rotationScale);
+                boolean better = levels == 1 ? error < start : improves(focus, working);
+                if (better && withinDisplacement(chain)) {
+                    return Outcome.MOVED;
+                }
+                fraction *= 0.5;
             }
-            fraction *= 0.5;
+            if (levels == 1) {
+                break;
+            }
         }
         chain.setValues(saved);
-        evaluate(chain, goal, rotationScale);
+        evaluate(chain, goals, rotationScale);
         return Outcome.STALLED;
+    }
+
+    /** Whether the evaluated pose improves level {@code working}, holding the levels above it. */
+    private boolean improves(int focus, int working) {
+        for (int l = 0; l < working; l++) {
+            if (l < focus ? !levelReached[l] : levelError[l] > startLevelError[l] * (1 + HOLD_SLACK)) {
+                return false;
+            }
+        }
+        return levelReached[working] || levelError[working] < startLevelError[working];
     }
 }

@@ -1,0 +1,56 @@
+package io.github.iksolver.ik;
+
+/**
+ * The goals one solve or step aims at: one {@link Target} per end effector that has a goal, in any
+ * order. A solver owns one and refills it, so that changing goals allocates nothing.
+ */
+final class TargetSet {
+    private Target[] targets = new Target[1];
+    private int count;
+    /** Counts changes to membership, so that an evaluation can be reused only for the same goals. */
+    private long revision;
+
+    int count() {
+        return count;
+    }
+
+    Target get(int i) {
+        return targets[i];
+    }
+
+    void clear() {
+        count = 0;
+        revision++;
+    }
+
+    /** Makes {@code target} the only goal. */
+    void setOnly(Target target) {
+        if (count != 1 || targets[0] != target) {
+            targets[0] = target;
+            count = 1;
+            revision++;
+        }
+    }
+
+    void add(Target target) {
+        if (count == targets.length) {
+            targets = java.util.Arrays.copyOf(targets, 2 * count);
+        }
+        targets[count++] = target;
+        revision++;
+    }
+
+    /** Counts additions and removals (not changes to the goals themselves). */
+    long membershipRevision() {
+        return revision;
+    }
+
+    /** A number that changes whenever a goal is added, removed or changed. */
+    long revision() {
+        long sum = revision;
+        for (int i = 0; i < count; i++) {
+            sum = 31 * sum + targets[i].revision;
+        }
+        return sum;
+    }
+}
