@@ -5,13 +5,17 @@ import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 
 /**
- * One segment of a serial chain: a length and the joint at its start.
+ * One segment of a chain or a tree: a length and the joint at its start.
  *
  * <p>A bone has its own frame. The root bone's frame starts at its world position; a child's
- * starts at its parent's end, {@code (L_parent, 0, 0)} in the parent's frame. The frame is turned
+ * starts at its parent's end, {@code (L_parent, 0, 0)} in the parent's frame. A bone may have
+ * several children, all starting at its end: a hand's palm with five fingers, a pelvis with two
+ * legs. The bones without children are the end effectors, each at the end of its bone
+ * ({@link JointSystem#getEndEffectors()}). The frame is turned
  * by the joint angle about the axis of rotation, which is given in the parent's frame (the
  * world's, for the root), by the right-hand rule; the bone extends along its own +X. So with
  * every angle 0 a chain lies along the world +X axis from the root's position.
@@ -29,9 +33,9 @@ import java.util.List;
  * onto the nearer limit by the next step); setting an angle or a limit by hand does not move the
  * bone.
  *
- * <p>A bone is a view of its chain's engine, which holds every number in flat arrays: changing a
- * bone changes the chain at once. The chain is serial, so a bone has at most one child. Bad input
- * throws {@link IllegalArgumentException} naming the parameter and value, and changes nothing.
+ * <p>A bone is a view of its tree's engine, which holds every number in flat arrays: changing a
+ * bone changes the tree at once. Bad input throws {@link IllegalArgumentException} naming the
+ * parameter and value, and changes nothing.
  * Confined to one thread at a time, with its {@link JointSystem}.
  */
 public final class Bone {
@@ -44,6 +48,10 @@ public final class Bone {
     /** The chain's bones in order, shared by all of them. */
     private final List<Bone> bones;
     private final int index;
+    private final Bone parent;
+    private final List<Bone> children = new ArrayList<>(1);
+    /** Whether this bone is a joint read from a URDF file. */
+    private final boolean fromUrdf;
     private String name;
     private BoneShape shape;
 
@@ -62,6 +70,8 @@ public final class Bone {
         double[] unit = checked(length, angle, axis);
         this.chain = new KinematicChain();
         this.bones = new ArrayList<>();
+        this.parent = null;
+        this.fromUrdf = false;
         this.index = chain.add(KinematicChain.REVOLUTE, null, position.getX(), position.getY(), position.getZ(),
                 unit[0], unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
                 Math.toRadians(DEFAULT_MAX_ANGLE));
@@ -70,44 +80,92 @@ public final class Bone {
     }
 
     /**
-     * Creates a bone attached to the end of {@code parent}.
+     * Creates a bone attached to the end of {@code parent}. A parent that has children already
+     * gets one more: the bones form a tree, each childless bone an end effector.
      *
-     * @param parent the bone this one follows; it must not have a child yet
-     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH} (the whole chain's
+     * @param parent the bone this one follows
+     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH} (the whole tree's
      *     reach stays within that bound too)
      * @param angle the joint angle in <b>degrees</b>, relative to the parent's frame
      * @param axis the axis of rotation in the parent's frame, of any non-zero length
-     * @throws IllegalArgumentException on a null, a parent that already has a child, a zero axis,
-     *     a non-finite angle, or a length out of range
+     * @throws IllegalArgumentException on a null, a zero axis, a non-finite angle, a length out of
+     *     range, or a parent read from a URDF file (whose links have no bone length to continue from)
      */
     public Bone(Bone parent, double length, double angle, Vector3f axis) {
         Validation.notNull("parent", parent);
-        if (parent.getChild() != null) {
-            throw new IllegalArgumentException("parent '" + parent.name + "' already has a child ('"
-                    + parent.getChild().name + "'): a chain is serial");
-        }
-        if (!parent.chain.tipIsTranslationOnly()) {
+        int parentEffector = parent.effectorIndex();
+        if (parentEffector >= 0 && !parent.chain.tipIsTranslationOnly(parentEffector)) {
             throw new IllegalArgumentException("parent '" + parent.name
-                    + "' cannot take a bone: its chain ends in a rotated tip frame (read from URDF)");
+                    + "' cannot take a bone: its end is a rotated tip frame (read from URDF)");
+        }
+        if (parent.fromUrdf && parent.chain.effectorCount() > 1) {
+            throw new IllegalArgumentException("parent '" + parent.name
+                    + "' cannot take a bone: it belongs to a URDF tree, whose end effectors are its tip links");
         }
         double[] unit = checked(length, angle, axis);
         Validation.reach("length", length, parent.chain.reach() + length);
         this.chain = parent.chain;
         this.bones = parent.bones;
-        // The parent's length moves from the tip to this joint's origin: (L_parent, 0, 0) in its frame.
-        this.index = chain.add(KinematicChain.REVOLUTE, null, chain.tipTranslation(0), chain.tipTranslation(1),
-                chain.tipTranslation(2), unit[0], unit[1], unit[2], Math.toRadians(angle),
-                Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
-        chain.setTip(null, length, 0, 0);
+        this.parent = parent;
+        this.fromUrdf = false;
+        // This joint's origin is the parent's end: (L_parent, 0, 0) in its frame. The lengths of the
+        // bones without children live in their effectors' tips, which may move: read them first.
+        double[] end = parent.nextOffset();
+        double[] lengths = new double[bones.size() + 1];
+        for (Bone bone : bones) {
+            lengths[bone.index] = bone.getLength();
+        }
+        this.index = chain.add(parent.index, KinematicChain.REVOLUTE, null, end[0], end[1], end[2], unit[0], unit[1],
+                unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
+        parent.children.add(this);
         register();
+        lengths[index] = length;
+        placeEffectors(lengths);
     }
 
-    /** A view of joint {@code index} of a chain built elsewhere (from a URDF file). */
+    /**
+     * After this bone joined the tree: a chain keeps its one effector on the last bone; a tree has
+     * one per childless bone, in depth-first order, each at its bone's end.
+     */
+    private void placeEffectors(double[] lengths) {
+        if (chain.isSerial()) {
+            chain.setTip(null, lengths[index], 0, 0);
+            return;
+        }
+        chain.clearEffectors();
+        for (Bone leaf : bones.get(0).endEffectors()) {
+            chain.addEffector(leaf.index, null, lengths[leaf.index], 0, 0);
+        }
+    }
+
+    /** The childless bones of this bone's subtree, depth first, children in the order they were attached. */
+    List<Bone> endEffectors() {
+        List<Bone> leaves = new ArrayList<>();
+        collectLeaves(leaves);
+        return leaves;
+    }
+
+    private void collectLeaves(List<Bone> leaves) {
+        if (children.isEmpty()) {
+            leaves.add(this);
+        }
+        for (Bone child : children) {
+            child.collectLeaves(leaves);
+        }
+    }
+
+    /** A view of joint {@code index} of a tree built elsewhere (from a URDF file). */
     Bone(KinematicChain chain, List<Bone> bones, int index, String name) {
         this.chain = chain;
         this.bones = bones;
         this.index = index;
         this.name = name;
+        this.fromUrdf = true;
+        int up = chain.parent(index);
+        this.parent = up < 0 ? null : bones.get(up);
+        if (parent != null) {
+            parent.children.add(this);
+        }
         bones.add(this);
     }
 
@@ -130,19 +188,27 @@ public final class Bone {
         return bones;
     }
 
-    /** @return this bone's place in its chain: 0 for the root */
+    /** @return this bone's place in its tree, the index of its joint: 0 for the root, a parent always before its children */
     public int getIndex() {
         return index;
     }
 
-    /** @return the bone this one is attached to, or null for the root */
+    /** @return the bone this one is attached to, or null for a root */
     public Bone getParent() {
-        return index == 0 ? null : bones.get(index - 1);
+        return parent;
     }
 
-    /** @return the bone attached to this one's end, or null for the last bone */
+    /**
+     * @return the bone attached to this one's end, or null for an end effector; on a tree, the
+     *     first of {@link #getChildren()}
+     */
     public Bone getChild() {
-        return index + 1 < bones.size() ? bones.get(index + 1) : null;
+        return children.isEmpty() ? null : children.get(0);
+    }
+
+    /** @return the bones attached to this one's end, in the order they were attached, as an unmodifiable view */
+    public List<Bone> getChildren() {
+        return Collections.unmodifiableList(children);
     }
 
     /** @return the name; {@code "bone" + index} unless set */
@@ -161,13 +227,25 @@ public final class Bone {
         return (float) Math.sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
     }
 
+    /** The offset of this bone's end in its frame: where its children start, or its end effector. */
     private double[] nextOffset() {
-        boolean last = index == chain.size() - 1;
         double[] offset = new double[3];
+        int effector = effectorIndex();
         for (int c = 0; c < 3; c++) {
-            offset[c] = last ? chain.tipTranslation(c) : chain.originTranslation(index + 1, c);
+            offset[c] = !children.isEmpty() ? chain.originTranslation(children.get(0).index, c)
+                    : effector >= 0 ? chain.tipTranslation(effector, c) : 0;
         }
         return offset;
+    }
+
+    /** The index of the engine's end effector on this bone, or -1. */
+    int effectorIndex() {
+        for (int k = 0; k < chain.effectorCount(); k++) {
+            if (chain.effectorJoint(k) == index) {
+                return k;
+            }
+        }
+        return -1;
     }
 
     /**
@@ -185,10 +263,12 @@ public final class Bone {
         double x = old == 0 ? length : offset[0] * length / old;
         double y = old == 0 ? 0 : offset[1] * length / old;
         double z = old == 0 ? 0 : offset[2] * length / old;
-        if (index == chain.size() - 1) {
-            chain.setTipTranslation(x, y, z);
-        } else {
-            chain.setOriginTranslation(index + 1, x, y, z);
+        for (Bone child : children) {
+            chain.setOriginTranslation(child.index, x, y, z);
+        }
+        int effector = effectorIndex();
+        if (effector >= 0) {
+            chain.setTipTranslation(effector, x, y, z);
         }
     }
 
@@ -333,13 +413,21 @@ public final class Bone {
 
     /** @return the end of this bone, where its child starts, in world coordinates */
     public Point3Df getEndPos() {
-        return chainPoint(index + 1);
+        chain.update();
+        double[] offset = nextOffset();
+        double[] end = new double[3];
+        for (int row = 0; row < 3; row++) {
+            end[row] = chain.position(index, row) + chain.rotation(index, row, 0) * offset[0]
+                    + chain.rotation(index, row, 1) * offset[1] + chain.rotation(index, row, 2) * offset[2];
+        }
+        return Point3Df.of(end[0], end[1], end[2]);
     }
 
     /**
      * The manual's forward kinematics: {@code rootBone.getEndEffector()}.
      *
-     * @return the end of the <b>last</b> bone of this bone's chain, in world coordinates
+     * @return the end of the <b>last</b> bone of this bone's chain, in world coordinates; on a
+     *     tree, the first end effector ({@link JointSystem#getEndEffectors()})
      */
     public Point3Df getEndEffector() {
         chain.update();

@@ -4,6 +4,7 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 
 import java.time.Duration;
+import java.util.List;
 import java.util.Optional;
 
 /**
@@ -25,6 +26,15 @@ import java.util.Optional;
  * at every solve, so the same start, goal and seed give the same answer, to the bit, cold or warm,
  * on any machine. A time budget ({@link #setTimeBudget}) is an optional cap on top; an answer the
  * clock cut short depends on the machine.
+ *
+ * <p><b>Trees.</b> A robot with several end effectors (a hand, two arms, a humanoid) is solved for
+ * all of them at once with {@link #solve(double[], Goal[], double[])}: one goal per effector, in
+ * the order of {@link #getEffectorNames()}, null for an effector left free. Goals of one priority
+ * level that cannot all be met land at their weighted least-squares best; a lower level moves the
+ * joints only in the null space of the levels above ({@link Goal#withPriority}); and
+ * {@link #setPosture} prefers, among the configurations that meet every goal, the one nearest a
+ * rest pose. The one-goal methods ({@link #solve(double[], Goal, double[])},
+ * {@link #getEndEffectorPos(double[])}) mean effector 0, the first of {@link #getEffectorNames()}.
  */
 public final class IkSolver {
     /** What a solve achieved. */
@@ -56,16 +66,50 @@ public final class IkSolver {
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final RestartingSolver.Settings settings;
     private final Target target = new Target();
+    private final List<String> jointNames;
+    private final List<String> effectorNames;
+    /** One target per effector, and the set of those with a goal in the current solve. */
+    private final Target[] effectorTargets;
+    private final TargetSet targets = new TargetSet();
+    private final PostureRefiner posture = new PostureRefiner();
     /** Null for none, the default. */
     private Duration timeBudget;
     /** Made on the first {@link #solveAll}. */
     private BatchSolver batch;
 
-    IkSolver(KinematicChain chain, long seed) {
+    IkSolver(KinematicChain chain, long seed, List<String> jointNames, List<String> effectorNames) {
         this.chain = chain;
+        this.jointNames = List.copyOf(jointNames);
+        this.effectorNames = List.copyOf(effectorNames);
         settings = RestartingSolver.Settings.levenbergMarquardt(chain);
         settings.maxIterations = DEFAULT_MAX_ITERATIONS;
         settings.seed = seed;
+        effectorTargets = new Target[chain.effectorCount()];
+        for (int k = 0; k < effectorTargets.length; k++) {
+            effectorTargets[k] = new Target();
+            effectorTargets[k].effector = k;
+        }
+    }
+
+    /**
+     * @return the name of each joint, in the order of every values array: the URDF's joint names,
+     *     or the bones' names
+     */
+    public List<String> getJointNames() {
+        return jointNames;
+    }
+
+    /**
+     * @return the name of each end effector, in the order of {@link #solve(double[], Goal[],
+     *     double[])}'s goals: the URDF's tip link names, or the names of the bones without children
+     */
+    public List<String> getEffectorNames() {
+        return effectorNames;
+    }
+
+    /** @return how many end effectors the tree has: 1 for a chain */
+    public int getNumEffectors() {
+        return chain.effectorCount();
     }
 
     /** @return the number of joints: the length of every values array */
@@ -152,7 +196,7 @@ public final class IkSolver {
 
     /** A solver on its own copy of the chain, with this one's settings. */
     IkSolver copy() {
-        IkSolver copy = new IkSolver(chain.copy(), settings.seed);
+        IkSolver copy = new IkSolver(chain.copy(), settings.seed, jointNames, effectorNames);
         copySettingsTo(copy);
         return copy;
     }
@@ -162,15 +206,117 @@ public final class IkSolver {
         other.settings.maxIterations = settings.maxIterations;
         other.settings.budgetNanos = settings.budgetNanos;
         other.timeBudget = timeBudget;
+        posture.copyTo(other.posture);
     }
 
     /** {@link #solve} once its arguments are known to be good. */
     Status solveChecked(double[] start, Goal goal, double[] out) {
+        if (chain.effectorCount() > 1 || posture.isSet()) {
+            target.set(goal);
+            targets.setOnly(target);
+            return solveTargets(start, out);
+        }
         chain.setValues(start);
         target.set(goal);
         solver.solve(chain, target, settings);
         chain.copyValuesTo(out);
         return solver.reached() ? Status.SOLVED : Status.BEST_EFFORT;
+    }
+
+    /**
+     * Solves for several end effectors at once: {@code goals[k]} for effector {@code k} (see
+     * {@link #getEffectorNames()}), null for an effector left free. Reached goals are met to their
+     * tolerances; goals that cannot all be met get their weighted least-squares best at their
+     * priority level, never at the cost of a higher level. Allocates nothing.
+     *
+     * @param start the joint values to start from (see {@link #solve(double[], Goal, double[])})
+     * @param goals one entry per end effector, at least one of them not null
+     * @param out receives the answer, one entry per joint
+     * @return {@link Status#SOLVED} if every goal was reached; which were, {@link #isReached(int)} tells
+     * @throws IllegalArgumentException on a null, a wrong length, a non-finite start, or no goal at all
+     */
+    public Status solve(double[] start, Goal[] goals, double[] out) {
+        checkGoals(start, goals, out);
+        targets.clear();
+        for (int k = 0; k < goals.length; k++) {
+            if (goals[k] != null) {
+                effectorTargets[k].set(goals[k]);
+                targets.add(effectorTargets[k]);
+            }
+        }
+        return solveTargets(start, out);
+    }
+
+    private void checkGoals(double[] start, Goal[] goals, double[] out) {
+        Validation.values("start", start, chain.size());
+        Validation.notNull("goals", goals);
+        Validation.notNull("out", out);
+        if (goals.length != chain.effectorCount()) {
+            throw new IllegalArgumentException("goals must have one entry per end effector (" + chain.effectorCount()
+                    + ", " + effectorNames + "), had " + goals.length);
+        }
+        if (out.length != chain.size()) {
+            throw new IllegalArgumentException("out must have one entry per joint (" + chain.size() + "), had "
+                    + out.length);
+        }
+        for (Goal goal : goals) {
+            if (goal != null) {
+                return;
+            }
+        }
+        throw new IllegalArgumentException("goals must hold at least one goal, were all null");
+    }
+
+    private Status solveTargets(double[] start, double[] out) {
+        chain.setValues(start);
+        solver.solve(chain, targets, settings);
+        boolean reached = solver.reached();
+        if (reached && posture.isSet()) {
+            posture.refine(chain, targets, stepper, settings);
+        }
+        chain.copyValuesTo(out);
+        stepper.evaluate(chain, targets, settings.rotationScale);
+        return stepper.allReached() ? Status.SOLVED : Status.BEST_EFFORT;
+    }
+
+    /**
+     * After a solve: whether the goal of effector {@code effector} was reached (false for an
+     * effector that had no goal).
+     *
+     * @throws IllegalArgumentException if the index is out of range
+     */
+    public boolean isReached(int effector) {
+        Validation.index("effector", effector, chain.effectorCount());
+        for (int i = 0; i < stepper.goalCount(); i++) {
+            if (stepper.goal(i).effector == effector) {
+                return stepper.reached(i);
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Sets a posture objective: among the configurations that meet every goal, prefer the one
+     * nearest {@code values} (TRAC-IK's "Distance" solve, here the null space's last level). After
+     * a solve reaches its goals, steps in the null space of all of them move the joints toward
+     * the rest pose, each removing up to {@code weight} of the remaining distance, for as long as
+     * every goal stays reached and the distance falls.
+     *
+     * @param values the rest pose, one value per joint (radians, metres)
+     * @param weight how much of the distance one step aims to remove, in (0, 1]
+     * @throws IllegalArgumentException on a null, a wrong length, a non-finite value or a weight out of range
+     */
+    public void setPosture(double[] values, double weight) {
+        Validation.values("values", values, chain.size());
+        if (!(weight > 0 && weight <= 1)) {
+            throw new IllegalArgumentException("weight must be in (0, 1], was " + weight);
+        }
+        posture.set(values, weight);
+    }
+
+    /** Removes the posture objective: a solve stops as soon as its goals are met (the default). */
+    public void clearPosture() {
+        posture.clear();
     }
 
     /** @return the distance from the end effector to the goal's position after the last solve; 0 without one */
@@ -232,8 +378,35 @@ public final class IkSolver {
      * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a non-finite value
      */
     public Point3Df getEndEffectorPos(double[] values) {
+        return getEndEffectorPos(values, 0);
+    }
+
+    /**
+     * Forward kinematics of one end effector.
+     *
+     * @param values one value per joint
+     * @param effector the effector's index in {@link #getEffectorNames()}
+     * @return where that effector is, in world coordinates
+     * @throws IllegalArgumentException on a null, a wrong length, a non-finite value or an index out of range
+     */
+    public Point3Df getEndEffectorPos(double[] values, int effector) {
+        Validation.index("effector", effector, chain.effectorCount());
         pose(values);
-        return Point3Df.of(chain.effector(0), chain.effector(1), chain.effector(2));
+        return Point3Df.of(chain.effector(effector, 0), chain.effector(effector, 1), chain.effector(effector, 2));
+    }
+
+    /**
+     * Forward kinematics of one end effector's orientation.
+     *
+     * @param values one value per joint
+     * @param effector the effector's index in {@link #getEffectorNames()}
+     * @return that effector's orientation in world coordinates, a unit quaternion
+     * @throws IllegalArgumentException on a null, a wrong length, a non-finite value or an index out of range
+     */
+    public Quaternion getEndEffectorOrientation(double[] values, int effector) {
+        Validation.index("effector", effector, chain.effectorCount());
+        pose(values);
+        return Orientations.effector(chain, effector);
     }
 
     /**

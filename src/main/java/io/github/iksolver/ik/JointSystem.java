@@ -7,6 +7,7 @@ import io.github.iksolver.math.Quaternion;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import java.util.Optional;
@@ -71,13 +72,9 @@ public final class JointSystem {
     /** The solving machinery, made on first use: a robot loaded only to be drawn or copied never loads it. */
     private Engine engine;
     private long seed = IkSolver.DEFAULT_SEED;
-    private Point3Df targetPosition;
-    private Quaternion targetOrientation;
-    /** The engine's target, refilled in place whenever the target or the tolerance changes. */
-    private final Target target = new Target();
-    private boolean targetStale = true;
-    private double[] orientationMatrix;
-    private double targetTolerance = Double.NaN;
+    /** The tip link of each end effector, for a URDF tree; null for bones, whose names serve. */
+    private final List<String> effectorNames;
+    private final DesiredGoals goals = new DesiredGoals();
     private SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
     /** NaN while the default (a fraction of the reach) applies. */
     private double damping = Double.NaN;
@@ -101,11 +98,13 @@ public final class JointSystem {
         }
         this.chain = rootBone.chain();
         this.bones = rootBone.bones();
+        this.effectorNames = null;
     }
 
-    JointSystem(KinematicChain chain, List<Bone> bones) {
+    JointSystem(KinematicChain chain, List<Bone> bones, List<String> effectorNames) {
         this.chain = chain;
         this.bones = bones;
+        this.effectorNames = List.copyOf(effectorNames);
     }
 
     /**
@@ -123,9 +122,92 @@ public final class JointSystem {
         return UrdfReader.read(file, baseLink, tipLink);
     }
 
+    /**
+     * Builds the tree spanned by {@code baseLink} and every tip link of a URDF robot description:
+     * the joints on the paths from the base to the tips, each once (a hand's palm joints serve all
+     * its fingers), read as {@link #fromUrdf(Path, String, String)} reads a chain. Each tip is an
+     * end effector at that link's origin, in the order given ({@link #getEndEffectors()},
+     * {@link #getEndEffector(String)}); the joints are numbered depth first from the base.
+     *
+     * @param tipLinks one or more distinct links, each with a movable joint above it that no other tip shares
+     * @throws UrdfException if the file is not a usable URDF, or two tips are behind the same joint
+     * @throws IllegalArgumentException if a link is unknown or not below the base, or the tips are empty or repeat
+     * @throws IOException if the file cannot be read
+     */
+    public static JointSystem fromUrdf(Path file, String baseLink, String... tipLinks) throws IOException {
+        return UrdfReader.read(file, baseLink, tipLinks);
+    }
+
+    /**
+     * Builds the whole robot of a URDF file: from its root link (the one link that is no joint's
+     * child) to every leaf link, each leaf an end effector in the file's order; a leaf with no
+     * movable joint above it, or behind the same joint as an earlier leaf (a sensor frame on a
+     * flange, say), is left out.
+     *
+     * @throws UrdfException if the file is not a usable URDF or has more than one root link
+     * @throws IOException if the file cannot be read
+     */
+    public static JointSystem fromUrdf(Path file) throws IOException {
+        return UrdfReader.readWhole(file);
+    }
+
     /** @return the root bone: the first joint */
     public Bone getRoot() {
         return bones.get(0);
+    }
+
+    /**
+     * @return the end effectors' bones: the bones without children, depth first (for a URDF tree,
+     *     the bones of the tip links, in the order given); one bone for a chain
+     */
+    public List<Bone> getEndEffectors() {
+        List<Bone> effectors = new ArrayList<>(chain.effectorCount());
+        for (int k = 0; k < chain.effectorCount(); k++) {
+            effectors.add(bones.get(chain.effectorJoint(k)));
+        }
+        return Collections.unmodifiableList(effectors);
+    }
+
+    /**
+     * @param link a tip link of a URDF tree, or the name of a bone without children
+     * @return the bone of that end effector
+     * @throws IllegalArgumentException if no end effector has that name
+     */
+    public Bone getEndEffector(String link) {
+        Validation.notNull("link", link);
+        List<String> names = effectorNames();
+        int k = names.indexOf(link);
+        if (k < 0) {
+            throw new IllegalArgumentException("link must name an end effector, one of " + names + ", was '" + link
+                    + "'");
+        }
+        return bones.get(chain.effectorJoint(k));
+    }
+
+    /** The tip links of a URDF tree, or the end effectors' bone names. */
+    private List<String> effectorNames() {
+        if (effectorNames != null) {
+            return effectorNames;
+        }
+        List<String> names = new ArrayList<>(chain.effectorCount());
+        for (int k = 0; k < chain.effectorCount(); k++) {
+            names.add(bones.get(chain.effectorJoint(k)).getName());
+        }
+        return names;
+    }
+
+    private Bone firstEffector() {
+        return bones.get(chain.effectorJoint(0));
+    }
+
+    /** The bone, checked to be one of this system's end effectors. */
+    private Bone effector(String name, Bone tip) {
+        Validation.notNull(name, tip);
+        if (tip.chain() != chain || tip.effectorIndex() < 0) {
+            throw new IllegalArgumentException(name + " must be an end effector of this joint system, one of "
+                    + effectorNames() + ", was " + tip);
+        }
+        return tip;
     }
 
     /** @return the bones, root first, as an unmodifiable view */
@@ -224,19 +306,21 @@ public final class JointSystem {
     }
 
     /**
-     * Sets the position the end effector should reach, in any orientation.
+     * Sets the position the end effector should reach, in any orientation. On a tree, this is the
+     * goal of the <b>first</b> end effector ({@code getEndEffectors().get(0)}), whichever bone that
+     * is when the system steps; the others keep their own goals
+     * ({@link #setDesiredEndEffectorPos(Bone, Point3Df)}) or move freely.
      *
      * @param p the position
      * @throws IllegalArgumentException if {@code p} is null
      */
     public void setDesiredEndEffectorPos(Point3Df p) {
-        targetPosition = Validation.notNull("p", p);
-        targetOrientation = null;
-        targetStale = true;
+        goals.setFirst(Validation.notNull("p", p), null, firstEffector());
     }
 
     /**
-     * Sets the pose the end effector should reach: a position and an orientation.
+     * Sets the pose the end effector should reach: a position and an orientation. On a tree, the
+     * first end effector's; see {@link #setDesiredEndEffectorPos(Point3Df)}.
      *
      * @param position the position
      * @param orientation the orientation, normalised
@@ -244,60 +328,113 @@ public final class JointSystem {
      */
     public void setDesiredEndEffectorPose(Point3Df position, Quaternion orientation) {
         Validation.notNull("position", position);
-        Quaternion unit = Orientations.checked("orientation", orientation);
-        targetPosition = position;
-        targetOrientation = unit;
-        orientationMatrix = unit.toRotationMatrix();
-        targetStale = true;
-    }
-
-    /** @return the desired end-effector position, or null if none was set */
-    public Point3Df getDesiredEndEffectorPos() {
-        return targetPosition;
-    }
-
-    /** @return the desired end-effector orientation, or null if only a position (or nothing) was set */
-    public Quaternion getDesiredEndEffectorOrientation() {
-        return targetOrientation;
-    }
-
-    private Target target() {
-        if (targetPosition == null) {
-            throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
-        }
-        double currentTolerance = getTolerance();
-        if (targetStale || targetTolerance != currentTolerance) {
-            target.setPosition(targetPosition.getX(), targetPosition.getY(), targetPosition.getZ(), currentTolerance);
-            if (targetOrientation != null) {
-                target.setOrientation(orientationMatrix, Goal.DEFAULT_ANGLE_TOLERANCE);
-            }
-            targetTolerance = currentTolerance;
-            targetStale = false;
-        }
-        return target;
+        goals.setFirst(position, Orientations.checked("orientation", orientation), firstEffector());
     }
 
     /**
-     * @return the distance from the end effector to the desired position
-     * @throws IllegalStateException if no desired position was set
+     * Sets the position one end effector of a tree should reach, in any orientation: every
+     * effector with a goal moves toward it together, in {@link #moveToTarget()} and {@link #solve()}.
+     *
+     * @param tip an end effector's bone ({@link #getEndEffectors()})
+     * @param position the position
+     * @throws IllegalArgumentException if an argument is null, or {@code tip} is not an end effector of this system
+     */
+    public void setDesiredEndEffectorPos(Bone tip, Point3Df position) {
+        effector("tip", tip);
+        goals.set(tip, Validation.notNull("position", position), null, firstEffector());
+    }
+
+    /**
+     * Sets the pose one end effector of a tree should reach.
+     *
+     * @param tip an end effector's bone ({@link #getEndEffectors()})
+     * @param position the position
+     * @param orientation the orientation, normalised
+     * @throws IllegalArgumentException if an argument is null, the quaternion zero, or {@code tip}
+     *     not an end effector of this system
+     */
+    public void setDesiredEndEffectorPose(Bone tip, Point3Df position, Quaternion orientation) {
+        effector("tip", tip);
+        Validation.notNull("position", position);
+        goals.set(tip, position, Orientations.checked("orientation", orientation), firstEffector());
+    }
+
+    /**
+     * Removes the goal of one end effector, which then moves freely with the others' goals.
+     *
+     * @param tip an end effector's bone
+     * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
+     */
+    public void clearDesiredEndEffector(Bone tip) {
+        effector("tip", tip);
+        goals.clear(tip, firstEffector());
+    }
+
+    /** @return the desired position of the (first) end effector, or null if none was set */
+    public Point3Df getDesiredEndEffectorPos() {
+        DesiredGoals.Desired goal = goals.firstGoal(firstEffector());
+        return goal == null ? null : goal.position;
+    }
+
+    /** @return the desired orientation of the (first) end effector, or null if only a position (or nothing) was set */
+    public Quaternion getDesiredEndEffectorOrientation() {
+        DesiredGoals.Desired goal = goals.firstGoal(firstEffector());
+        return goal == null ? null : goal.orientation;
+    }
+
+    /**
+     * @param tip an end effector's bone
+     * @return its desired position, or null if it has none
+     * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
+     */
+    public Point3Df getDesiredEndEffectorPos(Bone tip) {
+        DesiredGoals.Desired goal = goals.goal(effector("tip", tip), firstEffector());
+        return goal == null ? null : goal.position;
+    }
+
+    private TargetSet targets() {
+        return goals.targets(chain, getTolerance());
+    }
+
+    /**
+     * @return the distance from the (first) end effector to its desired position
+     * @throws IllegalStateException if it has no desired position
      */
     public double getError() {
-        return evaluated().positionError();
+        return error(goals.firstGoal(firstEffector()), true);
     }
 
     /**
-     * @return the angle in radians between the end effector's orientation and the desired one; 0 without one
-     * @throws IllegalStateException if no desired position was set
+     * @return the angle in radians between the (first) end effector's orientation and the desired one; 0 without one
+     * @throws IllegalStateException if it has no desired position
      */
     public double getOrientationError() {
-        return evaluated().orientationError();
+        return error(goals.firstGoal(firstEffector()), false);
     }
 
-    /** The stepper, with the current pose evaluated against the target (a cached evaluation when nothing changed). */
-    private TaskStepper evaluated() {
+    /**
+     * @param tip an end effector's bone
+     * @return the distance from that end effector to its desired position
+     * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
+     * @throws IllegalStateException if it has no desired position
+     */
+    public double getError(Bone tip) {
+        return error(goals.goal(effector("tip", tip), firstEffector()), true);
+    }
+
+    /** One goal's error, from an evaluation of all of them (a cached one when nothing changed). */
+    private double error(DesiredGoals.Desired goal, boolean position) {
+        if (goal == null) {
+            throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
+        }
         TaskStepper stepper = engine().stepper;
-        stepper.evaluate(chain, target(), rotationScale());
-        return stepper;
+        stepper.evaluate(chain, targets(), rotationScale());
+        for (int i = 0; i < stepper.goalCount(); i++) {
+            if (stepper.goal(i) == goal.target) {
+                return position ? stepper.positionError(i) : stepper.orientationError(i);
+            }
+        }
+        throw new IllegalStateException("the goal is not among the engine's targets");
     }
 
     /**
@@ -323,7 +460,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public StepStatus moveToTarget() {
-        Target current = target();
+        TargetSet current = targets();
         return engine().follower.step(chain, current, method, getDamping(), maxStep(), rotationScale(), seed);
     }
 
@@ -343,7 +480,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public SolveResult solve() {
-        Target current = target();
+        TargetSet current = targets();
         RestartingSolver.Settings settings = engine().settings;
         RestartingSolver solver = engine().solver;
         settings.useLevenbergMarquardt(chain);
@@ -363,7 +500,11 @@ public final class JointSystem {
      * @return a new solver
      */
     public IkSolver newSolver() {
-        return new IkSolver(chain.copy(), seed);
+        List<String> jointNames = new ArrayList<>(bones.size());
+        for (Bone bone : bones) {
+            jointNames.add(bone.getName());
+        }
+        return new IkSolver(chain.copy(), seed, jointNames, effectorNames());
     }
 
     /** @return the seed that {@link #solve()} and the plans of {@link #moveToTarget()} reseed their generator with; {@link IkSolver#DEFAULT_SEED} by default */

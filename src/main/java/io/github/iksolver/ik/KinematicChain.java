@@ -272,6 +272,13 @@ final class KinematicChain {
         return effectorCount;
     }
 
+    /** Removes every end effector, for the caller to add them again ({@link #addEffector}) as the tree's structure changed. */
+    void clearEffectors() {
+        chainTip = false;
+        effectorCount = 0;
+        geometryChangedFrom(size);
+    }
+
     /** The joint whose child link effector {@code effector} is on. */
     int effectorJoint(int effector) {
         return chainTip ? size - 1 : effectorJoint[effector];
@@ -339,6 +346,10 @@ final class KinematicChain {
 
     boolean tipIsTranslationOnly() {
         return tipTranslationOnly[0];
+    }
+
+    boolean tipIsTranslationOnly(int effector) {
+        return tipTranslationOnly[effector];
     }
 
     byte type(int joint) {

@@ -43,12 +43,14 @@ final class TargetFollower {
     private double[] direction = new double[0];
     private double[] beyond = new double[0];
     private double[] resting = new double[0];
+    /** Every end effector's position before a frame along the plan. */
+    private double[] startEffectors = new double[0];
     private boolean following;
     private boolean atRest;
     /** Whether a plan was sought for this target and none was found: seeking again would find none again. */
     private boolean planFailed;
-    private Target lastTarget;
-    private long lastTargetRevision;
+    private TargetSet lastTargets;
+    private long lastTargetsRevision;
     private int windowFrames;
     private double windowError;
 
@@ -61,7 +63,7 @@ final class TargetFollower {
         following = false;
         atRest = false;
         planFailed = false;
-        lastTarget = null;
+        lastTargets = null;
         restartWindow();
     }
 
@@ -70,7 +72,7 @@ final class TargetFollower {
         windowError = Double.POSITIVE_INFINITY;
     }
 
-    StepStatus step(KinematicChain chain, Target target, SolverMethod method, double damping, double maxStep,
+    StepStatus step(KinematicChain chain, TargetSet target, SolverMethod method, double damping, double maxStep,
                     double rotationScale, long seed) {
         int n = chain.size();
         if (plan.length < n) {
@@ -80,15 +82,16 @@ final class TargetFollower {
             beyond = new double[n];
             resting = new double[n];
         }
-        if (target != lastTarget || target.revision != lastTargetRevision
+        long revision = target.revision();
+        if (target != lastTargets || revision != lastTargetsRevision
                 || following && chain.structureRevision() != planGeometry) {
             reset();
-            lastTarget = target;
-            lastTargetRevision = target.revision;
+            lastTargets = target;
+            lastTargetsRevision = revision;
         }
         chain.clampIntoLimits();
         double error = stepper.evaluate(chain, target, rotationScale);
-        if (stepper.reached(target, rotationScale)) {
+        if (stepper.allReached()) {
             following = false;
             return StepStatus.REACHED;
         }
@@ -104,21 +107,21 @@ final class TargetFollower {
             boolean arrived = headForPlan(chain, maxStep);
             stepper.evaluate(chain, target, rotationScale);
             if (!arrived) {
-                return stepper.reached(target, rotationScale) ? StepStatus.REACHED : StepStatus.MOVING;
+                return stepper.allReached() ? StepStatus.REACHED : StepStatus.MOVING;
             }
             following = false;
             restartWindow();
-            if (stepper.reached(target, rotationScale)) {
+            if (stepper.allReached()) {
                 return StepStatus.REACHED;
             }
             // The plan was the closest pose, not a solution: it is where the arm rests.
             return rest(chain);
         }
-        TaskStepper.Outcome outcome = stepper.step(chain, target, method, damping, false, maxStep, rotationScale);
+        TaskStepper.Outcome outcome = stepper.step(chain, target, method.rule(), damping, maxStep, rotationScale);
         if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
             return StepStatus.REACHED;
         }
-        if (stepper.reached(target, rotationScale)) {
+        if (stepper.allReached()) {
             return StepStatus.REACHED;
         }
         boolean stalled = outcome == TaskStepper.Outcome.STALLED;
@@ -161,7 +164,7 @@ final class TargetFollower {
      * keeps the solution nearest the current configuration; failing that, the closest configuration
      * found, if it is clearly closer to the target than the current one.
      */
-    private boolean makePlan(KinematicChain chain, Target target, double rotationScale, long seed) {
+    private boolean makePlan(KinematicChain chain, TargetSet target, double rotationScale, long seed) {
         if (planChain == null || planGeometry != chain.structureRevision()) {
             // Only when the bones themselves changed: a plan per stall allocates nothing.
             planChain = chain.copy();
@@ -194,7 +197,7 @@ final class TargetFollower {
                 }
             } else {
                 // Out of reach, most likely: other seeds would search as long to find the same.
-                if (error < bestError - target.distanceTolerance) {
+                if (error < bestError - smallestTolerance(target)) {
                     planChain.copyValuesTo(plan);
                     found = true;
                 }
@@ -202,6 +205,14 @@ final class TargetFollower {
             }
         }
         return found;
+    }
+
+    private static double smallestTolerance(TargetSet targets) {
+        double smallest = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < targets.count(); i++) {
+            smallest = Math.min(smallest, targets.get(i).distanceTolerance);
+        }
+        return smallest;
     }
 
     /** The squared joint-space distance from {@code values} to the chain's configuration, the short way round for continuous joints. */
@@ -245,18 +256,19 @@ final class TargetFollower {
             bound += prismatic ? size : size * beyond[j];
         }
         double guaranteed = bound > maxStep ? maxStep / bound : 1;
-        double sx = chain.effector(0);
-        double sy = chain.effector(1);
-        double sz = chain.effector(2);
+        int effectors = chain.effectorCount();
+        if (startEffectors.length < 3 * effectors) {
+            startEffectors = new double[3 * effectors];
+        }
+        for (int k = 0; k < 3 * effectors; k++) {
+            startEffectors[k] = chain.effector(k / 3, k % 3);
+        }
         // Whether the chain already stands at start + fraction · direction (a trial that passed).
         boolean placed = false;
         for (int halving = 0; halving < MAX_HALVINGS && fraction > guaranteed; halving++) {
             chain.setValues(start, direction, fraction);
             chain.update();
-            double dx = chain.effector(0) - sx;
-            double dy = chain.effector(1) - sy;
-            double dz = chain.effector(2) - sz;
-            if (dx * dx + dy * dy + dz * dz <= maxStep * maxStep) {
+            if (withinStep(chain, maxStep)) {
                 placed = true;
                 break;
             }
@@ -272,5 +284,18 @@ final class TargetFollower {
             chain.setValues(start, direction, fraction);
         }
         return false;
+    }
+
+    /** Whether no end effector moved farther than {@code maxStep} from where the frame began. */
+    private boolean withinStep(KinematicChain chain, double maxStep) {
+        for (int k = 0; k < chain.effectorCount(); k++) {
+            double dx = chain.effector(k, 0) - startEffectors[3 * k];
+            double dy = chain.effector(k, 1) - startEffectors[3 * k + 1];
+            double dz = chain.effector(k, 2) - startEffectors[3 * k + 2];
+            if (dx * dx + dy * dy + dz * dz > maxStep * maxStep) {
+                return false;
+            }
+        }
+        return true;
     }
 }

@@ -96,6 +96,16 @@ final class TaskStepper {
                 evaluatedScale);
     }
 
+    /** After an evaluation: how many goals there are. */
+    int goalCount() {
+        return layout.count;
+    }
+
+    /** After an evaluation: goal {@code i}, in the order of the per-goal accessors. */
+    Target goal(int i) {
+        return layout.target(i);
+    }
+
     /** After an evaluation: how many priority levels the goals have. */
     int levels() {
         return layout.levels;
@@ -326,6 +336,33 @@ final class TaskStepper {
             startPosition[3 * k + 1] = chain.effector(e, 1);
             startPosition[3 * k + 2] = chain.effector(e, 2);
         }
+    }
+
+    /**
+     * A step toward {@code wanted} (a joint change) that keeps the goals where they are:
+     * {@code Δ = d + Jᵀ (JJᵀ + λ²I)⁻¹ (e − J d)}, the part of {@code d} in the goals' null space
+     * plus the correction that holds them; returns it, one entry per joint. The chain is not moved.
+     */
+    double[] nullSpaceStep(KinematicChain chain, TargetSet goals, double[] wanted, double lambda, double rotationScale) {
+        int n = chain.size();
+        evaluate(chain, goals, rotationScale);
+        system.resize(n, layout.rows);
+        fillJacobian(chain, rotationScale);
+        fillResidual(1);
+        int rows = layout.rows;
+        double[] columns = system.columns;
+        for (int j = 0; j < n; j++) {
+            system.free[j] = true;
+            int o = rows * j;
+            for (int i = 0; i < rows; i++) {
+                system.residual[i] -= columns[o + i] * wanted[j];
+            }
+        }
+        system.solveDamped(lambda);
+        for (int j = 0; j < n; j++) {
+            system.delta[j] += wanted[j];
+        }
+        return system.delta;
     }
 
     /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */

@@ -15,7 +15,8 @@ import java.util.Map;
 import java.util.Set;
 
 /**
- * Reads the serial chain between two links of a URDF robot description with our own small XML
+ * Reads the tree spanned by a base link and one or more tip links of a URDF robot description
+ * (one tip: a serial chain) with our own small XML
  * reader ({@link XmlElement}: no DTD, no entities, nothing fetched, and no start-up cost). Only the {@code link} and {@code joint} children of {@code robot} matter; of a joint,
  * its {@code type}, {@code parent}, {@code child}, {@code origin} ({@code xyz}, and {@code rpy}:
  * roll about x, then pitch about y, then yaw about z, in fixed axes), {@code axis} (default
@@ -34,13 +35,77 @@ final class UrdfReader {
                                 double[] translation, double[] axis, double lower, double upper) {
     }
 
+    /** The links and joints of a file, checked to form a forest. */
+    private record Model(Set<String> links, List<String> linkOrder, List<JointElement> joints,
+                         Map<String, JointElement> parentJointOf, Map<String, List<JointElement>> childJointsOf) {
+    }
+
     static JointSystem read(Path file, String baseLink, String tipLink) throws IOException {
+        return read(file, baseLink, new String[] {tipLink});
+    }
+
+    /** The tree spanned by {@code baseLink} and every tip: the joints on the paths from the base to the tips, each once. */
+    static JointSystem read(Path file, String baseLink, String... tipLinks) throws IOException {
         Validation.notNull("file", file);
         Validation.notNull("baseLink", baseLink);
-        Validation.notNull("tipLink", tipLink);
+        Validation.notNull("tipLinks", tipLinks);
+        if (tipLinks.length == 0) {
+            throw new IllegalArgumentException("tipLinks must name at least one link, was empty");
+        }
+        Set<String> distinct = new HashSet<>();
+        for (int i = 0; i < tipLinks.length; i++) {
+            Validation.notNull("tipLinks[" + i + "]", tipLinks[i]);
+            if (!distinct.add(tipLinks[i])) {
+                throw new IllegalArgumentException("tipLinks names link '" + tipLinks[i] + "' twice");
+            }
+        }
+        Model model = model(file);
+        for (String link : concat(baseLink, tipLinks)) {
+            if (!model.links().contains(link)) {
+                throw new IllegalArgumentException("link '" + link + "' is not in " + file);
+            }
+        }
+        Set<JointElement> spanned = new HashSet<>();
+        for (String tip : tipLinks) {
+            spanned.addAll(path(model.parentJointOf(), baseLink, tip));
+        }
+        return build(model, spanned, file, baseLink, tipLinks, false);
+    }
+
+    /** The whole robot: from its root link (the one link no joint has as child) to every leaf link. */
+    static JointSystem readWhole(Path file) throws IOException {
+        Validation.notNull("file", file);
+        Model model = model(file);
+        List<String> roots = new ArrayList<>();
+        List<String> leaves = new ArrayList<>();
+        for (String link : model.linkOrder()) {
+            if (!model.parentJointOf().containsKey(link)) {
+                roots.add(link);
+            }
+            if (!model.childJointsOf().containsKey(link)) {
+                leaves.add(link);
+            }
+        }
+        if (roots.size() != 1) {
+            throw new UrdfException(file + " has " + roots.size() + " root links " + roots
+                    + "; name the base: fromUrdf(file, baseLink, tipLinks...)");
+        }
+        return build(model, new HashSet<>(model.joints()), file, roots.get(0), leaves.toArray(new String[0]), true);
+    }
+
+    private static List<String> concat(String first, String[] rest) {
+        List<String> all = new ArrayList<>();
+        all.add(first);
+        all.addAll(List.of(rest));
+        return all;
+    }
+
+    private static Model model(Path file) throws IOException {
         XmlElement robot = parse(file);
         Set<String> links = new HashSet<>();
+        List<String> linkOrder = new ArrayList<>();
         Map<String, JointElement> parentJointOf = new HashMap<>();
+        Map<String, List<JointElement>> childJointsOf = new HashMap<>();
         Set<String> jointNames = new HashSet<>();
         List<JointElement> joints = new ArrayList<>();
         for (XmlElement element : robot.children()) {
@@ -49,6 +114,7 @@ final class UrdfReader {
                 if (!links.add(name)) {
                     throw new UrdfException("link '" + name + "' is defined twice");
                 }
+                linkOrder.add(name);
             } else if (element.tag().equals("joint")) {
                 JointElement joint = joint(element);
                 if (!jointNames.add(joint.name())) {
@@ -68,13 +134,9 @@ final class UrdfReader {
                 throw new UrdfException("link '" + joint.child() + "' is the child of two joints, '" + other.name()
                         + "' and '" + joint.name() + "': a robot description is a tree");
             }
+            childJointsOf.computeIfAbsent(joint.parent(), link -> new ArrayList<>()).add(joint);
         }
-        for (String link : new String[] {baseLink, tipLink}) {
-            if (!links.contains(link)) {
-                throw new IllegalArgumentException("link '" + link + "' is not in " + file);
-            }
-        }
-        return build(path(parentJointOf, baseLink, tipLink), file, baseLink, tipLink);
+        return new Model(links, linkOrder, joints, parentJointOf, childJointsOf);
     }
 
     private static XmlElement parse(Path file) throws IOException {
@@ -168,50 +230,140 @@ final class UrdfReader {
         return path;
     }
 
-    private static JointSystem build(List<JointElement> path, Path file, String base, String tip) throws UrdfException {
+    /**
+     * A step of the walk down from the base: the joint {@code via} that leads to a link (null for
+     * the base), the index of the last movable joint above it (-1: the base), and the fixed
+     * transform from that joint's child frame to {@code via}'s parent link.
+     */
+    private record Step(JointElement via, String link, int joint, double[] rotation, double[] translation) {
+    }
+
+    /**
+     * Builds the engine from the base down, depth first (so that every subtree is a run of joint
+     * indices), through the spanned joints only, folding fixed joints into the next joint's origin
+     * or into a tip. One tip gives a chain; several give one end effector each, in the order given.
+     * {@code skipStatic}: leave out tips with no movable joint above them, or behind the same joint
+     * as an earlier tip (the whole-robot form, whose leaves include sensor frames).
+     */
+    private static JointSystem build(Model model, Set<JointElement> spanned, Path file, String base, String[] tips,
+                                     boolean skipStatic) throws UrdfException {
         KinematicChain chain = new KinematicChain();
-        List<Bone> bones = new ArrayList<>();
         List<String> names = new ArrayList<>();
-        // Fixed joints fold into the next joint's origin (or the tip): pending = R, t so far.
-        double[] pendingRotation = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-        double[] pendingTranslation = new double[3];
-        for (JointElement joint : path) {
-            double[] rotation = multiply(pendingRotation, joint.rotation());
-            double[] translation = new double[3];
-            for (int row = 0; row < 3; row++) {
-                translation[row] = pendingTranslation[row] + pendingRotation[3 * row] * joint.translation()[0]
-                        + pendingRotation[3 * row + 1] * joint.translation()[1]
-                        + pendingRotation[3 * row + 2] * joint.translation()[2];
+        Map<String, Integer> tipIndex = new HashMap<>();
+        for (int i = 0; i < tips.length; i++) {
+            tipIndex.put(tips[i], i);
+        }
+        Step[] tipSteps = new Step[tips.length];
+        java.util.ArrayDeque<Step> stack = new java.util.ArrayDeque<>();
+        stack.push(new Step(null, base, -1, identity(), new double[3]));
+        Set<String> visited = new HashSet<>();
+        while (!stack.isEmpty()) {
+            Step step = stack.pop();
+            if (!visited.add(step.link())) {
+                throw new UrdfException(file + ": the joints below link '" + base + "' reach link '" + step.link()
+                        + "' twice");
             }
-            if (joint.type().equals("fixed")) {
-                pendingRotation = rotation;
-                pendingTranslation = translation;
+            int joint = step.joint();
+            double[] rotation = step.rotation();
+            double[] translation = step.translation();
+            JointElement via = step.via();
+            if (via != null) {
+                double[] composedRotation = multiply(rotation, via.rotation());
+                double[] composedTranslation = transform(rotation, translation, via.translation());
+                if (via.type().equals("fixed")) {
+                    rotation = composedRotation;
+                    translation = composedTranslation;
+                } else {
+                    joint = addJoint(chain, joint, via, composedRotation, composedTranslation);
+                    names.add(via.name());
+                    rotation = identity();
+                    translation = new double[3];
+                }
+            }
+            Integer tip = tipIndex.get(step.link());
+            if (tip != null) {
+                tipSteps[tip] = new Step(null, step.link(), joint, rotation, translation);
+            }
+            List<JointElement> children = model.childJointsOf().getOrDefault(step.link(), List.of());
+            for (int c = children.size() - 1; c >= 0; c--) {
+                JointElement child = children.get(c);
+                if (spanned.contains(child)) {
+                    // Pushed last-first, so that the first child's subtree is walked first.
+                    stack.push(new Step(child, child.child(), joint, rotation, translation));
+                }
+            }
+        }
+        List<String> effectorNames = new ArrayList<>();
+        List<Step> effectors = new ArrayList<>();
+        Set<Integer> effectorJoints = new HashSet<>();
+        for (int i = 0; i < tips.length; i++) {
+            Step tip = tipSteps[i];
+            boolean noJoint = tip.joint() < 0;
+            boolean shared = !noJoint && !effectorJoints.add(tip.joint());
+            if (skipStatic && (noJoint || shared)) {
                 continue;
             }
-            byte type = switch (joint.type()) {
-                case "revolute" -> KinematicChain.REVOLUTE;
-                case "continuous" -> KinematicChain.CONTINUOUS;
-                default -> KinematicChain.PRISMATIC;
-            };
-            double initial = type == KinematicChain.CONTINUOUS ? 0 : Math.max(joint.lower(), Math.min(joint.upper(), 0));
-            chain.add(type, rotation, translation[0], translation[1], translation[2], joint.axis()[0], joint.axis()[1],
-                    joint.axis()[2], initial, joint.lower(), joint.upper());
-            names.add(joint.name());
-            pendingRotation = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
-            pendingTranslation = new double[3];
+            if (noJoint) {
+                throw new UrdfException(file + ": no movable joint between link '" + base + "' and link '" + tips[i]
+                        + "'");
+            }
+            if (shared) {
+                throw new UrdfException(file + ": link '" + tips[i] + "' is behind the same joint ('"
+                        + names.get(tip.joint()) + "') as another tip; name one of them");
+            }
+            effectorNames.add(tips[i]);
+            effectors.add(tip);
         }
-        if (chain.size() == 0) {
-            throw new UrdfException(file + ": no movable joint between link '" + base + "' and link '" + tip + "'");
+        if (chain.size() == 0 || effectors.isEmpty()) {
+            throw new UrdfException(file + ": no movable joint between link '" + base + "' and the tips "
+                    + List.of(tips));
         }
-        chain.setTip(pendingRotation, pendingTranslation[0], pendingTranslation[1], pendingTranslation[2]);
+        if (effectors.size() == 1) {
+            Step tip = effectors.get(0);
+            if (tip.joint() != chain.size() - 1) {
+                throw new IllegalStateException("a single tip ends the chain");
+            }
+            chain.setTip(tip.rotation(), tip.translation()[0], tip.translation()[1], tip.translation()[2]);
+        } else {
+            for (Step tip : effectors) {
+                chain.addEffector(tip.joint(), tip.rotation(), tip.translation()[0], tip.translation()[1],
+                        tip.translation()[2]);
+            }
+        }
         if (chain.reach() > JointSystem.MAX_REACH) {
-            throw new UrdfException(file + ": the chain from link '" + base + "' to link '" + tip + "' reaches "
-                    + chain.reach() + ", beyond the largest reach iksolver takes (" + JointSystem.MAX_REACH + ")");
+            throw new UrdfException(file + ": the robot from link '" + base + "' reaches " + chain.reach()
+                    + ", beyond the largest reach iksolver takes (" + JointSystem.MAX_REACH + ")");
         }
+        List<Bone> bones = new ArrayList<>();
         for (int j = 0; j < names.size(); j++) {
             new Bone(chain, bones, j, names.get(j));
         }
-        return new JointSystem(chain, bones);
+        return new JointSystem(chain, bones, effectorNames);
+    }
+
+    private static int addJoint(KinematicChain chain, int parent, JointElement joint, double[] rotation,
+                                double[] translation) {
+        byte type = switch (joint.type()) {
+            case "revolute" -> KinematicChain.REVOLUTE;
+            case "continuous" -> KinematicChain.CONTINUOUS;
+            default -> KinematicChain.PRISMATIC;
+        };
+        double initial = type == KinematicChain.CONTINUOUS ? 0 : Math.max(joint.lower(), Math.min(joint.upper(), 0));
+        return chain.add(parent, type, rotation, translation[0], translation[1], translation[2], joint.axis()[0],
+                joint.axis()[1], joint.axis()[2], initial, joint.lower(), joint.upper());
+    }
+
+    private static double[] identity() {
+        return new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    }
+
+    /** {@code t + R · v}. */
+    private static double[] transform(double[] r, double[] t, double[] v) {
+        double[] out = new double[3];
+        for (int row = 0; row < 3; row++) {
+            out[row] = t[row] + r[3 * row] * v[0] + r[3 * row + 1] * v[1] + r[3 * row + 2] * v[2];
+        }
+        return out;
     }
 
     /** R = Rz(yaw) · Ry(pitch) · Rx(roll), row-major. */

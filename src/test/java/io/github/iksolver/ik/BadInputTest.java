@@ -35,8 +35,10 @@ class BadInputTest {
         assertNull(root.getChild(), "no refused bone was attached");
 
         new Bone(root, 1, 0, Vector3f.UNIT_Y);
-        refused("parent", "bone0", () -> new Bone(root, 1, 0, Vector3f.UNIT_Y));
-        assertEquals(2, new JointSystem(root).getNumJoints());
+        // A second child is no longer refused (#9): the bones form a tree with two end effectors.
+        new Bone(root, 1, 0, Vector3f.UNIT_Y);
+        assertEquals(3, new JointSystem(root).getNumJoints());
+        assertEquals(2, new JointSystem(root).getEndEffectors().size());
     }
 
     @Test

@@ -155,7 +155,7 @@ class IkSolverTest {
         assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[6], goal, new double[7]));
         assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[] {0, 0, Double.NaN, 0, 0, 0}, goal,
                 new double[6]));
-        assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[6], null, new double[6]));
+        assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[6], (Goal) null, new double[6]));
         assertThrows(IllegalArgumentException.class, () -> solver.setTimeBudget(Duration.ZERO));
         assertThrows(IllegalArgumentException.class, () -> Goal.pose(Point3Df.ORIGIN, new io.github.iksolver.math.Quaternion(0, 0, 0, 0)));
         assertThrows(IllegalArgumentException.class, () -> goal.withTolerances(0, 1));
