@@ -113,7 +113,9 @@ public final class Bone {
         double[] end = parent.nextOffset();
         double[] lengths = new double[bones.size() + 1];
         for (Bone bone : bones) {
-            lengths[bone.index] = bone.getLength();
+            if (bone.children.isEmpty()) {
+                lengths[bone.index] = bone.getLength();
+            }
         }
         this.index = chain.add(parent.index, KinematicChain.REVOLUTE, null, end[0], end[1], end[2], unit[0], unit[1],
                 unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
@@ -230,7 +232,7 @@ public final class Bone {
     /** The offset of this bone's end in its frame: where its children start, or its end effector. */
     private double[] nextOffset() {
         double[] offset = new double[3];
-        int effector = effectorIndex();
+        int effector = children.isEmpty() ? effectorIndex() : -1;
         for (int c = 0; c < 3; c++) {
             offset[c] = !children.isEmpty() ? chain.originTranslation(children.get(0).index, c)
                     : effector >= 0 ? chain.tipTranslation(effector, c) : 0;

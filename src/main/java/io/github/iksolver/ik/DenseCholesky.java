@@ -68,25 +68,30 @@ final class DenseCholesky {
 
     /** After {@link #factor}: solves for {@code r[from..from+m)} into {@code out[0..m)}. */
     void solve(double[] r, int from, double[] out) {
+        solve(r, from, out, 0);
+    }
+
+    /** After {@link #factor}: solves for {@code r[from..from+m)} into {@code out[at..at+m)}. */
+    void solve(double[] r, int from, double[] out, int at) {
         // Uᵀ z = r, forward; then U y = z, backward, in place.
         for (int i = 0; i < m; i++) {
-            out[i] = r[from + i];
+            out[at + i] = r[from + i];
         }
         for (int k = 0; k < m; k++) {
             int row = k * m;
-            double z = out[k] / a[row + k];
-            out[k] = z;
+            double z = out[at + k] / a[row + k];
+            out[at + k] = z;
             for (int i = k + 1; i < m; i++) {
-                out[i] -= a[row + i] * z;
+                out[at + i] -= a[row + i] * z;
             }
         }
         for (int i = m - 1; i >= 0; i--) {
             int row = i * m;
-            double sum = out[i];
+            double sum = out[at + i];
             for (int j = i + 1; j < m; j++) {
-                sum -= a[row + j] * out[j];
+                sum -= a[row + j] * out[at + j];
             }
-            out[i] = sum / a[row + i];
+            out[at + i] = sum / a[row + i];
         }
     }
 

@@ -26,6 +26,14 @@ final class StepSystem {
     boolean[] free = new boolean[0];
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
+    /** Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link TargetLayout#components}. */
+    int components = 1;
+    int[] componentRow = {0, 0};
+
+    /** Goal {@code g} has the rows {@code [goalRow[g], goalRow[g + 1])}; {@code goalIndex[i]} is row i's goal. */
+    int goals = 1;
+    int[] goalRow = {0, 0};
+    int[] goalIndex = new int[6];
     /** The priority level of each row, 0 the highest, when {@link #levels} is above 1. */
     int[] rowLevel = new int[6];
     int levels = 1;
@@ -33,6 +41,16 @@ final class StepSystem {
     private final SymmetricSystem small = new SymmetricSystem();
     private final DenseCholesky dense = new DenseCholesky();
     private final PriorityLevels priorities = new PriorityLevels();
+    private final BranchSystem branches = new BranchSystem();
+
+    /** The goal that row {@code row} belongs to. */
+    int goalOf(int row) {
+        return goalIndex[row];
+    }
+    /** The solution of the Gram system, for many rows, kept across the passes of one step. */
+    private double[] y = new double[0];
+    /** Per component: whether its block must be solved again (its rows or free joints changed since). */
+    private boolean[] stale = new boolean[1];
     /** J Jᵀ r, for the transpose step. */
     private double[] sum = new double[6];
 
@@ -41,8 +59,6 @@ final class StepSystem {
         if (delta.length < joints) {
             delta = new double[joints];
             free = new boolean[joints];
-            rowFrom = new int[joints];
-            rowTo = new int[joints];
         }
         if (columns.length < joints * rowCount) {
             columns = new double[joints * rowCount];
@@ -51,6 +67,7 @@ final class StepSystem {
             residual = new double[rowCount];
             rowLevel = new int[rowCount];
             sum = new double[rowCount];
+            goalIndex = new int[rowCount];
         }
         n = joints;
         rows = rowCount;
@@ -62,16 +79,57 @@ final class StepSystem {
      * priority level where there are several.
      */
     void solveDamped(double lambda) {
+        if (levels == 1 && (rows > SymmetricSystem.MAX || components > 1)) {
+            manyRows(lambda);
+            return;
+        }
         if (levels > 1) {
             priorities.solve(this, lambda);
         } else if (rows == 3) {
             threeRows(lambda);
         } else if (rows == 6) {
             sixRows(lambda);
-        } else if (rows <= SymmetricSystem.MAX) {
-            smallRows(lambda);
         } else {
-            manyRows(lambda);
+            smallRows(lambda);
+        }
+    }
+
+    /**
+     * Starts a step: every joint free, no change yet, every block of rows to be solved. A rule's
+     * first direction of the step follows.
+     */
+    void freeAll() {
+        for (int j = 0; j < n; j++) {
+            free[j] = true;
+            delta[j] = 0;
+        }
+        if (stale.length < components) {
+            stale = new boolean[components];
+        }
+        java.util.Arrays.fill(stale, 0, components, true);
+    }
+
+    /**
+     * Fixes joint {@code j} at a change of {@code change} (a limit): the free joints are to take
+     * up what it cannot do, so its column times the change leaves the residual, and only its
+     * block of rows needs solving again.
+     */
+    void fix(int j, double change) {
+        delta[j] = change;
+        free[j] = false;
+        int o = rows * j;
+        boolean ranged = rows > SymmetricSystem.MAX || components > 1;
+        int from = ranged ? rowFrom[j] : 0;
+        int to = ranged ? rowTo[j] : rows;
+        for (int i = from; i < to; i++) {
+            residual[i] -= columns[o + i] * change;
+        }
+        if (ranged && from < to) {
+            for (int c = 0; c < components; c++) {
+                if (from >= componentRow[c] && from < componentRow[c + 1]) {
+                    stale[c] = true;
+                }
+            }
         }
     }
 
@@ -216,49 +274,62 @@ final class StepSystem {
     }
 
     /**
-     * Any number of rows: the Gram matrix from each joint's nonzero rows only, then a dense
-     * Cholesky solve. Without damping (J+) a trace-relative 1e-12 keeps it definite: beyond six
-     * rows the eigen-decomposition of {@link SymmetricSystem} would cost more than the step.
+     * Any number of rows: for each independent block of goals, the Gram matrix from each joint's
+     * nonzero rows only, then a dense Cholesky solve of that block. Without damping (J+) a
+     * trace-relative 1e-12 keeps it definite: beyond six rows the eigen-decomposition of
+     * {@link SymmetricSystem} would cost more than the step.
      */
     private void manyRows(double lambda) {
-        double[] gram = dense.matrix(rows);
-        for (int j = 0; j < n; j++) {
-            if (!free[j]) {
+        if (y.length < rows) {
+            y = new double[rows];
+        }
+        for (int c = 0; c < components; c++) {
+            if (!stale[c]) {
                 continue;
             }
-            int o = rows * j;
-            int from = rowFrom[j];
-            int to = rowTo[j];
-            for (int a = from; a < to; a++) {
-                double ca = columns[o + a];
-                if (ca == 0) {
+            stale[c] = false;
+            int first = componentRow[c];
+            int size = componentRow[c + 1] - first;
+            if (branches.solve(this, first, first + size, lambda, y)) {
+                continue;
+            }
+            double[] gram = dense.matrix(size);
+            for (int j = 0; j < n; j++) {
+                int from = rowFrom[j];
+                if (!free[j] || from < first || from >= first + size) {
                     continue;
                 }
-                int row = a * rows;
-                for (int b = a; b < to; b++) {
-                    gram[row + b] += ca * columns[o + b];
+                int o = rows * j;
+                int to = rowTo[j];
+                for (int a = from; a < to; a++) {
+                    double ca = columns[o + a];
+                    if (ca == 0) {
+                        continue;
+                    }
+                    int row = (a - first) * size - first;
+                    for (int b = a; b < to; b++) {
+                        gram[row + b] += ca * columns[o + b];
+                    }
                 }
             }
-        }
-        double trace = 0;
-        for (int a = 0; a < rows; a++) {
-            trace += gram[a * rows + a];
-        }
-        double d = Math.max(lambda * lambda, 1e-12 * trace / rows + Double.MIN_NORMAL);
-        if (!dense.factor(d)) {
-            // Only rounding can make a damped Gram matrix indefinite: no step rather than a wild one.
-            for (int j = 0; j < n; j++) {
-                delta[j] = 0;
+            double trace = 0;
+            for (int a = 0; a < size; a++) {
+                trace += gram[a * size + a];
             }
-            return;
+            double d = Math.max(lambda * lambda, 1e-12 * trace / size + Double.MIN_NORMAL);
+            if (dense.factor(d)) {
+                dense.solve(residual, first, y, first);
+            } else {
+                // Only rounding can make a damped Gram matrix indefinite: no step for this block rather than a wild one.
+                java.util.Arrays.fill(y, first, first + size, 0);
+            }
         }
-        dense.solve(residual);
-        transposeTimes(dense.solution());
+        transposeTimes(y);
     }
 
     /** {@code delta = Jᵀ y} for the free joints, over each joint's nonzero rows. */
     private void transposeTimes(double[] y) {
-        boolean ranged = rows > SymmetricSystem.MAX;
+        boolean ranged = rows > SymmetricSystem.MAX || components > 1;
         for (int j = 0; j < n; j++) {
             if (free[j]) {
                 int o = rows * j;

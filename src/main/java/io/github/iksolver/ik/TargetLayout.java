@@ -21,6 +21,18 @@ final class TargetLayout {
     private KinematicChain sortedChain;
     private long sortedStructure = -1;
     private final int[] denseLevel = new int[Goal.MAX_PRIORITY + 1];
+    /**
+     * Goals whose effectors share no joint are independent: their block of the Gram matrix is
+     * apart from the others', so each is solved alone (a humanoid's legs and arms). Goals come
+     * ordered by component, so component {@code c} has the rows {@code [componentRow[c],
+     * componentRow[c + 1])}.
+     */
+    int components;
+    int[] componentRow = new int[2];
+    /** The component of the goal in place {@code k}. */
+    int[] componentOf = new int[1];
+    private int[] component = new int[1];
+    private int[] owner = new int[0];
 
     /** The goal in place {@code k}. */
     Target target(int k) {
@@ -49,6 +61,9 @@ final class TargetLayout {
             level = new int[capacity];
             positionError = new double[capacity];
             orientationError = new double[capacity];
+            component = new int[capacity];
+            componentRow = new int[capacity + 1];
+            componentOf = new int[capacity];
             sortedGoals = null;
         }
         if (set != sortedGoals || set.membershipRevision() != sortedMembership || chain != sortedChain
@@ -70,20 +85,56 @@ final class TargetLayout {
             }
         }
         rows = 0;
+        components = 0;
         for (int k = 0; k < count; k++) {
             Target goal = set.get(order[k]);
+            if (k == 0 || component[order[k]] != component[order[k - 1]]) {
+                componentRow[components++] = rows;
+            }
+            componentOf[k] = components - 1;
             rowStart[k] = rows;
             rows += goal.rows();
             level[k] = denseLevel[goal.priority];
         }
+        componentRow[components] = rows;
+        rowRanges(chain);
     }
 
-    /** Insertion sort by effector joint: stable, allocation-free, and run only when the goals change. */
+    /** Per joint: the rows of the goals whose effectors it moves (see {@link StepSystem#rowFrom}), and their component, -1 for none. */
+    int[] rowFrom = new int[0];
+    int[] rowTo = new int[0];
+    int[] jointComponent = new int[0];
+
+    /**
+     * Finds the independent components (goals joined when their effectors share a joint), then
+     * insertion-sorts by component and effector joint: stable, and run only when the goals change.
+     */
     private void sort(KinematicChain chain, TargetSet set) {
+        int n = chain.size();
+        if (owner.length < n) {
+            owner = new int[n];
+        }
+        java.util.Arrays.fill(owner, 0, n, -1);
+        for (int k = 0; k < count; k++) {
+            component[k] = k;
+        }
+        for (int k = 0; k < count; k++) {
+            for (int j = chain.effectorJoint(set.get(k).effector); j >= 0; j = chain.parent(j)) {
+                if (owner[j] >= 0) {
+                    // Shared from here up: the rest of the path already joins owner[j]'s component.
+                    union(k, owner[j]);
+                    break;
+                }
+                owner[j] = k;
+            }
+        }
+        for (int k = 0; k < count; k++) {
+            component[k] = find(k);
+        }
         for (int k = 0; k < count; k++) {
             int joint = chain.effectorJoint(set.get(k).effector);
             int at = k;
-            while (at > 0 && chain.effectorJoint(set.get(order[at - 1]).effector) > joint) {
+            while (at > 0 && after(chain, set, order[at - 1], component[k], joint)) {
                 order[at] = order[at - 1];
                 at--;
             }
@@ -91,9 +142,37 @@ final class TargetLayout {
         }
     }
 
-    /** For each joint, the range of rows of the goals whose effectors it moves: outside it the joint's column is zero. */
-    void rowRanges(KinematicChain chain, int[] from, int[] to) {
+    private boolean after(KinematicChain chain, TargetSet set, int goal, int otherComponent, int otherJoint) {
+        return component[goal] != otherComponent ? component[goal] > otherComponent
+                : chain.effectorJoint(set.get(goal).effector) > otherJoint;
+    }
+
+    private int find(int k) {
+        while (component[k] != k) {
+            component[k] = component[component[k]];
+            k = component[k];
+        }
+        return k;
+    }
+
+    private void union(int a, int b) {
+        int ra = find(a);
+        int rb = find(b);
+        if (ra != rb) {
+            component[Math.max(ra, rb)] = Math.min(ra, rb);
+        }
+    }
+
+    /** For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero), and its component. */
+    private void rowRanges(KinematicChain chain) {
         int n = chain.size();
+        if (rowFrom.length < n) {
+            rowFrom = new int[n];
+            rowTo = new int[n];
+            jointComponent = new int[n];
+        }
+        int[] from = rowFrom;
+        int[] to = rowTo;
         for (int j = 0; j < n; j++) {
             from[j] = rows;
             to[j] = 0;
@@ -107,9 +186,17 @@ final class TargetLayout {
             }
         }
         for (int j = 0; j < n; j++) {
+            jointComponent[j] = -1;
             if (from[j] > to[j]) {
                 from[j] = 0;
                 to[j] = 0;
+                continue;
+            }
+            for (int c = 0; c < components; c++) {
+                if (from[j] < componentRow[c + 1]) {
+                    jointComponent[j] = c;
+                    break;
+                }
             }
         }
     }

@@ -60,6 +60,13 @@ final class TaskStepper {
     private double[] levelError = new double[1];
     private boolean[] levelReached = new boolean[1];
     private double[] startLevelError = new double[1];
+    /** Per independent component of the goals: squared weighted error now and at the step's start, and its step's fraction. */
+    private double[] componentError = new double[1];
+    private double[] startComponentError = new double[1];
+    private double[] componentFraction = new double[1];
+    private boolean[] componentDone = new boolean[1];
+    /** The trial change of each joint in a line search by components. */
+    private double[] trial = new double[0];
     private boolean[] startLevelReached = new boolean[1];
     /** Where each goal's effector was before the step under way, and how far the step may move it. */
     private double[] startPosition = new double[3];
@@ -167,6 +174,16 @@ final class TaskStepper {
             levelError[l] = 0;
             levelReached[l] = true;
         }
+        int components = layout.components;
+        if (componentError.length < components) {
+            componentError = new double[components];
+            startComponentError = new double[components];
+            componentFraction = new double[components];
+            componentDone = new boolean[components];
+        }
+        for (int c = 0; c < components; c++) {
+            componentError[c] = 0;
+        }
         positionError = 0;
         orientationError = 0;
         double squared = 0;
@@ -178,6 +195,7 @@ final class TaskStepper {
             positionError = Math.max(positionError, lastDistance);
             orientationError = Math.max(orientationError, lastAngle);
             squared += goal.weight * own;
+            componentError[layout.componentOf[k]] += goal.weight * own;
             if (levels > 1) {
                 // Reached-ness is judged lazily with one level; the line search needs it per level with several.
                 int level = layout.level[k];
@@ -324,6 +342,7 @@ final class TaskStepper {
             startLevelError[l] = levelError[l];
             startLevelReached[l] = levelReached[l];
         }
+        System.arraycopy(componentError, 0, startComponentError, 0, layout.components);
         if (maxStep == Double.POSITIVE_INFINITY) {
             return;
         }
@@ -391,11 +410,22 @@ final class TaskStepper {
             }
             for (int i = first; i < row; i++) {
                 system.rowLevel[i] = layout.level[k];
+                system.goalIndex[i] = k;
             }
         }
+        if (system.goalRow.length < layout.count + 1) {
+            system.goalRow = new int[layout.count + 1];
+        }
+        System.arraycopy(layout.rowStart, 0, system.goalRow, 0, layout.count);
+        system.goalRow[layout.count] = rows;
+        system.goals = layout.count;
         system.levels = layout.levels;
-        if (rows > SymmetricSystem.MAX) {
-            layout.rowRanges(chain, system.rowFrom, system.rowTo);
+        system.components = layout.components;
+        system.componentRow = layout.componentRow;
+        system.rowFrom = layout.rowFrom;
+        system.rowTo = layout.rowTo;
+        if (layout.components > 1 && trial.length < chain.size()) {
+            trial = new double[chain.size()];
         }
     }
 
@@ -413,14 +443,9 @@ final class TaskStepper {
 
     private void solveWithinLimits(KinematicChain chain, int n, StepRule rule, double lambda, double scale) {
         fillResidual(scale);
-        int rows = system.rows;
-        double[] columns = system.columns;
         boolean[] free = system.free;
         double[] delta = system.delta;
-        for (int j = 0; j < n; j++) {
-            free[j] = true;
-            delta[j] = 0;
-        }
+        system.freeAll();
         double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
         for (int pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
             rule.direction(system, lambda);
@@ -435,12 +460,7 @@ final class TaskStepper {
                 double limited = Math.max(chain.minimum(j), Math.min(chain.maximum(j), wanted));
                 if (limited != wanted) {
                     // Fix this joint at its limit and let the free joints take up what it cannot do.
-                    delta[j] = limited - value;
-                    free[j] = false;
-                    int o = rows * j;
-                    for (int i = 0; i < rows; i++) {
-                        system.residual[i] -= columns[o + i] * delta[j];
-                    }
+                    system.fix(j, limited - value);
                     clamped = true;
                 }
             }
@@ -480,10 +500,18 @@ final class TaskStepper {
      * never jumps.
      */
     private boolean withinDisplacement(KinematicChain chain) {
+        return withinDisplacement(chain, -1);
+    }
+
+    /** The same for the goals of component {@code component} alone, or of all for -1. */
+    private boolean withinDisplacement(KinematicChain chain, int component) {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
         for (int k = 0; k < layout.count; k++) {
+            if (component >= 0 && layout.componentOf[k] != component) {
+                continue;
+            }
             int e = layout.target(k).effector;
             double dx = chain.effector(e, 0) - startPosition[3 * k];
             double dy = chain.effector(e, 1) - startPosition[3 * k + 1];
@@ -498,6 +526,9 @@ final class TaskStepper {
     private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start) {
         chain.copyValuesTo(saved);
         int levels = layout.levels;
+        if (levels == 1 && layout.components > 1) {
+            return componentLineSearch(chain, goals, rotationScale);
+        }
         // With one level: the error must fall. With several: the first level not reached must fall
         // with those above staying reached; if it cannot (it is at its least-squares best), the next
         // level may, with this one held.
@@ -523,6 +554,57 @@ final class TaskStepper {
         chain.setValues(saved);
         evaluate(chain, goals, rotationScale);
         return Outcome.STALLED;
+    }
+
+    /**
+     * The line search of goals in independent components (no joint moves goals of two): each
+     * component's share of the step is accepted or halved on its own error alone, since no other
+     * component's joints change it. So a humanoid's legs and arms converge as fast as each alone,
+     * not held back by whichever overshoots.
+     */
+    private Outcome componentLineSearch(KinematicChain chain, TargetSet goals, double rotationScale) {
+        int n = chain.size();
+        int components = layout.components;
+        double[] delta = system.delta;
+        for (int c = 0; c < components; c++) {
+            componentFraction[c] = 1;
+            componentDone[c] = false;
+        }
+        int open = components;
+        for (int attempt = 0; attempt <= MAX_HALVINGS && open > 0; attempt++) {
+            for (int j = 0; j < n; j++) {
+                int c = layout.jointComponent[j];
+                trial[j] = c < 0 ? 0 : componentFraction[c] * delta[j];
+            }
+            chain.setValues(saved, trial, 1);
+            evaluate(chain, goals, rotationScale);
+            for (int c = 0; c < components; c++) {
+                if (componentDone[c]) {
+                    continue;
+                }
+                if (componentError[c] < startComponentError[c] && withinDisplacement(chain, c)) {
+                    componentDone[c] = true;
+                    open--;
+                } else {
+                    componentFraction[c] = attempt == MAX_HALVINGS ? 0 : componentFraction[c] * 0.5;
+                }
+            }
+        }
+        if (open == components) {
+            chain.setValues(saved);
+            evaluate(chain, goals, rotationScale);
+            return Outcome.STALLED;
+        }
+        if (open > 0) {
+            // The components that found no better point stay where they were.
+            for (int j = 0; j < n; j++) {
+                int c = layout.jointComponent[j];
+                trial[j] = c < 0 || !componentDone[c] ? 0 : componentFraction[c] * delta[j];
+            }
+            chain.setValues(saved, trial, 1);
+            evaluate(chain, goals, rotationScale);
+        }
+        return Outcome.MOVED;
     }
 
     /** Whether the evaluated pose improves level {@code working}, holding the levels above it. */

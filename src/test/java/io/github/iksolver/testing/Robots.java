@@ -39,12 +39,72 @@ public final class Robots {
         return load("iiwa14", "iiwa_link_0", "iiwa_link_ee");
     }
 
-    private static JointSystem load(String name, String base, String tip) {
+    /** The shipped five-finger hand: fingertips ff, mf, rf, lf and th, below the forearm. */
+    public static JointSystem hand() {
+        return load("hand", "forearm", "ff_tip", "mf_tip", "rf_tip", "lf_tip", "th_tip");
+    }
+
+    /** The shipped two-armed robot: a turning torso and two Panda arms. */
+    public static JointSystem twoArms() {
+        return load("two_arms", "base", "left_hand", "right_hand");
+    }
+
+    /** The shipped humanoid, pelvis fixed: hands and soles. */
+    public static JointSystem humanoid() {
+        return load("humanoid", "pelvis", "left_hand", "right_hand", "left_sole", "right_sole");
+    }
+
+    private static JointSystem load(String name, String base, String... tips) {
         try {
-            return JointSystem.fromUrdf(urdf(name), base, tip);
+            return JointSystem.fromUrdf(urdf(name), base, tips);
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
+    }
+
+    /**
+     * A random tree of {@code joints} bones of 0.1 m with {@code effectors} end effectors: each
+     * effector's branch leaves a random joint that is not yet an end, and the bones are made in
+     * depth-first order. Axes alternate z and y; every joint within ±90°.
+     */
+    public static JointSystem randomTree(Random random, int joints, int effectors) {
+        int[] parent = new int[joints];
+        boolean[] leaf = new boolean[joints];
+        parent[0] = -1;
+        int made = 1;
+        for (int b = 0; b < effectors; b++) {
+            int length = (joints - 1) / effectors + (b < (joints - 1) % effectors ? 1 : 0);
+            int from;
+            do {
+                from = random.nextInt(made);
+            } while (leaf[from]);
+            for (int i = 0; i < length; i++) {
+                parent[made] = from;
+                from = made++;
+            }
+            leaf[from] = true;
+        }
+        java.util.List<java.util.List<Integer>> children = new java.util.ArrayList<>();
+        for (int j = 0; j < joints; j++) {
+            children.add(new java.util.ArrayList<>());
+        }
+        for (int j = 1; j < joints; j++) {
+            children.get(parent[j]).add(j);
+        }
+        Bone[] bones = new Bone[joints];
+        java.util.ArrayDeque<Integer> stack = new java.util.ArrayDeque<>();
+        stack.push(0);
+        while (!stack.isEmpty()) {
+            int j = stack.pop();
+            Vector3f axis = j % 2 == 0 ? Vector3f.UNIT_Z : Vector3f.UNIT_Y;
+            bones[j] = j == 0 ? new Bone(Point3Df.ORIGIN, 0.1, 0, axis) : new Bone(bones[parent[j]], 0.1, 0, axis);
+            bones[j].setAngleConstraint(-90, 90);
+            java.util.List<Integer> below = children.get(j);
+            for (int c = below.size() - 1; c >= 0; c--) {
+                stack.push(below.get(c));
+            }
+        }
+        return new JointSystem(bones[0]);
     }
 
     /** A snake of 100 links of 0.1 m, axes alternating z and y, each within ±90°. */
