@@ -73,7 +73,8 @@ final class PriorityLevels {
                     project(s, p, aboveCount);
                 }
             }
-            solveLevel(n, count, lambda);
+            // A rule that asks for no damping (J+) gets none; the others damp each level by its own error.
+            solveLevel(n, count, lambda == 0 ? 0 : s.levelLambda[l]);
             for (int k = 0; k < count; k++) {
                 aboveRows[aboveCount++] = levelRows[k];
             }

@@ -164,10 +164,33 @@ final class RestartingSolver {
         if (!atBest) {
             chain.setValues(best);
         }
+        if (levelCount > 1) {
+            polish(chain, goals, settings);
+        }
         stepper.evaluate(chain, goals, settings.rotationScale);
         reached = stepper.allReached();
         positionError = stepper.positionError();
         orientationError = stepper.orientationError();
+    }
+
+    /** Steps of the polish per level, at most. */
+    static final int POLISH_STEPS = 64;
+
+    /**
+     * With priority levels: from the best configuration, moves each lower level's goals with the
+     * joints that move no higher level's effector, which no restart keeps (a restart redraws them
+     * all, and the best configuration is chosen by the higher levels first). Every accepted step
+     * leaves the higher levels exactly as they were.
+     */
+    private void polish(KinematicChain chain, TargetSet goals, Settings settings) {
+        for (int level = 1; level < stepper.levels(); level++) {
+            for (int s = 0; s < POLISH_STEPS; s++) {
+                if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, settings.damping,
+                        settings.rotationScale, level) != TaskStepper.Outcome.MOVED) {
+                    break;
+                }
+            }
+        }
     }
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
@@ -196,7 +219,8 @@ final class RestartingSolver {
         }
         boolean partial = severalGoals && restarts % FULL_RESTART_EVERY != FULL_RESTART_EVERY - 1 && markKept(chain);
         for (int j = 0; j < chain.size(); j++) {
-            if (partial && kept[j]) {
+            // A joint that moves no goal's effector (a branch left free) has no reason to move.
+            if (partial && kept[j] || !stepper.movesGoal(j)) {
                 continue;
             }
             double low;

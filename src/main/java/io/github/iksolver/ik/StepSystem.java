@@ -34,6 +34,8 @@ final class StepSystem {
     int goals = 1;
     int[] goalRow = {0, 0};
     int[] goalIndex = new int[6];
+    /** Each level's own damping (by its own error), for the rules that damp: see {@link PriorityLevels}. */
+    double[] levelLambda = new double[1];
     /** The priority level of each row, 0 the highest, when {@link #levels} is above 1. */
     int[] rowLevel = new int[6];
     int levels = 1;

@@ -36,10 +36,11 @@ final class TaskStepper {
     private static final int MAX_HALVINGS = 8;
     /**
      * How much a level above the one a step works on may worsen when it cannot itself improve (it
-     * is at its least-squares best): the null space is a first-order notion, and second-order
-     * drift of a hundredth of a percent lets the lower levels progress.
+     * is at its least-squares best): the null space is a first-order notion, and a second-order
+     * drift of a millionth lets the lower levels progress. The drift is measured from the best
+     * error the level has had toward these goals ({@link #held}), so it cannot accumulate.
      */
-    private static final double HOLD_SLACK = 1e-4;
+    private static final double HOLD_SLACK = 1e-6;
 
     private final StepSystem system = new StepSystem();
     private final TargetSet single = new TargetSet();
@@ -60,11 +61,17 @@ final class TaskStepper {
     private double[] levelError = new double[1];
     private boolean[] levelReached = new boolean[1];
     private double[] startLevelError = new double[1];
+    /** Per level, the least error it has had toward the current goals: what a held level must stay near. */
+    private double[] held = new double[1];
+    private TargetSet heldGoals;
+    private long heldRevision;
     /** Per independent component of the goals: squared weighted error now and at the step's start, and its step's fraction. */
     private double[] componentError = new double[1];
     private double[] startComponentError = new double[1];
     private double[] componentFraction = new double[1];
     private boolean[] componentDone = new boolean[1];
+    /** The error rows weighted as the Jacobian's, for {@link #reducibleError}. */
+    private double[] weighted = new double[0];
     /** The trial change of each joint in a line search by components. */
     private double[] trial = new double[0];
     private boolean[] startLevelReached = new boolean[1];
@@ -113,6 +120,11 @@ final class TaskStepper {
         return layout.target(i);
     }
 
+    /** After an evaluation: whether joint {@code joint} moves some goal's effector. */
+    boolean movesGoal(int joint) {
+        return layout.rowFrom[joint] < layout.rowTo[joint];
+    }
+
     /** After an evaluation: how many priority levels the goals have. */
     int levels() {
         return layout.levels;
@@ -129,11 +141,19 @@ final class TaskStepper {
         }
     }
 
-    /** Whether {@code a} comes before {@code b} lexicographically in their first {@code levels} entries. */
+    /**
+     * Whether {@code a} comes before {@code b} lexicographically in their first {@code levels}
+     * entries, two errors within a relative {@value #HOLD_SLACK} of each other counting as equal
+     * (the drift a held level is allowed), so that a lower level decides between them.
+     */
     static boolean lexicographicallyBelow(double[] a, double[] b, int levels) {
         for (int l = 0; l < levels; l++) {
-            if (a[l] != b[l]) {
-                return a[l] < b[l];
+            double slack = l == levels - 1 ? 0 : HOLD_SLACK * Math.max(a[l], b[l]);
+            if (a[l] < b[l] - slack) {
+                return true;
+            }
+            if (a[l] > b[l] + slack) {
+                return false;
             }
         }
         return false;
@@ -310,6 +330,21 @@ final class TaskStepper {
      */
     Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
                  double rotationScale) {
+        return step(chain, goals, rule, damping, maxStep, rotationScale, 0);
+    }
+
+    /**
+     * A step for the goals of level {@code level} and below with only the joints that move no
+     * effector of a higher level's goal: those levels cannot change, however far it goes. The
+     * polish of a prioritised solve, once the higher levels have reached their best.
+     */
+    Outcome stepBelow(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double rotationScale,
+                      int level) {
+        return step(chain, goals, rule, damping, Double.POSITIVE_INFINITY, rotationScale, level);
+    }
+
+    private Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
+                         double rotationScale, int onlyBelow) {
         int n = chain.size();
         if (saved.length < n) {
             saved = new double[n];
@@ -324,23 +359,56 @@ final class TaskStepper {
         rememberStart(chain, maxStep);
         double scale = start > maxStep ? maxStep / start : 1;
         fillJacobian(chain, rotationScale);
-        double lambda = rule.damping(damping, start);
-        solveWithinLimits(chain, n, rule, lambda, scale);
-        Outcome outcome = lineSearch(chain, goals, rotationScale, start);
+        // With several goals, the damping follows the error the joints can remove (see
+        // reducibleError): goals that conflict leave a residual no step removes, and damping by
+        // it would keep the solve from ever settling at the least-squares optimum. One goal keeps
+        // the tuned damping by its whole error.
+        double lambda = rule.damping(damping, layout.count > 1 ? Math.min(start, reducibleError(-1)) : start);
+        if (layout.levels > 1) {
+            if (system.levelLambda.length < layout.levels) {
+                system.levelLambda = new double[layout.levels];
+            }
+            for (int l = 0; l < layout.levels; l++) {
+                system.levelLambda[l] = rule.damping(damping, Math.min(levelError[l], reducibleError(l)));
+            }
+        }
+        if (onlyBelow > 0) {
+            return solveWithinLimits(chain, n, rule, lambda, scale, onlyBelow)
+                    ? lineSearch(chain, goals, rotationScale, start, onlyBelow) : Outcome.STALLED;
+        }
+        solveWithinLimits(chain, n, rule, lambda, scale, -1);
+        Outcome outcome = lineSearch(chain, goals, rotationScale, start, 0);
         if (outcome == Outcome.STALLED && rule != TransposeRule.INSTANCE) {
             // The gradient is a descent direction wherever the error can fall at all; a
             // (pseudo)inverse step that overshoots its linear model may not be.
-            solveWithinLimits(chain, n, TransposeRule.INSTANCE, lambda, scale);
-            outcome = lineSearch(chain, goals, rotationScale, start);
+            solveWithinLimits(chain, n, TransposeRule.INSTANCE, lambda, scale, -1);
+            outcome = lineSearch(chain, goals, rotationScale, start, 0);
+        }
+        for (int working = 1; outcome == Outcome.STALLED && working < layout.levels; working++) {
+            // A higher level at a singular least-squares best (an arm stretched toward a point out
+            // of reach) has null-space directions that are not free at second order, and a lower
+            // level's step that mixes them in is refused. Its joints that move no higher level's
+            // effector at all are free at every order: step with those alone.
+            if (solveWithinLimits(chain, n, rule, lambda, scale, working)) {
+                outcome = lineSearch(chain, goals, rotationScale, start, working);
+            }
         }
         return outcome;
     }
 
     private void rememberStart(KinematicChain chain, double maxStep) {
         maxDisplacement = maxStep;
+        if (held.length < layout.levels) {
+            held = new double[layout.levels];
+            heldGoals = null;
+        }
+        boolean sameGoals = evaluatedTargets == heldGoals && evaluatedTargetsRevision == heldRevision;
+        heldGoals = evaluatedTargets;
+        heldRevision = evaluatedTargetsRevision;
         for (int l = 0; l < layout.levels; l++) {
             startLevelError[l] = levelError[l];
             startLevelReached[l] = levelReached[l];
+            held[l] = sameGoals ? Math.min(held[l], levelError[l]) : levelError[l];
         }
         System.arraycopy(componentError, 0, startComponentError, 0, layout.components);
         if (maxStep == Double.POSITIVE_INFINITY) {
@@ -429,6 +497,48 @@ final class TaskStepper {
         }
     }
 
+    /**
+     * The part of the error of level {@code level} (-1: all) that joint motion can remove, in
+     * length units: {@code ‖Jᵀe‖} over the root-mean-square column length of {@code J}. Zero at a
+     * least-squares optimum however large the residual there; about {@code ‖e‖} for a reachable
+     * goal seen from a well-conditioned pose.
+     */
+    private double reducibleError(int level) {
+        int rows = layout.rows;
+        if (weighted.length < rows) {
+            weighted = new double[rows];
+        }
+        for (int k = 0; k < layout.count; k++) {
+            Target goal = layout.target(k);
+            double factor = goal.weight == 1 ? 1 : Math.sqrt(goal.weight);
+            int end = layout.rowStart[k] + goal.rows();
+            for (int i = layout.rowStart[k]; i < end; i++) {
+                weighted[i] = error[i] * factor;
+            }
+        }
+        double[] columns = system.columns;
+        double gradient = 0;
+        double norms = 0;
+        int n = system.n;
+        for (int j = 0; j < n; j++) {
+            int o = rows * j;
+            double g = 0;
+            double c2 = 0;
+            for (int i = layout.rowFrom[j]; i < layout.rowTo[j]; i++) {
+                if (level >= 0 && system.rowLevel[i] != level) {
+                    continue;
+                }
+                double c = columns[o + i];
+                g += c * weighted[i];
+                c2 += c * c;
+            }
+            gradient += g * g;
+            norms += c2;
+        }
+        return norms > 0 ? Math.sqrt(gradient / (norms / n)) : 0;
+    }
+
+
     /** The weighted, clamped error the step aims to remove, in the system's residual. */
     private void fillResidual(double scale) {
         for (int k = 0; k < layout.count; k++) {
@@ -441,11 +551,20 @@ final class TaskStepper {
         }
     }
 
-    private void solveWithinLimits(KinematicChain chain, int n, StepRule rule, double lambda, double scale) {
+    /**
+     * Solves for the step; with {@code onlyBelow} at a level above 0, only with the joints that
+     * move no effector of a goal above that level, and returns whether any of those moves one of
+     * its goals (else there is nothing to solve).
+     */
+    private boolean solveWithinLimits(KinematicChain chain, int n, StepRule rule, double lambda, double scale,
+                                      int onlyBelow) {
         fillResidual(scale);
         boolean[] free = system.free;
         double[] delta = system.delta;
         system.freeAll();
+        if (onlyBelow > 0 && !holdAbove(chain, onlyBelow)) {
+            return false;
+        }
         double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
         for (int pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
             rule.direction(system, lambda);
@@ -465,9 +584,33 @@ final class TaskStepper {
                 }
             }
             if (!clamped) {
-                return;
+                return true;
             }
         }
+        return true;
+    }
+
+    /** Fixes every joint that moves the effector of a goal above level {@code level}; returns whether a joint moving one of that level's goals stays free. */
+    private boolean holdAbove(KinematicChain chain, int level) {
+        for (int k = 0; k < layout.count; k++) {
+            if (layout.level[k] < level) {
+                for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
+                    if (system.free[j]) {
+                        system.fix(j, 0);
+                    }
+                }
+            }
+        }
+        for (int k = 0; k < layout.count; k++) {
+            if (layout.level[k] == level) {
+                for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
+                    if (system.free[j]) {
+                        return true;
+                    }
+                }
+            }
+        }
+        return false;
     }
 
     /** Scales the free joints' change so that none exceeds its cap; zeroes it if it is not finite. */
@@ -523,7 +666,8 @@ final class TaskStepper {
         return true;
     }
 
-    private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start) {
+    /** Searches along the step; with several levels, for one that improves level {@code firstWorking} or a later one. */
+    private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start, int firstWorking) {
         chain.copyValuesTo(saved);
         int levels = layout.levels;
         if (levels == 1 && layout.components > 1) {
@@ -536,7 +680,7 @@ final class TaskStepper {
         while (focus < levels && startLevelReached[focus]) {
             focus++;
         }
-        for (int working = focus; working < levels; working++) {
+        for (int working = Math.max(focus, firstWorking); working < levels; working++) {
             double fraction = 1;
             for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
                 chain.setValues(saved, system.delta, fraction);
@@ -610,7 +754,7 @@ final class TaskStepper {
     /** Whether the evaluated pose improves level {@code working}, holding the levels above it. */
     private boolean improves(int focus, int working) {
         for (int l = 0; l < working; l++) {
-            if (l < focus ? !levelReached[l] : levelError[l] > startLevelError[l] * (1 + HOLD_SLACK)) {
+            if (l < focus ? !levelReached[l] : levelError[l] > held[l] * (1 + HOLD_SLACK)) {
                 return false;
             }
         }
