@@ -283,7 +283,7 @@ public final class IkSolver {
      * After a solve: whether the goal of effector {@code effector} was reached (false for an
      * effector that had no goal).
      *
-     * @throws IllegalArgumentException if the index is out of range
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
      */
     public boolean isReached(int effector) {
         Validation.index("effector", effector, chain.effectorCount());
@@ -387,7 +387,8 @@ public final class IkSolver {
      * @param values one value per joint
      * @param effector the effector's index in {@link #getEffectorNames()}
      * @return where that effector is, in world coordinates
-     * @throws IllegalArgumentException on a null, a wrong length, a non-finite value or an index out of range
+     * @throws IllegalArgumentException on a null, a wrong length or a non-finite value
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
      */
     public Point3Df getEndEffectorPos(double[] values, int effector) {
         Validation.index("effector", effector, chain.effectorCount());
@@ -401,7 +402,8 @@ public final class IkSolver {
      * @param values one value per joint
      * @param effector the effector's index in {@link #getEffectorNames()}
      * @return that effector's orientation in world coordinates, a unit quaternion
-     * @throws IllegalArgumentException on a null, a wrong length, a non-finite value or an index out of range
+     * @throws IllegalArgumentException on a null, a wrong length or a non-finite value
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
      */
     public Quaternion getEndEffectorOrientation(double[] values, int effector) {
         Validation.index("effector", effector, chain.effectorCount());

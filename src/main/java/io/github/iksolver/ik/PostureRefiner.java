@@ -2,14 +2,18 @@ package io.github.iksolver.ik;
 
 /**
  * The posture objective of {@link IkSolver#setPosture}: once a solve has met its goals, steps in
- * the goals' null space move the joints toward a rest pose, each accepted only if every goal stays
- * reached and the distance to the rest pose (joint space, the short way round for continuous
- * joints) falls. Deterministic and allocation-free once sized.
+ * the goals' null space move the joints toward a rest pose; the null space is flat only to first
+ * order, so after each such step a few Levenberg-Marquardt steps bring the goals back within
+ * tolerance (a projected gradient). A step is kept only if every goal is then reached and the
+ * distance to the rest pose (joint space, the short way round for continuous joints) fell.
+ * Deterministic and allocation-free once sized.
  */
 final class PostureRefiner {
     /** Steps at most; each removes up to the weight's share of the distance, so a few dozen suffice. */
     static final int MAX_STEPS = 64;
     private static final int MAX_HALVINGS = 6;
+    /** Steps that bring the goals back after a move along the null space; Gauss-Newton needs two or three. */
+    private static final int CORRECTIONS = 6;
     /** A step that removes less than this share of the distance ends the refinement. */
     private static final double MINIMUM_PROGRESS = 1e-3;
 
@@ -58,6 +62,12 @@ final class PostureRefiner {
             for (int attempt = 0; attempt <= MAX_HALVINGS && !moved; attempt++) {
                 chain.setValues(saved, step, fraction);
                 stepper.evaluate(chain, goals, settings.rotationScale);
+                for (int c = 0; c < CORRECTIONS && !stepper.allReached(); c++) {
+                    if (stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, settings.damping,
+                            Double.POSITIVE_INFINITY, settings.rotationScale) == TaskStepper.Outcome.STALLED) {
+                        break;
+                    }
+                }
                 double now = distance(chain);
                 if (stepper.allReached() && now < distance) {
                     moved = true;
