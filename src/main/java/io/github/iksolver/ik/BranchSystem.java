@@ -62,6 +62,10 @@ final class BranchSystem {
         int firstGoal = system.goalOf(first);
         int lastGoal = system.goalOf(end - 1);
         for (int g = firstGoal; g <= lastGoal; g++) {
+            if (!system.blockStale[g]) {
+                // Its joints are as they were at the last factoring in this step.
+                continue;
+            }
             int a = system.goalRow[g];
             boolean six = system.goalRow[g + 1] - a == 6;
             if (six) {
@@ -72,6 +76,7 @@ final class BranchSystem {
             if (!(six ? factor6(21 * g, 6 * g, d) : factor3(21 * g, 6 * g, d))) {
                 return false;
             }
+            system.blockStale[g] = false;
         }
         // z = D⁻¹ r into y; W = D⁻¹ U, column p at w[p * rows].
         for (int i = first; i < end; i++) {

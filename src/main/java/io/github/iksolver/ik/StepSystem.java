@@ -32,6 +32,11 @@ final class StepSystem {
 
     /** Goal {@code g} has the rows {@code [goalRow[g], goalRow[g + 1])}; {@code goalIndex[i]} is row i's goal. */
     int goals = 1;
+    /**
+     * Per goal: whether the Gram block of its own joints must be factored again ({@link BranchSystem}),
+     * because a step began or one of those joints was fixed since.
+     */
+    boolean[] blockStale = new boolean[1];
     int[] goalRow = {0, 0};
     int[] goalIndex = new int[6];
     /** Each level's own damping (by its own error), for the rules that damp: see {@link PriorityLevels}. */
@@ -109,6 +114,10 @@ final class StepSystem {
             stale = new boolean[components];
         }
         java.util.Arrays.fill(stale, 0, components, true);
+        if (blockStale.length < goals) {
+            blockStale = new boolean[goals];
+        }
+        java.util.Arrays.fill(blockStale, 0, goals, true);
     }
 
     /**
@@ -125,6 +134,9 @@ final class StepSystem {
         int to = ranged ? rowTo[j] : rows;
         for (int i = from; i < to; i++) {
             residual[i] -= columns[o + i] * change;
+        }
+        if (ranged && from < to && goalIndex[from] == goalIndex[to - 1]) {
+            blockStale[goalIndex[from]] = true;
         }
         if (ranged && from < to) {
             for (int c = 0; c < components; c++) {
