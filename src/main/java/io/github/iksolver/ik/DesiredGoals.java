@@ -57,18 +57,26 @@ final class DesiredGoals {
     private KinematicChain arrangedChain;
     private long arrangedStructure = -1;
 
+    /** A new goal for an effector that had one only refills its target: the main loop's case, allocation-free. */
     void setFirst(Point3Df position, Quaternion orientation, Bone firstEffector) {
-        byBone.remove(firstEffector);
+        boolean wasGoal = first.position != null;
+        boolean replaced = byBone.remove(firstEffector) != null;
         first.set(position, orientation);
-        membershipStale = true;
+        membershipStale |= !wasGoal || replaced;
     }
 
     void set(Bone tip, Point3Df position, Quaternion orientation, Bone firstEffector) {
-        if (tip == firstEffector) {
+        if (tip == firstEffector && first.position != null) {
             first.position = null;
+            membershipStale = true;
         }
-        byBone.computeIfAbsent(tip, bone -> new Desired()).set(position, orientation);
-        membershipStale = true;
+        Desired desired = byBone.get(tip);
+        if (desired == null) {
+            desired = new Desired();
+            byBone.put(tip, desired);
+            membershipStale = true;
+        }
+        desired.set(position, orientation);
     }
 
     void clear(Bone tip, Bone firstEffector) {
@@ -102,35 +110,42 @@ final class DesiredGoals {
      * @throws IllegalStateException if there is none, or a goal's bone no longer ends the tree
      */
     TargetSet targets(KinematicChain chain, double tolerance) {
-        if (isEmpty()) {
-            throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
-        }
         if (membershipStale || chain != arrangedChain || chain.structureRevision() != arrangedStructure) {
-            set.clear();
-            members = new Desired[byBone.size() + 1];
-            if (first.position != null) {
-                first.target.effector = 0;
-                members[set.count()] = first;
-                set.add(first.target);
-            }
-            for (Map.Entry<Bone, Desired> entry : byBone.entrySet()) {
-                int effector = entry.getKey().effectorIndex();
-                if (effector < 0) {
-                    throw new IllegalStateException("bone '" + entry.getKey().getName()
-                            + "' has a desired position but is no longer an end effector (a bone was attached to it)");
-                }
-                entry.getValue().target.effector = effector;
-                members[set.count()] = entry.getValue();
-                set.add(entry.getValue().target);
-            }
-            membershipStale = false;
-            arrangedChain = chain;
-            arrangedStructure = chain.structureRevision();
+            arrange(chain);
         }
         for (int i = 0; i < set.count(); i++) {
             // Refills a target whose goal or tolerance changed; its revision tells the engine.
             members[i].target(tolerance);
         }
         return set;
+    }
+
+    /** Rebuilds the set: a goal was added or removed, or the tree changed (kept apart so that the per-frame path stays small). */
+    private void arrange(KinematicChain chain) {
+        if (isEmpty()) {
+            throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
+        }
+        set.clear();
+        if (members.length < byBone.size() + 1) {
+            members = new Desired[byBone.size() + 1];
+        }
+        if (first.position != null) {
+            first.target.effector = 0;
+            members[set.count()] = first;
+            set.add(first.target);
+        }
+        for (Map.Entry<Bone, Desired> entry : byBone.entrySet()) {
+            int effector = entry.getKey().effectorIndex();
+            if (effector < 0) {
+                throw new IllegalStateException("bone '" + entry.getKey().getName()
+                        + "' has a desired position but is no longer an end effector (a bone was attached to it)");
+            }
+            entry.getValue().target.effector = effector;
+            members[set.count()] = entry.getValue();
+            set.add(entry.getValue().target);
+        }
+        membershipStale = false;
+        arrangedChain = chain;
+        arrangedStructure = chain.structureRevision();
     }
 }

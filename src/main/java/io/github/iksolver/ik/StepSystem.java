@@ -110,6 +110,10 @@ final class StepSystem {
             free[j] = true;
             delta[j] = 0;
         }
+        if (rows <= SymmetricSystem.MAX && components == 1) {
+            // One small block, solved whole every pass: nothing to mark.
+            return;
+        }
         if (stale.length < components) {
             stale = new boolean[components];
         }

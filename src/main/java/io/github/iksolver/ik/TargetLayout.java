@@ -47,10 +47,17 @@ final class TargetLayout {
      * the steps of one solve.
      */
     void arrange(KinematicChain chain, TargetSet set, long revision) {
-        if (set == goals && revision == arrangedRevision && chain == sortedChain
-                && chain.structureRevision() == sortedStructure) {
+        if (set == goals && chain == sortedChain && chain.structureRevision() == sortedStructure
+                && (revision == arrangedRevision || sameShape(set))) {
+            // Only where the goals are changed (a main loop's new target): rows and levels stand.
+            arrangedRevision = revision;
             return;
         }
+        rearrange(chain, set, revision);
+    }
+
+    /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
+    private void rearrange(KinematicChain chain, TargetSet set, long revision) {
         arrangedRevision = revision;
         goals = set;
         count = set.count();
@@ -104,6 +111,21 @@ final class TargetLayout {
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
     int[] jointComponent = new int[0];
+
+    /** Whether the goals are the same ones, with the same rows and priorities, as at the last arrangement. */
+    private boolean sameShape(TargetSet set) {
+        if (set.membershipRevision() != sortedMembership || set.count() != count) {
+            return false;
+        }
+        for (int k = 0; k < count; k++) {
+            Target goal = set.get(order[k]);
+            int end = k + 1 < count ? rowStart[k + 1] : rows;
+            if (goal.rows() != end - rowStart[k] || level[k] != denseLevel[goal.priority]) {
+                return false;
+            }
+        }
+        return true;
+    }
 
     /**
      * Finds the independent components (goals joined when their effectors share a joint), then

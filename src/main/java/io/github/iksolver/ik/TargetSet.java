@@ -47,6 +47,9 @@ final class TargetSet {
 
     /** A number that changes whenever a goal is added, removed or changed. */
     long revision() {
+        if (count == 1) {
+            return 31 * revision + targets[0].revision;
+        }
         long sum = revision;
         for (int i = 0; i < count; i++) {
             sum = 31 * sum + targets[i].revision;

@@ -183,6 +183,18 @@ final class TaskStepper {
         if (error.length < rows) {
             error = new double[rows];
         }
+        if (layout.count == 1) {
+            // One goal, the manual's case and every chain's: no levels or components to add up.
+            Target goal = layout.target(0);
+            double own = goalError(chain, goal, 0, rotationScale);
+            positionError = layout.positionError[0] = lastDistance;
+            orientationError = layout.orientationError[0] = lastAngle;
+            weightedError = Math.sqrt(goal.weight * own);
+            componentError[0] = goal.weight * own;
+            levelError[0] = weightedError;
+            judged = false;
+            return weightedError;
+        }
         int levels = layout.levels;
         if (levelError.length < levels) {
             levelError = new double[levels];
@@ -398,19 +410,41 @@ final class TaskStepper {
 
     private void rememberStart(KinematicChain chain, double maxStep) {
         maxDisplacement = maxStep;
-        if (held.length < layout.levels) {
-            held = new double[layout.levels];
-            heldGoals = null;
+        if (layout.count == 1) {
+            startLevelError[0] = levelError[0];
+            startLevelReached[0] = levelReached[0];
+            if (maxStep != Double.POSITIVE_INFINITY) {
+                int e = layout.target(0).effector;
+                startPosition[0] = chain.effector(e, 0);
+                startPosition[1] = chain.effector(e, 1);
+                startPosition[2] = chain.effector(e, 2);
+            }
+            return;
         }
-        boolean sameGoals = evaluatedTargets == heldGoals && evaluatedTargetsRevision == heldRevision;
-        heldGoals = evaluatedTargets;
-        heldRevision = evaluatedTargetsRevision;
-        for (int l = 0; l < layout.levels; l++) {
-            startLevelError[l] = levelError[l];
-            startLevelReached[l] = levelReached[l];
-            held[l] = sameGoals ? Math.min(held[l], levelError[l]) : levelError[l];
+        rememberStarts(chain, maxStep);
+    }
+
+    private void rememberStarts(KinematicChain chain, double maxStep) {
+        if (layout.levels > 1) {
+            if (held.length < layout.levels) {
+                held = new double[layout.levels];
+                heldGoals = null;
+            }
+            boolean sameGoals = evaluatedTargets == heldGoals && evaluatedTargetsRevision == heldRevision;
+            heldGoals = evaluatedTargets;
+            heldRevision = evaluatedTargetsRevision;
+            for (int l = 0; l < layout.levels; l++) {
+                startLevelError[l] = levelError[l];
+                startLevelReached[l] = levelReached[l];
+                held[l] = sameGoals ? Math.min(held[l], levelError[l]) : levelError[l];
+            }
+        } else {
+            startLevelError[0] = levelError[0];
+            startLevelReached[0] = levelReached[0];
         }
-        System.arraycopy(componentError, 0, startComponentError, 0, layout.components);
+        if (layout.components > 1) {
+            System.arraycopy(componentError, 0, startComponentError, 0, layout.components);
+        }
         if (maxStep == Double.POSITIVE_INFINITY) {
             return;
         }
@@ -476,16 +510,20 @@ final class TaskStepper {
                     }
                 }
             }
-            for (int i = first; i < row; i++) {
-                system.rowLevel[i] = layout.level[k];
-                system.goalIndex[i] = k;
+            if (layout.count > 1) {
+                for (int i = first; i < row; i++) {
+                    system.rowLevel[i] = layout.level[k];
+                    system.goalIndex[i] = k;
+                }
             }
         }
-        if (system.goalRow.length < layout.count + 1) {
-            system.goalRow = new int[layout.count + 1];
+        if (layout.count > 1) {
+            if (system.goalRow.length < layout.count + 1) {
+                system.goalRow = new int[layout.count + 1];
+            }
+            System.arraycopy(layout.rowStart, 0, system.goalRow, 0, layout.count);
+            system.goalRow[layout.count] = rows;
         }
-        System.arraycopy(layout.rowStart, 0, system.goalRow, 0, layout.count);
-        system.goalRow[layout.count] = rows;
         system.goals = layout.count;
         system.levels = layout.levels;
         system.components = layout.components;
@@ -541,6 +579,12 @@ final class TaskStepper {
 
     /** The weighted, clamped error the step aims to remove, in the system's residual. */
     private void fillResidual(double scale) {
+        if (layout.count == 1 && layout.target(0).weight == 1) {
+            for (int i = 0; i < layout.rows; i++) {
+                system.residual[i] = error[i] * scale;
+            }
+            return;
+        }
         for (int k = 0; k < layout.count; k++) {
             Target goal = layout.target(k);
             double factor = goal.weight == 1 ? scale : scale * Math.sqrt(goal.weight);
