@@ -51,20 +51,18 @@ public final class IkSolver {
      * needed (226). An unreachable target spends all of it: about 0.8 to 0.9 ms warm on a 6- or
      * 7-joint arm, 7 ms on the snake.
      */
-    public static final int DEFAULT_MAX_ITERATIONS = 2_000;
+    public static final int DEFAULT_MAX_ITERATIONS = SolverSettings.ENGINE_MAX_ITERATIONS;
     /**
      * The default seed of the restart generator, of {@link IkSolver} and {@link JointSystem#solve()}
      * alike. Every solve reseeds its generator with the solver's seed, so a solve depends only on
      * the chain, the start, the goal and the seed (and on the time budget, where that cuts it short).
      */
-    public static final long DEFAULT_SEED = 42;
-    /** The smallest damping λ₀, as a fraction of the reach. */
-    static final double DAMPING_FRACTION = 0.001;
+    public static final long DEFAULT_SEED = SolverSettings.SEED;
 
     private final KinematicChain chain;
     private final TaskStepper stepper = new TaskStepper();
     private final RestartingSolver solver = new RestartingSolver(stepper);
-    private final RestartingSolver.Settings settings;
+    private final SolverSettings settings = SolverSettings.forEngine();
     private final Target target = new Target();
     private final List<String> jointNames;
     private final List<String> effectorNames;
@@ -72,8 +70,6 @@ public final class IkSolver {
     private final Target[] effectorTargets;
     private final TargetSet targets = new TargetSet();
     private final PostureRefiner posture = new PostureRefiner();
-    /** Null for none, the default. */
-    private Duration timeBudget;
     /** Made on the first {@link #solveAll}. */
     private BatchSolver batch;
 
@@ -81,8 +77,6 @@ public final class IkSolver {
         this.chain = chain;
         this.jointNames = List.copyOf(jointNames);
         this.effectorNames = List.copyOf(effectorNames);
-        settings = RestartingSolver.Settings.levenbergMarquardt(chain);
-        settings.maxIterations = DEFAULT_MAX_ITERATIONS;
         settings.seed = seed;
         effectorTargets = new Target[chain.effectorCount()];
         for (int k = 0; k < effectorTargets.length; k++) {
@@ -202,10 +196,7 @@ public final class IkSolver {
     }
 
     void copySettingsTo(IkSolver other) {
-        other.settings.seed = settings.seed;
-        other.settings.maxIterations = settings.maxIterations;
-        other.settings.budgetNanos = settings.budgetNanos;
-        other.timeBudget = timeBudget;
+        other.settings.copyFrom(settings);
         posture.copyTo(other.posture);
     }
 
@@ -275,7 +266,7 @@ public final class IkSolver {
             posture.refine(chain, targets, stepper, settings);
         }
         chain.copyValuesTo(out);
-        stepper.evaluate(chain, targets, settings.rotationScale);
+        stepper.evaluate(chain, targets, settings.rotationScale(chain));
         return stepper.allReached() ? Status.SOLVED : Status.BEST_EFFORT;
     }
 
@@ -357,7 +348,7 @@ public final class IkSolver {
         Validation.notNull("goal", goal);
         chain.setValues(values);
         target.set(goal);
-        stepper.evaluate(chain, target, settings.rotationScale);
+        stepper.evaluate(chain, target, settings.rotationScale(chain));
     }
 
     /** @return the steps the last solve took */
@@ -441,7 +432,7 @@ public final class IkSolver {
 
     /** @return the optional cap on the time of one solve; empty (no cap) by default */
     public Optional<Duration> getTimeBudget() {
-        return Optional.ofNullable(timeBudget);
+        return Optional.ofNullable(settings.timeBudget);
     }
 
     /**
@@ -453,14 +444,12 @@ public final class IkSolver {
      * @throws IllegalArgumentException if {@code budget} is null, zero or negative
      */
     public void setTimeBudget(Duration budget) {
-        timeBudget = Validation.budget("budget", budget);
-        settings.budgetNanos = Validation.nanos(budget);
+        settings.setTimeBudget(Validation.budget("budget", budget));
     }
 
     /** Removes the time cap: solves are bounded by work alone, as by default. */
     public void clearTimeBudget() {
-        timeBudget = null;
-        settings.budgetNanos = Long.MAX_VALUE;
+        settings.setTimeBudget(null);
     }
 
     /** @return the work bound of one solve: the most steps it takes, restarts included; {@value #DEFAULT_MAX_ITERATIONS} by default */

@@ -50,13 +50,13 @@ import java.util.Optional;
  */
 public final class JointSystem {
     /** Default damping λ, as a fraction of the maximum reach. */
-    public static final double DEFAULT_DAMPING_FRACTION = 0.05;
+    public static final double DEFAULT_DAMPING_FRACTION = SolverSettings.FRAME_DAMPING_FRACTION;
     /** Default clamp on a step's end-effector error, as a fraction of the maximum reach. */
-    public static final double DEFAULT_MAX_STEP_FRACTION = 0.1;
+    public static final double DEFAULT_MAX_STEP_FRACTION = SolverSettings.MAX_STEP_FRACTION;
     /** Default tolerance, as a fraction of the maximum reach. */
-    public static final double DEFAULT_TOLERANCE_FRACTION = 1e-5;
+    public static final double DEFAULT_TOLERANCE_FRACTION = SolverSettings.TOLERANCE_FRACTION;
     /** Default cap on the steps of one {@link #solve()}. */
-    public static final int DEFAULT_MAX_ITERATIONS = 10_000;
+    public static final int DEFAULT_MAX_ITERATIONS = SolverSettings.SYSTEM_MAX_ITERATIONS;
     /**
      * The largest reach a chain may have, in its length unit, and so the largest bone length,
      * joint offset or prismatic travel: 10¹² (a billion kilometres in metres). Within it every
@@ -65,24 +65,17 @@ public final class JointSystem {
      */
     public static final double MAX_REACH = 1e12;
     /** How much a radian of orientation error weighs, as a fraction of the reach. */
-    public static final double ROTATION_WEIGHT_FRACTION = 0.1;
+    public static final double ROTATION_WEIGHT_FRACTION = SolverSettings.ROTATION_WEIGHT_FRACTION;
 
     private final KinematicChain chain;
     private final List<Bone> bones;
     /** The solving machinery, made on first use: a robot loaded only to be drawn or copied never loads it. */
     private Engine engine;
-    private long seed = IkSolver.DEFAULT_SEED;
+    /** The method, damping, tolerance, step, work and time bounds and seed: one object, one set of defaults. */
+    private final SolverSettings settings = SolverSettings.forJointSystem();
     /** The tip link of each end effector, for a URDF tree; null for bones, whose names serve. */
     private final List<String> effectorNames;
     private final DesiredGoals goals = new DesiredGoals();
-    private SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
-    /** NaN while the default (a fraction of the reach) applies. */
-    private double damping = Double.NaN;
-    private double tolerance = Double.NaN;
-    private double maxStepFraction = DEFAULT_MAX_STEP_FRACTION;
-    private int maxIterations = DEFAULT_MAX_ITERATIONS;
-    /** Null for none, the default. */
-    private Duration timeBudget;
 
     /**
      * Creates the joint system of the chain that starts at {@code rootBone}. Bones attached to the
@@ -461,7 +454,8 @@ public final class JointSystem {
      */
     public StepStatus moveToTarget() {
         TargetSet current = targets();
-        return engine().follower.step(chain, current, method, getDamping(), maxStep(), rotationScale(), seed);
+        return engine().follower.step(chain, current, settings.method, getDamping(), settings.maxStep(chain),
+                rotationScale(), settings.seed);
     }
 
     /**
@@ -481,12 +475,7 @@ public final class JointSystem {
      */
     public SolveResult solve() {
         TargetSet current = targets();
-        RestartingSolver.Settings settings = engine().settings;
         RestartingSolver solver = engine().solver;
-        settings.useLevenbergMarquardt(chain);
-        settings.maxIterations = maxIterations;
-        settings.budgetNanos = timeBudget == null ? Long.MAX_VALUE : Validation.nanos(timeBudget);
-        settings.seed = seed;
         solver.solve(chain, current, settings);
         return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
                 solver.positionError(), solver.orientationError(), solver.iterations());
@@ -504,17 +493,17 @@ public final class JointSystem {
         for (Bone bone : bones) {
             jointNames.add(bone.getName());
         }
-        return new IkSolver(chain.copy(), seed, jointNames, effectorNames());
+        return new IkSolver(chain.copy(), settings.seed, jointNames, effectorNames());
     }
 
     /** @return the seed that {@link #solve()} and the plans of {@link #moveToTarget()} reseed their generator with; {@link IkSolver#DEFAULT_SEED} by default */
     public long getSeed() {
-        return seed;
+        return settings.seed;
     }
 
     /** @param seed the seed of the restart generator, used afresh by every {@link #solve()} and by {@link #newSolver()} */
     public void setSeed(long seed) {
-        this.seed = seed;
+        settings.seed = seed;
     }
 
     private Engine engine() {
@@ -529,26 +518,15 @@ public final class JointSystem {
         final TaskStepper stepper = new TaskStepper();
         final TargetFollower follower = new TargetFollower(stepper);
         final RestartingSolver solver = new RestartingSolver(stepper);
-        /** Refilled for the chain at every solve: its reach may have changed since. */
-        final RestartingSolver.Settings settings = new RestartingSolver.Settings();
-    }
-
-    private double maxStep() {
-        return maxStepFraction * chain.reach();
     }
 
     private double rotationScale() {
-        return rotationScale(chain);
-    }
-
-    /** The length per radian that weighs orientation errors against position errors on a chain. */
-    static double rotationScale(KinematicChain chain) {
-        return Math.max(ROTATION_WEIGHT_FRACTION * chain.reach(), Double.MIN_NORMAL);
+        return settings.rotationScale(chain);
     }
 
     /** @return the step rule of {@link #moveToTarget()}; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */
     public SolverMethod getMethod() {
-        return method;
+        return settings.method;
     }
 
     /**
@@ -557,12 +535,12 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code method} is null
      */
     public void setMethod(SolverMethod method) {
-        this.method = Validation.notNull("method", method);
+        settings.method = Validation.notNull("method", method);
     }
 
     /** @return the damping λ of {@link SolverMethod#DAMPED_LEAST_SQUARES}, in length units */
     public double getDamping() {
-        return Double.isNaN(damping) ? DEFAULT_DAMPING_FRACTION * chain.reach() : damping;
+        return settings.frameDamping(chain);
     }
 
     /**
@@ -570,12 +548,12 @@ public final class JointSystem {
      * @throws IllegalArgumentException if it is negative or not finite
      */
     public void setDamping(double lambda) {
-        this.damping = Validation.notNegative("lambda", lambda);
+        settings.damping = Validation.notNegative("lambda", lambda);
     }
 
     /** @return the distance within which the target counts as reached */
     public double getTolerance() {
-        return Double.isNaN(tolerance) ? DEFAULT_TOLERANCE_FRACTION * chain.reach() : tolerance;
+        return settings.tolerance(chain);
     }
 
     /**
@@ -583,12 +561,12 @@ public final class JointSystem {
      * @throws IllegalArgumentException if it is not positive and finite
      */
     public void setTolerance(double tolerance) {
-        this.tolerance = Validation.positive("tolerance", tolerance);
+        settings.tolerance = Validation.positive("tolerance", tolerance);
     }
 
     /** @return the clamp on one step's end-effector error, as a fraction of the maximum reach */
     public double getMaxStepFraction() {
-        return maxStepFraction;
+        return settings.maxStepFraction;
     }
 
     /**
@@ -597,12 +575,12 @@ public final class JointSystem {
      * @throws IllegalArgumentException if it is not positive and finite
      */
     public void setMaxStepFraction(double fraction) {
-        this.maxStepFraction = Validation.positive("fraction", fraction);
+        settings.maxStepFraction = Validation.positive("fraction", fraction);
     }
 
     /** @return the cap on the steps of one {@link #solve()} */
     public int getMaxIterations() {
-        return maxIterations;
+        return settings.maxIterations;
     }
 
     /**
@@ -610,12 +588,12 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code maxIterations} is not positive
      */
     public void setMaxIterations(int maxIterations) {
-        this.maxIterations = Validation.positiveCount("maxIterations", maxIterations);
+        settings.maxIterations = Validation.positiveCount("maxIterations", maxIterations);
     }
 
     /** @return the optional cap on the time of one {@link #solve()}; empty (no cap) by default */
     public Optional<Duration> getTimeBudget() {
-        return Optional.ofNullable(timeBudget);
+        return Optional.ofNullable(settings.timeBudget);
     }
 
     /**
@@ -626,12 +604,12 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code budget} is null, zero or negative
      */
     public void setTimeBudget(Duration budget) {
-        this.timeBudget = Validation.budget("budget", budget);
+        settings.setTimeBudget(Validation.budget("budget", budget));
     }
 
     /** Removes the time cap: {@link #solve()} is bounded by work alone, as by default. */
     public void clearTimeBudget() {
-        this.timeBudget = null;
+        settings.setTimeBudget(null);
     }
 
     /**

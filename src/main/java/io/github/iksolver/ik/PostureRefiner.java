@@ -42,7 +42,9 @@ final class PostureRefiner {
     }
 
     /** From a configuration that meets every goal, moves toward the rest pose while they stay met. */
-    void refine(KinematicChain chain, TargetSet goals, TaskStepper stepper, RestartingSolver.Settings settings) {
+    void refine(KinematicChain chain, TargetSet goals, TaskStepper stepper, SolverSettings settings) {
+        double damping = settings.solveDamping(chain);
+        double rotationScale = settings.rotationScale(chain);
         int n = chain.size();
         if (wanted.length < n) {
             wanted = new double[n];
@@ -54,17 +56,17 @@ final class PostureRefiner {
             for (int j = 0; j < n; j++) {
                 wanted[j] = weight * difference(chain, j);
             }
-            double[] delta = stepper.nullSpaceStep(chain, goals, wanted, settings.damping, settings.rotationScale);
+            double[] delta = stepper.nullSpaceStep(chain, goals, wanted, damping, rotationScale);
             System.arraycopy(delta, 0, step, 0, n);
             chain.copyValuesTo(saved);
             double fraction = 1;
             boolean moved = false;
             for (int attempt = 0; attempt <= MAX_HALVINGS && !moved; attempt++) {
                 chain.setValues(saved, step, fraction);
-                stepper.evaluate(chain, goals, settings.rotationScale);
+                stepper.evaluate(chain, goals, rotationScale);
                 for (int c = 0; c < CORRECTIONS && !stepper.allReached(); c++) {
-                    if (stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, settings.damping,
-                            Double.POSITIVE_INFINITY, settings.rotationScale) == TaskStepper.Outcome.STALLED) {
+                    if (stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, damping,
+                            Double.POSITIVE_INFINITY, rotationScale) == TaskStepper.Outcome.STALLED) {
                         break;
                     }
                 }

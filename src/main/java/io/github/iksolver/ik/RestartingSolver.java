@@ -9,6 +9,10 @@ import java.util.Random;
  * configuration seen. It stops at the goal, at the iteration cap, at the time budget, or when a
  * position is out of reach and the chain already points straight at it.
  *
+ * <p>Every solve is Levenberg-Marquardt ({@link LevenbergMarquardtRule}, λ₀ from
+ * {@link SolverSettings#solveDamping}) with no clamp on a step's error; the settings give the
+ * work bound, the optional time cap and the seed.
+ *
  * <p>Deterministic: the restarts come from a generator reseeded at every solve, so the same chain,
  * start and goal give the same answer, unless an optional time budget cuts the search short.
  */
@@ -21,35 +25,6 @@ final class RestartingSolver {
      */
     static final int WINDOW = 4;
     static final double MINIMUM_PROGRESS = 0.2;
-
-    /**
-     * How one solve runs; mutable and reused, so that solving allocates nothing. Every solve is
-     * Levenberg-Marquardt (λ² = λ₀² + {@value LevenbergMarquardtRule#ERROR_DAMPING} ‖e‖², λ₀ =
-     * {@link #damping}) with no clamp on a step's error; what varies is the chain's scale, the work
-     * bound, the optional time cap and the seed.
-     */
-    static final class Settings {
-        /** λ₀, {@value IkSolver#DAMPING_FRACTION} of the reach. */
-        double damping;
-        double rotationScale;
-        int maxIterations;
-        long budgetNanos;
-        long seed = IkSolver.DEFAULT_SEED;
-
-        /** Settings for a chain, unbounded in work and time until the caller sets {@link #maxIterations} or {@link #budgetNanos}. */
-        static Settings levenbergMarquardt(KinematicChain chain) {
-            return new Settings().useLevenbergMarquardt(chain);
-        }
-
-        /** Refills these settings as {@link #levenbergMarquardt} makes them (the seed stays): for a chain whose reach changed. */
-        Settings useLevenbergMarquardt(KinematicChain chain) {
-            damping = IkSolver.DAMPING_FRACTION * Math.max(chain.reach(), Double.MIN_NORMAL);
-            rotationScale = JointSystem.rotationScale(chain);
-            maxIterations = Integer.MAX_VALUE;
-            budgetNanos = Long.MAX_VALUE;
-            return this;
-        }
-    }
 
     private final TaskStepper stepper;
     private final TargetSet single = new TargetSet();
@@ -90,15 +65,17 @@ final class RestartingSolver {
     }
 
     /** Solves from the chain's current values; leaves the chain at the best configuration found. */
-    void solve(KinematicChain chain, Target goal, Settings settings) {
+    void solve(KinematicChain chain, Target goal, SolverSettings settings) {
         single.setOnly(goal);
         solve(chain, single, settings);
     }
 
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
-    void solve(KinematicChain chain, TargetSet goals, Settings settings) {
+    void solve(KinematicChain chain, TargetSet goals, SolverSettings settings) {
         // Without a budget the clock is never read: the answer cannot depend on it.
         boolean timed = settings.budgetNanos != Long.MAX_VALUE;
+        double damping = settings.solveDamping(chain);
+        double rotationScale = settings.rotationScale(chain);
         long started = timed ? System.nanoTime() : 0;
         int n = chain.size();
         if (best.length < n) {
@@ -111,7 +88,7 @@ final class RestartingSolver {
         chain.clampIntoLimits();
         double floor = goals.count() == 1 && chain.isSerial() && goals.get(0).hasPosition
                 ? unreachableFloor(chain, goals.get(0)) : 0;
-        double bestError = stepper.evaluate(chain, goals, settings.rotationScale);
+        double bestError = stepper.evaluate(chain, goals, rotationScale);
         boolean reachedAtStart = stepper.allReached();
         int levelCount = stepper.levels();
         if (bestLevels.length < levelCount) {
@@ -124,8 +101,8 @@ final class RestartingSolver {
         boolean atBest = true;
         double windowError = bestError;
         while (!reachedAtStart && bestError > floor && iterations < settings.maxIterations) {
-            TaskStepper.Outcome outcome = stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, settings.damping,
-                    Double.POSITIVE_INFINITY, settings.rotationScale);
+            TaskStepper.Outcome outcome = stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, damping,
+                    Double.POSITIVE_INFINITY, rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
                 chain.copyValuesTo(best);
                 atBest = true;
@@ -151,7 +128,7 @@ final class RestartingSolver {
                 restart(chain, goals.count() > 1, settings.seed);
                 atBest = false;
                 restarts++;
-                windowError = stepper.evaluate(chain, goals, settings.rotationScale);
+                windowError = stepper.evaluate(chain, goals, rotationScale);
             } else if (windowEnds) {
                 windowError = error;
             }
@@ -165,9 +142,9 @@ final class RestartingSolver {
             chain.setValues(best);
         }
         if (levelCount > 1) {
-            polish(chain, goals, settings);
+            polish(chain, goals, damping, rotationScale);
         }
-        stepper.evaluate(chain, goals, settings.rotationScale);
+        stepper.evaluate(chain, goals, rotationScale);
         reached = stepper.allReached();
         positionError = stepper.positionError();
         orientationError = stepper.orientationError();
@@ -182,11 +159,11 @@ final class RestartingSolver {
      * all, and the best configuration is chosen by the higher levels first). Every accepted step
      * leaves the higher levels exactly as they were.
      */
-    private void polish(KinematicChain chain, TargetSet goals, Settings settings) {
+    private void polish(KinematicChain chain, TargetSet goals, double damping, double rotationScale) {
         for (int level = 1; level < stepper.levels(); level++) {
             for (int s = 0; s < POLISH_STEPS; s++) {
-                if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, settings.damping,
-                        settings.rotationScale, level) != TaskStepper.Outcome.MOVED) {
+                if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, damping, rotationScale, level)
+                        != TaskStepper.Outcome.MOVED) {
                     break;
                 }
             }

@@ -36,7 +36,7 @@ final class TargetFollower {
     private final TaskStepper planStepper = new TaskStepper();
     private final RestartingSolver planner = new RestartingSolver(planStepper);
     private KinematicChain planChain;
-    private RestartingSolver.Settings planSettings;
+    private final SolverSettings planSettings = SolverSettings.forEngine();
     private long planGeometry = -1;
     private double[] plan = new double[0];
     private double[] start = new double[0];
@@ -169,7 +169,6 @@ final class TargetFollower {
             // Only when the bones themselves changed: a plan per stall allocates nothing.
             planChain = chain.copy();
             planGeometry = chain.structureRevision();
-            planSettings = RestartingSolver.Settings.levenbergMarquardt(planChain);
             planSettings.maxIterations = PLAN_ITERATIONS;
         }
         chain.copyValuesTo(start);

@@ -72,6 +72,6 @@ public final class MoveToTargetBenchmark {
         TARGET.setPosition(system.getDesiredEndEffectorPos().getX(), system.getDesiredEndEffectorPos().getY(),
                 system.getDesiredEndEffectorPos().getZ(), system.getTolerance());
         OLD.step(chain, TARGET, system.getMethod(), system.getDamping(), false,
-                system.getMaxStepFraction() * chain.reach(), JointSystem.rotationScale(chain));
+                system.getMaxStepFraction() * chain.reach(), SolverSettings.forJointSystem().rotationScale(chain));
     }
 }

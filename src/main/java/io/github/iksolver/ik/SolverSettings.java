@@ -1,0 +1,97 @@
+package io.github.iksolver.ik;
+
+import java.time.Duration;
+
+/**
+ * Everything that shapes a solve or a frame, and the one set of defaults: what
+ * {@link JointSystem}, {@link IkSolver} and the main loop's plans each hold one of, and what the
+ * engine reads. Values that scale with the tree (damping, tolerance, step, the length per radian
+ * of orientation errors) are stored as set, NaN meaning "the default fraction of the reach", and
+ * resolved against the tree when used, so that a tree whose bones change keeps its defaults.
+ * Mutable and confined to its owner's thread.
+ */
+final class SolverSettings {
+    /** λ of damped least squares in a frame of {@code moveToTarget()}, as a fraction of the reach. */
+    static final double FRAME_DAMPING_FRACTION = 0.05;
+    /** λ₀ of the Levenberg-Marquardt solve, as a fraction of the reach: the damping left at the goal. */
+    static final double SOLVE_DAMPING_FRACTION = 0.001;
+    /** The clamp on one frame's end-effector error, as a fraction of the reach. */
+    static final double MAX_STEP_FRACTION = 0.1;
+    /** The distance within which a goal counts as reached, as a fraction of the reach. */
+    static final double TOLERANCE_FRACTION = 1e-5;
+    /** How much a radian of orientation error weighs against position, as a fraction of the reach. */
+    static final double ROTATION_WEIGHT_FRACTION = 0.1;
+    /** The work bound of the manual's {@code solve()}: generous, for chains of any length. */
+    static final int SYSTEM_MAX_ITERATIONS = 10_000;
+    /**
+     * The work bound of an {@link IkSolver} solve: almost nine times the most that any of 33,000
+     * reachable targets on the shipped robots and the 100-joint snake needed (226).
+     */
+    static final int ENGINE_MAX_ITERATIONS = 2_000;
+    /** The seed every solve reseeds its restart generator with. */
+    static final long SEED = 42;
+
+    SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
+    double damping = Double.NaN;
+    double tolerance = Double.NaN;
+    double maxStepFraction = MAX_STEP_FRACTION;
+    int maxIterations;
+    /** Null for none, the default: then {@link #budgetNanos} is {@code Long.MAX_VALUE} and the clock is never read. */
+    Duration timeBudget;
+    long budgetNanos = Long.MAX_VALUE;
+    long seed = SEED;
+
+    private SolverSettings(int maxIterations) {
+        this.maxIterations = maxIterations;
+    }
+
+    /** The defaults of the manual's {@link JointSystem}. */
+    static SolverSettings forJointSystem() {
+        return new SolverSettings(SYSTEM_MAX_ITERATIONS);
+    }
+
+    /** The defaults of an {@link IkSolver}. */
+    static SolverSettings forEngine() {
+        return new SolverSettings(ENGINE_MAX_ITERATIONS);
+    }
+
+    /** Copies every value of {@code other} into these settings. */
+    void copyFrom(SolverSettings other) {
+        method = other.method;
+        damping = other.damping;
+        tolerance = other.tolerance;
+        maxStepFraction = other.maxStepFraction;
+        maxIterations = other.maxIterations;
+        timeBudget = other.timeBudget;
+        budgetNanos = other.budgetNanos;
+        seed = other.seed;
+    }
+
+    void setTimeBudget(Duration budget) {
+        timeBudget = budget;
+        budgetNanos = budget == null ? Long.MAX_VALUE : Validation.nanos(budget);
+    }
+
+    /** λ of a frame's damped least squares, length units. */
+    double frameDamping(KinematicChain chain) {
+        return Double.isNaN(damping) ? FRAME_DAMPING_FRACTION * chain.reach() : damping;
+    }
+
+    /** λ₀ of the Levenberg-Marquardt solve; never zero, so that the damping stays positive. */
+    double solveDamping(KinematicChain chain) {
+        return SOLVE_DAMPING_FRACTION * Math.max(chain.reach(), Double.MIN_NORMAL);
+    }
+
+    double tolerance(KinematicChain chain) {
+        return Double.isNaN(tolerance) ? TOLERANCE_FRACTION * chain.reach() : tolerance;
+    }
+
+    double maxStep(KinematicChain chain) {
+        return maxStepFraction * chain.reach();
+    }
+
+    /** The length per radian that weighs orientation errors against position errors. */
+    double rotationScale(KinematicChain chain) {
+        return Math.max(ROTATION_WEIGHT_FRACTION * chain.reach(), Double.MIN_NORMAL);
+    }
+}
