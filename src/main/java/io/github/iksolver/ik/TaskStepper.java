@@ -52,6 +52,7 @@ final class TaskStepper {
     /** What the last evaluation was of, so that the next step can reuse it. */
     private KinematicChain evaluatedChain;
     private long evaluatedChainRevision;
+    private long evaluatedStructure = -1;
     private TargetSet evaluatedTargets;
     private long evaluatedTargetsRevision;
     private double evaluatedScale;
@@ -78,6 +79,8 @@ final class TaskStepper {
     /** Where each goal's effector was before the step under way, and how far the step may move it. */
     private double[] startPosition = new double[3];
     private double maxDisplacement;
+    /** The effector of the one goal, when there is one: the hot path's displacement check. */
+    private int singleEffector;
 
     /** The weighted error (length units, orientation rows scaled) after the last step or evaluation. */
     double weightedError() {
@@ -168,17 +171,22 @@ final class TaskStepper {
     /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */
     double evaluate(KinematicChain chain, TargetSet goals, double rotationScale) {
         long goalsRevision = goals.revision();
-        if (chain == evaluatedChain && chain.revision() == evaluatedChainRevision && goals == evaluatedTargets
-                && goalsRevision == evaluatedTargetsRevision && rotationScale == evaluatedScale) {
+        // The same goals on the same tree (a line search's trials): the layout stands.
+        boolean sameGoals = chain == evaluatedChain && goals == evaluatedTargets
+                && goalsRevision == evaluatedTargetsRevision && chain.structureRevision() == evaluatedStructure;
+        if (sameGoals && chain.revision() == evaluatedChainRevision && rotationScale == evaluatedScale) {
             return weightedError;
         }
         evaluatedChain = chain;
         evaluatedChainRevision = chain.revision();
+        evaluatedStructure = chain.structureRevision();
         evaluatedTargets = goals;
         evaluatedTargetsRevision = goalsRevision;
         evaluatedScale = rotationScale;
         chain.update();
-        layout.arrange(chain, goals, goalsRevision);
+        if (!sameGoals) {
+            layout.arrange(chain, goals, goalsRevision);
+        }
         int rows = layout.rows;
         if (error.length < rows) {
             error = new double[rows];
@@ -415,6 +423,7 @@ final class TaskStepper {
             startLevelReached[0] = levelReached[0];
             if (maxStep != Double.POSITIVE_INFINITY) {
                 int e = layout.target(0).effector;
+                singleEffector = e;
                 startPosition[0] = chain.effector(e, 0);
                 startPosition[1] = chain.effector(e, 1);
                 startPosition[2] = chain.effector(e, 2);
@@ -687,6 +696,16 @@ final class TaskStepper {
      * never jumps.
      */
     private boolean withinDisplacement(KinematicChain chain) {
+        if (maxDisplacement == Double.POSITIVE_INFINITY) {
+            return true;
+        }
+        if (layout.count == 1) {
+            int e = singleEffector;
+            double dx = chain.effector(e, 0) - startPosition[0];
+            double dy = chain.effector(e, 1) - startPosition[1];
+            double dz = chain.effector(e, 2) - startPosition[2];
+            return dx * dx + dy * dy + dz * dz <= maxDisplacement * maxDisplacement;
+        }
         return withinDisplacement(chain, -1);
     }
 
