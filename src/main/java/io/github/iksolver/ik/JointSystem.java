@@ -13,8 +13,8 @@ import java.util.List;
 import java.util.Optional;
 
 /**
- * A whole chain of joints and the inverse kinematics that moves its end effector to a desired
- * position or pose: the manual's {@code JointSystem}.
+ * A whole chain (or tree) of joints and the inverse kinematics that moves its end effector (or
+ * effectors, together) to a desired position or pose: the manual's {@code JointSystem}.
  *
  * <pre>{@code
  * Bone rootBone = new Bone(new Point3Df(0, 0, 0), 2, 0, new Vector3f(0, 1, 0));
@@ -277,7 +277,7 @@ public final class JointSystem {
     }
 
     /**
-     * The position Jacobian at the current pose: 3 rows (x, y, z of the end effector) by one
+     * The position Jacobian at the current pose: 3 rows (x, y, z of the (first) end effector) by one
      * column per joint, per <b>radian</b> (per length unit for a prismatic joint). Column {@code j}
      * is {@code a_j × (p_e − p_j)}, with {@code a_j} joint {@code j}'s axis in world coordinates
      * ({@code a_j} itself for a prismatic joint).

@@ -1,30 +1,40 @@
 /**
  * Inverse kinematics: the manual's {@link io.github.iksolver.ik.Bone} and
- * {@link io.github.iksolver.ik.JointSystem}, chains read from URDF robot descriptions, position,
- * orientation and pose {@link io.github.iksolver.ik.Goal}s, and the engine API
+ * {@link io.github.iksolver.ik.JointSystem}, chains and trees read from URDF robot descriptions,
+ * position, orientation and pose {@link io.github.iksolver.ik.Goal}s (with weights and priority
+ * levels where several end effectors have goals at once), and the engine API
  * {@link io.github.iksolver.ik.IkSolver} for callers who solve many targets.
  *
  * <h2>Conventions</h2>
  * The axes, vectors and quaternions follow {@link io.github.iksolver.math}: right-handed, column
  * vectors, {@code (w, x, y, z)}. In addition:
  * <ul>
- *   <li><b>A chain</b> is serial. The root bone starts at its world position; a child starts at its
+ *   <li><b>A chain</b> is the serial case of a <b>tree</b>: a bone may have several children, all
+ *       starting at its end. The root bone starts at its world position; a child starts at its
  *       parent's end, {@code (L_parent, 0, 0)} in the parent's frame. A bone's frame is its
  *       parent's frame turned by the joint angle about the bone's axis of rotation, given in the
  *       parent's frame (the world's, for the root); the bone extends along its own +X. The end
- *       effector is the end of the last bone. A bone's joint is revolute (limited, by default to
+ *       effectors are the ends of the bones without children, listed depth first (one, the end
+ *       of the last bone, for a chain). A bone's joint is revolute (limited, by default to
  *       the manual's 0..180°) or unlimited ({@code Bone.setUnlimited()}: continuous, wrapping).</li>
- *   <li><b>A chain from URDF</b> is more general: each joint's origin is any rigid transform from
- *       the previous link's frame, its motion a rotation (revolute, limited; continuous, wrapping
- *       to (−π, π]) or a translation (prismatic) about or along an axis in its own frame; fixed
- *       joints are folded away; the end effector is the tip link's frame.</li>
+ *   <li><b>A chain or tree from URDF</b> is more general: each joint's origin is any rigid
+ *       transform from its parent link's frame, its motion a rotation (revolute, limited;
+ *       continuous, wrapping to (−π, π]) or a translation (prismatic) about or along an axis in
+ *       its own frame; fixed joints are folded away; each end effector is a tip link's frame, in
+ *       the order the tips were named. Joints are numbered depth first from the base, so a parent
+ *       always comes before its children; that is the order of every values array.</li>
+ *   <li><b>Several goals</b> (one per end effector) are met together. Goals of one priority level
+ *       that cannot all be met land at their weighted least-squares optimum (Σ weight·|error|²);
+ *       a lower level moves only in the null space of the levels above, never at their cost.
+ *       The one-goal methods mean the first end effector.</li>
  *   <li><b>Angles are degrees</b> in {@code Bone} and {@code JointSystem}, as in the manual, except
  *       where a method says radians ({@code getJointValues}, {@code setJointValues},
  *       {@code getJacobian}, whose columns are per radian). {@code IkSolver} and {@code Goal} use SI
  *       units throughout: radians, and metres (the chain's length unit).</li>
  *   <li><b>Orientation errors</b> are rotation vectors in the world frame, from the end effector's
  *       orientation to the target's.</li>
- *   <li><b>Indices</b> are 0-based from the root.</li>
+ *   <li><b>Indices</b> are 0-based from the root; end effectors are numbered in the order of
+ *       {@code JointSystem.getEndEffectors()} and {@code IkSolver.getEffectorNames()}.</li>
  *   <li><b>Limits</b> bind every solver step: after a step every angle lies within its limits.</li>
  *   <li><b>Bad input</b> throws {@link java.lang.IllegalArgumentException} (or
  *       {@link java.lang.IndexOutOfBoundsException}) naming the parameter and the value, and changes
@@ -36,7 +46,7 @@
  *       chain: one per thread, and threads share nothing.</li>
  *   <li><b>Seeds</b>: every solve, of {@code JointSystem} and of {@code IkSolver}, reseeds its restart
  *       generator with the solver's seed ({@code IkSolver.DEFAULT_SEED} unless set), so its answer
- *       depends only on the chain, the start, the goal and the seed, unless a time budget cuts it
+ *       depends only on the tree, the start, the goals and the seed, unless a time budget cuts it
  *       short. {@code moveToTarget()} uses the same seed and a work bound: it never depends on the clock.</li>
  * </ul>
  */
