@@ -45,11 +45,15 @@ final class TargetSet {
         return revision;
     }
 
-    /** A number that changes whenever a goal is added, removed or changed. */
+    /**
+     * A number that changes whenever a goal is added, removed or changed. Kept small, so that the
+     * evaluation's cache check inlines it: one goal is the hot case.
+     */
     long revision() {
-        if (count == 1) {
-            return 31 * revision + targets[0].revision;
-        }
+        return count == 1 ? 31 * revision + targets[0].revision : combinedRevision();
+    }
+
+    private long combinedRevision() {
         long sum = revision;
         for (int i = 0; i < count; i++) {
             sum = 31 * sum + targets[i].revision;
