@@ -707,6 +707,14 @@ final class KinematicChain {
         return effectorPosition[3 * effector + component];
     }
 
+    /** After {@link #update()}: the squared distance of effector {@code effector} from the point at {@code point[offset..offset + 2]}. */
+    double effectorDistanceSquared(int effector, double[] point, int offset) {
+        double dx = effectorPosition[3 * effector] - point[offset];
+        double dy = effectorPosition[3 * effector + 1] - point[offset + 1];
+        double dz = effectorPosition[3 * effector + 2] - point[offset + 2];
+        return dx * dx + dy * dy + dz * dz;
+    }
+
     /** After {@link #update()}: element {@code (row, column)} of the (first) end effector's orientation. */
     double effectorRotation(int row, int column) {
         return effectorRotation[3 * row + column];

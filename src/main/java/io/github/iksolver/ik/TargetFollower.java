@@ -288,10 +288,7 @@ final class TargetFollower {
     /** Whether no end effector moved farther than {@code maxStep} from where the frame began. */
     private boolean withinStep(KinematicChain chain, double maxStep) {
         for (int k = 0; k < chain.effectorCount(); k++) {
-            double dx = chain.effector(k, 0) - startEffectors[3 * k];
-            double dy = chain.effector(k, 1) - startEffectors[3 * k + 1];
-            double dz = chain.effector(k, 2) - startEffectors[3 * k + 2];
-            if (dx * dx + dy * dy + dz * dz > maxStep * maxStep) {
+            if (chain.effectorDistanceSquared(k, startEffectors, 3 * k) > maxStep * maxStep) {
                 return false;
             }
         }

@@ -700,11 +700,7 @@ final class TaskStepper {
             return true;
         }
         if (layout.count == 1) {
-            int e = singleEffector;
-            double dx = chain.effector(e, 0) - startPosition[0];
-            double dy = chain.effector(e, 1) - startPosition[1];
-            double dz = chain.effector(e, 2) - startPosition[2];
-            return dx * dx + dy * dy + dz * dz <= maxDisplacement * maxDisplacement;
+            return chain.effectorDistanceSquared(singleEffector, startPosition, 0) <= maxDisplacement * maxDisplacement;
         }
         return withinDisplacement(chain, -1);
     }
@@ -718,11 +714,8 @@ final class TaskStepper {
             if (component >= 0 && layout.componentOf[k] != component) {
                 continue;
             }
-            int e = layout.target(k).effector;
-            double dx = chain.effector(e, 0) - startPosition[3 * k];
-            double dy = chain.effector(e, 1) - startPosition[3 * k + 1];
-            double dz = chain.effector(e, 2) - startPosition[3 * k + 2];
-            if (dx * dx + dy * dy + dz * dz > maxDisplacement * maxDisplacement) {
+            if (chain.effectorDistanceSquared(layout.target(k).effector, startPosition, 3 * k)
+                    > maxDisplacement * maxDisplacement) {
                 return false;
             }
         }
