@@ -54,4 +54,43 @@ class UrdfFuzzTest {
             Files.delete(file);
         }
     }
+
+    /** The same for trees: the shipped humanoid mutated, read whole (every leaf an effector), solved for all effectors at once. */
+    @Property(tries = 1000, seed = "20261215")
+    void mutatedTreesAreRefusedOrSolvable(@ForAll long mutation, @ForAll @IntRange(min = 1, max = 8) int edits)
+            throws IOException {
+        byte[] bytes = Files.readAllBytes(Robots.urdf("humanoid"));
+        Random random = new Random(mutation);
+        for (int e = 0; e < edits; e++) {
+            int at = random.nextInt(bytes.length);
+            bytes[at] = random.nextInt(5) == 0 ? (byte) random.nextInt(256) : ALPHABET[random.nextInt(ALPHABET.length)];
+        }
+        Path file = Files.createTempFile("fuzz", ".urdf");
+        try {
+            Files.write(file, bytes);
+            JointSystem robot;
+            try {
+                robot = JointSystem.fromUrdf(file);
+            } catch (UrdfException | IllegalArgumentException refused) {
+                assertTrue(refused.getMessage() != null && !refused.getMessage().isEmpty());
+                return;
+            }
+            assertTrue(robot.getMaxReach() <= JointSystem.MAX_REACH);
+            IkSolver solver = robot.newSolver();
+            solver.setMaxIterations(200);
+            double[] start = new double[solver.getNumJoints()];
+            Goal[] goals = new Goal[solver.getNumEffectors()];
+            for (int k = 0; k < goals.length; k++) {
+                goals[k] = Goal.pose(solver.getEndEffectorPos(start, k), solver.getEndEffectorOrientation(start, k));
+            }
+            double[] out = new double[start.length];
+            solver.solve(start, goals, out);
+            for (double value : out) {
+                assertTrue(Double.isFinite(value));
+            }
+            assertTrue(Double.isFinite(solver.getPositionError()));
+        } finally {
+            Files.delete(file);
+        }
+    }
 }
