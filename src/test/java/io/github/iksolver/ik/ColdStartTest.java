@@ -40,8 +40,8 @@ class ColdStartTest {
                     warmUp.getEndEffectorOrientation(values)), out);
         }
         List<String> warm = FirstSolve.answers();
-        assertEquals(3, cold.size(), String.join("\n", cold));
-        for (int robot = 0; robot < 3; robot++) {
+        assertEquals(6, cold.size(), String.join("\n", cold));
+        for (int robot = 0; robot < warm.size(); robot++) {
             assertTrue(cold.get(robot).startsWith("SOLVED "), "robot " + robot + " cold: " + cold.get(robot));
             assertEquals(warm.get(robot), cold.get(robot), "robot " + robot + ": cold and warm, bit for bit");
         }
