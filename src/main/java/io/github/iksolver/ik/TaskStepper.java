@@ -177,6 +177,12 @@ final class TaskStepper {
         if (sameGoals && chain.revision() == evaluatedChainRevision && rotationScale == evaluatedScale) {
             return weightedError;
         }
+        // Kept apart, so that this check, the common case of the steps' own evaluations, inlines.
+        return recompute(chain, goals, rotationScale, goalsRevision, sameGoals);
+    }
+
+    private double recompute(KinematicChain chain, TargetSet goals, double rotationScale, long goalsRevision,
+                             boolean sameGoals) {
         evaluatedChain = chain;
         evaluatedChainRevision = chain.revision();
         evaluatedStructure = chain.structureRevision();
@@ -187,22 +193,28 @@ final class TaskStepper {
         if (!sameGoals) {
             layout.arrange(chain, goals, goalsRevision);
         }
-        int rows = layout.rows;
-        if (error.length < rows) {
-            error = new double[rows];
+        if (error.length < layout.rows) {
+            error = new double[layout.rows];
         }
-        if (layout.count == 1) {
-            // One goal, the manual's case and every chain's: no levels or components to add up.
-            Target goal = layout.target(0);
-            double own = goalError(chain, goal, 0, rotationScale);
-            positionError = layout.positionError[0] = lastDistance;
-            orientationError = layout.orientationError[0] = lastAngle;
-            weightedError = Math.sqrt(goal.weight * own);
-            componentError[0] = goal.weight * own;
-            levelError[0] = weightedError;
-            judged = false;
-            return weightedError;
-        }
+        return layout.count == 1 ? evaluateOne(chain, rotationScale) : evaluateMany(chain, rotationScale);
+    }
+
+    /** One goal, the manual's case and every chain's: no levels or components to add up. */
+    private double evaluateOne(KinematicChain chain, double rotationScale) {
+        Target goal = layout.target(0);
+        double own = goalError(chain, goal, 0, rotationScale);
+        positionError = lastDistance;
+        orientationError = lastAngle;
+        layout.positionError[0] = lastDistance;
+        layout.orientationError[0] = lastAngle;
+        weightedError = Math.sqrt(goal.weight * own);
+        componentError[0] = goal.weight * own;
+        levelError[0] = weightedError;
+        judged = false;
+        return weightedError;
+    }
+
+    private double evaluateMany(KinematicChain chain, double rotationScale) {
         int levels = layout.levels;
         if (levelError.length < levels) {
             levelError = new double[levels];
