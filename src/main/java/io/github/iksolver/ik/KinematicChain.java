@@ -295,9 +295,10 @@ final class KinematicChain {
      */
     private void changedFrom(int joint) {
         if (joint < 0) {
-            staleFrom = 0;
-            staleTo = size;
-        } else if (joint < size) {
+            allChanged();
+            return;
+        }
+        if (joint < size) {
             int end = subtreeEnd[joint];
             if (staleFrom >= staleTo) {
                 staleFrom = joint;
@@ -466,7 +467,15 @@ final class KinematicChain {
     void setValues(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
         withinLimits = false;
-        changedFrom(-1);
+        allChanged();
+    }
+
+    /** Every frame is stale: the hot path of a line search, kept small enough to inline. */
+    private void allChanged() {
+        staleFrom = 0;
+        staleTo = size;
+        effectorValid = false;
+        revision++;
     }
 
     /**
@@ -479,7 +488,7 @@ final class KinematicChain {
             value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
         }
         withinLimits = true;
-        changedFrom(-1);
+        allChanged();
     }
 
     /** An angle in {@code (-π, π]}. */
@@ -517,11 +526,15 @@ final class KinematicChain {
         staleFrom = size;
         staleTo = size;
         if (!effectorValid) {
-            for (int k = 0; k < effectorCount; k++) {
-                computeEffector(k);
-            }
-            effectorValid = true;
+            computeEffectors();
         }
+    }
+
+    private void computeEffectors() {
+        for (int k = 0; k < effectorCount; k++) {
+            computeEffector(k);
+        }
+        effectorValid = true;
     }
 
     private void frame(int j) {

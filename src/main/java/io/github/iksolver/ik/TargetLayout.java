@@ -34,9 +34,12 @@ final class TargetLayout {
     private int[] component = new int[1];
     private int[] owner = new int[0];
 
+    /** The goals in their order, refilled at each arrangement: {@link #target} is one load. */
+    private Target[] ordered = new Target[1];
+
     /** The goal in place {@code k}. */
     Target target(int k) {
-        return goals.get(order[k]);
+        return ordered[k];
     }
 
     private long arrangedRevision;
@@ -71,6 +74,7 @@ final class TargetLayout {
             component = new int[capacity];
             componentRow = new int[capacity + 1];
             componentOf = new int[capacity];
+            ordered = new Target[capacity];
             sortedGoals = null;
         }
         if (set != sortedGoals || set.membershipRevision() != sortedMembership || chain != sortedChain
@@ -80,6 +84,9 @@ final class TargetLayout {
             sortedMembership = set.membershipRevision();
             sortedChain = chain;
             sortedStructure = chain.structureRevision();
+        }
+        for (int k = 0; k < count; k++) {
+            ordered[k] = set.get(order[k]);
         }
         java.util.Arrays.fill(denseLevel, -1);
         for (int k = 0; k < count; k++) {
@@ -118,7 +125,7 @@ final class TargetLayout {
             return false;
         }
         for (int k = 0; k < count; k++) {
-            Target goal = set.get(order[k]);
+            Target goal = ordered[k];
             int end = k + 1 < count ? rowStart[k + 1] : rows;
             if (goal.rows() != end - rowStart[k] || level[k] != denseLevel[goal.priority]) {
                 return false;
