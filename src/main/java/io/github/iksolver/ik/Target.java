@@ -21,6 +21,8 @@ final class Target {
     int priority;
     /** Counts changes, so that an evaluation against this target can be reused. */
     long revision;
+    /** Counts changes to what sets a step's rows (position, orientation, priority), not to the values. */
+    long shape;
 
     int rows() {
         return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
@@ -28,6 +30,10 @@ final class Target {
 
     void set(Goal goal) {
         revision++;
+        if (hasPosition != goal.hasPosition() || hasOrientation != goal.hasOrientation()
+                || priority != goal.getPriority()) {
+            shape++;
+        }
         hasPosition = goal.hasPosition();
         hasOrientation = goal.hasOrientation();
         x = goal.x();
@@ -48,6 +54,9 @@ final class Target {
     /** A position, in any orientation, within {@code tolerance}. */
     void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
         revision++;
+        if (!hasPosition || hasOrientation || priority != 0) {
+            shape++;
+        }
         hasPosition = true;
         hasOrientation = false;
         x = targetX;
@@ -63,6 +72,9 @@ final class Target {
     /** Adds an orientation, a row-major rotation, within {@code tolerance} radians. */
     void setOrientation(double[] rowMajor, double tolerance) {
         revision++;
+        if (!hasOrientation) {
+            shape++;
+        }
         hasOrientation = true;
         System.arraycopy(rowMajor, 0, rotation, 0, 9);
         angleTolerance = tolerance;

@@ -43,6 +43,8 @@ final class TargetLayout {
     }
 
     private long arrangedRevision;
+    /** {@link TargetSet#shape()} at the last arrangement: while it stands, rows and levels do. */
+    private long arrangedShape;
 
     /**
      * Orders the goals, assigns rows and dense levels; nothing to do when neither the goals
@@ -51,7 +53,7 @@ final class TargetLayout {
      */
     void arrange(KinematicChain chain, TargetSet set, long revision) {
         if (set == goals && chain == sortedChain && chain.structureRevision() == sortedStructure
-                && (revision == arrangedRevision || sameShape(set))) {
+                && (revision == arrangedRevision || set.shape() == arrangedShape)) {
             // Only where the goals are changed (a main loop's new target): rows and levels stand.
             arrangedRevision = revision;
             return;
@@ -62,6 +64,7 @@ final class TargetLayout {
     /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
     private void rearrange(KinematicChain chain, TargetSet set, long revision) {
         arrangedRevision = revision;
+        arrangedShape = set.shape();
         goals = set;
         count = set.count();
         if (order.length < count) {
@@ -118,21 +121,6 @@ final class TargetLayout {
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
     int[] jointComponent = new int[0];
-
-    /** Whether the goals are the same ones, with the same rows and priorities, as at the last arrangement. */
-    private boolean sameShape(TargetSet set) {
-        if (set.membershipRevision() != sortedMembership || set.count() != count) {
-            return false;
-        }
-        for (int k = 0; k < count; k++) {
-            Target goal = ordered[k];
-            int end = k + 1 < count ? rowStart[k + 1] : rows;
-            if (goal.rows() != end - rowStart[k] || level[k] != denseLevel[goal.priority]) {
-                return false;
-            }
-        }
-        return true;
-    }
 
     /**
      * Finds the independent components (goals joined when their effectors share a joint), then

@@ -53,6 +53,18 @@ final class TargetSet {
         return count == 1 ? 31 * revision + targets[0].revision : combinedRevision();
     }
 
+    /** A number that changes whenever a goal is added or removed or its rows or priority change. */
+    long shape() {
+        if (count == 1) {
+            return 31 * revision + targets[0].shape;
+        }
+        long sum = revision;
+        for (int i = 0; i < count; i++) {
+            sum = 31 * sum + targets[i].shape;
+        }
+        return sum;
+    }
+
     private long combinedRevision() {
         long sum = revision;
         for (int i = 0; i < count; i++) {
