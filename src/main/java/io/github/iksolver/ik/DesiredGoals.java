@@ -34,12 +34,10 @@ final class DesiredGoals {
 
         Target target(double currentTolerance) {
             if (stale || tolerance != currentTolerance) {
-                int effector = target.effector;
                 target.setPosition(position.getX(), position.getY(), position.getZ(), currentTolerance);
                 if (matrix != null) {
                     target.setOrientation(matrix, Goal.DEFAULT_ANGLE_TOLERANCE);
                 }
-                target.effector = effector;
                 tolerance = currentTolerance;
                 stale = false;
             }

@@ -15,6 +15,8 @@ final class Target {
     double distanceTolerance;
     double angleTolerance;
     final double[] axisTolerances = new double[6];
+    /** Whether every axis tolerance is infinite, so that a refill of a plain position need not write them. */
+    boolean axesFree;
     /** The end effector this goal is for. */
     int effector;
     double weight = 1;
@@ -44,9 +46,12 @@ final class Target {
         }
         distanceTolerance = goal.getDistanceTolerance();
         angleTolerance = goal.getAngleTolerance();
+        boolean free = true;
         for (int i = 0; i < 6; i++) {
             axisTolerances[i] = goal.axisTolerance(i);
+            free &= axisTolerances[i] == Double.POSITIVE_INFINITY;
         }
+        axesFree = free;
         weight = goal.getWeight();
         priority = goal.getPriority();
     }
@@ -64,7 +69,10 @@ final class Target {
         z = targetZ;
         distanceTolerance = tolerance;
         angleTolerance = Goal.DEFAULT_ANGLE_TOLERANCE;
-        java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+        if (!axesFree) {
+            java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+            axesFree = true;
+        }
         weight = 1;
         priority = 0;
     }

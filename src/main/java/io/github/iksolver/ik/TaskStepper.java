@@ -301,6 +301,9 @@ final class TaskStepper {
         if (distance > goal.distanceTolerance || angle > goal.angleTolerance) {
             return false;
         }
+        if (goal.axesFree) {
+            return true;
+        }
         if (goal.hasPosition) {
             for (int i = 0; i < 3; i++) {
                 if (Math.abs(error[row + i]) > goal.axisTolerances[i]) {
