@@ -322,11 +322,6 @@ final class TaskStepper {
         return true;
     }
 
-    /** After {@link #evaluate}: whether the goal counts as reached. */
-    boolean reached(Target goal, double rotationScale) {
-        return allReached();
-    }
-
     /** After {@link #evaluate}: whether every goal counts as reached. */
     boolean allReached() {
         if (layout.levels == 1 && !judged) {
