@@ -75,7 +75,8 @@ public final class JointSystem {
     private final SolverSettings settings = SolverSettings.forJointSystem();
     /** The tip link of each end effector, for a URDF tree; null for bones, whose names serve. */
     private final List<String> effectorNames;
-    private final DesiredGoals goals = new DesiredGoals();
+    /** Made on the first goal: loading a robot loads none of the goal machinery. */
+    private DesiredGoals goals;
 
     /**
      * Creates the joint system of the chain that starts at {@code rootBone}. Bones attached to the
@@ -308,7 +309,7 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code p} is null
      */
     public void setDesiredEndEffectorPos(Point3Df p) {
-        goals.setFirst(Validation.notNull("p", p), null, firstEffector());
+        goals().setFirst(Validation.notNull("p", p), null, firstEffector());
     }
 
     /**
@@ -321,7 +322,7 @@ public final class JointSystem {
      */
     public void setDesiredEndEffectorPose(Point3Df position, Quaternion orientation) {
         Validation.notNull("position", position);
-        goals.setFirst(position, Orientations.checked("orientation", orientation), firstEffector());
+        goals().setFirst(position, Orientations.checked("orientation", orientation), firstEffector());
     }
 
     /**
@@ -334,7 +335,7 @@ public final class JointSystem {
      */
     public void setDesiredEndEffectorPos(Bone tip, Point3Df position) {
         effector("tip", tip);
-        goals.set(tip, Validation.notNull("position", position), null, firstEffector());
+        goals().set(tip, Validation.notNull("position", position), null, firstEffector());
     }
 
     /**
@@ -349,7 +350,7 @@ public final class JointSystem {
     public void setDesiredEndEffectorPose(Bone tip, Point3Df position, Quaternion orientation) {
         effector("tip", tip);
         Validation.notNull("position", position);
-        goals.set(tip, position, Orientations.checked("orientation", orientation), firstEffector());
+        goals().set(tip, position, Orientations.checked("orientation", orientation), firstEffector());
     }
 
     /**
@@ -360,18 +361,18 @@ public final class JointSystem {
      */
     public void clearDesiredEndEffector(Bone tip) {
         effector("tip", tip);
-        goals.clear(tip, firstEffector());
+        goals().clear(tip, firstEffector());
     }
 
     /** @return the desired position of the (first) end effector, or null if none was set */
     public Point3Df getDesiredEndEffectorPos() {
-        DesiredGoals.Desired goal = goals.firstGoal(firstEffector());
+        DesiredGoals.Desired goal = goals().firstGoal(firstEffector());
         return goal == null ? null : goal.position;
     }
 
     /** @return the desired orientation of the (first) end effector, or null if only a position (or nothing) was set */
     public Quaternion getDesiredEndEffectorOrientation() {
-        DesiredGoals.Desired goal = goals.firstGoal(firstEffector());
+        DesiredGoals.Desired goal = goals().firstGoal(firstEffector());
         return goal == null ? null : goal.orientation;
     }
 
@@ -381,12 +382,19 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
      */
     public Point3Df getDesiredEndEffectorPos(Bone tip) {
-        DesiredGoals.Desired goal = goals.goal(effector("tip", tip), firstEffector());
+        DesiredGoals.Desired goal = goals().goal(effector("tip", tip), firstEffector());
         return goal == null ? null : goal.position;
     }
 
+    private DesiredGoals goals() {
+        if (goals == null) {
+            goals = new DesiredGoals();
+        }
+        return goals;
+    }
+
     private TargetSet targets() {
-        return goals.targets(chain, getTolerance());
+        return goals().targets(chain, getTolerance());
     }
 
     /**
@@ -394,7 +402,7 @@ public final class JointSystem {
      * @throws IllegalStateException if it has no desired position
      */
     public double getError() {
-        return error(goals.firstGoal(firstEffector()), true);
+        return error(goals().firstGoal(firstEffector()), true);
     }
 
     /**
@@ -402,7 +410,7 @@ public final class JointSystem {
      * @throws IllegalStateException if it has no desired position
      */
     public double getOrientationError() {
-        return error(goals.firstGoal(firstEffector()), false);
+        return error(goals().firstGoal(firstEffector()), false);
     }
 
     /**
@@ -412,7 +420,7 @@ public final class JointSystem {
      * @throws IllegalStateException if it has no desired position
      */
     public double getError(Bone tip) {
-        return error(goals.goal(effector("tip", tip), firstEffector()), true);
+        return error(goals().goal(effector("tip", tip), firstEffector()), true);
     }
 
     /** One goal's error, from an evaluation of all of them (a cached one when nothing changed). */
@@ -454,7 +462,7 @@ public final class JointSystem {
      */
     public StepStatus moveToTarget() {
         TargetSet current = targets();
-        return engine().follower.step(chain, current, settings.method, getDamping(), settings.maxStep(chain),
+        return engine().follower.step(chain, current, settings.method(), getDamping(), settings.maxStep(chain),
                 rotationScale(), settings.seed);
     }
 
@@ -526,7 +534,7 @@ public final class JointSystem {
 
     /** @return the step rule of {@link #moveToTarget()}; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */
     public SolverMethod getMethod() {
-        return settings.method;
+        return settings.method();
     }
 
     /**

@@ -31,7 +31,8 @@ final class SolverSettings {
     /** The seed every solve reseeds its restart generator with. */
     static final long SEED = 42;
 
-    SolverMethod method = SolverMethod.DAMPED_LEAST_SQUARES;
+    /** Null for the default, {@link SolverMethod#DAMPED_LEAST_SQUARES}: so that loading a robot loads no step rule. */
+    SolverMethod method;
     double damping = Double.NaN;
     double tolerance = Double.NaN;
     double maxStepFraction = MAX_STEP_FRACTION;
@@ -53,6 +54,10 @@ final class SolverSettings {
     /** The defaults of an {@link IkSolver}. */
     static SolverSettings forEngine() {
         return new SolverSettings(ENGINE_MAX_ITERATIONS);
+    }
+
+    SolverMethod method() {
+        return method == null ? SolverMethod.DAMPED_LEAST_SQUARES : method;
     }
 
     /** Copies every value of {@code other} into these settings. */

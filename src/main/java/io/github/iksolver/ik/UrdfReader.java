@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.HashMap;
 import java.util.HashSet;
+import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -65,7 +66,7 @@ final class UrdfReader {
                 throw new IllegalArgumentException("link '" + link + "' is not in " + file);
             }
         }
-        Set<JointElement> spanned = new HashSet<>();
+        Set<JointElement> spanned = jointSet();
         for (String tip : tipLinks) {
             spanned.addAll(path(model.parentJointOf(), baseLink, tip));
         }
@@ -90,7 +91,17 @@ final class UrdfReader {
             throw new UrdfException(file + " has " + roots.size() + " root links " + roots
                     + "; name the base: fromUrdf(file, baseLink, tipLinks...)");
         }
-        return build(model, new HashSet<>(model.joints()), file, roots.get(0), leaves.toArray(new String[0]), true);
+        Set<JointElement> all = jointSet();
+        all.addAll(model.joints());
+        return build(model, all, file, roots.get(0), leaves.toArray(new String[0]), true);
+    }
+
+    /**
+     * A set of joints by identity: a record's own hashCode is bootstrapped through invokedynamic
+     * on first use, which costs a cold load tens of milliseconds.
+     */
+    private static Set<JointElement> jointSet() {
+        return Collections.newSetFromMap(new IdentityHashMap<>());
     }
 
     private static List<String> concat(String first, String[] rest) {
@@ -134,7 +145,13 @@ final class UrdfReader {
                 throw new UrdfException("link '" + joint.child() + "' is the child of two joints, '" + other.name()
                         + "' and '" + joint.name() + "': a robot description is a tree");
             }
-            childJointsOf.computeIfAbsent(joint.parent(), link -> new ArrayList<>()).add(joint);
+            // No lambda here: the first one in a JVM costs a cold load its bootstrap, milliseconds.
+            List<JointElement> children = childJointsOf.get(joint.parent());
+            if (children == null) {
+                children = new ArrayList<>();
+                childJointsOf.put(joint.parent(), children);
+            }
+            children.add(joint);
         }
         return new Model(links, linkOrder, joints, parentJointOf, childJointsOf);
     }
