@@ -95,6 +95,21 @@ final class BranchSystem {
             return true;
         }
         // S = I + Uᵀ W, t = Uᵀ z; then y = z − W S⁻¹ t.
+        if (k == 1) {
+            // One shared joint (a torso): S is the number 1 + u·w.
+            int o = rows * shared[0];
+            double dot = 0;
+            double sum = 0;
+            for (int i = first; i < end; i++) {
+                dot += c[o + i] * y[i];
+                sum += c[o + i] * w[i];
+            }
+            double coefficient = dot / (1 + sum);
+            for (int i = first; i < end; i++) {
+                y[i] -= w[i] * coefficient;
+            }
+            return true;
+        }
         double[] matrix = capacitance.matrix(k);
         for (int p = 0; p < k; p++) {
             int o = rows * shared[p];
