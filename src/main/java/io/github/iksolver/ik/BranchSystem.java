@@ -18,6 +18,8 @@ final class BranchSystem {
     private double[] t = new double[0];
     private double[] s = new double[0];
     private int[] shared = new int[0];
+    /** Per component (by its first row): the one shared joint, plus one, whose W is current; 0 for none. */
+    private int[] cachedJoint = new int[0];
     private final DenseCholesky capacitance = new DenseCholesky();
 
     /**
@@ -61,11 +63,13 @@ final class BranchSystem {
         // D: per goal (three or six rows), the Gram matrix of its own free joints plus λ²I, factored.
         int firstGoal = system.goalOf(first);
         int lastGoal = system.goalOf(end - 1);
+        boolean refactored = false;
         for (int g = firstGoal; g <= lastGoal; g++) {
             if (!system.blockStale[g]) {
                 // Its joints are as they were at the last factoring in this step.
                 continue;
             }
+            refactored = true;
             int a = system.goalRow[g];
             boolean six = system.goalRow[g + 1] - a == 6;
             if (six) {
@@ -83,7 +87,14 @@ final class BranchSystem {
             y[i] = system.residual[i];
         }
         blockSolve(system, firstGoal, lastGoal, y, 0);
-        for (int p = 0; p < k; p++) {
+        // With one shared joint, W = D⁻¹u stands between the passes of a step while neither D nor
+        // the joint changed (a pass after a limit fixed some other joint).
+        if (cachedJoint.length < rows) {
+            cachedJoint = new int[rows];
+        }
+        boolean reuse = k == 1 && !refactored && cachedJoint[first] == shared[0] + 1;
+        cachedJoint[first] = k == 1 ? shared[0] + 1 : 0;
+        for (int p = 0; p < k && !reuse; p++) {
             int o = rows * shared[p];
             int base = p * rows;
             for (int i = first; i < end; i++) {

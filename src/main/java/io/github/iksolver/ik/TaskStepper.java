@@ -491,8 +491,9 @@ final class TaskStepper {
         fillResidual(1);
         int rows = layout.rows;
         double[] columns = system.columns;
+        // A new Jacobian: every block is to be solved afresh.
+        system.freeAll();
         for (int j = 0; j < n; j++) {
-            system.free[j] = true;
             int o = rows * j;
             for (int i = 0; i < rows; i++) {
                 system.residual[i] -= columns[o + i] * wanted[j];
