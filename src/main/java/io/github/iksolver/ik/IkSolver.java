@@ -70,6 +70,9 @@ public final class IkSolver {
     private final Target[] effectorTargets;
     private final TargetSet targets = new TargetSet();
     private final PostureRefiner posture = new PostureRefiner();
+    /** The errors of the last solve's answer. */
+    private double positionError;
+    private double orientationError;
     /** Made on the first {@link #solveAll}. */
     private BatchSolver batch;
 
@@ -211,6 +214,8 @@ public final class IkSolver {
         target.set(goal);
         solver.solve(chain, target, settings);
         chain.copyValuesTo(out);
+        positionError = solver.positionError();
+        orientationError = solver.orientationError();
         return solver.reached() ? Status.SOLVED : Status.BEST_EFFORT;
     }
 
@@ -266,7 +271,10 @@ public final class IkSolver {
             posture.refine(chain, targets, stepper, settings);
         }
         chain.copyValuesTo(out);
+        // Measured again: the posture may have moved the joints since the solver's last evaluation.
         stepper.evaluate(chain, targets, settings.rotationScale(chain));
+        positionError = stepper.positionError();
+        orientationError = stepper.orientationError();
         return stepper.allReached() ? Status.SOLVED : Status.BEST_EFFORT;
     }
 
@@ -310,14 +318,17 @@ public final class IkSolver {
         posture.clear();
     }
 
-    /** @return the distance from the end effector to the goal's position after the last solve; 0 without one */
+    /**
+     * @return the distance from the end effector to the goal's position after the last solve; 0
+     *     without one; with several goals, the largest of their distances
+     */
     public double getPositionError() {
-        return solver.positionError();
+        return positionError;
     }
 
     /** @return the angle in radians between the end effector's and the goal's orientation after the last solve; 0 without one */
     public double getOrientationError() {
-        return solver.orientationError();
+        return orientationError;
     }
 
     /**

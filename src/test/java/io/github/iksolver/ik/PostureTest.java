@@ -26,7 +26,10 @@ class PostureTest {
             Goal goal = Goal.position(plain.getEndEffectorPos(Robots.randomValues(random, plain)));
             assertEquals(IkSolver.Status.SOLVED, plain.solve(start, goal, a));
             assertEquals(IkSolver.Status.SOLVED, rested.solve(start, goal, b), "target " + t);
-            assertTrue(rested.getEndEffectorPos(b).distance(goal.getPosition()) <= goal.getDistanceTolerance() * 1.01);
+            double distance = rested.getEndEffectorPos(b).distance(goal.getPosition());
+            assertTrue(distance <= goal.getDistanceTolerance() * 1.01);
+            // The error reported is the answer's, measured after the posture moved it.
+            assertEquals(rested.getPositionError(), rested.getPositionError(b, goal), 0);
             assertTrue(Robots.withinLimits(rested, b));
             double without = distance(a, rest);
             double with = distance(b, rest);
