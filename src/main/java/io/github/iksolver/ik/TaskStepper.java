@@ -629,6 +629,9 @@ final class TaskStepper {
         if (onlyBelow > 0 && !holdAbove(chain, onlyBelow)) {
             return false;
         }
+        if (layout.count > 1) {
+            holdAtLimits(chain, n);
+        }
         double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
         for (int pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
             rule.direction(system, lambda);
@@ -652,6 +655,39 @@ final class TaskStepper {
             }
         }
         return true;
+    }
+
+    /**
+     * Fixes, before the first solve, each joint that sits at a limit with the gradient of the error
+     * pushing it outward: a pass would most likely fix it anyway, and leaving it out from the start
+     * lets the other joints take its share at once. Measured on the tree protocol: the two-armed
+     * robot from 40 to 31 µs (19 to 16 steps, fewer passes), the humanoid from 90 to 85; a step that
+     * needs the joint after all frees it again, as the next step re-judges from scratch. Chains keep
+     * the plain passes: on the robot protocol the gain was within the noise (Panda's mean 7% faster,
+     * the snake 8% slower), and their figures are tuned and published.
+     */
+    private void holdAtLimits(KinematicChain chain, int n) {
+        int rows = system.rows;
+        double[] columns = system.columns;
+        for (int j = 0; j < n; j++) {
+            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+                continue;
+            }
+            double v = chain.value(j);
+            boolean atMin = v <= chain.minimum(j);
+            boolean atMax = v >= chain.maximum(j);
+            if (!atMin && !atMax) {
+                continue;
+            }
+            int o = rows * j;
+            double g = 0;
+            for (int i = system.rowFrom[j]; i < system.rowTo[j]; i++) {
+                g += columns[o + i] * system.residual[i];
+            }
+            if (atMin && g < 0 || atMax && g > 0) {
+                system.fix(j, 0);
+            }
+        }
     }
 
     /** Fixes every joint that moves the effector of a goal above level {@code level}; returns whether a joint moving one of that level's goals stays free. */
