@@ -491,6 +491,12 @@ final class TaskStepper {
         fillResidual(1);
         int rows = layout.rows;
         double[] columns = system.columns;
+        if (layout.levels > 1) {
+            if (system.levelLambda.length < layout.levels) {
+                system.levelLambda = new double[layout.levels];
+            }
+            java.util.Arrays.fill(system.levelLambda, 0, layout.levels, lambda);
+        }
         // A new Jacobian: every block is to be solved afresh.
         system.freeAll();
         for (int j = 0; j < n; j++) {
@@ -770,7 +776,8 @@ final class TaskStepper {
     }
 
     /** Searches along the step; with several levels, for one that improves level {@code firstWorking} or a later one. */
-    private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start, int firstWorking) {
+    private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start,
+                               int firstWorking) {
         chain.copyValuesTo(saved);
         int levels = layout.levels;
         if (levels == 1 && layout.components > 1) {

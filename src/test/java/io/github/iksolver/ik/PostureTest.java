@@ -52,4 +52,20 @@ class PostureTest {
         }
         return Math.sqrt(sum);
     }
+
+    @Test
+    void aPostureWithPriorityLevelsOnGoalsMetAtTheStartStaysMetAndFinite() {
+        // Goals already met at the start, on two levels: no step is taken before the posture's.
+        IkSolver solver = Robots.workBounded(Robots.twoArms().newSolver());
+        double[] start = Robots.zerosWithinLimits(solver);
+        Goal[] goals = {Goal.position(solver.getEndEffectorPos(start, 0)),
+            Goal.position(solver.getEndEffectorPos(start, 1)).withPriority(1)};
+        solver.setPosture(Robots.randomValues(new Random(5), solver), 1);
+        double[] out = new double[start.length];
+        assertEquals(IkSolver.Status.SOLVED, solver.solve(start, goals, out));
+        for (double value : out) {
+            assertTrue(Double.isFinite(value));
+        }
+        assertTrue(solver.isReached(0) && solver.isReached(1));
+    }
 }
