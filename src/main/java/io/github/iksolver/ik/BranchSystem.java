@@ -39,8 +39,9 @@ final class BranchSystem {
         }
         int k = 0;
         for (int j = 0; j < n; j++) {
-            if (system.free[j] && system.rowFrom[j] >= first && system.rowFrom[j] < end
-                    && system.goalOf(system.rowFrom[j]) != system.goalOf(system.rowTo[j] - 1)) {
+            // A joint that moves no goal has an empty range (and no column to share).
+            if (system.free[j] && system.rowFrom[j] < system.rowTo[j] && system.rowFrom[j] >= first
+                    && system.rowFrom[j] < end && system.goalOf(system.rowFrom[j]) != system.goalOf(system.rowTo[j] - 1)) {
                 shared[k++] = j;
             }
         }
