@@ -121,6 +121,8 @@ final class TargetLayout {
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
     int[] jointComponent = new int[0];
+    /** Per end effector: the component whose joints can move it (goal or not), -1 if none can. */
+    int[] effectorComponent = new int[0];
 
     /**
      * Finds the independent components (goals joined when their effectors share a joint), then
@@ -215,6 +217,19 @@ final class TargetLayout {
                     break;
                 }
             }
+        }
+        // Every joint on one path that moves a goal is in one component (an ancestor of a goal's
+        // joint moves that goal too), so the first such joint above an effector names its component.
+        int effectors = chain.effectorCount();
+        if (effectorComponent.length < effectors) {
+            effectorComponent = new int[effectors];
+        }
+        for (int e = 0; e < effectors; e++) {
+            int component = -1;
+            for (int j = chain.effectorJoint(e); j >= 0 && component < 0; j = chain.parent(j)) {
+                component = jointComponent[j];
+            }
+            effectorComponent[e] = component;
         }
     }
 }

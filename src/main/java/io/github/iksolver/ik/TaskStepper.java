@@ -76,7 +76,7 @@ final class TaskStepper {
     /** The trial change of each joint in a line search by components. */
     private double[] trial = new double[0];
     private boolean[] startLevelReached = new boolean[1];
-    /** Where each goal's effector was before the step under way, and how far the step may move it. */
+    /** Where each end effector was before the step under way, and how far the step may move it. */
     private double[] startPosition = new double[3];
     private double maxDisplacement;
     /** The effector of the one goal, when there is one: the hot path's displacement check. */
@@ -355,7 +355,7 @@ final class TaskStepper {
      * @param rule how the error becomes a joint change
      * @param damping λ of the damped rules (their base, for Levenberg-Marquardt)
      * @param maxStep the largest weighted error one step aims to remove, and the farthest it may
-     *     move any end effector with a goal
+     *     move any end effector
      * @param rotationScale the length per radian that weights orientation rows
      */
     Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
@@ -428,7 +428,7 @@ final class TaskStepper {
 
     private void rememberStart(KinematicChain chain, double maxStep) {
         maxDisplacement = maxStep;
-        if (layout.count == 1) {
+        if (layout.count == 1 && chain.effectorCount() == 1) {
             startLevelError[0] = levelError[0];
             startLevelReached[0] = levelReached[0];
             if (maxStep != Double.POSITIVE_INFINITY) {
@@ -467,14 +467,15 @@ final class TaskStepper {
         if (maxStep == Double.POSITIVE_INFINITY) {
             return;
         }
-        if (startPosition.length < 3 * layout.count) {
-            startPosition = new double[3 * layout.count];
+        // Every end effector, with a goal or not: a frame moves none farther than the clamp.
+        int effectors = chain.effectorCount();
+        if (startPosition.length < 3 * effectors) {
+            startPosition = new double[3 * effectors];
         }
-        for (int k = 0; k < layout.count; k++) {
-            int e = layout.target(k).effector;
-            startPosition[3 * k] = chain.effector(e, 0);
-            startPosition[3 * k + 1] = chain.effector(e, 1);
-            startPosition[3 * k + 2] = chain.effector(e, 2);
+        for (int e = 0; e < effectors; e++) {
+            startPosition[3 * e] = chain.effector(e, 0);
+            startPosition[3 * e + 1] = chain.effector(e, 1);
+            startPosition[3 * e + 2] = chain.effector(e, 2);
         }
     }
 
@@ -744,7 +745,7 @@ final class TaskStepper {
     }
 
     /**
-     * Whether no end effector with a goal moved farther than {@code maxStep} in this step: the
+     * Whether no end effector (with a goal or not) moved farther than {@code maxStep} in this step: the
      * error clamp aims there, and this holds the nonlinear remainder to it too, so that a frame
      * never jumps.
      */
@@ -752,7 +753,7 @@ final class TaskStepper {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
-        if (layout.count == 1) {
+        if (layout.count == 1 && chain.effectorCount() == 1) {
             return chain.effectorDistanceSquared(singleEffector, startPosition, 0) <= maxDisplacement * maxDisplacement;
         }
         return withinDisplacement(chain, -1);
@@ -763,12 +764,12 @@ final class TaskStepper {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
-        for (int k = 0; k < layout.count; k++) {
-            if (component >= 0 && layout.componentOf[k] != component) {
+        for (int e = 0; e < chain.effectorCount(); e++) {
+            int own = layout.effectorComponent[e];
+            if (own < 0 || component >= 0 && own != component) {
                 continue;
             }
-            if (chain.effectorDistanceSquared(layout.target(k).effector, startPosition, 3 * k)
-                    > maxDisplacement * maxDisplacement) {
+            if (chain.effectorDistanceSquared(e, startPosition, 3 * e) > maxDisplacement * maxDisplacement) {
                 return false;
             }
         }
