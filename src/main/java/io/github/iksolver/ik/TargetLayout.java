@@ -1,10 +1,12 @@
 package io.github.iksolver.ik;
 
 /**
- * Where each goal of a {@link TargetSet} sits in a step's rows: goals ordered by their effector's
- * joint (so that in a depth-first tree the goals below any joint have neighbouring rows), each
- * goal's first row, its priority level counted densely from 0, and per goal what the last
- * evaluation found. Reused; allocation-free once grown.
+ * Where each goal of a {@link TargetSet} sits in a step's rows: goals grouped by independent
+ * component (goals whose effectors share no joint), then ordered by their effector's joint (so
+ * that in a depth-first tree the goals below any joint have neighbouring rows); each goal's first
+ * row, its priority level counted densely from 0, each joint's range of rows and component, each
+ * effector's component, and per goal what the last evaluation found. Rearranged only when the
+ * goals' kinds or the tree change; allocation-free once grown.
  */
 final class TargetLayout {
     int count;
