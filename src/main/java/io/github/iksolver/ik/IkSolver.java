@@ -272,10 +272,10 @@ public final class IkSolver {
         }
         chain.copyValuesTo(out);
         // Measured again: the posture may have moved the joints since the solver's last evaluation.
-        stepper.evaluate(chain, targets, settings.rotationScale(chain));
-        positionError = stepper.positionError();
-        orientationError = stepper.orientationError();
-        return stepper.allReached() ? Status.SOLVED : Status.BEST_EFFORT;
+        stepper.errors().evaluate(chain, targets, settings.rotationScale(chain));
+        positionError = stepper.errors().positionError();
+        orientationError = stepper.errors().orientationError();
+        return stepper.errors().allReached() ? Status.SOLVED : Status.BEST_EFFORT;
     }
 
     /**
@@ -286,9 +286,9 @@ public final class IkSolver {
      */
     public boolean isReached(int effector) {
         Validation.index("effector", effector, chain.effectorCount());
-        for (int i = 0; i < stepper.goalCount(); i++) {
-            if (stepper.goal(i).effector == effector) {
-                return stepper.reached(i);
+        for (int i = 0; i < stepper.errors().goalCount(); i++) {
+            if (stepper.errors().goal(i).effector == effector) {
+                return stepper.errors().reached(i);
             }
         }
         return false;
@@ -341,7 +341,7 @@ public final class IkSolver {
      */
     public double getPositionError(double[] values, Goal goal) {
         measure(values, goal);
-        return stepper.positionError();
+        return stepper.errors().positionError();
     }
 
     /**
@@ -351,7 +351,7 @@ public final class IkSolver {
      */
     public double getOrientationError(double[] values, Goal goal) {
         measure(values, goal);
-        return stepper.orientationError();
+        return stepper.errors().orientationError();
     }
 
     private void measure(double[] values, Goal goal) {
@@ -359,7 +359,7 @@ public final class IkSolver {
         Validation.notNull("goal", goal);
         chain.setValues(values);
         target.set(goal);
-        stepper.evaluate(chain, target, settings.rotationScale(chain));
+        stepper.errors().evaluate(chain, target, settings.rotationScale(chain));
     }
 
     /** @return the steps the last solve took */

@@ -429,10 +429,10 @@ public final class JointSystem {
             throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
         }
         TaskStepper stepper = engine().stepper;
-        stepper.evaluate(chain, targets(), rotationScale());
-        for (int i = 0; i < stepper.goalCount(); i++) {
-            if (stepper.goal(i) == goal.target) {
-                return position ? stepper.positionError(i) : stepper.orientationError(i);
+        stepper.errors().evaluate(chain, targets(), rotationScale());
+        for (int i = 0; i < stepper.errors().goalCount(); i++) {
+            if (stepper.errors().goal(i) == goal.target) {
+                return position ? stepper.errors().positionError(i) : stepper.errors().orientationError(i);
             }
         }
         throw new IllegalStateException("the goal is not among the engine's targets");

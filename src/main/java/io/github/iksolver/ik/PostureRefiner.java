@@ -63,15 +63,15 @@ final class PostureRefiner {
             boolean moved = false;
             for (int attempt = 0; attempt <= MAX_HALVINGS && !moved; attempt++) {
                 chain.setValues(saved, step, fraction);
-                stepper.evaluate(chain, goals, rotationScale);
-                for (int c = 0; c < CORRECTIONS && !stepper.allReached(); c++) {
+                stepper.errors().evaluate(chain, goals, rotationScale);
+                for (int c = 0; c < CORRECTIONS && !stepper.errors().allReached(); c++) {
                     if (stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, damping,
                             Double.POSITIVE_INFINITY, rotationScale) == TaskStepper.Outcome.STALLED) {
                         break;
                     }
                 }
                 double now = distance(chain);
-                if (stepper.allReached() && now < distance) {
+                if (stepper.errors().allReached() && now < distance) {
                     moved = true;
                     boolean enough = now < (1 - MINIMUM_PROGRESS) * distance;
                     distance = now;

@@ -88,14 +88,14 @@ final class RestartingSolver {
         chain.clampIntoLimits();
         double floor = goals.count() == 1 && chain.isSerial() && goals.get(0).hasPosition
                 ? unreachableFloor(chain, goals.get(0)) : 0;
-        double bestError = stepper.evaluate(chain, goals, rotationScale);
-        boolean reachedAtStart = stepper.allReached();
-        int levelCount = stepper.levels();
+        double bestError = stepper.errors().evaluate(chain, goals, rotationScale);
+        boolean reachedAtStart = stepper.errors().allReached();
+        int levelCount = stepper.errors().levels();
         if (bestLevels.length < levelCount) {
             bestLevels = new double[levelCount];
             levels = new double[levelCount];
         }
-        stepper.levelErrors(bestLevels);
+        stepper.errors().levelErrors(bestLevels);
         chain.copyValuesTo(best);
         // Whether the chain is at the best configuration (and the stepper's evaluation is of it).
         boolean atBest = true;
@@ -109,11 +109,11 @@ final class RestartingSolver {
                 break;
             }
             iterations++;
-            double error = stepper.weightedError();
+            double error = stepper.errors().weightedError();
             if (levelCount == 1) {
                 atBest = error < bestError;
             } else {
-                stepper.levelErrors(levels);
+                stepper.errors().levelErrors(levels);
                 atBest = TaskStepper.lexicographicallyBelow(levels, bestLevels, levelCount);
                 if (atBest) {
                     System.arraycopy(levels, 0, bestLevels, 0, levelCount);
@@ -128,7 +128,7 @@ final class RestartingSolver {
                 restart(chain, goals.count() > 1, settings.seed);
                 atBest = false;
                 restarts++;
-                windowError = stepper.evaluate(chain, goals, rotationScale);
+                windowError = stepper.errors().evaluate(chain, goals, rotationScale);
             } else if (windowEnds) {
                 windowError = error;
             }
@@ -144,10 +144,10 @@ final class RestartingSolver {
         if (levelCount > 1) {
             polish(chain, goals, damping, rotationScale);
         }
-        stepper.evaluate(chain, goals, rotationScale);
-        reached = stepper.allReached();
-        positionError = stepper.positionError();
-        orientationError = stepper.orientationError();
+        stepper.errors().evaluate(chain, goals, rotationScale);
+        reached = stepper.errors().allReached();
+        positionError = stepper.errors().positionError();
+        orientationError = stepper.errors().orientationError();
     }
 
     /** Steps of the polish per level, at most. */
@@ -160,7 +160,7 @@ final class RestartingSolver {
      * leaves the higher levels exactly as they were.
      */
     private void polish(KinematicChain chain, TargetSet goals, double damping, double rotationScale) {
-        for (int level = 1; level < stepper.levels(); level++) {
+        for (int level = 1; level < stepper.errors().levels(); level++) {
             for (int s = 0; s < POLISH_STEPS; s++) {
                 if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, damping, rotationScale, level)
                         != TaskStepper.Outcome.MOVED) {
@@ -197,7 +197,7 @@ final class RestartingSolver {
         boolean partial = severalGoals && restarts % FULL_RESTART_EVERY != FULL_RESTART_EVERY - 1 && markKept(chain);
         for (int j = 0; j < chain.size(); j++) {
             // A joint that moves no goal's effector (a branch left free) has no reason to move.
-            if (partial && kept[j] || !stepper.movesGoal(j)) {
+            if (partial && kept[j] || !stepper.errors().movesGoal(j)) {
                 continue;
             }
             double low;
@@ -223,10 +223,10 @@ final class RestartingSolver {
         }
         java.util.Arrays.fill(kept, 0, n, false);
         boolean anyReached = false;
-        for (int i = 0; i < stepper.goalCount(); i++) {
-            if (stepper.reached(i)) {
+        for (int i = 0; i < stepper.errors().goalCount(); i++) {
+            if (stepper.errors().reached(i)) {
                 anyReached = true;
-                for (int j = chain.effectorJoint(stepper.goal(i).effector); j >= 0 && !kept[j]; j = chain.parent(j)) {
+                for (int j = chain.effectorJoint(stepper.errors().goal(i).effector); j >= 0 && !kept[j]; j = chain.parent(j)) {
                     kept[j] = true;
                 }
             }

@@ -90,8 +90,8 @@ final class TargetFollower {
             lastTargetsRevision = revision;
         }
         chain.clampIntoLimits();
-        double error = stepper.evaluate(chain, target, rotationScale);
-        if (stepper.allReached()) {
+        double error = stepper.errors().evaluate(chain, target, rotationScale);
+        if (stepper.errors().allReached()) {
             following = false;
             return StepStatus.REACHED;
         }
@@ -105,13 +105,13 @@ final class TargetFollower {
         }
         if (following) {
             boolean arrived = headForPlan(chain, maxStep);
-            stepper.evaluate(chain, target, rotationScale);
+            stepper.errors().evaluate(chain, target, rotationScale);
             if (!arrived) {
-                return stepper.allReached() ? StepStatus.REACHED : StepStatus.MOVING;
+                return stepper.errors().allReached() ? StepStatus.REACHED : StepStatus.MOVING;
             }
             following = false;
             restartWindow();
-            if (stepper.allReached()) {
+            if (stepper.errors().allReached()) {
                 return StepStatus.REACHED;
             }
             // The plan was the closest pose, not a solution: it is where the arm rests.
@@ -121,7 +121,7 @@ final class TargetFollower {
         if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
             return StepStatus.REACHED;
         }
-        if (stepper.allReached()) {
+        if (stepper.errors().allReached()) {
             return StepStatus.REACHED;
         }
         boolean stalled = outcome == TaskStepper.Outcome.STALLED;
@@ -129,9 +129,9 @@ final class TargetFollower {
             windowError = error;
         }
         if (++windowFrames >= PROGRESS_WINDOW) {
-            stalled |= stepper.weightedError() > (1 - MINIMUM_PROGRESS) * windowError;
+            stalled |= stepper.errors().weightedError() > (1 - MINIMUM_PROGRESS) * windowError;
             windowFrames = 0;
-            windowError = stepper.weightedError();
+            windowError = stepper.errors().weightedError();
         }
         if (!stalled) {
             return StepStatus.MOVING;
@@ -172,7 +172,7 @@ final class TargetFollower {
             planSettings.maxIterations = PLAN_ITERATIONS;
         }
         chain.copyValuesTo(start);
-        double current = stepper.weightedError();
+        double current = stepper.errors().weightedError();
         double bestDistance = Double.POSITIVE_INFINITY;
         double bestError = current;
         boolean solved = false;
@@ -181,7 +181,7 @@ final class TargetFollower {
             planChain.setValues(start);
             planSettings.seed = seed + attempt;
             planner.solve(planChain, target, planSettings);
-            double error = planStepper.evaluate(planChain, target, rotationScale);
+            double error = planStepper.errors().evaluate(planChain, target, rotationScale);
             double distance = squaredDistance(planChain, start);
             if (planner.reached()) {
                 if (!solved || distance < bestDistance) {

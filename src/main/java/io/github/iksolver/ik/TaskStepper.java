@@ -43,31 +43,17 @@ final class TaskStepper {
     private static final double HOLD_SLACK = 1e-6;
 
     private final StepSystem system = new StepSystem();
+    /** The error of the pose against the goals: what the steps reduce and the line search compares. */
+    private final GoalErrors errors = new GoalErrors();
+    private final TargetLayout layout = errors.layout;
     private final TargetSet single = new TargetSet();
-    private final TargetLayout layout = new TargetLayout();
     private double[] saved = new double[0];
-    /** Unweighted error rows of the last evaluation, in the layout's order. */
-    private double[] error = new double[6];
-    private final double[] quaternion = new double[4];
-    /** What the last evaluation was of, so that the next step can reuse it. */
-    private KinematicChain evaluatedChain;
-    private long evaluatedChainRevision;
-    private long evaluatedStructure = -1;
-    private TargetSet evaluatedTargets;
-    private long evaluatedTargetsRevision;
-    private double evaluatedScale;
-    private double weightedError;
-    private double positionError;
-    private double orientationError;
-    private double[] levelError = new double[1];
-    private boolean[] levelReached = new boolean[1];
     private double[] startLevelError = new double[1];
     /** Per level, the least error it has had toward the current goals: what a held level must stay near. */
     private double[] held = new double[1];
     private TargetSet heldGoals;
     private long heldRevision;
-    /** Per independent component of the goals: squared weighted error now and at the step's start, and its step's fraction. */
-    private double[] componentError = new double[1];
+    /** Per independent component of the goals: the squared weighted error at the step's start, and its step's fraction. */
     private double[] startComponentError = new double[1];
     private double[] componentFraction = new double[1];
     private boolean[] componentDone = new boolean[1];
@@ -82,66 +68,9 @@ final class TaskStepper {
     /** The effector of the one goal, when there is one: the hot path's displacement check. */
     private int singleEffector;
 
-    /** The weighted error (length units, orientation rows scaled) after the last step or evaluation. */
-    double weightedError() {
-        return weightedError;
-    }
-
-    /** The largest distance from an end effector to its goal's position after the last step; 0 without one. */
-    double positionError() {
-        return positionError;
-    }
-
-    /** The largest angle between an end effector's and its goal's orientation after the last step; 0 without one. */
-    double orientationError() {
-        return orientationError;
-    }
-
-    /** After an evaluation: the distance of goal {@code i}'s effector from its position (0 without one). */
-    double positionError(int i) {
-        return layout.positionError[i];
-    }
-
-    /** After an evaluation: the orientation error of goal {@code i} in radians (0 without one). */
-    double orientationError(int i) {
-        return layout.orientationError[i];
-    }
-
-    /** After an evaluation: whether goal {@code i} (in the layout's order) is reached. */
-    boolean reached(int i) {
-        return reached(layout.target(i), layout.rowStart[i], layout.positionError[i], layout.orientationError[i],
-                evaluatedScale);
-    }
-
-    /** After an evaluation: how many goals there are. */
-    int goalCount() {
-        return layout.count;
-    }
-
-    /** After an evaluation: goal {@code i}, in the order of the per-goal accessors. */
-    Target goal(int i) {
-        return layout.target(i);
-    }
-
-    /** After an evaluation: whether joint {@code joint} moves some goal's effector. */
-    boolean movesGoal(int joint) {
-        return layout.rowFrom[joint] < layout.rowTo[joint];
-    }
-
-    /** After an evaluation: how many priority levels the goals have. */
-    int levels() {
-        return layout.levels;
-    }
-
-    /**
-     * After an evaluation: writes each level's weighted error into {@code out}, 0 for a level
-     * whose goals are all reached, so that two configurations compare lexicographically.
-     */
-    void levelErrors(double[] out) {
-        allReached();
-        for (int l = 0; l < layout.levels; l++) {
-            out[l] = levelReached[l] ? 0 : levelError[l];
-        }
+    /** The error of the pose the last step or evaluation left, against its goals. */
+    GoalErrors errors() {
+        return errors;
     }
 
     /**
@@ -160,185 +89,6 @@ final class TaskStepper {
             }
         }
         return false;
-    }
-
-    /** Evaluates the error of the chain's current pose against one goal; returns the weighted error. */
-    double evaluate(KinematicChain chain, Target goal, double rotationScale) {
-        single.setOnly(goal);
-        return evaluate(chain, single, rotationScale);
-    }
-
-    /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */
-    double evaluate(KinematicChain chain, TargetSet goals, double rotationScale) {
-        long goalsRevision = goals.revision();
-        // The same goals on the same tree (a line search's trials): the layout stands.
-        boolean sameGoals = chain == evaluatedChain && goals == evaluatedTargets
-                && goalsRevision == evaluatedTargetsRevision && chain.structureRevision() == evaluatedStructure;
-        if (sameGoals && chain.revision() == evaluatedChainRevision && rotationScale == evaluatedScale) {
-            return weightedError;
-        }
-        // Kept apart, so that this check, the common case of the steps' own evaluations, inlines.
-        return recompute(chain, goals, rotationScale, goalsRevision, sameGoals);
-    }
-
-    private double recompute(KinematicChain chain, TargetSet goals, double rotationScale, long goalsRevision,
-                             boolean sameGoals) {
-        evaluatedChain = chain;
-        evaluatedChainRevision = chain.revision();
-        evaluatedStructure = chain.structureRevision();
-        evaluatedTargets = goals;
-        evaluatedTargetsRevision = goalsRevision;
-        evaluatedScale = rotationScale;
-        chain.update();
-        if (!sameGoals) {
-            layout.arrange(chain, goals, goalsRevision);
-        }
-        if (error.length < layout.rows) {
-            error = new double[layout.rows];
-        }
-        return layout.count == 1 ? evaluateOne(chain, rotationScale) : evaluateMany(chain, rotationScale);
-    }
-
-    /** One goal, the manual's case and every chain's: no levels or components to add up. */
-    private double evaluateOne(KinematicChain chain, double rotationScale) {
-        Target goal = layout.target(0);
-        double own = goalError(chain, goal, 0, rotationScale);
-        positionError = lastDistance;
-        orientationError = lastAngle;
-        layout.positionError[0] = lastDistance;
-        layout.orientationError[0] = lastAngle;
-        weightedError = Math.sqrt(goal.weight * own);
-        componentError[0] = goal.weight * own;
-        levelError[0] = weightedError;
-        judged = false;
-        return weightedError;
-    }
-
-    private double evaluateMany(KinematicChain chain, double rotationScale) {
-        int levels = layout.levels;
-        if (levelError.length < levels) {
-            levelError = new double[levels];
-            levelReached = new boolean[levels];
-            startLevelError = new double[levels];
-            startLevelReached = new boolean[levels];
-        }
-        for (int l = 0; l < levels; l++) {
-            levelError[l] = 0;
-            levelReached[l] = true;
-        }
-        int components = layout.components;
-        if (componentError.length < components) {
-            componentError = new double[components];
-            startComponentError = new double[components];
-            componentFraction = new double[components];
-            componentDone = new boolean[components];
-        }
-        for (int c = 0; c < components; c++) {
-            componentError[c] = 0;
-        }
-        positionError = 0;
-        orientationError = 0;
-        double squared = 0;
-        for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
-            double own = goalError(chain, goal, layout.rowStart[k], rotationScale);
-            layout.positionError[k] = lastDistance;
-            layout.orientationError[k] = lastAngle;
-            positionError = Math.max(positionError, lastDistance);
-            orientationError = Math.max(orientationError, lastAngle);
-            squared += goal.weight * own;
-            componentError[layout.componentOf[k]] += goal.weight * own;
-            if (levels > 1) {
-                // Reached-ness is judged lazily with one level; the line search needs it per level with several.
-                int level = layout.level[k];
-                levelError[level] += goal.weight * own;
-                levelReached[level] &= reached(goal, layout.rowStart[k], lastDistance, lastAngle, rotationScale);
-            }
-        }
-        if (levels > 1) {
-            for (int l = 0; l < levels; l++) {
-                levelError[l] = Math.sqrt(levelError[l]);
-            }
-        }
-        weightedError = Math.sqrt(squared);
-        if (levels == 1) {
-            levelError[0] = weightedError;
-            judged = false;
-        }
-        return weightedError;
-    }
-
-    private double lastDistance;
-    private double lastAngle;
-    /** With one level, whether {@link #levelReached} has been judged since the last evaluation. */
-    private boolean judged;
-
-    /** Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle in the fields. */
-    private double goalError(KinematicChain chain, Target goal, int row, double rotationScale) {
-        int e = goal.effector;
-        double own = 0;
-        lastDistance = 0;
-        lastAngle = 0;
-        if (goal.hasPosition) {
-            double ex = goal.x - chain.effector(e, 0);
-            double ey = goal.y - chain.effector(e, 1);
-            double ez = goal.z - chain.effector(e, 2);
-            error[row] = ex;
-            error[row + 1] = ey;
-            error[row + 2] = ez;
-            own = ex * ex + ey * ey + ez * ez;
-            lastDistance = Math.sqrt(own);
-            row += 3;
-        }
-        if (goal.hasOrientation) {
-            lastAngle = Orientations.error(goal.rotation, chain, e, error, row, rotationScale, quaternion);
-            own += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
-        }
-        return own;
-    }
-
-    private boolean reached(Target goal, int row, double distance, double angle, double rotationScale) {
-        if (distance > goal.distanceTolerance || angle > goal.angleTolerance) {
-            return false;
-        }
-        if (goal.axesFree) {
-            return true;
-        }
-        if (goal.hasPosition) {
-            for (int i = 0; i < 3; i++) {
-                if (Math.abs(error[row + i]) > goal.axisTolerances[i]) {
-                    return false;
-                }
-            }
-            row += 3;
-        }
-        if (goal.hasOrientation) {
-            for (int i = 0; i < 3; i++) {
-                if (Math.abs(error[row + i]) > goal.axisTolerances[3 + i] * rotationScale) {
-                    return false;
-                }
-            }
-        }
-        return true;
-    }
-
-    /** After {@link #evaluate}: whether every goal counts as reached. */
-    boolean allReached() {
-        if (layout.levels == 1 && !judged) {
-            boolean all = true;
-            for (int k = 0; k < layout.count; k++) {
-                all &= reached(layout.target(k), layout.rowStart[k], layout.positionError[k],
-                        layout.orientationError[k], evaluatedScale);
-            }
-            levelReached[0] = all;
-            judged = true;
-        }
-        for (int l = 0; l < layout.levels; l++) {
-            if (!levelReached[l]) {
-                return false;
-            }
-        }
-        return true;
     }
 
     /** One step toward one goal by one of the manual's methods; see {@link #step(KinematicChain, TargetSet, StepRule, double, double, double)}. */
@@ -380,8 +130,8 @@ final class TaskStepper {
             saved = new double[n];
         }
         chain.clampIntoLimits();
-        double start = evaluate(chain, goals, rotationScale);
-        if (allReached()) {
+        double start = errors.evaluate(chain, goals, rotationScale);
+        if (errors.allReached()) {
             return Outcome.WITHIN_TOLERANCE;
         }
         int rows = layout.rows;
@@ -399,7 +149,7 @@ final class TaskStepper {
                 system.levelLambda = new double[layout.levels];
             }
             for (int l = 0; l < layout.levels; l++) {
-                system.levelLambda[l] = rule.damping(damping, Math.min(levelError[l], reducibleError(l)));
+                system.levelLambda[l] = rule.damping(damping, Math.min(errors.levelError[l], reducibleError(l)));
             }
         }
         if (onlyBelow > 0) {
@@ -429,8 +179,8 @@ final class TaskStepper {
     private void rememberStart(KinematicChain chain, double maxStep) {
         maxDisplacement = maxStep;
         if (layout.count == 1 && chain.effectorCount() == 1) {
-            startLevelError[0] = levelError[0];
-            startLevelReached[0] = levelReached[0];
+            startLevelError[0] = errors.levelError[0];
+            startLevelReached[0] = errors.levelReached[0];
             if (maxStep != Double.POSITIVE_INFINITY) {
                 int e = layout.target(0).effector;
                 singleEffector = e;
@@ -444,25 +194,36 @@ final class TaskStepper {
     }
 
     private void rememberStarts(KinematicChain chain, double maxStep) {
+        int levels = layout.levels;
+        if (startLevelError.length < levels) {
+            startLevelError = new double[levels];
+            startLevelReached = new boolean[levels];
+        }
+        int components = layout.components;
+        if (startComponentError.length < components) {
+            startComponentError = new double[components];
+            componentFraction = new double[components];
+            componentDone = new boolean[components];
+        }
         if (layout.levels > 1) {
             if (held.length < layout.levels) {
                 held = new double[layout.levels];
                 heldGoals = null;
             }
-            boolean sameGoals = evaluatedTargets == heldGoals && evaluatedTargetsRevision == heldRevision;
-            heldGoals = evaluatedTargets;
-            heldRevision = evaluatedTargetsRevision;
+            boolean sameGoals = errors.evaluatedTargets() == heldGoals && errors.evaluatedTargetsRevision() == heldRevision;
+            heldGoals = errors.evaluatedTargets();
+            heldRevision = errors.evaluatedTargetsRevision();
             for (int l = 0; l < layout.levels; l++) {
-                startLevelError[l] = levelError[l];
-                startLevelReached[l] = levelReached[l];
-                held[l] = sameGoals ? Math.min(held[l], levelError[l]) : levelError[l];
+                startLevelError[l] = errors.levelError[l];
+                startLevelReached[l] = errors.levelReached[l];
+                held[l] = sameGoals ? Math.min(held[l], errors.levelError[l]) : errors.levelError[l];
             }
         } else {
-            startLevelError[0] = levelError[0];
-            startLevelReached[0] = levelReached[0];
+            startLevelError[0] = errors.levelError[0];
+            startLevelReached[0] = errors.levelReached[0];
         }
         if (layout.components > 1) {
-            System.arraycopy(componentError, 0, startComponentError, 0, layout.components);
+            System.arraycopy(errors.componentError, 0, startComponentError, 0, layout.components);
         }
         if (maxStep == Double.POSITIVE_INFINITY) {
             return;
@@ -486,7 +247,7 @@ final class TaskStepper {
      */
     double[] nullSpaceStep(KinematicChain chain, TargetSet goals, double[] wanted, double lambda, double rotationScale) {
         int n = chain.size();
-        evaluate(chain, goals, rotationScale);
+        errors.evaluate(chain, goals, rotationScale);
         system.resize(n, layout.rows);
         fillJacobian(chain, rotationScale);
         fillResidual(1);
@@ -578,7 +339,7 @@ final class TaskStepper {
             double factor = goal.weight == 1 ? 1 : Math.sqrt(goal.weight);
             int end = layout.rowStart[k] + goal.rows();
             for (int i = layout.rowStart[k]; i < end; i++) {
-                weighted[i] = error[i] * factor;
+                weighted[i] = errors.error[i] * factor;
             }
         }
         double[] columns = system.columns;
@@ -608,7 +369,7 @@ final class TaskStepper {
     private void fillResidual(double scale) {
         if (layout.count == 1 && layout.target(0).weight == 1) {
             for (int i = 0; i < layout.rows; i++) {
-                system.residual[i] = error[i] * scale;
+                system.residual[i] = errors.error[i] * scale;
             }
             return;
         }
@@ -617,7 +378,7 @@ final class TaskStepper {
             double factor = goal.weight == 1 ? scale : scale * Math.sqrt(goal.weight);
             int end = layout.rowStart[k] + goal.rows();
             for (int i = layout.rowStart[k]; i < end; i++) {
-                system.residual[i] = error[i] * factor;
+                system.residual[i] = errors.error[i] * factor;
             }
         }
     }
@@ -795,7 +556,7 @@ final class TaskStepper {
             double fraction = 1;
             for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
                 chain.setValues(saved, system.delta, fraction);
-                double error = evaluate(chain, goals, rotationScale);
+                double error = errors.evaluate(chain, goals, rotationScale);
                 boolean better = levels == 1 ? error < start : improves(focus, working);
                 if (better && withinDisplacement(chain)) {
                     return Outcome.MOVED;
@@ -807,7 +568,7 @@ final class TaskStepper {
             }
         }
         chain.setValues(saved);
-        evaluate(chain, goals, rotationScale);
+        errors.evaluate(chain, goals, rotationScale);
         return Outcome.STALLED;
     }
 
@@ -832,12 +593,12 @@ final class TaskStepper {
                 trial[j] = c < 0 ? 0 : componentFraction[c] * delta[j];
             }
             chain.setValues(saved, trial, 1);
-            evaluate(chain, goals, rotationScale);
+            errors.evaluate(chain, goals, rotationScale);
             for (int c = 0; c < components; c++) {
                 if (componentDone[c]) {
                     continue;
                 }
-                if (componentError[c] < startComponentError[c] && withinDisplacement(chain, c)) {
+                if (errors.componentError[c] < startComponentError[c] && withinDisplacement(chain, c)) {
                     componentDone[c] = true;
                     open--;
                 } else {
@@ -847,7 +608,7 @@ final class TaskStepper {
         }
         if (open == components) {
             chain.setValues(saved);
-            evaluate(chain, goals, rotationScale);
+            errors.evaluate(chain, goals, rotationScale);
             return Outcome.STALLED;
         }
         if (open > 0) {
@@ -857,7 +618,7 @@ final class TaskStepper {
                 trial[j] = c < 0 || !componentDone[c] ? 0 : componentFraction[c] * delta[j];
             }
             chain.setValues(saved, trial, 1);
-            evaluate(chain, goals, rotationScale);
+            errors.evaluate(chain, goals, rotationScale);
         }
         return Outcome.MOVED;
     }
@@ -865,10 +626,10 @@ final class TaskStepper {
     /** Whether the evaluated pose improves level {@code working}, holding the levels above it. */
     private boolean improves(int focus, int working) {
         for (int l = 0; l < working; l++) {
-            if (l < focus ? !levelReached[l] : levelError[l] > held[l] * (1 + HOLD_SLACK)) {
+            if (l < focus ? !errors.levelReached[l] : errors.levelError[l] > held[l] * (1 + HOLD_SLACK)) {
                 return false;
             }
         }
-        return levelReached[working] || levelError[working] < startLevelError[working];
+        return errors.levelReached[working] || errors.levelError[working] < startLevelError[working];
     }
 }
