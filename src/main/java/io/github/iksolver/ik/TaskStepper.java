@@ -14,7 +14,8 @@ package io.github.iksolver.ik;
  * the gradient direction). With several priority levels, "reduces" is lexicographic: the first
  * level not yet reached must fall while every level above stays reached. Accepted steps strictly
  * reduce the error, so a tree never oscillates: it converges, or comes to rest where no step
- * helps. O(N) per step for a chain and allocation-free once the work arrays fit the tree.
+ * helps. O(N) per step for a chain and allocation-free once the work arrays fit the tree. The
+ * error itself is measured by {@link GoalErrors} ({@link #errors()}).
  */
 final class TaskStepper {
     /** What a step did. */
