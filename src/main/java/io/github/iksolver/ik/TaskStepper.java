@@ -34,40 +34,16 @@ final class TaskStepper {
     static final double MAX_SLIDE_FRACTION = 0.25;
     /** Each pass fixes at least one more joint at a limit; past this many the rest just clamp. */
     private static final int MAX_LIMIT_PASSES = 6;
-    private static final int MAX_HALVINGS = 8;
-    /**
-     * How much a level above the one a step works on may worsen when it cannot itself improve (it
-     * is at its least-squares best): the null space is a first-order notion, and a second-order
-     * drift of a millionth lets the lower levels progress. The drift is measured from the best
-     * error the level has had toward these goals ({@link #held}), so it cannot accumulate.
-     */
-    private static final double HOLD_SLACK = 1e-6;
 
     private final StepSystem system = new StepSystem();
     /** The error of the pose against the goals: what the steps reduce and the line search compares. */
     private final GoalErrors errors = new GoalErrors();
     private final TargetLayout layout = errors.layout;
     private final TargetSet single = new TargetSet();
-    private double[] saved = new double[0];
-    private double[] startLevelError = new double[1];
-    /** Per level, the least error it has had toward the current goals: what a held level must stay near. */
-    private double[] held = new double[1];
-    private TargetSet heldGoals;
-    private long heldRevision;
-    /** Per independent component of the goals: the squared weighted error at the step's start, and its step's fraction. */
-    private double[] startComponentError = new double[1];
-    private double[] componentFraction = new double[1];
-    private boolean[] componentDone = new boolean[1];
+    /** The line search along a step, and what it remembers of the pose the step began at. */
+    private final StepSearch search = new StepSearch(errors);
     /** The error rows weighted as the Jacobian's, for {@link #reducibleError}. */
     private double[] weighted = new double[0];
-    /** The trial change of each joint in a line search by components. */
-    private double[] trial = new double[0];
-    private boolean[] startLevelReached = new boolean[1];
-    /** Where each end effector was before the step under way, and how far the step may move it. */
-    private double[] startPosition = new double[3];
-    private double maxDisplacement;
-    /** The effector of the one goal, when there is one: the hot path's displacement check. */
-    private int singleEffector;
 
     /** The error of the pose the last step or evaluation left, against its goals. */
     GoalErrors errors() {
@@ -76,12 +52,12 @@ final class TaskStepper {
 
     /**
      * Whether {@code a} comes before {@code b} lexicographically in their first {@code levels}
-     * entries, two errors within a relative {@value #HOLD_SLACK} of each other counting as equal
+     * entries, two errors within a relative {@value StepSearch#HOLD_SLACK} of each other counting as equal
      * (the drift a held level is allowed), so that a lower level decides between them.
      */
     static boolean lexicographicallyBelow(double[] a, double[] b, int levels) {
         for (int l = 0; l < levels; l++) {
-            double slack = l == levels - 1 ? 0 : HOLD_SLACK * Math.max(a[l], b[l]);
+            double slack = l == levels - 1 ? 0 : StepSearch.HOLD_SLACK * Math.max(a[l], b[l]);
             if (a[l] < b[l] - slack) {
                 return true;
             }
@@ -127,9 +103,6 @@ final class TaskStepper {
     private Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
                          double rotationScale, int onlyBelow) {
         int n = chain.size();
-        if (saved.length < n) {
-            saved = new double[n];
-        }
         chain.clampIntoLimits();
         double start = errors.evaluate(chain, goals, rotationScale);
         if (errors.allReached()) {
@@ -137,7 +110,7 @@ final class TaskStepper {
         }
         int rows = layout.rows;
         system.resize(n, rows);
-        rememberStart(chain, maxStep);
+        search.remember(chain, maxStep);
         double scale = start > maxStep ? maxStep / start : 1;
         fillJacobian(chain, rotationScale);
         // With several goals, the damping follows the error the joints can remove (see
@@ -155,15 +128,15 @@ final class TaskStepper {
         }
         if (onlyBelow > 0) {
             return solveWithinLimits(chain, n, rule, lambda, scale, onlyBelow)
-                    ? lineSearch(chain, goals, rotationScale, start, onlyBelow) : Outcome.STALLED;
+                    ? search.search(chain, goals, rotationScale, start, onlyBelow, system.delta) : Outcome.STALLED;
         }
         solveWithinLimits(chain, n, rule, lambda, scale, -1);
-        Outcome outcome = lineSearch(chain, goals, rotationScale, start, 0);
+        Outcome outcome = search.search(chain, goals, rotationScale, start, 0, system.delta);
         if (outcome == Outcome.STALLED && rule != TransposeRule.INSTANCE) {
             // The gradient is a descent direction wherever the error can fall at all; a
             // (pseudo)inverse step that overshoots its linear model may not be.
             solveWithinLimits(chain, n, TransposeRule.INSTANCE, lambda, scale, -1);
-            outcome = lineSearch(chain, goals, rotationScale, start, 0);
+            outcome = search.search(chain, goals, rotationScale, start, 0, system.delta);
         }
         for (int working = 1; outcome == Outcome.STALLED && working < layout.levels; working++) {
             // A higher level at a singular least-squares best (an arm stretched toward a point out
@@ -171,74 +144,10 @@ final class TaskStepper {
             // level's step that mixes them in is refused. Its joints that move no higher level's
             // effector at all are free at every order: step with those alone.
             if (solveWithinLimits(chain, n, rule, lambda, scale, working)) {
-                outcome = lineSearch(chain, goals, rotationScale, start, working);
+                outcome = search.search(chain, goals, rotationScale, start, working, system.delta);
             }
         }
         return outcome;
-    }
-
-    private void rememberStart(KinematicChain chain, double maxStep) {
-        maxDisplacement = maxStep;
-        if (layout.count == 1 && chain.effectorCount() == 1) {
-            startLevelError[0] = errors.levelError[0];
-            startLevelReached[0] = errors.levelReached[0];
-            if (maxStep != Double.POSITIVE_INFINITY) {
-                int e = layout.target(0).effector;
-                singleEffector = e;
-                startPosition[0] = chain.effector(e, 0);
-                startPosition[1] = chain.effector(e, 1);
-                startPosition[2] = chain.effector(e, 2);
-            }
-            return;
-        }
-        rememberStarts(chain, maxStep);
-    }
-
-    private void rememberStarts(KinematicChain chain, double maxStep) {
-        int levels = layout.levels;
-        if (startLevelError.length < levels) {
-            startLevelError = new double[levels];
-            startLevelReached = new boolean[levels];
-        }
-        int components = layout.components;
-        if (startComponentError.length < components) {
-            startComponentError = new double[components];
-            componentFraction = new double[components];
-            componentDone = new boolean[components];
-        }
-        if (layout.levels > 1) {
-            if (held.length < layout.levels) {
-                held = new double[layout.levels];
-                heldGoals = null;
-            }
-            boolean sameGoals = errors.evaluatedTargets() == heldGoals && errors.evaluatedTargetsRevision() == heldRevision;
-            heldGoals = errors.evaluatedTargets();
-            heldRevision = errors.evaluatedTargetsRevision();
-            for (int l = 0; l < layout.levels; l++) {
-                startLevelError[l] = errors.levelError[l];
-                startLevelReached[l] = errors.levelReached[l];
-                held[l] = sameGoals ? Math.min(held[l], errors.levelError[l]) : errors.levelError[l];
-            }
-        } else {
-            startLevelError[0] = errors.levelError[0];
-            startLevelReached[0] = errors.levelReached[0];
-        }
-        if (layout.components > 1) {
-            System.arraycopy(errors.componentError, 0, startComponentError, 0, layout.components);
-        }
-        if (maxStep == Double.POSITIVE_INFINITY) {
-            return;
-        }
-        // Every end effector, with a goal or not: a frame moves none farther than the clamp.
-        int effectors = chain.effectorCount();
-        if (startPosition.length < 3 * effectors) {
-            startPosition = new double[3 * effectors];
-        }
-        for (int e = 0; e < effectors; e++) {
-            startPosition[3 * e] = chain.effector(e, 0);
-            startPosition[3 * e + 1] = chain.effector(e, 1);
-            startPosition[3 * e + 2] = chain.effector(e, 2);
-        }
     }
 
     /**
@@ -319,9 +228,6 @@ final class TaskStepper {
         system.componentRow = layout.componentRow;
         system.rowFrom = layout.rowFrom;
         system.rowTo = layout.rowTo;
-        if (layout.components > 1 && trial.length < chain.size()) {
-            trial = new double[chain.size()];
-        }
     }
 
     /**
@@ -506,131 +412,4 @@ final class TaskStepper {
         }
     }
 
-    /**
-     * Whether no end effector (with a goal or not) moved farther than {@code maxStep} in this step: the
-     * error clamp aims there, and this holds the nonlinear remainder to it too, so that a frame
-     * never jumps.
-     */
-    private boolean withinDisplacement(KinematicChain chain) {
-        if (maxDisplacement == Double.POSITIVE_INFINITY) {
-            return true;
-        }
-        if (layout.count == 1 && chain.effectorCount() == 1) {
-            return chain.effectorDistanceSquared(singleEffector, startPosition, 0) <= maxDisplacement * maxDisplacement;
-        }
-        return withinDisplacement(chain, -1);
-    }
-
-    /** The same for the goals of component {@code component} alone, or of all for -1. */
-    private boolean withinDisplacement(KinematicChain chain, int component) {
-        if (maxDisplacement == Double.POSITIVE_INFINITY) {
-            return true;
-        }
-        for (int e = 0; e < chain.effectorCount(); e++) {
-            int own = layout.effectorComponent[e];
-            if (own < 0 || component >= 0 && own != component) {
-                continue;
-            }
-            if (chain.effectorDistanceSquared(e, startPosition, 3 * e) > maxDisplacement * maxDisplacement) {
-                return false;
-            }
-        }
-        return true;
-    }
-
-    /** Searches along the step; with several levels, for one that improves level {@code firstWorking} or a later one. */
-    private Outcome lineSearch(KinematicChain chain, TargetSet goals, double rotationScale, double start,
-                               int firstWorking) {
-        chain.copyValuesTo(saved);
-        int levels = layout.levels;
-        if (levels == 1 && layout.components > 1) {
-            return componentLineSearch(chain, goals, rotationScale);
-        }
-        // With one level: the error must fall. With several: the first level not reached must fall
-        // with those above staying reached; if it cannot (it is at its least-squares best), the next
-        // level may, with this one held.
-        int focus = 0;
-        while (focus < levels && startLevelReached[focus]) {
-            focus++;
-        }
-        for (int working = Math.max(focus, firstWorking); working < levels; working++) {
-            double fraction = 1;
-            for (int attempt = 0; attempt <= MAX_HALVINGS; attempt++) {
-                chain.setValues(saved, system.delta, fraction);
-                double error = errors.evaluate(chain, goals, rotationScale);
-                boolean better = levels == 1 ? error < start : improves(focus, working);
-                if (better && withinDisplacement(chain)) {
-                    return Outcome.MOVED;
-                }
-                fraction *= 0.5;
-            }
-            if (levels == 1) {
-                break;
-            }
-        }
-        chain.setValues(saved);
-        errors.evaluate(chain, goals, rotationScale);
-        return Outcome.STALLED;
-    }
-
-    /**
-     * The line search of goals in independent components (no joint moves goals of two): each
-     * component's share of the step is accepted or halved on its own error alone, since no other
-     * component's joints change it. So a humanoid's legs and arms converge as fast as each alone,
-     * not held back by whichever overshoots.
-     */
-    private Outcome componentLineSearch(KinematicChain chain, TargetSet goals, double rotationScale) {
-        int n = chain.size();
-        int components = layout.components;
-        double[] delta = system.delta;
-        for (int c = 0; c < components; c++) {
-            componentFraction[c] = 1;
-            componentDone[c] = false;
-        }
-        int open = components;
-        for (int attempt = 0; attempt <= MAX_HALVINGS && open > 0; attempt++) {
-            for (int j = 0; j < n; j++) {
-                int c = layout.jointComponent[j];
-                trial[j] = c < 0 ? 0 : componentFraction[c] * delta[j];
-            }
-            chain.setValues(saved, trial, 1);
-            errors.evaluate(chain, goals, rotationScale);
-            for (int c = 0; c < components; c++) {
-                if (componentDone[c]) {
-                    continue;
-                }
-                if (errors.componentError[c] < startComponentError[c] && withinDisplacement(chain, c)) {
-                    componentDone[c] = true;
-                    open--;
-                } else {
-                    componentFraction[c] = attempt == MAX_HALVINGS ? 0 : componentFraction[c] * 0.5;
-                }
-            }
-        }
-        if (open == components) {
-            chain.setValues(saved);
-            errors.evaluate(chain, goals, rotationScale);
-            return Outcome.STALLED;
-        }
-        if (open > 0) {
-            // The components that found no better point stay where they were.
-            for (int j = 0; j < n; j++) {
-                int c = layout.jointComponent[j];
-                trial[j] = c < 0 || !componentDone[c] ? 0 : componentFraction[c] * delta[j];
-            }
-            chain.setValues(saved, trial, 1);
-            errors.evaluate(chain, goals, rotationScale);
-        }
-        return Outcome.MOVED;
-    }
-
-    /** Whether the evaluated pose improves level {@code working}, holding the levels above it. */
-    private boolean improves(int focus, int working) {
-        for (int l = 0; l < working; l++) {
-            if (l < focus ? !errors.levelReached[l] : errors.levelError[l] > held[l] * (1 + HOLD_SLACK)) {
-                return false;
-            }
-        }
-        return errors.levelReached[working] || errors.levelError[working] < startLevelError[working];
-    }
 }
