@@ -25,15 +25,8 @@ class UrdfFuzzTest {
     @Property(tries = 2000, seed = "20261214")
     void mutatedRobotsAreRefusedOrSolvable(@ForAll long mutation, @ForAll @IntRange(min = 1, max = 8) int edits)
             throws IOException {
-        byte[] bytes = Files.readAllBytes(Robots.urdf("ur5"));
-        Random random = new Random(mutation);
-        for (int e = 0; e < edits; e++) {
-            int at = random.nextInt(bytes.length);
-            bytes[at] = random.nextInt(5) == 0 ? (byte) random.nextInt(256) : ALPHABET[random.nextInt(ALPHABET.length)];
-        }
-        Path file = Files.createTempFile("fuzz", ".urdf");
+        Path file = mutated("ur5", mutation, edits);
         try {
-            Files.write(file, bytes);
             JointSystem robot;
             try {
                 robot = JointSystem.fromUrdf(file, "base_link", "ee_link");
@@ -59,15 +52,8 @@ class UrdfFuzzTest {
     @Property(tries = 1000, seed = "20261215")
     void mutatedTreesAreRefusedOrSolvable(@ForAll long mutation, @ForAll @IntRange(min = 1, max = 8) int edits)
             throws IOException {
-        byte[] bytes = Files.readAllBytes(Robots.urdf("humanoid"));
-        Random random = new Random(mutation);
-        for (int e = 0; e < edits; e++) {
-            int at = random.nextInt(bytes.length);
-            bytes[at] = random.nextInt(5) == 0 ? (byte) random.nextInt(256) : ALPHABET[random.nextInt(ALPHABET.length)];
-        }
-        Path file = Files.createTempFile("fuzz", ".urdf");
+        Path file = mutated("humanoid", mutation, edits);
         try {
-            Files.write(file, bytes);
             JointSystem robot;
             try {
                 robot = JointSystem.fromUrdf(file);
@@ -92,5 +78,18 @@ class UrdfFuzzTest {
         } finally {
             Files.delete(file);
         }
+    }
+
+    /** A shipped robot's file with {@code edits} bytes changed at random (seeded by {@code mutation}), in a temporary file. */
+    private static Path mutated(String robot, long mutation, int edits) throws IOException {
+        byte[] bytes = Files.readAllBytes(Robots.urdf(robot));
+        Random random = new Random(mutation);
+        for (int e = 0; e < edits; e++) {
+            int at = random.nextInt(bytes.length);
+            bytes[at] = random.nextInt(5) == 0 ? (byte) random.nextInt(256) : ALPHABET[random.nextInt(ALPHABET.length)];
+        }
+        Path file = Files.createTempFile("fuzz", ".urdf");
+        Files.write(file, bytes);
+        return file;
     }
 }
