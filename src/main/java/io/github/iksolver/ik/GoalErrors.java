@@ -30,6 +30,18 @@ final class GoalErrors {
     /** Per independent component: the squared weighted error. */
     double[] componentError = new double[1];
 
+    /**
+     * Takes every goal as one priority level ({@code true}) or each at its own ({@code false}); the
+     * next evaluation arranges the goals again. Goals that can all be met are met the same either
+     * way, and one level converges in far fewer steps: the solver tries that first.
+     */
+    void mergeLevels(boolean merge) {
+        if (layout.merged != merge) {
+            layout.merged = merge;
+            evaluatedTargets = null;
+        }
+    }
+
     /** The goal set and its revision the last evaluation was of: a new solve's goals show as a change here. */
     TargetSet evaluatedTargets() {
         return evaluatedTargets;

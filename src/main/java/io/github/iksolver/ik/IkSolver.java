@@ -268,7 +268,10 @@ public final class IkSolver {
         solver.solve(chain, targets, settings);
         boolean reached = solver.reached();
         if (reached && posture.isSet()) {
+            // Every goal is met: the posture moves in the null space of all of them, one level.
+            stepper.errors().mergeLevels(true);
             posture.refine(chain, targets, stepper, settings);
+            stepper.errors().mergeLevels(false);
         }
         chain.copyValuesTo(out);
         // Measured again: the posture may have moved the joints since the solver's last evaluation.

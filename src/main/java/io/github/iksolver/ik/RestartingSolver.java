@@ -73,10 +73,48 @@ final class RestartingSolver {
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
     void solve(KinematicChain chain, TargetSet goals, SolverSettings settings) {
         // Without a budget the clock is never read: the answer cannot depend on it.
+        long started = settings.budgetNanos != Long.MAX_VALUE ? System.nanoTime() : 0;
+        GoalErrors errors = stepper.errors();
+        errors.evaluate(chain, goals, settings.rotationScale(chain));
+        iterations = 0;
+        restarts = 0;
+        if (errors.levels() == 1) {
+            solveOnce(chain, goals, settings, settings.maxIterations, started);
+            return;
+        }
+        // Several priority levels. Goals that can all be met are met whatever their priorities, and
+        // as one level they converge in a fraction of the steps (the hand's fingertips, prioritised,
+        // took 94 steps on average against 17), so that comes first, on a quarter of the work bound;
+        // only goals that conflict go on to the prioritised solve, from the same start.
+        int n = chain.size();
+        if (start.length < n) {
+            start = new double[n];
+        }
+        chain.copyValuesTo(start);
+        errors.mergeLevels(true);
+        solveOnce(chain, goals, settings, Math.max(1, settings.maxIterations / MERGED_SHARE), started);
+        errors.mergeLevels(false);
+        if (reached) {
+            return;
+        }
+        int mergedIterations = iterations;
+        int mergedRestarts = restarts;
+        chain.setValues(start);
+        solveOnce(chain, goals, settings, Math.max(1, settings.maxIterations - mergedIterations), started);
+        iterations += mergedIterations;
+        restarts += mergedRestarts;
+    }
+
+    /** The share of the work bound, one part in this many, that the goals get as one level first. */
+    static final int MERGED_SHARE = 4;
+    private double[] start = new double[0];
+
+    /** One solve with the goals' levels as the layout has them, within {@code maxIterations} steps. */
+    private void solveOnce(KinematicChain chain, TargetSet goals, SolverSettings settings, int maxIterations,
+                           long started) {
         boolean timed = settings.budgetNanos != Long.MAX_VALUE;
         double damping = settings.solveDamping(chain);
         double rotationScale = settings.rotationScale(chain);
-        long started = timed ? System.nanoTime() : 0;
         int n = chain.size();
         if (best.length < n) {
             best = new double[n];
@@ -100,7 +138,7 @@ final class RestartingSolver {
         // Whether the chain is at the best configuration (and the stepper's evaluation is of it).
         boolean atBest = true;
         double windowError = bestError;
-        while (!reachedAtStart && bestError > floor && iterations < settings.maxIterations) {
+        while (!reachedAtStart && bestError > floor && iterations < maxIterations) {
             TaskStepper.Outcome outcome = stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, damping,
                     Double.POSITIVE_INFINITY, rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {

@@ -45,6 +45,9 @@ final class TargetLayout {
     }
 
     private long arrangedRevision;
+    /** Whether every goal is taken as one level, whatever its priority (see {@link GoalErrors#mergeLevels}). */
+    boolean merged;
+    private boolean arrangedMerged;
     /** {@link TargetSet#shape()} at the last arrangement: while it stands, rows and levels do. */
     private long arrangedShape;
 
@@ -55,7 +58,7 @@ final class TargetLayout {
      */
     void arrange(KinematicChain chain, TargetSet set, long revision) {
         if (set == goals && chain == sortedChain && chain.structureRevision() == sortedStructure
-                && (revision == arrangedRevision || set.shape() == arrangedShape)) {
+                && merged == arrangedMerged && (revision == arrangedRevision || set.shape() == arrangedShape)) {
             // Only where the goals are changed (a main loop's new target): rows and levels stand.
             arrangedRevision = revision;
             return;
@@ -67,6 +70,7 @@ final class TargetLayout {
     private void rearrange(KinematicChain chain, TargetSet set, long revision) {
         arrangedRevision = revision;
         arrangedShape = set.shape();
+        arrangedMerged = merged;
         goals = set;
         count = set.count();
         if (order.length < count) {
@@ -95,7 +99,7 @@ final class TargetLayout {
         }
         java.util.Arrays.fill(denseLevel, -1);
         for (int k = 0; k < count; k++) {
-            denseLevel[set.get(order[k]).priority] = 0;
+            denseLevel[merged ? 0 : set.get(order[k]).priority] = 0;
         }
         levels = 0;
         for (int p = 0; p < denseLevel.length; p++) {
@@ -113,7 +117,7 @@ final class TargetLayout {
             componentOf[k] = components - 1;
             rowStart[k] = rows;
             rows += goal.rows();
-            level[k] = denseLevel[goal.priority];
+            level[k] = denseLevel[merged ? 0 : goal.priority];
         }
         componentRow[components] = rows;
         rowRanges(chain);
