@@ -120,4 +120,28 @@ class TreeGoalsTest {
         return Point3Df.of(from.getX() + distance * dx / length, from.getY() + distance * dy / length,
                 from.getZ() + distance * dz / length);
     }
+
+    /** Goals that can all be met: priorities change nothing, so the answer is the one-level answer, bit for bit. */
+    @Test
+    void prioritiesOnGoalsThatCanAllBeMetGiveTheOneLevelAnswer() {
+        IkSolver solver = Robots.workBounded(Robots.hand().newSolver(), 2_000);
+        java.util.Random random = new java.util.Random(9);
+        double[] start = Robots.zerosWithinLimits(solver);
+        double[] plain = new double[start.length];
+        double[] prioritised = new double[start.length];
+        for (int t = 0; t < 40; t++) {
+            double[] values = Robots.randomValues(random, solver);
+            Goal[] one = new Goal[5];
+            Goal[] levels = new Goal[5];
+            for (int k = 0; k < 5; k++) {
+                one[k] = Goal.position(solver.getEndEffectorPos(values, k));
+                levels[k] = one[k].withPriority(k % 3);
+            }
+            assertEquals(IkSolver.Status.SOLVED, solver.solve(start, one, plain));
+            int steps = solver.getIterations();
+            assertEquals(IkSolver.Status.SOLVED, solver.solve(start, levels, prioritised), "target " + t);
+            assertEquals(steps, solver.getIterations(), "target " + t);
+            org.junit.jupiter.api.Assertions.assertArrayEquals(plain, prioritised, "target " + t);
+        }
+    }
 }
