@@ -12,22 +12,16 @@ import java.util.Arrays;
  */
 final class DenseCholesky {
     private double[] a = new double[0];
-    private double[] y = new double[0];
     private int m;
 
     /** Clears the matrix for size {@code size} and returns it, row-major; callers fill the upper triangle. */
     double[] matrix(int size) {
         if (a.length < size * size) {
             a = new double[size * size];
-            y = new double[size];
         }
         m = size;
         Arrays.fill(a, 0, size * size, 0);
         return a;
-    }
-
-    int size() {
-        return m;
     }
 
     /**
@@ -61,11 +55,6 @@ final class DenseCholesky {
         return true;
     }
 
-    /** After {@link #factor}: solves for {@code r} (its first m entries) into {@link #solution()}. */
-    void solve(double[] r) {
-        solve(r, 0, y);
-    }
-
     /** After {@link #factor}: solves for {@code r[from..from+m)} into {@code out[0..m)}. */
     void solve(double[] r, int from, double[] out) {
         solve(r, from, out, 0);
@@ -93,10 +82,5 @@ final class DenseCholesky {
             }
             out[at + i] = sum / a[row + i];
         }
-    }
-
-    /** The solution of the last {@link #solve(double[])}, valid in its first m entries. */
-    double[] solution() {
-        return y;
     }
 }

@@ -10,7 +10,6 @@ package io.github.iksolver.ik;
  */
 final class GoalErrors {
     final TargetLayout layout = new TargetLayout();
-    private final TargetSet single = new TargetSet();
     /** Unweighted error rows of the last evaluation, in the layout's order. */
     double[] error = new double[6];
     private final double[] quaternion = new double[4];
@@ -111,12 +110,6 @@ final class GoalErrors {
         for (int l = 0; l < layout.levels; l++) {
             out[l] = levelReached[l] ? 0 : levelError[l];
         }
-    }
-
-    /** Evaluates the error of the chain's current pose against one goal; returns the weighted error. */
-    double evaluate(KinematicChain chain, Target goal, double rotationScale) {
-        single.setOnly(goal);
-        return evaluate(chain, single, rotationScale);
     }
 
     /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */

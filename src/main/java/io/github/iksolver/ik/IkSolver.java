@@ -205,18 +205,9 @@ public final class IkSolver {
 
     /** {@link #solve} once its arguments are known to be good. */
     Status solveChecked(double[] start, Goal goal, double[] out) {
-        if (chain.effectorCount() > 1 || posture.isSet()) {
-            target.set(goal);
-            targets.setOnly(target);
-            return solveTargets(start, out);
-        }
-        chain.setValues(start);
         target.set(goal);
-        solver.solve(chain, target, settings);
-        chain.copyValuesTo(out);
-        positionError = solver.positionError();
-        orientationError = solver.orientationError();
-        return solver.reached() ? Status.SOLVED : Status.BEST_EFFORT;
+        targets.setOnly(target);
+        return solveTargets(start, out);
     }
 
     /**
@@ -268,10 +259,7 @@ public final class IkSolver {
         solver.solve(chain, targets, settings);
         boolean reached = solver.reached();
         if (reached && posture.isSet()) {
-            // Every goal is met: the posture moves in the null space of all of them, one level.
-            stepper.errors().mergeLevels(true);
             posture.refine(chain, targets, stepper, settings);
-            stepper.errors().mergeLevels(false);
         }
         chain.copyValuesTo(out);
         // Measured again: the posture may have moved the joints since the solver's last evaluation.
@@ -362,7 +350,8 @@ public final class IkSolver {
         Validation.notNull("goal", goal);
         chain.setValues(values);
         target.set(goal);
-        stepper.errors().evaluate(chain, target, settings.rotationScale(chain));
+        targets.setOnly(target);
+        stepper.errors().evaluate(chain, targets, settings.rotationScale(chain));
     }
 
     /** @return the steps the last solve took */

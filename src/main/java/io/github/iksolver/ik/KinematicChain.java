@@ -345,10 +345,6 @@ final class KinematicChain {
         geometryChangedFrom(size);
     }
 
-    boolean tipIsTranslationOnly() {
-        return tipTranslationOnly[0];
-    }
-
     boolean tipIsTranslationOnly(int effector) {
         return tipTranslationOnly[effector];
     }
@@ -393,10 +389,6 @@ final class KinematicChain {
     /** Coordinate {@code component} of effector {@code effector}'s tip translation. */
     double tipTranslation(int effector, int component) {
         return tipTranslation[3 * effector + component];
-    }
-
-    void setTipTranslation(double x, double y, double z) {
-        setTipTranslation(0, x, y, z);
     }
 
     void setTipTranslation(int effector, double x, double y, double z) {
@@ -728,11 +720,6 @@ final class KinematicChain {
         return dx * dx + dy * dy + dz * dz;
     }
 
-    /** After {@link #update()}: element {@code (row, column)} of the (first) end effector's orientation. */
-    double effectorRotation(int row, int column) {
-        return effectorRotation[3 * row + column];
-    }
-
     /** After {@link #update()}: element {@code (row, column)} of effector {@code effector}'s orientation. */
     double effectorRotation(int effector, int row, int column) {
         return effectorRotation[9 * effector + 3 * row + column];
@@ -792,12 +779,10 @@ final class KinematicChain {
         }
     }
 
-    /** After {@link #update()}: the (first) effector's angular-velocity Jacobian, scaled: {@code scale · worldAxis_j}, 0 for prismatic joints. */
-    void orientationJacobian(double[] columns, int stride, int offset, double scale) {
-        orientationJacobian(0, columns, stride, offset, scale);
-    }
-
-    /** The same for effector {@code effector}; zero for a joint that does not turn it. */
+    /**
+     * After {@link #update()}: effector {@code effector}'s angular-velocity Jacobian, scaled:
+     * {@code scale · worldAxis_j} for the joints that turn it, 0 for the rest and for prismatic joints.
+     */
     void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
         if (dependsOnAll(effector)) {
             for (int j = 0; j < size; j++) {

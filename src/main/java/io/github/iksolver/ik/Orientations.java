@@ -77,13 +77,9 @@ final class Orientations {
     /**
      * Writes the rotation vector of {@code target · effectorᵀ} (the world-frame rotation that turns
      * the effector's orientation into the target's) into {@code out[offset..offset + 2]}, scaled by
-     * {@code scale}; returns its angle, in {@code [0, π]}. {@code q} is scratch for four values.
+     * {@code scale}, for end effector {@code effector}; returns its angle, in {@code [0, π]}. {@code q}
+     * is scratch for four values.
      */
-    static double error(double[] target, KinematicChain chain, double[] out, int offset, double scale, double[] q) {
-        return error(target, chain, 0, out, offset, scale, q);
-    }
-
-    /** The same for end effector {@code effector}. */
     static double error(double[] target, KinematicChain chain, int effector, double[] out, int offset, double scale,
                         double[] q) {
         // m = target · effectorᵀ

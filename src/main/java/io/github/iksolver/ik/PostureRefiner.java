@@ -43,6 +43,13 @@ final class PostureRefiner {
 
     /** From a configuration that meets every goal, moves toward the rest pose while they stay met. */
     void refine(KinematicChain chain, TargetSet goals, TaskStepper stepper, SolverSettings settings) {
+        // Every goal is met: the posture moves in the null space of all of them, as one level.
+        stepper.errors().mergeLevels(true);
+        refineMerged(chain, goals, stepper, settings);
+        stepper.errors().mergeLevels(false);
+    }
+
+    private void refineMerged(KinematicChain chain, TargetSet goals, TaskStepper stepper, SolverSettings settings) {
         double damping = settings.solveDamping(chain);
         double rotationScale = settings.rotationScale(chain);
         int n = chain.size();

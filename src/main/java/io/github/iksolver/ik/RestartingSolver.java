@@ -27,7 +27,6 @@ final class RestartingSolver {
     static final double MINIMUM_PROGRESS = 0.2;
 
     private final TaskStepper stepper;
-    private final TargetSet single = new TargetSet();
     private final Random random = new Random();
     /** With several priority levels, the best configuration is the lexicographically least one. */
     private double[] bestLevels = new double[1];
@@ -62,12 +61,6 @@ final class RestartingSolver {
 
     double orientationError() {
         return orientationError;
-    }
-
-    /** Solves from the chain's current values; leaves the chain at the best configuration found. */
-    void solve(KinematicChain chain, Target goal, SolverSettings settings) {
-        single.setOnly(goal);
-        solve(chain, single, settings);
     }
 
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */

@@ -39,7 +39,6 @@ final class TaskStepper {
     /** The error of the pose against the goals: what the steps reduce and the line search compares. */
     private final GoalErrors errors = new GoalErrors();
     private final TargetLayout layout = errors.layout;
-    private final TargetSet single = new TargetSet();
     /** The line search along a step, and what it remembers of the pose the step began at. */
     private final StepSearch search = new StepSearch(errors);
     /** The error rows weighted as the Jacobian's, for {@link #reducibleError}. */
@@ -66,14 +65,6 @@ final class TaskStepper {
             }
         }
         return false;
-    }
-
-    /** One step toward one goal by one of the manual's methods; see {@link #step(KinematicChain, TargetSet, StepRule, double, double, double)}. */
-    Outcome step(KinematicChain chain, Target goal, SolverMethod method, double damping, boolean adaptive,
-                 double maxStep, double rotationScale) {
-        single.setOnly(goal);
-        return step(chain, single, adaptive ? LevenbergMarquardtRule.INSTANCE : method.rule(), damping, maxStep,
-                rotationScale);
     }
 
     /**

@@ -66,12 +66,14 @@ public final class MoveToTargetBenchmark {
     /** The old moveToTarget(): the Jacobian step alone, with the facade's settings. */
     private static final TaskStepper OLD = new TaskStepper();
     private static final Target TARGET = new Target();
+    private static final TargetSet GOALS = new TargetSet();
 
     private static void jacobianStepAlone(JointSystem system) {
         KinematicChain chain = system.getRoot().chain();
         TARGET.setPosition(system.getDesiredEndEffectorPos().getX(), system.getDesiredEndEffectorPos().getY(),
                 system.getDesiredEndEffectorPos().getZ(), system.getTolerance());
-        OLD.step(chain, TARGET, system.getMethod(), system.getDamping(), false,
+        GOALS.setOnly(TARGET);
+        OLD.step(chain, GOALS, system.getMethod().rule(), system.getDamping(),
                 system.getMaxStepFraction() * chain.reach(), SolverSettings.forJointSystem().rotationScale(chain));
     }
 }

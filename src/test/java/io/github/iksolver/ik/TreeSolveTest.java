@@ -1,7 +1,6 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.math.Point3Df;
-import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 
@@ -117,7 +116,8 @@ class TreeSolveTest {
             status = hand.moveToTarget();
         }
         assertEquals(StepStatus.REACHED, status);
-        Quaternion unused = hand.getEndEffectorOrientation();
-        assertTrue(unused.norm() > 0.99);
+        for (Bone tip : hand.getEndEffectors()) {
+            assertTrue(hand.getError(tip) <= hand.getTolerance(), tip + " after the main loop: " + hand.getError(tip));
+        }
     }
 }
