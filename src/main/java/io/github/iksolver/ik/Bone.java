@@ -351,6 +351,11 @@ public final class Bone {
         chain.setType(index, KinematicChain.CONTINUOUS);
     }
 
+    /** @return whether the joint slides along its axis (a URDF prismatic joint), its value a length, not an angle */
+    public boolean isPrismatic() {
+        return chain.type(index) == KinematicChain.PRISMATIC;
+    }
+
     /** @return whether the joint turns without limit (a continuous joint) */
     public boolean isUnlimited() {
         return chain.type(index) == KinematicChain.CONTINUOUS;

@@ -1,6 +1,7 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.math.Matrix;
+import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 
@@ -77,6 +78,8 @@ public final class JointSystem {
     private final List<String> effectorNames;
     /** Made on the first goal: loading a robot loads none of the goal machinery. */
     private DesiredGoals goals;
+    /** Where each link of a URDF robot sits on the joints' frames; none for bones. */
+    private final LinkPlacements links;
 
     /**
      * Creates the joint system of the chain that starts at {@code rootBone}. Bones attached to the
@@ -93,12 +96,14 @@ public final class JointSystem {
         this.chain = rootBone.chain();
         this.bones = rootBone.bones();
         this.effectorNames = null;
+        this.links = LinkPlacements.NONE;
     }
 
-    JointSystem(KinematicChain chain, List<Bone> bones, List<String> effectorNames) {
+    JointSystem(KinematicChain chain, List<Bone> bones, List<String> effectorNames, LinkPlacements links) {
         this.chain = chain;
         this.bones = bones;
         this.effectorNames = List.copyOf(effectorNames);
+        this.links = links;
     }
 
     /**
@@ -143,6 +148,53 @@ public final class JointSystem {
      */
     public static JointSystem fromUrdf(Path file) throws IOException {
         return UrdfReader.readWhole(file);
+    }
+
+    /**
+     * @param i the joint's index
+     * @return its lower limit in radians (metres for a prismatic joint); -∞ for an unlimited joint
+     * @throws IndexOutOfBoundsException if {@code i} is out of range
+     */
+    public double getMinValue(int i) {
+        Validation.index("i", i, chain.size());
+        return chain.type(i) == KinematicChain.CONTINUOUS ? Double.NEGATIVE_INFINITY : chain.minimum(i);
+    }
+
+    /**
+     * @param i the joint's index
+     * @return its upper limit in radians (metres for a prismatic joint); +∞ for an unlimited joint
+     * @throws IndexOutOfBoundsException if {@code i} is out of range
+     */
+    public double getMaxValue(int i) {
+        Validation.index("i", i, chain.size());
+        return chain.type(i) == KinematicChain.CONTINUOUS ? Double.POSITIVE_INFINITY : chain.maximum(i);
+    }
+
+    /**
+     * The links of the URDF robot this system was read from: every link of the file's tree that
+     * holds the base, in the file's order, the links outside the joints this system spans
+     * included (see {@link #getLinkTransform(String)}). Empty for a system built from bones.
+     *
+     * @return an unmodifiable list
+     */
+    public List<String> getLinkNames() {
+        return links.names();
+    }
+
+    /**
+     * The world transform of a URDF link in the system's present pose: from the link's frame to
+     * the world, which is the base link's frame. A link behind a fixed joint rides on the movable
+     * joint above it; a link the system does not span (another branch, a link above the base) is
+     * placed with the joints in between at their rest values (0, clamped into their limits), so
+     * that the whole robot can be drawn.
+     *
+     * @param link one of {@link #getLinkNames()}
+     * @return a new matrix, in the file's length unit
+     * @throws IllegalArgumentException if the system has no such link (a system built from bones has none)
+     */
+    public Matrix4f getLinkTransform(String link) {
+        chain.update();
+        return links.transform(chain, link);
     }
 
     /** @return the root bone: the first joint */
@@ -257,6 +309,36 @@ public final class JointSystem {
     public Quaternion getEndEffectorOrientation() {
         chain.update();
         return Orientations.effector(chain);
+    }
+
+    /**
+     * @param tip one of {@link #getEndEffectors()}
+     * @return that end effector's position in world coordinates
+     * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
+     */
+    public Point3Df getEndEffectorPos(Bone tip) {
+        int k = effector("tip", tip).effectorIndex();
+        chain.update();
+        return Point3Df.of(chain.effector(k, 0), chain.effector(k, 1), chain.effector(k, 2));
+    }
+
+    /**
+     * @param tip one of {@link #getEndEffectors()}
+     * @return that end effector's orientation in world coordinates
+     * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
+     */
+    public Quaternion getEndEffectorOrientation(Bone tip) {
+        int k = effector("tip", tip).effectorIndex();
+        chain.update();
+        return Orientations.effector(chain, k);
+    }
+
+    /**
+     * @return the end effectors' names, in the order of {@link #getEndEffectors()}: the tip links
+     *     of a URDF tree, or the bones' names; unmodifiable
+     */
+    public List<String> getEndEffectorNames() {
+        return List.copyOf(effectorNames());
     }
 
     /** @return every joint value in <b>radians</b> (length units for prismatic joints), root first */

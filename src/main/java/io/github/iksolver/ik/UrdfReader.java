@@ -32,13 +32,14 @@ final class UrdfReader {
     }
 
     /** One joint as the file gives it. */
-    private record JointElement(String name, String type, String parent, String child, double[] rotation,
+    record JointElement(String name, String type, String parent, String child, double[] rotation,
                                 double[] translation, double[] axis, double lower, double upper) {
     }
 
     /** The links and joints of a file, checked to form a forest. */
-    private record Model(Set<String> links, List<String> linkOrder, List<JointElement> joints,
-                         Map<String, JointElement> parentJointOf, Map<String, List<JointElement>> childJointsOf) {
+    record Model(XmlElement robot, Set<String> links, List<String> linkOrder, Map<String, XmlElement> linkElements,
+                 List<JointElement> joints, Map<String, JointElement> parentJointOf,
+                 Map<String, List<JointElement>> childJointsOf) {
     }
 
     static JointSystem read(Path file, String baseLink, String tipLink) throws IOException {
@@ -48,6 +49,11 @@ final class UrdfReader {
     /** The tree spanned by {@code baseLink} and every tip: the joints on the paths from the base to the tips, each once. */
     static JointSystem read(Path file, String baseLink, String... tipLinks) throws IOException {
         Validation.notNull("file", file);
+        return read(model(file), file, baseLink, tipLinks);
+    }
+
+    /** {@link #read(Path, String, String...)} from a model already read. */
+    static JointSystem read(Model model, Path file, String baseLink, String... tipLinks) throws UrdfException {
         Validation.notNull("baseLink", baseLink);
         Validation.notNull("tipLinks", tipLinks);
         if (tipLinks.length == 0) {
@@ -60,7 +66,6 @@ final class UrdfReader {
                 throw new IllegalArgumentException("tipLinks names link '" + tipLinks[i] + "' twice");
             }
         }
-        Model model = model(file);
         for (String link : concat(baseLink, tipLinks)) {
             if (!model.links().contains(link)) {
                 throw new IllegalArgumentException("link '" + link + "' is not in " + file);
@@ -76,7 +81,11 @@ final class UrdfReader {
     /** The whole robot: from its root link (the one link no joint has as child) to every leaf link. */
     static JointSystem readWhole(Path file) throws IOException {
         Validation.notNull("file", file);
-        Model model = model(file);
+        return readWhole(model(file), file);
+    }
+
+    /** {@link #readWhole(Path)} from a model already read. */
+    static JointSystem readWhole(Model model, Path file) throws UrdfException {
         List<String> roots = new ArrayList<>();
         List<String> leaves = new ArrayList<>();
         for (String link : model.linkOrder()) {
@@ -111,9 +120,10 @@ final class UrdfReader {
         return all;
     }
 
-    private static Model model(Path file) throws IOException {
+    static Model model(Path file) throws IOException {
         XmlElement robot = parse(file);
         Set<String> links = new HashSet<>();
+        Map<String, XmlElement> linkElements = new HashMap<>();
         List<String> linkOrder = new ArrayList<>();
         Map<String, JointElement> parentJointOf = new HashMap<>();
         Map<String, List<JointElement>> childJointsOf = new HashMap<>();
@@ -126,6 +136,7 @@ final class UrdfReader {
                     throw new UrdfException("link '" + name + "' is defined twice");
                 }
                 linkOrder.add(name);
+                linkElements.put(name, element);
             } else if (element.tag().equals("joint")) {
                 JointElement joint = joint(element);
                 if (!jointNames.add(joint.name())) {
@@ -153,7 +164,7 @@ final class UrdfReader {
             }
             children.add(joint);
         }
-        return new Model(links, linkOrder, joints, parentJointOf, childJointsOf);
+        return new Model(robot, links, linkOrder, linkElements, joints, parentJointOf, childJointsOf);
     }
 
     private static XmlElement parse(Path file) throws IOException {
@@ -271,6 +282,7 @@ final class UrdfReader {
             tipIndex.put(tips[i], i);
         }
         Step[] tipSteps = new Step[tips.length];
+        LinkPlacements placements = new LinkPlacements();
         java.util.ArrayDeque<Step> stack = new java.util.ArrayDeque<>();
         stack.push(new Step(null, base, -1, identity(), new double[3]));
         Set<String> visited = new HashSet<>();
@@ -297,6 +309,7 @@ final class UrdfReader {
                     translation = new double[3];
                 }
             }
+            placements.add(step.link(), joint, rotation, translation);
             Integer tip = tipIndex.get(step.link());
             if (tip != null) {
                 tipSteps[tip] = new Step(null, step.link(), joint, rotation, translation);
@@ -355,7 +368,8 @@ final class UrdfReader {
         for (int j = 0; j < names.size(); j++) {
             new Bone(chain, bones, j, names.get(j));
         }
-        return new JointSystem(chain, bones, effectorNames);
+        RestPlacements.placeTheRest(model, base, placements);
+        return new JointSystem(chain, bones, effectorNames, placements);
     }
 
     private static int addJoint(KinematicChain chain, int parent, JointElement joint, double[] rotation,
@@ -370,12 +384,12 @@ final class UrdfReader {
                 joint.axis()[1], joint.axis()[2], initial, joint.lower(), joint.upper());
     }
 
-    private static double[] identity() {
+    static double[] identity() {
         return new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
     }
 
     /** {@code t + R · v}. */
-    private static double[] transform(double[] r, double[] t, double[] v) {
+    static double[] transform(double[] r, double[] t, double[] v) {
         double[] out = new double[3];
         for (int row = 0; row < 3; row++) {
             out[row] = t[row] + r[3 * row] * v[0] + r[3 * row + 1] * v[1] + r[3 * row + 2] * v[2];
@@ -398,7 +412,7 @@ final class UrdfReader {
         };
     }
 
-    private static double[] multiply(double[] a, double[] b) {
+    static double[] multiply(double[] a, double[] b) {
         double[] product = new double[9];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
@@ -452,7 +466,7 @@ final class UrdfReader {
      * The white-space separated words of a trimmed text. By hand, not {@code String.split}: a
      * regular expression would set up the JDK's method-handle machinery, milliseconds of a cold load.
      */
-    private static String[] words(String text) {
+    static String[] words(String text) {
         List<String> words = new ArrayList<>(3);
         int i = 0;
         while (i < text.length()) {

@@ -11,7 +11,9 @@ import io.github.iksolver.math.Vector3f;
  * The vantage point from which a scene is drawn, and the off-screen image it is drawn into: the
  * manual's {@code Camera}, passed to {@code RobotArm.draw(0.01, camera)}.
  *
- * <p>The camera sits at an eye point looking at a target point, with +Y up; it projects with
+ * <p>The camera sits at an eye point looking at a target point, with +Y up unless it is given
+ * another up axis ({@link #setUpAxis}: +Z for a robot); "horizontal", "elevation" and "height"
+ * below are measured against that axis. It projects with
  * OpenGL's conventions (it looks down its own −Z). Screen coordinates are pixels of the render
  * target from its top-left corner, x right and y down. The render target is 800 pixels wide by
  * default and as high as the projection's aspect asks. A perspective or frustum camera follows the
@@ -42,8 +44,14 @@ public final class Camera implements ChainView {
     private float near;
     private float far;
     private Matrix4f projection;
+    /**
+     * The eye and target in the camera's own frame, in which the up axis is +Y: every method that
+     * orbits, frames or moves works there, and the view matrix turns the world into it first.
+     */
     private Point3Df eye = Point3Df.ORIGIN;
     private Point3Df target = new Point3Df(0, 0, -1);
+    /** The rotation from the world into the camera's own frame, row-major: up to +Y. */
+    private double[] upFrame = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     private FrameBuffer buffer;
     /** Where the scene is drawn: {@link #buffer} itself without supersampling. */
     private FrameBuffer samples;
@@ -123,7 +131,75 @@ public final class Camera implements ChainView {
 
     /** @return the view matrix, world to eye coordinates */
     public Matrix4f getView() {
-        return Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y);
+        double[] u = upFrame;
+        Matrix4f rotation = new Matrix4f((float) u[0], (float) u[1], (float) u[2], 0, (float) u[3], (float) u[4],
+                (float) u[5], 0, (float) u[6], (float) u[7], (float) u[8], 0, 0, 0, 0, 1);
+        return Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y).multiply(rotation);
+    }
+
+    /**
+     * Makes {@code up} the camera's vertical: what it orbits about, keeps the eye above (see
+     * {@link #setElevationLimits}), moves across and picks heights along. The eye and target stay
+     * where they are in the world; a view straight along the new axis is tilted off it.
+     *
+     * @param up any non-zero direction, such as {@code Vector3f.UNIT_Z} for a robot (Z-up)
+     * @throws IllegalArgumentException if {@code up} is null, zero or not finite
+     */
+    public void setUpAxis(Vector3f up) {
+        if (up == null || !(up.length() > 0) || !Float.isFinite(up.length())) {
+            throw new IllegalArgumentException("up must be a finite, non-zero direction, was " + up);
+        }
+        Point3Df worldEye = getPosition();
+        Point3Df worldTarget = getTarget();
+        double ul = up.length();
+        double[] y = {up.getX() / ul, up.getY() / ul, up.getZ() / ul};
+        // x: the world's X made perpendicular to up (the world's Y where up is along X); z = x × y.
+        double[] x = Math.abs(y[0]) < 0.9 ? new double[] {1, 0, 0} : new double[] {0, 1, 0};
+        double dot = x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+        for (int i = 0; i < 3; i++) {
+            x[i] -= dot * y[i];
+        }
+        double xl = Math.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+        for (int i = 0; i < 3; i++) {
+            x[i] /= xl;
+        }
+        double[] z = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+        upFrame = new double[] {x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]};
+        Point3Df ownEye = toOwn(worldEye);
+        Point3Df ownTarget = toOwn(worldTarget);
+        double dx = ownEye.getX() - ownTarget.getX();
+        double dz = ownEye.getZ() - ownTarget.getZ();
+        if (Math.sqrt(dx * dx + dz * dz) < 1e-3 * Math.max(1e-9, distance(ownEye, ownTarget))) {
+            // Straight along the new axis: lookAt could not make a view; tilt the eye off it.
+            ownEye = Point3Df.of(ownEye.getX(), ownEye.getY(), ownEye.getZ() + 0.01 * distance(ownEye, ownTarget) + 1e-6);
+        }
+        lookAtOwn(ownEye, ownTarget);
+    }
+
+    /** @return the up axis (see {@link #setUpAxis}), a unit vector; +Y by default */
+    public Vector3f getUpAxis() {
+        return Vector3f.of(upFrame[3], upFrame[4], upFrame[5]);
+    }
+
+    private static double distance(Point3Df a, Point3Df b) {
+        double dx = (double) a.getX() - b.getX();
+        double dy = (double) a.getY() - b.getY();
+        double dz = (double) a.getZ() - b.getZ();
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    /** A world point in the camera's own frame. */
+    private Point3Df toOwn(Point3Df p) {
+        double[] u = upFrame;
+        return Point3Df.of(u[0] * p.getX() + u[1] * p.getY() + u[2] * p.getZ(),
+                u[3] * p.getX() + u[4] * p.getY() + u[5] * p.getZ(),
+                u[6] * p.getX() + u[7] * p.getY() + u[8] * p.getZ());
+    }
+
+    /** A point of the camera's own frame in the world. */
+    private Point3Df toWorld(double x, double y, double z) {
+        double[] u = upFrame;
+        return Point3Df.of(u[0] * x + u[3] * y + u[6] * z, u[1] * x + u[4] * y + u[7] * z, u[2] * x + u[5] * y + u[8] * z);
     }
 
     /** @return the vertical field of view in radians; NaN for a camera given its own projection */
@@ -133,12 +209,12 @@ public final class Camera implements ChainView {
 
     /** @return where the camera is */
     public Point3Df getPosition() {
-        return eye;
+        return toWorld(eye.getX(), eye.getY(), eye.getZ());
     }
 
     /** @return the point the camera looks at */
     public Point3Df getTarget() {
-        return target;
+        return toWorld(target.getX(), target.getY(), target.getZ());
     }
 
     /**
@@ -149,6 +225,14 @@ public final class Camera implements ChainView {
      * @throws IllegalArgumentException if a point is null, they coincide, or the view is straight up or down
      */
     public void lookAt(Point3Df eye, Point3Df target) {
+        if (eye == null || target == null) {
+            throw new IllegalArgumentException("eye and target must not be null");
+        }
+        lookAtOwn(toOwn(eye), toOwn(target));
+    }
+
+    /** {@link #lookAt} with points of the camera's own frame. */
+    private void lookAtOwn(Point3Df eye, Point3Df target) {
         Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y);
         this.eye = eye;
         this.target = target;
@@ -177,7 +261,7 @@ public final class Camera implements ChainView {
 
     private void place(double azimuth, double elevation, double distance) {
         double horizontal = distance * Math.cos(elevation);
-        lookAt(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance * Math.sin(elevation),
+        lookAtOwn(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance * Math.sin(elevation),
                 target.getZ() + horizontal * Math.cos(azimuth)), target);
     }
 
@@ -214,7 +298,7 @@ public final class Camera implements ChainView {
         double limitNear = kind == Kind.GIVEN ? 0 : 2 * near;
         double limitFar = kind == Kind.GIVEN ? Double.POSITIVE_INFINITY : far / 2;
         double scale = Math.max(limitNear, Math.min(limitFar, distance * factor)) / distance;
-        lookAt(Point3Df.of(target.getX() + dx * scale, target.getY() + dy * scale, target.getZ() + dz * scale), target);
+        lookAtOwn(Point3Df.of(target.getX() + dx * scale, target.getY() + dy * scale, target.getZ() + dz * scale), target);
     }
 
     /**
@@ -232,10 +316,13 @@ public final class Camera implements ChainView {
         }
         double[] low = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
         double[] high = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
-        for (Point3Df p : points) {
-            if (p == null) {
+        java.util.List<Point3Df> own = new java.util.ArrayList<>();
+        for (Point3Df world : points) {
+            if (world == null) {
                 throw new IllegalArgumentException("points must not hold a null");
             }
+            Point3Df p = toOwn(world);
+            own.add(p);
             double[] c = {p.getX(), p.getY(), p.getZ()};
             for (int i = 0; i < 3; i++) {
                 low[i] = Math.min(low[i], c[i]);
@@ -268,7 +355,7 @@ public final class Camera implements ChainView {
         double tanHorizontal = (1 - margin) / m[0];
         double tanVertical = (1 - margin) / m[5];
         double distance = kind == Kind.GIVEN ? 0 : 2 * near;
-        for (Point3Df p : points) {
+        for (Point3Df p : own) {
             double qx = p.getX() - cx;
             double qy = p.getY() - cy;
             double qz = p.getZ() - cz;
@@ -278,7 +365,7 @@ public final class Camera implements ChainView {
             distance = Math.max(distance, Math.max(across / tanHorizontal, up / tanVertical) - depth);
             distance = Math.max(distance, 2 * near - depth);
         }
-        lookAt(Point3Df.of(cx - distance * fx, cy - distance * fy, cz - distance * fz), Point3Df.of(cx, cy, cz));
+        lookAtOwn(Point3Df.of(cx - distance * fx, cy - distance * fy, cz - distance * fz), Point3Df.of(cx, cy, cz));
     }
 
     /**
@@ -299,7 +386,7 @@ public final class Camera implements ChainView {
         // Right of the view direction, with +Y up: (-fz, 0, fx).
         double mx = forward * fx - sideways * fz;
         double mz = forward * fz + sideways * fx;
-        lookAt(Point3Df.of(eye.getX() + mx, eye.getY(), eye.getZ() + mz),
+        lookAtOwn(Point3Df.of(eye.getX() + mx, eye.getY(), eye.getZ() + mz),
                 Point3Df.of(target.getX() + mx, target.getY(), target.getZ() + mz));
     }
 
@@ -410,7 +497,7 @@ public final class Camera implements ChainView {
      * @return the point, or null where the plane is not seen (above the horizon)
      */
     public Point3Df unproject(double x, double y) {
-        return ray(x, y).intersectGround();
+        return unproject(x, y, 0);
     }
 
     /**
@@ -419,7 +506,22 @@ public final class Camera implements ChainView {
      * @return the point, or null where the plane is not seen there
      */
     public Point3Df unproject(double x, double y, double height) {
-        return ray(x, y).intersectLevel(height);
+        Ray world = ray(x, y);
+        double[] u = upFrame;
+        Ray own = new Ray(
+                u[0] * world.originX() + u[1] * world.originY() + u[2] * world.originZ(),
+                u[3] * world.originX() + u[4] * world.originY() + u[5] * world.originZ(),
+                u[6] * world.originX() + u[7] * world.originY() + u[8] * world.originZ(),
+                u[0] * world.directionX() + u[1] * world.directionY() + u[2] * world.directionZ(),
+                u[3] * world.directionX() + u[4] * world.directionY() + u[5] * world.directionZ(),
+                u[6] * world.directionX() + u[7] * world.directionY() + u[8] * world.directionZ());
+        Point3Df hit = own.intersectLevel(height);
+        return hit == null ? null : toWorld(hit.getX(), hit.getY(), hit.getZ());
+    }
+
+    private double[] worldEye() {
+        Point3Df p = getPosition();
+        return new double[] {p.getX(), p.getY(), p.getZ()};
     }
 
     /** Fills the render target with {@code rgb} ({@code 0xRRGGBB}) and clears its depth. */
@@ -438,7 +540,23 @@ public final class Camera implements ChainView {
             throw new IllegalArgumentException("mesh and model must not be null");
         }
         renderer.drawMesh(mesh, Matrices.of(model), viewProjection(),
-                new double[] {eye.getX(), eye.getY(), eye.getZ()});
+                worldEye(), null);
+        unresolved = samples != buffer;
+    }
+
+    /**
+     * Draws a mesh placed by {@code model} in one colour, lit by the scene's light.
+     *
+     * @param rgb the diffuse colour, {@code 0xRRGGBB}
+     * @throws IllegalArgumentException if an argument is null
+     */
+    public void drawMesh(Mesh mesh, Matrix4f model, int rgb) {
+        if (mesh == null || model == null) {
+            throw new IllegalArgumentException("mesh and model must not be null");
+        }
+        float[] colour = {(rgb >> 16 & 255) / 255f, (rgb >> 8 & 255) / 255f, (rgb & 255) / 255f};
+        renderer.drawMesh(mesh, Matrices.of(model), viewProjection(),
+                worldEye(), colour);
         unresolved = samples != buffer;
     }
 

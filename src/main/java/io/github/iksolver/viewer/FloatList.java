@@ -25,4 +25,8 @@ final class FloatList {
     int size() {
         return size;
     }
+
+    void truncate(int newSize) {
+        size = Math.min(size, newSize);
+    }
 }

@@ -65,6 +65,9 @@ public final class Main {
 
     /** Runs the command line; returns the exit status. */
     static int run(String[] args, PrintStream out, PrintStream err) {
+        if (RobotOptions.isRobot(args)) {
+            return runRobot(args, out, err);
+        }
         Options options;
         try {
             options = Options.parse(args);
@@ -82,6 +85,19 @@ public final class Main {
             return 0;
         } catch (IOException e) {
             return fail(err, option + " " + file + ": " + describe(e));
+        }
+    }
+
+    private static int runRobot(String[] args, PrintStream out, PrintStream err) {
+        if (List.of(args).contains("--help") || List.of(args).contains("-h")) {
+            out.println(RobotOptions.USAGE);
+            return 0;
+        }
+        try {
+            RobotMain.run(RobotOptions.parse(args), out, err);
+            return 0;
+        } catch (IllegalArgumentException | IOException e) {
+            return fail(err, e.getMessage());
         }
     }
 
@@ -195,6 +211,7 @@ public final class Main {
                 "  --target x,y,z  set the target first; a PNG then shows the arm after it came to rest",
                 "  --hud           draw the heads-up display (target, error, joint angles, status) into the image;",
                 "                  the window always shows it",
+                "java -jar iksolver.jar --urdf FILE ...  a URDF robot in the viewer (--urdf FILE --help for its options)",
                 "java -jar iksolver.jar solve --help   the command-line solver for URDF robots");
 
         static Options parse(String[] args) {

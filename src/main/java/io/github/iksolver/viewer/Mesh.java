@@ -38,6 +38,8 @@ public final class Mesh implements BoneShape {
     private final int triangleCount;
     private final Bounds bounds;
     private final List<MeshWarning> warnings;
+    /** Whether some face has a colour of its own (a material with a Kd), not the default. */
+    private final boolean coloured;
     /** What the file said, until the vertex arrays are built from it; then null. Guarded by this. */
     private ObjParser parsed;
     /** The materials' colours, until the vertex arrays are built; then null. Guarded by this. */
@@ -70,6 +72,17 @@ public final class Mesh implements BoneShape {
         this.triangleCount = data.parsed.cornerPositions.size() - 2 * data.parsed.faceStarts.size();
         this.bounds = bounds(data.parsed.positions, positionCount);
         this.warnings = data.warnings;
+        this.coloured = coloured(data.parsed, data.materials);
+    }
+
+    private static boolean coloured(ObjParser parsed, MaterialLibrary materials) {
+        for (int run = 0; run < parsed.runMaterials.size(); run++) {
+            int material = parsed.runMaterials.get(run);
+            if (material >= 0 && materials.diffuse(parsed.materialNames.get(material), null) != null) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** What a mesh is built from. */
@@ -250,6 +263,28 @@ public final class Mesh implements BoneShape {
         return new Mesh(new MeshData("triangles", raw, new MaterialLibrary(), warnings.list()));
     }
 
+    /**
+     * A mesh from a soup of triangles another format read (three positions, nine floats, a
+     * triangle; every coordinate finite), shaded flat, in the default colour.
+     */
+    static Mesh ofTriangleSoup(String name, FloatList soup, MeshWarnings warnings) {
+        ObjParser raw = new ObjParser(new byte[0], 0, name, warnings);
+        for (int i = 0; i < soup.size(); i++) {
+            raw.positions.add(soup.get(i));
+        }
+        raw.runStarts.add(0);
+        raw.runMaterials.add(-1);
+        raw.runSmoothing.add(0);
+        for (int corner = 0; corner < soup.size() / 3; corner++) {
+            if (corner % 3 == 0) {
+                raw.faceStarts.add(corner);
+            }
+            raw.cornerPositions.add(corner);
+            raw.cornerNormals.add(-1);
+        }
+        return new Mesh(new MeshData(name, raw, new MaterialLibrary(), warnings.list()));
+    }
+
     /** The box of the finite positions; at the origin where there are none. */
     private static Bounds bounds(FloatList positions, int count) {
         float[] min = {Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY};
@@ -301,6 +336,11 @@ public final class Mesh implements BoneShape {
     /** @return what the loader read leniently (see {@link MeshWarning}), in the order found; unmodifiable, empty for a clean file */
     public List<MeshWarning> warnings() {
         return warnings;
+    }
+
+    /** @return whether some face has a colour of its own (its material's {@code Kd}); a mesh without is drawn in the default colour or one its user gives */
+    public boolean hasColours() {
+        return coloured;
     }
 
     float[] positions() {

@@ -28,6 +28,8 @@ public record MeshWarning(Kind kind, String file, int line, String detail) {
         LIBRARY_TOO_LARGE,
         /** A material library that could not be read: not read. */
         LIBRARY_UNREADABLE,
+        /** Bytes after the end of what a binary file declares (an STL file's triangles): not read. */
+        TRAILING_DATA,
         /** More warnings than {@link Mesh#MAX_WARNINGS} were found; the rest are counted here. */
         MORE
     }

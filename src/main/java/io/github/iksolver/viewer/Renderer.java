@@ -36,8 +36,9 @@ final class Renderer {
      * @param model the mesh's model matrix, row-major
      * @param viewProjection projection · view, row-major
      * @param eye the eye position in world coordinates, for specular light
+     * @param colour the diffuse colour of every vertex (red, green, blue in [0, 1]), or null for the mesh's own
      */
-    void drawMesh(Mesh mesh, double[] model, double[] viewProjection, double[] eye) {
+    void drawMesh(Mesh mesh, double[] model, double[] viewProjection, double[] eye, float[] colour) {
         int count = mesh.vertexCount();
         if (vertices.length < STRIDE * count) {
             vertices = new float[STRIDE * count];
@@ -47,6 +48,9 @@ final class Renderer {
         float[] p = mesh.positions();
         float[] n = mesh.normals();
         float[] c = mesh.colours();
+        float kr = colour == null ? 0 : colour[0];
+        float kg = colour == null ? 0 : colour[1];
+        float kb = colour == null ? 0 : colour[2];
         float m0 = (float) model[0], m1 = (float) model[1], m2 = (float) model[2], m3 = (float) model[3];
         float m4 = (float) model[4], m5 = (float) model[5], m6 = (float) model[6], m7 = (float) model[7];
         float m8 = (float) model[8], m9 = (float) model[9], m10 = (float) model[10], m11 = (float) model[11];
@@ -69,11 +73,20 @@ final class Renderer {
             float nx = (float) (normalMatrix[0] * n[o] + normalMatrix[1] * n[o + 1] + normalMatrix[2] * n[o + 2]);
             float ny = (float) (normalMatrix[3] * n[o] + normalMatrix[4] * n[o + 1] + normalMatrix[5] * n[o + 2]);
             float nz = (float) (normalMatrix[6] * n[o] + normalMatrix[7] * n[o + 1] + normalMatrix[8] * n[o + 2]);
-            light(vertices, v + 4, nx, ny, nz, ex - wx, ey - wy, ez - wz, c[o], c[o + 1], c[o + 2]);
+            if (colour == null) {
+                light(vertices, v + 4, nx, ny, nz, ex - wx, ey - wy, ez - wz, c[o], c[o + 1], c[o + 2]);
+            } else {
+                light(vertices, v + 4, nx, ny, nz, ex - wx, ey - wy, ez - wz, kr, kg, kb);
+            }
         }
         int[] triangles = mesh.triangles();
+        // A mirroring model (a negative mesh scale) turns every triangle's winding: turn it back,
+        // so that back-face culling still drops the faces that face away.
+        boolean mirrored = m0 * (m5 * m10 - m6 * m9) - m1 * (m4 * m10 - m6 * m8) + m2 * (m4 * m9 - m5 * m8) < 0;
+        int second = mirrored ? 2 : 1;
+        int third = mirrored ? 1 : 2;
         for (int t = 0; t < triangles.length; t += 3) {
-            rasterizer.drawTriangle(vertices, triangles[t], triangles[t + 1], triangles[t + 2]);
+            rasterizer.drawTriangle(vertices, triangles[t], triangles[t + second], triangles[t + third]);
         }
     }
 

@@ -27,6 +27,15 @@ public final class Robots {
         }
     }
 
+    /** The meshed test robot (written by src/test/scripts/meshed-arm.py): its URDF, in its package folder. */
+    public static Path meshedArm() {
+        try {
+            return Path.of(Robots.class.getResource("/robots/meshed_arm/urdf/meshed_arm.urdf").toURI());
+        } catch (URISyntaxException | NullPointerException e) {
+            throw new IllegalStateException("no shipped meshed_arm", e);
+        }
+    }
+
     public static JointSystem ur5() {
         return load("ur5", "base_link", "ee_link");
     }

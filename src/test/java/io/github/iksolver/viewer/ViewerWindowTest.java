@@ -6,37 +6,28 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
 import javax.swing.SwingUtilities;
-import java.awt.GraphicsEnvironment;
 import java.awt.Point;
-import java.awt.Rectangle;
 import java.awt.Robot;
-import java.awt.Toolkit;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
-import java.lang.reflect.InvocationTargetException;
 import java.util.concurrent.Callable;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
-import java.util.concurrent.locks.LockSupport;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assertions.fail;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
- * A real window under a real display (Xvfb in CI), driven through {@link Robot} and checked on
- * screenshots. The scene belongs to the Swing event thread, so every read of it goes through
- * {@link SwingUtilities#invokeAndWait}; every wait polls a condition until a deadline.
+ * A real window under a real display (Xvfb in CI), driven through {@link Robot} by a
+ * {@link ScreenDriver} and checked on screenshots.
  */
 class ViewerWindowTest {
     private static final Point3Df PICKED = new Point3Df(-3, 0, -2);
-    private static final long DEADLINE_NANOS = TimeUnit.SECONDS.toNanos(20);
 
     private DemoScene scene;
     private ViewerWindow window;
+    private ScreenDriver driver;
     private Robot robot;
     private Point origin;
 
@@ -57,72 +48,43 @@ class ViewerWindowTest {
         return count;
     }
 
-    /** Runs {@code read} on the event thread, which owns the scene, and returns what it read. */
-    private static <T> T onEventThread(Callable<T> read) throws InterruptedException, InvocationTargetException {
-        AtomicReference<T> result = new AtomicReference<>();
-        SwingUtilities.invokeAndWait(() -> {
-            try {
-                result.set(read.call());
-            } catch (Exception e) {
-                throw new IllegalStateException(e);
-            }
-        });
-        return result.get();
+    private static <T> T onEventThread(Callable<T> read) throws Exception {
+        return ScreenDriver.onEventThread(read);
     }
 
-    /** Polls {@code condition} on the event thread until it holds, failing at the deadline. */
     private void await(String what, Callable<Boolean> condition) throws Exception {
-        long deadline = System.nanoTime() + DEADLINE_NANOS;
-        while (!onEventThread(condition)) {
-            if (System.nanoTime() > deadline) {
-                fail("gave up waiting for " + what);
-            }
-            robot.waitForIdle();
-            // A short pause between polls, so as not to starve the event thread on two cores.
-            LockSupport.parkNanos(TimeUnit.MILLISECONDS.toNanos(10));
-        }
+        driver.await(what, condition);
     }
 
-    /** Waits until the window has painted twice more, so the screen shows the state as it is now. */
     private void awaitRepaint() throws Exception {
-        long painted = onEventThread(window::paintedFrames);
-        await("two more frames painted", () -> window.paintedFrames() >= painted + 2);
-        Toolkit.getDefaultToolkit().sync();
-        robot.waitForIdle();
+        driver.awaitRepaint(window::paintedFrames);
     }
 
     private BufferedImage screenshot() {
-        return robot.createScreenCapture(new Rectangle(origin.x, origin.y, DemoScene.WIDTH, DemoScene.HEIGHT));
+        return driver.screenshot(DemoScene.WIDTH, DemoScene.HEIGHT);
     }
 
     private void click(Point3Df at, int button) throws Exception {
-        ScreenPoint pixel = onEventThread(() -> scene.camera().project(at));
-        robot.mouseMove(origin.x + pixel.pixelX(), origin.y + pixel.pixelY());
+        driver.moveTo(onEventThread(() -> scene.camera().project(at)));
         robot.mousePress(button);
         robot.mouseRelease(button);
     }
 
     private void key(int code) {
-        robot.keyPress(code);
-        robot.keyRelease(code);
+        driver.key(code);
     }
 
     @BeforeEach
     void open() throws Exception {
-        if (GraphicsEnvironment.isHeadless()) {
-            if ("true".equals(System.getenv("CI"))) {
-                fail("CI must provide a display: .ci/run starts Xvfb");
-            }
-            assumeTrue(false, "no display here; CI runs this under Xvfb");
-        }
+        driver = ScreenDriver.onDisplay();
+        robot = driver.robot;
         scene = new DemoScene();
         AtomicReference<ViewerWindow> shown = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> shown.set(ViewerWindow.show(scene)));
         window = shown.get();
-        robot = new Robot();
-        robot.setAutoDelay(20);
         await("the window on screen and painted", () -> window.isShowing() && window.paintedFrames() > 0);
         origin = onEventThread(window::getLocationOnScreen);
+        driver.setOrigin(origin);
     }
 
     @AfterEach
