@@ -519,9 +519,15 @@ public final class Camera implements ChainView {
         return hit == null ? null : toWorld(hit.getX(), hit.getY(), hit.getZ());
     }
 
-    private double[] worldEye() {
-        Point3Df p = getPosition();
-        return new double[] {p.getX(), p.getY(), p.getZ()};
+    /** The unit direction from the target toward the eye, in world coordinates. */
+    private double[] toEye() {
+        Point3Df e = getPosition();
+        Point3Df t = getTarget();
+        double x = (double) e.getX() - t.getX();
+        double y = (double) e.getY() - t.getY();
+        double z = (double) e.getZ() - t.getZ();
+        double length = Math.sqrt(x * x + y * y + z * z);
+        return length > 0 ? new double[] {x / length, y / length, z / length} : new double[] {0, 0, 1};
     }
 
     /** Fills the render target with {@code rgb} ({@code 0xRRGGBB}) and clears its depth. */
@@ -540,7 +546,7 @@ public final class Camera implements ChainView {
             throw new IllegalArgumentException("mesh and model must not be null");
         }
         renderer.drawMesh(mesh, Matrices.of(model), viewProjection(),
-                worldEye(), null);
+                toEye(), null);
         unresolved = samples != buffer;
     }
 
@@ -556,7 +562,7 @@ public final class Camera implements ChainView {
         }
         float[] colour = {(rgb >> 16 & 255) / 255f, (rgb >> 8 & 255) / 255f, (rgb & 255) / 255f};
         renderer.drawMesh(mesh, Matrices.of(model), viewProjection(),
-                worldEye(), colour);
+                toEye(), colour);
         unresolved = samples != buffer;
     }
 

@@ -59,6 +59,11 @@ final class RobotWindow extends JComponent {
     private static final double ZOOM_PER_NOTCH = 1.1;
     private static final int FRAME_MILLIS = 16;
     private static final int SIDE_WIDTH = 330;
+    /** Above this drawing time (a running mean, ms), anti-aliasing is turned off to keep the frame rate; below {@link #SHARPEN_MILLIS} without it, on again. */
+    static final double COARSEN_MILLIS = 11;
+    static final double SHARPEN_MILLIS = 2.5;
+    /** The side panel follows the robot every this many frames. */
+    private static final int PANEL_EVERY = 3;
 
     private final transient RobotScene scene;
     private final JFrame frame;
@@ -75,6 +80,9 @@ final class RobotWindow extends JComponent {
     private long lastFrame = System.nanoTime();
     private double framesPerSecond;
     private long frames;
+    private long ticks;
+    /** The running mean of the time to draw a frame, in milliseconds, at the present anti-aliasing. */
+    private double drawMillis;
 
     private RobotWindow(RobotScene scene, JFrame frame) {
         this.scene = scene;
@@ -226,7 +234,11 @@ final class RobotWindow extends JComponent {
         if (seconds > 0) {
             framesPerSecond = framesPerSecond == 0 ? 1 / seconds : 0.9 * framesPerSecond + 0.1 / seconds;
         }
-        refreshPanel();
+        // The side panel's numbers are read, not watched: 20 updates a second are plenty, and
+        // every update lays out Swing components, time the view's frame rate needs.
+        if (++ticks % PANEL_EVERY == 0) {
+            refreshPanel();
+        }
         repaint();
     }
 
@@ -246,12 +258,34 @@ final class RobotWindow extends JComponent {
 
     @Override
     protected void paintComponent(Graphics g) {
+        long start = System.nanoTime();
         FrameBuffer buffer = scene.render();
+        adaptAntiAliasing((System.nanoTime() - start) / 1e6);
         g.drawImage(buffer.asImage(), 0, 0, null);
         List<String> lines = scene.hudLines(framesPerSecond);
         lines.add("motion  " + (moving ? "on" : "off") + " (space)");
+        int samples = scene.camera().getSupersampling();
+        lines.add(String.format(Locale.ROOT, "drawing %.1f ms a frame, anti-aliasing %s", drawMillis,
+                samples == 1 ? "off (a heavy robot)" : samples + " × " + samples));
         Hud.draw((Graphics2D) g, lines, getHeight());
         frames++;
+    }
+
+    /**
+     * Keeps a heavy robot at the frame rate: 2 × 2 anti-aliasing costs about a third more per
+     * frame, so it is dropped while a frame takes longer than {@link #COARSEN_MILLIS} to draw,
+     * and restored once frames without it take less than {@link #SHARPEN_MILLIS}.
+     */
+    private void adaptAntiAliasing(double millis) {
+        drawMillis = drawMillis == 0 ? millis : 0.8 * drawMillis + 0.2 * millis;
+        Camera camera = scene.camera();
+        if (camera.getSupersampling() > 1 && drawMillis > COARSEN_MILLIS) {
+            camera.setSupersampling(1);
+            drawMillis = 0;
+        } else if (camera.getSupersampling() == 1 && drawMillis > 0 && drawMillis < SHARPEN_MILLIS) {
+            camera.setSupersampling(RobotScene.SUPERSAMPLING);
+            drawMillis = 0;
+        }
     }
 
     private final class Mouse extends MouseAdapter {
