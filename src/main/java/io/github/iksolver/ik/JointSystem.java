@@ -110,8 +110,9 @@ public final class JointSystem {
      * Builds the serial chain from {@code baseLink} to {@code tipLink} of a URDF robot description,
      * read with a small XML reader of our own (no DTD, no entities, nothing fetched): revolute (limited), continuous and prismatic joints, with
      * fixed joints folded into their neighbours. The end effector is {@code tipLink}'s origin;
-     * every value starts at 0 (clamped into its limits). Visuals, collisions, inertia, meshes,
-     * transmissions and Gazebo tags are accepted and ignored.
+     * every value starts at 0 (clamped into its limits). Inertia, transmissions and Gazebo tags
+     * are accepted and ignored; visuals and collisions too (read them with {@link UrdfRobot}).
+     * Every link of the file's tree is placed ({@link #getLinkTransform(String)}).
      *
      * @throws UrdfException if the file is not well-formed XML or not a usable URDF (naming the element)
      * @throws IllegalArgumentException if a link is unknown or no chain leads from the base to the tip

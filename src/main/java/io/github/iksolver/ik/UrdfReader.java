@@ -22,7 +22,8 @@ import java.util.Set;
  * its {@code type}, {@code parent}, {@code child}, {@code origin} ({@code xyz}, and {@code rpy}:
  * roll about x, then pitch about y, then yaw about z, in fixed axes), {@code axis} (default
  * {@code 1 0 0}) and the {@code lower} and {@code upper} of {@code limit}. Everything else is
- * accepted and ignored.
+ * accepted and ignored here; {@link UrdfShapeReader} reads the links' shapes when asked. Every link
+ * of the base's tree is placed on the joints' frames ({@link LinkPlacements}).
  */
 final class UrdfReader {
     /** The largest URDF file read (64 MiB: the largest published descriptions are a few MB), so that a wrong file cannot exhaust the memory. */

@@ -1,6 +1,7 @@
 package io.github.iksolver.viewer;
 
 import io.github.iksolver.ik.Bone;
+import io.github.iksolver.ik.BoneShape;
 import io.github.iksolver.ik.ChainView;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
@@ -50,8 +51,8 @@ public final class Camera implements ChainView {
      */
     private Point3Df eye = Point3Df.ORIGIN;
     private Point3Df target = new Point3Df(0, 0, -1);
-    /** The rotation from the world into the camera's own frame, row-major: up to +Y. */
-    private double[] upFrame = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    /** The camera's own frame: the world turned so that the up axis is +Y. */
+    private UpFrame upFrame = UpFrame.Y_UP;
     private FrameBuffer buffer;
     /** Where the scene is drawn: {@link #buffer} itself without supersampling. */
     private FrameBuffer samples;
@@ -131,10 +132,7 @@ public final class Camera implements ChainView {
 
     /** @return the view matrix, world to eye coordinates */
     public Matrix4f getView() {
-        double[] u = upFrame;
-        Matrix4f rotation = new Matrix4f((float) u[0], (float) u[1], (float) u[2], 0, (float) u[3], (float) u[4],
-                (float) u[5], 0, (float) u[6], (float) u[7], (float) u[8], 0, 0, 0, 0, 1);
-        return Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y).multiply(rotation);
+        return Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y).multiply(upFrame.matrix());
     }
 
     /**
@@ -151,22 +149,9 @@ public final class Camera implements ChainView {
         }
         Point3Df worldEye = getPosition();
         Point3Df worldTarget = getTarget();
-        double ul = up.length();
-        double[] y = {up.getX() / ul, up.getY() / ul, up.getZ() / ul};
-        // x: the world's X made perpendicular to up (the world's Y where up is along X); z = x × y.
-        double[] x = Math.abs(y[0]) < 0.9 ? new double[] {1, 0, 0} : new double[] {0, 1, 0};
-        double dot = x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-        for (int i = 0; i < 3; i++) {
-            x[i] -= dot * y[i];
-        }
-        double xl = Math.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-        for (int i = 0; i < 3; i++) {
-            x[i] /= xl;
-        }
-        double[] z = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
-        upFrame = new double[] {x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]};
-        Point3Df ownEye = toOwn(worldEye);
-        Point3Df ownTarget = toOwn(worldTarget);
+        upFrame = UpFrame.of(up);
+        Point3Df ownEye = upFrame.toOwn(worldEye);
+        Point3Df ownTarget = upFrame.toOwn(worldTarget);
         double dx = ownEye.getX() - ownTarget.getX();
         double dz = ownEye.getZ() - ownTarget.getZ();
         if (Math.sqrt(dx * dx + dz * dz) < 1e-3 * Math.max(1e-9, distance(ownEye, ownTarget))) {
@@ -178,7 +163,7 @@ public final class Camera implements ChainView {
 
     /** @return the up axis (see {@link #setUpAxis}), a unit vector; +Y by default */
     public Vector3f getUpAxis() {
-        return Vector3f.of(upFrame[3], upFrame[4], upFrame[5]);
+        return upFrame.up();
     }
 
     private static double distance(Point3Df a, Point3Df b) {
@@ -188,20 +173,6 @@ public final class Camera implements ChainView {
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
-    /** A world point in the camera's own frame. */
-    private Point3Df toOwn(Point3Df p) {
-        double[] u = upFrame;
-        return Point3Df.of(u[0] * p.getX() + u[1] * p.getY() + u[2] * p.getZ(),
-                u[3] * p.getX() + u[4] * p.getY() + u[5] * p.getZ(),
-                u[6] * p.getX() + u[7] * p.getY() + u[8] * p.getZ());
-    }
-
-    /** A point of the camera's own frame in the world. */
-    private Point3Df toWorld(double x, double y, double z) {
-        double[] u = upFrame;
-        return Point3Df.of(u[0] * x + u[3] * y + u[6] * z, u[1] * x + u[4] * y + u[7] * z, u[2] * x + u[5] * y + u[8] * z);
-    }
-
     /** @return the vertical field of view in radians; NaN for a camera given its own projection */
     public float getFieldOfView() {
         return kind == Kind.GIVEN ? Float.NaN : fieldOfView;
@@ -209,16 +180,16 @@ public final class Camera implements ChainView {
 
     /** @return where the camera is */
     public Point3Df getPosition() {
-        return toWorld(eye.getX(), eye.getY(), eye.getZ());
+        return upFrame.toWorld(eye.getX(), eye.getY(), eye.getZ());
     }
 
     /** @return the point the camera looks at */
     public Point3Df getTarget() {
-        return toWorld(target.getX(), target.getY(), target.getZ());
+        return upFrame.toWorld(target.getX(), target.getY(), target.getZ());
     }
 
     /**
-     * Places the camera at {@code eye} looking at {@code target}, with +Y up. The view matrix is
+     * Places the camera at {@code eye} looking at {@code target}, with the up axis up. The view matrix is
      * built once here only to refuse a view it cannot make, before anything changes; the camera
      * builds it again when it draws.
      *
@@ -228,7 +199,7 @@ public final class Camera implements ChainView {
         if (eye == null || target == null) {
             throw new IllegalArgumentException("eye and target must not be null");
         }
-        lookAtOwn(toOwn(eye), toOwn(target));
+        lookAtOwn(upFrame.toOwn(eye), upFrame.toOwn(target));
     }
 
     /** {@link #lookAt} with points of the camera's own frame. */
@@ -240,7 +211,7 @@ public final class Camera implements ChainView {
     }
 
     /**
-     * Turns the camera around its target: by {@code yaw} about the world's vertical axis through
+     * Turns the camera around its target: by {@code yaw} about the up axis through
      * the target, then by {@code pitch} up (positive) or down, keeping the distance. The elevation
      * (the angle of the eye above the target's horizontal plane) stays within the limits of
      * {@link #setElevationLimits}, ±89° by default.
@@ -321,7 +292,7 @@ public final class Camera implements ChainView {
             if (world == null) {
                 throw new IllegalArgumentException("points must not hold a null");
             }
-            Point3Df p = toOwn(world);
+            Point3Df p = upFrame.toOwn(world);
             own.add(p);
             double[] c = {p.getX(), p.getY(), p.getZ()};
             for (int i = 0; i < 3; i++) {
@@ -369,9 +340,9 @@ public final class Camera implements ChainView {
     }
 
     /**
-     * Moves the camera and its target together in the horizontal plane.
+     * Moves the camera and its target together in the horizontal plane (across the up axis).
      *
-     * @param forward how far along the view direction (projected on the x-z plane)
+     * @param forward how far along the view direction (projected on the horizontal plane)
      * @param sideways how far to the right
      */
     public void move(double forward, double sideways) {
@@ -383,7 +354,7 @@ public final class Camera implements ChainView {
         }
         fx /= length;
         fz /= length;
-        // Right of the view direction, with +Y up: (-fz, 0, fx).
+        // Right of the view direction, in the camera's own frame (+Y up): (-fz, 0, fx).
         double mx = forward * fx - sideways * fz;
         double mz = forward * fz + sideways * fx;
         lookAtOwn(Point3Df.of(eye.getX() + mx, eye.getY(), eye.getZ() + mz),
@@ -492,7 +463,8 @@ public final class Camera implements ChainView {
     }
 
     /**
-     * The point of the x-z plane (y = 0) seen at screen position {@code (x, y)}: mouse picking.
+     * The point of the ground plane seen at screen position {@code (x, y)}: mouse picking. The
+     * ground is the plane through the origin across the up axis: the x-z plane (y = 0) by default.
      *
      * @return the point, or null where the plane is not seen (above the horizon)
      */
@@ -501,22 +473,14 @@ public final class Camera implements ChainView {
     }
 
     /**
-     * The point of the horizontal plane {@code y = height} seen at screen position {@code (x, y)}.
+     * The point of the horizontal plane at {@code height} along the up axis ({@code y = height} by
+     * default) seen at screen position {@code (x, y)}.
      *
      * @return the point, or null where the plane is not seen there
      */
     public Point3Df unproject(double x, double y, double height) {
-        Ray world = ray(x, y);
-        double[] u = upFrame;
-        Ray own = new Ray(
-                u[0] * world.originX() + u[1] * world.originY() + u[2] * world.originZ(),
-                u[3] * world.originX() + u[4] * world.originY() + u[5] * world.originZ(),
-                u[6] * world.originX() + u[7] * world.originY() + u[8] * world.originZ(),
-                u[0] * world.directionX() + u[1] * world.directionY() + u[2] * world.directionZ(),
-                u[3] * world.directionX() + u[4] * world.directionY() + u[5] * world.directionZ(),
-                u[6] * world.directionX() + u[7] * world.directionY() + u[8] * world.directionZ());
-        Point3Df hit = own.intersectLevel(height);
-        return hit == null ? null : toWorld(hit.getX(), hit.getY(), hit.getZ());
+        Point3Df hit = upFrame.toOwn(ray(x, y)).intersectLevel(height);
+        return hit == null ? null : upFrame.toWorld(hit.getX(), hit.getY(), hit.getZ());
     }
 
     /** The unit direction from the target toward the eye, in world coordinates. */
@@ -588,9 +552,9 @@ public final class Camera implements ChainView {
     }
 
     /**
-     * Draws a bone: its mesh, fitted to the bone (scaled evenly, so a ball joint stays round, until
-     * the mesh's largest x reaches the bone's end), or a line from its joint to its end if it has
-     * no {@link Mesh}.
+     * Draws a bone: its {@link Mesh} where the mesh's {@link BoneShape#getPlacement placement}
+     * puts it on the bone (fitted to the bone's length), or a line from its joint to its end if
+     * it has no mesh (or a shape of another kind, which this camera cannot draw).
      */
     @Override
     public void drawBone(Bone bone) {
@@ -605,18 +569,10 @@ public final class Camera implements ChainView {
         drawMesh(mesh, boneModel(mesh, start, bone.getWorldOrientation(), bone.getLength()));
     }
 
-    /** The model matrix that fits a mesh to a bone: T(joint) · R(orientation) · S(scale). */
-    static Matrix4f boneModel(Mesh mesh, Point3Df joint, Quaternion orientation, float length) {
-        Bounds bounds = mesh.bounds();
-        float reach = bounds.max().getX() > 0 ? bounds.max().getX() : bounds.width();
-        float scale = reach > 0 ? length / reach : 1;
-        Matrix4f model = Matrix4f.translation(Vector3f.of(joint.getX(), joint.getY(), joint.getZ()))
+    /** The model matrix of a shape on a bone: T(joint) · R(orientation) · the shape's placement. */
+    static Matrix4f boneModel(BoneShape shape, Point3Df joint, Quaternion orientation, float length) {
+        return Matrix4f.translation(Vector3f.of(joint.getX(), joint.getY(), joint.getZ()))
                 .multiply(Matrix4f.rotation(orientation))
-                .multiply(Matrix4f.scaling(scale, scale, scale));
-        if (!(bounds.max().getX() > 0)) {
-            // A model that does not start at the origin: its x extent is laid from the joint.
-            model = model.multiply(Matrix4f.translation(new Vector3f(-bounds.min().getX(), 0, 0)));
-        }
-        return model;
+                .multiply(shape.getPlacement(length));
     }
 }

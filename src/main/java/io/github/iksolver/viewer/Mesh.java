@@ -1,6 +1,7 @@
 package io.github.iksolver.viewer;
 
 import io.github.iksolver.ik.BoneShape;
+import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
 
 import java.io.IOException;
@@ -341,6 +342,22 @@ public final class Mesh implements BoneShape {
     /** @return whether some face has a colour of its own (its material's {@code Kd}); a mesh without is drawn in the default colour or one its user gives */
     public boolean hasColours() {
         return coloured;
+    }
+
+    /**
+     * Fits the mesh to a bone: scaled evenly (so a ball joint stays round) until its largest x
+     * reaches the bone's end; a mesh with no positive x has its x extent laid from the joint.
+     */
+    @Override
+    public Matrix4f getPlacement(float boneLength) {
+        float reach = bounds.max().getX() > 0 ? bounds.max().getX() : bounds.width();
+        float scale = reach > 0 ? boneLength / reach : 1;
+        Matrix4f placement = Matrix4f.scaling(scale, scale, scale);
+        if (!(bounds.max().getX() > 0)) {
+            placement = placement.multiply(Matrix4f.translation(new io.github.iksolver.math.Vector3f(-bounds.min().getX(),
+                    0, 0)));
+        }
+        return placement;
     }
 
     float[] positions() {

@@ -14,7 +14,8 @@ import java.util.List;
  * <ul>
  *   <li>{@code package://NAME/rest}: the folder NAME found upward from the URDF file (one of
  *       its folders, or a folder NAME beside one of them), else in a package path folder (that
- *       folder itself if it is NAME, or its child NAME); {@code rest} must stay inside it;
+ *       folder itself if it is NAME, or its child NAME); {@code rest} must stay inside it. A
+ *       Gazebo {@code model://NAME/rest} is found the same way;
  *   <li>{@code file:///absolute/path}, or an absolute path: that file;
  *   <li>anything else: a path relative to the URDF file's folder, which must stay inside the
  *       robot's package (the nearest folder upward holding a {@code package.xml}, else the
@@ -46,8 +47,10 @@ final class MeshLocator {
     }
 
     Located locate(String filename) throws NotFound {
-        if (filename.startsWith("package://")) {
-            String rest = filename.substring("package://".length());
+        String scheme = filename.startsWith("package://") ? "package://" : filename.startsWith("model://") ? "model://"
+                : null;
+        if (scheme != null) {
+            String rest = filename.substring(scheme.length());
             int slash = rest.indexOf('/');
             if (slash <= 0) {
                 throw new NotFound(filename + ": a package URI needs package://NAME/path");

@@ -8,7 +8,8 @@ import java.nio.ByteOrder;
  * its first word: many binary files begin their 80-byte header with {@code solid}, the word ASCII
  * files begin with. A binary file is exactly {@code 84 + 50 n} bytes for the {@code n} triangles
  * it declares; a shorter one is refused (truncated), a longer one read for its {@code n}
- * triangles with a warning. ASCII STL is read by its keywords ({@code solid}, {@code facet
+ * triangles with a warning; one that declares 0 triangles, or begins {@code solid} but is not
+ * text, is read for as many whole triangles as its size holds, with a warning. ASCII STL is read by its keywords ({@code solid}, {@code facet
  * normal}, {@code outer loop}, {@code vertex}, {@code endloop}, {@code endfacet},
  * {@code endsolid}), any case, any white space, several solids one after another; a loop of more
  * than three vertices is fanned. The files' normals are not used (many are zero or wrong):
@@ -47,10 +48,39 @@ final class StlParser {
         }
         long count = Integer.toUnsignedLong(ByteBuffer.wrap(data, HEADER, 4).order(ByteOrder.LITTLE_ENDIAN).getInt());
         long expected = HEADER + 4 + RECORD * count;
+        boolean wholeRecords = (length - HEADER - 4) % RECORD == 0;
+        if (count == 0 && length > HEADER + 4 && wholeRecords && !startsWithSolid(data, length)) {
+            // Some exporters leave the count at 0: the size says how many triangles follow.
+            long counted = (length - HEADER - 4) / RECORD;
+            warnings.add(MeshWarning.Kind.TRAILING_DATA, fileName, 0, "binary STL declares 0 triangles but holds "
+                    + counted + ": read by its size");
+            return binary(data, length, fileName, warnings, counted, length);
+        }
         if (expected == length || !startsWithSolid(data, length)) {
             return binary(data, length, fileName, warnings, count, expected);
         }
-        return new StlParser(data, length, fileName, warnings, length / 200).ascii();
+        try {
+            return new StlParser(data, length, fileName, warnings, length / 200).ascii();
+        } catch (StlFormatException notText) {
+            if (!wholeRecords || !binaryLooking(data, length)) {
+                throw notText;
+            }
+            // A binary file that begins 'solid' and whose count is wrong: its size still says how many records follow.
+            long counted = (length - HEADER - 4) / RECORD;
+            warnings.add(MeshWarning.Kind.TRAILING_DATA, fileName, 0, "binary STL starting 'solid' declares " + count
+                    + " triangles but holds " + counted + ": read by its size");
+            return binary(data, length, fileName, warnings, counted, length);
+        }
+    }
+
+    /** Whether bytes after the header hold a zero byte or a byte above 0x7E, as binary records do and text does not. */
+    private static boolean binaryLooking(byte[] data, int length) {
+        for (int i = HEADER; i < Math.min(length, HEADER + 4096); i++) {
+            if (data[i] == 0 || (data[i] & 0xFF) > 0x7E) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private static boolean startsWithSolid(byte[] data, int length) {

@@ -1,12 +1,15 @@
 /**
  * The viewer: a software rasteriser that draws a chain into off-screen images, the manual's
- * {@link io.github.iksolver.viewer.Camera} and {@link io.github.iksolver.viewer.Mesh}, a robust
- * Wavefront OBJ loader, and a Swing window with the manual's mouse and keyboard controls. No
- * OpenGL: everything runs headless, so tests can look at pixels.
+ * {@link io.github.iksolver.viewer.Camera} and {@link io.github.iksolver.viewer.Mesh}, robust
+ * Wavefront OBJ and STL loaders (one {@code MeshFormat} class each), a Swing window with the
+ * manual's mouse and keyboard controls, and a window and headless renderer for whole URDF robots
+ * with their meshes ({@code RobotScene}). No OpenGL: everything runs headless, so tests can look
+ * at pixels.
  *
  * <h2>Conventions</h2>
  * <ul>
- *   <li>World space follows {@link io.github.iksolver.math}: right-handed, +Y up, column vectors.</li>
+ *   <li>World space follows {@link io.github.iksolver.math}: right-handed, column vectors; +Y up
+ *       for the manual's scene, +Z up (metres) for a URDF robot: a camera takes its up axis.</li>
  *   <li>Projections follow OpenGL: the camera looks down its −Z axis; clip space is homogeneous;
  *       normalised device coordinates span {@code [-1, 1]³}, depth −1 at the near plane.</li>
  *   <li>Screen coordinates are pixels from the top-left corner of the render target, x right and y

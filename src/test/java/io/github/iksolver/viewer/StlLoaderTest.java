@@ -77,6 +77,21 @@ class StlLoaderTest {
     }
 
     @Test
+    void aBinaryFileWithAZeroOrWrongCountIsReadByItsSize() throws Exception {
+        byte[] zero = binary("binary", 5, TRIANGLE);
+        ByteBuffer.wrap(zero).order(ByteOrder.LITTLE_ENDIAN).putInt(80, 0);
+        Mesh counted = load("zero.stl", zero);
+        assertEquals(5, counted.triangleCount());
+        assertTrue(counted.warnings().get(0).detail().contains("declares 0 triangles but holds 5"));
+
+        byte[] solid = binary("solid part", 6, TRIANGLE);
+        ByteBuffer.wrap(solid).order(ByteOrder.LITTLE_ENDIAN).putInt(80, 7);
+        Mesh wrong = load("wrong.stl", solid);
+        assertEquals(6, wrong.triangleCount(), "not text after all: read by its size");
+        assertTrue(wrong.warnings().get(0).detail().contains("declares 7 triangles but holds 6"));
+    }
+
+    @Test
     void asciiInAnyCaseAndSpacingWithSeveralSolidsAndAPolygonFanned() throws Exception {
         String text = "  SOLID one\r\n"
                 + "facet normal 0 0 1\n outer loop\n\tvertex 0 0 0\n vertex 1 0 0\n vertex 1 1 0\n vertex 0 1 0\n"
