@@ -47,6 +47,7 @@ final class RobotScene {
             SolverMethod.JACOBIAN_PSEUDOINVERSE, SolverMethod.JACOBIAN_TRANSPOSE);
     private static final int[] AXES = {0xFF3030, 0x30E030, 0x3070FF};
 
+    private final RobotModel model;
     private final UrdfRobot robot;
     private final JointSystem system;
     private final RobotShapes shapes;
@@ -54,16 +55,17 @@ final class RobotScene {
     private final List<Bone> tips;
     private final Point3Df[] targetPositions;
     private final Quaternion[] targetOrientations;
-    /** The robot's size at rest: the diagonal of the box of its link origins and shapes; at least a millimetre. */
+    /** The robot's size at rest (see {@link RobotModel#size()}). */
     private final double size;
     private StepStatus status;
     private int selected = -1;
 
-    private RobotScene(UrdfRobot robot, JointSystem system, RobotShapes shapes, double size) {
-        this.robot = robot;
-        this.system = system;
-        this.shapes = shapes;
-        this.size = size;
+    private RobotScene(RobotModel model) {
+        this.model = model;
+        this.robot = model.robot();
+        this.system = model.system();
+        this.shapes = model.shapes();
+        this.size = model.size();
         this.tips = system.getEndEffectors();
         this.targetPositions = new Point3Df[tips.size()];
         this.targetOrientations = new Quaternion[tips.size()];
@@ -78,109 +80,14 @@ final class RobotScene {
     }
 
     /**
-     * Loads a robot and its shapes.
+     * Loads a robot and its shapes (see {@link RobotModel#load}) and puts it in a scene.
      *
-     * @param base the base link, or null for the robot's root link
-     * @param tipLinks the end effectors' links; none for every leaf of the robot
      * @throws IOException if the URDF cannot be read (its meshes' problems are warnings, see {@link #warnings()})
      * @throws IllegalArgumentException if a link is unknown or no chain leads from the base to a tip
      */
     static RobotScene load(Path urdf, String base, List<String> tipLinks, List<Path> packagePath, boolean collision)
             throws IOException {
-        UrdfRobot robot = UrdfRobot.read(urdf);
-        JointSystem system;
-        if (base == null && tipLinks.isEmpty()) {
-            system = robot.newJointSystem();
-        } else {
-            String from = base != null ? base : onlyRoot(robot);
-            List<String> tips = tipLinks.isEmpty() ? leavesBelow(robot, from) : tipLinks;
-            system = robot.newJointSystem(from, tips.toArray(new String[0]));
-        }
-        double frameSize = restSize(system) * 0.04;
-        RobotShapes shapes = RobotShapes.load(robot, system.getLinkNames(), packagePath, collision, frameSize);
-        return new RobotScene(robot, system, shapes, Math.max(1e-3, sizeOf(system, shapes)));
-    }
-
-    private static String onlyRoot(UrdfRobot robot) {
-        List<String> roots = robot.getRootLinks();
-        if (roots.size() != 1) {
-            throw new IllegalArgumentException(robot.getFile() + " has " + roots.size() + " root links " + roots
-                    + ": name the base with --base");
-        }
-        return roots.get(0);
-    }
-
-    /** The tips of the whole robot (its leaves with a movable joint above) that lie below {@code base}. */
-    private static List<String> leavesBelow(UrdfRobot robot, String base) throws IOException {
-        List<String> below = new ArrayList<>();
-        for (String leaf : robot.newJointSystem().getEndEffectorNames()) {
-            try {
-                robot.newJointSystem(base, leaf);
-                below.add(leaf);
-            } catch (IllegalArgumentException | IOException e) {
-                // not below the base, or no movable joint between: not a tip of this base
-            }
-        }
-        if (below.isEmpty()) {
-            throw new IllegalArgumentException("no leaf link with a movable joint lies below base '" + base
-                    + "': name the tips with --tip");
-        }
-        return below;
-    }
-
-    /** The diagonal of the box of the link origins as they are now. */
-    private static double restSize(JointSystem system) {
-        List<Point3Df> origins = new ArrayList<>();
-        for (String link : system.getLinkNames()) {
-            origins.add(system.getLinkTransform(link).transformPoint(Point3Df.ORIGIN));
-        }
-        return Math.max(0.05, diagonal(origins));
-    }
-
-    private static double sizeOf(JointSystem system, RobotShapes shapes) {
-        List<Point3Df> points = new ArrayList<>();
-        addRobot(system, shapes, points);
-        return diagonal(points);
-    }
-
-    private static double diagonal(List<Point3Df> points) {
-        double[] low = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
-        double[] high = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
-        for (Point3Df p : points) {
-            double[] c = {p.getX(), p.getY(), p.getZ()};
-            for (int i = 0; i < 3; i++) {
-                low[i] = Math.min(low[i], c[i]);
-                high[i] = Math.max(high[i], c[i]);
-            }
-        }
-        if (points.isEmpty()) {
-            return 0;
-        }
-        double dx = high[0] - low[0];
-        double dy = high[1] - low[1];
-        double dz = high[2] - low[2];
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
-    }
-
-    /** Adds every link origin and the corners of every shape's box, in the world, as the robot is now. */
-    private static void addRobot(JointSystem system, RobotShapes shapes, List<Point3Df> points) {
-        for (String link : system.getLinkNames()) {
-            Matrix4f transform = system.getLinkTransform(link);
-            points.add(transform.transformPoint(Point3Df.ORIGIN));
-            for (LinkShape shape : shapes.of(link)) {
-                Matrix4f model = transform.multiply(shape.placement());
-                Bounds bounds = shape.mesh().bounds();
-                for (int corner = 0; corner < 8; corner++) {
-                    points.add(model.transformPoint(new Point3Df(
-                            (corner & 1) == 0 ? bounds.min().getX() : bounds.max().getX(),
-                            (corner & 2) == 0 ? bounds.min().getY() : bounds.max().getY(),
-                            (corner & 4) == 0 ? bounds.min().getZ() : bounds.max().getZ())));
-                }
-            }
-        }
-        for (Bone tip : system.getEndEffectors()) {
-            points.add(system.getEndEffectorPos(tip));
-        }
+        return new RobotScene(RobotModel.load(urdf, base, tipLinks, packagePath, collision));
     }
 
     /** Every target where its effector is now: the robot holds still. */
@@ -193,10 +100,8 @@ final class RobotScene {
 
     /** The view at start: from {@link #VIEW_DIRECTION}, framing the robot and its targets. */
     void resetView() {
-        Point3Df centre = system.getLinkTransform(system.getLinkNames().get(0)).transformPoint(Point3Df.ORIGIN);
         Vector3f d = VIEW_DIRECTION.normalize();
-        camera.lookAt(Point3Df.of(centre.getX() + d.getX() * size, centre.getY() + d.getY() * size,
-                centre.getZ() + d.getZ() * size), centre);
+        camera.lookAt(Point3Df.of(d.getX() * size, d.getY() * size, d.getZ() * size), Point3Df.ORIGIN);
         frameView(List.of());
     }
 
@@ -210,7 +115,7 @@ final class RobotScene {
 
     /** Adds what a view must show of the robot as it is now: its shapes' corners, its effectors and its targets. */
     void addShown(List<Point3Df> points) {
-        addRobot(system, shapes, points);
+        model.addShown(points);
         points.addAll(List.of(targetPositions));
     }
 
