@@ -120,7 +120,7 @@ public final class IkSolver {
      */
     public double getMinValue(int joint) {
         Validation.index("joint", joint, chain.size());
-        return chain.type(joint) == KinematicChain.CONTINUOUS ? Double.NEGATIVE_INFINITY : chain.minimum(joint);
+        return chain.lowerLimit(joint);
     }
 
     /**
@@ -129,7 +129,7 @@ public final class IkSolver {
      */
     public double getMaxValue(int joint) {
         Validation.index("joint", joint, chain.size());
-        return chain.type(joint) == KinematicChain.CONTINUOUS ? Double.POSITIVE_INFINITY : chain.maximum(joint);
+        return chain.upperLimit(joint);
     }
 
     /**

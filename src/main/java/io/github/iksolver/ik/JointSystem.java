@@ -158,7 +158,7 @@ public final class JointSystem {
      */
     public double getMinValue(int i) {
         Validation.index("i", i, chain.size());
-        return chain.type(i) == KinematicChain.CONTINUOUS ? Double.NEGATIVE_INFINITY : chain.minimum(i);
+        return chain.lowerLimit(i);
     }
 
     /**
@@ -168,7 +168,7 @@ public final class JointSystem {
      */
     public double getMaxValue(int i) {
         Validation.index("i", i, chain.size());
-        return chain.type(i) == KinematicChain.CONTINUOUS ? Double.POSITIVE_INFINITY : chain.maximum(i);
+        return chain.upperLimit(i);
     }
 
     /**

@@ -444,6 +444,16 @@ final class KinematicChain {
         return maximum[joint];
     }
 
+    /** The joint's lower limit as users see it: -∞ for a continuous joint, whose stored limits do not bind. */
+    double lowerLimit(int joint) {
+        return type[joint] == CONTINUOUS ? Double.NEGATIVE_INFINITY : minimum[joint];
+    }
+
+    /** The joint's upper limit as users see it: +∞ for a continuous joint. */
+    double upperLimit(int joint) {
+        return type[joint] == CONTINUOUS ? Double.POSITIVE_INFINITY : maximum[joint];
+    }
+
     void setLimits(int joint, double lower, double upper) {
         minimum[joint] = lower;
         maximum[joint] = upper;

@@ -551,6 +551,12 @@ public final class Camera implements ChainView {
         unresolved = samples != buffer;
     }
 
+    /** {@link #drawPoint}, drawn over any marker at the same place: one marker inside another. */
+    void drawPointOverMarkers(Point3Df point, int rgb, int size) {
+        renderer.drawPoint(viewProjection(), point, rgb, size * supersampling, 2 * Renderer.MARKER_BIAS);
+        unresolved = samples != buffer;
+    }
+
     /**
      * Draws a bone: its {@link Mesh} where the mesh's {@link BoneShape#getPlacement placement}
      * puts it on the bone (fitted to the bone's length), or a line from its joint to its end if

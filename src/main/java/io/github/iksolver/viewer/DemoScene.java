@@ -22,7 +22,7 @@ import java.util.Locale;
  * above or below it ({@link #raisePickingPlane}); off the floor it is drawn faintly. Confined to
  * one thread (the window's event thread, or the thread that renders an image).
  */
-final class DemoScene {
+final class DemoScene implements SimulatedScene {
     static final int WIDTH = 800;
     static final int HEIGHT = 600;
     static final int BACKGROUND = 0x000000;
@@ -105,7 +105,8 @@ final class DemoScene {
     }
 
     /** Frames the view on the grid, the arm as it is now, the target and {@code more} points. */
-    void frameView(List<Point3Df> more) {
+    @Override
+    public void frameView(List<Point3Df> more) {
         List<Point3Df> shown = sceneAndArm();
         shown.add(target());
         shown.addAll(more);
@@ -115,12 +116,13 @@ final class DemoScene {
     /** The grid's corners, with the joints and the end of the arm as it is now. */
     List<Point3Df> sceneAndArm() {
         List<Point3Df> points = new ArrayList<>(GRID_CORNERS);
-        addArm(points);
+        addShown(points);
         return points;
     }
 
     /** Adds every joint and the end effector of the arm as it is now. */
-    void addArm(List<Point3Df> points) {
+    @Override
+    public void addShown(List<Point3Df> points) {
         for (int i = 0; i < arm.getNumJoints(); i++) {
             points.add(arm.getJointPos(i));
         }
@@ -166,29 +168,28 @@ final class DemoScene {
     }
 
     /** One frame of the simulation: one bounded step toward the target, as the manual's main loop. */
-    StepStatus step() {
+    @Override
+    public StepStatus step() {
         status = arm.moveToTarget();
         return status;
     }
 
+    @Override
+    public double[] jointValues() {
+        return arm.getJointValues();
+    }
+
     /** Puts the arm in a recorded pose with the status it had there: a recorded motion played back. */
-    void show(double[] values, StepStatus recorded) {
+    @Override
+    public void show(double[] values, StepStatus recorded) {
         arm.setJointValues(values);
         status = recorded;
     }
 
     /** @return what the last step said, or null before the first step toward the current target */
-    StepStatus status() {
+    @Override
+    public StepStatus status() {
         return status;
-    }
-
-    /** Steps until the arm is reached or at rest, at most {@code limit} steps; returns how many moved it. */
-    int settle(int limit) {
-        int steps = 0;
-        while (steps < limit && step() == StepStatus.MOVING) {
-            steps++;
-        }
-        return steps;
     }
 
     /**
@@ -196,6 +197,15 @@ final class DemoScene {
      * status; with {@code framesPerSecond} (NaN for none) and whether the simulation runs.
      */
     List<String> hudLines(double framesPerSecond, boolean simulating) {
+        return lines(framesPerSecond, simulating);
+    }
+
+    @Override
+    public List<String> hudLines(boolean simulating) {
+        return lines(Double.NaN, simulating);
+    }
+
+    private List<String> lines(double framesPerSecond, boolean simulating) {
         List<String> lines = new ArrayList<>();
         lines.add("target        " + format(target()));
         lines.add("end effector  " + format(arm.getEndEffectorPos()));
@@ -231,7 +241,8 @@ final class DemoScene {
     }
 
     /** Draws the whole scene into the camera's render target. */
-    FrameBuffer render() {
+    @Override
+    public FrameBuffer render() {
         camera.clear(BACKGROUND);
         for (int i = 0; i < GRID_LINES.length; i += 2) {
             camera.drawLine(GRID_LINES[i], GRID_LINES[i + 1], GRID);

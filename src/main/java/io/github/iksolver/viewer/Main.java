@@ -6,7 +6,6 @@ import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.StepStatus;
 
 import java.awt.GraphicsEnvironment;
-import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.AccessDeniedException;
@@ -14,7 +13,6 @@ import java.nio.file.FileSystemException;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.NotDirectoryException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
@@ -37,9 +35,6 @@ public final class Main {
     static final String HEADLESS_FILE = "iksolver-demo.png";
     /** The most frames of a GIF by default: 24 seconds. */
     static final int DEFAULT_FRAMES = 600;
-    static final int FRAME_MILLIS = 40;
-    /** Frames a GIF goes on after the arm comes to rest: about one second. */
-    static final int REST_FRAMES = 1000 / FRAME_MILLIS;
     private static final int SETTLE_STEPS = 2000;
     /** The farthest target the command line takes in each coordinate: far beyond the arm, still in the view that fits it. */
     static final double MAX_TARGET = 100;
@@ -132,7 +127,7 @@ public final class Main {
             scene.setTarget(options.target());
         }
         if (options.gif() != null) {
-            int frames = recordGif(scene, options.gif(), options.frames(), options.hud());
+            int frames = SceneImages.gif(scene, options.gif(), options.frames(), options.hud());
             out.println("Recorded " + frames + " frames of the arm moving to " + options.gif().toAbsolutePath());
         } else if (options.png() != null) {
             Path file = renderPng(scene, options.png(), options.target() != null, options.hud());
@@ -160,44 +155,7 @@ public final class Main {
         if (settleFirst) {
             scene.settle(SETTLE_STEPS);
         }
-        scene.frameView(List.of());
-        BufferedImage image = hud ? Hud.onto(scene.render().asImage(), scene.hudLines(Double.NaN, false))
-                : scene.render().asImage();
-        return OutputFile.png(image, file);
-    }
-
-    /**
-     * Records the arm moving, one step a frame, until {@value #REST_FRAMES} frames after it comes
-     * to rest (reached, or out of reach) or {@code maxFrames} frames; returns how many frames.
-     * The motion is simulated first, so that the view can fit every pose of it, then drawn.
-     */
-    static int recordGif(DemoScene scene, Path file, int maxFrames, boolean hud) throws IOException {
-        JointSystem arm = scene.arm();
-        List<double[]> poses = new ArrayList<>();
-        List<StepStatus> statuses = new ArrayList<>();
-        List<Point3Df> shown = new ArrayList<>();
-        poses.add(arm.getJointValues());
-        statuses.add(scene.status());
-        int restedAt = -1;
-        while (poses.size() < maxFrames && (restedAt < 0 || poses.size() - restedAt < REST_FRAMES)) {
-            if (restedAt < 0 && scene.step() != StepStatus.MOVING) {
-                restedAt = poses.size();
-            }
-            poses.add(arm.getJointValues());
-            statuses.add(scene.status());
-            scene.addArm(shown);
-        }
-        scene.frameView(shown);
-        OutputFile.write(file, written -> {
-            try (AnimatedGif gif = new AnimatedGif(written, FRAME_MILLIS)) {
-                for (int i = 0; i < poses.size(); i++) {
-                    scene.show(poses.get(i), statuses.get(i));
-                    BufferedImage image = scene.render().toImage();
-                    gif.add(hud ? Hud.onto(image, scene.hudLines(Double.NaN, true)) : image);
-                }
-            }
-        });
-        return poses.size();
+        return SceneImages.png(scene, file, hud);
     }
 
     /** The command line. */
@@ -251,7 +209,7 @@ public final class Main {
             }
             return new Options(png, gif, frames == null ? DEFAULT_FRAMES : frames, target, hud, false);
         }
-        private static int frames(String value) {
+        static int frames(String value) {
             try {
                 int frames = Integer.parseInt(value);
                 if (frames < 1 || frames > 10_000) {

@@ -80,7 +80,8 @@ final class Primitives {
         return Mesh.fromTriangles(p, t);
     }
 
-    private static Mesh sphere(int slices, int stacks) {
+    /** A UV sphere of radius 1 about z with {@code 2 · slices · (stacks - 1)} triangles. */
+    static Mesh sphere(int slices, int stacks) {
         float[] p = new float[3 * (slices * (stacks - 1) + 2)];
         int v = 0;
         for (int i = 1; i < stacks; i++) {

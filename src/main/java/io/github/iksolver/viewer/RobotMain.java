@@ -2,11 +2,8 @@ package io.github.iksolver.viewer;
 
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
-import io.github.iksolver.ik.StepStatus;
-import io.github.iksolver.math.Point3Df;
 
 import java.awt.GraphicsEnvironment;
-import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Path;
@@ -56,7 +53,7 @@ final class RobotMain {
         if (options.gif() != null) {
             int frames;
             try {
-                frames = recordGif(scene, options.gif(), options.frames(), options.hud());
+                frames = SceneImages.gif(scene, options.gif(), options.frames(), options.hud());
             } catch (IOException e) {
                 throw new IOException("--gif " + options.gif() + ": " + Main.describe(e), e);
             }
@@ -69,7 +66,7 @@ final class RobotMain {
             }
             Path written;
             try {
-                written = renderPng(scene, file, options.hud());
+                written = SceneImages.png(scene, file, options.hud());
             } catch (IOException e) {
                 throw new IOException((options.png() == null ? "the robot image " : "--png ") + file + ": "
                         + Main.describe(e), e);
@@ -107,45 +104,5 @@ final class RobotMain {
             names.add(bone.getName());
         }
         return names;
-    }
-
-    static Path renderPng(RobotScene scene, Path file, boolean hud) throws IOException {
-        scene.frameView(List.of());
-        BufferedImage image = scene.render().asImage();
-        return OutputFile.png(hud ? Hud.onto(image, scene.hudLines(Double.NaN)) : image, file);
-    }
-
-    /**
-     * Records the robot moving to its targets, one step a frame, until a second after it rests
-     * or {@code maxFrames} frames; returns how many frames. The motion is simulated first, so
-     * that the view fits every pose of it.
-     */
-    static int recordGif(RobotScene scene, Path file, int maxFrames, boolean hud) throws IOException {
-        JointSystem system = scene.system();
-        List<double[]> poses = new ArrayList<>();
-        List<StepStatus> statuses = new ArrayList<>();
-        List<Point3Df> shown = new ArrayList<>();
-        poses.add(system.getJointValues());
-        statuses.add(scene.status());
-        int restedAt = -1;
-        while (poses.size() < maxFrames && (restedAt < 0 || poses.size() - restedAt < Main.REST_FRAMES)) {
-            if (restedAt < 0 && scene.step() != StepStatus.MOVING) {
-                restedAt = poses.size();
-            }
-            poses.add(system.getJointValues());
-            statuses.add(scene.status());
-            scene.addShown(shown);
-        }
-        scene.frameView(shown);
-        OutputFile.write(file, written -> {
-            try (AnimatedGif gif = new AnimatedGif(written, Main.FRAME_MILLIS)) {
-                for (int i = 0; i < poses.size(); i++) {
-                    scene.show(poses.get(i), statuses.get(i));
-                    BufferedImage image = scene.render().toImage();
-                    gif.add(hud ? Hud.onto(image, scene.hudLines(Double.NaN)) : image);
-                }
-            }
-        });
-        return poses.size();
     }
 }

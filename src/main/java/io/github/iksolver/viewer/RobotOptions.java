@@ -91,7 +91,7 @@ record RobotOptions(Path urdf, String base, List<String> tips, List<Path> packag
                 }
                 case "--png" -> png = Path.of(value);
                 case "--gif" -> gif = Path.of(value);
-                case "--frames" -> frames = frames(value);
+                case "--frames" -> frames = Main.Options.frames(value);
                 case "--pose" -> poses.add(pose(value));
                 default -> joints = numbers(option, value, -1, "v1,v2,...");
             }
@@ -107,18 +107,6 @@ record RobotOptions(Path urdf, String base, List<String> tips, List<Path> packag
         }
         return new RobotOptions(urdf, base, List.copyOf(tips), List.copyOf(packagePath), collision, png, gif,
                 frames == null ? Main.DEFAULT_FRAMES : frames, List.copyOf(poses), joints, hud);
-    }
-
-    private static int frames(String value) {
-        try {
-            int frames = Integer.parseInt(value);
-            if (frames < 1 || frames > 10_000) {
-                throw new IllegalArgumentException("--frames takes 1 to 10000, was " + value);
-            }
-            return frames;
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException("--frames takes a whole number, was " + value, e);
-        }
     }
 
     /** A pose's seven numbers, its quaternion normalised; refused if it is not seven finite numbers or the quaternion is zero. */

@@ -25,7 +25,7 @@ import java.util.Locale;
  *
  * <p>Confined to one thread (the window's event thread, or the thread that renders an image).
  */
-final class RobotScene {
+final class RobotScene implements SimulatedScene {
     static final int WIDTH = 800;
     static final int HEIGHT = 600;
     static final int BACKGROUND = 0x2B2F36;
@@ -106,7 +106,8 @@ final class RobotScene {
     }
 
     /** Frames the robot as it is now, its targets and {@code more} points. */
-    void frameView(List<Point3Df> more) {
+    @Override
+    public void frameView(List<Point3Df> more) {
         List<Point3Df> shown = new ArrayList<>();
         addShown(shown);
         shown.addAll(more);
@@ -114,7 +115,8 @@ final class RobotScene {
     }
 
     /** Adds what a view must show of the robot as it is now: its shapes' corners, its effectors and its targets. */
-    void addShown(List<Point3Df> points) {
+    @Override
+    public void addShown(List<Point3Df> points) {
         model.addShown(points);
         points.addAll(List.of(targetPositions));
     }
@@ -183,28 +185,27 @@ final class RobotScene {
         holdHere();
     }
 
+    @Override
+    public double[] jointValues() {
+        return system.getJointValues();
+    }
+
     /** Puts the robot in a recorded pose with the status it had there: a recorded motion played back. */
-    void show(double[] values, StepStatus recorded) {
+    @Override
+    public void show(double[] values, StepStatus recorded) {
         system.setJointValues(values);
         status = recorded;
     }
 
     /** One frame: one bounded step toward every target. */
-    StepStatus step() {
+    @Override
+    public StepStatus step() {
         status = system.moveToTarget();
         return status;
     }
 
-    /** Steps until the robot rests (every target reached, or out of reach), at most {@code limit} steps; returns how many moved it. */
-    int settle(int limit) {
-        int steps = 0;
-        while (steps < limit && step() == StepStatus.MOVING) {
-            steps++;
-        }
-        return steps;
-    }
-
-    StepStatus status() {
+    @Override
+    public StepStatus status() {
         return status;
     }
 
@@ -300,7 +301,8 @@ final class RobotScene {
     }
 
     /** Draws the whole scene into the camera's render target. */
-    FrameBuffer render() {
+    @Override
+    public FrameBuffer render() {
         camera.clear(BACKGROUND);
         drawGrid();
         for (String link : shapes.links()) {
@@ -329,7 +331,7 @@ final class RobotScene {
                         p.getZ() + direction.getZ()), AXES[a]);
             }
             camera.drawPoint(p, k == selected ? SELECTED : TARGET, HANDLE_SIZE);
-            camera.drawPoint(system.getEndEffectorPos(tips.get(k)), EFFECTOR, EFFECTOR_SIZE);
+            camera.drawPointOverMarkers(system.getEndEffectorPos(tips.get(k)), EFFECTOR, EFFECTOR_SIZE);
         }
         return camera.getRenderTarget();
     }
@@ -354,6 +356,11 @@ final class RobotScene {
      * The heads-up display: the method, each goal's status and error, and with
      * {@code framesPerSecond} (NaN for none) the frame rate.
      */
+    @Override
+    public List<String> hudLines(boolean simulating) {
+        return hudLines(Double.NaN);
+    }
+
     List<String> hudLines(double framesPerSecond) {
         List<String> lines = new ArrayList<>();
         lines.add("robot   " + robot.getFile().getFileName() + " (" + system.getNumJoints() + " joints, "

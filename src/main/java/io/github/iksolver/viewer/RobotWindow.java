@@ -12,15 +12,10 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JTextField;
 import javax.swing.SwingUtilities;
-import javax.swing.Timer;
-import javax.swing.WindowConstants;
-import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.Font;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
-import java.awt.event.ComponentAdapter;
-import java.awt.event.ComponentEvent;
 import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
@@ -57,7 +52,6 @@ final class RobotWindow extends JComponent {
     private static final long serialVersionUID = 1L;
     private static final double RADIANS_PER_PIXEL = 0.01;
     private static final double ZOOM_PER_NOTCH = 1.1;
-    private static final int FRAME_MILLIS = 16;
     private static final int SIDE_WIDTH = 330;
     /** Above this drawing time (a running mean, ms), anti-aliasing is turned off to keep the frame rate; below {@link #SHARPEN_MILLIS} without it, on again. */
     static final double COARSEN_MILLIS = 11;
@@ -96,14 +90,7 @@ final class RobotWindow extends JComponent {
         addMouseMotionListener(mouse);
         addMouseWheelListener(mouse);
         addKeyListener(new Keys());
-        addComponentListener(new ComponentAdapter() {
-            @Override
-            public void componentResized(ComponentEvent e) {
-                if (getWidth() > 0 && getHeight() > 0) {
-                    scene.camera().setViewport(getWidth(), getHeight());
-                }
-            }
-        });
+        WindowFrames.followSize(this, scene.camera());
     }
 
     /** Opens the window on the event thread and starts its frame timer; returns at once. */
@@ -115,22 +102,7 @@ final class RobotWindow extends JComponent {
     static RobotWindow show(RobotScene scene) {
         JFrame frame = new JFrame("iksolver: " + scene.robot().getFile().getFileName());
         RobotWindow view = new RobotWindow(scene, frame);
-        frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-        frame.setLayout(new BorderLayout());
-        frame.add(view, BorderLayout.CENTER);
-        frame.add(view.sidePanel(), BorderLayout.EAST);
-        frame.pack();
-        frame.setLocation(0, 0);
-        frame.setVisible(true);
-        view.requestFocusInWindow();
-        Timer timer = new Timer(FRAME_MILLIS, e -> view.tick());
-        frame.addWindowListener(new java.awt.event.WindowAdapter() {
-            @Override
-            public void windowClosed(java.awt.event.WindowEvent e) {
-                timer.stop();
-            }
-        });
-        timer.start();
+        WindowFrames.show(frame, view, view.sidePanel(), view::tick);
         return view;
     }
 

@@ -5,13 +5,9 @@ import io.github.iksolver.math.Point3Df;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
-import javax.swing.Timer;
-import javax.swing.WindowConstants;
 import java.awt.Dimension;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
-import java.awt.event.ComponentAdapter;
-import java.awt.event.ComponentEvent;
 import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
@@ -47,7 +43,6 @@ final class ViewerWindow extends JComponent {
     private static final double RADIANS_PER_PIXEL = 0.01;
     private static final double MOVE_STEP = 0.25;
     private static final double ZOOM_PER_NOTCH = 1.1;
-    private static final int FRAME_MILLIS = 16;
 
     private final transient DemoScene scene;
     private final JFrame frame;
@@ -68,14 +63,7 @@ final class ViewerWindow extends JComponent {
         addMouseMotionListener(mouse);
         addMouseWheelListener(mouse);
         addKeyListener(new Keys());
-        addComponentListener(new ComponentAdapter() {
-            @Override
-            public void componentResized(ComponentEvent e) {
-                if (getWidth() > 0 && getHeight() > 0) {
-                    scene.camera().setViewport(getWidth(), getHeight());
-                }
-            }
-        });
+        WindowFrames.followSize(this, scene.camera());
     }
 
     /** Opens the window on the event thread and starts its frame timer; returns at once. */
@@ -87,20 +75,7 @@ final class ViewerWindow extends JComponent {
     static ViewerWindow show(DemoScene scene) {
         JFrame frame = new JFrame("iksolver");
         ViewerWindow view = new ViewerWindow(scene, frame);
-        frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-        frame.add(view);
-        frame.pack();
-        frame.setLocation(0, 0);
-        frame.setVisible(true);
-        view.requestFocusInWindow();
-        Timer timer = new Timer(FRAME_MILLIS, e -> view.tick());
-        frame.addWindowListener(new java.awt.event.WindowAdapter() {
-            @Override
-            public void windowClosed(java.awt.event.WindowEvent e) {
-                timer.stop();
-            }
-        });
-        timer.start();
+        WindowFrames.show(frame, view, null, view::tick);
         return view;
     }
 

@@ -107,7 +107,7 @@ class MainTest {
         scene.setTarget(new Point3Df(1, 0, -4));
         int moving = scene.settle(Main.DEFAULT_FRAMES);
         // Frame 0 is the start; the step of frame moving + 1 finds the arm at rest.
-        int expected = moving + 1 + Main.REST_FRAMES;
+        int expected = moving + 1 + SceneImages.REST_FRAMES;
         assertTrue(said.contains("Recorded " + expected + " frames"), said);
         try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
             ImageReader reader = ImageIO.getImageReaders(in).next();
@@ -115,7 +115,7 @@ class MainTest {
             int count = reader.getNumImages(true);
             assertEquals(expected, count);
             BufferedImage last = reader.read(count - 1);
-            BufferedImage stillFrame = reader.read(count - Main.REST_FRAMES);
+            BufferedImage stillFrame = reader.read(count - SceneImages.REST_FRAMES);
             BufferedImage start = reader.read(0);
             assertTrue(samePixels(last, stillFrame), "still for the last second");
             assertTrue(!samePixels(last, start), "moving before");

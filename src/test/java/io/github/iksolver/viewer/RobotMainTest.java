@@ -74,7 +74,7 @@ class RobotMainTest {
                 "--frames", "400");
         assertEquals(0, moving.status(), moving.err());
         int frames = Integer.parseInt(moving.out().split(" ")[1]);
-        assertTrue(frames > Main.REST_FRAMES + 5 && frames < 400, moving.out());
+        assertTrue(frames > SceneImages.REST_FRAMES + 5 && frames < 400, moving.out());
         byte[] bytes = Files.readAllBytes(gif);
         assertEquals("GIF89a", new String(bytes, 0, 6, StandardCharsets.US_ASCII));
     }

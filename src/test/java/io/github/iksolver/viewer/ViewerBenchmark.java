@@ -41,7 +41,7 @@ public class ViewerBenchmark extends JmhDefaults {
         camera = new Camera((float) Math.toRadians(70), 800f / 600, 0.4f, 100);
         camera.setViewport(800, 600);
         camera.lookAt(new Point3Df(0, 1, 3.2f), Point3Df.ORIGIN);
-        sphere = sphere(250, 201);
+        sphere = Primitives.sphere(250, 201);
         obj = Files.createTempFile("iksolver-benchmark", ".obj");
         LargeObj.write(obj, OBJ_BYTES);
     }
@@ -49,50 +49,6 @@ public class ViewerBenchmark extends JmhDefaults {
     @TearDown(Level.Trial)
     public void tearDown() throws IOException {
         Files.deleteIfExists(obj);
-    }
-
-    /** A UV sphere of radius 1 with 2 · slices · (stacks - 1) triangles. */
-    static Mesh sphere(int slices, int stacks) {
-        float[] positions = new float[3 * (slices * (stacks - 1) + 2)];
-        int p = 0;
-        for (int i = 1; i < stacks; i++) {
-            double theta = Math.PI * i / stacks;
-            for (int j = 0; j < slices; j++) {
-                double phi = 2 * Math.PI * j / slices;
-                positions[p++] = (float) (Math.sin(theta) * Math.cos(phi));
-                positions[p++] = (float) Math.cos(theta);
-                positions[p++] = (float) (Math.sin(theta) * Math.sin(phi));
-            }
-        }
-        int north = p / 3;
-        positions[p + 1] = 1;
-        int south = north + 1;
-        positions[p + 4] = -1;
-        int[] triangles = new int[3 * 2 * slices * (stacks - 1)];
-        int t = 0;
-        for (int j = 0; j < slices; j++) {
-            int next = (j + 1) % slices;
-            triangles[t++] = north;
-            triangles[t++] = next;
-            triangles[t++] = j;
-            for (int i = 0; i + 2 < stacks; i++) {
-                int a = i * slices + j;
-                int b = i * slices + next;
-                int c = (i + 1) * slices + j;
-                int d = (i + 1) * slices + next;
-                triangles[t++] = a;
-                triangles[t++] = b;
-                triangles[t++] = d;
-                triangles[t++] = a;
-                triangles[t++] = d;
-                triangles[t++] = c;
-            }
-            int last = (stacks - 2) * slices;
-            triangles[t++] = south;
-            triangles[t++] = last + j;
-            triangles[t++] = last + next;
-        }
-        return Mesh.fromTriangles(positions, java.util.Arrays.copyOf(triangles, t));
     }
 
     @Benchmark
