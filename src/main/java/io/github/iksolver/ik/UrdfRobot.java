@@ -54,6 +54,19 @@ public final class UrdfRobot {
     }
 
     /**
+     * @return the link's parent link (through the joint whose child it is), or null for a root link
+     * @throws IllegalArgumentException if there is no such link
+     */
+    public String getParentLink(String link) {
+        if (link == null || !model.links().contains(link)) {
+            throw new IllegalArgumentException("link must be one of the links of " + file + ", was "
+                    + (link == null ? "null" : "'" + link + "'"));
+        }
+        UrdfReader.JointElement joint = model.parentJointOf().get(link);
+        return joint == null ? null : joint.parent();
+    }
+
+    /**
      * @return the {@code <visual>} shapes of a link, in the file's order; unmodifiable, empty for a link without any
      * @throws IllegalArgumentException if there is no such link
      */

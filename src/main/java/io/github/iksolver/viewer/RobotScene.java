@@ -30,6 +30,8 @@ final class RobotScene implements SimulatedScene {
     static final int HEIGHT = 600;
     static final int BACKGROUND = 0x2B2F36;
     static final int GRID = 0x5A5F68;
+    /** The skeleton: a line from each link's origin to its parent's, so that a robot without visuals still shows. */
+    static final int SKELETON = 0xA8B4C8;
     static final int EFFECTOR = 0xFFD800;
     static final int TARGET = 0xFF3030;
     static final int SELECTED = 0xFFFFFF;
@@ -320,6 +322,7 @@ final class RobotScene implements SimulatedScene {
                 }
             }
         }
+        drawSkeleton();
         float axis = (float) (0.08 * size);
         for (int k = 0; k < tips.size(); k++) {
             Point3Df p = targetPositions[k];
@@ -334,6 +337,16 @@ final class RobotScene implements SimulatedScene {
             camera.drawPointOverMarkers(system.getEndEffectorPos(tips.get(k)), EFFECTOR, EFFECTOR_SIZE);
         }
         return camera.getRenderTarget();
+    }
+
+    private void drawSkeleton() {
+        for (String link : shapes.links()) {
+            String parent = robot.getParentLink(link);
+            if (parent != null && shapes.links().contains(parent)) {
+                camera.drawLine(system.getLinkTransform(parent).transformPoint(Point3Df.ORIGIN),
+                        system.getLinkTransform(link).transformPoint(Point3Df.ORIGIN), SKELETON);
+            }
+        }
     }
 
     /** A floor grid at z = 0 about the base, ten cells a side, each a round length near a fifth of the robot's size. */

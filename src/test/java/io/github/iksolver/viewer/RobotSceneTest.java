@@ -148,6 +148,39 @@ class RobotSceneTest {
     }
 
     @Test
+    void aRobotWithoutVisualsShowsItsSkeleton() throws Exception {
+        RobotScene scene = RobotScene.load(Robots.urdf("ur5"), "base_link", List.of("ee_link"), List.of(), false);
+        assertTrue(scene.warnings().isEmpty(), "no visuals declared, none missing");
+        scene.setJointValues(new double[] {0.3, -1.0, 1.2, 0, 0, 0});
+        scene.frameView(List.of());
+        FrameBuffer image = scene.render();
+        Point3Df from = scene.system().getLinkTransform("upper_arm_link").transformPoint(Point3Df.ORIGIN);
+        Point3Df to = scene.system().getLinkTransform("forearm_link").transformPoint(Point3Df.ORIGIN);
+        int near = 0;
+        for (int i = 1; i < 10; i++) {
+            double t = i / 10.0;
+            ScreenPoint p = scene.camera().project(Point3Df.of(from.getX() + t * (to.getX() - from.getX()),
+                    from.getY() + t * (to.getY() - from.getY()), from.getZ() + t * (to.getZ() - from.getZ())));
+            near += closeTo(image, p, RobotScene.SKELETON) ? 1 : 0;
+        }
+        assertTrue(near >= 8, "the upper arm's line from its joint to the elbow: " + near + " of 9 points");
+    }
+
+    /** Whether some pixel within one of {@code p} has about colour {@code rgb} (a thin line's pixels blend with the background). */
+    private static boolean closeTo(FrameBuffer image, ScreenPoint p, int rgb) {
+        for (int dy = -1; dy <= 1; dy++) {
+            for (int dx = -1; dx <= 1; dx++) {
+                int c = image.getPixel(p.pixelX() + dx, p.pixelY() + dy);
+                if (Math.abs((c >> 16 & 255) - (rgb >> 16 & 255)) < 30 && Math.abs((c >> 8 & 255) - (rgb >> 8 & 255)) < 30
+                        && Math.abs((c & 255) - (rgb & 255)) < 30) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    @Test
     void theMethodKeyCyclesAndTheViewFramesTheRobot() throws Exception {
         RobotScene scene = meshedArm();
         assertEquals(RobotScene.METHODS.get(1), scene.nextMethod());
