@@ -20,7 +20,8 @@ import java.util.Map;
  * whose visual cannot be drawn (a format not read, such as COLLADA; a missing or malformed
  * file) is drawn with its collision shapes instead; with none drawable either, as a box about
  * its frame. Each such fallback is one warning, never an exception; a link that declares no
- * visual is drawn as nothing.
+ * visual is drawn as nothing, and so is a shape whose material is fully transparent (alpha 0);
+ * other alphas are drawn opaque.
  */
 final class RobotShapes {
     /** The colour of shapes without a material colour, for primitives: the bundled bone's. */
@@ -89,6 +90,9 @@ final class RobotShapes {
     private List<LinkShape> shapes(List<UrdfShape> declared, List<String> problems) {
         List<LinkShape> shapes = new ArrayList<>();
         for (UrdfShape shape : declared) {
+            if (shape.colour() != null && shape.colour().alpha() == 0) {
+                continue; // fully transparent: meant not to be seen (some descriptions hide helper shapes so)
+            }
             LinkShape drawn = shape(shape, problems);
             if (drawn != null) {
                 shapes.add(drawn);

@@ -115,6 +115,20 @@ class RobotShapesTest {
     }
 
     @Test
+    void aFullyTransparentShapeIsNotDrawn() throws Exception {
+        String body = "<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>"
+                + "<material name=\"hidden\"><color rgba=\"0 0 0 0\"/></material></visual>"
+                + "<visual><geometry><sphere radius=\"1\"/></geometry><material name=\"glass\"><color rgba=\"0 0 1 0.3\"/>"
+                + "</material></visual></link><link name=\"b\"/>" + UrdfText.joint("j", "revolute", "a", "b",
+                UrdfText.limit(-1, 1));
+        RobotShapes shapes = load(UrdfText.write(folder, "hidden.urdf", body), List.of(), false);
+        assertEquals(1, shapes.of("a").size(), "the transparent box left out, the translucent sphere drawn opaque");
+        assertSame(Primitives.SPHERE, shapes.of("a").get(0).mesh());
+        assertEquals(0x0000FF, shapes.of("a").get(0).rgb());
+        assertTrue(shapes.warnings().isEmpty());
+    }
+
+    @Test
     void primitivesFaceOutward() {
         for (Mesh mesh : new Mesh[] {Primitives.CUBE, Primitives.CYLINDER, Primitives.SPHERE}) {
             float[] p = mesh.positions();
