@@ -23,7 +23,15 @@ public enum SolverMethod {
      * DLS: {@code Δθ = (JᵀJ + λ²I)⁻¹ Jᵀ e = Jᵀ (JJᵀ + λ²I)⁻¹ e}. The damping λ trades a little
      * speed for stability near singular poses. The default.
      */
-    DAMPED_LEAST_SQUARES(DampedLeastSquaresRule.INSTANCE);
+    DAMPED_LEAST_SQUARES(DampedLeastSquaresRule.INSTANCE),
+    /**
+     * SDLS: selectively damped least squares (Buss and Kim, 2005). The pseudo-inverse's step split
+     * along the singular directions of {@code J}, each part clamped by how much joint motion it
+     * needs for the effector motion it gives, the whole step to 45° a joint. Stable at singular
+     * poses without a damping constant (the configured damping is not used); with goals of several
+     * priority levels it steps as damped least squares does.
+     */
+    SELECTIVELY_DAMPED_LEAST_SQUARES(SelectivelyDampedRule.INSTANCE);
 
     private final StepRule rule;
 

@@ -49,6 +49,16 @@ final class StepSystem {
     private final DenseCholesky dense = new DenseCholesky();
     private final PriorityLevels priorities = new PriorityLevels();
     private final BranchSystem branches = new BranchSystem();
+    /** Made on first use: only a solver set to SDLS needs it. */
+    private SelectiveDamping selective;
+
+    /** The workspace of {@link SelectivelyDampedRule}, this system's own. */
+    SelectiveDamping selectiveDamping() {
+        if (selective == null) {
+            selective = new SelectiveDamping();
+        }
+        return selective;
+    }
 
     /** The goal that row {@code row} belongs to. */
     int goalOf(int row) {

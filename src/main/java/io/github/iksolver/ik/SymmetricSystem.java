@@ -11,7 +11,6 @@ final class SymmetricSystem {
     static final int MAX = 6;
     /** Relative size below which an eigenvalue of J Jᵀ is taken for zero (a singular direction). */
     private static final double SINGULAR = 1e-12;
-    private static final int MAX_SWEEPS = 40;
 
     /**
      * The matrix, row-major n × n; callers fill it after {@link #reset}, through {@link #add} or
@@ -19,7 +18,7 @@ final class SymmetricSystem {
      */
     private final double[] a = new double[MAX * MAX];
     private final double[] work = new double[MAX * MAX];
-    private final double[] v = new double[MAX * MAX];
+    private final SymmetricEigen eigen = new SymmetricEigen();
     private final double[] y = new double[MAX];
     private final double[] z = new double[MAX];
     /** The reciprocals of L's diagonal in {@link #cholesky}. */
@@ -219,83 +218,27 @@ final class SymmetricSystem {
 
     /** {@code y = V diag(1 / (μ_k + d)) Vᵀ r} over the eigenpairs of A that are not singular. */
     private void eigenSolve(double d, double[] r) {
-        diagonalise();
+        eigen.decompose(a, n);
         double largest = 0;
         for (int k = 0; k < n; k++) {
-            largest = Math.max(largest, Math.abs(work[k * n + k]));
+            largest = Math.max(largest, Math.abs(eigen.value(k)));
         }
         for (int i = 0; i < n; i++) {
             y[i] = 0;
         }
         for (int k = 0; k < n; k++) {
-            double mu = work[k * n + k] + d;
+            double mu = eigen.value(k) + d;
             if (!(mu > SINGULAR * largest) || !(mu > 0)) {
                 continue;
             }
             double projection = 0;
             for (int i = 0; i < n; i++) {
-                projection += v[i * n + k] * r[i];
+                projection += eigen.vector(i, k) * r[i];
             }
             double coefficient = projection / mu;
             for (int i = 0; i < n; i++) {
-                y[i] += coefficient * v[i * n + k];
+                y[i] += coefficient * eigen.vector(i, k);
             }
-        }
-    }
-
-    /** Cyclic Jacobi on a copy of a: eigenvalues on work's diagonal, eigenvectors in v's columns. */
-    private void diagonalise() {
-        System.arraycopy(a, 0, work, 0, n * n);
-        for (int i = 0; i < n * n; i++) {
-            v[i] = i % (n + 1) == 0 ? 1 : 0;
-        }
-        for (int sweep = 0; sweep < MAX_SWEEPS; sweep++) {
-            double off = 0;
-            double diagonal = 0;
-            for (int i = 0; i < n; i++) {
-                diagonal += Math.abs(work[i * n + i]);
-                for (int j = i + 1; j < n; j++) {
-                    off += Math.abs(work[i * n + j]);
-                }
-            }
-            if (off == 0 || off <= 1e-15 * diagonal) {
-                return;
-            }
-            for (int p = 0; p < n - 1; p++) {
-                for (int q = p + 1; q < n; q++) {
-                    rotate(p, q);
-                }
-            }
-        }
-    }
-
-    /** One Jacobi rotation that zeroes work[p][q]. */
-    private void rotate(int p, int q) {
-        double apq = work[p * n + q];
-        if (apq == 0) {
-            return;
-        }
-        double theta = (work[q * n + q] - work[p * n + p]) / (2 * apq);
-        double t = theta == 0 ? 1 : Math.signum(theta) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-        double c = 1 / Math.sqrt(t * t + 1);
-        double s = t * c;
-        for (int k = 0; k < n; k++) {
-            double akp = work[k * n + p];
-            double akq = work[k * n + q];
-            work[k * n + p] = c * akp - s * akq;
-            work[k * n + q] = s * akp + c * akq;
-        }
-        for (int k = 0; k < n; k++) {
-            double apk = work[p * n + k];
-            double aqk = work[q * n + k];
-            work[p * n + k] = c * apk - s * aqk;
-            work[q * n + k] = s * apk + c * aqk;
-        }
-        for (int k = 0; k < n; k++) {
-            double vkp = v[k * n + p];
-            double vkq = v[k * n + q];
-            v[k * n + p] = c * vkp - s * vkq;
-            v[k * n + q] = s * vkp + c * vkq;
         }
     }
 }

@@ -2,6 +2,7 @@ package io.github.iksolver.viewer;
 
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.ik.StepStatus;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
@@ -213,12 +214,21 @@ final class DemoScene implements SimulatedScene {
         for (Bone bone : arm.getBones()) {
             lines.add(String.format(Locale.ROOT, "%-13s %7.1f°", bone.getName(), bone.getJointAngle()));
         }
+        lines.add("method        " + arm.getMethod() + " (M)");
         lines.add("status        " + statusText(simulating));
         if (!Double.isNaN(framesPerSecond)) {
             lines.add(String.format(Locale.ROOT, "fps           %.0f", framesPerSecond));
             lines.add("simulation    " + (simulating ? "on" : "off") + " (space)");
         }
         return lines;
+    }
+
+    /** Switches the arm to the next solving method (see {@link SimulatedScene#nextMethod}). */
+    SolverMethod nextMethod() {
+        SolverMethod next = SimulatedScene.nextMethod(arm.getMethod());
+        arm.setMethod(next);
+        status = null;
+        return next;
     }
 
     /** @return whether the end effector is within tolerance of the target */

@@ -44,9 +44,6 @@ final class RobotScene implements SimulatedScene {
     static final Vector3f VIEW_DIRECTION = new Vector3f(1.0f, 0.75f, 0.6f);
     /** How near (pixels) a click must be to a handle to take it. */
     static final double HANDLE_RADIUS = 14;
-    /** The methods the method key cycles through. */
-    static final List<SolverMethod> METHODS = List.of(SolverMethod.DAMPED_LEAST_SQUARES,
-            SolverMethod.JACOBIAN_PSEUDOINVERSE, SolverMethod.JACOBIAN_TRANSPOSE);
     private static final int[] AXES = {0xFF3030, 0x30E030, 0x3070FF};
 
     private final RobotModel model;
@@ -225,10 +222,9 @@ final class RobotScene implements SimulatedScene {
         return system.getError(tips.get(k)) <= system.getTolerance();
     }
 
-    /** Cycles to the next of {@link #METHODS}. */
+    /** Switches to the next solving method (see {@link SimulatedScene#nextMethod}). */
     SolverMethod nextMethod() {
-        int i = METHODS.indexOf(system.getMethod());
-        SolverMethod next = METHODS.get((i + 1) % METHODS.size());
+        SolverMethod next = SimulatedScene.nextMethod(system.getMethod());
         system.setMethod(next);
         status = null;
         return next;

@@ -1,5 +1,6 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.ik.StepStatus;
 import io.github.iksolver.math.Point3Df;
 
@@ -33,6 +34,12 @@ interface SimulatedScene {
 
     /** @return the heads-up display's lines for an image (no frame rate), the simulation running or not */
     List<String> hudLines(boolean simulating);
+
+    /** @return the method after {@code method}, in {@link SolverMethod}'s order, round again after the last: what the method key picks */
+    static SolverMethod nextMethod(SolverMethod method) {
+        SolverMethod[] methods = SolverMethod.values();
+        return methods[(method.ordinal() + 1) % methods.length];
+    }
 
     /** Steps until the scene rests (reached, or out of reach), at most {@code limit} steps; returns how many moved it. */
     default int settle(int limit) {

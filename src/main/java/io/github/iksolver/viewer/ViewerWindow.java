@@ -26,6 +26,7 @@ import java.awt.event.MouseWheelEvent;
  * <tr><td>Shift + wheel, Page Up / Page Down</td><td>move the picking plane up or down (drawn faintly off the floor)</td></tr>
  * <tr><td>space</td><td>start or stop the simulation: one {@code moveToTarget()} a frame</td></tr>
  * <tr><td>arrow keys</td><td>move the camera forward, back, left and right</td></tr>
+ * <tr><td>M</td><td>the next solving method (shown in the HUD)</td></tr>
  * <tr><td>R</td><td>reset the camera, the arm, the target and the picking plane</td></tr>
  * <tr><td>Esc</td><td>close</td></tr>
  * </table>
@@ -185,6 +186,7 @@ final class ViewerWindow extends JComponent {
                 case KeyEvent.VK_RIGHT -> scene.camera().move(0, MOVE_STEP);
                 case KeyEvent.VK_PAGE_UP -> scene.raisePickingPlane(1);
                 case KeyEvent.VK_PAGE_DOWN -> scene.raisePickingPlane(-1);
+                case KeyEvent.VK_M -> scene.nextMethod();
                 case KeyEvent.VK_R -> scene.reset();
                 case KeyEvent.VK_ESCAPE -> frame.dispose();
                 default -> {

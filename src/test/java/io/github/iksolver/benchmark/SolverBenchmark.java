@@ -2,6 +2,7 @@ package io.github.iksolver.benchmark;
 
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.SolveResult;
+import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.JmhDefaults;
@@ -26,6 +27,8 @@ public class SolverBenchmark extends JmhDefaults {
     public int joints;
 
     private JointSystem system;
+    /** The same chain (the same seed), stepping by SDLS. */
+    private JointSystem selective;
     private final Point3Df[] orbit = new Point3Df[TARGETS];
     private final Point3Df[] reachable = new Point3Df[TARGETS];
     private double[] zeros;
@@ -46,12 +49,21 @@ public class SolverBenchmark extends JmhDefaults {
             orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius * Math.sin(phase)));
         }
         system.setJointValues(zeros);
+        selective = RandomChains.chain(new Random(42), joints);
+        selective.setMethod(SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
     }
 
     @Benchmark
     public void dampedLeastSquaresIteration() {
         system.setDesiredEndEffectorPos(orbit[next++ & (TARGETS - 1)]);
         system.moveToTarget();
+    }
+
+    /** The same frame as {@link #dampedLeastSquaresIteration}, by SDLS. */
+    @Benchmark
+    public void selectivelyDampedIteration() {
+        selective.setDesiredEndEffectorPos(orbit[next++ & (TARGETS - 1)]);
+        selective.moveToTarget();
     }
 
     @Benchmark

@@ -159,6 +159,13 @@ class DemoScenePolishTest {
         assertTrue(waiting.stream().anyMatch(line -> line.startsWith("bicep")));
         assertTrue(waiting.stream().anyMatch(line -> line.startsWith("forearm")));
         assertTrue(waiting.contains("status        waiting (space starts)"), waiting.toString());
+        assertTrue(waiting.contains("method        DAMPED_LEAST_SQUARES (M)"), waiting.toString());
+        assertEquals(io.github.iksolver.ik.SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES, scene.nextMethod());
+        assertTrue(scene.hudLines(60, false).contains("method        SELECTIVELY_DAMPED_LEAST_SQUARES (M)"));
+        for (int i = 1; i < io.github.iksolver.ik.SolverMethod.values().length; i++) {
+            scene.nextMethod();
+        }
+        assertEquals(io.github.iksolver.ik.SolverMethod.DAMPED_LEAST_SQUARES, scene.arm().getMethod(), "round again");
         assertEquals(StepStatus.MOVING, scene.step());
         assertTrue(scene.hudLines(60, true).contains("status        moving"));
         scene.settle(1000);

@@ -183,9 +183,12 @@ class RobotSceneTest {
     @Test
     void theMethodKeyCyclesAndTheViewFramesTheRobot() throws Exception {
         RobotScene scene = meshedArm();
-        assertEquals(RobotScene.METHODS.get(1), scene.nextMethod());
-        assertEquals(RobotScene.METHODS.get(2), scene.nextMethod());
-        assertEquals(RobotScene.METHODS.get(0), scene.nextMethod());
+        java.util.Set<io.github.iksolver.ik.SolverMethod> seen = java.util.EnumSet.noneOf(io.github.iksolver.ik.SolverMethod.class);
+        for (int i = 0; i < io.github.iksolver.ik.SolverMethod.values().length; i++) {
+            seen.add(scene.nextMethod());
+        }
+        assertEquals(io.github.iksolver.ik.SolverMethod.values().length, seen.size(), "every method once");
+        assertEquals(io.github.iksolver.ik.SolverMethod.DAMPED_LEAST_SQUARES, scene.system().getMethod(), "round again");
         List<Point3Df> shown = new java.util.ArrayList<>();
         scene.addShown(shown);
         for (Point3Df p : shown) {

@@ -107,9 +107,10 @@ class RobotWindowTest {
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         driver.key(KeyEvent.VK_M);
-        driver.await("the next method", () -> scene.system().getMethod() == SolverMethod.JACOBIAN_PSEUDOINVERSE);
-        driver.key(KeyEvent.VK_M);
-        driver.key(KeyEvent.VK_M);
+        driver.await("the next method", () -> scene.system().getMethod() == SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
+        for (int i = 1; i < SolverMethod.values().length; i++) {
+            driver.key(KeyEvent.VK_M);
+        }
         driver.await("round again", () -> scene.system().getMethod() == SolverMethod.DAMPED_LEAST_SQUARES);
         Point3Df eye = onEventThread(() -> scene.camera().getPosition());
         driver.key(KeyEvent.VK_UP);

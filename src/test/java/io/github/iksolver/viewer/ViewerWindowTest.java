@@ -161,6 +161,9 @@ class ViewerWindowTest {
         assertTrue(onEventThread(() -> scene.camera().getPosition().getY() > scene.camera().getTarget().getY()),
                 "never under the floor");
 
+        key(KeyEvent.VK_M);
+        await("M: the next method", () -> scene.arm().getMethod()
+                == io.github.iksolver.ik.SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
         key(KeyEvent.VK_SPACE);
         await("the arm moved", () -> scene.arm().getJointValues()[0] != 0);
         key(KeyEvent.VK_SPACE);
