@@ -69,6 +69,12 @@ final class UrdfShapeReader {
             return Matrix4f.identity();
         }
         double[] xyz = numbers(origin, "xyz", 3, new double[3]);
+        for (double offset : xyz) {
+            if (Math.abs(offset) > JointSystem.MAX_REACH) {
+                throw new IllegalArgumentException("an <origin> xyz '" + origin.attribute("xyz").trim()
+                        + "' beyond the largest length iksolver takes (" + JointSystem.MAX_REACH + ")");
+            }
+        }
         double[] r = UrdfReader.rollPitchYaw(numbers(origin, "rpy", 3, new double[3]));
         return new Matrix4f(
                 (float) r[0], (float) r[1], (float) r[2], (float) xyz[0],

@@ -279,7 +279,8 @@ public final class Camera implements ChainView {
      *
      * @param points the points to show, at least one
      * @param margin the fraction of the half-width and half-height kept free, in [0, 0.9]
-     * @throws IllegalArgumentException if there are no points, a point is null or the margin is out of range
+     * @throws IllegalArgumentException if there are no points, a point is null, the margin is out of
+     *     range, or the points span so far that the eye would stand beyond the float range
      */
     public void frame(Iterable<Point3Df> points, double margin) {
         if (points == null || !(margin >= 0 && margin <= 0.9)) {
@@ -336,7 +337,16 @@ public final class Camera implements ChainView {
             distance = Math.max(distance, Math.max(across / tanHorizontal, up / tanVertical) - depth);
             distance = Math.max(distance, 2 * near - depth);
         }
-        lookAtOwn(Point3Df.of(cx - distance * fx, cy - distance * fy, cz - distance * fz), Point3Df.of(cx, cy, cz));
+        double ex = cx - distance * fx;
+        double ey = cy - distance * fy;
+        double ez = cz - distance * fz;
+        double most = Float.MAX_VALUE;
+        if (!(Math.abs(ex) <= most && Math.abs(ey) <= most && Math.abs(ez) <= most && Math.abs(cx) <= most
+                && Math.abs(cy) <= most && Math.abs(cz) <= most)) {
+            throw new IllegalArgumentException("points span more than a camera can frame: the eye would stand at ("
+                    + ex + ", " + ey + ", " + ez + ")");
+        }
+        lookAtOwn(Point3Df.of(ex, ey, ez), Point3Df.of(cx, cy, cz));
     }
 
     /**

@@ -18,9 +18,13 @@ import java.util.List;
  * @param robot the URDF description
  * @param system the joints from the base to the tips
  * @param shapes what each link draws
- * @param size the diagonal of the box of its link origins and shapes at rest, at least a millimetre
+ * @param size the diagonal of the box of its link origins and shapes at rest, within [{@link #MIN_SIZE}, {@link #MAX_SIZE}]
  */
 record RobotModel(UrdfRobot robot, JointSystem system, RobotShapes shapes, double size) {
+    /** The smallest size a robot is taken to have: a millimetre. */
+    static final double MIN_SIZE = 1e-3;
+    /** The largest: the reach iksolver takes ({@code JointSystem.MAX_REACH}). */
+    static final double MAX_SIZE = JointSystem.MAX_REACH;
     /**
      * Loads a robot: its URDF, the joint system from the base to the tips, and every link's shapes.
      *
@@ -42,7 +46,8 @@ record RobotModel(UrdfRobot robot, JointSystem system, RobotShapes shapes, doubl
         }
         double frameSize = restSize(system) * 0.04;
         RobotShapes shapes = RobotShapes.load(robot, system.getLinkNames(), packagePath, collision, frameSize);
-        return new RobotModel(robot, system, shapes, Math.max(1e-3, sizeOf(system, shapes)));
+        // Clamped, so that a mesh of absurd coordinates leaves the camera a finite near and far plane.
+        return new RobotModel(robot, system, shapes, Math.min(MAX_SIZE, Math.max(MIN_SIZE, sizeOf(system, shapes))));
     }
 
     private static String onlyRoot(UrdfRobot robot) {

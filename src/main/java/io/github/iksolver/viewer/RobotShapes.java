@@ -1,5 +1,6 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.UrdfColour;
 import io.github.iksolver.ik.UrdfGeometry;
 import io.github.iksolver.ik.UrdfRobot;
@@ -119,6 +120,16 @@ final class RobotShapes {
         if (geometry instanceof UrdfGeometry.MeshFile file) {
             Mesh mesh = mesh(file.filename(), problems);
             if (mesh == null) {
+                return null;
+            }
+            Bounds bounds = mesh.bounds();
+            double extent = Math.max(Math.max(Math.abs(bounds.min().getX()), Math.abs(bounds.max().getX())) * Math.abs(
+                    file.scaleX()), Math.max(Math.max(Math.abs(bounds.min().getY()), Math.abs(bounds.max().getY()))
+                    * Math.abs(file.scaleY()), Math.max(Math.abs(bounds.min().getZ()), Math.abs(bounds.max().getZ()))
+                    * Math.abs(file.scaleZ())));
+            if (!(extent <= JointSystem.MAX_REACH)) {
+                problems.add(file.filename() + ": coordinates reach " + extent + ", beyond the largest length iksolver "
+                        + "takes (" + JointSystem.MAX_REACH + ")");
                 return null;
             }
             Matrix4f placement = origin.multiply(scaling(file.scaleX(), file.scaleY(), file.scaleZ()));

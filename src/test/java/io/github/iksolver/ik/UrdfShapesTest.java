@@ -61,11 +61,14 @@ class UrdfShapesTest {
                 + "<geometry><cylinder radius=\"nan\" length=\"1\"/></geometry></visual>"
                 + "<visual><origin xyz=\"1 2 3\" rpy=\"0 0 1.5707963267948966\"/>"
                 + "<geometry><box size=\"1 2 3\"/></geometry><material name=\"x\"><color rgba=\"2 -1 0.5\"/></material></visual>"
+                + "<visual><origin xyz=\"3e38 0 0\"/><geometry><box size=\"1 1 1\"/></geometry></visual>"
                 + "</link><link name=\"b\"/>"
                 + UrdfText.joint("j", "revolute", "a", "b", UrdfText.limit(-1, 1));
         UrdfRobot robot = UrdfRobot.read(UrdfText.write(folder, "shapes.urdf", visuals));
         List<UrdfShape> shapes = robot.getVisuals("a");
-        assertEquals(6, shapes.size());
+        assertEquals(7, shapes.size());
+        assertTrue(((UrdfGeometry.Unsupported) shapes.get(6).geometry()).description().contains("beyond the largest length"),
+                "an origin beyond the reach iksolver takes");
         for (int i = 0; i < 5; i++) {
             assertInstanceOf(UrdfGeometry.Unsupported.class, shapes.get(i).geometry(), "shape " + i);
         }

@@ -62,6 +62,8 @@ class CameraUpAxisTest {
                     corner + " at " + p);
         }
         assertThrows(IllegalArgumentException.class, () -> camera.setUpAxis(new Vector3f(0, 0, 0)));
+        assertThrows(IllegalArgumentException.class, () -> camera.frame(List.of(new Point3Df(-3e38f, 0, 0),
+                new Point3Df(3e38f, 0, 0)), 0.1), "no eye beyond the float range");
     }
 
     @Test

@@ -129,6 +129,19 @@ class RobotShapesTest {
     }
 
     @Test
+    void aMeshOfAbsurdCoordinatesIsAWarningNotACrash() throws Exception {
+        Path robot = folder.resolve("absurd");
+        Files.createDirectories(robot);
+        Files.write(robot.resolve("far.stl"), StlLoaderTest.binary("far", 1, new float[] {0, 0, 0, 3e38f, 0, 0, 0, 1, 0}));
+        Path urdf = UrdfText.write(robot, "far.urdf", linksWithMeshes("far.stl", "far.stl"));
+        RobotShapes shapes = load(urdf, List.of(), false);
+        assertEquals(2, shapes.warnings().size(), shapes.warnings().toString());
+        assertTrue(shapes.warnings().get(0).contains("beyond the largest length"), shapes.warnings().get(0));
+        RobotScene scene = RobotScene.load(urdf, null, List.of(), List.of(), false);
+        scene.render();
+    }
+
+    @Test
     void primitivesFaceOutward() {
         for (Mesh mesh : new Mesh[] {Primitives.CUBE, Primitives.CYLINDER, Primitives.SPHERE}) {
             float[] p = mesh.positions();
