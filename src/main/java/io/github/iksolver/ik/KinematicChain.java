@@ -707,6 +707,16 @@ final class KinematicChain {
         return position[3 * joint + component];
     }
 
+    /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s unit axis in the world. */
+    double worldAxis(int joint, int component) {
+        return worldAxis[3 * joint + component];
+    }
+
+    /** The end of joint {@code joint}'s subtree: its descendants are the joints {@code (joint, subtreeEnd(joint))}. */
+    int subtreeEnd(int joint) {
+        return subtreeEnd[joint];
+    }
+
     /** After {@link #update()}: element {@code (row, column)} of the frame of joint {@code joint}'s child link. */
     double rotation(int joint, int row, int column) {
         return rotation[9 * joint + 3 * row + column];

@@ -4,8 +4,9 @@ package io.github.iksolver.ik;
  * How a step of {@link JointSystem#moveToTarget()} turns the end-effector error {@code e} into a
  * joint change {@code Δθ}, with {@code J} the Jacobian (per radian) of the goal's rows: 3×N for a
  * position or an orientation, 6×N for a pose (the orientation rows weighted by a length per
- * radian, see {@link JointSystem}). {@link JointSystem#solve()} and {@link IkSolver} always use
- * Levenberg-Marquardt, which is damped least squares with a damping that follows the error.
+ * radian, see {@link JointSystem}); or, for CCD, how a frame turns the joints one by one.
+ * {@link JointSystem#solve()} and {@link IkSolver} always use Levenberg-Marquardt, which is damped
+ * least squares with a damping that follows the error.
  */
 public enum SolverMethod {
     /**
@@ -31,16 +32,39 @@ public enum SolverMethod {
      * poses without a damping constant (the configured damping is not used); with goals of several
      * priority levels it steps as damped least squares does.
      */
-    SELECTIVELY_DAMPED_LEAST_SQUARES(SelectivelyDampedRule.INSTANCE);
+    SELECTIVELY_DAMPED_LEAST_SQUARES(SelectivelyDampedRule.INSTANCE),
+    /**
+     * CCD: cyclic coordinate descent. Each frame is one pass that turns (or slides) every joint in
+     * turn, from the tips toward the root, to the value that best serves the goals below it,
+     * exactly (no Jacobian, no damping). Cheap and robust far from the target; it favours the
+     * joints nearest the tips, and converges slowly for the last millimetres. Goals of several
+     * priority levels count by their weights alone.
+     */
+    CYCLIC_COORDINATE_DESCENT(CoordinateDescentMove.INSTANCE);
 
     private final StepRule rule;
+    private final MoveRule move;
 
     SolverMethod(StepRule rule) {
         this.rule = rule;
+        this.move = new JacobianMove(rule);
     }
 
-    /** The rule that takes this method's steps: a new method is a new {@link StepRule} class and a constant here. */
+    SolverMethod(MoveRule move) {
+        this.rule = null;
+        this.move = move;
+    }
+
+    /**
+     * The rule that takes this method's Jacobian steps, or null for a method that is not a
+     * Jacobian rule: a new Jacobian method is a new {@link StepRule} class and a constant here.
+     */
     StepRule rule() {
         return rule;
+    }
+
+    /** How a frame of the main loop moves by this method: a new method of another kind is a new {@link MoveRule} and a constant here. */
+    MoveRule move() {
+        return move;
     }
 }

@@ -77,26 +77,36 @@ final class SolverSettings {
         budgetNanos = budget == null ? Long.MAX_VALUE : Validation.nanos(budget);
     }
 
+    /**
+     * The length every default scales with: the chain's reach, or one length unit for a chain
+     * that reaches nowhere (every effector on its joints' axes: a pan-tilt head that only aims),
+     * whose orientation goals must still weigh and whose frames must still step.
+     */
+    private static double scale(KinematicChain chain) {
+        double reach = chain.reach();
+        return reach > 0 ? reach : 1;
+    }
+
     /** λ of a frame's damped least squares, length units. */
     double frameDamping(KinematicChain chain) {
-        return Double.isNaN(damping) ? FRAME_DAMPING_FRACTION * chain.reach() : damping;
+        return Double.isNaN(damping) ? FRAME_DAMPING_FRACTION * scale(chain) : damping;
     }
 
     /** λ₀ of the Levenberg-Marquardt solve; never zero, so that the damping stays positive. */
     double solveDamping(KinematicChain chain) {
-        return SOLVE_DAMPING_FRACTION * Math.max(chain.reach(), Double.MIN_NORMAL);
+        return SOLVE_DAMPING_FRACTION * scale(chain);
     }
 
     double tolerance(KinematicChain chain) {
-        return Double.isNaN(tolerance) ? TOLERANCE_FRACTION * chain.reach() : tolerance;
+        return Double.isNaN(tolerance) ? TOLERANCE_FRACTION * scale(chain) : tolerance;
     }
 
     double maxStep(KinematicChain chain) {
-        return maxStepFraction * chain.reach();
+        return maxStepFraction * scale(chain);
     }
 
     /** The length per radian that weighs orientation errors against position errors. */
     double rotationScale(KinematicChain chain) {
-        return Math.max(ROTATION_WEIGHT_FRACTION * chain.reach(), Double.MIN_NORMAL);
+        return ROTATION_WEIGHT_FRACTION * scale(chain);
     }
 }

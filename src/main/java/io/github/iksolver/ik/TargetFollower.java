@@ -117,7 +117,7 @@ final class TargetFollower {
             // The plan was the closest pose, not a solution: it is where the arm rests.
             return rest(chain);
         }
-        TaskStepper.Outcome outcome = stepper.step(chain, target, method.rule(), damping, maxStep, rotationScale);
+        TaskStepper.Outcome outcome = method.move().move(stepper, chain, target, damping, maxStep, rotationScale);
         if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
             return StepStatus.REACHED;
         }

@@ -1,0 +1,173 @@
+package io.github.iksolver.ik;
+
+/**
+ * Cyclic coordinate descent (Wang and Chen 1991; Welman 1993): one pass turns (or slides) each
+ * joint in turn, from the tips toward the root, to the value that best serves the goals of the
+ * effectors below it, every other joint held. For a revolute joint about world axis {@code a}
+ * through {@code p}, that value is exact: it maximises
+ * {@code C cos θ + S sin θ} with, over the goals below (weight {@code w}, effector at
+ * {@code p + q} aimed at {@code p + g}, orientation {@code E} aimed at {@code T}, {@code M = E Tᵀ},
+ * {@code ρ} the length a radian weighs),
+ * <pre>
+ *   C = Σ 2w (g·q − (a·g)(a·q)) + Σ ρ²w (tr M − aᵀMa)
+ *   S = Σ 2w a·(q × g)          + Σ ρ²w (a_x(M₁₂ − M₂₁) + a_y(M₂₀ − M₀₂) + a_z(M₀₁ − M₁₀))
+ * </pre>
+ * so {@code θ = atan2(S, C)}; a prismatic joint slides by the weighted mean of the position
+ * errors along its axis. Each change is held within the joint's limits (a hinge at a limit stays
+ * on its side: the value is clamped, never wrapped) and to 45° or a quarter of the reach, and the
+ * goals are aimed at no farther than {@code maxStep} from where the effectors are, so that the
+ * arm visibly travels. Priority levels are not told apart: every goal counts by its weight.
+ *
+ * <p>One per {@link TaskStepper}; it allocates nothing once grown.
+ */
+final class CoordinateDescent {
+    private double[] before = new double[0];
+    /** The aimed-at position of each goal this pass: its target, no farther than maxStep from its effector. */
+    private double[] aim = new double[0];
+    /** E Tᵀ of the goal at hand. */
+    private final double[] product = new double[9];
+
+    /**
+     * One pass, from the last joint to the first; keeps it if the weighted error fell, otherwise
+     * puts the chain back and says {@link TaskStepper.Outcome#STALLED}. Leaves {@code errors}
+     * evaluated at the chain as it ends.
+     */
+    TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
+                             double rotationScale) {
+        int n = chain.size();
+        if (before.length < n) {
+            before = new double[n];
+        }
+        if (aim.length < 3 * goals.count()) {
+            aim = new double[3 * goals.count()];
+        }
+        chain.clampIntoLimits();
+        double start = errors.evaluate(chain, goals, rotationScale);
+        if (errors.allReached()) {
+            return TaskStepper.Outcome.WITHIN_TOLERANCE;
+        }
+        chain.copyValuesTo(before);
+        aim(chain, goals, maxStep);
+        double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
+        for (int j = n - 1; j >= 0; j--) {
+            chain.update();
+            double change = chain.type(j) == KinematicChain.PRISMATIC ? slide(chain, goals, j)
+                    : turn(chain, goals, j, rotationScale);
+            double cap = chain.type(j) == KinematicChain.PRISMATIC ? maxSlide : TaskStepper.MAX_JOINT_STEP;
+            change = Math.max(-cap, Math.min(cap, change));
+            if (change == 0 || !Double.isFinite(change)) {
+                continue;
+            }
+            double value = chain.value(j) + change;
+            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+                value = KinematicChain.wrap(value);
+            } else {
+                value = Math.max(chain.minimum(j), Math.min(chain.maximum(j), value));
+            }
+            chain.setValue(j, value);
+        }
+        double end = errors.evaluate(chain, goals, rotationScale);
+        if (end < start) {
+            return errors.allReached() ? TaskStepper.Outcome.WITHIN_TOLERANCE : TaskStepper.Outcome.MOVED;
+        }
+        chain.setValues(before);
+        errors.evaluate(chain, goals, rotationScale);
+        return TaskStepper.Outcome.STALLED;
+    }
+
+    /** Where each position goal is aimed this pass: its target, pulled to within maxStep of its effector. */
+    private void aim(KinematicChain chain, TargetSet goals, double maxStep) {
+        chain.update();
+        for (int i = 0; i < goals.count(); i++) {
+            Target goal = goals.get(i);
+            if (!goal.hasPosition) {
+                continue;
+            }
+            int k = goal.effector;
+            double dx = goal.x - chain.effector(k, 0);
+            double dy = goal.y - chain.effector(k, 1);
+            double dz = goal.z - chain.effector(k, 2);
+            double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double scale = distance > maxStep ? maxStep / distance : 1;
+            aim[3 * i] = chain.effector(k, 0) + scale * dx;
+            aim[3 * i + 1] = chain.effector(k, 1) + scale * dy;
+            aim[3 * i + 2] = chain.effector(k, 2) + scale * dz;
+        }
+    }
+
+    /** Whether effector {@code k} moves with joint {@code j}: its joint lies in j's subtree. */
+    private static boolean below(KinematicChain chain, int j, int k) {
+        int e = chain.effectorJoint(k);
+        return e >= j && e < chain.subtreeEnd(j);
+    }
+
+    /** The best turn of revolute joint {@code j} for the goals below it (radians). */
+    private double turn(KinematicChain chain, TargetSet goals, int j, double rotationScale) {
+        double ax = chain.worldAxis(j, 0);
+        double ay = chain.worldAxis(j, 1);
+        double az = chain.worldAxis(j, 2);
+        double px = chain.position(j, 0);
+        double py = chain.position(j, 1);
+        double pz = chain.position(j, 2);
+        double cosine = 0;
+        double sine = 0;
+        double rho2 = rotationScale * rotationScale;
+        for (int i = 0; i < goals.count(); i++) {
+            Target goal = goals.get(i);
+            int k = goal.effector;
+            if (!below(chain, j, k)) {
+                continue;
+            }
+            double w = goal.weight;
+            if (goal.hasPosition) {
+                double qx = chain.effector(k, 0) - px;
+                double qy = chain.effector(k, 1) - py;
+                double qz = chain.effector(k, 2) - pz;
+                double gx = aim[3 * i] - px;
+                double gy = aim[3 * i + 1] - py;
+                double gz = aim[3 * i + 2] - pz;
+                double aq = ax * qx + ay * qy + az * qz;
+                double ag = ax * gx + ay * gy + az * gz;
+                cosine += 2 * w * (gx * qx + gy * qy + gz * qz - ag * aq);
+                sine += 2 * w * (ax * (qy * gz - qz * gy) + ay * (qz * gx - qx * gz) + az * (qx * gy - qy * gx));
+            }
+            if (goal.hasOrientation) {
+                // M = E Tᵀ: M[r][c] = Σ_m E[r][m] T[c][m].
+                double[] t = goal.rotation;
+                double[] m = product;
+                for (int r = 0; r < 3; r++) {
+                    for (int c = 0; c < 3; c++) {
+                        m[3 * r + c] = chain.effectorRotation(k, r, 0) * t[3 * c] + chain.effectorRotation(k, r, 1)
+                                * t[3 * c + 1] + chain.effectorRotation(k, r, 2) * t[3 * c + 2];
+                    }
+                }
+                double trace = m[0] + m[4] + m[8];
+                double ama = ax * (m[0] * ax + m[1] * ay + m[2] * az) + ay * (m[3] * ax + m[4] * ay + m[5] * az)
+                        + az * (m[6] * ax + m[7] * ay + m[8] * az);
+                cosine += rho2 * w * (trace - ama);
+                sine += rho2 * w * (ax * (m[5] - m[7]) + ay * (m[6] - m[2]) + az * (m[1] - m[3]));
+            }
+        }
+        return cosine == 0 && sine == 0 ? 0 : Math.atan2(sine, cosine);
+    }
+
+    /** The best slide of prismatic joint {@code j}: the weighted mean of the aimed-at errors along its axis. */
+    private double slide(KinematicChain chain, TargetSet goals, int j) {
+        double ax = chain.worldAxis(j, 0);
+        double ay = chain.worldAxis(j, 1);
+        double az = chain.worldAxis(j, 2);
+        double sum = 0;
+        double weights = 0;
+        for (int i = 0; i < goals.count(); i++) {
+            Target goal = goals.get(i);
+            if (!goal.hasPosition || !below(chain, j, goal.effector)) {
+                continue;
+            }
+            int k = goal.effector;
+            sum += goal.weight * (ax * (aim[3 * i] - chain.effector(k, 0)) + ay * (aim[3 * i + 1] - chain.effector(k, 1))
+                    + az * (aim[3 * i + 2] - chain.effector(k, 2)));
+            weights += goal.weight;
+        }
+        return weights > 0 ? sum / weights : 0;
+    }
+}

@@ -1,0 +1,16 @@
+package io.github.iksolver.ik;
+
+/** A frame that is one bounded Jacobian step by a {@link StepRule} ({@link TaskStepper#step}). */
+final class JacobianMove implements MoveRule {
+    private final StepRule rule;
+
+    JacobianMove(StepRule rule) {
+        this.rule = rule;
+    }
+
+    @Override
+    public TaskStepper.Outcome move(TaskStepper stepper, KinematicChain chain, TargetSet goals, double damping,
+                                    double maxStep, double rotationScale) {
+        return stepper.step(chain, goals, rule, damping, maxStep, rotationScale);
+    }
+}
