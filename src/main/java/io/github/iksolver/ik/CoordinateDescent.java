@@ -26,6 +26,14 @@ final class CoordinateDescent {
     private double[] aim = new double[0];
     /** E Tᵀ of the goal at hand. */
     private final double[] product = new double[9];
+    /**
+     * Every effector's position (3) and orientation (9) as the pass has moved them: a turn of
+     * joint j is applied to the effectors below it here, so that the pass needs one forward
+     * kinematics at its start, not one a joint (a joint's own frame depends only on the joints
+     * above it, which the pass reaches later).
+     */
+    private double[] effectorPosition = new double[0];
+    private double[] effectorRotation = new double[0];
 
     /**
      * One pass, from the last joint to the first; keeps it if the weighted error fell, otherwise
@@ -48,23 +56,30 @@ final class CoordinateDescent {
         }
         chain.copyValuesTo(before);
         aim(chain, goals, maxStep);
+        copyEffectors(chain);
         double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
         for (int j = n - 1; j >= 0; j--) {
-            chain.update();
-            double change = chain.type(j) == KinematicChain.PRISMATIC ? slide(chain, goals, j)
-                    : turn(chain, goals, j, rotationScale);
-            double cap = chain.type(j) == KinematicChain.PRISMATIC ? maxSlide : TaskStepper.MAX_JOINT_STEP;
+            boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
+            double change = prismatic ? slide(chain, goals, j) : turn(chain, goals, j, rotationScale);
+            double cap = prismatic ? maxSlide : TaskStepper.MAX_JOINT_STEP;
             change = Math.max(-cap, Math.min(cap, change));
             if (change == 0 || !Double.isFinite(change)) {
                 continue;
             }
-            double value = chain.value(j) + change;
+            double old = chain.value(j);
+            double value;
             if (chain.type(j) == KinematicChain.CONTINUOUS) {
-                value = KinematicChain.wrap(value);
+                value = KinematicChain.wrap(old + change);
             } else {
-                value = Math.max(chain.minimum(j), Math.min(chain.maximum(j), value));
+                value = Math.max(chain.minimum(j), Math.min(chain.maximum(j), old + change));
+                change = value - old;
             }
             chain.setValue(j, value);
+            if (prismatic) {
+                slideEffectors(chain, j, change);
+            } else {
+                turnEffectors(chain, j, change);
+            }
         }
         double end = errors.evaluate(chain, goals, rotationScale);
         if (end < start) {
@@ -73,6 +88,70 @@ final class CoordinateDescent {
         chain.setValues(before);
         errors.evaluate(chain, goals, rotationScale);
         return TaskStepper.Outcome.STALLED;
+    }
+
+    private void copyEffectors(KinematicChain chain) {
+        int count = chain.effectorCount();
+        if (effectorPosition.length < 3 * count) {
+            effectorPosition = new double[3 * count];
+            effectorRotation = new double[9 * count];
+        }
+        for (int k = 0; k < count; k++) {
+            for (int c = 0; c < 3; c++) {
+                effectorPosition[3 * k + c] = chain.effector(k, c);
+                for (int r = 0; r < 3; r++) {
+                    effectorRotation[9 * k + 3 * r + c] = chain.effectorRotation(k, r, c);
+                }
+            }
+        }
+    }
+
+    /** Turns the effectors below joint {@code j} by {@code angle} about its axis (Rodrigues). */
+    private void turnEffectors(KinematicChain chain, int j, double angle) {
+        double ax = chain.worldAxis(j, 0);
+        double ay = chain.worldAxis(j, 1);
+        double az = chain.worldAxis(j, 2);
+        double c = Math.cos(angle);
+        double s = Math.sin(angle);
+        double t = 1 - c;
+        double r00 = t * ax * ax + c, r01 = t * ax * ay - s * az, r02 = t * ax * az + s * ay;
+        double r10 = t * ax * ay + s * az, r11 = t * ay * ay + c, r12 = t * ay * az - s * ax;
+        double r20 = t * ax * az - s * ay, r21 = t * ay * az + s * ax, r22 = t * az * az + c;
+        double px = chain.position(j, 0);
+        double py = chain.position(j, 1);
+        double pz = chain.position(j, 2);
+        for (int k = 0; k < chain.effectorCount(); k++) {
+            if (!below(chain, j, k)) {
+                continue;
+            }
+            int o = 3 * k;
+            double qx = effectorPosition[o] - px;
+            double qy = effectorPosition[o + 1] - py;
+            double qz = effectorPosition[o + 2] - pz;
+            effectorPosition[o] = px + r00 * qx + r01 * qy + r02 * qz;
+            effectorPosition[o + 1] = py + r10 * qx + r11 * qy + r12 * qz;
+            effectorPosition[o + 2] = pz + r20 * qx + r21 * qy + r22 * qz;
+            int e = 9 * k;
+            for (int column = 0; column < 3; column++) {
+                double x = effectorRotation[e + column];
+                double y = effectorRotation[e + 3 + column];
+                double z = effectorRotation[e + 6 + column];
+                effectorRotation[e + column] = r00 * x + r01 * y + r02 * z;
+                effectorRotation[e + 3 + column] = r10 * x + r11 * y + r12 * z;
+                effectorRotation[e + 6 + column] = r20 * x + r21 * y + r22 * z;
+            }
+        }
+    }
+
+    /** Slides the effectors below joint {@code j} by {@code distance} along its axis. */
+    private void slideEffectors(KinematicChain chain, int j, double distance) {
+        for (int k = 0; k < chain.effectorCount(); k++) {
+            if (below(chain, j, k)) {
+                for (int c = 0; c < 3; c++) {
+                    effectorPosition[3 * k + c] += distance * chain.worldAxis(j, c);
+                }
+            }
+        }
     }
 
     /** Where each position goal is aimed this pass: its target, pulled to within maxStep of its effector. */
@@ -120,9 +199,9 @@ final class CoordinateDescent {
             }
             double w = goal.weight;
             if (goal.hasPosition) {
-                double qx = chain.effector(k, 0) - px;
-                double qy = chain.effector(k, 1) - py;
-                double qz = chain.effector(k, 2) - pz;
+                double qx = effectorPosition[3 * k] - px;
+                double qy = effectorPosition[3 * k + 1] - py;
+                double qz = effectorPosition[3 * k + 2] - pz;
                 double gx = aim[3 * i] - px;
                 double gy = aim[3 * i + 1] - py;
                 double gz = aim[3 * i + 2] - pz;
@@ -137,8 +216,9 @@ final class CoordinateDescent {
                 double[] m = product;
                 for (int r = 0; r < 3; r++) {
                     for (int c = 0; c < 3; c++) {
-                        m[3 * r + c] = chain.effectorRotation(k, r, 0) * t[3 * c] + chain.effectorRotation(k, r, 1)
-                                * t[3 * c + 1] + chain.effectorRotation(k, r, 2) * t[3 * c + 2];
+                        int e = 9 * k + 3 * r;
+                        m[3 * r + c] = effectorRotation[e] * t[3 * c] + effectorRotation[e + 1] * t[3 * c + 1]
+                                + effectorRotation[e + 2] * t[3 * c + 2];
                     }
                 }
                 double trace = m[0] + m[4] + m[8];
@@ -164,8 +244,8 @@ final class CoordinateDescent {
                 continue;
             }
             int k = goal.effector;
-            sum += goal.weight * (ax * (aim[3 * i] - chain.effector(k, 0)) + ay * (aim[3 * i + 1] - chain.effector(k, 1))
-                    + az * (aim[3 * i + 2] - chain.effector(k, 2)));
+            sum += goal.weight * (ax * (aim[3 * i] - effectorPosition[3 * k]) + ay * (aim[3 * i + 1]
+                    - effectorPosition[3 * k + 1]) + az * (aim[3 * i + 2] - effectorPosition[3 * k + 2]));
             weights += goal.weight;
         }
         return weights > 0 ? sum / weights : 0;

@@ -29,6 +29,8 @@ public class SolverBenchmark extends JmhDefaults {
     private JointSystem system;
     /** The same chain (the same seed), stepping by SDLS. */
     private JointSystem selective;
+    /** And by CCD. */
+    private JointSystem descent;
     private final Point3Df[] orbit = new Point3Df[TARGETS];
     private final Point3Df[] reachable = new Point3Df[TARGETS];
     private double[] zeros;
@@ -51,6 +53,8 @@ public class SolverBenchmark extends JmhDefaults {
         system.setJointValues(zeros);
         selective = RandomChains.chain(new Random(42), joints);
         selective.setMethod(SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
+        descent = RandomChains.chain(new Random(42), joints);
+        descent.setMethod(SolverMethod.CYCLIC_COORDINATE_DESCENT);
     }
 
     @Benchmark
@@ -64,6 +68,13 @@ public class SolverBenchmark extends JmhDefaults {
     public void selectivelyDampedIteration() {
         selective.setDesiredEndEffectorPos(orbit[next++ & (TARGETS - 1)]);
         selective.moveToTarget();
+    }
+
+    /** The same frame as {@link #dampedLeastSquaresIteration}, one pass of CCD. */
+    @Benchmark
+    public void coordinateDescentIteration() {
+        descent.setDesiredEndEffectorPos(orbit[next++ & (TARGETS - 1)]);
+        descent.moveToTarget();
     }
 
     @Benchmark

@@ -51,6 +51,50 @@ public final class MoveToTargetBenchmark {
                     100.0 * now.reached() / n, old.meanFrames(null), now.meanFrames(old), now.maxDisplacement(),
                     Math.toDegrees(now.maxJointTurn()), time[0] / 1e3 / frames, time[1] / 1e6);
         }
+        byMethod(kinds);
+    }
+
+    /** The same scenarios by every method: targets reached, mean frames over the targets all methods reach, time a frame. */
+    private static void byMethod(List<Supplier<Scenario>> kinds) {
+        System.out.println();
+        System.out.println("| chains | method | reached | mean frames (targets every method reaches) | mean frame time |");
+        System.out.println("|---|---|---|---|---|");
+        for (Supplier<Scenario> kind : kinds) {
+            SolverMethod[] methods = SolverMethod.values();
+            Result[] results = new Result[methods.length];
+            long[][] times = new long[methods.length][2];
+            for (int m = 0; m < methods.length; m++) {
+                SolverMethod method = methods[m];
+                Consumer<JointSystem> timed = timed(times[m]);
+                Scenario scenario = kind.get();
+                results[m] = FollowingScenarios.run(scenario, system -> {
+                    system.setMethod(method);
+                    timed.accept(system);
+                });
+            }
+            for (int m = 0; m < methods.length; m++) {
+                int n = results[m].frames().length;
+                int frames = 0;
+                for (int f : results[m].frames()) {
+                    frames += f < 0 ? FollowingScenarios.MAX_FRAMES : f;
+                }
+                System.out.printf(Locale.ROOT, "| %s | %s | %d of %d | %.1f | %.2f µs |%n", kind.get().name(), methods[m],
+                        results[m].reached(), n, results[m].meanFrames(everyReached(results)), times[m][0] / 1e3 / frames);
+            }
+        }
+    }
+
+    /** A result whose reached targets are those every result reached, for mean frames over the same targets. */
+    private static Result everyReached(Result[] results) {
+        int[] frames = results[0].frames().clone();
+        for (Result result : results) {
+            for (int i = 0; i < frames.length; i++) {
+                if (result.frames()[i] < 0) {
+                    frames[i] = -1;
+                }
+            }
+        }
+        return new Result(frames, results[0].starts(), 0, 0);
     }
 
     private static Consumer<JointSystem> timed(long[] time) {
