@@ -47,7 +47,7 @@ final class RobotMain {
         }
         for (int k = 0; k < options.poses().size(); k++) {
             double[] pose = options.poses().get(k);
-            scene.setTarget(k, RobotOptions.position(pose), RobotOptions.orientation(pose));
+            scene.setPose(k, RobotOptions.position(pose), RobotOptions.orientation(pose));
         }
         boolean posed = !options.poses().isEmpty();
         if (options.gif() != null) {

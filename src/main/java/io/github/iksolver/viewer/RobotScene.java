@@ -20,7 +20,8 @@ import java.util.Locale;
  * A URDF robot on a floor grid, Z up, in metres: every link drawn with its shapes in the pose
  * the engine computes, a yellow marker at each end effector, and at each effector's target a
  * handle (a red marker, white when selected, with the target orientation's x, y and z axes in
- * red, green and blue); where the effector is at its target, its marker shows inside the handle's.
+ * red, green and blue where the orientation is a goal); where the effector is at its target, its
+ * marker shows inside the handle's.
  * Each frame moves the robot one {@code moveToTarget()} step toward all its targets.
  *
  * <p>Confined to one thread (the window's event thread, or the thread that renders an image).
@@ -54,6 +55,12 @@ final class RobotScene implements SimulatedScene {
     private final List<Bone> tips;
     private final Point3Df[] targetPositions;
     private final Quaternion[] targetOrientations;
+    /**
+     * Per effector: whether its orientation is a goal too. At start only where six joints or more
+     * move it (a tip that could not hold an orientation as well would rest short of a dragged
+     * position); turning the handle or typing a pose makes it one.
+     */
+    private final boolean[] posed;
     /** The robot's size at rest (see {@link RobotModel#size()}). */
     private final double size;
     private StepStatus status;
@@ -68,6 +75,14 @@ final class RobotScene implements SimulatedScene {
         this.tips = system.getEndEffectors();
         this.targetPositions = new Point3Df[tips.size()];
         this.targetOrientations = new Quaternion[tips.size()];
+        this.posed = new boolean[tips.size()];
+        for (int k = 0; k < tips.size(); k++) {
+            int joints = 0;
+            for (Bone bone = tips.get(k); bone != null; bone = bone.getParent()) {
+                joints++;
+            }
+            posed[k] = joints >= 6;
+        }
         camera = new Camera((float) Math.toRadians(45), (float) WIDTH / HEIGHT, (float) (size * 0.005),
                 (float) (size * 200));
         camera.setViewport(WIDTH, HEIGHT);
@@ -172,10 +187,25 @@ final class RobotScene implements SimulatedScene {
 
     /** Sets effector {@code k}'s target pose. */
     void setTarget(int k, Point3Df position, Quaternion orientation) {
-        system.setDesiredEndEffectorPose(tips.get(k), position, orientation);
+        if (posed[k]) {
+            system.setDesiredEndEffectorPose(tips.get(k), position, orientation);
+        } else {
+            system.setDesiredEndEffectorPos(tips.get(k), position);
+        }
         targetPositions[k] = position;
         targetOrientations[k] = orientation.normalize();
         status = null;
+    }
+
+    /** Sets effector {@code k}'s target pose and makes its orientation a goal from now on. */
+    void setPose(int k, Point3Df position, Quaternion orientation) {
+        posed[k] = true;
+        setTarget(k, position, orientation);
+    }
+
+    /** @return whether effector {@code k}'s orientation is a goal, not only its position */
+    boolean posed(int k) {
+        return posed[k];
     }
 
     /** Sets the joint values (radians, metres) directly and holds the robot there. */
@@ -295,7 +325,7 @@ final class RobotScene implements SimulatedScene {
         Vector3f up = Vector3f.of(view.get(1, 0), view.get(1, 1), view.get(1, 2));
         Quaternion turn = new Quaternion(up, (float) (dx * radiansPerPixel))
                 .multiply(new Quaternion(right, (float) (dy * radiansPerPixel)));
-        setTarget(k, targetPositions[k], turn.multiply(targetOrientations[k]).normalize());
+        setPose(k, targetPositions[k], turn.multiply(targetOrientations[k]).normalize());
     }
 
     /** Draws the whole scene into the camera's render target. */
@@ -323,7 +353,7 @@ final class RobotScene implements SimulatedScene {
         for (int k = 0; k < tips.size(); k++) {
             Point3Df p = targetPositions[k];
             Matrix4f rotation = Matrix4f.rotation(targetOrientations[k]);
-            for (int a = 0; a < 3; a++) {
+            for (int a = 0; a < 3 && posed[k]; a++) {
                 Vector3f direction = rotation.transformVector(new Vector3f(a == 0 ? axis : 0, a == 1 ? axis : 0,
                         a == 2 ? axis : 0));
                 camera.drawLine(p, Point3Df.of(p.getX() + direction.getX(), p.getY() + direction.getY(),
@@ -390,8 +420,11 @@ final class RobotScene implements SimulatedScene {
         Point3Df t = targetPositions[k];
         double distance = Math.sqrt(square(e.getX() - t.getX()) + square(e.getY() - t.getY())
                 + square(e.getZ() - t.getZ()));
-        double angle = Math.toDegrees(effectorOrientation(k).angleTo(targetOrientations[k]));
         String state = reached(k) ? "reached" : status == StepStatus.UNREACHABLE ? "unreachable: closest pose" : "moving";
+        if (!posed[k]) {
+            return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm (position)", effectorName(k), state, 1000 * distance);
+        }
+        double angle = Math.toDegrees(effectorOrientation(k).angleTo(targetOrientations[k]));
         return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm %6.2f°", effectorName(k), state, 1000 * distance, angle);
     }
 

@@ -186,7 +186,7 @@ final class RobotWindow extends JComponent {
             if (!(norm > 1e-9)) {
                 throw new NumberFormatException("a non-zero quaternion");
             }
-            scene.setTarget(poseTarget(), RobotOptions.position(pose), RobotOptions.orientation(pose).normalize());
+            scene.setPose(poseTarget(), RobotOptions.position(pose), RobotOptions.orientation(pose).normalize());
             poseLabel.setText(scene.effectorName(poseTarget()) + ": set");
         } catch (NumberFormatException e) {
             poseLabel.setText("needs " + e.getMessage());

@@ -148,6 +148,21 @@ class RobotSceneTest {
     }
 
     @Test
+    void aTipMovedByFewerThanSixJointsHasAPositionGoalUntilItsHandleIsTurned() throws Exception {
+        RobotScene scene = RobotScene.load(Robots.urdf("ur5"), "base_link", List.of("wrist_1_link"), List.of(), false);
+        assertTrue(!scene.posed(0), "three joints cannot hold a pose as well");
+        Point3Df start = scene.targetPosition(0);
+        ScreenPoint handle = scene.camera().project(start);
+        scene.dragTarget(0, handle.x() + 30, handle.y() + 20);
+        scene.settle(3000);
+        assertTrue(scene.reached(), "the dragged position reached: " + scene.goalLine(0));
+        assertTrue(scene.goalLine(0).contains("(position)"), scene.goalLine(0));
+        scene.rotateTarget(0, 10, 0, 0.01);
+        assertTrue(scene.posed(0), "turning the handle makes the orientation a goal");
+        assertTrue(scene.goalLine(0).endsWith("°"), scene.goalLine(0));
+    }
+
+    @Test
     void aRobotWithoutVisualsShowsItsSkeleton() throws Exception {
         RobotScene scene = RobotScene.load(Robots.urdf("ur5"), "base_link", List.of("ee_link"), List.of(), false);
         assertTrue(scene.warnings().isEmpty(), "no visuals declared, none missing");
