@@ -286,60 +286,25 @@ public final class Camera implements ChainView {
         if (points == null || !(margin >= 0 && margin <= 0.9)) {
             throw new IllegalArgumentException("points must not be null and margin must lie in [0, 0.9], was " + margin);
         }
-        double[] low = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
-        double[] high = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
         java.util.List<Point3Df> own = new java.util.ArrayList<>();
         for (Point3Df world : points) {
             if (world == null) {
                 throw new IllegalArgumentException("points must not hold a null");
             }
-            Point3Df p = upFrame.toOwn(world);
-            own.add(p);
-            double[] c = {p.getX(), p.getY(), p.getZ()};
-            for (int i = 0; i < 3; i++) {
-                low[i] = Math.min(low[i], c[i]);
-                high[i] = Math.max(high[i], c[i]);
-            }
+            own.add(upFrame.toOwn(world));
         }
-        if (low[0] > high[0]) {
+        if (own.isEmpty()) {
             throw new IllegalArgumentException("points must hold at least one point");
         }
-        double cx = (low[0] + high[0]) / 2;
-        double cy = (low[1] + high[1]) / 2;
-        double cz = (low[2] + high[2]) / 2;
-        // Forward f, right r = f × up, true up u = r × f.
-        double fx = (double) target.getX() - eye.getX();
-        double fy = (double) target.getY() - eye.getY();
-        double fz = (double) target.getZ() - eye.getZ();
-        double fl = Math.sqrt(fx * fx + fy * fy + fz * fz);
-        fx /= fl;
-        fy /= fl;
-        fz /= fl;
-        double rx = -fz;
-        double rz = fx;
-        double rl = Math.sqrt(rx * rx + rz * rz);
-        rx /= rl;
-        rz /= rl;
-        double ux = -rz * fy;
-        double uy = rz * fx - rx * fz;
-        double uz = rx * fy;
         double[] m = Matrices.of(projection);
-        double tanHorizontal = (1 - margin) / m[0];
-        double tanVertical = (1 - margin) / m[5];
-        double distance = kind == Kind.GIVEN ? 0 : 2 * near;
-        for (Point3Df p : own) {
-            double qx = p.getX() - cx;
-            double qy = p.getY() - cy;
-            double qz = p.getZ() - cz;
-            double depth = qx * fx + qy * fy + qz * fz;
-            double across = Math.abs(qx * rx + qz * rz);
-            double up = Math.abs(qx * ux + qy * uy + qz * uz);
-            distance = Math.max(distance, Math.max(across / tanHorizontal, up / tanVertical) - depth);
-            distance = Math.max(distance, 2 * near - depth);
-        }
-        double ex = cx - distance * fx;
-        double ey = cy - distance * fy;
-        double ez = cz - distance * fz;
+        double[] view = Framing.view(own, eye, target, (1 - margin) / m[0], (1 - margin) / m[5],
+                kind == Kind.GIVEN ? 0 : 2 * near, 2 * near);
+        double ex = view[0];
+        double ey = view[1];
+        double ez = view[2];
+        double cx = view[3];
+        double cy = view[4];
+        double cz = view[5];
         double most = Float.MAX_VALUE;
         if (!(Math.abs(ex) <= most && Math.abs(ey) <= most && Math.abs(ez) <= most && Math.abs(cx) <= most
                 && Math.abs(cy) <= most && Math.abs(cz) <= most)) {
