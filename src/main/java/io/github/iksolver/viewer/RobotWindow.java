@@ -84,13 +84,7 @@ final class RobotWindow extends JComponent {
         this.firstValues = scene.system().getJointValues();
         this.joints = new JointPanel(scene);
         setPreferredSize(new Dimension(RobotScene.WIDTH, RobotScene.HEIGHT));
-        setFocusable(true);
-        MouseAdapter mouse = new Mouse();
-        addMouseListener(mouse);
-        addMouseMotionListener(mouse);
-        addMouseWheelListener(mouse);
-        addKeyListener(new Keys());
-        WindowFrames.followSize(this, scene.camera());
+        WindowFrames.listen(this, new Mouse(), new Keys(), scene.camera());
     }
 
     /** Opens the window on the event thread and starts its frame timer; returns at once. */

@@ -58,13 +58,7 @@ final class ViewerWindow extends JComponent {
         this.scene = scene;
         this.frame = frame;
         setPreferredSize(new Dimension(DemoScene.WIDTH, DemoScene.HEIGHT));
-        setFocusable(true);
-        MouseAdapter mouse = new Mouse();
-        addMouseListener(mouse);
-        addMouseMotionListener(mouse);
-        addMouseWheelListener(mouse);
-        addKeyListener(new Keys());
-        WindowFrames.followSize(this, scene.camera());
+        WindowFrames.listen(this, new Mouse(), new Keys(), scene.camera());
     }
 
     /** Opens the window on the event thread and starts its frame timer; returns at once. */

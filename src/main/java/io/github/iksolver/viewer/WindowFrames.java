@@ -7,6 +7,8 @@ import javax.swing.WindowConstants;
 import java.awt.BorderLayout;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
+import java.awt.event.KeyListener;
+import java.awt.event.MouseAdapter;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 
@@ -44,8 +46,21 @@ final class WindowFrames {
         timer.start();
     }
 
+    /**
+     * Makes {@code view} take the keyboard focus and hears its mouse (buttons, motion, wheel) and
+     * keys; its camera follows its size.
+     */
+    static void listen(JComponent view, MouseAdapter mouse, KeyListener keys, Camera camera) {
+        view.setFocusable(true);
+        view.addMouseListener(mouse);
+        view.addMouseMotionListener(mouse);
+        view.addMouseWheelListener(mouse);
+        view.addKeyListener(keys);
+        followSize(view, camera);
+    }
+
     /** Gives the camera the view's size whenever the view is resized. */
-    static void followSize(JComponent view, Camera camera) {
+    private static void followSize(JComponent view, Camera camera) {
         view.addComponentListener(new ComponentAdapter() {
             @Override
             public void componentResized(ComponentEvent e) {

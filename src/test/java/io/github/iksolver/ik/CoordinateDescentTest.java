@@ -4,14 +4,13 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.RandomChains;
+import io.github.iksolver.testing.MainLoopRuns;
 import io.github.iksolver.testing.Robots;
 import io.github.iksolver.testing.UrdfText;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -91,27 +90,14 @@ class CoordinateDescentTest {
         assertTrue(head.solve().converged(), "solve() aims it too");
     }
 
-    /** Frames of the main loop until the target is reached or the loop rests; whether it was reached. */
-    private static boolean follows(JointSystem system, SolverMethod method, Point3Df target) {
-        system.setMethod(method);
-        system.setJointValues(new double[system.getNumJoints()]);
-        system.setDesiredEndEffectorPos(target);
-        for (int frame = 0; frame < 3000; frame++) {
-            if (system.moveToTarget() != StepStatus.MOVING) {
-                break;
-            }
-        }
-        return system.getError() <= system.getTolerance();
-    }
-
     @Test
     void theMainLoopReachesWhatDampedLeastSquaresReaches() {
         Random random = new Random(2027);
         for (int trial = 0; trial < 60; trial++) {
             JointSystem chain = RandomChains.chain(random, 3 + random.nextInt(6));
             Point3Df target = RandomChains.reachableTarget(random, chain);
-            assertTrue(follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target), "DLS, trial " + trial);
-            assertTrue(follows(chain, SolverMethod.CYCLIC_COORDINATE_DESCENT, target), "CCD, trial " + trial);
+            assertTrue(MainLoopRuns.follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target), "DLS, trial " + trial);
+            assertTrue(MainLoopRuns.follows(chain, SolverMethod.CYCLIC_COORDINATE_DESCENT, target), "CCD, trial " + trial);
         }
     }
 
@@ -145,25 +131,8 @@ class CoordinateDescentTest {
     @Test
     void aHandsFingertipsAreReachedTogether() {
         JointSystem hand = ccd(Robots.hand());
-        Random random = new Random(8);
-        double[] pose = hand.getJointValues();
-        for (int j = 0; j < pose.length; j++) {
-            Bone bone = hand.get(j);
-            pose[j] = Math.toRadians(bone.getMinAngle() + random.nextDouble() * (bone.getMaxAngle() - bone.getMinAngle()));
-        }
-        hand.setJointValues(pose);
-        List<Point3Df> tips = new ArrayList<>();
-        for (Bone tip : hand.getEndEffectors()) {
-            tips.add(hand.getEndEffectorPos(tip));
-        }
-        hand.setJointValues(new double[pose.length]);
-        for (int k = 0; k < tips.size(); k++) {
-            hand.setDesiredEndEffectorPos(hand.getEndEffectors().get(k), tips.get(k));
-        }
-        StepStatus status = StepStatus.MOVING;
-        for (int frame = 0; frame < 5000 && status == StepStatus.MOVING; frame++) {
-            status = hand.moveToTarget();
-        }
+        MainLoopRuns.reachableGoalsForEveryEffector(hand, 8);
+        StepStatus status = MainLoopRuns.run(hand);
         assertEquals(StepStatus.REACHED, status);
         for (Bone tip : hand.getEndEffectors()) {
             assertTrue(hand.getError(tip) <= hand.getTolerance(), tip.getName() + " " + hand.getError(tip));
@@ -178,11 +147,6 @@ class CoordinateDescentTest {
         Quaternion orientation = ur5.getEndEffectorOrientation();
         ur5.setJointValues(new double[6]);
         ur5.setDesiredEndEffectorPose(position, orientation);
-        StepStatus status = StepStatus.MOVING;
-        int frames = 0;
-        for (; frames < 5000 && status == StepStatus.MOVING; frames++) {
-            status = ur5.moveToTarget();
-        }
-        assertEquals(StepStatus.REACHED, status, ur5.getError() + " after " + frames + " frames");
+        assertEquals(StepStatus.REACHED, MainLoopRuns.run(ur5), ur5.getError() + " left");
     }
 }

@@ -4,6 +4,7 @@ import io.github.iksolver.math.Matrix;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.RandomChains;
+import io.github.iksolver.testing.MainLoopRuns;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 
@@ -99,19 +100,6 @@ class SelectiveDampingTest {
         }
     }
 
-    /** Frames of the main loop until the target is reached or the loop rests; whether it was reached. */
-    private static boolean follows(JointSystem system, SolverMethod method, Point3Df target) {
-        system.setMethod(method);
-        system.setJointValues(new double[system.getNumJoints()]);
-        system.setDesiredEndEffectorPos(target);
-        for (int frame = 0; frame < 3000; frame++) {
-            if (system.moveToTarget() != StepStatus.MOVING) {
-                break;
-            }
-        }
-        return system.getError() <= system.getTolerance();
-    }
-
     @Test
     void theMainLoopReachesWhatDampedLeastSquaresReaches() {
         Random random = new Random(2026);
@@ -119,16 +107,16 @@ class SelectiveDampingTest {
         for (int trial = 0; trial < 60; trial++) {
             JointSystem chain = RandomChains.chain(random, 3 + random.nextInt(6));
             Point3Df target = RandomChains.reachableTarget(random, chain);
-            boolean dls = follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target);
-            boolean sdls = follows(chain, SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES, target);
+            boolean dls = MainLoopRuns.follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target);
+            boolean sdls = MainLoopRuns.follows(chain, SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES, target);
             assertEquals(dls, sdls, "trial " + trial + ": DLS " + dls + ", SDLS " + sdls);
             reached += sdls ? 1 : 0;
         }
         assertEquals(60, reached, "every reachable target reached");
         JointSystem far = RandomChains.chain(random, 4);
         Point3Df beyond = new Point3Df(3 * far.getMaxReach(), 0, 0);
-        assertEquals(follows(far, SolverMethod.DAMPED_LEAST_SQUARES, beyond),
-                follows(far, SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES, beyond));
+        assertEquals(MainLoopRuns.follows(far, SolverMethod.DAMPED_LEAST_SQUARES, beyond),
+                MainLoopRuns.follows(far, SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES, beyond));
         assertTrue(far.moveToTarget() == StepStatus.UNREACHABLE, "beyond the reach: the closest pose, said so");
     }
 
@@ -136,25 +124,8 @@ class SelectiveDampingTest {
     void aTreesFingertipsAndAUr5PoseAreReached() throws Exception {
         JointSystem hand = Robots.hand();
         hand.setMethod(SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
-        double[] pose = hand.getJointValues();
-        Random random = new Random(3);
-        for (int j = 0; j < pose.length; j++) {
-            Bone bone = hand.get(j);
-            pose[j] = Math.toRadians(bone.getMinAngle() + random.nextDouble() * (bone.getMaxAngle() - bone.getMinAngle()));
-        }
-        hand.setJointValues(pose);
-        java.util.List<Point3Df> tips = new java.util.ArrayList<>();
-        for (Bone tip : hand.getEndEffectors()) {
-            tips.add(hand.getEndEffectorPos(tip));
-        }
-        hand.setJointValues(new double[pose.length]);
-        for (int k = 0; k < tips.size(); k++) {
-            hand.setDesiredEndEffectorPos(hand.getEndEffectors().get(k), tips.get(k));
-        }
-        StepStatus status = StepStatus.MOVING;
-        for (int frame = 0; frame < 5000 && status == StepStatus.MOVING; frame++) {
-            status = hand.moveToTarget();
-        }
+        MainLoopRuns.reachableGoalsForEveryEffector(hand, 3);
+        StepStatus status = MainLoopRuns.run(hand);
         for (Bone tip : hand.getEndEffectors()) {
             assertTrue(hand.getError(tip) <= hand.getTolerance(), tip.getName() + " " + hand.getError(tip));
         }
@@ -166,10 +137,6 @@ class SelectiveDampingTest {
         io.github.iksolver.math.Quaternion orientation = ur5.getEndEffectorOrientation();
         ur5.setJointValues(new double[6]);
         ur5.setDesiredEndEffectorPose(position, orientation);
-        status = StepStatus.MOVING;
-        for (int frame = 0; frame < 5000 && status == StepStatus.MOVING; frame++) {
-            status = ur5.moveToTarget();
-        }
-        assertEquals(StepStatus.REACHED, status, "the UR5's pose: " + ur5.getError() + ", " + ur5.getOrientationError());
+        assertEquals(StepStatus.REACHED, MainLoopRuns.run(ur5), "the UR5's pose: " + ur5.getError() + ", " + ur5.getOrientationError());
     }
 }
