@@ -47,13 +47,18 @@ public final class Bone {
     private final KinematicChain chain;
     /** The chain's bones in order, shared by all of them. */
     private final List<Bone> bones;
+    /** The engine joint of this bone's value: for a ball joint, the first of its three. */
     private final int index;
+    /** The engine joint whose frame this bone's end, children and end effector ride on: for a ball joint, its last. */
+    private final int frame;
     private final Bone parent;
     private final List<Bone> children = new ArrayList<>(1);
     /** Whether this bone is a joint read from a URDF file. */
     private final boolean fromUrdf;
     private String name;
     private BoneShape shape;
+    /** A ball joint's limits as given (the engine keeps them in radians); null for other joints. */
+    private BallJoint ballJoint;
 
     /**
      * Creates the root bone of a new chain.
@@ -75,8 +80,33 @@ public final class Bone {
         this.index = chain.add(KinematicChain.REVOLUTE, null, position.getX(), position.getY(), position.getZ(),
                 unit[0], unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
                 Math.toRadians(DEFAULT_MAX_ANGLE));
+        this.frame = index;
         chain.setTip(null, length, 0, 0);
         register();
+    }
+
+    /**
+     * Creates the root bone of a new chain on a ball joint: it turns about any axis through
+     * {@code position}, within {@code joint}'s limits, and starts along the world's +X.
+     *
+     * @param position where the chain starts, in world coordinates
+     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH}
+     * @param joint the ball joint's limits
+     * @throws IllegalArgumentException on a null or a length out of range
+     */
+    public Bone(Point3Df position, double length, BallJoint joint) {
+        Validation.notNull("position", position);
+        Validation.notNull("joint", joint);
+        Validation.length("length", length);
+        this.chain = new KinematicChain();
+        this.bones = new ArrayList<>();
+        this.parent = null;
+        this.fromUrdf = false;
+        this.index = chain.addBall(-1, position.getX(), position.getY(), position.getZ());
+        this.frame = index + 2;
+        chain.setTip(null, length, 0, 0);
+        register();
+        setBallJoint(joint);
     }
 
     /**
@@ -92,6 +122,27 @@ public final class Bone {
      *     range, or a parent read from a URDF file (whose links have no bone length to continue from)
      */
     public Bone(Bone parent, double length, double angle, Vector3f axis) {
+        this(parent, length, null, checked(length, angle, axis), angle);
+    }
+
+    /**
+     * Creates a bone attached to the end of {@code parent} on a ball joint: it turns about any
+     * axis through its parent's end, within {@code joint}'s limits, and starts along its parent's
+     * direction. The joint has three values (its rotation vector, radians, in the parent's frame:
+     * see {@link JointSystem#getJointValues()}).
+     *
+     * @param parent the bone this one follows
+     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH} (the whole tree's
+     *     reach stays within that bound too)
+     * @param joint the ball joint's limits
+     * @throws IllegalArgumentException on a null, a length out of range, or a parent read from a URDF file
+     */
+    public Bone(Bone parent, double length, BallJoint joint) {
+        this(parent, length, Validation.notNull("joint", joint), null, 0);
+    }
+
+    /** A child bone: on a ball joint if {@code ball} is not null, else a revolute one about {@code unit}. */
+    private Bone(Bone parent, double length, BallJoint ball, double[] unit, double angle) {
         Validation.notNull("parent", parent);
         int parentEffector = parent.effectorIndex();
         if (parentEffector >= 0 && !parent.chain.tipIsTranslationOnly(parentEffector)) {
@@ -102,7 +153,7 @@ public final class Bone {
             throw new IllegalArgumentException("parent '" + parent.name
                     + "' cannot take a bone: it belongs to a URDF tree, whose end effectors are its tip links");
         }
-        double[] unit = checked(length, angle, axis);
+        Validation.length("length", length);
         Validation.reach("length", length, parent.chain.reach() + length);
         this.chain = parent.chain;
         this.bones = parent.bones;
@@ -111,18 +162,28 @@ public final class Bone {
         // This joint's origin is the parent's end: (L_parent, 0, 0) in its frame. The lengths of the
         // bones without children live in their effectors' tips, which may move: read them first.
         double[] end = parent.nextOffset();
-        double[] lengths = new double[bones.size() + 1];
+        double[] lengths = new double[chain.size() + 3];
         for (Bone bone : bones) {
             if (bone.children.isEmpty()) {
-                lengths[bone.index] = bone.getLength();
+                lengths[bone.frame] = bone.getLength();
             }
         }
-        this.index = chain.add(parent.index, KinematicChain.REVOLUTE, null, end[0], end[1], end[2], unit[0], unit[1],
-                unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE), Math.toRadians(DEFAULT_MAX_ANGLE));
+        if (ball != null) {
+            this.index = chain.addBall(parent.frame, end[0], end[1], end[2]);
+            this.frame = index + 2;
+        } else {
+            this.index = chain.add(parent.frame, KinematicChain.REVOLUTE, null, end[0], end[1], end[2], unit[0],
+                    unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
+                    Math.toRadians(DEFAULT_MAX_ANGLE));
+            this.frame = index;
+        }
         parent.children.add(this);
         register();
-        lengths[index] = length;
+        lengths[frame] = length;
         placeEffectors(lengths);
+        if (ball != null) {
+            setBallJoint(ball);
+        }
     }
 
     /**
@@ -131,12 +192,12 @@ public final class Bone {
      */
     private void placeEffectors(double[] lengths) {
         if (chain.isSerial()) {
-            chain.setTip(null, lengths[index], 0, 0);
+            chain.setTip(null, lengths[frame], 0, 0);
             return;
         }
         chain.clearEffectors();
         for (Bone leaf : bones.get(0).endEffectors()) {
-            chain.addEffector(leaf.index, null, lengths[leaf.index], 0, 0);
+            chain.addEffector(leaf.frame, null, lengths[leaf.frame], 0, 0);
         }
     }
 
@@ -161,6 +222,7 @@ public final class Bone {
         this.chain = chain;
         this.bones = bones;
         this.index = index;
+        this.frame = index;
         this.name = name;
         this.fromUrdf = true;
         int up = chain.parent(index);
@@ -177,8 +239,11 @@ public final class Bone {
         return Validation.unitAxis("axis", axis);
     }
 
+    /** Joins the system's list of bones, once for each of its engine joints (three for a ball), so that a joint index finds its bone. */
     private void register() {
-        bones.add(this);
+        for (int j = index; j <= frame; j++) {
+            bones.add(this);
+        }
         name = "bone" + index;
     }
 
@@ -243,7 +308,7 @@ public final class Bone {
     /** The index of the engine's end effector on this bone, or -1. */
     int effectorIndex() {
         for (int k = 0; k < chain.effectorCount(); k++) {
-            if (chain.effectorJoint(k) == index) {
+            if (chain.effectorJoint(k) == frame) {
                 return k;
             }
         }
@@ -284,8 +349,16 @@ public final class Bone {
     }
 
     private void requireRotating() {
+        requireScalar();
         if (chain.type(index) == KinematicChain.PRISMATIC) {
             throw new IllegalStateException("joint '" + name + "' is prismatic: use JointSystem.getJointValues()");
+        }
+    }
+
+    private void requireScalar() {
+        if (chain.isBall(index)) {
+            throw new IllegalStateException("joint '" + name + "' is a ball joint, which turns about three axes: use"
+                    + " getJointRotation() and getBallJoint()");
         }
     }
 
@@ -314,6 +387,7 @@ public final class Bone {
      *     for a bone chain, the parent bone's frame (the world's, for the root)
      */
     public Vector3f getAxisOfRotation() {
+        requireScalar();
         return Vector3f.of(chain.axis(index, 0), chain.axis(index, 1), chain.axis(index, 2));
     }
 
@@ -322,6 +396,7 @@ public final class Bone {
      * @throws IllegalArgumentException if the axis is null or zero
      */
     public void setAxisOfRotation(Vector3f axis) {
+        requireScalar();
         double[] unit = Validation.unitAxis("axis", axis);
         chain.setAxis(index, unit[0], unit[1], unit[2]);
     }
@@ -413,6 +488,74 @@ public final class Bone {
         return isUnlimited() ? Float.POSITIVE_INFINITY : (float) Math.toDegrees(chain.maximum(index));
     }
 
+    /** @return whether the joint is a ball joint, which turns about any axis (see {@link #getBallJoint()}) */
+    public boolean isBallJoint() {
+        return chain.isBall(index);
+    }
+
+    /**
+     * @return the ball joint's limits
+     * @throws IllegalStateException if the joint is not a ball joint
+     */
+    public BallJoint getBallJoint() {
+        requireBall();
+        return ballJoint;
+    }
+
+    /**
+     * Sets the ball joint's limits. As with an angle's, the rotation is not moved by it; the next
+     * step brings a rotation outside them onto the nearest allowed one.
+     *
+     * @throws IllegalArgumentException if {@code joint} is null
+     * @throws IllegalStateException if the joint is not a ball joint
+     */
+    public void setBallJoint(BallJoint joint) {
+        Validation.notNull("joint", joint);
+        requireBall();
+        chain.setBallLimits(index, Math.toRadians(joint.getSwingY()), Math.toRadians(joint.getSwingZ()),
+                Math.toRadians(joint.getTwistMin()), Math.toRadians(joint.getTwistMax()));
+        ballJoint = joint;
+    }
+
+    /**
+     * @return the ball joint's rotation, relative to its parent's frame (identity: along the parent)
+     * @throws IllegalStateException if the joint is not a ball joint
+     */
+    public Quaternion getJointRotation() {
+        requireBall();
+        double x = chain.value(index);
+        double y = chain.value(index + 1);
+        double z = chain.value(index + 2);
+        double angle = Math.sqrt(x * x + y * y + z * z);
+        if (angle == 0) {
+            return Quaternion.IDENTITY;
+        }
+        return new Quaternion(Vector3f.of(x / angle, y / angle, z / angle), (float) angle);
+    }
+
+    /**
+     * Sets the ball joint's rotation relative to its parent's frame, without bringing it within
+     * the limits (the next step does).
+     *
+     * @throws IllegalArgumentException if {@code rotation} is null or has a zero or non-finite norm
+     * @throws IllegalStateException if the joint is not a ball joint
+     */
+    public void setJointRotation(Quaternion rotation) {
+        Quaternion unit = Orientations.checked("rotation", rotation);
+        requireBall();
+        double[] r = new double[3];
+        BallRotation.fromQuaternion(unit.getW(), unit.getX(), unit.getY(), unit.getZ(), r, 0);
+        for (int k = 0; k < 3; k++) {
+            chain.setValue(index + k, r[k]);
+        }
+    }
+
+    private void requireBall() {
+        if (!chain.isBall(index)) {
+            throw new IllegalStateException("joint '" + name + "' is not a ball joint");
+        }
+    }
+
     /** @return the start of this bone (its joint), in world coordinates; for a prismatic joint, after its travel */
     public Point3Df getJointPos() {
         return chainPoint(index);
@@ -424,8 +567,8 @@ public final class Bone {
         double[] offset = nextOffset();
         double[] end = new double[3];
         for (int row = 0; row < 3; row++) {
-            end[row] = chain.position(index, row) + chain.rotation(index, row, 0) * offset[0]
-                    + chain.rotation(index, row, 1) * offset[1] + chain.rotation(index, row, 2) * offset[2];
+            end[row] = chain.position(frame, row) + chain.rotation(frame, row, 0) * offset[0]
+                    + chain.rotation(frame, row, 1) * offset[1] + chain.rotation(frame, row, 2) * offset[2];
         }
         return Point3Df.of(end[0], end[1], end[2]);
     }
@@ -449,7 +592,7 @@ public final class Bone {
     /** @return this bone's frame orientation in world coordinates: its +X is the bone's direction */
     public Quaternion getWorldOrientation() {
         chain.update();
-        return Orientations.link(chain, index);
+        return Orientations.link(chain, frame);
     }
 
     /** @return the shape drawn for this bone, or null */

@@ -24,8 +24,13 @@ final class CoordinateDescent {
     private double[] before = new double[0];
     /** The aimed-at position of each goal this pass: its target, no farther than maxStep from its effector. */
     private double[] aim = new double[0];
-    /** E Tᵀ of the goal at hand. */
+    /** E Tᵀ of the goal at hand; and scratch for the matrices of a ball's turns. */
     private final double[] product = new double[9];
+    private final double[] turn = new double[9];
+    private final double[] step = new double[9];
+    private final double[] ballLocal = new double[9];
+    private final double[] ballVector = new double[3];
+    private final double[] quaternion = new double[4];
     /**
      * Every effector's position (3) and orientation (9) as the pass has moved them: a turn of
      * joint j is applied to the effectors below it here, so that the pass needs one forward
@@ -59,6 +64,12 @@ final class CoordinateDescent {
         copyEffectors(chain);
         double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
         for (int j = n - 1; j >= 0; j--) {
+            if (chain.isBall(j)) {
+                int first = chain.ballStart(j);
+                turnBall(chain, goals, first, rotationScale);
+                j = first;
+                continue;
+            }
             boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
             double change = prismatic ? slide(chain, goals, j) : turn(chain, goals, j, rotationScale);
             double cap = prismatic ? maxSlide : TaskStepper.MAX_JOINT_STEP;
@@ -106,17 +117,16 @@ final class CoordinateDescent {
         }
     }
 
-    /** Turns the effectors below joint {@code j} by {@code angle} about its axis (Rodrigues). */
+    /** Turns the effectors below joint {@code j} by {@code angle} about its axis. */
     private void turnEffectors(KinematicChain chain, int j, double angle) {
-        double ax = chain.worldAxis(j, 0);
-        double ay = chain.worldAxis(j, 1);
-        double az = chain.worldAxis(j, 2);
-        double c = Math.cos(angle);
-        double s = Math.sin(angle);
-        double t = 1 - c;
-        double r00 = t * ax * ax + c, r01 = t * ax * ay - s * az, r02 = t * ax * az + s * ay;
-        double r10 = t * ax * ay + s * az, r11 = t * ay * ay + c, r12 = t * ay * az - s * ax;
-        double r20 = t * ax * az - s * ay, r21 = t * ay * az + s * ax, r22 = t * az * az + c;
+        axisAngle(chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2), angle, turn);
+        rotateEffectors(chain, j, turn);
+    }
+
+    /** Rotates the effectors below joint {@code j} by the world rotation {@code m} about the joint's position. */
+    private void rotateEffectors(KinematicChain chain, int j, double[] m) {
+        double r00 = m[0], r01 = m[1], r02 = m[2], r10 = m[3], r11 = m[4], r12 = m[5], r20 = m[6], r21 = m[7];
+        double r22 = m[8];
         double px = chain.position(j, 0);
         double py = chain.position(j, 1);
         double pz = chain.position(j, 2);
@@ -182,9 +192,102 @@ final class CoordinateDescent {
 
     /** The best turn of revolute joint {@code j} for the goals below it (radians). */
     private double turn(KinematicChain chain, TargetSet goals, int j, double rotationScale) {
-        double ax = chain.worldAxis(j, 0);
-        double ay = chain.worldAxis(j, 1);
-        double az = chain.worldAxis(j, 2);
+        return turnAbout(chain, goals, j, chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2),
+                rotationScale);
+    }
+
+    /**
+     * A ball joint's part of the pass: three exact turns about the axes of its frame before the
+     * rotation (fixed axes, so that each turn is exact and the effectors follow it exactly),
+     * composed onto its rotation, which is then brought within its limits.
+     */
+    private void turnBall(KinematicChain chain, TargetSet goals, int first, double rotationScale) {
+        double[] local = ballLocal;
+        BallRotation.matrix(chain.value(first), chain.value(first + 1), chain.value(first + 2), local, 0);
+        for (int k = 0; k < 3; k++) {
+            double ax = chain.rotation(first, 0, k);
+            double ay = chain.rotation(first, 1, k);
+            double az = chain.rotation(first, 2, k);
+            double angle = turnAbout(chain, goals, first, ax, ay, az, rotationScale);
+            angle = Math.max(-TaskStepper.MAX_JOINT_STEP, Math.min(TaskStepper.MAX_JOINT_STEP, angle));
+            if (angle == 0 || !Double.isFinite(angle)) {
+                continue;
+            }
+            axisAngle(ax, ay, az, angle, turn);
+            rotateEffectors(chain, first, turn);
+            // In the ball's own frame the turn is about its axis k: local ← R_k(angle) · local.
+            axisAngle(k == 0 ? 1 : 0, k == 1 ? 1 : 0, k == 2 ? 1 : 0, angle, step);
+            multiply(step, local, product);
+            System.arraycopy(product, 0, local, 0, 9);
+        }
+        double[] r = ballVector;
+        Orientations.quaternion(local[0], local[1], local[2], local[3], local[4], local[5], local[6], local[7], local[8],
+                quaternion);
+        BallRotation.fromQuaternion(quaternion[0], quaternion[1], quaternion[2], quaternion[3], r, 0);
+        if (BallRotation.project(r, 0, chain.ballLimit(first, 0), chain.ballLimit(first, 1), chain.ballLimit(first, 2),
+                chain.ballLimit(first, 3))) {
+            // The limits took back part of the turn: the effectors follow A · R(projected) · localᵀ · Aᵀ.
+            BallRotation.matrix(r[0], r[1], r[2], step, 0);
+            double[] back = turn;
+            for (int row = 0; row < 3; row++) {
+                for (int column = 0; column < 3; column++) {
+                    back[3 * row + column] = step[3 * row] * local[3 * column] + step[3 * row + 1] * local[3 * column + 1]
+                            + step[3 * row + 2] * local[3 * column + 2];
+                }
+            }
+            toWorld(chain, first, back);
+            rotateEffectors(chain, first, back);
+        }
+        for (int k = 0; k < 3; k++) {
+            chain.setValue(first + k, r[k]);
+        }
+    }
+
+    /** {@code m ← A m Aᵀ}, A the frame of joint {@code joint}: a rotation in its frame, in the world. */
+    private void toWorld(KinematicChain chain, int joint, double[] m) {
+        double[] am = product;
+        for (int row = 0; row < 3; row++) {
+            for (int column = 0; column < 3; column++) {
+                am[3 * row + column] = chain.rotation(joint, row, 0) * m[column] + chain.rotation(joint, row, 1)
+                        * m[3 + column] + chain.rotation(joint, row, 2) * m[6 + column];
+            }
+        }
+        for (int row = 0; row < 3; row++) {
+            for (int column = 0; column < 3; column++) {
+                m[3 * row + column] = am[3 * row] * chain.rotation(joint, column, 0) + am[3 * row + 1]
+                        * chain.rotation(joint, column, 1) + am[3 * row + 2] * chain.rotation(joint, column, 2);
+            }
+        }
+    }
+
+    private static void multiply(double[] a, double[] b, double[] out) {
+        for (int row = 0; row < 3; row++) {
+            for (int column = 0; column < 3; column++) {
+                out[3 * row + column] = a[3 * row] * b[column] + a[3 * row + 1] * b[3 + column]
+                        + a[3 * row + 2] * b[6 + column];
+            }
+        }
+    }
+
+    /** Rodrigues' rotation about a unit axis, row-major, into {@code out}. */
+    private static void axisAngle(double ax, double ay, double az, double angle, double[] out) {
+        double c = Math.cos(angle);
+        double s = Math.sin(angle);
+        double t = 1 - c;
+        out[0] = t * ax * ax + c;
+        out[1] = t * ax * ay - s * az;
+        out[2] = t * ax * az + s * ay;
+        out[3] = t * ax * ay + s * az;
+        out[4] = t * ay * ay + c;
+        out[5] = t * ay * az - s * ax;
+        out[6] = t * ax * az - s * ay;
+        out[7] = t * ay * az + s * ax;
+        out[8] = t * az * az + c;
+    }
+
+    /** The best turn about world axis {@code a} through joint {@code j}'s position, for the goals below it (radians). */
+    private double turnAbout(KinematicChain chain, TargetSet goals, int j, double ax, double ay, double az,
+                             double rotationScale) {
         double px = chain.position(j, 0);
         double py = chain.position(j, 1);
         double pz = chain.position(j, 2);

@@ -257,12 +257,22 @@ public final class JointSystem {
         return tip;
     }
 
-    /** @return the bones, root first, as an unmodifiable view */
+    /** @return the bones, root first, each once (a ball joint's bone too, though it has three values) */
     public List<Bone> getBones() {
-        return Collections.unmodifiableList(bones);
+        List<Bone> distinct = new ArrayList<>(bones.size());
+        for (Bone bone : bones) {
+            if (distinct.isEmpty() || distinct.get(distinct.size() - 1) != bone) {
+                distinct.add(bone);
+            }
+        }
+        return Collections.unmodifiableList(distinct);
     }
 
-    /** @return the number of joints, which is the number of bones */
+    /**
+     * @return the number of joint values: the number of bones, where every joint is a revolute or
+     *     prismatic one; a ball joint counts three (its rotation vector), so that this is always the
+     *     length of {@link #getJointValues()} and the number of the Jacobian's columns
+     */
     public int getNumJoints() {
         return chain.size();
     }
@@ -273,8 +283,8 @@ public final class JointSystem {
     }
 
     /**
-     * @param i the bone's index, from 0 (the root) to {@code getNumJoints() - 1}
-     * @return the bone
+     * @param i the joint's index, from 0 (the root) to {@code getNumJoints() - 1}
+     * @return the bone of joint {@code i}: for each of a ball joint's three values, its bone
      * @throws IndexOutOfBoundsException if {@code i} is out of that range
      */
     public Bone get(int i) {
@@ -294,7 +304,7 @@ public final class JointSystem {
      * @param i the joint's index
      * @return the angle of joint {@code i} in <b>degrees</b>
      * @throws IndexOutOfBoundsException if {@code i} is not in {@code [0, getNumJoints())}
-     * @throws IllegalStateException if the joint is prismatic
+     * @throws IllegalStateException if the joint is prismatic or a ball joint (see {@link Bone#getJointRotation()})
      */
     public float getJointAngle(int i) {
         return get(i).getJointAngle();

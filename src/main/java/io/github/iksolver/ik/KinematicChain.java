@@ -31,11 +31,29 @@ final class KinematicChain {
     static final byte REVOLUTE = 0;
     static final byte CONTINUOUS = 1;
     static final byte PRISMATIC = 2;
+    /**
+     * The first of a ball joint's three values, its rotation vector ({@link BallRotation}); the
+     * other two are {@link #BALL_PART}s. A ball is three joints in a row, each the parent of the
+     * next: the first has the origin, all three the frame before the rotation (so each one's
+     * position is the ball's centre), the last the rotated frame that children and effectors
+     * ride on. Their world axes are the columns of {@code A · J(r)}, A the frame before the
+     * rotation and J the left Jacobian: the Jacobian of the additive changes the solvers make.
+     */
+    static final byte BALL = 3;
+    static final byte BALL_PART = 4;
 
     private static final double[] IDENTITY = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
     private int size;
     private byte[] type = new byte[4];
+    /** Per ball's first joint: swing toward Y, swing toward Z, twist minimum, twist maximum (radians). */
+    private double[] ballLimits = new double[16];
+    /** How many balls: the projections onto their limits are skipped for chains without any. */
+    private int balls;
+    /** Scratch for a ball's frame: its rotation and its left Jacobian. */
+    private final double[] ballRotation = new double[9];
+    private final double[] ballJacobian = new double[9];
+    private final double[] ballFrameBefore = new double[9];
     /** Origin of each joint: rotation (nine, row-major) and translation (three). */
     private double[] originRotation = new double[36];
     private double[] originTranslation = new double[12];
@@ -99,6 +117,8 @@ final class KinematicChain {
         KinematicChain copy = new KinematicChain();
         copy.size = size;
         copy.type = type.clone();
+        copy.ballLimits = ballLimits.clone();
+        copy.balls = balls;
         copy.originRotation = originRotation.clone();
         copy.originTranslation = originTranslation.clone();
         copy.translationOnly = translationOnly.clone();
@@ -213,8 +233,111 @@ final class KinematicChain {
         return j;
     }
 
+    /**
+     * Appends a ball joint on joint {@code parentJoint}'s child link at {@code (tx, ty, tz)} in its
+     * frame, unlimited; returns its first joint (its rotated frame is that plus 2).
+     */
+    int addBall(int parentJoint, double tx, double ty, double tz) {
+        int first = add(parentJoint, BALL, null, tx, ty, tz, 1, 0, 0, 0, Double.NEGATIVE_INFINITY,
+                Double.POSITIVE_INFINITY);
+        add(first, BALL_PART, null, 0, 0, 0, 0, 1, 0, 0, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY);
+        add(first + 1, BALL_PART, null, 0, 0, 0, 0, 0, 1, 0, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY);
+        setBallLimits(first, Math.PI, Math.PI, -Math.PI, Math.PI);
+        balls++;
+        return first;
+    }
+
+    /** Whether joint {@code joint} is one of a ball's three. */
+    boolean isBall(int joint) {
+        return type[joint] == BALL || type[joint] == BALL_PART;
+    }
+
+    /** The first joint of the ball that joint {@code joint} belongs to. */
+    int ballStart(int joint) {
+        return type[joint] == BALL ? joint : type[joint - 1] == BALL ? joint - 1 : joint - 2;
+    }
+
+    /** Sets ball {@code first}'s limits, radians (see {@link BallRotation}). */
+    void setBallLimits(int first, double swingY, double swingZ, double twistMin, double twistMax) {
+        ballLimits[4 * first] = swingY;
+        ballLimits[4 * first + 1] = swingZ;
+        ballLimits[4 * first + 2] = twistMin;
+        ballLimits[4 * first + 3] = twistMax;
+        withinLimits = false;
+        structureRevision++;
+    }
+
+    /** Limit {@code which} (0 swing toward Y, 1 toward Z, 2 twist minimum, 3 twist maximum) of ball {@code first}. */
+    double ballLimit(int first, int which) {
+        return ballLimits[4 * first + which];
+    }
+
+    /** Moves every ball's rotation onto its limits in {@code values}; returns whether any moved. */
+    private boolean projectBalls(double[] values) {
+        boolean changed = false;
+        for (int j = 0; j < size; j++) {
+            if (type[j] == BALL) {
+                int l = 4 * j;
+                changed |= BallRotation.project(values, j, ballLimits[l], ballLimits[l + 1], ballLimits[l + 2],
+                        ballLimits[l + 3]);
+            }
+        }
+        return changed;
+    }
+
+    /** The frames of ball {@code first}'s three joints (see {@link #BALL}). */
+    private void ballFrame(int first) {
+        int up = parent[first];
+        int o = 3 * first;
+        double[] a = ballFrameBefore;
+        double tx = originTranslation[o];
+        double ty = originTranslation[o + 1];
+        double tz = originTranslation[o + 2];
+        int q = 9 * first;
+        if (up < 0) {
+            System.arraycopy(originRotation, q, a, 0, 9);
+            position[o] = tx;
+            position[o + 1] = ty;
+            position[o + 2] = tz;
+        } else {
+            int p = 9 * up;
+            int u = 3 * up;
+            for (int row = 0; row < 3; row++) {
+                position[o + row] = position[u + row] + rotation[p + 3 * row] * tx + rotation[p + 3 * row + 1] * ty
+                        + rotation[p + 3 * row + 2] * tz;
+                for (int column = 0; column < 3; column++) {
+                    a[3 * row + column] = rotation[p + 3 * row] * originRotation[q + column]
+                            + rotation[p + 3 * row + 1] * originRotation[q + 3 + column]
+                            + rotation[p + 3 * row + 2] * originRotation[q + 6 + column];
+                }
+            }
+        }
+        double rx = value[first];
+        double ry = value[first + 1];
+        double rz = value[first + 2];
+        BallRotation.matrix(rx, ry, rz, ballRotation, 0);
+        BallRotation.leftJacobian(rx, ry, rz, ballJacobian);
+        for (int k = 0; k < 3; k++) {
+            int slot = first + k;
+            System.arraycopy(position, o, position, 3 * slot, 3);
+            System.arraycopy(a, 0, rotation, 9 * slot, 9);
+            for (int row = 0; row < 3; row++) {
+                worldAxis[3 * slot + row] = a[3 * row] * ballJacobian[k] + a[3 * row + 1] * ballJacobian[3 + k]
+                        + a[3 * row + 2] * ballJacobian[6 + k];
+            }
+        }
+        int last = 9 * (first + 2);
+        for (int row = 0; row < 3; row++) {
+            for (int column = 0; column < 3; column++) {
+                rotation[last + 3 * row + column] = a[3 * row] * ballRotation[column]
+                        + a[3 * row + 1] * ballRotation[3 + column] + a[3 * row + 2] * ballRotation[6 + column];
+            }
+        }
+    }
+
     private void grow(int capacity) {
         type = Arrays.copyOf(type, capacity);
+        ballLimits = Arrays.copyOf(ballLimits, 4 * capacity);
         originRotation = Arrays.copyOf(originRotation, 9 * capacity);
         originTranslation = Arrays.copyOf(originTranslation, 3 * capacity);
         translationOnly = Arrays.copyOf(translationOnly, capacity);
@@ -489,6 +612,9 @@ final class KinematicChain {
             double v = base[j] + fraction * step[j];
             value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
         }
+        if (balls > 0) {
+            projectBalls(value);
+        }
         withinLimits = true;
         allChanged();
     }
@@ -513,6 +639,9 @@ final class KinematicChain {
                 setValue(j, v);
             }
         }
+        if (balls > 0 && projectBalls(value)) {
+            allChanged();
+        }
         withinLimits = true;
     }
 
@@ -523,6 +652,13 @@ final class KinematicChain {
     void update() {
         int end = Math.min(staleTo, size);
         for (int j = staleFrom; j < end; j++) {
+            if (type[j] >= BALL) {
+                // A ball's three joints at once, from its first, whichever of them changed.
+                int first = ballStart(j);
+                ballFrame(first);
+                j = first + 2;
+                continue;
+            }
             frame(j);
         }
         staleFrom = size;

@@ -233,7 +233,9 @@ final class RestartingSolver {
             }
             double low;
             double span;
-            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+            if (chain.type(j) == KinematicChain.CONTINUOUS || chain.isBall(j)) {
+                // A ball's rotation vector drawn in a cube of ±π is any rotation; the step after
+                // it brings it within the ball's limits.
                 low = -Math.PI;
                 span = 2 * Math.PI;
             } else {
