@@ -24,7 +24,8 @@ final class CoordinateDescent {
     private double[] before = new double[0];
     /** The aimed-at position of each goal this pass: its target, no farther than maxStep from its effector. */
     private double[] aim = new double[0];
-    /** E Tᵀ of the goal at hand; and scratch for the matrices of a ball's turns. */
+    private final ExactTurn exact = new ExactTurn();
+    /** Scratch for the matrices of a ball's turns. */
     private final double[] product = new double[9];
     private final double[] turn = new double[9];
     private final double[] step = new double[9];
@@ -260,7 +261,7 @@ final class CoordinateDescent {
         }
     }
 
-    private static void multiply(double[] a, double[] b, double[] out) {
+    static void multiply(double[] a, double[] b, double[] out) {
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {
                 out[3 * row + column] = a[3 * row] * b[column] + a[3 * row + 1] * b[3 + column]
@@ -270,7 +271,7 @@ final class CoordinateDescent {
     }
 
     /** Rodrigues' rotation about a unit axis, row-major, into {@code out}. */
-    private static void axisAngle(double ax, double ay, double az, double angle, double[] out) {
+    static void axisAngle(double ax, double ay, double az, double angle, double[] out) {
         double c = Math.cos(angle);
         double s = Math.sin(angle);
         double t = 1 - c;
@@ -291,47 +292,24 @@ final class CoordinateDescent {
         double px = chain.position(j, 0);
         double py = chain.position(j, 1);
         double pz = chain.position(j, 2);
-        double cosine = 0;
-        double sine = 0;
         double rho2 = rotationScale * rotationScale;
+        exact.begin(ax, ay, az);
         for (int i = 0; i < goals.count(); i++) {
             Target goal = goals.get(i);
             int k = goal.effector;
             if (!below(chain, j, k)) {
                 continue;
             }
-            double w = goal.weight;
             if (goal.hasPosition) {
-                double qx = effectorPosition[3 * k] - px;
-                double qy = effectorPosition[3 * k + 1] - py;
-                double qz = effectorPosition[3 * k + 2] - pz;
-                double gx = aim[3 * i] - px;
-                double gy = aim[3 * i + 1] - py;
-                double gz = aim[3 * i + 2] - pz;
-                double aq = ax * qx + ay * qy + az * qz;
-                double ag = ax * gx + ay * gy + az * gz;
-                cosine += 2 * w * (gx * qx + gy * qy + gz * qz - ag * aq);
-                sine += 2 * w * (ax * (qy * gz - qz * gy) + ay * (qz * gx - qx * gz) + az * (qx * gy - qy * gx));
+                exact.point(effectorPosition[3 * k] - px, effectorPosition[3 * k + 1] - py,
+                        effectorPosition[3 * k + 2] - pz, aim[3 * i] - px, aim[3 * i + 1] - py, aim[3 * i + 2] - pz,
+                        goal.weight);
             }
             if (goal.hasOrientation) {
-                // M = E Tᵀ: M[r][c] = Σ_m E[r][m] T[c][m].
-                double[] t = goal.rotation;
-                double[] m = product;
-                for (int r = 0; r < 3; r++) {
-                    for (int c = 0; c < 3; c++) {
-                        int e = 9 * k + 3 * r;
-                        m[3 * r + c] = effectorRotation[e] * t[3 * c] + effectorRotation[e + 1] * t[3 * c + 1]
-                                + effectorRotation[e + 2] * t[3 * c + 2];
-                    }
-                }
-                double trace = m[0] + m[4] + m[8];
-                double ama = ax * (m[0] * ax + m[1] * ay + m[2] * az) + ay * (m[3] * ax + m[4] * ay + m[5] * az)
-                        + az * (m[6] * ax + m[7] * ay + m[8] * az);
-                cosine += rho2 * w * (trace - ama);
-                sine += rho2 * w * (ax * (m[5] - m[7]) + ay * (m[6] - m[2]) + az * (m[1] - m[3]));
+                exact.frame(effectorRotation, 9 * k, goal.rotation, rho2 * goal.weight);
             }
         }
-        return cosine == 0 && sine == 0 ? 0 : Math.atan2(sine, cosine);
+        return exact.angle();
     }
 
     /** The best slide of prismatic joint {@code j}: the weighted mean of the aimed-at errors along its axis. */

@@ -646,6 +646,40 @@ final class KinematicChain {
     }
 
     /**
+     * Brings the frames of joints {@code 0..joint} up to date and leaves the rest as stale as they
+     * were: a sweep from the root that changes each joint in turn and reads the next one's frame
+     * recomputes each frame once, not once a joint above it changed. The effectors are not
+     * computed.
+     */
+    void updateThrough(int joint) {
+        int end = Math.min(Math.min(staleTo, size), joint + 1);
+        if (staleFrom >= end) {
+            return;
+        }
+        int j = staleFrom;
+        while (j < end) {
+            if (type[j] >= BALL) {
+                int first = ballStart(j);
+                ballFrame(first);
+                j = first + 3;
+            } else {
+                frame(j);
+                j++;
+            }
+        }
+        staleFrom = j;
+        if (staleFrom >= staleTo) {
+            staleFrom = size;
+            staleTo = size;
+        }
+    }
+
+    /** Element {@code (row, column)} of effector {@code effector}'s tip rotation, in its joint's child frame. */
+    double tipRotation(int effector, int row, int column) {
+        return tipRotation[9 * effector + 3 * row + column];
+    }
+
+    /**
      * Brings the cached frames up to date: those of the subtrees that changed. A joint in the range
      * whose parent lies before it was not changed, so that parent's frame is current already.
      */

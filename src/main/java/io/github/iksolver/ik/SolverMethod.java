@@ -40,7 +40,15 @@ public enum SolverMethod {
      * joints nearest the tips, and converges slowly for the last millimetres. Goals of several
      * priority levels count by their weights alone.
      */
-    CYCLIC_COORDINATE_DESCENT(CoordinateDescentMove.INSTANCE);
+    CYCLIC_COORDINATE_DESCENT(CoordinateDescentMove.INSTANCE),
+    /**
+     * FABRIK: forward and backward reaching (Aristidou and Lasenby 2011). Each frame is one pass:
+     * the joints' positions pulled from the tips to the root (several branches meeting at their
+     * centroid), then each joint turned from the root out to follow them, within its limits. Few
+     * passes from afar; an orientation goal places the last joint where that orientation needs it.
+     * Goals of several priority levels count by their weights alone.
+     */
+    FABRIK(FabrikMove.INSTANCE);
 
     private final StepRule rule;
     private final MoveRule move;

@@ -1,0 +1,133 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.MainLoopRuns;
+import io.github.iksolver.testing.RandomChains;
+import org.junit.jupiter.api.Test;
+
+import java.util.Random;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** FABRIK: its passes alone reach what an unconstrained chain can; with limits, goals of every kind, trees. */
+class FabrikTest {
+    /** A chain of {@code bones} ball joints of length 1, each within {@code cone}. */
+    static JointSystem balls(int bones, BallJoint cone) {
+        Bone root = new Bone(Point3Df.ORIGIN, 1, cone);
+        Bone bone = root;
+        for (int i = 1; i < bones; i++) {
+            bone = new Bone(bone, 1, cone);
+        }
+        return new JointSystem(root);
+    }
+
+    /** Random rotations within a circular cone of {@code degrees}, any twist within ±{@code twist}. */
+    static void randomPose(JointSystem system, Random random, double degrees) {
+        for (Bone bone : system.getBones()) {
+            double swing = Math.toRadians(degrees) * Math.sqrt(random.nextDouble());
+            double azimuth = 2 * Math.PI * random.nextDouble();
+            bone.setJointRotation(new Quaternion(Vector3f.of(0, Math.cos(azimuth), Math.sin(azimuth)), (float) swing));
+        }
+    }
+
+    /** FABRIK passes alone (no plans, no step clamp) from the straight pose; whether the goals were reached within 200. */
+    private static boolean passesReach(JointSystem system) {
+        KinematicChain chain = system.getRoot().chain();
+        TaskStepper stepper = new TaskStepper();
+        TargetSet goals = new TargetSet();
+        Target target = new Target();
+        Point3Df p = system.getDesiredEndEffectorPos();
+        target.setPosition(p.getX(), p.getY(), p.getZ(), system.getTolerance());
+        goals.setOnly(target);
+        chain.setValues(new double[chain.size()]);
+        for (int pass = 0; pass < 200; pass++) {
+            TaskStepper.Outcome outcome = stepper.fabrik().pass(stepper.errors(), chain, goals, Double.POSITIVE_INFINITY,
+                    1);
+            if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
+                return true;
+            }
+            if (outcome == TaskStepper.Outcome.STALLED) {
+                return false;
+            }
+        }
+        return false;
+    }
+
+    @Test
+    void passesAloneReachEveryReachableTargetOfAnUnconstrainedChain() {
+        Random random = new Random(2030);
+        for (int trial = 0; trial < 100; trial++) {
+            JointSystem chain = balls(3 + random.nextInt(10), BallJoint.unlimited());
+            randomPose(chain, random, 150);
+            Point3Df target = chain.getEndEffectorPos();
+            chain.setDesiredEndEffectorPos(target);
+            assertTrue(passesReach(chain), "trial " + trial + ": " + target);
+        }
+    }
+
+    @Test
+    void theMainLoopReachesWhatDampedLeastSquaresReaches() {
+        Random random = new Random(2031);
+        for (int trial = 0; trial < 60; trial++) {
+            JointSystem chain = RandomChains.chain(random, 3 + random.nextInt(6));
+            Point3Df target = RandomChains.reachableTarget(random, chain);
+            assertTrue(MainLoopRuns.follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target), "DLS, trial " + trial);
+            assertTrue(MainLoopRuns.follows(chain, SolverMethod.FABRIK, target), "FABRIK, trial " + trial);
+        }
+    }
+
+    @Test
+    void conedChainsReachTargetsWithinTheirConesAndKeepThem() {
+        Random random = new Random(2032);
+        for (int trial = 0; trial < 40; trial++) {
+            JointSystem chain = balls(10, BallJoint.cone(45));
+            chain.setMethod(SolverMethod.FABRIK);
+            randomPose(chain, random, 45);
+            Point3Df target = chain.getEndEffectorPos();
+            chain.setJointValues(new double[chain.getNumJoints()]);
+            chain.setDesiredEndEffectorPos(target);
+            assertEquals(StepStatus.REACHED, MainLoopRuns.run(chain), "trial " + trial + ": " + chain.getError());
+        }
+    }
+
+    @Test
+    void anOrientationGoalForTheLastBoneIsMet() {
+        Random random = new Random(2033);
+        for (int trial = 0; trial < 20; trial++) {
+            JointSystem chain = balls(6, BallJoint.cone(60));
+            chain.setMethod(SolverMethod.FABRIK);
+            randomPose(chain, random, 60);
+            Point3Df position = chain.getEndEffectorPos();
+            Quaternion orientation = chain.getEndEffectorOrientation();
+            chain.setJointValues(new double[chain.getNumJoints()]);
+            chain.setDesiredEndEffectorPose(position, orientation);
+            assertEquals(StepStatus.REACHED, MainLoopRuns.run(chain), "trial " + trial + ": " + chain.getError()
+                    + ", " + chain.getOrientationError());
+            assertTrue(chain.getOrientationError() <= Goal.DEFAULT_ANGLE_TOLERANCE, "the last bone's direction and twist");
+        }
+    }
+
+    @Test
+    void aTreeWithTwoEffectorsReachesBoth() {
+        Random random = new Random(2034);
+        for (int trial = 0; trial < 20; trial++) {
+            Bone root = new Bone(Point3Df.ORIGIN, 1, BallJoint.cone(60));
+            Bone spine = new Bone(root, 1, BallJoint.cone(60));
+            Bone left = new Bone(new Bone(spine, 1, BallJoint.cone(60)), 1, BallJoint.cone(60));
+            Bone right = new Bone(new Bone(spine, 1, BallJoint.cone(60)), 1, BallJoint.cone(60));
+            JointSystem tree = new JointSystem(root);
+            tree.setMethod(SolverMethod.FABRIK);
+            randomPose(tree, random, 60);
+            Point3Df leftTarget = tree.getEndEffectorPos(left);
+            Point3Df rightTarget = tree.getEndEffectorPos(right);
+            tree.setJointValues(new double[tree.getNumJoints()]);
+            tree.setDesiredEndEffectorPos(left, leftTarget);
+            tree.setDesiredEndEffectorPos(right, rightTarget);
+            assertEquals(StepStatus.REACHED, MainLoopRuns.run(tree), "trial " + trial);
+            assertTrue(tree.getError(left) <= tree.getTolerance() && tree.getError(right) <= tree.getTolerance());
+        }
+    }
+}
