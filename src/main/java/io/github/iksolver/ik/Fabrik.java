@@ -211,8 +211,8 @@ final class Fabrik {
     }
 
     private boolean hasPulledChild(KinematicChain chain, int j) {
-        for (int c = j + 1; c < chain.subtreeEnd(j); c++) {
-            if (chain.parent(c) == j && pulls[c] > 0) {
+        for (int c = chain.firstChild(j); c >= 0; c = chain.nextSibling(c)) {
+            if (pulls[c] > 0) {
                 return true;
             }
         }
@@ -228,8 +228,8 @@ final class Fabrik {
         double px = chain.position(pivot, 0);
         double py = chain.position(pivot, 1);
         double pz = chain.position(pivot, 2);
-        for (int c = j + 1; c < chain.subtreeEnd(j); c++) {
-            if (chain.parent(c) != j || pulls[c] == 0) {
+        for (int c = chain.firstChild(j); c >= 0; c = chain.nextSibling(c)) {
+            if (pulls[c] == 0) {
                 continue;
             }
             // The child's origin now: j's frame times its origin offset.
@@ -283,8 +283,8 @@ final class Fabrik {
         double az = chain.worldAxis(j, 2);
         double sum = 0;
         int count = 0;
-        for (int c = j + 1; c < chain.subtreeEnd(j); c++) {
-            if (chain.parent(c) == j && pulls[c] > 0) {
+        for (int c = chain.firstChild(j); c >= 0; c = chain.nextSibling(c)) {
+            if (pulls[c] > 0) {
                 chain.updateThrough(c);
                 sum += ax * (wanted[3 * c] / pulls[c] - chain.position(c, 0)) + ay * (wanted[3 * c + 1] / pulls[c]
                         - chain.position(c, 1)) + az * (wanted[3 * c + 2] / pulls[c] - chain.position(c, 2));

@@ -74,6 +74,9 @@ final class KinematicChain {
     private int[] parent = new int[4];
     /** One past the last joint of each joint's subtree. */
     private int[] subtreeEnd = new int[4];
+    /** Each joint's children as a list: its first child (-1: none), and each joint's next sibling (-1: the last). */
+    private int[] firstChild = {-1, -1, -1, -1};
+    private int[] nextSibling = {-1, -1, -1, -1};
     /** Whether every joint's parent is the joint before it: a chain, whose hot loops need no ancestry. */
     private boolean serial = true;
 
@@ -129,6 +132,8 @@ final class KinematicChain {
         copy.maximum = maximum.clone();
         copy.parent = parent.clone();
         copy.subtreeEnd = subtreeEnd.clone();
+        copy.firstChild = firstChild.clone();
+        copy.nextSibling = nextSibling.clone();
         copy.serial = serial;
         copy.chainTip = chainTip;
         copy.effectorCount = effectorCount;
@@ -209,6 +214,20 @@ final class KinematicChain {
         }
         int j = size++;
         parent[j] = parentJoint;
+        firstChild[j] = -1;
+        nextSibling[j] = -1;
+        if (parentJoint >= 0) {
+            // Appended last, so that children are listed in the order they were added.
+            if (firstChild[parentJoint] < 0) {
+                firstChild[parentJoint] = j;
+            } else {
+                int c = firstChild[parentJoint];
+                while (nextSibling[c] >= 0) {
+                    c = nextSibling[c];
+                }
+                nextSibling[c] = j;
+            }
+        }
         serial &= parentJoint == j - 1;
         subtreeEnd[j] = j + 1;
         for (int a = parentJoint; a >= 0; a = parent[a]) {
@@ -348,6 +367,8 @@ final class KinematicChain {
         maximum = Arrays.copyOf(maximum, capacity);
         parent = Arrays.copyOf(parent, capacity);
         subtreeEnd = Arrays.copyOf(subtreeEnd, capacity);
+        firstChild = Arrays.copyOf(firstChild, capacity);
+        nextSibling = Arrays.copyOf(nextSibling, capacity);
         rotation = Arrays.copyOf(rotation, 9 * capacity);
         worldAxis = Arrays.copyOf(worldAxis, 3 * capacity);
         position = Arrays.copyOf(position, 3 * capacity);
@@ -880,6 +901,16 @@ final class KinematicChain {
     /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s unit axis in the world. */
     double worldAxis(int joint, int component) {
         return worldAxis[3 * joint + component];
+    }
+
+    /** The first child joint of joint {@code joint}, or -1 for none. */
+    int firstChild(int joint) {
+        return firstChild[joint];
+    }
+
+    /** The next child of joint {@code joint}'s parent after it, or -1 after the last. */
+    int nextSibling(int joint) {
+        return nextSibling[joint];
     }
 
     /** The end of joint {@code joint}'s subtree: its descendants are the joints {@code (joint, subtreeEnd(joint))}. */

@@ -1,0 +1,188 @@
+package io.github.iksolver.benchmark;
+
+import io.github.iksolver.ik.BallJoint;
+import io.github.iksolver.ik.Bone;
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.SolverMethod;
+import io.github.iksolver.ik.StepStatus;
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.Robots;
+
+import java.lang.management.ManagementFactory;
+import java.util.Arrays;
+import java.util.Locale;
+import java.util.Random;
+
+/**
+ * The ball-joint protocol of issue #10, the problem Caliko (the Java FABRIK library) was measured
+ * on: chains of 10 bones of length 10 (reach 100), every joint a ball within a 45° cone, 1,000
+ * targets made by forward kinematics of random rotations within the cones (seed 42); each solve
+ * from the straight chain; success within 0.01 (1e-4 of the reach). A solve is frames of
+ * {@code moveToTarget()} until it says REACHED or rests (at most 2,000), timed by
+ * {@code System.nanoTime}, after 5 warm-up passes over the targets. Then one FABRIK pass of a
+ * 100-bone chain (time and bytes allocated), and the 100-joint snake (positions) by every method.
+ *
+ * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.BallChainBenchmark</pre>
+ */
+public final class BallChainBenchmark {
+    private static final int TARGETS = 1_000;
+    private static final int MAX_FRAMES = 2_000;
+    private static final int WARM_UP_PASSES = 5;
+
+    private BallChainBenchmark() {
+    }
+
+    public static void main(String[] args) {
+        System.out.println("| chains | method | step clamp | success | median µs | p95 µs | mean frames |");
+        System.out.println("|---|---|---|---:|---:|---:|---:|");
+        for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
+            SolverMethod.DAMPED_LEAST_SQUARES, SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES}) {
+            for (boolean clamped : new boolean[] {true, false}) {
+                run("10 balls, 45° cones", coned(10, 10), method, clamped, new Random(42), 45);
+            }
+        }
+        pass(100);
+        System.out.println();
+        System.out.println("| snake, 100 joints, positions | method | success | median µs | p95 µs | mean frames |");
+        System.out.println("|---|---|---:|---:|---:|---:|");
+        for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
+            SolverMethod.DAMPED_LEAST_SQUARES}) {
+            snake(method);
+        }
+    }
+
+    static JointSystem coned(int bones, double length) {
+        Bone root = new Bone(Point3Df.ORIGIN, length, BallJoint.cone(45));
+        Bone bone = root;
+        for (int i = 1; i < bones; i++) {
+            bone = new Bone(bone, length, BallJoint.cone(45));
+        }
+        return new JointSystem(root);
+    }
+
+    private static Point3Df[] targets(JointSystem chain, Random random, double degrees) {
+        Point3Df[] targets = new Point3Df[TARGETS];
+        for (int i = 0; i < TARGETS; i++) {
+            for (Bone bone : chain.getBones()) {
+                double swing = Math.toRadians(degrees) * Math.sqrt(random.nextDouble());
+                double azimuth = 2 * Math.PI * random.nextDouble();
+                bone.setJointRotation(new Quaternion(Vector3f.of(0, Math.cos(azimuth), Math.sin(azimuth)),
+                        (float) swing));
+            }
+            targets[i] = chain.getEndEffectorPos();
+        }
+        return targets;
+    }
+
+    private static void run(String label, JointSystem chain, SolverMethod method, boolean clamped, Random random,
+                            double degrees) {
+        Point3Df[] targets = targets(chain, random, degrees);
+        chain.setMethod(method);
+        chain.setTolerance(1e-4 * chain.getMaxReach());
+        if (!clamped) {
+            chain.setMaxStepFraction(10);
+        }
+        double[] zeros = new double[chain.getNumJoints()];
+        for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
+            for (Point3Df target : targets) {
+                solve(chain, zeros, target);
+            }
+        }
+        long[] times = new long[TARGETS];
+        int success = 0;
+        long frames = 0;
+        for (int i = 0; i < TARGETS; i++) {
+            long start = System.nanoTime();
+            int used = solve(chain, zeros, targets[i]);
+            times[i] = System.nanoTime() - start;
+            frames += Math.abs(used);
+            // Success checked again from the end effector, not taken from the loop.
+            if (chain.getEndEffectorPos().distance(targets[i]) <= 1e-4 * chain.getMaxReach()) {
+                success++;
+            }
+        }
+        Arrays.sort(times);
+        System.out.printf(Locale.ROOT, "| %s | %s | %s | %.1f%% | %.1f | %.1f | %.1f |%n", label, method,
+                clamped ? "10% of the reach (default)" : "none", 100.0 * success / TARGETS, times[TARGETS / 2] / 1e3,
+                times[TARGETS * 95 / 100] / 1e3, (double) frames / TARGETS);
+    }
+
+    /** Frames from {@code start} until REACHED or at rest; the frames taken. */
+    private static int solve(JointSystem chain, double[] start, Point3Df target) {
+        chain.setJointValues(start);
+        chain.setDesiredEndEffectorPos(target);
+        for (int frame = 1; frame <= MAX_FRAMES; frame++) {
+            if (chain.moveToTarget() != StepStatus.MOVING) {
+                return frame;
+            }
+        }
+        return MAX_FRAMES;
+    }
+
+    /** One FABRIK frame of a chain of {@code bones} coned balls chasing a target that circles faster than it follows. */
+    private static void pass(int bones) {
+        JointSystem chain = coned(bones, 1);
+        chain.setMethod(SolverMethod.FABRIK);
+        float radius = chain.getMaxReach() * 0.5f;
+        Point3Df[] orbit = new Point3Df[64];
+        for (int i = 0; i < orbit.length; i++) {
+            double phase = 2 * Math.PI * i / orbit.length;
+            orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius * Math.sin(phase)));
+        }
+        com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+        long thread = Thread.currentThread().getId();
+        int frames = 200_000;
+        for (int i = 0; i < frames; i++) {
+            chain.setDesiredEndEffectorPos(orbit[i & 63]);
+            chain.moveToTarget();
+        }
+        long bytes = threads.getThreadAllocatedBytes(thread);
+        long start = System.nanoTime();
+        for (int i = 0; i < frames; i++) {
+            chain.setDesiredEndEffectorPos(orbit[i & 63]);
+            chain.moveToTarget();
+        }
+        long took = System.nanoTime() - start;
+        bytes = threads.getThreadAllocatedBytes(thread) - bytes;
+        System.out.printf(Locale.ROOT, "%nOne FABRIK frame of %d coned balls (300 values), chasing a circling target: "
+                + "%.2f µs, %.1f bytes a frame%n", bones, took / 1e3 / frames, (double) bytes / frames);
+    }
+
+    private static void snake(SolverMethod method) {
+        JointSystem snake = Robots.snake();
+        Random random = new Random(42);
+        double[] zeros = new double[snake.getNumJoints()];
+        Point3Df[] targets = new Point3Df[TARGETS];
+        double[] values = new double[zeros.length];
+        for (int i = 0; i < TARGETS; i++) {
+            for (int j = 0; j < values.length; j++) {
+                values[j] = Math.toRadians(-90 + 180 * random.nextDouble());
+            }
+            snake.setJointValues(values);
+            targets[i] = snake.getEndEffectorPos();
+        }
+        snake.setMethod(method);
+        snake.setTolerance(1e-4);
+        for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
+            for (Point3Df target : targets) {
+                solve(snake, zeros, target);
+            }
+        }
+        long[] times = new long[TARGETS];
+        int success = 0;
+        long frames = 0;
+        for (int i = 0; i < TARGETS; i++) {
+            long start = System.nanoTime();
+            frames += solve(snake, zeros, targets[i]);
+            times[i] = System.nanoTime() - start;
+            if (snake.getEndEffectorPos().distance(targets[i]) <= 1e-4) {
+                success++;
+            }
+        }
+        Arrays.sort(times);
+        System.out.printf(Locale.ROOT, "| snake | %s | %.1f%% | %.1f | %.1f | %.1f |%n", method, 100.0 * success / TARGETS,
+                times[TARGETS / 2] / 1e3, times[TARGETS * 95 / 100] / 1e3, (double) frames / TARGETS);
+    }
+}
