@@ -16,7 +16,12 @@
  *       parent's frame (the world's, for the root); the bone extends along its own +X. The end
  *       effectors are the ends of the bones without children, listed depth first (one, the end
  *       of the last bone, for a chain). A bone's joint is revolute (limited, by default to
- *       the manual's 0..180°) or unlimited ({@code Bone.setUnlimited()}: continuous, wrapping).</li>
+ *       the manual's 0..180°), unlimited ({@code Bone.setUnlimited()}: continuous, wrapping), or a
+ *       <b>ball joint</b> ({@code new Bone(parent, length, BallJoint)}): it turns about any axis,
+ *       within a swing cone about its parent's +X (circular or elliptical) and a twist range about
+ *       its own +X, and has three values, its rotation vector (axis times angle, radians, in the
+ *       parent's frame, angle at most π). Its joint index covers all three: the values arrays,
+ *       {@code getNumJoints()} and the Jacobian's columns count a ball three times.</li>
  *   <li><b>A chain or tree from URDF</b> is more general: each joint's origin is any rigid
  *       transform from its parent link's frame, its motion a rotation (revolute, limited;
  *       continuous, wrapping to (−π, π]) or a translation (prismatic) about or along an axis in
@@ -29,7 +34,8 @@
  *       The one-goal methods mean the first end effector.</li>
  *   <li><b>Angles are degrees</b> in {@code Bone} and {@code JointSystem}, as in the manual, except
  *       where a method says radians ({@code getJointValues}, {@code setJointValues},
- *       {@code getJacobian}, whose columns are per radian). {@code IkSolver} and {@code Goal} use SI
+ *       {@code getJacobian}, whose columns are per radian, and a ball joint's
+ *       rotation vector). {@code IkSolver} and {@code Goal} use SI
  *       units throughout: radians, and metres (the chain's length unit).</li>
  *   <li><b>Orientation errors</b> are rotation vectors in the world frame, from the end effector's
  *       orientation to the target's.</li>

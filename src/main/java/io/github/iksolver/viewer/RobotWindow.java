@@ -37,7 +37,7 @@ import java.util.Locale;
  * <tr><td>mouse wheel</td><td>zoom</td></tr>
  * <tr><td>arrow keys</td><td>move the camera forward, back, left and right</td></tr>
  * <tr><td>space</td><td>stop or restart the motion: one {@code moveToTarget()} a frame (on at start)</td></tr>
- * <tr><td>M</td><td>the next solving method (DLS, SDLS, J+, JT, round again)</td></tr>
+ * <tr><td>M</td><td>the next solving method (J+, JT, DLS, SDLS, CCD, FABRIK, round again)</td></tr>
  * <tr><td>Tab</td><td>select the next target</td></tr>
  * <tr><td>H</td><td>hold: every target where its effector is now</td></tr>
  * <tr><td>R</td><td>reset the robot to its first pose, its targets and the view</td></tr>
