@@ -44,32 +44,44 @@ final class BallRotation {
     }
 
     /**
-     * Writes the left Jacobian {@code J = I + (1 − cos θ)/θ² [r]× + (θ − sin θ)/θ³ [r]×²} into
-     * {@code out}: the angular velocity, in the joint's frame, of {@code exp([r]×)} as r changes
-     * is {@code J ṙ}.
+     * {@link #matrix}, and the left Jacobian {@code J = I + (1 − cos θ)/θ² [r]× + (θ − sin θ)/θ³ [r]×²}
+     * (the angular velocity, in the joint's frame, of {@code exp([r]×)} as r changes is {@code J ṙ}),
+     * with one sine and cosine for both: a ball's frame needs both.
      */
-    static void leftJacobian(double rx, double ry, double rz, double[] out) {
+    static void matrixAndJacobian(double rx, double ry, double rz, double[] rotation, double[] jacobian) {
         double angle2 = rx * rx + ry * ry + rz * rz;
         double angle = Math.sqrt(angle2);
+        double a;
         double b;
         double c;
         if (angle < 1e-4) {
+            a = 1 - angle2 / 6;
             b = 0.5 - angle2 / 24;
             c = 1.0 / 6 - angle2 / 120;
         } else {
+            double sine = Math.sin(angle);
+            a = sine / angle;
             b = (1 - Math.cos(angle)) / angle2;
-            c = (angle - Math.sin(angle)) / (angle2 * angle);
+            c = (angle - sine) / (angle2 * angle);
         }
-        // [r]×² = r rᵀ − |r|² I.
-        out[0] = 1 + c * (rx * rx - angle2);
-        out[1] = -b * rz + c * rx * ry;
-        out[2] = b * ry + c * rx * rz;
-        out[3] = b * rz + c * rx * ry;
-        out[4] = 1 + c * (ry * ry - angle2);
-        out[5] = -b * rx + c * ry * rz;
-        out[6] = -b * ry + c * rx * rz;
-        out[7] = b * rx + c * ry * rz;
-        out[8] = 1 + c * (rz * rz - angle2);
+        rotation[0] = 1 - b * (ry * ry + rz * rz);
+        rotation[1] = -a * rz + b * rx * ry;
+        rotation[2] = a * ry + b * rx * rz;
+        rotation[3] = a * rz + b * rx * ry;
+        rotation[4] = 1 - b * (rx * rx + rz * rz);
+        rotation[5] = -a * rx + b * ry * rz;
+        rotation[6] = -a * ry + b * rx * rz;
+        rotation[7] = a * rx + b * ry * rz;
+        rotation[8] = 1 - b * (rx * rx + ry * ry);
+        jacobian[0] = 1 + c * (rx * rx - angle2);
+        jacobian[1] = -b * rz + c * rx * ry;
+        jacobian[2] = b * ry + c * rx * rz;
+        jacobian[3] = b * rz + c * rx * ry;
+        jacobian[4] = 1 + c * (ry * ry - angle2);
+        jacobian[5] = -b * rx + c * ry * rz;
+        jacobian[6] = -b * ry + c * rx * rz;
+        jacobian[7] = b * rx + c * ry * rz;
+        jacobian[8] = 1 + c * (rz * rz - angle2);
     }
 
     /** The rotation vector of the rotation with quaternion {@code (w, x, y, z)}, unit, into {@code out}: angle at most π. */

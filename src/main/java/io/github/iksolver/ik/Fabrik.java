@@ -27,6 +27,7 @@ package io.github.iksolver.ik;
  */
 final class Fabrik {
     private final ExactTurn exact = new ExactTurn();
+    private final BallChainFabrik ballChain = new BallChainFabrik();
     private double[] before = new double[0];
     /** Per joint: where the backward sweep put it, and whether it put it (a goal lies below). */
     private double[] wanted = new double[0];
@@ -58,8 +59,21 @@ final class Fabrik {
         }
         chain.copyValuesTo(before);
         chain.update();
-        backward(chain, goals, maxStep);
-        forward(chain, goals, rotationScale);
+        if (ballChain.fits(chain, goals)) {
+            Target goal = goals.get(0);
+            double ex = chain.effector(0, 0);
+            double ey = chain.effector(0, 1);
+            double ez = chain.effector(0, 2);
+            double dx = goal.x - ex;
+            double dy = goal.y - ey;
+            double dz = goal.z - ez;
+            double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double scale = distance > maxStep ? maxStep / distance : 1;
+            ballChain.pass(chain, ex + scale * dx, ey + scale * dy, ez + scale * dz);
+        } else {
+            backward(chain, goals, maxStep);
+            forward(chain, goals, rotationScale);
+        }
         double end = errors.evaluate(chain, goals, rotationScale);
         if (end < start) {
             return errors.allReached() ? TaskStepper.Outcome.WITHIN_TOLERANCE : TaskStepper.Outcome.MOVED;

@@ -334,8 +334,7 @@ final class KinematicChain {
         double rx = value[first];
         double ry = value[first + 1];
         double rz = value[first + 2];
-        BallRotation.matrix(rx, ry, rz, ballRotation, 0);
-        BallRotation.leftJacobian(rx, ry, rz, ballJacobian);
+        BallRotation.matrixAndJacobian(rx, ry, rz, ballRotation, ballJacobian);
         for (int k = 0; k < 3; k++) {
             int slot = first + k;
             System.arraycopy(position, o, position, 3 * slot, 3);
@@ -489,6 +488,11 @@ final class KinematicChain {
         geometryChangedFrom(size);
     }
 
+    /** Whether joint {@code joint}'s origin is a translation alone (its rotation the identity). */
+    boolean originIsTranslationOnly(int joint) {
+        return translationOnly[joint];
+    }
+
     boolean tipIsTranslationOnly(int effector) {
         return tipTranslationOnly[effector];
     }
@@ -613,6 +617,13 @@ final class KinematicChain {
     void setValues(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
         withinLimits = false;
+        allChanged();
+    }
+
+    /** {@link #setValues(double[])} for values known to lie within their limits (a pass that kept them), so that the next clamp is skipped. */
+    void setValuesWithinLimits(double[] source) {
+        System.arraycopy(source, 0, value, 0, size);
+        withinLimits = true;
         allChanged();
     }
 
