@@ -21,7 +21,7 @@ package io.github.iksolver.ik;
  * <p>One per {@link TaskStepper}; it allocates nothing once grown.
  */
 final class CoordinateDescent {
-    private double[] before = new double[0];
+    private final KeptIfBetter kept = new KeptIfBetter();
     /** The aimed-at position of each goal this pass: its target, no farther than maxStep from its effector. */
     private double[] aim = new double[0];
     private final ExactTurn exact = new ExactTurn();
@@ -49,18 +49,12 @@ final class CoordinateDescent {
     TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
                              double rotationScale) {
         int n = chain.size();
-        if (before.length < n) {
-            before = new double[n];
-        }
         if (aim.length < 3 * goals.count()) {
             aim = new double[3 * goals.count()];
         }
-        chain.clampIntoLimits();
-        double start = errors.evaluate(chain, goals, rotationScale);
-        if (errors.allReached()) {
+        if (!kept.begin(errors, chain, goals, rotationScale)) {
             return TaskStepper.Outcome.WITHIN_TOLERANCE;
         }
-        chain.copyValuesTo(before);
         aim(chain, goals, maxStep);
         copyEffectors(chain);
         double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
@@ -93,13 +87,7 @@ final class CoordinateDescent {
                 turnEffectors(chain, j, change);
             }
         }
-        double end = errors.evaluate(chain, goals, rotationScale);
-        if (end < start) {
-            return errors.allReached() ? TaskStepper.Outcome.WITHIN_TOLERANCE : TaskStepper.Outcome.MOVED;
-        }
-        chain.setValues(before);
-        errors.evaluate(chain, goals, rotationScale);
-        return TaskStepper.Outcome.STALLED;
+        return kept.finish(errors, chain, goals, rotationScale);
     }
 
     private void copyEffectors(KinematicChain chain) {

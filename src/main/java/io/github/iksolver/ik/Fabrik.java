@@ -28,7 +28,7 @@ package io.github.iksolver.ik;
 final class Fabrik {
     private final ExactTurn exact = new ExactTurn();
     private final BallChainFabrik ballChain = new BallChainFabrik();
-    private double[] before = new double[0];
+    private final KeptIfBetter kept = new KeptIfBetter();
     /** Per joint: where the backward sweep put it, and whether it put it (a goal lies below). */
     private double[] wanted = new double[0];
     private int[] pulls = new int[0];
@@ -44,20 +44,16 @@ final class Fabrik {
     TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
                              double rotationScale) {
         int n = chain.size();
-        if (before.length < n) {
-            before = new double[n];
+        if (pulls.length < n) {
             wanted = new double[3 * n];
             pulls = new int[n];
         }
         if (aim.length < 3 * goals.count()) {
             aim = new double[3 * goals.count()];
         }
-        chain.clampIntoLimits();
-        double start = errors.evaluate(chain, goals, rotationScale);
-        if (errors.allReached()) {
+        if (!kept.begin(errors, chain, goals, rotationScale)) {
             return TaskStepper.Outcome.WITHIN_TOLERANCE;
         }
-        chain.copyValuesTo(before);
         chain.update();
         if (ballChain.fits(chain, goals)) {
             Target goal = goals.get(0);
@@ -74,13 +70,7 @@ final class Fabrik {
             backward(chain, goals, maxStep);
             forward(chain, goals, rotationScale);
         }
-        double end = errors.evaluate(chain, goals, rotationScale);
-        if (end < start) {
-            return errors.allReached() ? TaskStepper.Outcome.WITHIN_TOLERANCE : TaskStepper.Outcome.MOVED;
-        }
-        chain.setValues(before);
-        errors.evaluate(chain, goals, rotationScale);
-        return TaskStepper.Outcome.STALLED;
+        return kept.finish(errors, chain, goals, rotationScale);
     }
 
     private void backward(KinematicChain chain, TargetSet goals, double maxStep) {
@@ -247,17 +237,10 @@ final class Fabrik {
                 continue;
             }
             // The child's origin now: j's frame times its origin offset.
-            double ox = chain.originTranslation(c, 0);
-            double oy = chain.originTranslation(c, 1);
-            double oz = chain.originTranslation(c, 2);
-            double qx = chain.position(j, 0) + chain.rotation(j, 0, 0) * ox + chain.rotation(j, 0, 1) * oy
-                    + chain.rotation(j, 0, 2) * oz - px;
-            double qy = chain.position(j, 1) + chain.rotation(j, 1, 0) * ox + chain.rotation(j, 1, 1) * oy
-                    + chain.rotation(j, 1, 2) * oz - py;
-            double qz = chain.position(j, 2) + chain.rotation(j, 2, 0) * ox + chain.rotation(j, 2, 1) * oy
-                    + chain.rotation(j, 2, 2) * oz - pz;
-            exact.point(qx, qy, qz, wanted[3 * c] / pulls[c] - px, wanted[3 * c + 1] / pulls[c] - py,
-                    wanted[3 * c + 2] / pulls[c] - pz, 1);
+            double[] q = inFrame(chain, j, chain.originTranslation(c, 0), chain.originTranslation(c, 1),
+                    chain.originTranslation(c, 2));
+            exact.point(q[0] - px, q[1] - py, q[2] - pz, wanted[3 * c] / pulls[c] - px,
+                    wanted[3 * c + 1] / pulls[c] - py, wanted[3 * c + 2] / pulls[c] - pz, 1);
         }
         for (int i = 0; i < goals.count(); i++) {
             Target goal = goals.get(i);
@@ -265,17 +248,10 @@ final class Fabrik {
             if (chain.effectorJoint(k) != j) {
                 continue;
             }
-            double tx = chain.tipTranslation(k, 0);
-            double ty = chain.tipTranslation(k, 1);
-            double tz = chain.tipTranslation(k, 2);
-            double qx = chain.position(j, 0) + chain.rotation(j, 0, 0) * tx + chain.rotation(j, 0, 1) * ty
-                    + chain.rotation(j, 0, 2) * tz - px;
-            double qy = chain.position(j, 1) + chain.rotation(j, 1, 0) * tx + chain.rotation(j, 1, 1) * ty
-                    + chain.rotation(j, 1, 2) * tz - py;
-            double qz = chain.position(j, 2) + chain.rotation(j, 2, 0) * tx + chain.rotation(j, 2, 1) * ty
-                    + chain.rotation(j, 2, 2) * tz - pz;
             if (goal.hasPosition) {
-                exact.point(qx, qy, qz, aim[3 * i] - px, aim[3 * i + 1] - py, aim[3 * i + 2] - pz, goal.weight);
+                double[] q = effectorNow(chain, j, k);
+                exact.point(q[0] - px, q[1] - py, q[2] - pz, aim[3 * i] - px, aim[3 * i + 1] - py, aim[3 * i + 2] - pz,
+                        goal.weight);
             }
             if (goal.hasOrientation) {
                 for (int r = 0; r < 3; r++) {
@@ -288,6 +264,22 @@ final class Fabrik {
                 exact.frame(frame, 0, goal.rotation, rho2 * goal.weight);
             }
         }
+    }
+
+    private final double[] framed = new double[3];
+
+    /** The point at {@code (x, y, z)} in joint {@code j}'s child frame, in the world, as the frame is now. */
+    private double[] inFrame(KinematicChain chain, int j, double x, double y, double z) {
+        for (int row = 0; row < 3; row++) {
+            framed[row] = chain.position(j, row) + chain.rotation(j, row, 0) * x + chain.rotation(j, row, 1) * y
+                    + chain.rotation(j, row, 2) * z;
+        }
+        return framed;
+    }
+
+    /** Where effector {@code k}, on joint {@code j}, is as j's frame is now. */
+    private double[] effectorNow(KinematicChain chain, int j, int k) {
+        return inFrame(chain, j, chain.tipTranslation(k, 0), chain.tipTranslation(k, 1), chain.tipTranslation(k, 2));
     }
 
     /** The slide of prismatic joint {@code j} that best puts its children and effectors where they are wanted. */
@@ -309,15 +301,10 @@ final class Fabrik {
             Target goal = goals.get(i);
             int k = goal.effector;
             if (goal.hasPosition && chain.effectorJoint(k) == j) {
-                double ex = chain.position(j, 0) + chain.rotation(j, 0, 0) * chain.tipTranslation(k, 0)
-                        + chain.rotation(j, 0, 1) * chain.tipTranslation(k, 1) + chain.rotation(j, 0, 2)
-                        * chain.tipTranslation(k, 2);
-                double ey = chain.position(j, 1) + chain.rotation(j, 1, 0) * chain.tipTranslation(k, 0)
-                        + chain.rotation(j, 1, 1) * chain.tipTranslation(k, 1) + chain.rotation(j, 1, 2)
-                        * chain.tipTranslation(k, 2);
-                double ez = chain.position(j, 2) + chain.rotation(j, 2, 0) * chain.tipTranslation(k, 0)
-                        + chain.rotation(j, 2, 1) * chain.tipTranslation(k, 1) + chain.rotation(j, 2, 2)
-                        * chain.tipTranslation(k, 2);
+                double[] e = effectorNow(chain, j, k);
+                double ex = e[0];
+                double ey = e[1];
+                double ez = e[2];
                 sum += ax * (aim[3 * i] - ex) + ay * (aim[3 * i + 1] - ey) + az * (aim[3 * i + 2] - ez);
                 count++;
             }

@@ -3,7 +3,6 @@ package io.github.iksolver.ik;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
-import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.MainLoopRuns;
 import io.github.iksolver.testing.Robots;
 import io.github.iksolver.testing.UrdfText;
@@ -11,7 +10,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import java.nio.file.Path;
-import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -92,19 +90,9 @@ class CoordinateDescentTest {
 
     @Test
     void theMainLoopReachesWhatDampedLeastSquaresReaches() {
-        Random random = new Random(2027);
-        for (int trial = 0; trial < 60; trial++) {
-            JointSystem chain = RandomChains.chain(random, 3 + random.nextInt(6));
-            Point3Df target = RandomChains.reachableTarget(random, chain);
-            assertTrue(MainLoopRuns.follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target), "DLS, trial " + trial);
-            assertTrue(MainLoopRuns.follows(chain, SolverMethod.CYCLIC_COORDINATE_DESCENT, target), "CCD, trial " + trial);
-        }
+        assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.CYCLIC_COORDINATE_DESCENT, 2027), "every target reached");
     }
 
-    /**
-     * A hinge limited to [-90°, 90°] with a target circling it 10,000 frames, past the limit half the
-     * time: the hinge stays within its limits and never jumps across to its other side, by any method.
-     */
     @Test
     void aHingeAtItsLimitNeverFlipsSide() {
         for (SolverMethod method : SolverMethod.values()) {

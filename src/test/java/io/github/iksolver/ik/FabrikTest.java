@@ -4,7 +4,6 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.MainLoopRuns;
-import io.github.iksolver.testing.RandomChains;
 import org.junit.jupiter.api.Test;
 
 import java.util.Random;
@@ -70,13 +69,7 @@ class FabrikTest {
 
     @Test
     void theMainLoopReachesWhatDampedLeastSquaresReaches() {
-        Random random = new Random(2031);
-        for (int trial = 0; trial < 60; trial++) {
-            JointSystem chain = RandomChains.chain(random, 3 + random.nextInt(6));
-            Point3Df target = RandomChains.reachableTarget(random, chain);
-            assertTrue(MainLoopRuns.follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target), "DLS, trial " + trial);
-            assertTrue(MainLoopRuns.follows(chain, SolverMethod.FABRIK, target), "FABRIK, trial " + trial);
-        }
+        assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.FABRIK, 2031), "every target reached");
     }
 
     @Test

@@ -27,6 +27,22 @@ public final class MainLoopRuns {
         return system.getError() <= system.getTolerance();
     }
 
+    /**
+     * On 60 random chains (seeded), each with a reachable target: whether {@code method} reached
+     * every target that DLS reached, the trial where it did not, or -1 where it did (DLS reaches all).
+     */
+    public static int firstMissedBesideDampedLeastSquares(SolverMethod method, long seed) {
+        Random random = new Random(seed);
+        for (int trial = 0; trial < 60; trial++) {
+            JointSystem chain = RandomChains.chain(random, 3 + random.nextInt(6));
+            Point3Df target = RandomChains.reachableTarget(random, chain);
+            if (!follows(chain, SolverMethod.DAMPED_LEAST_SQUARES, target) || !follows(chain, method, target)) {
+                return trial;
+            }
+        }
+        return -1;
+    }
+
     /** Frames until the loop says something other than MOVING, at most {@link #MAX_FRAMES}; returns what it said last. */
     public static StepStatus run(JointSystem system) {
         StepStatus status = StepStatus.MOVING;
