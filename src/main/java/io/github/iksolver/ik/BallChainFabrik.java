@@ -15,6 +15,18 @@ final class BallChainFabrik {
     private double[] lengths = new double[0];
     private double[] values = new double[0];
     private long fitted = -1;
+    /** Per bone: its cone's cosine and sine, made when the structure (or a limit) changes. */
+    private double[] coneCosine = new double[0];
+    private double[] coneSine = new double[0];
+    /**
+     * Per bone: the twist (w, x about +X) of the rotation this pass set last, and the chain's
+     * revision just after, so that the next pass finds the twists without trigonometry while
+     * nothing else changed the values.
+     */
+    private double[] twists = new double[0];
+    private long twistsRevision = -1;
+    /** Each bone's frame before and after its rotation, as the forward sweep leaves them, with its centre and its angle's sine and cosine. */
+    private double[] frames = new double[0];
     private boolean fits;
     private KinematicChain fittedChain;
 
@@ -27,6 +39,16 @@ final class BallChainFabrik {
             fittedChain = chain;
             fitted = chain.structureRevision();
             fits = structureFits(chain);
+            twistsRevision = -1;
+            if (fits) {
+                int bones = chain.size() / 3;
+                coneCosine = new double[bones];
+                coneSine = new double[bones];
+                for (int i = 0; i < bones; i++) {
+                    coneCosine[i] = Math.cos(chain.ballLimit(3 * i, 0));
+                    coneSine[i] = Math.sin(chain.ballLimit(3 * i, 0));
+                }
+            }
         }
         return fits;
     }
@@ -59,7 +81,11 @@ final class BallChainFabrik {
         }
         if (values.length < n) {
             values = new double[n];
+            frames = new double[(18 + 5) * bones];
+            twists = new double[2 * bones];
+            twistsRevision = -1;
         }
+        boolean knownTwists = twistsRevision == chain.revision();
         chain.update();
         chain.copyValuesTo(values);
         for (int i = 0; i < bones; i++) {
@@ -117,12 +143,11 @@ final class BallChainFabrik {
                 ly = 0;
                 lz = 0;
             }
-            double cone = chain.ballLimit(first, 0);
-            if (cone < Math.PI) {
-                double cos = Math.cos(cone);
+            if (chain.ballLimit(first, 0) < Math.PI) {
+                double cos = coneCosine[i];
                 if (lx < cos) {
                     double across = Math.sqrt(ly * ly + lz * lz);
-                    double sin = Math.sin(cone);
+                    double sin = coneSine[i];
                     if (across > 0) {
                         ly *= sin / across;
                         lz *= sin / across;
@@ -151,19 +176,24 @@ final class BallChainFabrik {
             // The twist it had, within its range.
             double tw;
             double tx;
-            double rx = values[first];
-            double ry = values[first + 1];
-            double rz = values[first + 2];
-            double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            double qw = Math.cos(angle / 2);
-            double qx = angle > 0 ? Math.sin(angle / 2) * rx / angle : 0;
-            double tn = Math.sqrt(qw * qw + qx * qx);
-            if (tn < 1e-12) {
-                tw = 1;
-                tx = 0;
+            if (knownTwists) {
+                tw = twists[2 * i];
+                tx = twists[2 * i + 1];
             } else {
-                tw = qw / tn;
-                tx = qx / tn;
+                double rx = values[first];
+                double ry = values[first + 1];
+                double rz = values[first + 2];
+                double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
+                double qw = Math.cos(angle / 2);
+                double qx = angle > 0 ? Math.sin(angle / 2) * rx / angle : 0;
+                double tn = Math.sqrt(qw * qw + qx * qx);
+                if (tn < 1e-12) {
+                    tw = 1;
+                    tx = 0;
+                } else {
+                    tw = qw / tn;
+                    tx = qx / tn;
+                }
             }
             double twistMin = chain.ballLimit(first, 2);
             double twistMax = chain.ballLimit(first, 3);
@@ -172,12 +202,27 @@ final class BallChainFabrik {
                 tw = Math.cos(twist / 2);
                 tx = Math.sin(twist / 2);
             }
+            twists[2 * i] = tw;
+            twists[2 * i + 1] = tx;
             // q = swing · twist = (sw, 0, sy, sz) · (tw, tx, 0, 0)
             double w = sw * tw;
             double x = sw * tx;
             double y = sy * tw + sz * tx;
             double z = sz * tw - sy * tx;
             BallRotation.fromQuaternion(w, x, y, z, values, first);
+            // For the engine's frames: before, the centre, and the angle's sine and cosine from the
+            // half-angle quaternion (sin θ = 2 s c, cos θ = c² − s²), no trigonometry.
+            int fo = 23 * i;
+            frames[fo] = f00; frames[fo + 1] = f01; frames[fo + 2] = f02;
+            frames[fo + 3] = f10; frames[fo + 4] = f11; frames[fo + 5] = f12;
+            frames[fo + 6] = f20; frames[fo + 7] = f21; frames[fo + 8] = f22;
+            double half = Math.abs(w);
+            double halfSine = Math.sqrt(x * x + y * y + z * z);
+            frames[fo + 18] = px;
+            frames[fo + 19] = py;
+            frames[fo + 20] = pz;
+            frames[fo + 21] = 2 * halfSine * half;
+            frames[fo + 22] = half * half - halfSine * halfSine;
             // F ← F · R(q)
             double r00 = 1 - 2 * (y * y + z * z), r01 = 2 * (x * y - w * z), r02 = 2 * (x * z + w * y);
             double r10 = 2 * (x * y + w * z), r11 = 1 - 2 * (x * x + z * z), r12 = 2 * (y * z - w * x);
@@ -189,11 +234,27 @@ final class BallChainFabrik {
             double g20 = f20 * r00 + f21 * r10 + f22 * r20, g21 = f20 * r01 + f21 * r11 + f22 * r21;
             double g22 = f20 * r02 + f21 * r12 + f22 * r22;
             f00 = g00; f01 = g01; f02 = g02; f10 = g10; f11 = g11; f12 = g12; f20 = g20; f21 = g21; f22 = g22;
+            frames[fo + 9] = f00; frames[fo + 10] = f01; frames[fo + 11] = f02;
+            frames[fo + 12] = f10; frames[fo + 13] = f11; frames[fo + 14] = f12;
+            frames[fo + 15] = f20; frames[fo + 16] = f21; frames[fo + 17] = f22;
             px += lengths[i] * f00;
             py += lengths[i] * f10;
             pz += lengths[i] * f20;
         }
         // Each cone held by the rescaling, each twist clamped: within the limits by construction.
         chain.setValuesWithinLimits(values);
+        // And the sweep has every frame: hand them over rather than have them computed again.
+        for (int i = 0; i < bones; i++) {
+            int fo = 23 * i;
+            System.arraycopy(frames, fo, before, 0, 9);
+            System.arraycopy(frames, fo + 9, after, 0, 9);
+            chain.writeBallFrame(3 * i, before, after, frames[fo + 18], frames[fo + 19], frames[fo + 20], frames[fo + 21],
+                    frames[fo + 22]);
+        }
+        chain.framesWritten();
+        twistsRevision = chain.revision();
     }
+
+    private final double[] before = new double[9];
+    private final double[] after = new double[9];
 }

@@ -49,6 +49,13 @@ final class BallRotation {
      * with one sine and cosine for both: a ball's frame needs both.
      */
     static void matrixAndJacobian(double rx, double ry, double rz, double[] rotation, double[] jacobian) {
+        double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
+        matrixAndJacobian(rx, ry, rz, Math.sin(angle), Math.cos(angle), rotation, jacobian);
+    }
+
+    /** {@link #matrixAndJacobian(double, double, double, double[], double[])} given the sine and cosine of {@code |r|}. */
+    static void matrixAndJacobian(double rx, double ry, double rz, double sine, double cosine, double[] rotation,
+                                  double[] jacobian) {
         double angle2 = rx * rx + ry * ry + rz * rz;
         double angle = Math.sqrt(angle2);
         double a;
@@ -59,9 +66,8 @@ final class BallRotation {
             b = 0.5 - angle2 / 24;
             c = 1.0 / 6 - angle2 / 120;
         } else {
-            double sine = Math.sin(angle);
             a = sine / angle;
-            b = (1 - Math.cos(angle)) / angle2;
+            b = (1 - cosine) / angle2;
             c = (angle - sine) / (angle2 * angle);
         }
         rotation[0] = 1 - b * (ry * ry + rz * rz);

@@ -620,6 +620,37 @@ final class KinematicChain {
         allChanged();
     }
 
+    /**
+     * Writes ball {@code first}'s frames as a caller computed them with its values (see
+     * {@link #BALL}): {@code before} the frame before its rotation, {@code after} the rotated one,
+     * both row-major, its centre, and the sine and cosine of its rotation's angle for the world
+     * axes. For a sweep that has every frame at hand already ({@link BallChainFabrik}); it must
+     * write every joint's and then call {@link #framesWritten()}.
+     */
+    void writeBallFrame(int first, double[] before, double[] after, double px, double py, double pz, double sine,
+                        double cosine) {
+        BallRotation.matrixAndJacobian(value[first], value[first + 1], value[first + 2], sine, cosine, ballRotation,
+                ballJacobian);
+        for (int k = 0; k < 3; k++) {
+            int slot = first + k;
+            position[3 * slot] = px;
+            position[3 * slot + 1] = py;
+            position[3 * slot + 2] = pz;
+            System.arraycopy(k == 2 ? after : before, 0, rotation, 9 * slot, 9);
+            for (int row = 0; row < 3; row++) {
+                worldAxis[3 * slot + row] = before[3 * row] * ballJacobian[k] + before[3 * row + 1] * ballJacobian[3 + k]
+                        + before[3 * row + 2] * ballJacobian[6 + k];
+            }
+        }
+    }
+
+    /** Every joint's frame was written ({@link #writeBallFrame}): none is stale; the effectors are computed on the next update. */
+    void framesWritten() {
+        staleFrom = size;
+        staleTo = size;
+        effectorValid = false;
+    }
+
     /** {@link #setValues(double[])} for values known to lie within their limits (a pass that kept them), so that the next clamp is skipped. */
     void setValuesWithinLimits(double[] source) {
         System.arraycopy(source, 0, value, 0, size);

@@ -72,6 +72,42 @@ class FabrikTest {
         assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.FABRIK, 2031), "every target reached");
     }
 
+    /** The fast pass hands the engine the frames it computed: they are the forward kinematics of the values it set. */
+    @Test
+    void theFastPassesFramesAreTheForwardKinematicsOfItsValues() {
+        Random random = new Random(2035);
+        for (int trial = 0; trial < 30; trial++) {
+            JointSystem chain = balls(8, BallJoint.cone(50).withTwist(-20, 30));
+            randomPose(chain, random, 50);
+            KinematicChain engine = chain.getRoot().chain();
+            BallChainFabrik pass = new BallChainFabrik();
+            TargetSet goals = new TargetSet();
+            Target target = new Target();
+            target.setPosition(random.nextGaussian() * 4, random.nextGaussian() * 4, random.nextGaussian() * 4, 1e-6);
+            goals.setOnly(target);
+            assertTrue(pass.fits(engine, goals));
+            pass.pass(engine, target.x, target.y, target.z);
+            double[] values = new double[engine.size()];
+            engine.copyValuesTo(values);
+            KinematicChain fresh = engine.copy();
+            fresh.setValues(values);
+            fresh.update();
+            engine.update();
+            for (int j = 0; j < engine.size(); j++) {
+                for (int c = 0; c < 3; c++) {
+                    assertEquals(fresh.position(j, c), engine.position(j, c), 1e-9, "position " + j);
+                    assertEquals(fresh.worldAxis(j, c), engine.worldAxis(j, c), 1e-9, "axis " + j);
+                    for (int r = 0; r < 3; r++) {
+                        assertEquals(fresh.rotation(j, r, c), engine.rotation(j, r, c), 1e-9, "rotation " + j);
+                    }
+                }
+            }
+            for (int c = 0; c < 3; c++) {
+                assertEquals(fresh.effector(0, c), engine.effector(0, c), 1e-9, "the end");
+            }
+        }
+    }
+
     @Test
     void conedChainsReachTargetsWithinTheirConesAndKeepThem() {
         Random random = new Random(2032);

@@ -1,0 +1,55 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.testing.JmhDefaults;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
+import org.openjdk.jmh.annotations.Setup;
+
+import java.util.concurrent.TimeUnit;
+
+/**
+ * One FABRIK pass alone (backward, forward, the values and frames handed to the engine), on a
+ * chain of coned ball joints chasing a target that circles faster than it follows: the issue's
+ * "one FABRIK pass of a 100-bone chain". {@code -Dbenchmark.include=FabrikPassBenchmark}
+ */
+@OutputTimeUnit(TimeUnit.MICROSECONDS)
+public class FabrikPassBenchmark extends JmhDefaults {
+    @Param({"10", "100"})
+    public int bones;
+
+    private KinematicChain chain;
+    private final BallChainFabrik pass = new BallChainFabrik();
+    private final double[][] orbit = new double[64][];
+    private int next;
+
+    @Setup
+    public void setUp() {
+        Bone root = new Bone(Point3Df.ORIGIN, 1, BallJoint.cone(45));
+        Bone bone = root;
+        for (int i = 1; i < bones; i++) {
+            bone = new Bone(bone, 1, BallJoint.cone(45));
+        }
+        chain = root.chain();
+        double radius = bones * 0.5;
+        for (int i = 0; i < orbit.length; i++) {
+            double phase = 2 * Math.PI * i / orbit.length;
+            orbit[i] = new double[] {radius * Math.cos(phase), radius * 0.3, radius * Math.sin(phase)};
+        }
+        TargetSet goals = new TargetSet();
+        Target target = new Target();
+        target.setPosition(0, 0, 0, 1e-6);
+        goals.setOnly(target);
+        if (!pass.fits(chain, goals)) {
+            throw new IllegalStateException("the chain should take the fast pass");
+        }
+    }
+
+    @Benchmark
+    public double fabrikPass() {
+        double[] aim = orbit[next++ & 63];
+        pass.pass(chain, aim[0], aim[1], aim[2]);
+        return chain.value(0);
+    }
+}
