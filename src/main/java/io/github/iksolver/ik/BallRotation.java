@@ -90,6 +90,27 @@ final class BallRotation {
         jacobian[8] = 1 + c * (rz * rz - angle2);
     }
 
+    /** Writes Rodrigues' rotation by {@code angle} about the unit axis {@code (ax, ay, az)} into {@code out}. */
+    static void axisAngle(double ax, double ay, double az, double angle, double[] out) {
+        matrix(ax * angle, ay * angle, az * angle, out, 0);
+    }
+
+    /** {@code out = a · b}, 3 × 3; {@code out} must be neither. */
+    static void multiply(double[] a, double[] b, double[] out) {
+        for (int row = 0; row < 3; row++) {
+            for (int column = 0; column < 3; column++) {
+                out[3 * row + column] = a[3 * row] * b[column] + a[3 * row + 1] * b[3 + column]
+                        + a[3 * row + 2] * b[6 + column];
+            }
+        }
+    }
+
+    /** The rotation vector of the rotation matrix {@code m} into {@code out} at {@code o}; {@code q} is scratch for four values. */
+    static void fromMatrix(double[] m, double[] out, int o, double[] q) {
+        Orientations.quaternion(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], q);
+        fromQuaternion(q[0], q[1], q[2], q[3], out, o);
+    }
+
     /** The rotation vector of the rotation with quaternion {@code (w, x, y, z)}, unit, into {@code out}: angle at most π. */
     static void fromQuaternion(double w, double x, double y, double z, double[] out, int o) {
         if (w < 0) {

@@ -108,7 +108,7 @@ final class CoordinateDescent {
 
     /** Turns the effectors below joint {@code j} by {@code angle} about its axis. */
     private void turnEffectors(KinematicChain chain, int j, double angle) {
-        axisAngle(chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2), angle, turn);
+        BallRotation.axisAngle(chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2), angle, turn);
         rotateEffectors(chain, j, turn);
     }
 
@@ -202,17 +202,15 @@ final class CoordinateDescent {
             if (angle == 0 || !Double.isFinite(angle)) {
                 continue;
             }
-            axisAngle(ax, ay, az, angle, turn);
+            BallRotation.axisAngle(ax, ay, az, angle, turn);
             rotateEffectors(chain, first, turn);
             // In the ball's own frame the turn is about its axis k: local ← R_k(angle) · local.
-            axisAngle(k == 0 ? 1 : 0, k == 1 ? 1 : 0, k == 2 ? 1 : 0, angle, step);
-            multiply(step, local, product);
+            BallRotation.axisAngle(k == 0 ? 1 : 0, k == 1 ? 1 : 0, k == 2 ? 1 : 0, angle, step);
+            BallRotation.multiply(step, local, product);
             System.arraycopy(product, 0, local, 0, 9);
         }
         double[] r = ballVector;
-        Orientations.quaternion(local[0], local[1], local[2], local[3], local[4], local[5], local[6], local[7], local[8],
-                quaternion);
-        BallRotation.fromQuaternion(quaternion[0], quaternion[1], quaternion[2], quaternion[3], r, 0);
+        BallRotation.fromMatrix(local, r, 0, quaternion);
         if (BallRotation.project(r, 0, chain.ballLimit(first, 0), chain.ballLimit(first, 1), chain.ballLimit(first, 2),
                 chain.ballLimit(first, 3))) {
             // The limits took back part of the turn: the effectors follow A · R(projected) · localᵀ · Aᵀ.
@@ -247,31 +245,6 @@ final class CoordinateDescent {
                         * chain.rotation(joint, column, 1) + am[3 * row + 2] * chain.rotation(joint, column, 2);
             }
         }
-    }
-
-    static void multiply(double[] a, double[] b, double[] out) {
-        for (int row = 0; row < 3; row++) {
-            for (int column = 0; column < 3; column++) {
-                out[3 * row + column] = a[3 * row] * b[column] + a[3 * row + 1] * b[3 + column]
-                        + a[3 * row + 2] * b[6 + column];
-            }
-        }
-    }
-
-    /** Rodrigues' rotation about a unit axis, row-major, into {@code out}. */
-    static void axisAngle(double ax, double ay, double az, double angle, double[] out) {
-        double c = Math.cos(angle);
-        double s = Math.sin(angle);
-        double t = 1 - c;
-        out[0] = t * ax * ax + c;
-        out[1] = t * ax * ay - s * az;
-        out[2] = t * ax * az + s * ay;
-        out[3] = t * ax * ay + s * az;
-        out[4] = t * ay * ay + c;
-        out[5] = t * ay * az - s * ax;
-        out[6] = t * ax * az - s * ay;
-        out[7] = t * ay * az + s * ax;
-        out[8] = t * az * az + c;
     }
 
     /** The best turn about world axis {@code a} through joint {@code j}'s position, for the goals below it (radians). */

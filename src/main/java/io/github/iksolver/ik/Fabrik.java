@@ -331,8 +331,8 @@ final class Fabrik {
                 continue;
             }
             // In the ball's own frame the turn is about its axis k: local ← R_k(angle) · local.
-            CoordinateDescent.axisAngle(k == 0 ? 1 : 0, k == 1 ? 1 : 0, k == 2 ? 1 : 0, angle, turn);
-            CoordinateDescent.multiply(turn, local, product);
+            BallRotation.axisAngle(k == 0 ? 1 : 0, k == 1 ? 1 : 0, k == 2 ? 1 : 0, angle, turn);
+            BallRotation.multiply(turn, local, product);
             System.arraycopy(product, 0, local, 0, 9);
             setBall(chain, first, false);
             chain.updateThrough(last);
@@ -343,9 +343,7 @@ final class Fabrik {
 
     /** Sets ball {@code first}'s values from {@link #local}, projected onto its limits if {@code limited}. */
     private void setBall(KinematicChain chain, int first, boolean limited) {
-        Orientations.quaternion(local[0], local[1], local[2], local[3], local[4], local[5], local[6], local[7], local[8],
-                quaternion);
-        BallRotation.fromQuaternion(quaternion[0], quaternion[1], quaternion[2], quaternion[3], ballVector, 0);
+        BallRotation.fromMatrix(local, ballVector, 0, quaternion);
         if (limited) {
             BallRotation.project(ballVector, 0, chain.ballLimit(first, 0), chain.ballLimit(first, 1),
                     chain.ballLimit(first, 2), chain.ballLimit(first, 3));

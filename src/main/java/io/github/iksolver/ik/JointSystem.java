@@ -260,12 +260,17 @@ public final class JointSystem {
     /** @return the bones, root first, each once (a ball joint's bone too, though it has three values) */
     public List<Bone> getBones() {
         List<Bone> distinct = new ArrayList<>(bones.size());
-        for (Bone bone : bones) {
-            if (distinct.isEmpty() || distinct.get(distinct.size() - 1) != bone) {
-                distinct.add(bone);
+        for (int j = 0; j < bones.size(); j++) {
+            if (isFirstJointOfItsBone(j)) {
+                distinct.add(bones.get(j));
             }
         }
         return Collections.unmodifiableList(distinct);
+    }
+
+    /** Whether engine joint {@code j} is its bone's first (every joint but a ball's second and third; {@code bones} lists a ball's bone once a value). */
+    private boolean isFirstJointOfItsBone(int j) {
+        return j == 0 || bones.get(j - 1) != bones.get(j);
     }
 
     /**
@@ -590,9 +595,12 @@ public final class JointSystem {
      * @return a new solver
      */
     public IkSolver newSolver() {
+        // One name a value: a ball joint's three are its bone's name with .x, .y and .z.
         List<String> jointNames = new ArrayList<>(bones.size());
-        for (Bone bone : bones) {
-            jointNames.add(bone.getName());
+        for (int j = 0; j < bones.size(); j++) {
+            Bone bone = bones.get(j);
+            jointNames.add(bone.isBallJoint() ? bone.getName() + "." + "xyz".charAt(j - bone.getIndex())
+                    : bone.getName());
         }
         return new IkSolver(chain.copy(), settings.seed, jointNames, effectorNames());
     }
@@ -724,8 +732,10 @@ public final class JointSystem {
     public void draw(double deltaTime, ChainView view) {
         Validation.notNull("view", view);
         chain.update();
-        for (Bone bone : bones) {
-            view.drawBone(bone);
+        for (int j = 0; j < bones.size(); j++) {
+            if (isFirstJointOfItsBone(j)) {
+                view.drawBone(bones.get(j));
+            }
         }
     }
 }

@@ -722,6 +722,7 @@ final class KinematicChain {
         int j = staleFrom;
         while (j < end) {
             if (type[j] >= BALL) {
+                // A ball's three joints at once, from its first, whichever of them changed.
                 int first = ballStart(j);
                 ballFrame(first);
                 j = first + 3;
@@ -747,19 +748,7 @@ final class KinematicChain {
      * whose parent lies before it was not changed, so that parent's frame is current already.
      */
     void update() {
-        int end = Math.min(staleTo, size);
-        for (int j = staleFrom; j < end; j++) {
-            if (type[j] >= BALL) {
-                // A ball's three joints at once, from its first, whichever of them changed.
-                int first = ballStart(j);
-                ballFrame(first);
-                j = first + 2;
-                continue;
-            }
-            frame(j);
-        }
-        staleFrom = size;
-        staleTo = size;
+        updateThrough(size - 1);
         if (!effectorValid) {
             computeEffectors();
         }

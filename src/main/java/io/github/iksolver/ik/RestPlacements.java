@@ -14,6 +14,8 @@ final class RestPlacements {
 
     static void placeTheRest(UrdfReader.Model model, String base, LinkPlacements placements) {
         int most = model.linkOrder().size();
+        double[][] baseFromRoot = fromRoot(model, base);
+        String baseRoot = rootOf(model, base);
         for (String link : model.linkOrder()) {
             if (placements.contains(link)) {
                 continue;
@@ -43,8 +45,7 @@ final class RestPlacements {
                 placements.add(link, placements.joint(reached), rotation, translation);
             } else {
                 double[][] fromRoot = fromRoot(model, link);
-                double[][] baseFromRoot = fromRoot(model, base);
-                if (fromRoot == null || baseFromRoot == null || !rootOf(model, link).equals(rootOf(model, base))) {
+                if (fromRoot == null || baseFromRoot == null || !rootOf(model, link).equals(baseRoot)) {
                     continue; // another tree of the file: not part of this robot
                 }
                 // inverse(base) · link: R_bᵀ R_l, R_bᵀ (t_l − t_b)
@@ -106,19 +107,9 @@ final class RestPlacements {
             double[] along = {axis[0] * value, axis[1] * value, axis[2] * value};
             return new double[][] {joint.rotation(), UrdfReader.transform(joint.rotation(), joint.translation(), along)};
         }
-        return new double[][] {UrdfReader.multiply(joint.rotation(), axisAngle(axis, value)), joint.translation()};
-    }
-
-    /** Rodrigues' rotation about a unit axis, row-major. */
-    private static double[] axisAngle(double[] u, double angle) {
-        double c = Math.cos(angle);
-        double s = Math.sin(angle);
-        double t = 1 - c;
-        return new double[] {
-            t * u[0] * u[0] + c, t * u[0] * u[1] - s * u[2], t * u[0] * u[2] + s * u[1],
-            t * u[0] * u[1] + s * u[2], t * u[1] * u[1] + c, t * u[1] * u[2] - s * u[0],
-            t * u[0] * u[2] - s * u[1], t * u[1] * u[2] + s * u[0], t * u[2] * u[2] + c,
-        };
+        double[] turn = new double[9];
+        BallRotation.axisAngle(axis[0], axis[1], axis[2], value, turn);
+        return new double[][] {UrdfReader.multiply(joint.rotation(), turn), joint.translation()};
     }
 
     private static double[] transpose(double[] r) {

@@ -415,11 +415,7 @@ final class UrdfReader {
 
     static double[] multiply(double[] a, double[] b) {
         double[] product = new double[9];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                product[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
-            }
-        }
+        BallRotation.multiply(a, b, product);
         return product;
     }
 

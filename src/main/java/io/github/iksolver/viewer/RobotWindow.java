@@ -71,8 +71,7 @@ final class RobotWindow extends JComponent {
     private int dragY;
     /** The handle being dragged, -1 for none (the camera turns instead). */
     private int dragging = -1;
-    private long lastFrame = System.nanoTime();
-    private double framesPerSecond;
+    private final FrameRate frameRate = new FrameRate();
     private long frames;
     private long ticks;
     /** The running mean of the time to draw a frame, in milliseconds, at the present anti-aliasing. */
@@ -153,6 +152,11 @@ final class RobotWindow extends JComponent {
         return poseField;
     }
 
+    /** @return whether the robot moves toward its targets each frame (space toggles it) */
+    boolean isMoving() {
+        return moving;
+    }
+
     /** @return how many frames were painted: a test waits on it to know the screen shows the latest state */
     long paintedFrames() {
         return frames;
@@ -194,12 +198,7 @@ final class RobotWindow extends JComponent {
         if (moving) {
             scene.step();
         }
-        long now = System.nanoTime();
-        double seconds = (now - lastFrame) / 1e9;
-        lastFrame = now;
-        if (seconds > 0) {
-            framesPerSecond = framesPerSecond == 0 ? 1 / seconds : 0.9 * framesPerSecond + 0.1 / seconds;
-        }
+        frameRate.tick();
         // The side panel's numbers are read, not watched: 20 updates a second are plenty, and
         // every update lays out Swing components, time the view's frame rate needs.
         if (++ticks % PANEL_EVERY == 0) {
@@ -228,7 +227,7 @@ final class RobotWindow extends JComponent {
         FrameBuffer buffer = scene.render();
         adaptAntiAliasing((System.nanoTime() - start) / 1e6);
         g.drawImage(buffer.asImage(), 0, 0, null);
-        List<String> lines = scene.hudLines(framesPerSecond);
+        List<String> lines = scene.hudLines(frameRate.perSecond());
         lines.add("motion  " + (moving ? "on" : "off") + " (space)");
         int samples = scene.camera().getSupersampling();
         lines.add(String.format(Locale.ROOT, "drawing %.1f ms a frame, anti-aliasing %s", drawMillis,

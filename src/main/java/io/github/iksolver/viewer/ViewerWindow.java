@@ -50,8 +50,7 @@ final class ViewerWindow extends JComponent {
     private boolean simulating;
     private int dragX;
     private int dragY;
-    private long lastFrame = System.nanoTime();
-    private double framesPerSecond;
+    private final FrameRate frameRate = new FrameRate();
     private long frames;
 
     private ViewerWindow(DemoScene scene, JFrame frame) {
@@ -91,13 +90,7 @@ final class ViewerWindow extends JComponent {
         if (simulating) {
             scene.step();
         }
-        long now = System.nanoTime();
-        double seconds = (now - lastFrame) / 1e9;
-        lastFrame = now;
-        if (seconds > 0) {
-            // A running average, so the display is readable.
-            framesPerSecond = framesPerSecond == 0 ? 1 / seconds : 0.9 * framesPerSecond + 0.1 / seconds;
-        }
+        frameRate.tick();
         repaint();
     }
 
@@ -105,7 +98,7 @@ final class ViewerWindow extends JComponent {
     protected void paintComponent(Graphics g) {
         FrameBuffer buffer = scene.render();
         g.drawImage(buffer.asImage(), 0, 0, null);
-        Hud.draw((Graphics2D) g, scene.hudLines(framesPerSecond, simulating), getHeight());
+        Hud.draw((Graphics2D) g, scene.hudLines(frameRate.perSecond(), simulating), getHeight());
         frames++;
     }
 

@@ -244,6 +244,11 @@ class BallJointTest {
         assertThrows(IllegalArgumentException.class, () -> BallJoint.cone(30).withTwist(10, -10));
         assertThrows(IllegalArgumentException.class, () -> new Bone(root, 1, (BallJoint) null));
         assertNotSame(arm.getBones(), arm.getBones());
+        assertEquals(List.of("bone0.x", "bone0.y", "bone0.z", "bone3", "bone4.x", "bone4.y", "bone4.z"),
+                arm.newSolver().getJointNames(), "one name a value");
+        int[] drawn = {0};
+        arm.draw(0.01, bone -> drawn[0]++);
+        assertEquals(3, drawn[0], "each bone drawn once");
         // A target by forward kinematics within the limits: solve() finds a way from all zeros.
         root.setJointRotation(new Quaternion(new Vector3f(0, 1, 1), 0.4f));
         bones.get(2).setJointRotation(new Quaternion(new Vector3f(1, 1, 0), 1.1f));

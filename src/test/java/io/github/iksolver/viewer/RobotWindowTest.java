@@ -117,6 +117,7 @@ class RobotWindowTest {
         driver.await("the camera moved", () -> !scene.camera().getPosition().equals(eye));
         SwingUtilities.invokeAndWait(() -> scene.setTarget(0, new Point3Df(0.3f, 0.3f, 0.5f), Quaternion.IDENTITY));
         driver.key(KeyEvent.VK_SPACE);
+        driver.await("the motion off", () -> !window.isMoving());
         double[] paused = onEventThread(() -> scene.system().getJointValues());
         driver.awaitRepaint(window::paintedFrames);
         assertTrue(java.util.Arrays.equals(paused, onEventThread(() -> scene.system().getJointValues())),
