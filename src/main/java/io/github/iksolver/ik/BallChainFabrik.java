@@ -12,23 +12,36 @@ package io.github.iksolver.ik;
  */
 final class BallChainFabrik {
     private double[] points = new double[0];
-    private double[] lengths = new double[0];
     private double[] values = new double[0];
     private long fitted = -1;
-    /** Per bone: its cone's cosine and sine, made when the structure (or a limit) changes. */
-    private double[] coneCosine = new double[0];
-    private double[] coneSine = new double[0];
-    /**
-     * Per bone: the twist (w, x about +X) of the rotation this pass set last, and the chain's
-     * revision just after, so that the next pass finds the twists without trigonometry while
-     * nothing else changed the values.
-     */
-    private double[] twists = new double[0];
-    private long twistsRevision = -1;
-    /** Each bone's frame before and after its rotation, as the forward sweep leaves them, with its centre and its angle's sine and cosine. */
-    private double[] frames = new double[0];
     private boolean fits;
     private KinematicChain fittedChain;
+    /**
+     * Per bone, made when the structure (or a limit) changes: its length (to the next ball or the
+     * tip), whether its cone limits it, the cone's cosine, squared cosine and sine, and
+     * {@code 1 / (1 + cos)} for the turn to the cone's rim.
+     */
+    private double[] lengths = new double[0];
+    private boolean[] coned = new boolean[0];
+    private double[] coneCosine = new double[0];
+    private double[] coneCosineSquared = new double[0];
+    private double[] coneSine = new double[0];
+    private double[] rimTurn = new double[0];
+    /**
+     * Per bone: the twist about +X of the rotation this pass set last (the half angle's cosine and
+     * sine, the angle's cosine and sine; see {@link #twistsFromValues}); and the chain's
+     * revision just after, so that the next pass finds the twists, the values and where the
+     * balls are without asking the chain while nothing else changed it.
+     */
+    private double[] twists = new double[0];
+    private long passRevision = -1;
+    /**
+     * Each bone's rotated frame and centre as the forward sweep leaves them (see
+     * {@link KinematicChain#writeBallChainFrames}), two buffers taken in turn: the chain keeps the
+     * one handed over last while this pass fills the other.
+     */
+    private double[] frames = new double[0];
+    private double[] otherFrames = new double[0];
 
     /** Whether the chain is one this pass serves: a serial chain of ball joints on the manual's bones, circular cones, an untwisted tip. */
     boolean fits(KinematicChain chain, TargetSet goals) {
@@ -39,18 +52,36 @@ final class BallChainFabrik {
             fittedChain = chain;
             fitted = chain.structureRevision();
             fits = structureFits(chain);
-            twistsRevision = -1;
+            passRevision = -1;
             if (fits) {
-                int bones = chain.size() / 3;
-                coneCosine = new double[bones];
-                coneSine = new double[bones];
-                for (int i = 0; i < bones; i++) {
-                    coneCosine[i] = Math.cos(chain.ballLimit(3 * i, 0));
-                    coneSine[i] = Math.sin(chain.ballLimit(3 * i, 0));
-                }
+                fit(chain);
             }
         }
         return fits;
+    }
+
+    private void fit(KinematicChain chain) {
+        int bones = chain.size() / 3;
+        lengths = new double[bones];
+        coned = new boolean[bones];
+        coneCosine = new double[bones];
+        coneCosineSquared = new double[bones];
+        coneSine = new double[bones];
+        rimTurn = new double[bones];
+        for (int i = 0; i < bones; i++) {
+            double cone = chain.ballLimit(3 * i, 0);
+            lengths[i] = i + 1 < bones ? chain.originTranslation(3 * (i + 1), 0) : chain.tipTranslation(0, 0);
+            coned[i] = cone < Math.PI;
+            coneCosine[i] = Math.cos(cone);
+            coneCosineSquared[i] = coneCosine[i] * coneCosine[i];
+            coneSine[i] = Math.sin(cone);
+            rimTurn[i] = 1 / (1 + coneCosine[i]);
+        }
+        points = new double[3 * (bones + 1)];
+        values = new double[3 * bones];
+        twists = new double[4 * bones];
+        frames = new double[12 * bones];
+        otherFrames = new double[12 * bones];
     }
 
     private static boolean structureFits(KinematicChain chain) {
@@ -71,33 +102,169 @@ final class BallChainFabrik {
         return true;
     }
 
-    /** One pass toward {@code aim} (x, y, z); sets the chain's values once. */
+    /** One pass toward {@code aim} (x, y, z); sets the chain's values once, and hands it the frames. */
     void pass(KinematicChain chain, double ax, double ay, double az) {
-        int n = chain.size();
-        int bones = n / 3;
-        if (points.length < 3 * (bones + 1)) {
-            points = new double[3 * (bones + 1)];
-            lengths = new double[bones];
-        }
-        if (values.length < n) {
-            values = new double[n];
-            frames = new double[(18 + 5) * bones];
-            twists = new double[2 * bones];
-            twistsRevision = -1;
-        }
-        boolean knownTwists = twistsRevision == chain.revision();
-        chain.update();
-        chain.copyValuesTo(values);
-        for (int i = 0; i < bones; i++) {
-            for (int c = 0; c < 3; c++) {
-                points[3 * i + c] = chain.position(3 * i, c);
+        int bones = chain.size() / 3;
+        double[] left = chain.writtenBallChainFrames();
+        boolean known = passRevision == chain.revision() && left != null;
+        if (known) {
+            // As this pass left the chain: the balls' centres are in the frames it handed over.
+            for (int i = 0; i < bones; i++) {
+                System.arraycopy(left, 12 * i + 9, points, 3 * i, 3);
             }
-            lengths[i] = i + 1 < bones ? chain.originTranslation(3 * (i + 1), 0) : chain.tipTranslation(0, 0);
+        } else {
+            chain.update();
+            chain.copyValuesTo(values);
+            for (int i = 0; i < bones; i++) {
+                for (int c = 0; c < 3; c++) {
+                    points[3 * i + c] = chain.position(3 * i, c);
+                }
+            }
         }
-        double bx = points[0];
-        double by = points[1];
-        double bz = points[2];
-        // Backward: the end at the aim, each point at its bone's length from the next one.
+        double[] out = left == frames ? otherFrames : frames;
+        if (!known) {
+            twistsFromValues(chain, bones);
+        }
+        double px = points[0];
+        double py = points[1];
+        double pz = points[2];
+        backward(bones, ax, ay, az);
+        // Forward, from the base: each bone pointed at the next point, within its cone about its
+        // parent's direction. In the world: the bone's direction b; its frame G = M · F · T, where F
+        // is the parent's frame (columns a, fy, fz), T its twist about a, and M the shortest turn
+        // from a to b, M v = v − ((b·v) / (1 + a·b)) (a + b) for v across a. The position of the
+        // next ball needs b alone, one square root and one division from w, so the frame's other
+        // columns follow beside it rather than in its way.
+        double ax0 = 1, ax1 = 0, ax2 = 0;
+        double fy0 = 0, fy1 = 1, fy2 = 0;
+        double fz0 = 0, fz1 = 0, fz2 = 1;
+        for (int i = 0; i < bones; i++) {
+            int next = 3 * (i + 1);
+            double wx = points[next] - px;
+            double wy = points[next + 1] - py;
+            double wz = points[next + 2] - pz;
+            double w2 = wx * wx + wy * wy + wz * wz;
+            // w in the parent's frame.
+            double lx = ax0 * wx + ax1 * wy + ax2 * wz;
+            double ly = fy0 * wx + fy1 * wy + fy2 * wz;
+            double lz = fz0 * wx + fz1 * wy + fz2 * wz;
+            // The twisted parent frame's other columns, F · T.
+            double c = twists[4 * i + 2];
+            double sn = twists[4 * i + 3];
+            double ty0 = c * fy0 + sn * fz0, ty1 = c * fy1 + sn * fz1, ty2 = c * fy2 + sn * fz2;
+            double tz0 = c * fz0 - sn * fy0, tz1 = c * fz1 - sn * fy1, tz2 = c * fz2 - sn * fy2;
+            double bx;
+            double by;
+            double bz;
+            // 1 / (1 + a·b), and the swing (sw, 0, sy, sz) in the parent's frame, of any length.
+            double turn;
+            double sw;
+            double sy;
+            double sz;
+            double cos = coneCosine[i];
+            // Outside the cone, lx < cos |w|, told without the square root.
+            if (coned[i] && (cos >= 0 ? lx < 0 || lx * lx < coneCosineSquared[i] * w2
+                    : lx < 0 && lx * lx > coneCosineSquared[i] * w2)) {
+                // To the rim, no angle computed: (cos, k ly, k lz) with k = sin / √(ly² + lz²).
+                double across2 = ly * ly + lz * lz;
+                double sin = coneSine[i];
+                double k;
+                if (across2 > 0) {
+                    k = sin * Math.sqrt(across2) / across2;
+                } else {
+                    k = 0;
+                    ly = sin;
+                }
+                ly *= across2 > 0 ? k : 1;
+                lz *= k;
+                bx = cos * ax0 + ly * fy0 + lz * fz0;
+                by = cos * ax1 + ly * fy1 + lz * fz1;
+                bz = cos * ax2 + ly * fy2 + lz * fz2;
+                turn = rimTurn[i];
+                sw = 1 + cos;
+            } else if (w2 > 0) {
+                // √(w²) and 1 / w² side by side, not one after the other.
+                double length = Math.sqrt(w2);
+                double inverse = length * (1 / w2);
+                bx = wx * inverse;
+                by = wy * inverse;
+                bz = wz * inverse;
+                sw = length + lx;
+                double along = 1 + lx * inverse;
+                // Below, M loses eps / (1 + a·b) to rounding: nearly straight back takes the quaternion.
+                turn = along > 1e-4 ? 1 / along : Double.NaN;
+            } else {
+                // Nowhere to point (the next point on this one): as straight as it can be.
+                bx = ax0;
+                by = ax1;
+                bz = ax2;
+                sw = 1;
+                ly = 0;
+                lz = 0;
+                turn = 0.5;
+            }
+            sy = -lz;
+            sz = ly;
+            double gy0, gy1, gy2, gz0, gz1, gz2;
+            if (turn == turn) {
+                double sx0 = ax0 + bx, sx1 = ax1 + by, sx2 = ax2 + bz;
+                double ky = (bx * ty0 + by * ty1 + bz * ty2) * turn;
+                double kz = (bx * tz0 + by * tz1 + bz * tz2) * turn;
+                gy0 = ty0 - ky * sx0; gy1 = ty1 - ky * sx1; gy2 = ty2 - ky * sx2;
+                gz0 = tz0 - kz * sx0; gz1 = tz1 - kz * sx1; gz2 = tz2 - kz * sx2;
+            } else {
+                // Within a degree of straight back: G = F · S · T from the swing's quaternion
+                // (sw, 0, sy, sz), exact however close; straight back, a half turn about Z.
+                double norm2 = sw * sw + sy * sy + sz * sz;
+                if (!(norm2 > 1e-30 * w2)) {
+                    sw = 0;
+                    sy = 0;
+                    sz = 1;
+                    norm2 = 1;
+                }
+                double k2 = 2 / norm2;
+                // S's columns in the parent's frame, then S · T's.
+                double ex0 = 1 - k2 * (sy * sy + sz * sz), ex1 = k2 * sw * sz, ex2 = -k2 * sw * sy;
+                double ey0 = -k2 * sw * sz, ey1 = 1 - k2 * sz * sz, ey2 = k2 * sy * sz;
+                double ez0 = k2 * sw * sy, ez1 = k2 * sy * sz, ez2 = 1 - k2 * sy * sy;
+                double uy0 = c * ey0 + sn * ez0, uy1 = c * ey1 + sn * ez1, uy2 = c * ey2 + sn * ez2;
+                double uz0 = c * ez0 - sn * ey0, uz1 = c * ez1 - sn * ey1, uz2 = c * ez2 - sn * ey2;
+                bx = ex0 * ax0 + ex1 * fy0 + ex2 * fz0;
+                by = ex0 * ax1 + ex1 * fy1 + ex2 * fz1;
+                bz = ex0 * ax2 + ex1 * fy2 + ex2 * fz2;
+                gy0 = uy0 * ax0 + uy1 * fy0 + uy2 * fz0;
+                gy1 = uy0 * ax1 + uy1 * fy1 + uy2 * fz1;
+                gy2 = uy0 * ax2 + uy1 * fy2 + uy2 * fz2;
+                gz0 = uz0 * ax0 + uz1 * fy0 + uz2 * fz0;
+                gz1 = uz0 * ax1 + uz1 * fy1 + uz2 * fz1;
+                gz2 = uz0 * ax2 + uz1 * fy2 + uz2 * fz2;
+            }
+            // The value: q = swing · twist = (sw, 0, sy, sz) · (tw, tx, 0, 0).
+            double tw = twists[4 * i];
+            double tx = twists[4 * i + 1];
+            BallRotation.fromQuaternion(sw * tw, sw * tx, sy * tw + sz * tx, sz * tw - sy * tx, values, 3 * i);
+            int fo = 12 * i;
+            out[fo] = bx; out[fo + 1] = gy0; out[fo + 2] = gz0;
+            out[fo + 3] = by; out[fo + 4] = gy1; out[fo + 5] = gz1;
+            out[fo + 6] = bz; out[fo + 7] = gy2; out[fo + 8] = gz2;
+            out[fo + 9] = px;
+            out[fo + 10] = py;
+            out[fo + 11] = pz;
+            px += lengths[i] * bx;
+            py += lengths[i] * by;
+            pz += lengths[i] * bz;
+            ax0 = bx; ax1 = by; ax2 = bz;
+            fy0 = gy0; fy1 = gy1; fy2 = gy2;
+            fz0 = gz0; fz1 = gz1; fz2 = gz2;
+        }
+        // Each cone held by the rescaling, each twist clamped: within the limits by construction.
+        chain.setValuesWithinLimits(values);
+        chain.writeBallChainFrames(out, px, py, pz);
+        passRevision = chain.revision();
+    }
+
+    /** Backward: the end at the aim, each point at its bone's length from the next one, along the line to where it is. */
+    private void backward(int bones, double ax, double ay, double az) {
         double nx = ax;
         double ny = ay;
         double nz = az;
@@ -109,8 +276,9 @@ final class BallChainFabrik {
             double dx = points[o] - nx;
             double dy = points[o + 1] - ny;
             double dz = points[o + 2] - nz;
-            double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            double s = d > 0 ? lengths[i] / d : 0;
+            double d2 = dx * dx + dy * dy + dz * dz;
+            // length / d as √(d²) · (length / d²): the root and the division side by side, not one after the other.
+            double s = d2 > 0 ? Math.sqrt(d2) * (lengths[i] / d2) : 0;
             nx += s * dx;
             ny += s * dy;
             nz += s * dz;
@@ -118,143 +286,28 @@ final class BallChainFabrik {
             points[o + 1] = ny;
             points[o + 2] = nz;
         }
-        // Forward: from the base, each bone pointed at the next point, within its cone, in its parent's frame.
-        double f00 = 1, f01 = 0, f02 = 0, f10 = 0, f11 = 1, f12 = 0, f20 = 0, f21 = 0, f22 = 1;
-        double px = bx;
-        double py = by;
-        double pz = bz;
-        for (int i = 0; i < bones; i++) {
-            int first = 3 * i;
-            int next = 3 * (i + 1);
-            double wx = points[next] - px;
-            double wy = points[next + 1] - py;
-            double wz = points[next + 2] - pz;
-            // The direction in the parent's frame: Fᵀ w.
-            double lx = f00 * wx + f10 * wy + f20 * wz;
-            double ly = f01 * wx + f11 * wy + f21 * wz;
-            double lz = f02 * wx + f12 * wy + f22 * wz;
-            double norm = Math.sqrt(lx * lx + ly * ly + lz * lz);
-            if (norm > 0) {
-                lx /= norm;
-                ly /= norm;
-                lz /= norm;
-            } else {
-                lx = 1;
-                ly = 0;
-                lz = 0;
-            }
-            if (chain.ballLimit(first, 0) < Math.PI) {
-                double cos = coneCosine[i];
-                if (lx < cos) {
-                    double across = Math.sqrt(ly * ly + lz * lz);
-                    double sin = coneSine[i];
-                    if (across > 0) {
-                        ly *= sin / across;
-                        lz *= sin / across;
-                    } else {
-                        ly = sin;
-                        lz = 0;
-                    }
-                    lx = cos;
-                }
-            }
-            // The shortest turn from +X to l: the half-way quaternion (1 + lx, 0, −lz, ly), normalised.
-            double sw = 1 + lx;
-            double sy = -lz;
-            double sz = ly;
-            double sn = Math.sqrt(sw * sw + sy * sy + sz * sz);
-            if (sn < 1e-12) {
-                // Straight back: a half turn about Z.
-                sw = 0;
-                sy = 0;
-                sz = 1;
-            } else {
-                sw /= sn;
-                sy /= sn;
-                sz /= sn;
-            }
-            // The twist it had, within its range.
-            double tw;
-            double tx;
-            if (knownTwists) {
-                tw = twists[2 * i];
-                tx = twists[2 * i + 1];
-            } else {
-                double rx = values[first];
-                double ry = values[first + 1];
-                double rz = values[first + 2];
-                double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
-                double qw = Math.cos(angle / 2);
-                double qx = angle > 0 ? Math.sin(angle / 2) * rx / angle : 0;
-                double tn = Math.sqrt(qw * qw + qx * qx);
-                if (tn < 1e-12) {
-                    tw = 1;
-                    tx = 0;
-                } else {
-                    tw = qw / tn;
-                    tx = qx / tn;
-                }
-            }
-            double twistMin = chain.ballLimit(first, 2);
-            double twistMax = chain.ballLimit(first, 3);
-            if (twistMin > -Math.PI || twistMax < Math.PI) {
-                double twist = Math.max(twistMin, Math.min(twistMax, 2 * Math.atan2(tx, tw)));
-                tw = Math.cos(twist / 2);
-                tx = Math.sin(twist / 2);
-            }
-            twists[2 * i] = tw;
-            twists[2 * i + 1] = tx;
-            // q = swing · twist = (sw, 0, sy, sz) · (tw, tx, 0, 0)
-            double w = sw * tw;
-            double x = sw * tx;
-            double y = sy * tw + sz * tx;
-            double z = sz * tw - sy * tx;
-            BallRotation.fromQuaternion(w, x, y, z, values, first);
-            // For the engine's frames: before, the centre, and the angle's sine and cosine from the
-            // half-angle quaternion (sin θ = 2 s c, cos θ = c² − s²), no trigonometry.
-            int fo = 23 * i;
-            frames[fo] = f00; frames[fo + 1] = f01; frames[fo + 2] = f02;
-            frames[fo + 3] = f10; frames[fo + 4] = f11; frames[fo + 5] = f12;
-            frames[fo + 6] = f20; frames[fo + 7] = f21; frames[fo + 8] = f22;
-            double half = Math.abs(w);
-            double halfSine = Math.sqrt(x * x + y * y + z * z);
-            frames[fo + 18] = px;
-            frames[fo + 19] = py;
-            frames[fo + 20] = pz;
-            frames[fo + 21] = 2 * halfSine * half;
-            frames[fo + 22] = half * half - halfSine * halfSine;
-            // F ← F · R(q)
-            double r00 = 1 - 2 * (y * y + z * z), r01 = 2 * (x * y - w * z), r02 = 2 * (x * z + w * y);
-            double r10 = 2 * (x * y + w * z), r11 = 1 - 2 * (x * x + z * z), r12 = 2 * (y * z - w * x);
-            double r20 = 2 * (x * z - w * y), r21 = 2 * (y * z + w * x), r22 = 1 - 2 * (x * x + y * y);
-            double g00 = f00 * r00 + f01 * r10 + f02 * r20, g01 = f00 * r01 + f01 * r11 + f02 * r21;
-            double g02 = f00 * r02 + f01 * r12 + f02 * r22;
-            double g10 = f10 * r00 + f11 * r10 + f12 * r20, g11 = f10 * r01 + f11 * r11 + f12 * r21;
-            double g12 = f10 * r02 + f11 * r12 + f12 * r22;
-            double g20 = f20 * r00 + f21 * r10 + f22 * r20, g21 = f20 * r01 + f21 * r11 + f22 * r21;
-            double g22 = f20 * r02 + f21 * r12 + f22 * r22;
-            f00 = g00; f01 = g01; f02 = g02; f10 = g10; f11 = g11; f12 = g12; f20 = g20; f21 = g21; f22 = g22;
-            frames[fo + 9] = f00; frames[fo + 10] = f01; frames[fo + 11] = f02;
-            frames[fo + 12] = f10; frames[fo + 13] = f11; frames[fo + 14] = f12;
-            frames[fo + 15] = f20; frames[fo + 16] = f21; frames[fo + 17] = f22;
-            px += lengths[i] * f00;
-            py += lengths[i] * f10;
-            pz += lengths[i] * f20;
-        }
-        // Each cone held by the rescaling, each twist clamped: within the limits by construction.
-        chain.setValuesWithinLimits(values);
-        // And the sweep has every frame: hand them over rather than have them computed again.
-        for (int i = 0; i < bones; i++) {
-            int fo = 23 * i;
-            System.arraycopy(frames, fo, before, 0, 9);
-            System.arraycopy(frames, fo + 9, after, 0, 9);
-            chain.writeBallFrame(3 * i, before, after, frames[fo + 18], frames[fo + 19], frames[fo + 20], frames[fo + 21],
-                    frames[fo + 22]);
-        }
-        chain.framesWritten();
-        twistsRevision = chain.revision();
     }
 
-    private final double[] before = new double[9];
-    private final double[] after = new double[9];
+    /**
+     * Each bone's twist about +X (see {@link BallRotation}) from the chain's values, clamped into its
+     * range: per bone the half angle's cosine and sine (for the value's quaternion) and the
+     * angle's (for the frame).
+     */
+    private void twistsFromValues(KinematicChain chain, int bones) {
+        for (int i = 0; i < bones; i++) {
+            int first = 3 * i;
+            double rx = values[first];
+            double ry = values[first + 1];
+            double rz = values[first + 2];
+            double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            double qw = Math.cos(angle / 2);
+            double qx = angle > 0 ? Math.sin(angle / 2) * rx / angle : 0;
+            double twist = qw == 0 && qx == 0 ? 0 : 2 * Arctangent.atan2(qx, qw);
+            twist = Math.max(chain.ballLimit(first, 2), Math.min(chain.ballLimit(first, 3), twist));
+            twists[4 * i] = Math.cos(twist / 2);
+            twists[4 * i + 1] = Math.sin(twist / 2);
+            twists[4 * i + 2] = Math.cos(twist);
+            twists[4 * i + 3] = Math.sin(twist);
+        }
+    }
 }

@@ -49,13 +49,6 @@ final class BallRotation {
      * with one sine and cosine for both: a ball's frame needs both.
      */
     static void matrixAndJacobian(double rx, double ry, double rz, double[] rotation, double[] jacobian) {
-        double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
-        matrixAndJacobian(rx, ry, rz, Math.sin(angle), Math.cos(angle), rotation, jacobian);
-    }
-
-    /** {@link #matrixAndJacobian(double, double, double, double[], double[])} given the sine and cosine of {@code |r|}. */
-    static void matrixAndJacobian(double rx, double ry, double rz, double sine, double cosine, double[] rotation,
-                                  double[] jacobian) {
         double angle2 = rx * rx + ry * ry + rz * rz;
         double angle = Math.sqrt(angle2);
         double a;
@@ -66,8 +59,9 @@ final class BallRotation {
             b = 0.5 - angle2 / 24;
             c = 1.0 / 6 - angle2 / 120;
         } else {
+            double sine = Math.sin(angle);
             a = sine / angle;
-            b = (1 - cosine) / angle2;
+            b = (1 - Math.cos(angle)) / angle2;
             c = (angle - sine) / (angle2 * angle);
         }
         rotation[0] = 1 - b * (ry * ry + rz * rz);
@@ -111,7 +105,11 @@ final class BallRotation {
         fromQuaternion(q[0], q[1], q[2], q[3], out, o);
     }
 
-    /** The rotation vector of the rotation with quaternion {@code (w, x, y, z)}, unit, into {@code out}: angle at most π. */
+    /**
+     * The rotation vector of the rotation with quaternion {@code (w, x, y, z)} into {@code out}:
+     * angle at most π. The quaternion need not be unit (nor anything but nonzero): the angle and
+     * the axis do not depend on its length, so a caller may skip normalising it.
+     */
     static void fromQuaternion(double w, double x, double y, double z, double[] out, int o) {
         if (w < 0) {
             w = -w;
@@ -120,7 +118,8 @@ final class BallRotation {
             z = -z;
         }
         double s = Math.sqrt(x * x + y * y + z * z);
-        double scale = s < 1e-12 ? 2 / Math.max(w, 1e-300) : 2 * Math.atan2(s, w) / s;
+        // Near the identity, 2 atan(s / w) / s is 2 / w to within (s / w)² / 3.
+        double scale = s == 0 ? 0 : s <= 1e-12 * w ? 2 / w : 2 * Arctangent.atan2(s, w) / s;
         out[o] = scale * x;
         out[o + 1] = scale * y;
         out[o + 2] = scale * z;
@@ -154,7 +153,7 @@ final class BallRotation {
             tw = w / twistNorm;
             tx = x / twistNorm;
         }
-        double twist = 2 * Math.atan2(tx, tw);
+        double twist = 2 * Arctangent.atan2(tx, tw);
         if (twist > Math.PI) {
             twist -= 2 * Math.PI;
         } else if (twist <= -Math.PI) {
@@ -171,7 +170,7 @@ final class BallRotation {
             sz = -sz;
         }
         double sn = Math.sqrt(sy * sy + sz * sz);
-        double swingAngle = 2 * Math.atan2(sn, sw);
+        double swingAngle = 2 * Arctangent.atan2(sn, sw);
         double vy = sn < 1e-15 ? 0 : swingAngle * sy / sn;
         double vz = sn < 1e-15 ? 0 : swingAngle * sz / sn;
         boolean changed = false;

@@ -53,6 +53,6 @@ final class ExactTurn {
 
     /** @return the best angle for what was added (radians, in (−π, π]); 0 where nothing pulls */
     double angle() {
-        return cosine == 0 && sine == 0 ? 0 : Math.atan2(sine, cosine);
+        return cosine == 0 && sine == 0 ? 0 : Arctangent.atan2(sine, cosine);
     }
 }

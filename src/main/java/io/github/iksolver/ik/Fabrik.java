@@ -40,6 +40,22 @@ final class Fabrik {
     private final double[] frame = new double[9];
     private final double[] ballVector = new double[3];
     private final double[] quaternion = new double[4];
+    /**
+     * How far beyond its goal each effector is aimed, as a multiple of its way there. On a
+     * constrained chain a pass realises only a fraction of its aim, and less the nearer it gets
+     * (the hinges of the snake: the error then falls as one over the passes, thousands of them to
+     * 1e-5); aiming beyond by the inverse of that fraction, measured pass by pass, makes it fall
+     * geometrically again. 1 (the goal itself) for each new goal, and again whenever aiming
+     * beyond made a pass worse.
+     */
+    private double overshoot = 1;
+    /** Half the least overshoot that made a pass worse for this goal: the most it may be again. */
+    private double overshootCeiling = MAX_OVERSHOOT;
+    private TargetSet overshotGoals;
+    private long overshotRevision;
+    /** Whether the last aims were cut short by the step bound, so that the overshoot played no part. */
+    private boolean aimClamped;
+    static final double MAX_OVERSHOOT = 16;
 
     TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
                              double rotationScale) {
@@ -51,26 +67,71 @@ final class Fabrik {
         if (aim.length < 3 * goals.count()) {
             aim = new double[3 * goals.count()];
         }
+        if (goals != overshotGoals || goals.revision() != overshotRevision) {
+            overshotGoals = goals;
+            overshotRevision = goals.revision();
+            overshoot = 1;
+            overshootCeiling = MAX_OVERSHOOT;
+        }
         if (!kept.begin(errors, chain, goals, rotationScale)) {
             return TaskStepper.Outcome.WITHIN_TOLERANCE;
         }
+        double start = errors.weightedError();
+        sweeps(chain, goals, maxStep, rotationScale);
+        TaskStepper.Outcome outcome = kept.finish(errors, chain, goals, rotationScale);
+        if (outcome == TaskStepper.Outcome.STALLED && overshoot > 1) {
+            // Aimed too far beyond: the plain pass from the same pose (the chain was put back), and
+            // never as far again for this goal.
+            overshootCeiling = Math.max(1, overshoot / 2);
+            overshoot = 1;
+            kept.begin(errors, chain, goals, rotationScale);
+            sweeps(chain, goals, maxStep, rotationScale);
+            return kept.finish(errors, chain, goals, rotationScale);
+        }
+        if (outcome == TaskStepper.Outcome.MOVED && !aimClamped) {
+            // A secant step: this pass removed the fraction r of the error aiming overshoot times
+            // as far as the goal; aiming overshoot / r as far would have removed all of it, were
+            // the pass linear in its aim.
+            double removed = 1 - errors.weightedError() / start;
+            overshoot = Math.max(1, Math.min(overshootCeiling, overshoot / Math.max(removed, 1 / MAX_OVERSHOOT)));
+        }
+        return outcome;
+    }
+
+    /** A backward and a forward sweep toward the aims ({@link #aimAt}). */
+    private void sweeps(KinematicChain chain, TargetSet goals, double maxStep, double rotationScale) {
         chain.update();
         if (ballChain.fits(chain, goals)) {
             Target goal = goals.get(0);
-            double ex = chain.effector(0, 0);
-            double ey = chain.effector(0, 1);
-            double ez = chain.effector(0, 2);
-            double dx = goal.x - ex;
-            double dy = goal.y - ey;
-            double dz = goal.z - ez;
-            double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            double scale = distance > maxStep ? maxStep / distance : 1;
-            ballChain.pass(chain, ex + scale * dx, ey + scale * dy, ez + scale * dz);
+            aimAt(0, chain.effector(0, 0), chain.effector(0, 1), chain.effector(0, 2), goal.x, goal.y, goal.z, maxStep);
+            ballChain.pass(chain, aim[0], aim[1], aim[2]);
         } else {
             backward(chain, goals, maxStep);
             forward(chain, goals, rotationScale);
         }
-        return kept.finish(errors, chain, goals, rotationScale);
+    }
+
+    /**
+     * Aims goal {@code i}'s effector, at {@code (ex, ey, ez)}, at {@link #overshoot} times its way
+     * to {@code (gx, gy, gz)}, but never farther than {@code maxStep} from where it is, so that
+     * the arm visibly travels; notes in {@link #aimClamped} whether that bound cut the aim short.
+     */
+    private void aimAt(int i, double ex, double ey, double ez, double gx, double gy, double gz, double maxStep) {
+        if (i == 0) {
+            aimClamped = false;
+        }
+        double dx = gx - ex;
+        double dy = gy - ey;
+        double dz = gz - ez;
+        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        double scale = overshoot;
+        if (distance * overshoot > maxStep) {
+            scale = maxStep / distance;
+            aimClamped = true;
+        }
+        aim[3 * i] = ex + scale * dx;
+        aim[3 * i + 1] = ey + scale * dy;
+        aim[3 * i + 2] = ez + scale * dz;
     }
 
     private void backward(KinematicChain chain, TargetSet goals, double maxStep) {
@@ -86,14 +147,7 @@ final class Fabrik {
             double gx = goal.hasPosition ? goal.x : ex;
             double gy = goal.hasPosition ? goal.y : ey;
             double gz = goal.hasPosition ? goal.z : ez;
-            double dx = gx - ex;
-            double dy = gy - ey;
-            double dz = gz - ez;
-            double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            double scale = distance > maxStep ? maxStep / distance : 1;
-            aim[3 * i] = ex + scale * dx;
-            aim[3 * i + 1] = ey + scale * dy;
-            aim[3 * i + 2] = ez + scale * dz;
+            aimAt(i, ex, ey, ez, gx, gy, gz, maxStep);
             int j = chain.effectorJoint(k);
             double jx;
             double jy;

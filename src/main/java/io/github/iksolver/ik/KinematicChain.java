@@ -109,6 +109,10 @@ final class KinematicChain {
     private long structureRevision;
     /** Whether every value is known to lie within its limits, so that clamping can be skipped. */
     private boolean withinLimits;
+    /** Whether the balls' world axes wait to be computed ({@link #writeBallChainFrames}): a FABRIK pass needs none. */
+    private boolean ballAxesStale;
+    /** Frames handed over by {@link #writeBallChainFrames} and not yet copied into {@link #rotation} and {@link #position}, or null. */
+    private double[] writtenFrames;
     private final SineCosine trigonometry = new SineCosine();
 
     int size() {
@@ -208,6 +212,10 @@ final class KinematicChain {
             double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
         if (parentJoint < -1 || parentJoint >= size) {
             throw new IllegalArgumentException("parentJoint must be -1 or a joint before this one, was " + parentJoint);
+        }
+        if (writtenFrames != null) {
+            // They describe the chain as it was.
+            copyWrittenFrames();
         }
         if (size == type.length) {
             grow(size * 2);
@@ -441,6 +449,10 @@ final class KinematicChain {
             allChanged();
             return;
         }
+        if (writtenFrames != null) {
+            // The frames outside the stale range must be current.
+            copyWrittenFrames();
+        }
         if (joint < size) {
             int end = subtreeEnd[joint];
             if (staleFrom >= staleTo) {
@@ -621,34 +633,77 @@ final class KinematicChain {
     }
 
     /**
-     * Writes ball {@code first}'s frames as a caller computed them with its values (see
-     * {@link #BALL}): {@code before} the frame before its rotation, {@code after} the rotated one,
-     * both row-major, its centre, and the sine and cosine of its rotation's angle for the world
-     * axes. For a sweep that has every frame at hand already ({@link BallChainFabrik}); it must
-     * write every joint's and then call {@link #framesWritten()}.
+     * Takes the frames of a serial chain of balls on translation-only origins (see {@link #BALL})
+     * as a sweep computed them with the present values: per ball, 12 values from {@code 12 i}: its
+     * rotated frame (row-major; the frame before its rotation is the previous ball's rotated
+     * frame, the identity for the first) and its centre; and the effector's position. For a sweep
+     * that has every frame at hand already ({@link BallChainFabrik}): nothing is computed again,
+     * and nothing is copied until a frame is read ({@link #copyWrittenFrames}; a FABRIK frame of
+     * the main loop reads none); the world axes, which only a Jacobian needs, wait until one asks
+     * ({@link #computeBallAxes}). The chain keeps {@code frames} until its values change: the
+     * caller must not change the array until then (or until it hands over another).
      */
-    void writeBallFrame(int first, double[] before, double[] after, double px, double py, double pz, double sine,
-                        double cosine) {
-        BallRotation.matrixAndJacobian(value[first], value[first + 1], value[first + 2], sine, cosine, ballRotation,
-                ballJacobian);
-        for (int k = 0; k < 3; k++) {
-            int slot = first + k;
-            position[3 * slot] = px;
-            position[3 * slot + 1] = py;
-            position[3 * slot + 2] = pz;
-            System.arraycopy(k == 2 ? after : before, 0, rotation, 9 * slot, 9);
-            for (int row = 0; row < 3; row++) {
-                worldAxis[3 * slot + row] = before[3 * row] * ballJacobian[k] + before[3 * row + 1] * ballJacobian[3 + k]
-                        + before[3 * row + 2] * ballJacobian[6 + k];
+    void writeBallChainFrames(double[] frames, double ex, double ey, double ez) {
+        writtenFrames = frames;
+        staleFrom = size;
+        staleTo = size;
+        ballAxesStale = true;
+        effectorPosition[0] = ex;
+        effectorPosition[1] = ey;
+        effectorPosition[2] = ez;
+        // The tip is a translation along the last bone: the effector turns with the last frame.
+        System.arraycopy(frames, 12 * (size / 3 - 1), effectorRotation, 0, 9);
+        effectorValid = true;
+    }
+
+    /** The frames last handed over by {@link #writeBallChainFrames}, or null: the pass reads where it left the balls. */
+    double[] writtenBallChainFrames() {
+        return writtenFrames;
+    }
+
+    /** Copies the frames {@link #writeBallChainFrames} was given into the frame caches, three joints a ball. */
+    private void copyWrittenFrames() {
+        double[] frames = writtenFrames;
+        writtenFrames = null;
+        for (int first = 0; first < size; first += 3) {
+            int fo = 4 * first;
+            for (int k = 0; k < 3; k++) {
+                int slot = first + k;
+                position[3 * slot] = frames[fo + 9];
+                position[3 * slot + 1] = frames[fo + 10];
+                position[3 * slot + 2] = frames[fo + 11];
+                if (k == 2) {
+                    System.arraycopy(frames, fo, rotation, 9 * slot, 9);
+                } else if (first == 0) {
+                    System.arraycopy(IDENTITY, 0, rotation, 9 * slot, 9);
+                } else {
+                    System.arraycopy(frames, fo - 12, rotation, 9 * slot, 9);
+                }
             }
         }
     }
 
-    /** Every joint's frame was written ({@link #writeBallFrame}): none is stale; the effectors are computed on the next update. */
-    void framesWritten() {
-        staleFrom = size;
-        staleTo = size;
-        effectorValid = false;
+    /** Every ball's world axes ({@code A · J_l(r)}, see {@link #BALL}) from its frame before its rotation and its values. */
+    private void computeBallAxes() {
+        if (writtenFrames != null) {
+            copyWrittenFrames();
+        }
+        ballAxesStale = false;
+        for (int first = 0; first < size; first++) {
+            if (type[first] == BALL) {
+                BallRotation.matrixAndJacobian(value[first], value[first + 1], value[first + 2], ballRotation,
+                        ballJacobian);
+                int b = 9 * first;
+                for (int k = 0; k < 3; k++) {
+                    int slot = first + k;
+                    for (int row = 0; row < 3; row++) {
+                        worldAxis[3 * slot + row] = rotation[b + 3 * row] * ballJacobian[k]
+                                + rotation[b + 3 * row + 1] * ballJacobian[3 + k]
+                                + rotation[b + 3 * row + 2] * ballJacobian[6 + k];
+                    }
+                }
+            }
+        }
     }
 
     /** {@link #setValues(double[])} for values known to lie within their limits (a pass that kept them), so that the next clamp is skipped. */
@@ -660,6 +715,7 @@ final class KinematicChain {
 
     /** Every frame is stale: the hot path of a line search, kept small enough to inline. */
     private void allChanged() {
+        writtenFrames = null;
         staleFrom = 0;
         staleTo = size;
         effectorValid = false;
@@ -926,11 +982,17 @@ final class KinematicChain {
 
     /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s origin. */
     double position(int joint, int component) {
+        if (writtenFrames != null) {
+            copyWrittenFrames();
+        }
         return position[3 * joint + component];
     }
 
     /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s unit axis in the world. */
     double worldAxis(int joint, int component) {
+        if (ballAxesStale) {
+            computeBallAxes();
+        }
         return worldAxis[3 * joint + component];
     }
 
@@ -951,6 +1013,9 @@ final class KinematicChain {
 
     /** After {@link #update()}: element {@code (row, column)} of the frame of joint {@code joint}'s child link. */
     double rotation(int joint, int row, int column) {
+        if (writtenFrames != null) {
+            copyWrittenFrames();
+        }
         return rotation[9 * joint + 3 * row + column];
     }
 
@@ -989,6 +1054,9 @@ final class KinematicChain {
 
     /** The same for effector {@code effector}. */
     void positionJacobian(int effector, double[] columns, int stride, int offset) {
+        if (ballAxesStale) {
+            computeBallAxes();
+        }
         double ex = effectorPosition[3 * effector];
         double ey = effectorPosition[3 * effector + 1];
         double ez = effectorPosition[3 * effector + 2];
@@ -1036,6 +1104,9 @@ final class KinematicChain {
      * {@code scale · worldAxis_j} for the joints that turn it, 0 for the rest and for prismatic joints.
      */
     void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
+        if (ballAxesStale) {
+            computeBallAxes();
+        }
         if (dependsOnAll(effector)) {
             for (int j = 0; j < size; j++) {
                 orientationColumn(j, columns, stride * j + offset, scale);

@@ -120,7 +120,7 @@ final class Orientations {
             angle = 2 * sine * half;
             factor = 2 * half;
         } else {
-            angle = 2 * Math.atan2(sine, w);
+            angle = 2 * Arctangent.atan2(sine, w);
             factor = angle / sine;
         }
         out[offset] = scale * factor * x;

@@ -72,7 +72,12 @@ class FabrikTest {
         assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.FABRIK, 2031), "every target reached");
     }
 
-    /** The fast pass hands the engine the frames it computed: they are the forward kinematics of the values it set. */
+    /**
+     * The fast pass hands the engine the frames it computed, to be copied when read, and the world
+     * axes to be computed when a Jacobian asks: after one pass or several (the later ones start
+     * from what the pass left, not from the chain), and after a joint is then changed by hand,
+     * every frame, axis, Jacobian column and the end are the forward kinematics of the values.
+     */
     @Test
     void theFastPassesFramesAreTheForwardKinematicsOfItsValues() {
         Random random = new Random(2035);
@@ -83,27 +88,49 @@ class FabrikTest {
             BallChainFabrik pass = new BallChainFabrik();
             TargetSet goals = new TargetSet();
             Target target = new Target();
-            target.setPosition(random.nextGaussian() * 4, random.nextGaussian() * 4, random.nextGaussian() * 4, 1e-6);
+            target.setPosition(0, 0, 0, 1e-6);
             goals.setOnly(target);
             assertTrue(pass.fits(engine, goals));
-            pass.pass(engine, target.x, target.y, target.z);
-            double[] values = new double[engine.size()];
-            engine.copyValuesTo(values);
-            KinematicChain fresh = engine.copy();
-            fresh.setValues(values);
-            fresh.update();
-            engine.update();
-            for (int j = 0; j < engine.size(); j++) {
-                for (int c = 0; c < 3; c++) {
-                    assertEquals(fresh.position(j, c), engine.position(j, c), 1e-9, "position " + j);
-                    assertEquals(fresh.worldAxis(j, c), engine.worldAxis(j, c), 1e-9, "axis " + j);
-                    for (int r = 0; r < 3; r++) {
-                        assertEquals(fresh.rotation(j, r, c), engine.rotation(j, r, c), 1e-9, "rotation " + j);
-                    }
-                }
+            int passes = 1 + trial % 4;
+            for (int i = 0; i < passes; i++) {
+                pass.pass(engine, random.nextGaussian() * 4, random.nextGaussian() * 4, random.nextGaussian() * 4);
             }
+            assertMatchesForwardKinematics(engine, "trial " + trial + " after " + passes + " passes");
+            int joint = random.nextInt(engine.size());
+            engine.setValue(joint, engine.value(joint) + 0.01);
+            assertMatchesForwardKinematics(engine, "trial " + trial + " then joint " + joint + " changed");
+        }
+    }
+
+    private static void assertMatchesForwardKinematics(KinematicChain engine, String context) {
+        double[] values = new double[engine.size()];
+        engine.copyValuesTo(values);
+        KinematicChain fresh = engine.copy();
+        fresh.setValues(values);
+        fresh.update();
+        engine.update();
+        int n = engine.size();
+        for (int c = 0; c < 3; c++) {
+            assertEquals(fresh.effector(0, c), engine.effector(0, c), 1e-9, context + ": the end");
+            for (int r = 0; r < 3; r++) {
+                assertEquals(fresh.effectorRotation(0, r, c), engine.effectorRotation(0, r, c), 1e-9,
+                        context + ": the end's orientation");
+            }
+        }
+        double[] expected = new double[3 * n];
+        double[] actual = new double[3 * n];
+        fresh.positionJacobian(expected, 3, 0);
+        engine.positionJacobian(actual, 3, 0);
+        for (int i = 0; i < 3 * n; i++) {
+            assertEquals(expected[i], actual[i], 1e-9, context + ": Jacobian entry " + i);
+        }
+        for (int j = 0; j < n; j++) {
             for (int c = 0; c < 3; c++) {
-                assertEquals(fresh.effector(0, c), engine.effector(0, c), 1e-9, "the end");
+                assertEquals(fresh.position(j, c), engine.position(j, c), 1e-9, context + ": position " + j);
+                assertEquals(fresh.worldAxis(j, c), engine.worldAxis(j, c), 1e-9, context + ": axis " + j);
+                for (int r = 0; r < 3; r++) {
+                    assertEquals(fresh.rotation(j, r, c), engine.rotation(j, r, c), 1e-9, context + ": rotation " + j);
+                }
             }
         }
     }
