@@ -37,7 +37,7 @@ final class BallChainFabrik {
     private long passRevision = -1;
     /**
      * Each bone's rotated frame and centre as the forward sweep leaves them (see
-     * {@link KinematicChain#writeBallChainFrames}), two buffers taken in turn: the chain keeps the
+     * {@link KinematicChain#writeChainFrames}), two buffers taken in turn: the chain keeps the
      * one handed over last while this pass fills the other.
      */
     private double[] frames = new double[0];
@@ -105,7 +105,7 @@ final class BallChainFabrik {
     /** One pass toward {@code aim} (x, y, z); sets the chain's values once, and hands it the frames. */
     void pass(KinematicChain chain, double ax, double ay, double az) {
         int bones = chain.size() / 3;
-        double[] left = chain.writtenBallChainFrames();
+        double[] left = chain.writtenChainFrames();
         boolean known = passRevision == chain.revision() && left != null;
         if (known) {
             // As this pass left the chain: the balls' centres are in the frames it handed over.
@@ -259,7 +259,7 @@ final class BallChainFabrik {
         }
         // Each cone held by the rescaling, each twist clamped: within the limits by construction.
         chain.setValuesWithinLimits(values);
-        chain.writeBallChainFrames(out, px, py, pz);
+        chain.writeChainFrames(out, bones, px, py, pz);
         passRevision = chain.revision();
     }
 

@@ -20,14 +20,20 @@ package io.github.iksolver.ik;
  *
  * A turn is not capped at 45° as a Jacobian step's is: the forward sweep re-aligns each joint to
  * the backward sweep's positions, a turn of any size, exact about its axis. Each frame is computed
- * once a pass ({@link KinematicChain#updateThrough}), so a pass is O(N).
- * The goals are aimed at no farther than {@code maxStep} from where the effectors are, so that the
- * arm visibly travels. Priority levels are not told apart. One per {@link TaskStepper};
- * allocation-free once grown.
+ * once a pass ({@link KinematicChain#updateThrough}), so a pass is O(N). Two common chains take a
+ * fast pass with the same sweeps on flat arrays: coned balls ({@link BallChainFabrik}) and
+ * revolute joints ({@link HingeChainFabrik}), each with one position goal.
+ *
+ * <p>The goals are aimed beyond themselves by an adaptive factor ({@link Overshoot}), for a
+ * constrained chain realises only part of each aim, but never farther than {@code maxStep} from
+ * where the effectors are, so that the arm visibly travels. A pass that leaves the error larger
+ * is undone ({@link KeptIfBetter}); one aimed beyond is then made again at half the overshoot.
+ * Priority levels are not told apart. One per {@link TaskStepper}; allocation-free once grown.
  */
 final class Fabrik {
     private final ExactTurn exact = new ExactTurn();
     private final BallChainFabrik ballChain = new BallChainFabrik();
+    private final HingeChainFabrik hingeChain = new HingeChainFabrik();
     private final KeptIfBetter kept = new KeptIfBetter();
     /** Per joint: where the backward sweep put it, and whether it put it (a goal lies below). */
     private double[] wanted = new double[0];
@@ -40,22 +46,11 @@ final class Fabrik {
     private final double[] frame = new double[9];
     private final double[] ballVector = new double[3];
     private final double[] quaternion = new double[4];
-    /**
-     * How far beyond its goal each effector is aimed, as a multiple of its way there. On a
-     * constrained chain a pass realises only a fraction of its aim, and less the nearer it gets
-     * (the hinges of the snake: the error then falls as one over the passes, thousands of them to
-     * 1e-5); aiming beyond by the inverse of that fraction, measured pass by pass, makes it fall
-     * geometrically again. 1 (the goal itself) for each new goal, and again whenever aiming
-     * beyond made a pass worse.
-     */
-    private double overshoot = 1;
-    /** Half the least overshoot that made a pass worse for this goal: the most it may be again. */
-    private double overshootCeiling = MAX_OVERSHOOT;
-    private TargetSet overshotGoals;
-    private long overshotRevision;
+    private final Overshoot overshoot = new Overshoot();
+    /** The overshoot of this pass's aims ({@link Overshoot}). */
+    private double aimFactor = 1;
     /** Whether the last aims were cut short by the step bound, so that the overshoot played no part. */
     private boolean aimClamped;
-    static final double MAX_OVERSHOOT = 16;
 
     TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
                              double rotationScale) {
@@ -67,33 +62,24 @@ final class Fabrik {
         if (aim.length < 3 * goals.count()) {
             aim = new double[3 * goals.count()];
         }
-        if (goals != overshotGoals || goals.revision() != overshotRevision) {
-            overshotGoals = goals;
-            overshotRevision = goals.revision();
-            overshoot = 1;
-            overshootCeiling = MAX_OVERSHOOT;
-        }
+        aimFactor = overshoot.factor(goals);
         if (!kept.begin(errors, chain, goals, rotationScale)) {
             return TaskStepper.Outcome.WITHIN_TOLERANCE;
         }
         double start = errors.weightedError();
         sweeps(chain, goals, maxStep, rotationScale);
         TaskStepper.Outcome outcome = kept.finish(errors, chain, goals, rotationScale);
-        if (outcome == TaskStepper.Outcome.STALLED && overshoot > 1) {
-            // Aimed too far beyond: the plain pass from the same pose (the chain was put back), and
-            // never as far again for this goal.
-            overshootCeiling = Math.max(1, overshoot / 2);
-            overshoot = 1;
+        if (outcome == TaskStepper.Outcome.STALLED && aimFactor > 1) {
+            // Aimed too far beyond: the pass again from the same pose (the chain was put back), at
+            // half the overshoot.
+            overshoot.failed();
+            aimFactor = overshoot.factor(goals);
             kept.begin(errors, chain, goals, rotationScale);
             sweeps(chain, goals, maxStep, rotationScale);
             return kept.finish(errors, chain, goals, rotationScale);
         }
         if (outcome == TaskStepper.Outcome.MOVED && !aimClamped) {
-            // A secant step: this pass removed the fraction r of the error aiming overshoot times
-            // as far as the goal; aiming overshoot / r as far would have removed all of it, were
-            // the pass linear in its aim.
-            double removed = 1 - errors.weightedError() / start;
-            overshoot = Math.max(1, Math.min(overshootCeiling, overshoot / Math.max(removed, 1 / MAX_OVERSHOOT)));
+            overshoot.kept(1 - errors.weightedError() / start);
         }
         return outcome;
     }
@@ -101,10 +87,15 @@ final class Fabrik {
     /** A backward and a forward sweep toward the aims ({@link #aimAt}). */
     private void sweeps(KinematicChain chain, TargetSet goals, double maxStep, double rotationScale) {
         chain.update();
-        if (ballChain.fits(chain, goals)) {
+        boolean balls = ballChain.fits(chain, goals);
+        if (balls || hingeChain.fits(chain, goals)) {
             Target goal = goals.get(0);
             aimAt(0, chain.effector(0, 0), chain.effector(0, 1), chain.effector(0, 2), goal.x, goal.y, goal.z, maxStep);
-            ballChain.pass(chain, aim[0], aim[1], aim[2]);
+            if (balls) {
+                ballChain.pass(chain, aim[0], aim[1], aim[2]);
+            } else {
+                hingeChain.pass(chain, aim[0], aim[1], aim[2]);
+            }
         } else {
             backward(chain, goals, maxStep);
             forward(chain, goals, rotationScale);
@@ -112,7 +103,7 @@ final class Fabrik {
     }
 
     /**
-     * Aims goal {@code i}'s effector, at {@code (ex, ey, ez)}, at {@link #overshoot} times its way
+     * Aims goal {@code i}'s effector, at {@code (ex, ey, ez)}, at {@link #aimFactor} times its way
      * to {@code (gx, gy, gz)}, but never farther than {@code maxStep} from where it is, so that
      * the arm visibly travels; notes in {@link #aimClamped} whether that bound cut the aim short.
      */
@@ -124,8 +115,8 @@ final class Fabrik {
         double dy = gy - ey;
         double dz = gz - ez;
         double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        double scale = overshoot;
-        if (distance * overshoot > maxStep) {
+        double scale = aimFactor;
+        if (distance * aimFactor > maxStep) {
             scale = maxStep / distance;
             aimClamped = true;
         }

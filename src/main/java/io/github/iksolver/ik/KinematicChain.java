@@ -109,9 +109,9 @@ final class KinematicChain {
     private long structureRevision;
     /** Whether every value is known to lie within its limits, so that clamping can be skipped. */
     private boolean withinLimits;
-    /** Whether the balls' world axes wait to be computed ({@link #writeBallChainFrames}): a FABRIK pass needs none. */
+    /** Whether the balls' world axes wait to be computed ({@link #writeChainFrames}): a FABRIK pass needs none. */
     private boolean ballAxesStale;
-    /** Frames handed over by {@link #writeBallChainFrames} and not yet copied into {@link #rotation} and {@link #position}, or null. */
+    /** Frames handed over by {@link #writeChainFrames} and not yet copied into {@link #rotation} and {@link #position}, or null. */
     private double[] writtenFrames;
     private final SineCosine trigonometry = new SineCosine();
 
@@ -633,61 +633,78 @@ final class KinematicChain {
     }
 
     /**
-     * Takes the frames of a serial chain of balls on translation-only origins (see {@link #BALL})
-     * as a sweep computed them with the present values: per ball, 12 values from {@code 12 i}: its
-     * rotated frame (row-major; the frame before its rotation is the previous ball's rotated
-     * frame, the identity for the first) and its centre; and the effector's position. For a sweep
-     * that has every frame at hand already ({@link BallChainFabrik}): nothing is computed again,
-     * and nothing is copied until a frame is read ({@link #copyWrittenFrames}; a FABRIK frame of
-     * the main loop reads none); the world axes, which only a Jacobian needs, wait until one asks
-     * ({@link #computeBallAxes}). The chain keeps {@code frames} until its values change: the
-     * caller must not change the array until then (or until it hands over another).
+     * Takes the frames of a serial chain on translation-only origins, every link a ball (see
+     * {@link #BALL}) or a revolute joint, as a sweep computed them with the present values: per
+     * link, 12 values from {@code 12 i}: its rotated frame (row-major; for a ball, the frame
+     * before its rotation is the previous link's rotated frame, the identity for the first) and
+     * its joint's position; and the effector's position. For a sweep that has every frame at hand
+     * already ({@link BallChainFabrik}, {@link HingeChainFabrik}): nothing is computed again, and
+     * nothing is copied until a frame is read ({@link #copyWrittenFrames}; a FABRIK frame of the
+     * main loop reads none); the world axes, which only a Jacobian needs, wait until one asks. The
+     * chain keeps {@code frames} until its values change: the caller must not change the array
+     * until then (or until it hands over another).
      */
-    void writeBallChainFrames(double[] frames, double ex, double ey, double ez) {
+    void writeChainFrames(double[] frames, int links, double ex, double ey, double ez) {
         writtenFrames = frames;
         staleFrom = size;
         staleTo = size;
-        ballAxesStale = true;
+        ballAxesStale = balls > 0;
         effectorPosition[0] = ex;
         effectorPosition[1] = ey;
         effectorPosition[2] = ez;
-        // The tip is a translation along the last bone: the effector turns with the last frame.
-        System.arraycopy(frames, 12 * (size / 3 - 1), effectorRotation, 0, 9);
+        // The tip is a translation: the effector turns with the last frame.
+        System.arraycopy(frames, 12 * (links - 1), effectorRotation, 0, 9);
         effectorValid = true;
     }
 
-    /** The frames last handed over by {@link #writeBallChainFrames}, or null: the pass reads where it left the balls. */
-    double[] writtenBallChainFrames() {
+    /** The frames last handed over by {@link #writeChainFrames}, or null: the pass reads where it left the links. */
+    double[] writtenChainFrames() {
         return writtenFrames;
     }
 
-    /** Copies the frames {@link #writeBallChainFrames} was given into the frame caches, three joints a ball. */
+    /** Copies the frames {@link #writeChainFrames} was given into the frame caches (a revolute joint's world axis with them). */
     private void copyWrittenFrames() {
         double[] frames = writtenFrames;
         writtenFrames = null;
-        for (int first = 0; first < size; first += 3) {
-            int fo = 4 * first;
-            for (int k = 0; k < 3; k++) {
-                int slot = first + k;
+        int fo = 0;
+        for (int j = 0; j < size; fo += 12) {
+            int links = type[j] == BALL ? 3 : 1;
+            for (int k = 0; k < links; k++) {
+                int slot = j + k;
                 position[3 * slot] = frames[fo + 9];
                 position[3 * slot + 1] = frames[fo + 10];
                 position[3 * slot + 2] = frames[fo + 11];
-                if (k == 2) {
+                if (k == links - 1) {
                     System.arraycopy(frames, fo, rotation, 9 * slot, 9);
-                } else if (first == 0) {
+                } else if (fo == 0) {
                     System.arraycopy(IDENTITY, 0, rotation, 9 * slot, 9);
                 } else {
                     System.arraycopy(frames, fo - 12, rotation, 9 * slot, 9);
                 }
             }
+            if (links == 1) {
+                // The rotation about the axis leaves it: the world axis is the rotated frame's.
+                for (int row = 0; row < 3; row++) {
+                    worldAxis[3 * j + row] = frames[fo + 3 * row] * axis[3 * j] + frames[fo + 3 * row + 1] * axis[3 * j + 1]
+                            + frames[fo + 3 * row + 2] * axis[3 * j + 2];
+                }
+            }
+            j += links;
+        }
+    }
+
+    /** Makes the frames and world axes current where {@link #writeChainFrames} left them waiting. */
+    private void settle() {
+        if (writtenFrames != null) {
+            copyWrittenFrames();
+        }
+        if (ballAxesStale) {
+            computeBallAxes();
         }
     }
 
     /** Every ball's world axes ({@code A · J_l(r)}, see {@link #BALL}) from its frame before its rotation and its values. */
     private void computeBallAxes() {
-        if (writtenFrames != null) {
-            copyWrittenFrames();
-        }
         ballAxesStale = false;
         for (int first = 0; first < size; first++) {
             if (type[first] == BALL) {
@@ -990,8 +1007,8 @@ final class KinematicChain {
 
     /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s unit axis in the world. */
     double worldAxis(int joint, int component) {
-        if (ballAxesStale) {
-            computeBallAxes();
+        if (writtenFrames != null || ballAxesStale) {
+            settle();
         }
         return worldAxis[3 * joint + component];
     }
@@ -1054,8 +1071,8 @@ final class KinematicChain {
 
     /** The same for effector {@code effector}. */
     void positionJacobian(int effector, double[] columns, int stride, int offset) {
-        if (ballAxesStale) {
-            computeBallAxes();
+        if (writtenFrames != null || ballAxesStale) {
+            settle();
         }
         double ex = effectorPosition[3 * effector];
         double ey = effectorPosition[3 * effector + 1];
@@ -1104,8 +1121,8 @@ final class KinematicChain {
      * {@code scale · worldAxis_j} for the joints that turn it, 0 for the rest and for prismatic joints.
      */
     void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
-        if (ballAxesStale) {
-            computeBallAxes();
+        if (writtenFrames != null || ballAxesStale) {
+            settle();
         }
         if (dependsOnAll(effector)) {
             for (int j = 0; j < size; j++) {

@@ -1,6 +1,7 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.JmhDefaults;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
@@ -10,9 +11,11 @@ import org.openjdk.jmh.annotations.Setup;
 import java.util.concurrent.TimeUnit;
 
 /**
- * One FABRIK pass alone (backward, forward, the values and frames handed to the engine), on a
- * chain of coned ball joints chasing a target that circles faster than it follows: the issue's
- * "one FABRIK pass of a 100-bone chain". {@code -Dbenchmark.include=FabrikPassBenchmark}
+ * One FABRIK pass alone (backward, forward, the values and frames handed to the engine), chasing
+ * a target that circles faster than the chain follows: on a chain of coned ball joints (the
+ * issue's "one FABRIK pass of a 100-bone chain"), and on a chain of ±90° hinges whose axes
+ * alternate between z and y (the snake's, at 10 or 100 joints of length 1).
+ * {@code -Dbenchmark.include=FabrikPassBenchmark}
  */
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
 public class FabrikPassBenchmark extends JmhDefaults {
@@ -20,7 +23,9 @@ public class FabrikPassBenchmark extends JmhDefaults {
     public int bones;
 
     private KinematicChain chain;
+    private KinematicChain hinges;
     private final BallChainFabrik pass = new BallChainFabrik();
+    private final HingeChainFabrik hingePass = new HingeChainFabrik();
     private final double[][] orbit = new double[64][];
     private int next;
 
@@ -32,6 +37,14 @@ public class FabrikPassBenchmark extends JmhDefaults {
             bone = new Bone(bone, 1, BallJoint.cone(45));
         }
         chain = root.chain();
+        Bone hinge = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Z);
+        hinge.setAngleConstraint(-90, 90);
+        Bone first = hinge;
+        for (int i = 1; i < bones; i++) {
+            hinge = new Bone(hinge, 1, 0, i % 2 == 0 ? Vector3f.UNIT_Z : Vector3f.UNIT_Y);
+            hinge.setAngleConstraint(-90, 90);
+        }
+        hinges = first.chain();
         double radius = bones * 0.5;
         for (int i = 0; i < orbit.length; i++) {
             double phase = 2 * Math.PI * i / orbit.length;
@@ -41,8 +54,8 @@ public class FabrikPassBenchmark extends JmhDefaults {
         Target target = new Target();
         target.setPosition(0, 0, 0, 1e-6);
         goals.setOnly(target);
-        if (!pass.fits(chain, goals)) {
-            throw new IllegalStateException("the chain should take the fast pass");
+        if (!pass.fits(chain, goals) || !hingePass.fits(hinges, goals)) {
+            throw new IllegalStateException("the chains should take the fast passes");
         }
     }
 
@@ -51,5 +64,12 @@ public class FabrikPassBenchmark extends JmhDefaults {
         double[] aim = orbit[next++ & 63];
         pass.pass(chain, aim[0], aim[1], aim[2]);
         return chain.value(0);
+    }
+
+    @Benchmark
+    public double hingePass() {
+        double[] aim = orbit[next++ & 63];
+        hingePass.pass(hinges, aim[0], aim[1], aim[2]);
+        return hinges.value(0);
     }
 }

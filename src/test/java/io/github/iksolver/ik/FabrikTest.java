@@ -102,7 +102,7 @@ class FabrikTest {
         }
     }
 
-    private static void assertMatchesForwardKinematics(KinematicChain engine, String context) {
+    static void assertMatchesForwardKinematics(KinematicChain engine, String context) {
         double[] values = new double[engine.size()];
         engine.copyValuesTo(values);
         KinematicChain fresh = engine.copy();

@@ -1,0 +1,278 @@
+package io.github.iksolver.ik;
+
+/**
+ * FABRIK's fast pass for the manual's own case: a serial chain of revolute joints on
+ * translation-only origins (the {@link Bone}s, the snake; any axes), one position goal at its
+ * end. Backward, each joint at its link's length from where the next one was put; forward, from
+ * the base, each joint's angle set outright to the one that best points its link at where the
+ * backward sweep put the next joint, within its limits. In the joint's frame, with the link
+ * {@code t} and the axis {@code u}, the link at angle θ points at {@code l} best at
+ * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products and one
+ * arctangent a joint, both vectors made when the structure changes. The values are set once at
+ * the end, and the frames the sweep made handed to the engine. {@link Fabrik} uses it where the chain qualifies ({@link #fits}); the general pass
+ * gives the same angles by {@link ExactTurn}, a joint at a time through the engine. One per
+ * {@link Fabrik}; allocation-free once grown.
+ */
+final class HingeChainFabrik {
+    private long fitted = -1;
+    private boolean fits;
+    private KinematicChain fittedChain;
+    /**
+     * Per joint, made when the structure changes: its axis, {@code u × t} and {@code t⊥} for its
+     * link t (to the next joint, or the tip), and the link itself (three each); its link's
+     * length; whether it wraps (continuous), and its limits with their cosines and sines.
+     */
+    private double[] axes = new double[0];
+    /** Per joint: 1, 2, 3 for an axis along +x, +y, +z, the negatives for −x, −y, −z, 0 for any other. */
+    private int[] axisKinds = new int[0];
+    private double[] across = new double[0];
+    private double[] perpendicular = new double[0];
+    private double[] links = new double[0];
+    private double[] lengths = new double[0];
+    private boolean[] wraps = new boolean[0];
+    private double[] limits = new double[0];
+    private double[] points = new double[0];
+    private double[] values = new double[0];
+    /** The chain's revision just after this pass set its values: while it holds, the values and where the joints are need not be asked for. */
+    private long passRevision = -1;
+    /**
+     * Each joint's child frame and position as the forward sweep leaves them (see
+     * {@link KinematicChain#writeChainFrames}), two buffers taken in turn: the chain keeps the one
+     * handed over last while this pass fills the other.
+     */
+    private double[] frames = new double[0];
+    private double[] otherFrames = new double[0];
+
+    /** Whether the chain is one this pass serves: a serial chain of revolute joints on translation-only origins, a translation-only tip. */
+    boolean fits(KinematicChain chain, TargetSet goals) {
+        if (goals.count() != 1 || goals.get(0).hasOrientation || !goals.get(0).hasPosition || goals.get(0).effector != 0) {
+            return false;
+        }
+        if (chain != fittedChain || chain.structureRevision() != fitted) {
+            fittedChain = chain;
+            fitted = chain.structureRevision();
+            fits = structureFits(chain);
+            passRevision = -1;
+            if (fits) {
+                fit(chain);
+            }
+        }
+        return fits;
+    }
+
+    private static boolean structureFits(KinematicChain chain) {
+        int n = chain.size();
+        if (n == 0 || !chain.isSerial() || chain.effectorCount() != 1 || !chain.tipIsTranslationOnly(0)) {
+            return false;
+        }
+        for (int j = 0; j < n; j++) {
+            byte type = chain.type(j);
+            if (type != KinematicChain.REVOLUTE && type != KinematicChain.CONTINUOUS || !chain.originIsTranslationOnly(j)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private void fit(KinematicChain chain) {
+        int n = chain.size();
+        axes = new double[3 * n];
+        axisKinds = new int[n];
+        across = new double[3 * n];
+        perpendicular = new double[3 * n];
+        links = new double[3 * n];
+        lengths = new double[n];
+        wraps = new boolean[n];
+        limits = new double[6 * n];
+        points = new double[3 * (n + 1)];
+        values = new double[n];
+        frames = new double[12 * n];
+        otherFrames = new double[12 * n];
+        for (int j = 0; j < n; j++) {
+            double ux = chain.axis(j, 0);
+            double uy = chain.axis(j, 1);
+            double uz = chain.axis(j, 2);
+            double tx = j + 1 < n ? chain.originTranslation(j + 1, 0) : chain.tipTranslation(0, 0);
+            double ty = j + 1 < n ? chain.originTranslation(j + 1, 1) : chain.tipTranslation(0, 1);
+            double tz = j + 1 < n ? chain.originTranslation(j + 1, 2) : chain.tipTranslation(0, 2);
+            double along = ux * tx + uy * ty + uz * tz;
+            int o = 3 * j;
+            axisKinds[j] = axisKind(ux, uy, uz);
+            axes[o] = ux;
+            axes[o + 1] = uy;
+            axes[o + 2] = uz;
+            across[o] = uy * tz - uz * ty;
+            across[o + 1] = uz * tx - ux * tz;
+            across[o + 2] = ux * ty - uy * tx;
+            perpendicular[o] = tx - along * ux;
+            perpendicular[o + 1] = ty - along * uy;
+            perpendicular[o + 2] = tz - along * uz;
+            links[o] = tx;
+            links[o + 1] = ty;
+            links[o + 2] = tz;
+            lengths[j] = Math.sqrt(tx * tx + ty * ty + tz * tz);
+            wraps[j] = chain.type(j) == KinematicChain.CONTINUOUS;
+            double low = chain.minimum(j);
+            double high = chain.maximum(j);
+            limits[6 * j] = low;
+            limits[6 * j + 1] = high;
+            limits[6 * j + 2] = Math.cos(low);
+            limits[6 * j + 3] = Math.sin(low);
+            limits[6 * j + 4] = Math.cos(high);
+            limits[6 * j + 5] = Math.sin(high);
+        }
+    }
+
+    /** One pass toward {@code aim} (x, y, z); sets the chain's values once. */
+    void pass(KinematicChain chain, double ax, double ay, double az) {
+        int n = chain.size();
+        double[] left = chain.writtenChainFrames();
+        if (passRevision == chain.revision() && left != null) {
+            // As this pass left the chain: its values, and the joints where the frames it handed over put them.
+            for (int j = 0; j < n; j++) {
+                System.arraycopy(left, 12 * j + 9, points, 3 * j, 3);
+            }
+        } else {
+            chain.update();
+            chain.copyValuesTo(values);
+            for (int j = 0; j < n; j++) {
+                for (int c = 0; c < 3; c++) {
+                    points[3 * j + c] = chain.position(j, c);
+                }
+            }
+        }
+        double[] out = left == frames ? otherFrames : frames;
+        double px = points[0];
+        double py = points[1];
+        double pz = points[2];
+        backward(n, ax, ay, az);
+        // Forward: the frame F of each joint (its parent's child frame, rows), its position p.
+        double f00 = 1, f01 = 0, f02 = 0, f10 = 0, f11 = 1, f12 = 0, f20 = 0, f21 = 0, f22 = 1;
+        for (int j = 0; j < n; j++) {
+            int o = 3 * j;
+            double wx = points[o + 3] - px;
+            double wy = points[o + 4] - py;
+            double wz = points[o + 5] - pz;
+            // Where the next point is, in the joint's frame: l = Fᵀ w.
+            double lx = f00 * wx + f10 * wy + f20 * wz;
+            double ly = f01 * wx + f11 * wy + f21 * wz;
+            double lz = f02 * wx + f12 * wy + f22 * wz;
+            double sine = across[o] * lx + across[o + 1] * ly + across[o + 2] * lz;
+            double cosine = perpendicular[o] * lx + perpendicular[o + 1] * ly + perpendicular[o + 2] * lz;
+            double norm2 = sine * sine + cosine * cosine;
+            double angle;
+            double c;
+            double s;
+            if (norm2 > 0) {
+                angle = Arctangent.atan2(sine, cosine);
+                int l = 6 * j;
+                if (!wraps[j] && (angle < limits[l] || angle > limits[l + 1])) {
+                    // Outside: the limit that points the link better, cos(θ − limit) the larger.
+                    boolean low = cosine * limits[l + 2] + sine * limits[l + 3]
+                            >= cosine * limits[l + 4] + sine * limits[l + 5];
+                    int at = low ? l : l + 1;
+                    angle = limits[at];
+                    c = limits[low ? l + 2 : l + 4];
+                    s = limits[low ? l + 3 : l + 5];
+                } else {
+                    double inverse = Math.sqrt(norm2) * (1 / norm2);
+                    c = cosine * inverse;
+                    s = sine * inverse;
+                }
+            } else {
+                // Nothing to point at (the next point on the axis, or on the joint): the angle stays.
+                angle = values[j];
+                c = Math.cos(angle);
+                s = Math.sin(angle);
+            }
+            values[j] = angle;
+            // F ← F · R(u, angle): about a coordinate axis two columns turn (as the engine's frames
+            // do); about any other, Rodrigues, R = c I + s [u]× + (1 − c) u uᵀ.
+            int kind = axisKinds[j];
+            double turned = kind < 0 ? -s : s;
+            if (kind == 3 || kind == -3) {
+                double a0 = f00, a1 = f10, a2 = f20;
+                f00 = c * a0 + turned * f01; f10 = c * a1 + turned * f11; f20 = c * a2 + turned * f21;
+                f01 = c * f01 - turned * a0; f11 = c * f11 - turned * a1; f21 = c * f21 - turned * a2;
+            } else if (kind == 2 || kind == -2) {
+                double a0 = f00, a1 = f10, a2 = f20;
+                f00 = c * a0 - turned * f02; f10 = c * a1 - turned * f12; f20 = c * a2 - turned * f22;
+                f02 = c * f02 + turned * a0; f12 = c * f12 + turned * a1; f22 = c * f22 + turned * a2;
+            } else if (kind == 1 || kind == -1) {
+                double a0 = f01, a1 = f11, a2 = f21;
+                f01 = c * a0 + turned * f02; f11 = c * a1 + turned * f12; f21 = c * a2 + turned * f22;
+                f02 = c * f02 - turned * a0; f12 = c * f12 - turned * a1; f22 = c * f22 - turned * a2;
+            } else {
+                double ux = axes[o];
+                double uy = axes[o + 1];
+                double uz = axes[o + 2];
+                double k = 1 - c;
+                double r00 = c + k * ux * ux, r01 = k * ux * uy - s * uz, r02 = k * ux * uz + s * uy;
+                double r10 = k * ux * uy + s * uz, r11 = c + k * uy * uy, r12 = k * uy * uz - s * ux;
+                double r20 = k * ux * uz - s * uy, r21 = k * uy * uz + s * ux, r22 = c + k * uz * uz;
+                double g00 = f00 * r00 + f01 * r10 + f02 * r20, g01 = f00 * r01 + f01 * r11 + f02 * r21;
+                double g02 = f00 * r02 + f01 * r12 + f02 * r22;
+                double g10 = f10 * r00 + f11 * r10 + f12 * r20, g11 = f10 * r01 + f11 * r11 + f12 * r21;
+                double g12 = f10 * r02 + f11 * r12 + f12 * r22;
+                double g20 = f20 * r00 + f21 * r10 + f22 * r20, g21 = f20 * r01 + f21 * r11 + f22 * r21;
+                double g22 = f20 * r02 + f21 * r12 + f22 * r22;
+                f00 = g00; f01 = g01; f02 = g02; f10 = g10; f11 = g11; f12 = g12; f20 = g20; f21 = g21; f22 = g22;
+            }
+            int fo = 12 * j;
+            out[fo] = f00; out[fo + 1] = f01; out[fo + 2] = f02;
+            out[fo + 3] = f10; out[fo + 4] = f11; out[fo + 5] = f12;
+            out[fo + 6] = f20; out[fo + 7] = f21; out[fo + 8] = f22;
+            out[fo + 9] = px;
+            out[fo + 10] = py;
+            out[fo + 11] = pz;
+            double tx = links[o];
+            double ty = links[o + 1];
+            double tz = links[o + 2];
+            px += f00 * tx + f01 * ty + f02 * tz;
+            py += f10 * tx + f11 * ty + f12 * tz;
+            pz += f20 * tx + f21 * ty + f22 * tz;
+        }
+        // Each angle clamped or wrapped by atan2: within the limits by construction.
+        chain.setValuesWithinLimits(values);
+        // And the sweep has every frame: hand them over rather than have them computed again.
+        chain.writeChainFrames(out, n, px, py, pz);
+        passRevision = chain.revision();
+    }
+
+    private static int axisKind(double x, double y, double z) {
+        if (y == 0 && z == 0 && Math.abs(x) == 1) {
+            return x > 0 ? 1 : -1;
+        }
+        if (x == 0 && z == 0 && Math.abs(y) == 1) {
+            return y > 0 ? 2 : -2;
+        }
+        if (x == 0 && y == 0 && Math.abs(z) == 1) {
+            return z > 0 ? 3 : -3;
+        }
+        return 0;
+    }
+
+    /** Backward: the end at the aim, each joint at its link's length from the next one, along the line to where it is. */
+    private void backward(int n, double ax, double ay, double az) {
+        double nx = ax;
+        double ny = ay;
+        double nz = az;
+        points[3 * n] = ax;
+        points[3 * n + 1] = ay;
+        points[3 * n + 2] = az;
+        for (int j = n - 1; j >= 0; j--) {
+            int o = 3 * j;
+            double dx = points[o] - nx;
+            double dy = points[o + 1] - ny;
+            double dz = points[o + 2] - nz;
+            double d2 = dx * dx + dy * dy + dz * dz;
+            double s = d2 > 0 ? Math.sqrt(d2) * (lengths[j] / d2) : 0;
+            nx += s * dx;
+            ny += s * dy;
+            nz += s * dz;
+            points[o] = nx;
+            points[o + 1] = ny;
+            points[o + 2] = nz;
+        }
+    }
+}

@@ -1,0 +1,129 @@
+package io.github.iksolver.ik;
+
+import org.junit.jupiter.api.Test;
+
+import java.util.Random;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** The fast FABRIK pass for revolute chains against the general pass, hand-computed limits and the forward kinematics. */
+class HingeChainFabrikTest {
+    /** Random axes (coordinate axes either way, and any), random link offsets, continuous or limited. */
+    private static KinematicChain randomChain(Random random, int joints, boolean limited) {
+        KinematicChain chain = new KinematicChain();
+        for (int j = 0; j < joints; j++) {
+            double[] axis = randomAxis(random);
+            double tx = j == 0 ? random.nextGaussian() : 0.2 + random.nextDouble();
+            double ty = j == 0 ? random.nextGaussian() : 0.3 * random.nextGaussian();
+            double tz = j == 0 ? random.nextGaussian() : 0.3 * random.nextGaussian();
+            double low = -Math.PI * (0.2 + 0.7 * random.nextDouble());
+            double high = Math.PI * (0.2 + 0.7 * random.nextDouble());
+            double initial = limited ? low + (high - low) * random.nextDouble() : Math.PI * (2 * random.nextDouble() - 1);
+            chain.add(j - 1, limited ? KinematicChain.REVOLUTE : KinematicChain.CONTINUOUS, null, tx, ty, tz, axis[0],
+                    axis[1], axis[2], initial, limited ? low : Double.NEGATIVE_INFINITY,
+                    limited ? high : Double.POSITIVE_INFINITY);
+        }
+        chain.setTip(null, 0.5 + random.nextDouble(), 0.2 * random.nextGaussian(), 0.2 * random.nextGaussian());
+        return chain;
+    }
+
+    private static double[] randomAxis(Random random) {
+        int kind = random.nextInt(4);
+        if (kind < 3) {
+            double[] axis = new double[3];
+            axis[kind] = random.nextBoolean() ? 1 : -1;
+            return axis;
+        }
+        double x = random.nextGaussian();
+        double y = random.nextGaussian();
+        double z = random.nextGaussian();
+        double norm = Math.sqrt(x * x + y * y + z * z);
+        return new double[] {x / norm, y / norm, z / norm};
+    }
+
+    private static TargetSet goal(double x, double y, double z) {
+        TargetSet goals = new TargetSet();
+        Target target = new Target();
+        target.setPosition(x, y, z, 1e-9);
+        goals.setOnly(target);
+        return goals;
+    }
+
+    /**
+     * Where no limit binds, the fast pass sets every angle the general pass does (exact turns
+     * about each axis, through the engine, one joint at a time): the same sweeps by other means.
+     * The general pass is made to serve by a second effector on the same tip, which the fast pass
+     * does not take.
+     */
+    @Test
+    void setsTheAnglesOfTheGeneralPass() {
+        Random random = new Random(4101);
+        for (int trial = 0; trial < 200; trial++) {
+            KinematicChain fast = randomChain(random, 2 + random.nextInt(12), false);
+            KinematicChain general = fast.copy();
+            general.addEffector(general.size() - 1, null, fast.tipTranslation(0, 0), fast.tipTranslation(0, 1),
+                    fast.tipTranslation(0, 2));
+            general.addEffector(general.size() - 1, null, fast.tipTranslation(0, 0), fast.tipTranslation(0, 1),
+                    fast.tipTranslation(0, 2));
+            TargetSet goals = goal(3 * random.nextGaussian(), 3 * random.nextGaussian(), 3 * random.nextGaussian());
+            HingeChainFabrik pass = new HingeChainFabrik();
+            assertTrue(pass.fits(fast, goals));
+            assertFalse(new HingeChainFabrik().fits(general, goals), "two effectors take the general pass");
+            Target aim = goals.get(0);
+            fast.update();
+            pass.pass(fast, aim.x, aim.y, aim.z);
+            TaskStepper stepper = new TaskStepper();
+            stepper.fabrik().pass(stepper.errors(), general, goals, Double.POSITIVE_INFINITY, 1);
+            for (int j = 0; j < fast.size(); j++) {
+                double difference = KinematicChain.wrap(fast.value(j) - general.value(j));
+                assertEquals(0, difference, 1e-9, "trial " + trial + ", joint " + j);
+            }
+        }
+    }
+
+    /** One joint about +Z, limits ±90°, its link along +X: an aim it cannot point at takes the limit nearer in angle. */
+    @Test
+    void anAimBeyondALimitTakesTheLimitThatPointsCloser() {
+        double[][] cases = {{-160, -90}, {160, 90}, {-100, -90}, {100, 90}, {45, 45}, {-179, -90}, {179, 90}};
+        for (double[] c : cases) {
+            KinematicChain chain = new KinematicChain();
+            chain.add(-1, KinematicChain.REVOLUTE, null, 0, 0, 0, 0, 0, 1, 0, -Math.PI / 2, Math.PI / 2);
+            chain.setTip(null, 1, 0, 0);
+            double angle = Math.toRadians(c[0]);
+            HingeChainFabrik pass = new HingeChainFabrik();
+            assertTrue(pass.fits(chain, goal(0, 0, 0)));
+            pass.pass(chain, 2 * Math.cos(angle), 2 * Math.sin(angle), 0);
+            assertEquals(Math.toRadians(c[1]), chain.value(0), 1e-12, "aim at " + c[0] + "°");
+        }
+    }
+
+    /**
+     * The pass hands the engine the frames it made: after one pass or several (the later ones
+     * start from what it left) and after a joint is changed by hand, every frame, world axis,
+     * Jacobian column and the end are the forward kinematics of the values; and every value is
+     * within its limits.
+     */
+    @Test
+    void itsFramesAreTheForwardKinematicsOfItsValues() {
+        Random random = new Random(4102);
+        for (int trial = 0; trial < 60; trial++) {
+            KinematicChain chain = randomChain(random, 2 + random.nextInt(12), trial % 2 == 0);
+            HingeChainFabrik pass = new HingeChainFabrik();
+            assertTrue(pass.fits(chain, goal(0, 0, 0)));
+            int passes = 1 + trial % 4;
+            for (int i = 0; i < passes; i++) {
+                pass.pass(chain, 3 * random.nextGaussian(), 3 * random.nextGaussian(), 3 * random.nextGaussian());
+                for (int j = 0; j < chain.size(); j++) {
+                    assertTrue(chain.value(j) >= chain.minimum(j) && chain.value(j) <= chain.maximum(j),
+                            "trial " + trial + ", joint " + j + " within its limits");
+                }
+            }
+            FabrikTest.assertMatchesForwardKinematics(chain, "trial " + trial + " after " + passes + " passes");
+            int joint = random.nextInt(chain.size());
+            chain.setValue(joint, chain.value(joint) * 0.5);
+            FabrikTest.assertMatchesForwardKinematics(chain, "trial " + trial + " then joint " + joint + " changed");
+        }
+    }
+}
