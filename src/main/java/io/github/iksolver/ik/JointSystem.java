@@ -565,22 +565,32 @@ public final class JointSystem {
     }
 
     /**
-     * Solves outright: the engine of {@link IkSolver} (Levenberg-Marquardt with restarts, see
-     * there), for every chain, bone-built or URDF, position or pose. It starts from the current
-     * pose, stops when the end effector is within {@link #getTolerance()} (and
-     * {@link Goal#DEFAULT_ANGLE_TOLERANCE} for an orientation), or when {@link #getMaxIterations()}
-     * steps (or the optional {@link #getTimeBudget()}) run out, and leaves the chain in the best pose found.
-     * {@link #getMethod()}, {@link #getDamping()} and {@link #getMaxStepFraction()} shape
-     * {@link #moveToTarget()}'s frames only: {@code solve()} has no frames to shape. Restarts are
-     * drawn from a generator reseeded with {@link #getSeed()} at every call, so the answer depends
-     * only on the chain, its pose, the target and the seed, cold or warm, unless a time budget set
-     * with {@link #setTimeBudget} cuts the search short.
+     * Solves outright, from the current pose, until the end effector is within
+     * {@link #getTolerance()} (and {@link Goal#DEFAULT_ANGLE_TOLERANCE} for an orientation), or
+     * {@link #getMaxIterations()} steps (or the optional {@link #getTimeBudget()}) run out, leaving
+     * the chain in the pose it ends in. How depends on {@link #getMethod()}: for J+, JT and DLS,
+     * the engine of {@link IkSolver} (Levenberg-Marquardt with restarts, see there), which keeps
+     * the best pose found; for SDLS, CCD and FABRIK ({@link SolverMethod#solvesByItsOwnPasses()}),
+     * the method's own passes, each aimed at the target itself, so that the answer is a pose of
+     * that method's kind (a FABRIK-posed rig, not a least-squares one), and where they stop making
+     * progress, Levenberg-Marquardt from there with what is left of the work bound.
+     * {@link #getDamping()} and {@link #getMaxStepFraction()} shape {@link #moveToTarget()}'s
+     * frames only. Restarts are drawn from a generator reseeded with {@link #getSeed()} at every
+     * call, so the answer depends only on the chain, its pose, the target, the method and the
+     * seed, cold or warm, unless a time budget set with {@link #setTimeBudget} cuts the search short.
      *
      * @return the status, the final position and orientation errors and the number of steps
+     *     (passes, for a method that solves by its own)
      * @throws IllegalStateException if no desired position was set
      */
     public SolveResult solve() {
         TargetSet current = targets();
+        if (settings.method().solvesByItsOwnPasses()) {
+            MethodSolver solver = engine().methodSolver;
+            solver.solve(chain, current, settings);
+            return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
+                    solver.positionError(), solver.orientationError(), solver.iterations());
+        }
         RestartingSolver solver = engine().solver;
         solver.solve(chain, current, settings);
         return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
@@ -627,6 +637,7 @@ public final class JointSystem {
         final TaskStepper stepper = new TaskStepper();
         final TargetFollower follower = new TargetFollower(stepper);
         final RestartingSolver solver = new RestartingSolver(stepper);
+        final MethodSolver methodSolver = new MethodSolver(stepper, solver);
     }
 
     private double rotationScale() {
@@ -639,8 +650,8 @@ public final class JointSystem {
     }
 
     /**
-     * @param method the step rule of {@link #moveToTarget()}; {@link #solve()} always runs the
-     *     Levenberg-Marquardt engine of {@link IkSolver}
+     * @param method the step rule of {@link #moveToTarget()}, and for SDLS, CCD and FABRIK also
+     *     of {@link #solve()} (which otherwise runs the Levenberg-Marquardt engine of {@link IkSolver})
      * @throws IllegalArgumentException if {@code method} is null
      */
     public void setMethod(SolverMethod method) {

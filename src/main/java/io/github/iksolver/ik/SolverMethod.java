@@ -5,8 +5,9 @@ package io.github.iksolver.ik;
  * joint change {@code Δθ}, with {@code J} the Jacobian (per radian) of the goal's rows: 3×N for a
  * position or an orientation, 6×N for a pose (the orientation rows weighted by a length per
  * radian, see {@link JointSystem}); or, for CCD, how a frame turns the joints one by one.
- * {@link JointSystem#solve()} and {@link IkSolver} always use Levenberg-Marquardt, which is damped
- * least squares with a damping that follows the error.
+ * {@link IkSolver} always uses Levenberg-Marquardt, which is damped least squares with a damping
+ * that follows the error; so does {@link JointSystem#solve()} for J+, JT and DLS, while for SDLS,
+ * CCD and FABRIK it iterates their own passes ({@link #solvesByItsOwnPasses()}).
  */
 public enum SolverMethod {
     /**
@@ -14,17 +15,17 @@ public enum SolverMethod {
      * pose; it takes large, poor steps near singular ones (a stretched chain), which the step
      * limits then cut short.
      */
-    JACOBIAN_PSEUDOINVERSE(PseudoinverseRule.INSTANCE),
+    JACOBIAN_PSEUDOINVERSE(PseudoinverseRule.INSTANCE, false),
     /**
      * JT: {@code Δθ = α Jᵀ e}, with Buss's step length {@code α = ⟨e, JJᵀe⟩ / |JJᵀe|²}. Cheap and
      * never unstable, but slow to converge.
      */
-    JACOBIAN_TRANSPOSE(TransposeRule.INSTANCE),
+    JACOBIAN_TRANSPOSE(TransposeRule.INSTANCE, false),
     /**
      * DLS: {@code Δθ = (JᵀJ + λ²I)⁻¹ Jᵀ e = Jᵀ (JJᵀ + λ²I)⁻¹ e}. The damping λ trades a little
      * speed for stability near singular poses. The default.
      */
-    DAMPED_LEAST_SQUARES(DampedLeastSquaresRule.INSTANCE),
+    DAMPED_LEAST_SQUARES(DampedLeastSquaresRule.INSTANCE, false),
     /**
      * SDLS: selectively damped least squares (Buss and Kim, 2005). The pseudo-inverse's step split
      * along the singular directions of {@code J}, each part clamped by how much joint motion it
@@ -32,7 +33,7 @@ public enum SolverMethod {
      * poses without a damping constant (the configured damping is not used); with goals of several
      * priority levels it steps as damped least squares does.
      */
-    SELECTIVELY_DAMPED_LEAST_SQUARES(SelectivelyDampedRule.INSTANCE),
+    SELECTIVELY_DAMPED_LEAST_SQUARES(SelectivelyDampedRule.INSTANCE, true),
     /**
      * CCD: cyclic coordinate descent. Each frame is one pass that turns (or slides) every joint in
      * turn, from the tips toward the root, to the value that best serves the goals below it,
@@ -52,15 +53,31 @@ public enum SolverMethod {
 
     private final StepRule rule;
     private final MoveRule move;
+    private final boolean ownPasses;
 
-    SolverMethod(StepRule rule) {
+    SolverMethod(StepRule rule, boolean ownPasses) {
         this.rule = rule;
         this.move = new JacobianMove(rule);
+        this.ownPasses = ownPasses;
     }
 
     SolverMethod(MoveRule move) {
         this.rule = null;
         this.move = move;
+        this.ownPasses = true;
+    }
+
+    /**
+     * Whether {@link JointSystem#solve()} iterates this method's own passes (SDLS, CCD, FABRIK:
+     * each a different answer to the same goal, a pose of its own kind), rather than
+     * Levenberg-Marquardt, which is what J+, JT and DLS become when they iterate to convergence
+     * (damped least squares with a damping that follows the error).
+     *
+     * @return true for {@link #SELECTIVELY_DAMPED_LEAST_SQUARES}, {@link #CYCLIC_COORDINATE_DESCENT}
+     *     and {@link #FABRIK}
+     */
+    public boolean solvesByItsOwnPasses() {
+        return ownPasses;
     }
 
     /**

@@ -20,9 +20,12 @@ import java.util.Random;
  * on: chains of 10 bones of length 10 (reach 100), every joint a ball within a 45° cone, 1,000
  * targets made by forward kinematics of random rotations within the cones (seed 42); each solve
  * from the straight chain; success within 0.01 (1e-4 of the reach). A solve is frames of
- * {@code moveToTarget()} until it says REACHED or rests (at most 2,000), timed by
- * {@code System.nanoTime}, after 5 warm-up passes over the targets. Then one FABRIK pass of a
- * 100-bone chain (time and bytes allocated), and the 100-joint snake (positions) by every method.
+ * {@code moveToTarget()} until it says REACHED or rests (at most 2,000; with the default step
+ * clamp, or none), or one {@code solve()} (for FABRIK, CCD and SDLS their own passes, for DLS
+ * Levenberg-Marquardt), timed by {@code System.nanoTime}, after 5 warm-up passes over the
+ * targets. Then one FABRIK frame of a 100-bone chain (time and bytes allocated), and the
+ * 100-joint snake (positions, from straight, targets by forward kinematics of random values
+ * within its ±90° limits) by frames and by {@code solve()}.
  *
  * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.BallChainBenchmark</pre>
  */
@@ -35,21 +38,23 @@ public final class BallChainBenchmark {
     }
 
     public static void main(String[] args) {
-        System.out.println("| chains | method | step clamp | success | median µs | p95 µs | mean frames |");
+        System.out.println("| chains | method | how | success | median µs | p95 µs | mean frames (steps) |");
         System.out.println("|---|---|---|---:|---:|---:|---:|");
         for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
             SolverMethod.DAMPED_LEAST_SQUARES, SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES}) {
-            for (boolean clamped : new boolean[] {true, false}) {
-                run("10 balls, 45° cones", coned(10, 10), method, clamped, new Random(42), 45);
+            for (Mode mode : Mode.values()) {
+                run("10 balls, 45° cones", coned(10, 10), method, mode, new Random(42), 45);
             }
         }
         pass(100);
         System.out.println();
-        System.out.println("| snake, 100 joints, positions | method | success | median µs | p95 µs | mean frames |");
-        System.out.println("|---|---|---:|---:|---:|---:|");
+        System.out.println("| snake, 100 joints, positions | method | how | success | median µs | p95 µs | mean frames (steps) |");
+        System.out.println("|---|---|---|---:|---:|---:|---:|");
         for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
             SolverMethod.DAMPED_LEAST_SQUARES}) {
-            snake(method);
+            for (Mode mode : new Mode[] {Mode.FRAMES, Mode.SOLVE}) {
+                snake(method, mode);
+            }
         }
     }
 
@@ -76,18 +81,29 @@ public final class BallChainBenchmark {
         return targets;
     }
 
-    private static void run(String label, JointSystem chain, SolverMethod method, boolean clamped, Random random,
+    /** How a target is solved: frames of {@code moveToTarget()} with the default step clamp or none, or {@code solve()}. */
+    private enum Mode {
+        FRAMES("frames, 10% of the reach a frame (default)"),
+        UNCLAMPED_FRAMES("frames, no step clamp"),
+        SOLVE("solve()");
+
+        final String label;
+
+        Mode(String label) {
+            this.label = label;
+        }
+    }
+
+    private static void run(String label, JointSystem chain, SolverMethod method, Mode mode, Random random,
                             double degrees) {
         Point3Df[] targets = targets(chain, random, degrees);
         chain.setMethod(method);
         chain.setTolerance(1e-4 * chain.getMaxReach());
-        if (!clamped) {
-            chain.setMaxStepFraction(10);
-        }
+        chain.setMaxStepFraction(mode == Mode.UNCLAMPED_FRAMES ? 10 : 0.1);
         double[] zeros = new double[chain.getNumJoints()];
         for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
             for (Point3Df target : targets) {
-                solve(chain, zeros, target);
+                solve(chain, zeros, target, mode);
             }
         }
         long[] times = new long[TARGETS];
@@ -95,7 +111,7 @@ public final class BallChainBenchmark {
         long frames = 0;
         for (int i = 0; i < TARGETS; i++) {
             long start = System.nanoTime();
-            int used = solve(chain, zeros, targets[i]);
+            int used = solve(chain, zeros, targets[i], mode);
             times[i] = System.nanoTime() - start;
             frames += Math.abs(used);
             // Success checked again from the end effector, not taken from the loop.
@@ -105,14 +121,17 @@ public final class BallChainBenchmark {
         }
         Arrays.sort(times);
         System.out.printf(Locale.ROOT, "| %s | %s | %s | %.1f%% | %.1f | %.1f | %.1f |%n", label, method,
-                clamped ? "10% of the reach (default)" : "none", 100.0 * success / TARGETS, times[TARGETS / 2] / 1e3,
+                mode.label, 100.0 * success / TARGETS, times[TARGETS / 2] / 1e3,
                 times[TARGETS * 95 / 100] / 1e3, (double) frames / TARGETS);
     }
 
-    /** Frames from {@code start} until REACHED or at rest; the frames taken. */
-    private static int solve(JointSystem chain, double[] start, Point3Df target) {
+    /** Frames from {@code start} until REACHED or at rest, or one {@code solve()}; the frames (or steps) taken. */
+    private static int solve(JointSystem chain, double[] start, Point3Df target, Mode mode) {
         chain.setJointValues(start);
         chain.setDesiredEndEffectorPos(target);
+        if (mode == Mode.SOLVE) {
+            return chain.solve().iterations();
+        }
         for (int frame = 1; frame <= MAX_FRAMES; frame++) {
             if (chain.moveToTarget() != StepStatus.MOVING) {
                 return frame;
@@ -150,7 +169,7 @@ public final class BallChainBenchmark {
                 + "%.2f µs, %.1f bytes a frame%n", bones, took / 1e3 / frames, (double) bytes / frames);
     }
 
-    private static void snake(SolverMethod method) {
+    private static void snake(SolverMethod method, Mode mode) {
         JointSystem snake = Robots.snake();
         Random random = new Random(42);
         double[] zeros = new double[snake.getNumJoints()];
@@ -167,7 +186,7 @@ public final class BallChainBenchmark {
         snake.setTolerance(1e-4);
         for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
             for (Point3Df target : targets) {
-                solve(snake, zeros, target);
+                solve(snake, zeros, target, mode);
             }
         }
         long[] times = new long[TARGETS];
@@ -175,14 +194,15 @@ public final class BallChainBenchmark {
         long frames = 0;
         for (int i = 0; i < TARGETS; i++) {
             long start = System.nanoTime();
-            frames += solve(snake, zeros, targets[i]);
+            frames += solve(snake, zeros, targets[i], mode);
             times[i] = System.nanoTime() - start;
             if (snake.getEndEffectorPos().distance(targets[i]) <= 1e-4) {
                 success++;
             }
         }
         Arrays.sort(times);
-        System.out.printf(Locale.ROOT, "| snake | %s | %.1f%% | %.1f | %.1f | %.1f |%n", method, 100.0 * success / TARGETS,
+        System.out.printf(Locale.ROOT, "| snake | %s | %s | %.1f%% | %.1f | %.1f | %.1f |%n", method, mode.label,
+                100.0 * success / TARGETS,
                 times[TARGETS / 2] / 1e3, times[TARGETS * 95 / 100] / 1e3, (double) frames / TARGETS);
     }
 }
