@@ -18,15 +18,11 @@ final class BallChainFabrik {
     private KinematicChain fittedChain;
     /**
      * Per bone, made when the structure (or a limit) changes: its length (to the next ball or the
-     * tip), whether its cone limits it, the cone's cosine, squared cosine and sine, and
-     * {@code 1 / (1 + cos)} for the turn to the cone's rim.
+     * tip); and, four numbers a bone side by side, its cone's cosine (−1 for a ball free to turn
+     * any way), squared cosine and sine, and {@code 1 / (1 + cos)} for the turn to the cone's rim.
      */
     private double[] lengths = new double[0];
-    private boolean[] coned = new boolean[0];
-    private double[] coneCosine = new double[0];
-    private double[] coneCosineSquared = new double[0];
-    private double[] coneSine = new double[0];
-    private double[] rimTurn = new double[0];
+    private double[] cones = new double[0];
     /**
      * Per bone: the twist about +X of the rotation this pass set last (the half angle's cosine and
      * sine, the angle's cosine and sine; see {@link #twistsFromValues}); and the chain's
@@ -63,25 +59,21 @@ final class BallChainFabrik {
     private void fit(KinematicChain chain) {
         int bones = chain.size() / 3;
         lengths = new double[bones];
-        coned = new boolean[bones];
-        coneCosine = new double[bones];
-        coneCosineSquared = new double[bones];
-        coneSine = new double[bones];
-        rimTurn = new double[bones];
+        cones = new double[4 * bones];
         for (int i = 0; i < bones; i++) {
             double cone = chain.ballLimit(3 * i, 0);
             lengths[i] = i + 1 < bones ? chain.originTranslation(3 * (i + 1), 0) : chain.tipTranslation(0, 0);
-            coned[i] = cone < Math.PI;
-            coneCosine[i] = Math.cos(cone);
-            coneCosineSquared[i] = coneCosine[i] * coneCosine[i];
-            coneSine[i] = Math.sin(cone);
-            rimTurn[i] = 1 / (1 + coneCosine[i]);
+            double cos = cone < Math.PI ? Math.cos(cone) : -1;
+            cones[4 * i] = cos;
+            cones[4 * i + 1] = cos * cos;
+            cones[4 * i + 2] = Math.sin(cone);
+            cones[4 * i + 3] = 1 / (1 + cos);
         }
         points = new double[3 * (bones + 1)];
         values = new double[3 * bones];
         twists = new double[4 * bones];
-        frames = new double[12 * bones];
-        otherFrames = new double[12 * bones];
+        frames = new double[KinematicChain.FRAME_STRIDE * bones];
+        otherFrames = new double[KinematicChain.FRAME_STRIDE * bones];
     }
 
     private static boolean structureFits(KinematicChain chain) {
@@ -107,12 +99,15 @@ final class BallChainFabrik {
         int bones = chain.size() / 3;
         double[] left = chain.writtenChainFrames();
         boolean known = passRevision == chain.revision() && left != null;
-        if (known) {
-            // As this pass left the chain: the balls' centres are in the frames it handed over.
-            for (int i = 0; i < bones; i++) {
-                System.arraycopy(left, 12 * i + 9, points, 3 * i, 3);
-            }
-        } else {
+        // Where the balls are: as this pass left the chain, the centres in the frames it handed
+        // over; otherwise asked for.
+        double[] from = left;
+        int stride = KinematicChain.FRAME_STRIDE;
+        int offset = 9;
+        if (!known) {
+            from = points;
+            stride = 3;
+            offset = 0;
             chain.update();
             chain.copyValuesTo(values);
             for (int i = 0; i < bones; i++) {
@@ -125,10 +120,10 @@ final class BallChainFabrik {
         if (!known) {
             twistsFromValues(chain, bones);
         }
-        double px = points[0];
-        double py = points[1];
-        double pz = points[2];
-        backward(bones, ax, ay, az);
+        double px = from[offset];
+        double py = from[offset + 1];
+        double pz = from[offset + 2];
+        BackwardSweep.sweep(from, stride, offset, lengths, bones, ax, ay, az, points);
         // Forward, from the base: each bone pointed at the next point, within its cone about its
         // parent's direction. In the world: the bone's direction b; its frame G = M · F · T, where F
         // is the parent's frame (columns a, fy, fz), T its twist about a, and M the shortest turn
@@ -148,11 +143,15 @@ final class BallChainFabrik {
             double lx = ax0 * wx + ax1 * wy + ax2 * wz;
             double ly = fy0 * wx + fy1 * wy + fy2 * wz;
             double lz = fz0 * wx + fz1 * wy + fz2 * wz;
-            // The twisted parent frame's other columns, F · T.
+            // The twisted parent frame's other columns, F · T (F's own without a twist, the common case).
             double c = twists[4 * i + 2];
             double sn = twists[4 * i + 3];
-            double ty0 = c * fy0 + sn * fz0, ty1 = c * fy1 + sn * fz1, ty2 = c * fy2 + sn * fz2;
-            double tz0 = c * fz0 - sn * fy0, tz1 = c * fz1 - sn * fy1, tz2 = c * fz2 - sn * fy2;
+            double ty0 = fy0, ty1 = fy1, ty2 = fy2;
+            double tz0 = fz0, tz1 = fz1, tz2 = fz2;
+            if (sn != 0) {
+                ty0 = c * fy0 + sn * fz0; ty1 = c * fy1 + sn * fz1; ty2 = c * fy2 + sn * fz2;
+                tz0 = c * fz0 - sn * fy0; tz1 = c * fz1 - sn * fy1; tz2 = c * fz2 - sn * fy2;
+            }
             double bx;
             double by;
             double bz;
@@ -161,13 +160,13 @@ final class BallChainFabrik {
             double sw;
             double sy;
             double sz;
-            double cos = coneCosine[i];
+            double cos = cones[4 * i];
             // Outside the cone, lx < cos |w|, told without the square root.
-            if (coned[i] && (cos >= 0 ? lx < 0 || lx * lx < coneCosineSquared[i] * w2
-                    : lx < 0 && lx * lx > coneCosineSquared[i] * w2)) {
+            if (cos > -1 && (cos >= 0 ? lx < 0 || lx * lx < cones[4 * i + 1] * w2
+                    : lx < 0 && lx * lx > cones[4 * i + 1] * w2)) {
                 // To the rim, no angle computed: (cos, k ly, k lz) with k = sin / √(ly² + lz²).
                 double across2 = ly * ly + lz * lz;
-                double sin = coneSine[i];
+                double sin = cones[4 * i + 2];
                 double k;
                 if (across2 > 0) {
                     k = sin * Math.sqrt(across2) / across2;
@@ -180,7 +179,7 @@ final class BallChainFabrik {
                 bx = cos * ax0 + ly * fy0 + lz * fz0;
                 by = cos * ax1 + ly * fy1 + lz * fz1;
                 bz = cos * ax2 + ly * fy2 + lz * fz2;
-                turn = rimTurn[i];
+                turn = cones[4 * i + 3];
                 sw = 1 + cos;
             } else if (w2 > 0) {
                 // √(w²) and 1 / w² side by side, not one after the other.
@@ -239,11 +238,15 @@ final class BallChainFabrik {
                 gz1 = uz0 * ax1 + uz1 * fy1 + uz2 * fz1;
                 gz2 = uz0 * ax2 + uz1 * fy2 + uz2 * fz2;
             }
-            // The value: q = swing · twist = (sw, 0, sy, sz) · (tw, tx, 0, 0).
+            // The value, handed over as it is: q = swing · twist = (sw, 0, sy, sz) · (tw, tx, 0, 0), of
+            // any length; its rotation vector is made only if it is read.
             double tw = twists[4 * i];
             double tx = twists[4 * i + 1];
-            BallRotation.fromQuaternion(sw * tw, sw * tx, sy * tw + sz * tx, sz * tw - sy * tx, values, 3 * i);
-            int fo = 12 * i;
+            int fo = KinematicChain.FRAME_STRIDE * i;
+            out[fo + 12] = sw * tw;
+            out[fo + 13] = sw * tx;
+            out[fo + 14] = sy * tw + sz * tx;
+            out[fo + 15] = sz * tw - sy * tx;
             out[fo] = bx; out[fo + 1] = gy0; out[fo + 2] = gz0;
             out[fo + 3] = by; out[fo + 4] = gy1; out[fo + 5] = gz1;
             out[fo + 6] = bz; out[fo + 7] = gy2; out[fo + 8] = gz2;
@@ -263,30 +266,6 @@ final class BallChainFabrik {
         passRevision = chain.revision();
     }
 
-    /** Backward: the end at the aim, each point at its bone's length from the next one, along the line to where it is. */
-    private void backward(int bones, double ax, double ay, double az) {
-        double nx = ax;
-        double ny = ay;
-        double nz = az;
-        points[3 * bones] = ax;
-        points[3 * bones + 1] = ay;
-        points[3 * bones + 2] = az;
-        for (int i = bones - 1; i >= 0; i--) {
-            int o = 3 * i;
-            double dx = points[o] - nx;
-            double dy = points[o + 1] - ny;
-            double dz = points[o + 2] - nz;
-            double d2 = dx * dx + dy * dy + dz * dz;
-            // length / d as √(d²) · (length / d²): the root and the division side by side, not one after the other.
-            double s = d2 > 0 ? Math.sqrt(d2) * (lengths[i] / d2) : 0;
-            nx += s * dx;
-            ny += s * dy;
-            nz += s * dz;
-            points[o] = nx;
-            points[o + 1] = ny;
-            points[o + 2] = nz;
-        }
-    }
 
     /**
      * Each bone's twist about +X (see {@link BallRotation}) from the chain's values, clamped into its

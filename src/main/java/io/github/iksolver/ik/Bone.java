@@ -518,6 +518,36 @@ public final class Bone {
     }
 
     /**
+     * Sets the ball joint's limits to a circular cone and a twist range, degrees: the same as
+     * {@code setBallJoint(BallJoint.cone(swingDegrees).withTwist(twistMinDegrees, twistMaxDegrees))}.
+     *
+     * @param swingDegrees the cone's half-angle about the parent's +X, in (0, 180]
+     * @param twistMinDegrees the least twist about the bone's own axis, in [-180, 180]
+     * @param twistMaxDegrees the most, in [twistMinDegrees, 180]
+     * @throws IllegalArgumentException if an angle is out of range or not finite (nothing changes)
+     * @throws IllegalStateException if the joint is not a ball joint
+     */
+    public void setBallJoint(double swingDegrees, double twistMinDegrees, double twistMaxDegrees) {
+        setBallJoint(BallJoint.cone(swingDegrees).withTwist(twistMinDegrees, twistMaxDegrees));
+    }
+
+    /**
+     * Sets the ball joint's limits to an elliptical cone and a twist range, degrees: the same as
+     * {@code setBallJoint(BallJoint.ellipse(swingYDegrees, swingZDegrees).withTwist(twistMinDegrees, twistMaxDegrees))}.
+     *
+     * @param swingYDegrees the most the bone tilts toward its parent's ±Y, in (0, 180]
+     * @param swingZDegrees the most it tilts toward ±Z, in (0, 180]
+     * @param twistMinDegrees the least twist about the bone's own axis, in [-180, 180]
+     * @param twistMaxDegrees the most, in [twistMinDegrees, 180]
+     * @throws IllegalArgumentException if an angle is out of range or not finite (nothing changes)
+     * @throws IllegalStateException if the joint is not a ball joint
+     */
+    public void setBallJoint(double swingYDegrees, double swingZDegrees, double twistMinDegrees,
+                             double twistMaxDegrees) {
+        setBallJoint(BallJoint.ellipse(swingYDegrees, swingZDegrees).withTwist(twistMinDegrees, twistMaxDegrees));
+    }
+
+    /**
      * @return the ball joint's rotation, relative to its parent's frame (identity: along the parent)
      * @throws IllegalStateException if the joint is not a ball joint
      */

@@ -86,8 +86,8 @@ final class HingeChainFabrik {
         limits = new double[6 * n];
         points = new double[3 * (n + 1)];
         values = new double[n];
-        frames = new double[12 * n];
-        otherFrames = new double[12 * n];
+        frames = new double[KinematicChain.FRAME_STRIDE * n];
+        otherFrames = new double[KinematicChain.FRAME_STRIDE * n];
         for (int j = 0; j < n; j++) {
             double ux = chain.axis(j, 0);
             double uy = chain.axis(j, 1);
@@ -127,12 +127,15 @@ final class HingeChainFabrik {
     void pass(KinematicChain chain, double ax, double ay, double az) {
         int n = chain.size();
         double[] left = chain.writtenChainFrames();
-        if (passRevision == chain.revision() && left != null) {
-            // As this pass left the chain: its values, and the joints where the frames it handed over put them.
-            for (int j = 0; j < n; j++) {
-                System.arraycopy(left, 12 * j + 9, points, 3 * j, 3);
-            }
-        } else {
+        // As this pass left the chain: its values, and the joints where the frames it handed over
+        // put them; otherwise asked for.
+        double[] from = left;
+        int stride = KinematicChain.FRAME_STRIDE;
+        int offset = 9;
+        if (passRevision != chain.revision() || left == null) {
+            from = points;
+            stride = 3;
+            offset = 0;
             chain.update();
             chain.copyValuesTo(values);
             for (int j = 0; j < n; j++) {
@@ -142,10 +145,10 @@ final class HingeChainFabrik {
             }
         }
         double[] out = left == frames ? otherFrames : frames;
-        double px = points[0];
-        double py = points[1];
-        double pz = points[2];
-        backward(n, ax, ay, az);
+        double px = from[offset];
+        double py = from[offset + 1];
+        double pz = from[offset + 2];
+        BackwardSweep.sweep(from, stride, offset, lengths, n, ax, ay, az, points);
         // Forward: the frame F of each joint (its parent's child frame, rows), its position p.
         double f00 = 1, f01 = 0, f02 = 0, f10 = 0, f11 = 1, f12 = 0, f20 = 0, f21 = 0, f22 = 1;
         for (int j = 0; j < n; j++) {
@@ -218,13 +221,14 @@ final class HingeChainFabrik {
                 double g22 = f20 * r02 + f21 * r12 + f22 * r22;
                 f00 = g00; f01 = g01; f02 = g02; f10 = g10; f11 = g11; f12 = g12; f20 = g20; f21 = g21; f22 = g22;
             }
-            int fo = 12 * j;
+            int fo = KinematicChain.FRAME_STRIDE * j;
             out[fo] = f00; out[fo + 1] = f01; out[fo + 2] = f02;
             out[fo + 3] = f10; out[fo + 4] = f11; out[fo + 5] = f12;
             out[fo + 6] = f20; out[fo + 7] = f21; out[fo + 8] = f22;
             out[fo + 9] = px;
             out[fo + 10] = py;
             out[fo + 11] = pz;
+            out[fo + 12] = angle;
             double tx = links[o];
             double ty = links[o + 1];
             double tz = links[o + 2];
@@ -232,9 +236,8 @@ final class HingeChainFabrik {
             py += f10 * tx + f11 * ty + f12 * tz;
             pz += f20 * tx + f21 * ty + f22 * tz;
         }
-        // Each angle clamped or wrapped by atan2: within the limits by construction.
-        chain.setValuesWithinLimits(values);
-        // And the sweep has every frame: hand them over rather than have them computed again.
+        // Each angle clamped or wrapped by atan2: within the limits by construction. And the sweep
+        // has every frame: hand them over rather than have them computed again.
         chain.writeChainFrames(out, n, px, py, pz);
         passRevision = chain.revision();
     }
@@ -252,27 +255,4 @@ final class HingeChainFabrik {
         return 0;
     }
 
-    /** Backward: the end at the aim, each joint at its link's length from the next one, along the line to where it is. */
-    private void backward(int n, double ax, double ay, double az) {
-        double nx = ax;
-        double ny = ay;
-        double nz = az;
-        points[3 * n] = ax;
-        points[3 * n + 1] = ay;
-        points[3 * n + 2] = az;
-        for (int j = n - 1; j >= 0; j--) {
-            int o = 3 * j;
-            double dx = points[o] - nx;
-            double dy = points[o + 1] - ny;
-            double dz = points[o + 2] - nz;
-            double d2 = dx * dx + dy * dy + dz * dz;
-            double s = d2 > 0 ? Math.sqrt(d2) * (lengths[j] / d2) : 0;
-            nx += s * dx;
-            ny += s * dy;
-            nz += s * dz;
-            points[o] = nx;
-            points[o + 1] = ny;
-            points[o + 2] = nz;
-        }
-    }
 }

@@ -7,7 +7,7 @@ package io.github.iksolver.ik;
  * loop's plans take over. Allocation-free once grown.
  */
 final class KeptIfBetter {
-    private double[] before = new double[0];
+    private final KinematicChain.Saved before = new KinematicChain.Saved();
     private double start;
 
     /**
@@ -20,10 +20,7 @@ final class KeptIfBetter {
         if (errors.allReached()) {
             return false;
         }
-        if (before.length < chain.size()) {
-            before = new double[chain.size()];
-        }
-        chain.copyValuesTo(before);
+        chain.save(before);
         return true;
     }
 
@@ -33,7 +30,7 @@ final class KeptIfBetter {
         if (end < start) {
             return errors.allReached() ? TaskStepper.Outcome.WITHIN_TOLERANCE : TaskStepper.Outcome.MOVED;
         }
-        chain.setValues(before);
+        chain.restore(before);
         errors.evaluate(chain, goals, rotationScale);
         return TaskStepper.Outcome.STALLED;
     }

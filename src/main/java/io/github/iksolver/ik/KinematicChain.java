@@ -111,8 +111,14 @@ final class KinematicChain {
     private boolean withinLimits;
     /** Whether the balls' world axes wait to be computed ({@link #writeChainFrames}): a FABRIK pass needs none. */
     private boolean ballAxesStale;
-    /** Frames handed over by {@link #writeChainFrames} and not yet copied into {@link #rotation} and {@link #position}, or null. */
+    /** Values and frames handed over by {@link #writeChainFrames} while they are the chain's, or null. */
     private double[] writtenFrames;
+    /**
+     * Whether {@link #writtenFrames}' values, and their frames, are yet to be copied into the
+     * caches: each when first read (the array stays the chain's values until those change).
+     */
+    private boolean valuesPending;
+    private boolean framesPending;
     private final SineCosine trigonometry = new SineCosine();
 
     int size() {
@@ -121,6 +127,9 @@ final class KinematicChain {
 
     /** An independent copy with the same joints, values and limits. */
     KinematicChain copy() {
+        if (valuesPending) {
+            copyWrittenValues();
+        }
         KinematicChain copy = new KinematicChain();
         copy.size = size;
         copy.type = type.clone();
@@ -213,10 +222,11 @@ final class KinematicChain {
         if (parentJoint < -1 || parentJoint >= size) {
             throw new IllegalArgumentException("parentJoint must be -1 or a joint before this one, was " + parentJoint);
         }
-        if (writtenFrames != null) {
+        if (valuesPending || framesPending) {
             // They describe the chain as it was.
-            copyWrittenFrames();
+            copyWritten();
         }
+        writtenFrames = null;
         if (size == type.length) {
             grow(size * 2);
         }
@@ -449,10 +459,12 @@ final class KinematicChain {
             allChanged();
             return;
         }
-        if (writtenFrames != null) {
+        if (valuesPending || framesPending) {
             // The frames outside the stale range must be current.
-            copyWrittenFrames();
+            copyWritten();
         }
+        // And the values are no longer the ones handed over.
+        writtenFrames = null;
         if (joint < size) {
             int end = subtreeEnd[joint];
             if (staleFrom >= staleTo) {
@@ -587,10 +599,16 @@ final class KinematicChain {
     }
 
     double value(int joint) {
+        if (valuesPending) {
+            copyWrittenValues();
+        }
         return value[joint];
     }
 
     void setValue(int joint, double newValue) {
+        if (valuesPending || framesPending) {
+            copyWritten();
+        }
         value[joint] = newValue;
         withinLimits = false;
         changedFrom(joint);
@@ -623,6 +641,9 @@ final class KinematicChain {
     }
 
     void copyValuesTo(double[] destination) {
+        if (valuesPending) {
+            copyWrittenValues();
+        }
         System.arraycopy(value, 0, destination, 0, size);
     }
 
@@ -633,19 +654,24 @@ final class KinematicChain {
     }
 
     /**
-     * Takes the frames of a serial chain on translation-only origins, every link a ball (see
-     * {@link #BALL}) or a revolute joint, as a sweep computed them with the present values: per
-     * link, 12 values from {@code 12 i}: its rotated frame (row-major; for a ball, the frame
-     * before its rotation is the previous link's rotated frame, the identity for the first) and
-     * its joint's position; and the effector's position. For a sweep that has every frame at hand
-     * already ({@link BallChainFabrik}, {@link HingeChainFabrik}): nothing is computed again, and
-     * nothing is copied until a frame is read ({@link #copyWrittenFrames}; a FABRIK frame of the
-     * main loop reads none); the world axes, which only a Jacobian needs, wait until one asks. The
-     * chain keeps {@code frames} until its values change: the caller must not change the array
-     * until then (or until it hands over another).
+     * Takes the values and frames of a serial chain on translation-only origins, every link a ball
+     * (see {@link #BALL}) or a revolute joint, as a sweep computed them: per link, 16 numbers from
+     * {@code 16 i}: its rotated frame (row-major; for a ball, the frame before its rotation is the
+     * previous link's rotated frame, the identity for the first), its joint's position, and its
+     * value: a revolute joint's angle, or a ball's rotation as a quaternion {@code (w, x, y, z)} of
+     * any length; the values lie within their limits. Then the effector's position. For a sweep
+     * that has it all at hand ({@link BallChainFabrik}, {@link HingeChainFabrik}): nothing is
+     * computed again, and nothing is copied until it is read ({@link #settle}): a FABRIK frame of
+     * the main loop reads none, so a ball's rotation vector is made only when its value is asked
+     * for, and a world axis when a Jacobian is. The chain keeps {@code frames} while they hold its
+     * values: the caller must not change the array until the values change (or it hands over another).
      */
     void writeChainFrames(double[] frames, int links, double ex, double ey, double ez) {
+        allChanged();
         writtenFrames = frames;
+        valuesPending = true;
+        framesPending = true;
+        withinLimits = true;
         staleFrom = size;
         staleTo = size;
         ballAxesStale = balls > 0;
@@ -653,21 +679,24 @@ final class KinematicChain {
         effectorPosition[1] = ey;
         effectorPosition[2] = ez;
         // The tip is a translation: the effector turns with the last frame.
-        System.arraycopy(frames, 12 * (links - 1), effectorRotation, 0, 9);
+        System.arraycopy(frames, FRAME_STRIDE * (links - 1), effectorRotation, 0, 9);
         effectorValid = true;
     }
 
-    /** The frames last handed over by {@link #writeChainFrames}, or null: the pass reads where it left the links. */
+    /** Numbers per link in {@link #writeChainFrames}'s array. */
+    static final int FRAME_STRIDE = 16;
+
+    /** The frames last handed over by {@link #writeChainFrames} while they still hold the values, or null: the pass reads where it left the links. */
     double[] writtenChainFrames() {
         return writtenFrames;
     }
 
-    /** Copies the frames {@link #writeChainFrames} was given into the frame caches (a revolute joint's world axis with them). */
+    /** Copies the frames {@link #writeChainFrames} was given into the frame caches, a revolute joint's world axis with them. */
     private void copyWrittenFrames() {
         double[] frames = writtenFrames;
-        writtenFrames = null;
+        framesPending = false;
         int fo = 0;
-        for (int j = 0; j < size; fo += 12) {
+        for (int j = 0; j < size; fo += FRAME_STRIDE) {
             int links = type[j] == BALL ? 3 : 1;
             for (int k = 0; k < links; k++) {
                 int slot = j + k;
@@ -679,7 +708,7 @@ final class KinematicChain {
                 } else if (fo == 0) {
                     System.arraycopy(IDENTITY, 0, rotation, 9 * slot, 9);
                 } else {
-                    System.arraycopy(frames, fo - 12, rotation, 9 * slot, 9);
+                    System.arraycopy(frames, fo - FRAME_STRIDE, rotation, 9 * slot, 9);
                 }
             }
             if (links == 1) {
@@ -693,11 +722,80 @@ final class KinematicChain {
         }
     }
 
-    /** Makes the frames and world axes current where {@link #writeChainFrames} left them waiting. */
-    private void settle() {
-        if (writtenFrames != null) {
+    /** Copies the values {@link #writeChainFrames} was given: a revolute joint's angle, a ball's rotation vector from its quaternion. */
+    private void copyWrittenValues() {
+        double[] frames = writtenFrames;
+        valuesPending = false;
+        int fo = 0;
+        for (int j = 0; j < size; fo += FRAME_STRIDE) {
+            if (type[j] == BALL) {
+                BallRotation.fromQuaternion(frames[fo + 12], frames[fo + 13], frames[fo + 14], frames[fo + 15], value, j);
+                j += 3;
+            } else {
+                value[j] = frames[fo + 12];
+                j++;
+            }
+        }
+    }
+
+    /** Copies whatever {@link #writeChainFrames} left waiting: values and frames. */
+    private void copyWritten() {
+        if (valuesPending) {
+            copyWrittenValues();
+        }
+        if (framesPending) {
             copyWrittenFrames();
         }
+    }
+
+    /**
+     * A configuration saved to go back to ({@link KeptIfBetter}): the values, or, while the chain
+     * holds frames handed over by {@link #writeChainFrames}, those frames themselves (nothing is
+     * converted to save them; their owner writes its next sweep into another array).
+     */
+    static final class Saved {
+        private double[] values = new double[0];
+        private double[] frames;
+        private int links;
+        private final double[] effector = new double[3];
+    }
+
+    /** Saves the present values into {@code saved}. */
+    void save(Saved saved) {
+        if (writtenFrames != null) {
+            saved.frames = writtenFrames;
+            saved.links = linkCount();
+            System.arraycopy(effectorPosition, 0, saved.effector, 0, 3);
+            return;
+        }
+        saved.frames = null;
+        if (saved.values.length < size) {
+            saved.values = new double[size];
+        }
+        System.arraycopy(value, 0, saved.values, 0, size);
+    }
+
+    /** Puts back the values {@link #save} saved (the chain's joints unchanged since). */
+    void restore(Saved saved) {
+        if (saved.frames != null) {
+            writeChainFrames(saved.frames, saved.links, saved.effector[0], saved.effector[1], saved.effector[2]);
+        } else {
+            setValues(saved.values);
+        }
+    }
+
+    /** Links of a chain of balls and single joints: a ball counts once. */
+    private int linkCount() {
+        int links = 0;
+        for (int j = 0; j < size; j += type[j] == BALL ? 3 : 1) {
+            links++;
+        }
+        return links;
+    }
+
+    /** Makes the values, frames and world axes current where {@link #writeChainFrames} left them waiting. */
+    private void settle() {
+        copyWritten();
         if (ballAxesStale) {
             computeBallAxes();
         }
@@ -733,6 +831,8 @@ final class KinematicChain {
     /** Every frame is stale: the hot path of a line search, kept small enough to inline. */
     private void allChanged() {
         writtenFrames = null;
+        valuesPending = false;
+        framesPending = false;
         staleFrom = 0;
         staleTo = size;
         effectorValid = false;
@@ -768,6 +868,9 @@ final class KinematicChain {
     void clampIntoLimits() {
         if (withinLimits) {
             return;
+        }
+        if (valuesPending) {
+            copyWrittenValues();
         }
         for (int j = 0; j < size; j++) {
             double v = type[j] == CONTINUOUS ? wrap(value[j]) : Math.max(minimum[j], Math.min(maximum[j], value[j]));
@@ -999,7 +1102,7 @@ final class KinematicChain {
 
     /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s origin. */
     double position(int joint, int component) {
-        if (writtenFrames != null) {
+        if (framesPending) {
             copyWrittenFrames();
         }
         return position[3 * joint + component];
@@ -1007,7 +1110,7 @@ final class KinematicChain {
 
     /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s unit axis in the world. */
     double worldAxis(int joint, int component) {
-        if (writtenFrames != null || ballAxesStale) {
+        if (framesPending || ballAxesStale) {
             settle();
         }
         return worldAxis[3 * joint + component];
@@ -1030,7 +1133,7 @@ final class KinematicChain {
 
     /** After {@link #update()}: element {@code (row, column)} of the frame of joint {@code joint}'s child link. */
     double rotation(int joint, int row, int column) {
-        if (writtenFrames != null) {
+        if (framesPending) {
             copyWrittenFrames();
         }
         return rotation[9 * joint + 3 * row + column];
@@ -1071,7 +1174,7 @@ final class KinematicChain {
 
     /** The same for effector {@code effector}. */
     void positionJacobian(int effector, double[] columns, int stride, int offset) {
-        if (writtenFrames != null || ballAxesStale) {
+        if (framesPending || ballAxesStale) {
             settle();
         }
         double ex = effectorPosition[3 * effector];
@@ -1121,7 +1224,7 @@ final class KinematicChain {
      * {@code scale · worldAxis_j} for the joints that turn it, 0 for the rest and for prismatic joints.
      */
     void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
-        if (writtenFrames != null || ballAxesStale) {
+        if (framesPending || ballAxesStale) {
             settle();
         }
         if (dependsOnAll(effector)) {

@@ -25,6 +25,32 @@ class BallJointTest {
         return new JointSystem(root);
     }
 
+    /** The numeric forms set the limits the BallJoint forms do, and bad angles change nothing. */
+    @Test
+    void theNumericLimitFormsSetTheLimitsInDegrees() {
+        Bone bone = new Bone(Point3Df.ORIGIN, 1, BallJoint.unlimited());
+        bone.setBallJoint(30, -10, 20);
+        assertEquals(30, bone.getBallJoint().getSwingY());
+        assertEquals(30, bone.getBallJoint().getSwingZ());
+        assertEquals(-10, bone.getBallJoint().getTwistMin());
+        assertEquals(20, bone.getBallJoint().getTwistMax());
+        KinematicChain chain = bone.chain();
+        assertEquals(Math.toRadians(30), chain.ballLimit(0, 0), 1e-15);
+        assertEquals(Math.toRadians(20), chain.ballLimit(0, 3), 1e-15);
+        bone.setBallJoint(15, 70, -45, 45);
+        assertEquals(15, bone.getBallJoint().getSwingY());
+        assertEquals(70, bone.getBallJoint().getSwingZ());
+        assertEquals(Math.toRadians(70), chain.ballLimit(0, 1), 1e-15);
+        IllegalArgumentException bad = assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(0, -10, 20));
+        assertTrue(bad.getMessage().contains("0"), bad.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(30, 20, -10));
+        assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(30, Double.NaN, 0, 10));
+        assertEquals(15, bone.getBallJoint().getSwingY(), "unchanged by a refused call");
+        assertEquals(Math.toRadians(15), chain.ballLimit(0, 0), 1e-15);
+        Bone hinge = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Z);
+        assertThrows(IllegalStateException.class, () -> hinge.setBallJoint(30, -10, 20));
+    }
+
     @Test
     void theJacobianOfABallsValuesIsTheirFiniteDifference() {
         JointSystem arm = mixed(BallJoint.unlimited(), BallJoint.unlimited());

@@ -11,7 +11,8 @@ import org.openjdk.jmh.annotations.Setup;
 import java.util.concurrent.TimeUnit;
 
 /**
- * One FABRIK pass alone (backward, forward, the values and frames handed to the engine), chasing
+ * One FABRIK pass alone (backward, forward, the values and frames handed to the engine, which
+ * makes a ball's rotation vector only when its value is read: here the end is read), chasing
  * a target that circles faster than the chain follows: on a chain of coned ball joints (the
  * issue's "one FABRIK pass of a 100-bone chain"), and on a chain of ±90° hinges whose axes
  * alternate between z and y (the snake's, at 10 or 100 joints of length 1).
@@ -63,13 +64,13 @@ public class FabrikPassBenchmark extends JmhDefaults {
     public double fabrikPass() {
         double[] aim = orbit[next++ & 63];
         pass.pass(chain, aim[0], aim[1], aim[2]);
-        return chain.value(0);
+        return chain.effector(0);
     }
 
     @Benchmark
     public double hingePass() {
         double[] aim = orbit[next++ & 63];
         hingePass.pass(hinges, aim[0], aim[1], aim[2]);
-        return hinges.value(0);
+        return hinges.effector(0);
     }
 }

@@ -102,6 +102,59 @@ class FabrikTest {
         }
     }
 
+    /**
+     * A pass undone ({@link KeptIfBetter}'s save and restore) leaves the chain exactly as it was,
+     * whether the values saved were the frames a pass handed over (nothing converted) or plain
+     * values; and the next pass after it starts from there.
+     */
+    @Test
+    void aPassUndoneLeavesTheChainAsItWas() {
+        Random random = new Random(2036);
+        for (int trial = 0; trial < 20; trial++) {
+            JointSystem chain = balls(7, BallJoint.cone(40).withTwist(-30, 30));
+            randomPose(chain, random, 40);
+            KinematicChain engine = chain.getRoot().chain();
+            BallChainFabrik pass = new BallChainFabrik();
+            TargetSet goals = new TargetSet();
+            Target target = new Target();
+            target.setPosition(0, 0, 0, 1e-6);
+            goals.setOnly(target);
+            assertTrue(pass.fits(engine, goals));
+            boolean handedOver = trial % 2 == 0;
+            if (handedOver) {
+                pass.pass(engine, random.nextGaussian() * 3, random.nextGaussian() * 3, random.nextGaussian() * 3);
+                assertTrue(engine.writtenChainFrames() != null, "the pass's frames held");
+            } else {
+                engine.setValue(0, engine.value(0));
+                assertTrue(engine.writtenChainFrames() == null, "plain values");
+            }
+            KinematicChain.Saved saved = new KinematicChain.Saved();
+            engine.save(saved);
+            double[] before = new double[engine.size()];
+            KinematicChain expected = engine.copy();
+            expected.copyValuesTo(before);
+            expected.update();
+            pass.pass(engine, random.nextGaussian() * 3, random.nextGaussian() * 3, random.nextGaussian() * 3);
+            engine.restore(saved);
+            double[] after = new double[engine.size()];
+            engine.copyValuesTo(after);
+            String context = "trial " + trial + (handedOver ? ", frames handed over" : ", plain values");
+            assertArrayEqualsExactly(before, after, context);
+            assertMatchesForwardKinematics(engine, context);
+            for (int c = 0; c < 3; c++) {
+                assertEquals(expected.effector(0, c), engine.effector(0, c), 1e-12, context + ": the end");
+            }
+            pass.pass(engine, 1, 2, 3);
+            assertMatchesForwardKinematics(engine, context + ", then a pass");
+        }
+    }
+
+    private static void assertArrayEqualsExactly(double[] expected, double[] actual, String context) {
+        for (int i = 0; i < expected.length; i++) {
+            assertEquals(expected[i], actual[i], 0, context + ": value " + i);
+        }
+    }
+
     static void assertMatchesForwardKinematics(KinematicChain engine, String context) {
         double[] values = new double[engine.size()];
         engine.copyValuesTo(values);
