@@ -3,12 +3,15 @@ package io.github.iksolver.ik;
 /**
  * FABRIK's fast pass for the animation case: a chain of the manual's bones, every joint a ball
  * joint in a circular cone, one position goal at its end. The pass works on the bones' points and
- * directions, as FABRIK was written: backward, each point at its bone's length from the one after
- * it; forward, each bone's direction taken in its parent's frame, brought into its cone by
- * rescaling (no angle is computed), its rotation the shortest turn from +X to that direction
- * (half-way quaternions, no trigonometry) times the twist it had, clamped; the values are set
- * once at the end. {@link Fabrik} uses it where the chain qualifies ({@link #fits}) and does the
- * general pass otherwise. One per {@link Fabrik}; allocation-free once grown.
+ * directions, as FABRIK was written: backward ({@link BackwardSweep}), each point at its bone's
+ * length from the one after it; forward, each bone pointed at the next point, brought into its
+ * cone about its parent's direction by rescaling (no angle is computed), its frame the shortest
+ * turn from its parent's direction times the twist it had (clamped once, then carried). Its value
+ * is that rotation's quaternion, of any length, from half-way vectors: no trigonometry. The
+ * values and the frames go to the engine once, at the end ({@link KinematicChain#writeChainFrames}),
+ * which turns a quaternion into the rotation vector it keeps only if the value is read.
+ * {@link Fabrik} uses it where the chain qualifies ({@link #fits}) and does the general pass
+ * otherwise. One per {@link Fabrik}; allocation-free once grown.
  */
 final class BallChainFabrik {
     private double[] points = new double[0];
@@ -32,9 +35,10 @@ final class BallChainFabrik {
     private double[] twists = new double[0];
     private long passRevision = -1;
     /**
-     * Each bone's rotated frame and centre as the forward sweep leaves them (see
+     * Each bone's rotated frame, centre and quaternion as the forward sweep leaves them (see
      * {@link KinematicChain#writeChainFrames}), two buffers taken in turn: the chain keeps the
-     * one handed over last while this pass fills the other.
+     * one handed over last (and {@link KeptIfBetter} may save it, to hand it back) while this pass
+     * fills the other.
      */
     private double[] frames = new double[0];
     private double[] otherFrames = new double[0];
@@ -94,7 +98,7 @@ final class BallChainFabrik {
         return true;
     }
 
-    /** One pass toward {@code aim} (x, y, z); sets the chain's values once, and hands it the frames. */
+    /** One pass toward {@code aim} (x, y, z): the chain's values and frames set once, at the end. */
     void pass(KinematicChain chain, double ax, double ay, double az) {
         int bones = chain.size() / 3;
         double[] left = chain.writtenChainFrames();

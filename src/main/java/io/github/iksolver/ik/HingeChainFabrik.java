@@ -3,15 +3,17 @@ package io.github.iksolver.ik;
 /**
  * FABRIK's fast pass for the manual's own case: a serial chain of revolute joints on
  * translation-only origins (the {@link Bone}s, the snake; any axes), one position goal at its
- * end. Backward, each joint at its link's length from where the next one was put; forward, from
- * the base, each joint's angle set outright to the one that best points its link at where the
- * backward sweep put the next joint, within its limits. In the joint's frame, with the link
+ * end. Backward ({@link BackwardSweep}), each joint at its link's length from where the next one
+ * was put; forward, from the base, each joint's angle set outright to the one that best points
+ * its link at where the backward sweep put the next joint, within its limits (outside them, the
+ * limit that points it better). In the joint's frame, with the link
  * {@code t} and the axis {@code u}, the link at angle θ points at {@code l} best at
  * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products and one
- * arctangent a joint, both vectors made when the structure changes. The values are set once at
- * the end, and the frames the sweep made handed to the engine. {@link Fabrik} uses it where the chain qualifies ({@link #fits}); the general pass
- * gives the same angles by {@link ExactTurn}, a joint at a time through the engine. One per
- * {@link Fabrik}; allocation-free once grown.
+ * arctangent a joint, both vectors made when the structure changes. The values, and the frames
+ * the sweep made, go to the engine once at the end ({@link KinematicChain#writeChainFrames}).
+ * {@link Fabrik} uses it where the chain qualifies ({@link #fits}); where no limit binds, the
+ * general pass gives the same angles by {@link ExactTurn}, a joint at a time through the engine.
+ * One per {@link Fabrik}; allocation-free once grown.
  */
 final class HingeChainFabrik {
     private long fitted = -1;
@@ -36,9 +38,10 @@ final class HingeChainFabrik {
     /** The chain's revision just after this pass set its values: while it holds, the values and where the joints are need not be asked for. */
     private long passRevision = -1;
     /**
-     * Each joint's child frame and position as the forward sweep leaves them (see
+     * Each joint's child frame, position and angle as the forward sweep leaves them (see
      * {@link KinematicChain#writeChainFrames}), two buffers taken in turn: the chain keeps the one
-     * handed over last while this pass fills the other.
+     * handed over last (and {@link KeptIfBetter} may save it, to hand it back) while this pass
+     * fills the other.
      */
     private double[] frames = new double[0];
     private double[] otherFrames = new double[0];

@@ -27,7 +27,7 @@ import java.util.Random;
  * 100-joint snake (positions, from straight, targets by forward kinematics of random values
  * within its ±90° limits) by frames and by {@code solve()}.
  *
- * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.BallChainBenchmark</pre>
+ * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.BallChainBenchmark [-Dbenchmark.include=balls|snake]</pre>
  */
 public final class BallChainBenchmark {
     private static final int TARGETS = 1_000;
@@ -37,7 +37,26 @@ public final class BallChainBenchmark {
     private BallChainBenchmark() {
     }
 
+    /** {@code -Dbenchmark.include=balls} or {@code snake} runs that part alone; anything else, both. */
     public static void main(String[] args) {
+        String part = args.length > 0 ? args[0] : "";
+        if (!part.equals("snake")) {
+            balls();
+        }
+        if (!part.equals("balls")) {
+            System.out.println();
+            System.out.println("| snake, 100 joints, positions | method | how | success | median µs | p95 µs | mean frames (steps) |");
+            System.out.println("|---|---|---|---:|---:|---:|---:|");
+            for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
+                SolverMethod.DAMPED_LEAST_SQUARES}) {
+                for (Mode mode : new Mode[] {Mode.FRAMES, Mode.SOLVE}) {
+                    snake(method, mode);
+                }
+            }
+        }
+    }
+
+    private static void balls() {
         System.out.println("| chains | method | how | success | median µs | p95 µs | mean frames (steps) |");
         System.out.println("|---|---|---|---:|---:|---:|---:|");
         for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
@@ -47,15 +66,6 @@ public final class BallChainBenchmark {
             }
         }
         pass(100);
-        System.out.println();
-        System.out.println("| snake, 100 joints, positions | method | how | success | median µs | p95 µs | mean frames (steps) |");
-        System.out.println("|---|---|---|---:|---:|---:|---:|");
-        for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
-            SolverMethod.DAMPED_LEAST_SQUARES}) {
-            for (Mode mode : new Mode[] {Mode.FRAMES, Mode.SOLVE}) {
-                snake(method, mode);
-            }
-        }
     }
 
     static JointSystem coned(int bones, double length) {
