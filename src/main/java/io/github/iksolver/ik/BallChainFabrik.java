@@ -13,12 +13,9 @@ package io.github.iksolver.ik;
  * {@link Fabrik} uses it where the chain qualifies ({@link #fits}) and does the general pass
  * otherwise. One per {@link Fabrik}; allocation-free once grown.
  */
-final class BallChainFabrik {
+final class BallChainFabrik extends ChainPass {
     private double[] points = new double[0];
     private double[] values = new double[0];
-    private long fitted = -1;
-    private boolean fits;
-    private KinematicChain fittedChain;
     /**
      * Per bone, made when the structure (or a limit) changes: its length (to the next ball or the
      * tip); and, four numbers a bone side by side, its cone's cosine (−1 for a ball free to turn
@@ -28,39 +25,19 @@ final class BallChainFabrik {
     private double[] cones = new double[0];
     /**
      * Per bone: the twist about +X of the rotation this pass set last (the half angle's cosine and
-     * sine, the angle's cosine and sine; see {@link #twistsFromValues}); and the chain's
-     * revision just after, so that the next pass finds the twists, the values and where the
-     * balls are without asking the chain while nothing else changed it.
+     * sine, the angle's cosine and sine; see {@link #twistsFromValues}), carried to the next pass
+     * while the chain is as this one left it.
      */
     private double[] twists = new double[0];
-    private long passRevision = -1;
-    /**
-     * Each bone's rotated frame, centre and quaternion as the forward sweep leaves them (see
-     * {@link KinematicChain#writeChainFrames}), two buffers taken in turn: the chain keeps the
-     * one handed over last (and {@link KeptIfBetter} may save it, to hand it back) while this pass
-     * fills the other.
-     */
-    private double[] frames = new double[0];
-    private double[] otherFrames = new double[0];
 
-    /** Whether the chain is one this pass serves: a serial chain of ball joints on the manual's bones, circular cones, an untwisted tip. */
-    boolean fits(KinematicChain chain, TargetSet goals) {
-        if (goals.count() != 1 || goals.get(0).hasOrientation || !goals.get(0).hasPosition || goals.get(0).effector != 0) {
-            return false;
-        }
-        if (chain != fittedChain || chain.structureRevision() != fitted) {
-            fittedChain = chain;
-            fitted = chain.structureRevision();
-            fits = structureFits(chain);
-            passRevision = -1;
-            if (fits) {
-                fit(chain);
-            }
-        }
-        return fits;
+    /** A serial chain of ball joints on the manual's bones, circular cones, an untwisted tip. */
+    @Override
+    boolean structureFits(KinematicChain chain) {
+        return structureOfBalls(chain);
     }
 
-    private void fit(KinematicChain chain) {
+    @Override
+    int fit(KinematicChain chain) {
         int bones = chain.size() / 3;
         lengths = new double[bones];
         cones = new double[4 * bones];
@@ -76,11 +53,10 @@ final class BallChainFabrik {
         points = new double[3 * (bones + 1)];
         values = new double[3 * bones];
         twists = new double[4 * bones];
-        frames = new double[KinematicChain.FRAME_STRIDE * bones];
-        otherFrames = new double[KinematicChain.FRAME_STRIDE * bones];
+        return bones;
     }
 
-    private static boolean structureFits(KinematicChain chain) {
+    private static boolean structureOfBalls(KinematicChain chain) {
         int n = chain.size();
         if (n == 0 || n % 3 != 0 || !chain.isSerial() || chain.effectorCount() != 1 || !chain.tipIsTranslationOnly(0)
                 || chain.tipTranslation(0, 1) != 0 || chain.tipTranslation(0, 2) != 0) {
@@ -101,8 +77,8 @@ final class BallChainFabrik {
     /** One pass toward {@code aim} (x, y, z): the chain's values and frames set once, at the end. */
     void pass(KinematicChain chain, double ax, double ay, double az) {
         int bones = chain.size() / 3;
-        double[] left = chain.writtenChainFrames();
-        boolean known = passRevision == chain.revision() && left != null;
+        double[] left = left(chain);
+        boolean known = left != null;
         // Where the balls are: as this pass left the chain, the centres in the frames it handed
         // over; otherwise asked for.
         double[] from = left;
@@ -120,7 +96,7 @@ final class BallChainFabrik {
                 }
             }
         }
-        double[] out = left == frames ? otherFrames : frames;
+        double[] out = free(chain);
         if (!known) {
             twistsFromValues(chain, bones);
         }
@@ -264,10 +240,9 @@ final class BallChainFabrik {
             fy0 = gy0; fy1 = gy1; fy2 = gy2;
             fz0 = gz0; fz1 = gz1; fz2 = gz2;
         }
-        // Each cone held by the rescaling, each twist clamped: within the limits by construction.
-        chain.setValuesWithinLimits(values);
-        chain.writeChainFrames(out, bones, px, py, pz);
-        passRevision = chain.revision();
+        // Each cone held by the rescaling, each twist clamped: within the limits by construction. And
+        // the sweep has every frame: hand them over rather than have them computed again.
+        handOver(chain, out, bones, px, py, pz);
     }
 
 

@@ -15,10 +15,7 @@ package io.github.iksolver.ik;
  * general pass gives the same angles by {@link ExactTurn}, a joint at a time through the engine.
  * One per {@link Fabrik}; allocation-free once grown.
  */
-final class HingeChainFabrik {
-    private long fitted = -1;
-    private boolean fits;
-    private KinematicChain fittedChain;
+final class HingeChainFabrik extends ChainPass {
     /**
      * Per joint, made when the structure changes: its axis, {@code u × t} and {@code t⊥} for its
      * link t (to the next joint, or the tip), and the link itself (three each); its link's
@@ -35,35 +32,10 @@ final class HingeChainFabrik {
     private double[] limits = new double[0];
     private double[] points = new double[0];
     private double[] values = new double[0];
-    /** The chain's revision just after this pass set its values: while it holds, the values and where the joints are need not be asked for. */
-    private long passRevision = -1;
-    /**
-     * Each joint's child frame, position and angle as the forward sweep leaves them (see
-     * {@link KinematicChain#writeChainFrames}), two buffers taken in turn: the chain keeps the one
-     * handed over last (and {@link KeptIfBetter} may save it, to hand it back) while this pass
-     * fills the other.
-     */
-    private double[] frames = new double[0];
-    private double[] otherFrames = new double[0];
 
-    /** Whether the chain is one this pass serves: a serial chain of revolute joints on translation-only origins, a translation-only tip. */
-    boolean fits(KinematicChain chain, TargetSet goals) {
-        if (goals.count() != 1 || goals.get(0).hasOrientation || !goals.get(0).hasPosition || goals.get(0).effector != 0) {
-            return false;
-        }
-        if (chain != fittedChain || chain.structureRevision() != fitted) {
-            fittedChain = chain;
-            fitted = chain.structureRevision();
-            fits = structureFits(chain);
-            passRevision = -1;
-            if (fits) {
-                fit(chain);
-            }
-        }
-        return fits;
-    }
-
-    private static boolean structureFits(KinematicChain chain) {
+    /** A serial chain of revolute joints on translation-only origins, a translation-only tip. */
+    @Override
+    boolean structureFits(KinematicChain chain) {
         int n = chain.size();
         if (n == 0 || !chain.isSerial() || chain.effectorCount() != 1 || !chain.tipIsTranslationOnly(0)) {
             return false;
@@ -77,7 +49,8 @@ final class HingeChainFabrik {
         return true;
     }
 
-    private void fit(KinematicChain chain) {
+    @Override
+    int fit(KinematicChain chain) {
         int n = chain.size();
         axes = new double[3 * n];
         axisKinds = new int[n];
@@ -89,8 +62,6 @@ final class HingeChainFabrik {
         limits = new double[6 * n];
         points = new double[3 * (n + 1)];
         values = new double[n];
-        frames = new double[KinematicChain.FRAME_STRIDE * n];
-        otherFrames = new double[KinematicChain.FRAME_STRIDE * n];
         for (int j = 0; j < n; j++) {
             double ux = chain.axis(j, 0);
             double uy = chain.axis(j, 1);
@@ -124,18 +95,19 @@ final class HingeChainFabrik {
             limits[6 * j + 4] = Math.cos(high);
             limits[6 * j + 5] = Math.sin(high);
         }
+        return n;
     }
 
     /** One pass toward {@code aim} (x, y, z); sets the chain's values once. */
     void pass(KinematicChain chain, double ax, double ay, double az) {
         int n = chain.size();
-        double[] left = chain.writtenChainFrames();
+        double[] left = left(chain);
         // As this pass left the chain: its values, and the joints where the frames it handed over
         // put them; otherwise asked for.
         double[] from = left;
         int stride = KinematicChain.FRAME_STRIDE;
         int offset = 9;
-        if (passRevision != chain.revision() || left == null) {
+        if (left == null) {
             from = points;
             stride = 3;
             offset = 0;
@@ -147,7 +119,7 @@ final class HingeChainFabrik {
                 }
             }
         }
-        double[] out = left == frames ? otherFrames : frames;
+        double[] out = free(chain);
         double px = from[offset];
         double py = from[offset + 1];
         double pz = from[offset + 2];
@@ -241,8 +213,7 @@ final class HingeChainFabrik {
         }
         // Each angle clamped or wrapped by atan2: within the limits by construction. And the sweep
         // has every frame: hand them over rather than have them computed again.
-        chain.writeChainFrames(out, n, px, py, pz);
-        passRevision = chain.revision();
+        handOver(chain, out, n, px, py, pz);
     }
 
     private static int axisKind(double x, double y, double z) {

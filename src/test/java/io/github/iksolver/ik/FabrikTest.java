@@ -23,6 +23,15 @@ class FabrikTest {
         return new JointSystem(root);
     }
 
+    /** One goal, a position within {@code tolerance}: the fast passes' kind. */
+    static TargetSet positionGoal(double x, double y, double z, double tolerance) {
+        TargetSet goals = new TargetSet();
+        Target target = new Target();
+        target.setPosition(x, y, z, tolerance);
+        goals.setOnly(target);
+        return goals;
+    }
+
     /** Random rotations within a circular cone of {@code degrees}, any twist within ±{@code twist}. */
     static void randomPose(JointSystem system, Random random, double degrees) {
         for (Bone bone : system.getBones()) {
@@ -36,11 +45,8 @@ class FabrikTest {
     private static boolean passesReach(JointSystem system) {
         KinematicChain chain = system.getRoot().chain();
         TaskStepper stepper = new TaskStepper();
-        TargetSet goals = new TargetSet();
-        Target target = new Target();
         Point3Df p = system.getDesiredEndEffectorPos();
-        target.setPosition(p.getX(), p.getY(), p.getZ(), system.getTolerance());
-        goals.setOnly(target);
+        TargetSet goals = positionGoal(p.getX(), p.getY(), p.getZ(), system.getTolerance());
         chain.setValues(new double[chain.size()]);
         for (int pass = 0; pass < 200; pass++) {
             TaskStepper.Outcome outcome = stepper.fabrik().pass(stepper.errors(), chain, goals, Double.POSITIVE_INFINITY,
@@ -86,11 +92,7 @@ class FabrikTest {
             randomPose(chain, random, 50);
             KinematicChain engine = chain.getRoot().chain();
             BallChainFabrik pass = new BallChainFabrik();
-            TargetSet goals = new TargetSet();
-            Target target = new Target();
-            target.setPosition(0, 0, 0, 1e-6);
-            goals.setOnly(target);
-            assertTrue(pass.fits(engine, goals));
+            assertTrue(pass.fits(engine, positionGoal(0, 0, 0, 1e-6)));
             int passes = 1 + trial % 4;
             for (int i = 0; i < passes; i++) {
                 pass.pass(engine, random.nextGaussian() * 4, random.nextGaussian() * 4, random.nextGaussian() * 4);
@@ -115,11 +117,7 @@ class FabrikTest {
             randomPose(chain, random, 40);
             KinematicChain engine = chain.getRoot().chain();
             BallChainFabrik pass = new BallChainFabrik();
-            TargetSet goals = new TargetSet();
-            Target target = new Target();
-            target.setPosition(0, 0, 0, 1e-6);
-            goals.setOnly(target);
-            assertTrue(pass.fits(engine, goals));
+            assertTrue(pass.fits(engine, positionGoal(0, 0, 0, 1e-6)));
             boolean handedOver = trial % 2 == 0;
             if (handedOver) {
                 pass.pass(engine, random.nextGaussian() * 3, random.nextGaussian() * 3, random.nextGaussian() * 3);

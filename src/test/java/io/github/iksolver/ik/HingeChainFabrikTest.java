@@ -44,11 +44,7 @@ class HingeChainFabrikTest {
     }
 
     private static TargetSet goal(double x, double y, double z) {
-        TargetSet goals = new TargetSet();
-        Target target = new Target();
-        target.setPosition(x, y, z, 1e-9);
-        goals.setOnly(target);
-        return goals;
+        return FabrikTest.positionGoal(x, y, z, 1e-9);
     }
 
     /**

@@ -52,10 +52,8 @@ class MethodSolverTest {
                 KinematicChain engine = chain.getRoot().chain();
                 engine.setValues(start);
                 TaskStepper stepper = new TaskStepper();
-                TargetSet goals = new TargetSet();
-                Target goal = new Target();
-                goal.setPosition(target.getX(), target.getY(), target.getZ(), chain.getTolerance());
-                goals.setOnly(goal);
+                TargetSet goals = FabrikTest.positionGoal(target.getX(), target.getY(), target.getZ(),
+                        chain.getTolerance());
                 SolverSettings settings = SolverSettings.forJointSystem();
                 stepper.errors().evaluate(engine, goals, settings.rotationScale(engine));
                 int passes = 0;
