@@ -8,8 +8,9 @@ package io.github.iksolver.ik;
  * its link at where the backward sweep put the next joint, within its limits (outside them, the
  * limit that points it better). In the joint's frame, with the link
  * {@code t} and the axis {@code u}, the link at angle θ points at {@code l} best at
- * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products and one
- * arctangent a joint, both vectors made when the structure changes. The values, and the frames
+ * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products a joint,
+ * both vectors made when the structure changes, and the angle kept as that cosine and sine
+ * (limits are told by them too), its arctangent taken only when the value is read. The values, and the frames
  * the sweep made, go to the engine once at the end ({@link KinematicChain#writeChainFrames}).
  * {@link Fabrik} uses it where the chain qualifies ({@link #fits}); where no limit binds, the
  * general pass gives the same angles by {@link ExactTurn}, a joint at a time through the engine.
@@ -29,7 +30,15 @@ final class HingeChainFabrik extends ChainPass {
     private double[] links = new double[0];
     private double[] lengths = new double[0];
     private boolean[] wraps = new boolean[0];
+    /**
+     * Per joint, {@value #LIMIT_STRIDE} numbers: the cosine and sine of its lower limit, of its
+     * upper, of their middle, and the cosine of half the range.
+     */
     private double[] limits = new double[0];
+    private static final int LIMIT_STRIDE = 7;
+    /** Per joint: the cosine and sine of the angle this pass set last. */
+    private double[] cosines = new double[0];
+    private double[] sines = new double[0];
     private double[] points = new double[0];
     private double[] values = new double[0];
 
@@ -43,6 +52,11 @@ final class HingeChainFabrik extends ChainPass {
         for (int j = 0; j < n; j++) {
             byte type = chain.type(j);
             if (type != KinematicChain.REVOLUTE && type != KinematicChain.CONTINUOUS || !chain.originIsTranslationOnly(j)) {
+                return false;
+            }
+            // The angle is made from its cosine and sine, in (−π, π]: limits beyond a half turn
+            // either way (a joint that may turn twice round) take the general pass.
+            if (type == KinematicChain.REVOLUTE && (chain.minimum(j) < -Math.PI || chain.maximum(j) > Math.PI)) {
                 return false;
             }
         }
@@ -59,7 +73,9 @@ final class HingeChainFabrik extends ChainPass {
         links = new double[3 * n];
         lengths = new double[n];
         wraps = new boolean[n];
-        limits = new double[6 * n];
+        limits = new double[LIMIT_STRIDE * n];
+        cosines = new double[n];
+        sines = new double[n];
         points = new double[3 * (n + 1)];
         values = new double[n];
         for (int j = 0; j < n; j++) {
@@ -88,12 +104,14 @@ final class HingeChainFabrik extends ChainPass {
             wraps[j] = chain.type(j) == KinematicChain.CONTINUOUS;
             double low = chain.minimum(j);
             double high = chain.maximum(j);
-            limits[6 * j] = low;
-            limits[6 * j + 1] = high;
-            limits[6 * j + 2] = Math.cos(low);
-            limits[6 * j + 3] = Math.sin(low);
-            limits[6 * j + 4] = Math.cos(high);
-            limits[6 * j + 5] = Math.sin(high);
+            int l = LIMIT_STRIDE * j;
+            limits[l] = Math.cos(low);
+            limits[l + 1] = Math.sin(low);
+            limits[l + 2] = Math.cos(high);
+            limits[l + 3] = Math.sin(high);
+            limits[l + 4] = Math.cos((low + high) / 2);
+            limits[l + 5] = Math.sin((low + high) / 2);
+            limits[l + 6] = Math.cos((high - low) / 2);
         }
         return n;
     }
@@ -117,6 +135,8 @@ final class HingeChainFabrik extends ChainPass {
                 for (int c = 0; c < 3; c++) {
                     points[3 * j + c] = chain.position(j, c);
                 }
+                cosines[j] = Math.cos(values[j]);
+                sines[j] = Math.sin(values[j]);
             }
         }
         double[] out = free(chain);
@@ -138,32 +158,28 @@ final class HingeChainFabrik extends ChainPass {
             double sine = across[o] * lx + across[o + 1] * ly + across[o + 2] * lz;
             double cosine = perpendicular[o] * lx + perpendicular[o + 1] * ly + perpendicular[o + 2] * lz;
             double norm2 = sine * sine + cosine * cosine;
-            double angle;
+            // The angle is kept as its cosine and sine: the engine makes it when it is read.
             double c;
             double s;
             if (norm2 > 0) {
-                angle = Arctangent.atan2(sine, cosine);
-                int l = 6 * j;
-                if (!wraps[j] && (angle < limits[l] || angle > limits[l + 1])) {
+                double inverse = Math.sqrt(norm2) * (1 / norm2);
+                c = cosine * inverse;
+                s = sine * inverse;
+                int l = LIMIT_STRIDE * j;
+                // Within [low, high] when cos(θ − middle) ≥ cos(half the range).
+                if (!wraps[j] && c * limits[l + 4] + s * limits[l + 5] < limits[l + 6]) {
                     // Outside: the limit that points the link better, cos(θ − limit) the larger.
-                    boolean low = cosine * limits[l + 2] + sine * limits[l + 3]
-                            >= cosine * limits[l + 4] + sine * limits[l + 5];
-                    int at = low ? l : l + 1;
-                    angle = limits[at];
-                    c = limits[low ? l + 2 : l + 4];
-                    s = limits[low ? l + 3 : l + 5];
-                } else {
-                    double inverse = Math.sqrt(norm2) * (1 / norm2);
-                    c = cosine * inverse;
-                    s = sine * inverse;
+                    boolean low = c * limits[l] + s * limits[l + 1] >= c * limits[l + 2] + s * limits[l + 3];
+                    c = limits[low ? l : l + 2];
+                    s = limits[low ? l + 1 : l + 3];
                 }
             } else {
                 // Nothing to point at (the next point on the axis, or on the joint): the angle stays.
-                angle = values[j];
-                c = Math.cos(angle);
-                s = Math.sin(angle);
+                c = cosines[j];
+                s = sines[j];
             }
-            values[j] = angle;
+            cosines[j] = c;
+            sines[j] = s;
             // F ← F · R(u, angle): about a coordinate axis two columns turn (as the engine's frames
             // do); about any other, Rodrigues, R = c I + s [u]× + (1 − c) u uᵀ.
             int kind = axisKinds[j];
@@ -203,7 +219,8 @@ final class HingeChainFabrik extends ChainPass {
             out[fo + 9] = px;
             out[fo + 10] = py;
             out[fo + 11] = pz;
-            out[fo + 12] = angle;
+            out[fo + 12] = c;
+            out[fo + 13] = s;
             double tx = links[o];
             double ty = links[o + 1];
             double tz = links[o + 2];
@@ -211,7 +228,7 @@ final class HingeChainFabrik extends ChainPass {
             py += f10 * tx + f11 * ty + f12 * tz;
             pz += f20 * tx + f21 * ty + f22 * tz;
         }
-        // Each angle clamped or wrapped by atan2: within the limits by construction. And the sweep
+        // Each angle within its limits by construction (and the engine clamps the last ulp). And the sweep
         // has every frame: hand them over rather than have them computed again.
         handOver(chain, out, n, px, py, pz);
     }

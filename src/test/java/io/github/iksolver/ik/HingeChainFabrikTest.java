@@ -95,6 +95,17 @@ class HingeChainFabrikTest {
         }
     }
 
+    /** A joint that may turn beyond a half turn either way takes the general pass: an angle made from its cosine and sine could not be told from the same angle a turn later. */
+    @Test
+    void limitsBeyondAHalfTurnTakeTheGeneralPass() {
+        KinematicChain chain = new KinematicChain();
+        chain.add(-1, KinematicChain.REVOLUTE, null, 0, 0, 0, 0, 0, 1, 0, -Math.PI, Math.PI);
+        chain.setTip(null, 1, 0, 0);
+        assertTrue(new HingeChainFabrik().fits(chain, goal(1, 0, 0)), "±180° fits");
+        chain.setLimits(0, -2 * Math.PI, 0.5);
+        assertFalse(new HingeChainFabrik().fits(chain, goal(1, 0, 0)), "−360°..29° does not");
+    }
+
     /**
      * The pass hands the engine the frames it made: after one pass or several (the later ones
      * start from what it left) and after a joint is changed by hand, every frame, world axis,
