@@ -6,11 +6,17 @@ package io.github.iksolver.ik;
  * the snake's ±90° hinges the error then falls as one over the passes, thousands of them to
  * 1e-5. Aiming beyond by the inverse of that fraction, measured pass by pass (a secant step),
  * makes it fall geometrically again. The factor starts at 1 (the goal itself) for each new goal,
- * at most doubles a pass, and after a pass it made worse is halved and kept below three quarters
- * of what failed (a ceiling that then recovers by a tenth each kept pass). One per {@link Fabrik}.
+ * grows at most {@value #GROWTH}-fold a pass, and after a pass it made worse is halved and kept
+ * below three quarters of what failed (a ceiling that then recovers by a tenth each kept pass).
+ * One per {@link Fabrik}.
  */
 final class Overshoot {
     static final double MAX = 16;
+    /**
+     * The most the factor grows in one pass: the secant's own estimate, nearly (2 took a fifth
+     * more passes to solve the snake, and 16 no fewer than 8).
+     */
+    static final double GROWTH = 8;
     private double factor = 1;
     private double ceiling = MAX;
     private TargetSet goals;
@@ -41,6 +47,6 @@ final class Overshoot {
     void kept(double removed) {
         double secant = factor / Math.max(removed, 1 / MAX);
         ceiling = Math.min(MAX, 1.1 * ceiling);
-        factor = Math.max(1, Math.min(Math.min(ceiling, 2 * factor), secant));
+        factor = Math.max(1, Math.min(Math.min(ceiling, GROWTH * factor), secant));
     }
 }
