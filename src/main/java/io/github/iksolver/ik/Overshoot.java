@@ -13,10 +13,11 @@ package io.github.iksolver.ik;
 final class Overshoot {
     static final double MAX = 16;
     /**
-     * The most the factor grows in one pass: the secant's own estimate, nearly (2 took a fifth
-     * more passes to solve the snake, and 16 no fewer than 8).
+     * The most the factor grows in one pass. 8 solved the snake in a fifth fewer passes, but an
+     * unconstrained chain then met passes that failed at the factor and at its half alike, where
+     * FABRIK alone would have gone on: doubling keeps every such retry near the plain pass.
      */
-    static final double GROWTH = 8;
+    static final double GROWTH = 2;
     private double factor = 1;
     private double ceiling = MAX;
     private TargetSet goals;
