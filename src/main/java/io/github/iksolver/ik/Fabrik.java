@@ -247,6 +247,16 @@ final class Fabrik {
                 continue;
             }
             double value = chain.value(j) + change;
+            if (!prismatic && chain.type(j) != KinematicChain.CONTINUOUS
+                    && (value < chain.minimum(j) || value > chain.maximum(j))) {
+                // The short way round leaves the limits: the same angle the long way may lie
+                // within them (a pass is not capped as a step is). If not, the clamp keeps the
+                // joint on the side it turned toward, so that it never flips across.
+                double other = value - Math.copySign(2 * Math.PI, change);
+                if (other >= chain.minimum(j) && other <= chain.maximum(j)) {
+                    value = other;
+                }
+            }
             value = chain.type(j) == KinematicChain.CONTINUOUS ? KinematicChain.wrap(value)
                     : Math.max(chain.minimum(j), Math.min(chain.maximum(j), value));
             chain.setValue(j, value);

@@ -6,7 +6,7 @@ package io.github.iksolver.ik;
  * end. Backward ({@link BackwardSweep}), each joint at its link's length from where the next one
  * was put; forward, from the base, each joint's angle set outright to the one that best points
  * its link at where the backward sweep put the next joint, within its limits (outside them, the
- * limit that points it better). In the joint's frame, with the link
+ * limit the short way round from its angle meets first: it never flips to its other side). In the joint's frame, with the link
  * {@code t} and the axis {@code u}, the link at angle θ points at {@code l} best at
  * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products a joint,
  * both vectors made when the structure changes, and the angle kept as that cosine and sine
@@ -168,8 +168,12 @@ final class HingeChainFabrik extends ChainPass {
                 int l = LIMIT_STRIDE * j;
                 // Within [low, high] when cos(θ − middle) ≥ cos(half the range).
                 if (!wraps[j] && c * limits[l + 4] + s * limits[l + 5] < limits[l + 6]) {
-                    // Outside: the limit that points the link better, cos(θ − limit) the larger.
-                    boolean low = c * limits[l] + s * limits[l + 1] >= c * limits[l + 2] + s * limits[l + 3];
+                    // Outside: the limit the short way round from where the joint is meets first, as
+                    // the general pass's clamp of the shortest turn does, so that a hinge at a limit
+                    // stays on its side however the target swings behind it: sin(θ − now) tells the
+                    // way (a half turn counts as the positive way, as (−π, π] does).
+                    double toward = s * cosines[j] - c * sines[j];
+                    boolean low = toward < 0 || toward == 0 && c * cosines[j] + s * sines[j] > 0;
                     c = limits[low ? l : l + 2];
                     s = limits[low ? l + 1 : l + 3];
                 }

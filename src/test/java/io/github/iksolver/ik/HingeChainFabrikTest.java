@@ -48,16 +48,18 @@ class HingeChainFabrikTest {
     }
 
     /**
-     * Where no limit binds, the fast pass sets every angle the general pass does (exact turns
-     * about each axis, through the engine, one joint at a time): the same sweeps by other means.
+     * The fast pass sets every angle the general pass does (exact turns about each axis, through
+     * the engine, one joint at a time, each the shortest turn clamped into its limits): the same
+     * sweeps by other means, unlimited or limited.
      * The general pass is made to serve by a second effector on the same tip, which the fast pass
      * does not take.
      */
     @Test
     void setsTheAnglesOfTheGeneralPass() {
         Random random = new Random(4101);
+        int compared = 0;
         for (int trial = 0; trial < 200; trial++) {
-            KinematicChain fast = randomChain(random, 2 + random.nextInt(12), false);
+            KinematicChain fast = randomChain(random, 2 + random.nextInt(12), trial % 2 == 1);
             KinematicChain general = fast.copy();
             general.addEffector(general.size() - 1, null, fast.tipTranslation(0, 0), fast.tipTranslation(0, 1),
                     fast.tipTranslation(0, 2));
@@ -71,27 +73,40 @@ class HingeChainFabrikTest {
             fast.update();
             pass.pass(fast, aim.x, aim.y, aim.z);
             TaskStepper stepper = new TaskStepper();
-            stepper.fabrik().pass(stepper.errors(), general, goals, Double.POSITIVE_INFINITY, 1);
+            TaskStepper.Outcome outcome = stepper.fabrik().pass(stepper.errors(), general, goals,
+                    Double.POSITIVE_INFINITY, 1);
+            if (outcome == TaskStepper.Outcome.STALLED) {
+                // The general pass left the error larger and was undone: no pose to compare.
+                continue;
+            }
+            compared++;
             for (int j = 0; j < fast.size(); j++) {
                 double difference = KinematicChain.wrap(fast.value(j) - general.value(j));
                 assertEquals(0, difference, 1e-9, "trial " + trial + ", joint " + j);
             }
         }
+        assertTrue(compared >= 150, compared + " of 200 compared");
     }
 
-    /** One joint about +Z, limits ±90°, its link along +X: an aim it cannot point at takes the limit nearer in angle. */
+    /**
+     * One joint about +Z, limits ±90°, its link along +X, at a starting angle: an aim it cannot
+     * point at stops it at the limit the short way round meets first, so that from near one limit
+     * it stays on that side even where the other limit would point better.
+     */
     @Test
-    void anAimBeyondALimitTakesTheLimitThatPointsCloser() {
-        double[][] cases = {{-160, -90}, {160, 90}, {-100, -90}, {100, 90}, {45, 45}, {-179, -90}, {179, 90}};
+    void anAimBeyondALimitStopsAtTheLimitTheShortWayMeetsFirst() {
+        double[][] cases = {{0, -160, -90}, {0, 160, 90}, {0, -100, -90}, {0, 100, 90}, {0, 45, 45}, {0, -179, -90},
+            {0, 179, 90}, {-80, 170, -90}, {80, -170, 90}, {-89, 100, -90}, {60, -95, -90}};
         for (double[] c : cases) {
             KinematicChain chain = new KinematicChain();
-            chain.add(-1, KinematicChain.REVOLUTE, null, 0, 0, 0, 0, 0, 1, 0, -Math.PI / 2, Math.PI / 2);
+            chain.add(-1, KinematicChain.REVOLUTE, null, 0, 0, 0, 0, 0, 1, Math.toRadians(c[0]), -Math.PI / 2,
+                    Math.PI / 2);
             chain.setTip(null, 1, 0, 0);
-            double angle = Math.toRadians(c[0]);
+            double angle = Math.toRadians(c[1]);
             HingeChainFabrik pass = new HingeChainFabrik();
             assertTrue(pass.fits(chain, goal(0, 0, 0)));
             pass.pass(chain, 2 * Math.cos(angle), 2 * Math.sin(angle), 0);
-            assertEquals(Math.toRadians(c[1]), chain.value(0), 1e-12, "aim at " + c[0] + "°");
+            assertEquals(Math.toRadians(c[2]), chain.value(0), 1e-12, "from " + c[0] + "°, aim at " + c[1] + "°");
         }
     }
 
