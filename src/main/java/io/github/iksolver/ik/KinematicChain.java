@@ -655,17 +655,18 @@ final class KinematicChain {
 
     /**
      * Takes the values and frames of a serial chain on translation-only origins, every link a ball
-     * (see {@link #BALL}) or a revolute joint, as a sweep computed them: per link, 16 numbers from
-     * {@code 16 i}: its rotated frame (row-major; for a ball, the frame before its rotation is the
-     * previous link's rotated frame, the identity for the first), its joint's position, and its
-     * value: a revolute joint's angle as its cosine and sine (of any common length), or a ball's
-     * rotation as a quaternion {@code (w, x, y, z)} of any length; the values lie within their
-     * limits. Then the effector's position. For a sweep
-     * that has it all at hand ({@link BallChainFabrik}, {@link HingeChainFabrik}): nothing is
-     * computed again, and nothing is copied until it is read ({@link #settle}): a FABRIK frame of
-     * the main loop reads none, so an angle or a ball's rotation vector is made only when its
-     * value is asked for, and a world axis when a Jacobian is. The chain keeps {@code frames} while they hold its
-     * values: the caller must not change the array until the values change (or it hands over another).
+     * (see {@link #BALL}) or a revolute joint, as a sweep computed them: per link,
+     * {@value #FRAME_STRIDE} numbers from {@code 16 i}: its rotated frame (row-major; for a ball,
+     * the frame before its rotation is the previous link's rotated frame, the identity for the
+     * first), its joint's position, and its value: a revolute joint's angle as its cosine and sine
+     * (of any common length), or a ball's rotation as a quaternion {@code (w, x, y, z)} of any
+     * length; the values lie within their limits. Then the effector's position. For a sweep that
+     * has it all at hand ({@link BallChainFabrik}, {@link HingeChainFabrik}): nothing is computed
+     * again, and nothing is copied until it is read ({@link #settle}): a FABRIK frame of the main
+     * loop reads none, so an angle or a ball's rotation vector is made only when its value is
+     * asked for, and a world axis when a Jacobian is. The chain keeps {@code frames} while they
+     * hold its values: the caller must not change the array until the values change (or it hands
+     * over another).
      */
     void writeChainFrames(double[] frames, int links, double ex, double ey, double ez) {
         allChanged();
