@@ -8,6 +8,13 @@ package io.github.iksolver.ik;
  * side, not one after the other, for the sweep is a chain of them, each waiting on the last.
  */
 final class BackwardSweep {
+    /**
+     * Below this squared distance {@code length / d²} may overflow where {@code length / d} would
+     * not: the root and the division are then taken one after the other (the fast passes' forward
+     * sweeps take such a direction as none).
+     */
+    static final double TINY_SQUARE = 1e-290;
+
     private BackwardSweep() {
     }
 
@@ -31,7 +38,8 @@ final class BackwardSweep {
             double dy = from[f + 1] - ny;
             double dz = from[f + 2] - nz;
             double d2 = dx * dx + dy * dy + dz * dz;
-            double s = d2 > 0 ? Math.sqrt(d2) * (lengths[j] / d2) : 0;
+            double s = d2 > TINY_SQUARE ? Math.sqrt(d2) * (lengths[j] / d2)
+                    : d2 > 0 ? lengths[j] / Math.sqrt(d2) : 0;
             nx += s * dx;
             ny += s * dy;
             nz += s * dz;

@@ -161,7 +161,7 @@ final class BallChainFabrik extends ChainPass {
                 bz = cos * ax2 + ly * fy2 + lz * fz2;
                 turn = cones[4 * i + 3];
                 sw = 1 + cos;
-            } else if (w2 > 0) {
+            } else if (w2 > BackwardSweep.TINY_SQUARE) {
                 // √(w²) and 1 / w² side by side, not one after the other.
                 double length = Math.sqrt(w2);
                 double inverse = length * (1 / w2);

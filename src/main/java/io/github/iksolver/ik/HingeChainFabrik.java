@@ -161,7 +161,7 @@ final class HingeChainFabrik extends ChainPass {
             // The angle is kept as its cosine and sine: the engine makes it when it is read.
             double c;
             double s;
-            if (norm2 > 0) {
+            if (norm2 > BackwardSweep.TINY_SQUARE) {
                 double inverse = Math.sqrt(norm2) * (1 / norm2);
                 c = cosine * inverse;
                 s = sine * inverse;

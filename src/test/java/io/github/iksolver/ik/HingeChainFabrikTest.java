@@ -1,5 +1,7 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Vector3f;
 import org.junit.jupiter.api.Test;
 
 import java.util.Random;
@@ -107,6 +109,48 @@ class HingeChainFabrikTest {
             assertTrue(pass.fits(chain, goal(0, 0, 0)));
             pass.pass(chain, 2 * Math.cos(angle), 2 * Math.sin(angle), 0);
             assertEquals(Math.toRadians(c[2]), chain.value(0), 1e-12, "from " + c[0] + "°, aim at " + c[1] + "°");
+        }
+    }
+
+    /**
+     * Bones shorter than 1e-150 (the squares of their distances underflow toward the subnormals,
+     * where a reciprocal overflows) and of zero length: every fast pass, of hinges and of balls,
+     * leaves finite values and positions.
+     */
+    @Test
+    void vanishingBonesLeaveEveryValueFinite() {
+        for (double tiny : new double[] {1e-150, 1e-160, 0}) {
+            Bone hinge = new Bone(Point3Df.ORIGIN, tiny, 0, Vector3f.UNIT_Z);
+            Bone ball = new Bone(Point3Df.ORIGIN, tiny, BallJoint.cone(30));
+            Bone lastHinge = hinge;
+            Bone lastBall = ball;
+            for (int i = 0; i < 4; i++) {
+                lastHinge = new Bone(lastHinge, i == 3 ? 1 : tiny, 0, i % 2 == 0 ? Vector3f.UNIT_Y
+                        : Vector3f.UNIT_Z);
+                lastBall = new Bone(lastBall, i == 3 ? 1 : tiny, BallJoint.cone(30));
+            }
+            for (KinematicChain chain : new KinematicChain[] {hinge.chain(), ball.chain()}) {
+                HingeChainFabrik hinges = new HingeChainFabrik();
+                BallChainFabrik balls = new BallChainFabrik();
+                TargetSet goals = goal(0, 0, 0);
+                for (int pass = 0; pass < 5; pass++) {
+                    double x = 0.3 * pass - 0.5;
+                    if (hinges.fits(chain, goals)) {
+                        hinges.pass(chain, x, 0.7, -0.2);
+                    } else {
+                        assertTrue(balls.fits(chain, goals));
+                        balls.pass(chain, x, 0.7, -0.2);
+                    }
+                    chain.update();
+                    for (int j = 0; j < chain.size(); j++) {
+                        assertTrue(Double.isFinite(chain.value(j)), "length " + tiny + ", joint " + j + " value");
+                        for (int c = 0; c < 3; c++) {
+                            assertTrue(Double.isFinite(chain.position(j, c)), "length " + tiny + ", joint " + j);
+                        }
+                    }
+                    assertTrue(Double.isFinite(chain.effector(0)), "length " + tiny + ": the end");
+                }
+            }
         }
     }
 
