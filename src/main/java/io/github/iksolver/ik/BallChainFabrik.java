@@ -15,7 +15,6 @@ package io.github.iksolver.ik;
  */
 final class BallChainFabrik extends ChainPass {
     private double[] points = new double[0];
-    private double[] values = new double[0];
     /**
      * Per bone, made when the structure (or a limit) changes: its length (to the next ball or the
      * tip); and, four numbers a bone side by side, its cone's cosine (−1 for a ball free to turn
@@ -33,7 +32,20 @@ final class BallChainFabrik extends ChainPass {
     /** A serial chain of ball joints on the manual's bones, circular cones, an untwisted tip. */
     @Override
     boolean structureFits(KinematicChain chain) {
-        return structureOfBalls(chain);
+        int n = chain.size();
+        if (n % 3 != 0 || chain.tipTranslation(0, 1) != 0 || chain.tipTranslation(0, 2) != 0) {
+            return false;
+        }
+        for (int first = 0; first < n; first += 3) {
+            if (chain.type(first) != KinematicChain.BALL || !chain.originIsTranslationOnly(first)
+                    || chain.ballLimit(first, 0) != chain.ballLimit(first, 1)) {
+                return false;
+            }
+            if (first > 0 && (chain.originTranslation(first, 1) != 0 || chain.originTranslation(first, 2) != 0)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     @Override
@@ -51,27 +63,8 @@ final class BallChainFabrik extends ChainPass {
             cones[4 * i + 3] = 1 / (1 + cos);
         }
         points = new double[3 * (bones + 1)];
-        values = new double[3 * bones];
         twists = new double[4 * bones];
         return bones;
-    }
-
-    private static boolean structureOfBalls(KinematicChain chain) {
-        int n = chain.size();
-        if (n == 0 || n % 3 != 0 || !chain.isSerial() || chain.effectorCount() != 1 || !chain.tipIsTranslationOnly(0)
-                || chain.tipTranslation(0, 1) != 0 || chain.tipTranslation(0, 2) != 0) {
-            return false;
-        }
-        for (int first = 0; first < n; first += 3) {
-            if (chain.type(first) != KinematicChain.BALL || !chain.originIsTranslationOnly(first)
-                    || chain.ballLimit(first, 0) != chain.ballLimit(first, 1)) {
-                return false;
-            }
-            if (first > 0 && (chain.originTranslation(first, 1) != 0 || chain.originTranslation(first, 2) != 0)) {
-                return false;
-            }
-        }
-        return true;
     }
 
     /** One pass toward {@code aim} (x, y, z): the chain's values and frames set once, at the end. */
@@ -89,7 +82,6 @@ final class BallChainFabrik extends ChainPass {
             stride = 3;
             offset = 0;
             chain.update();
-            chain.copyValuesTo(values);
             for (int i = 0; i < bones; i++) {
                 for (int c = 0; c < 3; c++) {
                     points[3 * i + c] = chain.position(3 * i, c);
@@ -254,9 +246,9 @@ final class BallChainFabrik extends ChainPass {
     private void twistsFromValues(KinematicChain chain, int bones) {
         for (int i = 0; i < bones; i++) {
             int first = 3 * i;
-            double rx = values[first];
-            double ry = values[first + 1];
-            double rz = values[first + 2];
+            double rx = chain.value(first);
+            double ry = chain.value(first + 1);
+            double rz = chain.value(first + 2);
             double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
             double qw = Math.cos(angle / 2);
             double qx = angle > 0 ? Math.sin(angle / 2) * rx / angle : 0;

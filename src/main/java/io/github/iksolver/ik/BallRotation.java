@@ -106,11 +106,12 @@ final class BallRotation {
     }
 
     /**
-     * The rotation vector of the rotation with quaternion {@code (w, x, y, z)} into {@code out}:
-     * angle at most π. The quaternion need not be unit (nor anything but nonzero): the angle and
-     * the axis do not depend on its length, so a caller may skip normalising it.
+     * The rotation vector of the rotation with quaternion {@code (w, x, y, z)} into {@code out},
+     * times {@code scale}; returns its angle, in {@code [0, π]}. The quaternion need not be unit
+     * (nor anything but nonzero): the angle and the axis do not depend on its length, so a caller
+     * may skip normalising it.
      */
-    static void fromQuaternion(double w, double x, double y, double z, double[] out, int o) {
+    static double fromQuaternion(double w, double x, double y, double z, double[] out, int o, double scale) {
         if (w < 0) {
             w = -w;
             x = -x;
@@ -119,10 +120,16 @@ final class BallRotation {
         }
         double s = Math.sqrt(x * x + y * y + z * z);
         // Near the identity, 2 atan(s / w) / s is 2 / w to within (s / w)² / 3.
-        double scale = s == 0 ? 0 : s <= 1e-12 * w ? 2 / w : 2 * Arctangent.atan2(s, w) / s;
-        out[o] = scale * x;
-        out[o + 1] = scale * y;
-        out[o + 2] = scale * z;
+        double factor = s == 0 ? 0 : s <= 1e-12 * w ? 2 / w : 2 * Arctangent.atan2(s, w) / s;
+        out[o] = scale * factor * x;
+        out[o + 1] = scale * factor * y;
+        out[o + 2] = scale * factor * z;
+        return factor * s;
+    }
+
+    /** {@link #fromQuaternion(double, double, double, double, double[], int, double)}, unscaled. */
+    static void fromQuaternion(double w, double x, double y, double z, double[] out, int o) {
+        fromQuaternion(w, x, y, z, out, o, 1);
     }
 
     /**

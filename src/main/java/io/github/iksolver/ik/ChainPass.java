@@ -25,7 +25,8 @@ abstract class ChainPass {
         if (chain != fittedChain || chain.structureRevision() != fitted) {
             fittedChain = chain;
             fitted = chain.structureRevision();
-            fits = structureFits(chain);
+            fits = chain.size() > 0 && chain.isSerial() && chain.effectorCount() == 1 && chain.tipIsTranslationOnly(0)
+                    && structureFits(chain);
             passRevision = -1;
             if (fits) {
                 int links = fit(chain);
@@ -36,7 +37,7 @@ abstract class ChainPass {
         return fits;
     }
 
-    /** Whether the chain's joints are of this pass's kind. */
+    /** Whether the joints of a serial chain with one translation-only tip are of this pass's kind. */
     abstract boolean structureFits(KinematicChain chain);
 
     /** Makes the per-link constants of a chain that fits; returns its links (a ball counts once). */

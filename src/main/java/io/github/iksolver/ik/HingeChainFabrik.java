@@ -40,16 +40,11 @@ final class HingeChainFabrik extends ChainPass {
     private double[] cosines = new double[0];
     private double[] sines = new double[0];
     private double[] points = new double[0];
-    private double[] values = new double[0];
 
     /** A serial chain of revolute joints on translation-only origins, a translation-only tip. */
     @Override
     boolean structureFits(KinematicChain chain) {
-        int n = chain.size();
-        if (n == 0 || !chain.isSerial() || chain.effectorCount() != 1 || !chain.tipIsTranslationOnly(0)) {
-            return false;
-        }
-        for (int j = 0; j < n; j++) {
+        for (int j = 0; j < chain.size(); j++) {
             byte type = chain.type(j);
             if (type != KinematicChain.REVOLUTE && type != KinematicChain.CONTINUOUS || !chain.originIsTranslationOnly(j)) {
                 return false;
@@ -77,7 +72,6 @@ final class HingeChainFabrik extends ChainPass {
         cosines = new double[n];
         sines = new double[n];
         points = new double[3 * (n + 1)];
-        values = new double[n];
         for (int j = 0; j < n; j++) {
             double ux = chain.axis(j, 0);
             double uy = chain.axis(j, 1);
@@ -116,7 +110,7 @@ final class HingeChainFabrik extends ChainPass {
         return n;
     }
 
-    /** One pass toward {@code aim} (x, y, z); sets the chain's values once. */
+    /** One pass toward {@code aim} (x, y, z): the chain's values and frames set once, at the end. */
     void pass(KinematicChain chain, double ax, double ay, double az) {
         int n = chain.size();
         double[] left = left(chain);
@@ -130,13 +124,12 @@ final class HingeChainFabrik extends ChainPass {
             stride = 3;
             offset = 0;
             chain.update();
-            chain.copyValuesTo(values);
             for (int j = 0; j < n; j++) {
                 for (int c = 0; c < 3; c++) {
                     points[3 * j + c] = chain.position(j, c);
                 }
-                cosines[j] = Math.cos(values[j]);
-                sines[j] = Math.sin(values[j]);
+                cosines[j] = Math.cos(chain.value(j));
+                sines[j] = Math.sin(chain.value(j));
             }
         }
         double[] out = free(chain);

@@ -98,34 +98,8 @@ final class Orientations {
             m21 += target[6 + k] * e1;
             m22 += target[6 + k] * e2;
         }
-        // The quaternion (w, v) of m, then the rotation vector 2 atan2(|v|, w) v / |v|.
+        // The quaternion of m, then its rotation vector.
         quaternion(m00, m01, m02, m10, m11, m12, m20, m21, m22, q);
-        double w = q[0];
-        double x = q[1];
-        double y = q[2];
-        double z = q[3];
-        if (w < 0) {
-            w = -w;
-            x = -x;
-            y = -y;
-            z = -z;
-        }
-        double sine = Math.sqrt(x * x + y * y + z * z);
-        double angle;
-        double factor;
-        if (sine < 0.125) {
-            // 2 asin(s) by its series, exact to 1e-10 here, spares an atan2 in every step near the goal.
-            double s2 = sine * sine;
-            double half = 1 + s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112 + s2 * (35.0 / 1152))));
-            angle = 2 * sine * half;
-            factor = 2 * half;
-        } else {
-            angle = 2 * Arctangent.atan2(sine, w);
-            factor = angle / sine;
-        }
-        out[offset] = scale * factor * x;
-        out[offset + 1] = scale * factor * y;
-        out[offset + 2] = scale * factor * z;
-        return angle;
+        return BallRotation.fromQuaternion(q[0], q[1], q[2], q[3], out, offset, scale);
     }
 }

@@ -106,9 +106,34 @@ public final class BallChainBenchmark {
 
     private static void run(String label, JointSystem chain, SolverMethod method, Mode mode, Random random,
                             double degrees) {
-        Point3Df[] targets = targets(chain, random, degrees);
+        measure(label, chain, targets(chain, random, degrees), method, mode, 1e-4 * chain.getMaxReach());
+    }
+
+    /** The snake, from straight, toward the forward kinematics of random values within its ±90° limits. */
+    private static void snake(SolverMethod method, Mode mode) {
+        JointSystem snake = Robots.snake();
+        Random random = new Random(42);
+        Point3Df[] targets = new Point3Df[TARGETS];
+        double[] values = new double[snake.getNumJoints()];
+        for (int i = 0; i < TARGETS; i++) {
+            for (int j = 0; j < values.length; j++) {
+                values[j] = Math.toRadians(-90 + 180 * random.nextDouble());
+            }
+            snake.setJointValues(values);
+            targets[i] = snake.getEndEffectorPos();
+        }
+        measure("snake", snake, targets, method, mode, 1e-4);
+    }
+
+    /**
+     * Solves every target from the zero pose by {@code method} and {@code mode}, after the warm-up
+     * passes, and prints a row: success (checked again from the end effector, not taken from the
+     * loop), median and p95 time, mean frames.
+     */
+    private static void measure(String label, JointSystem chain, Point3Df[] targets, SolverMethod method, Mode mode,
+                                double tolerance) {
         chain.setMethod(method);
-        chain.setTolerance(1e-4 * chain.getMaxReach());
+        chain.setTolerance(tolerance);
         chain.setMaxStepFraction(mode == Mode.UNCLAMPED_FRAMES ? 10 : 0.1);
         double[] zeros = new double[chain.getNumJoints()];
         for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
@@ -116,23 +141,21 @@ public final class BallChainBenchmark {
                 solve(chain, zeros, target, mode);
             }
         }
-        long[] times = new long[TARGETS];
+        long[] times = new long[targets.length];
         int success = 0;
         long frames = 0;
-        for (int i = 0; i < TARGETS; i++) {
+        for (int i = 0; i < targets.length; i++) {
             long start = System.nanoTime();
-            int used = solve(chain, zeros, targets[i], mode);
+            frames += solve(chain, zeros, targets[i], mode);
             times[i] = System.nanoTime() - start;
-            frames += Math.abs(used);
-            // Success checked again from the end effector, not taken from the loop.
-            if (chain.getEndEffectorPos().distance(targets[i]) <= 1e-4 * chain.getMaxReach()) {
+            if (chain.getEndEffectorPos().distance(targets[i]) <= tolerance) {
                 success++;
             }
         }
         Arrays.sort(times);
-        System.out.printf(Locale.ROOT, "| %s | %s | %s | %.1f%% | %.1f | %.1f | %.1f |%n", label, method,
-                mode.label, 100.0 * success / TARGETS, times[TARGETS / 2] / 1e3,
-                times[TARGETS * 95 / 100] / 1e3, (double) frames / TARGETS);
+        System.out.printf(Locale.ROOT, "| %s | %s | %s | %.1f%% | %.1f | %.1f | %.1f |%n", label, method, mode.label,
+                100.0 * success / targets.length, times[targets.length / 2] / 1e3,
+                times[targets.length * 95 / 100] / 1e3, (double) frames / targets.length);
     }
 
     /** Frames from {@code start} until REACHED or at rest, or one {@code solve()}; the frames (or steps) taken. */
@@ -179,40 +202,4 @@ public final class BallChainBenchmark {
                 + "%.2f µs, %.1f bytes a frame%n", bones, took / 1e3 / frames, (double) bytes / frames);
     }
 
-    private static void snake(SolverMethod method, Mode mode) {
-        JointSystem snake = Robots.snake();
-        Random random = new Random(42);
-        double[] zeros = new double[snake.getNumJoints()];
-        Point3Df[] targets = new Point3Df[TARGETS];
-        double[] values = new double[zeros.length];
-        for (int i = 0; i < TARGETS; i++) {
-            for (int j = 0; j < values.length; j++) {
-                values[j] = Math.toRadians(-90 + 180 * random.nextDouble());
-            }
-            snake.setJointValues(values);
-            targets[i] = snake.getEndEffectorPos();
-        }
-        snake.setMethod(method);
-        snake.setTolerance(1e-4);
-        for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
-            for (Point3Df target : targets) {
-                solve(snake, zeros, target, mode);
-            }
-        }
-        long[] times = new long[TARGETS];
-        int success = 0;
-        long frames = 0;
-        for (int i = 0; i < TARGETS; i++) {
-            long start = System.nanoTime();
-            frames += solve(snake, zeros, targets[i], mode);
-            times[i] = System.nanoTime() - start;
-            if (snake.getEndEffectorPos().distance(targets[i]) <= 1e-4) {
-                success++;
-            }
-        }
-        Arrays.sort(times);
-        System.out.printf(Locale.ROOT, "| snake | %s | %s | %.1f%% | %.1f | %.1f | %.1f |%n", method, mode.label,
-                100.0 * success / TARGETS,
-                times[TARGETS / 2] / 1e3, times[TARGETS * 95 / 100] / 1e3, (double) frames / TARGETS);
-    }
 }
