@@ -64,6 +64,10 @@ public final class IkSolver {
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final SolverSettings settings = SolverSettings.forEngine();
     private final Target target = new Target();
+    /** What {@link #getPositionError(double[], Goal)} and its kin measure with, apart from the solver's. */
+    private final GoalErrors measured = new GoalErrors();
+    private final Target measuredTarget = new Target();
+    private final TargetSet measuredTargets = new TargetSet();
     private final List<String> jointNames;
     private final List<String> effectorNames;
     /** One target per effector, and the set of those with a goal in the current solve. */
@@ -332,7 +336,7 @@ public final class IkSolver {
      */
     public double getPositionError(double[] values, Goal goal) {
         measure(values, goal);
-        return stepper.errors().positionError();
+        return measured.positionError();
     }
 
     /**
@@ -342,16 +346,20 @@ public final class IkSolver {
      */
     public double getOrientationError(double[] values, Goal goal) {
         measure(values, goal);
-        return stepper.errors().orientationError();
+        return measured.orientationError();
     }
 
+    /**
+     * Measures with an evaluation of its own, never the solver's: the last solve's report
+     * ({@link #isReached}, the errors) stays as the solve left it.
+     */
     private void measure(double[] values, Goal goal) {
         Validation.values("values", values, chain.size());
         Validation.notNull("goal", goal);
         chain.setValues(values);
-        target.set(goal);
-        targets.setOnly(target);
-        stepper.errors().evaluate(chain, targets, settings.rotationScale(chain));
+        measuredTarget.set(goal);
+        measuredTargets.setOnly(measuredTarget);
+        measured.evaluate(chain, measuredTargets, settings.rotationScale(chain));
     }
 
     /** @return the steps the last solve took */

@@ -549,9 +549,11 @@ public final class JointSystem {
      * one, and later calls head for it along a straight line in joint space: so the loop never
      * rests short of a target the chain can reach. On the way round a limit the error may grow
      * for a while; the arm never oscillates. A target out of reach leaves the arm at rest in the
-     * closest pose found (stretched toward it). Deterministic, and allocation-free per call; a
-     * call that makes a plan costs a few solves (at most {@value TargetFollower#PLAN_ATTEMPTS} of
-     * {@value TargetFollower#PLAN_ITERATIONS} steps), once per stall. Afterwards every angle lies
+     * closest pose found (stretched toward it). Every call does a bounded amount of work: the
+     * plan is sought a few solver steps a call ({@value TargetFollower#PLAN_STEPS_PER_FRAME} at
+     * most, fewer on chains of hundreds of joints), over as many calls as it needs, while the arm
+     * goes on by its own steps if they still help and otherwise holds still. Deterministic (work,
+     * never the clock, bounds it), and allocation-free per call. Afterwards every angle lies
      * within its limits.
      *
      * @return {@link StepStatus#REACHED} within tolerance, {@link StepStatus#MOVING} on the way, or

@@ -203,6 +203,36 @@ final class KinematicChain {
         return largest;
     }
 
+    /**
+     * The first joint on the base's side of effector {@code k}'s path, whose origin no joint
+     * moves; -1 for an effector that no joint moves.
+     */
+    int pathRoot(int k) {
+        int root = -1;
+        for (int j = effectorJoint(k); j >= 0; j = parent[j]) {
+            root = j;
+        }
+        return root;
+    }
+
+    /**
+     * An upper bound on the distance from {@link #pathRoot}'s origin to effector {@code k} in any
+     * configuration: the lengths of the links on its path and to its tip, plus each prismatic
+     * joint's longest travel.
+     */
+    double pathReach(int k) {
+        double sum = norm(tipTranslation, 3 * k);
+        for (int j = effectorJoint(k); j >= 0; j = parent[j]) {
+            if (parent[j] >= 0) {
+                sum += norm(originTranslation, 3 * j);
+            }
+            if (type[j] == PRISMATIC) {
+                sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
+            }
+        }
+        return sum;
+    }
+
     private static double norm(double[] v, int o) {
         return Math.sqrt(v[o] * v[o] + v[o + 1] * v[o + 1] + v[o + 2] * v[o + 2]);
     }

@@ -25,6 +25,12 @@ final class RestartingSolver {
      */
     static final int WINDOW = 4;
     static final double MINIMUM_PROGRESS = 0.2;
+    /**
+     * With a goal clearly out of reach, a search ends when descents have come to rest this many
+     * more times at the best error seen (within the smallest distance tolerance): restarts that keep
+     * finding the same least-squares best would spend the whole work bound to find it again.
+     */
+    static final int REPEATED_MINIMA = 1;
 
     private final TaskStepper stepper;
     private final Random random = new Random();
@@ -65,14 +71,34 @@ final class RestartingSolver {
 
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
     void solve(KinematicChain chain, TargetSet goals, SolverSettings settings) {
+        begin(chain, goals, settings);
+        advance(Integer.MAX_VALUE);
+    }
+
+    /** Whether the solve last begun is done: its answer on the tree and in the accessors. */
+    boolean done() {
+        return phase == Phase.DONE;
+    }
+
+    /**
+     * Starts a solve that {@link #advance} carries out a few steps at a time: the main loop's plans,
+     * spread over frames. Until it is done, the tree, the goals and the settings must not change
+     * (else begin again). The steps taken, and so the answer, are those of {@link #solve}.
+     */
+    void begin(KinematicChain chain, TargetSet goals, SolverSettings settings) {
+        this.chain = chain;
+        this.goals = goals;
+        this.settings = settings;
         // Without a budget the clock is never read: the answer cannot depend on it.
-        long started = settings.budgetNanos != Long.MAX_VALUE ? System.nanoTime() : 0;
+        started = settings.budgetNanos != Long.MAX_VALUE ? System.nanoTime() : 0;
         GoalErrors errors = stepper.errors();
         errors.evaluate(chain, goals, settings.rotationScale(chain));
         iterations = 0;
         restarts = 0;
+        merged = false;
+        prioritised = false;
         if (errors.levels() == 1) {
-            solveOnce(chain, goals, settings, settings.maxIterations, started);
+            beginOnce(settings.maxIterations);
             return;
         }
         // Several priority levels. Goals that can all be met are met whatever their priorities, and
@@ -85,29 +111,94 @@ final class RestartingSolver {
         }
         chain.copyValuesTo(start);
         errors.mergeLevels(true);
-        solveOnce(chain, goals, settings, Math.max(1, settings.maxIterations / MERGED_SHARE), started);
-        errors.mergeLevels(false);
-        if (reached) {
-            return;
+        merged = true;
+        beginOnce(Math.max(1, settings.maxIterations / MERGED_SHARE));
+    }
+
+    /**
+     * Takes at most {@code steps} more steps of the solve {@link #begin} started (each step, of
+     * the search or of the polish, counts one); returns how many of them it did not need, which is
+     * none while the solve is not {@link #done()}.
+     */
+    int advance(int steps) {
+        int left = steps;
+        while (phase != Phase.DONE) {
+            if (phase == Phase.STEPPING) {
+                left = stepOnce(left);
+            }
+            if (phase == Phase.POLISHING) {
+                left = polish(left);
+            }
+            if (phase == Phase.STEPPING || phase == Phase.POLISHING) {
+                return 0;
+            }
+            finishOnce();
+            if (merged) {
+                merged = false;
+                stepper.errors().mergeLevels(false);
+                if (!reached) {
+                    mergedIterations = iterations;
+                    mergedRestarts = restarts;
+                    prioritised = true;
+                    chain.setValues(start);
+                    beginOnce(Math.max(1, settings.maxIterations - mergedIterations));
+                    continue;
+                }
+            } else if (prioritised) {
+                iterations += mergedIterations;
+                restarts += mergedRestarts;
+            }
+            phase = Phase.DONE;
         }
-        int mergedIterations = iterations;
-        int mergedRestarts = restarts;
-        chain.setValues(start);
-        solveOnce(chain, goals, settings, Math.max(1, settings.maxIterations - mergedIterations), started);
-        iterations += mergedIterations;
-        restarts += mergedRestarts;
+        return left;
     }
 
     /** The share of the work bound, one part in this many, that the goals get as one level first. */
     static final int MERGED_SHARE = 4;
     private double[] start = new double[0];
 
-    /** One solve with the goals' levels as the layout has them, within {@code maxIterations} steps. */
-    private void solveOnce(KinematicChain chain, TargetSet goals, SolverSettings settings, int maxIterations,
-                           long started) {
-        boolean timed = settings.budgetNanos != Long.MAX_VALUE;
-        double damping = settings.solveDamping(chain);
-        double rotationScale = settings.rotationScale(chain);
+    /** Where a solve under way stands. */
+    private enum Phase { STEPPING, POLISHING, FINISHING, DONE }
+
+    private Phase phase = Phase.DONE;
+    private KinematicChain chain;
+    private TargetSet goals;
+    private SolverSettings settings;
+    private long started;
+    /** Whether the goals are being solved as one level, before the prioritised solve. */
+    private boolean merged;
+    /** Whether this is the prioritised solve after a merged one, whose work it adds to its own. */
+    private boolean prioritised;
+    private int mergedIterations;
+    private int mergedRestarts;
+    /** The state of one solve with the goals' levels as the layout has them. */
+    private int onceMaxIterations;
+    private double damping;
+    private double rotationScale;
+    private double floor;
+    private double bestError;
+    private boolean reachedAtStart;
+    private int levelCount;
+    /** Whether the chain is at the best configuration (and the stepper's evaluation is of it). */
+    private boolean atBest;
+    private double windowError;
+    /** The error the joints could remove, at the window's start: see {@link TaskStepper#lastReducibleError()}. */
+    private double windowReducible;
+    /** Whether some goal is clearly out of reach: then a search ends once it finds the same best twice. */
+    private boolean outOfReach;
+    /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */
+    private double restingBest;
+    private int repeats;
+    /** Two errors closer than this are the same least-squares minimum: the smallest distance tolerance. */
+    private double sameMinimum;
+    private int polishLevel;
+    private int polishStep;
+
+    /** Starts one solve with the goals' levels as the layout has them, within {@code maxIterations} steps. */
+    private void beginOnce(int maxIterations) {
+        onceMaxIterations = maxIterations;
+        damping = settings.solveDamping(chain);
+        rotationScale = settings.rotationScale(chain);
         int n = chain.size();
         if (best.length < n) {
             best = new double[n];
@@ -117,21 +208,39 @@ final class RestartingSolver {
         iterations = 0;
         restarts = 0;
         chain.clampIntoLimits();
-        double floor = goals.count() == 1 && chain.isSerial() && goals.get(0).hasPosition
+        floor = goals.count() == 1 && chain.isSerial() && goals.get(0).hasPosition
                 ? unreachableFloor(chain, goals.get(0)) : 0;
-        double bestError = stepper.errors().evaluate(chain, goals, rotationScale);
-        boolean reachedAtStart = stepper.errors().allReached();
-        int levelCount = stepper.errors().levels();
+        outOfReach = someOutOfReach(chain, goals);
+        stepper.dampByReducible = outOfReach;
+        bestError = stepper.errors().evaluate(chain, goals, rotationScale);
+        reachedAtStart = stepper.errors().allReached();
+        levelCount = stepper.errors().levels();
         if (bestLevels.length < levelCount) {
             bestLevels = new double[levelCount];
             levels = new double[levelCount];
         }
         stepper.errors().levelErrors(bestLevels);
         chain.copyValuesTo(best);
-        // Whether the chain is at the best configuration (and the stepper's evaluation is of it).
-        boolean atBest = true;
-        double windowError = bestError;
-        while (!reachedAtStart && bestError > floor && iterations < maxIterations) {
+        atBest = true;
+        windowError = bestError;
+        windowReducible = Double.POSITIVE_INFINITY;
+        repeats = 0;
+        sameMinimum = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < goals.count(); i++) {
+            sameMinimum = Math.min(sameMinimum, goals.get(i).distanceTolerance);
+        }
+        phase = Phase.STEPPING;
+    }
+
+    /** Takes at most {@code steps} steps of the search; returns how many of them are left. */
+    private int stepOnce(int steps) {
+        boolean timed = settings.budgetNanos != Long.MAX_VALUE;
+        int left = steps;
+        while (!reachedAtStart && bestError > floor && iterations < onceMaxIterations) {
+            if (left == 0) {
+                return 0;
+            }
+            left--;
             TaskStepper.Outcome outcome = stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, damping,
                     Double.POSITIVE_INFINITY, rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
@@ -155,13 +264,33 @@ final class RestartingSolver {
                 chain.copyValuesTo(best);
             }
             boolean windowEnds = iterations % WINDOW == 0;
-            if (outcome == TaskStepper.Outcome.STALLED || (windowEnds && error > (1 - MINIMUM_PROGRESS) * windowError)) {
+            double reducible = stepper.lastReducibleError();
+            // With several goals, one out of reach leaves an error no step removes: progress is
+            // then what the joints still can remove, falling while the other goals converge.
+            boolean slow = windowEnds && error > (1 - MINIMUM_PROGRESS) * windowError
+                    && !(outOfReach && reducible < (1 - MINIMUM_PROGRESS) * windowReducible && reducible > sameMinimum);
+            if (outcome == TaskStepper.Outcome.STALLED || slow) {
+                // The first descent's rest sets the best; a later one that finds a clearly better
+                // one starts the count again.
+                if (restarts == 0 || error < restingBest - sameMinimum) {
+                    restingBest = error;
+                    repeats = 0;
+                } else if (error <= restingBest + sameMinimum) {
+                    repeats++;
+                }
+                if (outOfReach && levelCount == 1 && repeats >= REPEATED_MINIMA) {
+                    // Descents from other configurations come to rest at the best error again: the
+                    // least-squares best, most likely, of goals that cannot all be met.
+                    break;
+                }
                 restart(chain, goals.count() > 1, settings.seed);
                 atBest = false;
                 restarts++;
                 windowError = stepper.errors().evaluate(chain, goals, rotationScale);
+                windowReducible = Double.POSITIVE_INFINITY;
             } else if (windowEnds) {
                 windowError = error;
+                windowReducible = reducible;
             }
             if (timed && (iterations & 3) == 0 && System.nanoTime() - started > settings.budgetNanos) {
                 break;
@@ -172,9 +301,14 @@ final class RestartingSolver {
         if (!atBest) {
             chain.setValues(best);
         }
-        if (levelCount > 1) {
-            polish(chain, goals, damping, rotationScale);
-        }
+        polishLevel = 1;
+        polishStep = 0;
+        phase = levelCount > 1 ? Phase.POLISHING : Phase.FINISHING;
+        return left;
+    }
+
+    private void finishOnce() {
+        stepper.dampByReducible = false;
         stepper.errors().evaluate(chain, goals, rotationScale);
         reached = stepper.errors().allReached();
         positionError = stepper.errors().positionError();
@@ -188,27 +322,62 @@ final class RestartingSolver {
      * With priority levels: from the best configuration, moves each lower level's goals with the
      * joints that move no higher level's effector, which no restart keeps (a restart redraws them
      * all, and the best configuration is chosen by the higher levels first). Every accepted step
-     * leaves the higher levels exactly as they were.
+     * leaves the higher levels exactly as they were. Takes at most {@code steps} steps; returns how
+     * many are left.
      */
-    private void polish(KinematicChain chain, TargetSet goals, double damping, double rotationScale) {
-        for (int level = 1; level < stepper.errors().levels(); level++) {
-            for (int s = 0; s < POLISH_STEPS; s++) {
-                if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, damping, rotationScale, level)
-                        != TaskStepper.Outcome.MOVED) {
+    private int polish(int steps) {
+        int left = steps;
+        for (; polishLevel < stepper.errors().levels(); polishLevel++, polishStep = 0) {
+            for (; polishStep < POLISH_STEPS; polishStep++) {
+                if (left == 0) {
+                    return 0;
+                }
+                left--;
+                if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, damping, rotationScale,
+                        polishLevel) != TaskStepper.Outcome.MOVED) {
                     break;
                 }
             }
         }
+        phase = Phase.FINISHING;
+        return left;
     }
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
     private static double unreachableFloor(KinematicChain chain, Target goal) {
-        double dx = goal.x - chain.originTranslation(0, 0);
-        double dy = goal.y - chain.originTranslation(0, 1);
-        double dz = goal.z - chain.originTranslation(0, 2);
-        double beyond = Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.reach();
+        double beyond = outOfReachBy(chain, goal);
         // Only a position clearly out of reach: one within tolerance of the reach can still be met.
         return beyond > goal.distanceTolerance ? beyond + goal.distanceTolerance : 0;
+    }
+
+    /**
+     * How far goal's position lies beyond any configuration's reach (zero or less where it may be
+     * reached): its distance from the origin of the first joint on its effector's path, which no
+     * joint moves, less the path's reach.
+     */
+    static double outOfReachBy(KinematicChain chain, Target goal) {
+        if (!goal.hasPosition) {
+            return 0;
+        }
+        int root = chain.pathRoot(goal.effector);
+        if (root < 0) {
+            return 0;
+        }
+        double dx = goal.x - chain.originTranslation(root, 0);
+        double dy = goal.y - chain.originTranslation(root, 1);
+        double dz = goal.z - chain.originTranslation(root, 2);
+        return Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.pathReach(goal.effector);
+    }
+
+    /** Whether some goal's position lies clearly beyond its effector's reach, so that the goals cannot all be met. */
+    private static boolean someOutOfReach(KinematicChain chain, TargetSet goals) {
+        for (int i = 0; i < goals.count(); i++) {
+            Target goal = goals.get(i);
+            if (outOfReachBy(chain, goal) > goal.distanceTolerance) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**

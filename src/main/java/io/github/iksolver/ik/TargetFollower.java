@@ -15,8 +15,11 @@ package io.github.iksolver.ik;
  * may grow for a while as it goes round a limit. When no plan reaches the target, the arm heads
  * for the closest configuration found (if it is closer than where it is) and then rests there.
  *
- * <p>Deterministic (the plans use a work bound and a fixed seed, never the clock) and
- * allocation-free per frame once its arrays fit the chain; a plan is made at most once per stall.
+ * <p>A frame's work is bounded: the plan is sought a slice of solver steps a frame
+ * ({@link #planStepsPerFrame}), the arm going on by its own frames meanwhile where they still
+ * helped and holding still where they had stalled outright. Deterministic (the plans use a work
+ * bound and a fixed seed, never the clock) and allocation-free per frame once its arrays fit the
+ * chain; a plan is sought at most once per stall.
  */
 final class TargetFollower {
     /** Frames over which progress is judged. */
@@ -30,6 +33,15 @@ final class TargetFollower {
     static final int PLAN_ATTEMPTS = 4;
     /** The work bound of one of those solves, in steps: a plan never depends on the clock. */
     static final int PLAN_ITERATIONS = 4_000;
+    /**
+     * The steps of the plan search one frame takes, at most: the search goes on next frame, so
+     * that a frame's work is bounded whatever the chain and the target. A step costs about as
+     * much as the joints it moves, so that long chains take fewer a frame, down to
+     * {@value #FEWEST_PLAN_STEPS_PER_FRAME}: {@code PLAN_WORK_PER_FRAME / joints} in all.
+     */
+    static final int PLAN_STEPS_PER_FRAME = 32;
+    static final int FEWEST_PLAN_STEPS_PER_FRAME = 2;
+    static final int PLAN_WORK_PER_FRAME = 16_384;
     private static final int MAX_HALVINGS = 30;
 
     private final TaskStepper stepper;
@@ -49,6 +61,16 @@ final class TargetFollower {
     private boolean atRest;
     /** Whether a plan was sought for this target and none was found: seeking again would find none again. */
     private boolean planFailed;
+    /** Whether a plan is being sought, a slice of the search each frame. */
+    private boolean searching;
+    /** Whether the arm holds still while the plan is sought: its own frames had stalled outright. */
+    private boolean holding;
+    /** The search under way: which of the {@value #PLAN_ATTEMPTS} solves, and the best found so far. */
+    private int attempt;
+    private long planSeed;
+    private double bestDistance;
+    private boolean solved;
+    private boolean found;
     private TargetSet lastTargets;
     private long lastTargetsRevision;
     private int windowFrames;
@@ -58,11 +80,17 @@ final class TargetFollower {
         this.stepper = stepper;
     }
 
+    /** The steps the plan searches have taken so far: what bounds a frame's work. */
+    long planStepsTaken() {
+        return planStepper.stepsTaken();
+    }
+
     /** Forgets the plan and the progress so far: the target, or the chain's geometry, changed. */
     void reset() {
         following = false;
         atRest = false;
         planFailed = false;
+        searching = false;
         lastTargets = null;
         restartWindow();
     }
@@ -93,6 +121,7 @@ final class TargetFollower {
         double error = stepper.errors().evaluate(chain, target, rotationScale);
         if (stepper.errors().allReached()) {
             following = false;
+            searching = false;
             return StepStatus.REACHED;
         }
         if (atRest) {
@@ -117,6 +146,19 @@ final class TargetFollower {
             // The plan was the closest pose, not a solution: it is where the arm rests.
             return rest(chain);
         }
+        if (searching) {
+            if (!holding) {
+                // The arm's own frames still helped, if slowly: they go on while the plan is sought.
+                TaskStepper.Outcome outcome = method.move().move(stepper, chain, target, damping, maxStep,
+                        rotationScale);
+                if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE || stepper.errors().allReached()) {
+                    searching = false;
+                    return StepStatus.REACHED;
+                }
+                holding = outcome == TaskStepper.Outcome.STALLED;
+            }
+            return searchPlan(chain, target, rotationScale);
+        }
         TaskStepper.Outcome outcome = method.move().move(stepper, chain, target, damping, maxStep, rotationScale);
         if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
             return StepStatus.REACHED;
@@ -136,12 +178,30 @@ final class TargetFollower {
         if (!stalled) {
             return StepStatus.MOVING;
         }
-        if (!planFailed && makePlan(chain, target, rotationScale, seed)) {
+        if (planFailed) {
+            return outcome == TaskStepper.Outcome.STALLED ? rest(chain) : StepStatus.MOVING;
+        }
+        beginPlan(chain, seed);
+        holding = outcome == TaskStepper.Outcome.STALLED;
+        return searchPlan(chain, target, rotationScale);
+    }
+
+    /**
+     * One frame's slice of the plan search; when the search ends, the arm follows the plan found,
+     * or, with none, rests where it stands.
+     */
+    private StepStatus searchPlan(KinematicChain chain, TargetSet target, double rotationScale) {
+        if (!advancePlan(chain, target, rotationScale)) {
+            return StepStatus.MOVING;
+        }
+        searching = false;
+        if (found) {
             following = true;
             return StepStatus.MOVING;
         }
+        // Nothing found reaches the target or comes nearer it than the arm stands: it rests here.
         planFailed = true;
-        return outcome == TaskStepper.Outcome.STALLED ? rest(chain) : StepStatus.MOVING;
+        return rest(chain);
     }
 
     private StepStatus rest(KinematicChain chain) {
@@ -160,11 +220,12 @@ final class TargetFollower {
     }
 
     /**
-     * Solves for the target from the current configuration, a few times with different seeds, and
-     * keeps the solution nearest the current configuration; failing that, the closest configuration
-     * found, if it is clearly closer to the target than the current one.
+     * Starts the search for a plan: solves for the target from the current configuration, a few
+     * times with different seeds, keeping the solution nearest the current configuration; failing
+     * that, the closest configuration found, if it is clearly closer to the target than where the
+     * arm stands when the search ends. {@link #advancePlan} carries it out a slice a frame.
      */
-    private boolean makePlan(KinematicChain chain, TargetSet target, double rotationScale, long seed) {
+    private void beginPlan(KinematicChain chain, long seed) {
         if (planChain == null || planGeometry != chain.structureRevision()) {
             // Only when the bones themselves changed: a plan per stall allocates nothing.
             planChain = chain.copy();
@@ -172,38 +233,67 @@ final class TargetFollower {
             planSettings.maxIterations = PLAN_ITERATIONS;
         }
         chain.copyValuesTo(start);
-        double current = stepper.errors().weightedError();
-        double bestDistance = Double.POSITIVE_INFINITY;
-        double bestError = current;
-        boolean solved = false;
-        boolean found = false;
-        for (int attempt = 0; attempt < PLAN_ATTEMPTS; attempt++) {
-            planChain.setValues(start);
-            planSettings.seed = seed + attempt;
-            planner.solve(planChain, target, planSettings);
-            double error = planStepper.errors().evaluate(planChain, target, rotationScale);
-            double distance = squaredDistance(planChain, start);
-            if (planner.reached()) {
-                if (!solved || distance < bestDistance) {
-                    bestDistance = distance;
-                    planChain.copyValuesTo(plan);
+        searching = true;
+        attempt = -1;
+        planSeed = seed;
+        bestDistance = Double.POSITIVE_INFINITY;
+        solved = false;
+        found = false;
+    }
+
+    /**
+     * Takes at most {@link #planStepsPerFrame} steps of the plan search; returns whether it has
+     * ended, with {@link #found} telling whether {@link #plan} holds a configuration to head for.
+     */
+    private boolean advancePlan(KinematicChain chain, TargetSet target, double rotationScale) {
+        int steps = planStepsPerFrame(chain.size());
+        while (true) {
+            if (attempt >= 0) {
+                steps = planner.advance(steps);
+                if (!planner.done()) {
+                    return false;
                 }
-                solved = true;
-                found = true;
-                if (planner.restarts() == 0) {
-                    // Found by descent from here: as near as a solution comes.
-                    break;
+                if (attemptEnded(chain, target, rotationScale)) {
+                    return true;
                 }
-            } else {
-                // Out of reach, most likely: other seeds would search as long to find the same.
-                if (error < bestError - smallestTolerance(target)) {
-                    planChain.copyValuesTo(plan);
-                    found = true;
-                }
-                break;
             }
+            if (++attempt == PLAN_ATTEMPTS) {
+                return true;
+            }
+            planChain.setValues(start);
+            planSettings.seed = planSeed + attempt;
+            planner.begin(planChain, target, planSettings);
         }
-        return found;
+    }
+
+    static int planStepsPerFrame(int joints) {
+        return Math.max(FEWEST_PLAN_STEPS_PER_FRAME, Math.min(PLAN_STEPS_PER_FRAME, PLAN_WORK_PER_FRAME / Math.max(1, joints)));
+    }
+
+    /** Weighs the solve just ended against the best so far; returns whether the search is over. */
+    private boolean attemptEnded(KinematicChain chain, TargetSet target, double rotationScale) {
+        double distance = squaredDistance(planChain, start);
+        if (planner.reached()) {
+            if (!solved || distance < bestDistance) {
+                bestDistance = distance;
+                planChain.copyValuesTo(plan);
+            }
+            solved = true;
+            found = true;
+            // Found by descent from here: as near as a solution comes.
+            return planner.restarts() == 0;
+        }
+        // Out of reach, most likely: other seeds would search as long to find the same.
+        if (solved) {
+            return true;
+        }
+        double error = planStepper.errors().evaluate(planChain, target, rotationScale);
+        double current = stepper.errors().evaluate(chain, target, rotationScale);
+        if (error < current - smallestTolerance(target)) {
+            planChain.copyValuesTo(plan);
+            found = true;
+        }
+        return true;
     }
 
     private static double smallestTolerance(TargetSet targets) {

@@ -67,6 +67,13 @@ final class TaskStepper {
         return errors;
     }
 
+    /** Every step this stepper has taken, a measure of work that does not depend on the clock. */
+    long stepsTaken() {
+        return stepsTaken;
+    }
+
+    private long stepsTaken;
+
     /**
      * Whether {@code a} comes before {@code b} lexicographically in their first {@code levels}
      * entries, two errors within a relative {@value StepSearch#HOLD_SLACK} of each other counting as equal
@@ -111,6 +118,7 @@ final class TaskStepper {
 
     private Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
                          double rotationScale, int onlyBelow) {
+        stepsTaken++;
         int n = chain.size();
         chain.clampIntoLimits();
         double start = errors.evaluate(chain, goals, rotationScale);
@@ -126,7 +134,8 @@ final class TaskStepper {
         // reducibleError): goals that conflict leave a residual no step removes, and damping by
         // it would keep the solve from ever settling at the least-squares optimum. One goal keeps
         // the tuned damping by its whole error.
-        double lambda = rule.damping(damping, layout.count > 1 ? Math.min(start, reducibleError(-1)) : start);
+        lastReducible = reducibleError(-1);
+        double lambda = rule.damping(damping, layout.count > 1 || dampByReducible ? Math.min(start, lastReducible) : start);
         if (layout.levels > 1) {
             if (system.levelLambda.length < layout.levels) {
                 system.levelLambda = new double[layout.levels];
@@ -192,6 +201,22 @@ final class TaskStepper {
         }
         return system.delta;
     }
+
+    /**
+     * The part of the error that the joints could remove ({@link #reducibleError}) at the pose the
+     * last step began from: zero at a least-squares optimum however large the residual there.
+     */
+    double lastReducibleError() {
+        return lastReducible;
+    }
+
+    private double lastReducible;
+    /**
+     * Whether one goal's steps are damped by the error the joints can remove, as several goals'
+     * are, rather than by the whole error: for a goal out of reach, whose residual would keep the
+     * damping high and the steps crawling toward the least-squares best.
+     */
+    boolean dampByReducible;
 
     /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */
     private void fillJacobian(KinematicChain chain, double rotationScale) {

@@ -161,4 +161,26 @@ class IkSolverTest {
         assertThrows(IllegalArgumentException.class, () -> goal.withTolerances(0, 1));
         assertThrows(IllegalArgumentException.class, () -> goal.withAxisTolerances(1, 1, Double.NaN, 1, 1, 1));
     }
+
+    @Test
+    void measuringAConfigurationLeavesTheLastSolvesReportAsItWas() {
+        IkSolver solver = Robots.twoArms().newSolver();
+        Random random = new Random(3);
+        double[] values = Robots.randomValues(random, solver);
+        Goal[] goals = new Goal[solver.getNumEffectors()];
+        for (int k = 0; k < goals.length; k++) {
+            goals[k] = Goal.position(solver.getEndEffectorPos(values, k));
+        }
+        double[] out = new double[values.length];
+        assertEquals(IkSolver.Status.SOLVED, solver.solve(Robots.zerosWithinLimits(solver), goals, out));
+        double positionError = solver.getPositionError();
+        // Far from the goal, and with a tolerance no solve met: a measuring call sees both.
+        Goal strict = Goal.position(new Point3Df(5, 5, 5)).withTolerances(1e-12, 1e-12);
+        assertTrue(solver.getPositionError(Robots.zerosWithinLimits(solver), strict) > 1);
+        assertTrue(solver.getOrientationError(out, strict) == 0);
+        for (int k = 0; k < goals.length; k++) {
+            assertTrue(solver.isReached(k), "effector " + k + " is still reported reached");
+        }
+        assertEquals(positionError, solver.getPositionError(), 0);
+    }
 }

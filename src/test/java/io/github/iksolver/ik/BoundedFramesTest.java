@@ -1,0 +1,116 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Vector3f;
+import org.junit.jupiter.api.Test;
+
+import java.util.Random;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/**
+ * A frame of the main loop does a bounded amount of work whatever the chain and the target: the
+ * plan a stall calls for is sought a few steps a frame, never in one frame, counted in steps
+ * (never by the clock), while reachable targets are still reached and unreachable ones rest.
+ */
+class BoundedFramesTest {
+    private static final int MAX_FRAMES = 600;
+
+    /** Unit bones whose axes alternate +Y and +Z, each within ±90°. */
+    private static JointSystem alternatingChain(int bones) {
+        Bone root = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Y);
+        root.setAngleConstraint(-90, 90);
+        Bone last = root;
+        for (int i = 1; i < bones; i++) {
+            last = new Bone(last, 1, 0, i % 2 == 0 ? Vector3f.UNIT_Y : Vector3f.UNIT_Z);
+            last.setAngleConstraint(-90, 90);
+        }
+        return new JointSystem(root);
+    }
+
+    private static Point3Df randomDirection(Random random, double length) {
+        double x = random.nextGaussian();
+        double y = random.nextGaussian();
+        double z = random.nextGaussian();
+        double scale = length / Math.sqrt(x * x + y * y + z * z);
+        return new Point3Df((float) (x * scale), (float) (y * scale), (float) (z * scale));
+    }
+
+    /** The frames' plan work over one target: the most steps one frame took, and the frames that took any. */
+    private record PlanWork(StepStatus status, long mostStepsInAFrame, int framesPlanning) {
+    }
+
+    /** Follows {@code goal} frame by frame, as {@link JointSystem#moveToTarget()} does, with the facade's defaults. */
+    private static PlanWork follow(JointSystem system, TargetFollower follower, Point3Df goal) {
+        KinematicChain chain = system.getRoot().chain();
+        SolverSettings settings = SolverSettings.forJointSystem();
+        Target target = new Target();
+        target.setPosition(goal.getX(), goal.getY(), goal.getZ(), settings.tolerance(chain));
+        TargetSet goals = new TargetSet();
+        goals.setOnly(target);
+        long most = 0;
+        int planning = 0;
+        StepStatus status = StepStatus.MOVING;
+        for (int f = 0; f < MAX_FRAMES && status == StepStatus.MOVING; f++) {
+            long before = follower.planStepsTaken();
+            status = follower.step(chain, goals, settings.method(), settings.frameDamping(chain),
+                    settings.maxStep(chain), settings.rotationScale(chain), settings.seed);
+            long took = follower.planStepsTaken() - before;
+            most = Math.max(most, took);
+            planning += took > 0 ? 1 : 0;
+        }
+        return new PlanWork(status, most, planning);
+    }
+
+    @Test
+    void aPlanIsSoughtAFewStepsAFrameAndTheArmStillRestsOrArrives() {
+        for (int bones : new int[] {10, 100, 1000}) {
+            JointSystem system = alternatingChain(bones);
+            TargetFollower follower = new TargetFollower(new TaskStepper());
+            Random random = new Random(bones);
+            int spread = 0;
+            for (int t = 0; t < 4; t++) {
+                boolean reachable = t % 2 == 1;
+                Point3Df goal;
+                if (reachable) {
+                    double[] angles = new double[bones];
+                    double[] start = system.getJointValues();
+                    for (int j = 0; j < bones; j++) {
+                        angles[j] = (random.nextDouble() * 2 - 1) * Math.PI / 2;
+                    }
+                    system.setJointValues(angles);
+                    goal = system.getEndEffectorPos();
+                    system.setJointValues(start);
+                } else {
+                    goal = randomDirection(random, 1.5 * system.getMaxReach());
+                }
+                PlanWork work = follow(system, follower, goal);
+                assertTrue(work.mostStepsInAFrame() <= TargetFollower.planStepsPerFrame(bones),
+                        bones + " bones: a frame took " + work.mostStepsInAFrame() + " plan steps");
+                assertEquals(reachable ? StepStatus.REACHED : StepStatus.UNREACHABLE, work.status(),
+                        bones + " bones, target " + t);
+                spread += work.framesPlanning() > 1 ? 1 : 0;
+            }
+            assertTrue(spread > 0, bones + " bones: no plan was spread over frames, so the bound was never tested");
+        }
+    }
+
+    @Test
+    void aPlanSpreadOverFramesGivesTheSameFramesEveryTime() {
+        double[][] finals = new double[2][];
+        for (int run = 0; run < 2; run++) {
+            JointSystem system = alternatingChain(20);
+            Random random = new Random(5);
+            for (int t = 0; t < 6; t++) {
+                system.setDesiredEndEffectorPos(randomDirection(random, (t % 2 == 0 ? 1.5 : 0.6) * system.getMaxReach()));
+                for (int f = 0; f < MAX_FRAMES; f++) {
+                    system.moveToTarget();
+                }
+            }
+            finals[run] = system.getJointValues();
+        }
+        assertArrayEquals(finals[0], finals[1], 0);
+    }
+}
