@@ -29,8 +29,14 @@ final class RestartingSolver {
      * With a goal clearly out of reach, a search ends when descents have come to rest this many
      * more times at the best error seen (within the smallest distance tolerance): restarts that keep
      * finding the same least-squares best would spend the whole work bound to find it again.
+     * See also {@link #FRUITLESS_RESTS}.
      */
     static final int REPEATED_MINIMA = 1;
+    /**
+     * With a goal out of reach, a search also ends after this many rests in a row at minima worse
+     * than the best: where the limits leave many, finding the best twice would take many more.
+     */
+    static final int FRUITLESS_RESTS = 2;
 
     private final TaskStepper stepper;
     private final Random random = new Random();
@@ -98,9 +104,21 @@ final class RestartingSolver {
         merged = false;
         prioritised = false;
         if (errors.levels() == 1) {
+            solving = goals;
+            parts = errors.allReached() ? 0 : outOfReachGoals.split(chain, goals, errors);
+            part = 0;
+            partIterations = 0;
+            partRestarts = 0;
+            if (parts > 0) {
+                solving = outOfReachGoals.part(0);
+                beginOnce(settings.maxIterations / parts);
+                return;
+            }
             beginOnce(settings.maxIterations);
             return;
         }
+        solving = goals;
+        parts = 0;
         // Several priority levels. Goals that can all be met are met whatever their priorities, and
         // as one level they converge in a fraction of the steps (the hand's fingertips, prioritised,
         // took 94 steps on average against 17), so that comes first, on a quarter of the work bound;
@@ -133,7 +151,18 @@ final class RestartingSolver {
                 return 0;
             }
             finishOnce();
-            if (merged) {
+            if (parts > 0) {
+                partIterations += iterations;
+                partRestarts += restarts;
+                if (++part < parts) {
+                    // Each component its share of what the earlier ones left.
+                    solving = outOfReachGoals.part(part);
+                    beginOnce(Math.max(1, (settings.maxIterations - partIterations) / (parts - part)));
+                    continue;
+                }
+                iterations = partIterations;
+                restarts = partRestarts;
+            } else if (merged) {
                 merged = false;
                 stepper.errors().mergeLevels(false);
                 if (!reached) {
@@ -171,6 +200,13 @@ final class RestartingSolver {
     private boolean prioritised;
     private int mergedIterations;
     private int mergedRestarts;
+    /** The goals the present descent solves: all of them, or one independent component's ({@link OutOfReachGoals#split}). */
+    private TargetSet solving;
+    /** How many components are solved apart (0: none, all goals at once), which one is under way, and their work so far. */
+    private int parts;
+    private int part;
+    private int partIterations;
+    private int partRestarts;
     /** The state of one solve with the goals' levels as the layout has them. */
     private int onceMaxIterations;
     private double damping;
@@ -182,13 +218,20 @@ final class RestartingSolver {
     /** Whether the chain is at the best configuration (and the stepper's evaluation is of it). */
     private boolean atBest;
     private double windowError;
-    /** The error the joints could remove, at the window's start: see {@link TaskStepper#lastReducibleError()}. */
-    private double windowReducible;
-    /** Whether some goal is clearly out of reach: then a search ends once it finds the same best twice. */
+    /**
+     * Whether some goal is clearly out of reach: then the steps aim as {@link OutOfReachGoals}
+     * says, and a search ends once descents come to rest at the same best again.
+     */
     private boolean outOfReach;
+    private final OutOfReachGoals outOfReachGoals = new OutOfReachGoals();
     /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */
     private double restingBest;
     private int repeats;
+    /** How many rests since the best came no nearer it. */
+    private int fruitless;
+    /** Whether a descent that came to rest goes on until a step gains less than the tolerance; the error it had. */
+    private boolean settling;
+    private double settledError;
     /** Two errors closer than this are the same least-squares minimum: the smallest distance tolerance. */
     private double sameMinimum;
     private int polishLevel;
@@ -208,13 +251,14 @@ final class RestartingSolver {
         iterations = 0;
         restarts = 0;
         chain.clampIntoLimits();
-        floor = goals.count() == 1 && chain.isSerial() && goals.get(0).hasPosition
-                ? unreachableFloor(chain, goals.get(0)) : 0;
-        outOfReach = someOutOfReach(chain, goals);
-        stepper.dampByReducible = outOfReach;
-        bestError = stepper.errors().evaluate(chain, goals, rotationScale);
+        floor = solving.count() == 1 && chain.isSerial() && solving.get(0).hasPosition
+                ? unreachableFloor(chain, solving.get(0)) : 0;
+        bestError = stepper.errors().evaluate(chain, solving, rotationScale);
         reachedAtStart = stepper.errors().allReached();
         levelCount = stepper.errors().levels();
+        // With priority levels the order of the goals decides; aiming is for goals weighed together.
+        outOfReach = levelCount == 1 && !reachedAtStart && outOfReachGoals.begin(chain, solving, rotationScale);
+        stepper.dampEachComponent = outOfReach;
         if (bestLevels.length < levelCount) {
             bestLevels = new double[levelCount];
             levels = new double[levelCount];
@@ -223,11 +267,12 @@ final class RestartingSolver {
         chain.copyValuesTo(best);
         atBest = true;
         windowError = bestError;
-        windowReducible = Double.POSITIVE_INFINITY;
         repeats = 0;
+        fruitless = 0;
+        settling = false;
         sameMinimum = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < goals.count(); i++) {
-            sameMinimum = Math.min(sameMinimum, goals.get(i).distanceTolerance);
+        for (int i = 0; i < solving.count(); i++) {
+            sameMinimum = Math.min(sameMinimum, solving.get(i).distanceTolerance);
         }
         phase = Phase.STEPPING;
     }
@@ -241,15 +286,15 @@ final class RestartingSolver {
                 return 0;
             }
             left--;
-            TaskStepper.Outcome outcome = stepper.step(chain, goals, LevenbergMarquardtRule.INSTANCE, damping,
-                    Double.POSITIVE_INFINITY, rotationScale);
+            TaskStepper.Outcome outcome = stepper.step(chain, outOfReach ? outOfReachGoals.aim(chain) : solving,
+                    LevenbergMarquardtRule.INSTANCE, damping, Double.POSITIVE_INFINITY, rotationScale);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
                 chain.copyValuesTo(best);
                 atBest = true;
                 break;
             }
             iterations++;
-            double error = stepper.errors().weightedError();
+            double error = outOfReach ? outOfReachGoals.error(chain, rotationScale) : stepper.errors().weightedError();
             if (levelCount == 1) {
                 atBest = error < bestError;
             } else {
@@ -264,33 +309,50 @@ final class RestartingSolver {
                 chain.copyValuesTo(best);
             }
             boolean windowEnds = iterations % WINDOW == 0;
-            double reducible = stepper.lastReducibleError();
-            // With several goals, one out of reach leaves an error no step removes: progress is
-            // then what the joints still can remove, falling while the other goals converge.
-            boolean slow = windowEnds && error > (1 - MINIMUM_PROGRESS) * windowError
-                    && !(outOfReach && reducible < (1 - MINIMUM_PROGRESS) * windowReducible && reducible > sameMinimum);
-            if (outcome == TaskStepper.Outcome.STALLED || slow) {
-                // The first descent's rest sets the best; a later one that finds a clearly better
-                // one starts the count again.
-                if (restarts == 0 || error < restingBest - sameMinimum) {
-                    restingBest = error;
-                    repeats = 0;
-                } else if (error <= restingBest + sameMinimum) {
-                    repeats++;
+            boolean slow = windowEnds && (outOfReach ? !outOfReachGoals.progressed(MINIMUM_PROGRESS, rotationScale)
+                    : error > (1 - MINIMUM_PROGRESS) * windowError);
+            boolean resting = outcome == TaskStepper.Outcome.STALLED || slow;
+            if (settling) {
+                // A rest of a search with a goal out of reach goes on until a step gains less than the tolerance.
+                resting = outcome == TaskStepper.Outcome.STALLED || settledError - error < sameMinimum;
+                settledError = error;
+                if (!resting) {
+                    continue;
                 }
-                if (outOfReach && levelCount == 1 && repeats >= REPEATED_MINIMA) {
+                settling = false;
+            } else if (resting && outOfReach) {
+                // Goals that share joints with one out of reach rest at the aimed steps' compromise,
+                // taken to the true error's optimum before they are judged; others descend on.
+                int polished = outOfReachGoals.polish(chain, rotationScale, sameMinimum);
+                if (polished < 0) {
+                    settling = true;
+                    settledError = error;
+                    continue;
+                }
+                iterations += polished;
+                error = outOfReachGoals.error(chain, rotationScale);
+                if (error < bestError) {
+                    bestError = error;
+                    chain.copyValuesTo(best);
+                    atBest = true;
+                }
+            }
+            if (resting) {
+                if (outOfReach && restedAtTheBestAgain(error)) {
                     // Descents from other configurations come to rest at the best error again: the
                     // least-squares best, most likely, of goals that cannot all be met.
                     break;
                 }
-                restart(chain, goals.count() > 1, settings.seed);
+                restart(chain, solving.count() > 1, settings.seed);
                 atBest = false;
                 restarts++;
-                windowError = stepper.errors().evaluate(chain, goals, rotationScale);
-                windowReducible = Double.POSITIVE_INFINITY;
+                windowError = stepper.errors().evaluate(chain, solving, rotationScale);
+                if (outOfReach) {
+                    outOfReachGoals.error(chain, rotationScale);
+                    outOfReachGoals.startWindow();
+                }
             } else if (windowEnds) {
                 windowError = error;
-                windowReducible = reducible;
             }
             if (timed && (iterations & 3) == 0 && System.nanoTime() - started > settings.budgetNanos) {
                 break;
@@ -301,14 +363,40 @@ final class RestartingSolver {
         if (!atBest) {
             chain.setValues(best);
         }
+        if (outOfReach) {
+            iterations += Math.max(0, outOfReachGoals.polish(chain, rotationScale, sameMinimum));
+        }
         polishLevel = 1;
         polishStep = 0;
         phase = levelCount > 1 ? Phase.POLISHING : Phase.FINISHING;
         return left;
     }
 
+    /**
+     * Counts a descent's rest: the first sets the best, a later one that is clearly better starts
+     * the count again; returns whether the best has been found {@value #REPEATED_MINIMA} more times.
+     */
+    private boolean restedAtTheBestAgain(double error) {
+        // Rests are settled to within the tolerance; rounding of a large error aside, two rests
+        // that close are the same minimum.
+        double same = Math.max(sameMinimum, SAME_REST * Math.min(error, restingBest));
+        if (restarts == 0 || error < restingBest - same) {
+            restingBest = error;
+            repeats = 0;
+            fruitless = 0;
+        } else if (error <= restingBest + same) {
+            repeats++;
+        } else {
+            fruitless++;
+        }
+        return repeats >= REPEATED_MINIMA || fruitless >= FRUITLESS_RESTS;
+    }
+
+    /** Two descents that come to rest at errors within this fraction of each other found the same minimum. */
+    static final double SAME_REST = 1e-6;
+
     private void finishOnce() {
-        stepper.dampByReducible = false;
+        stepper.dampEachComponent = false;
         stepper.errors().evaluate(chain, goals, rotationScale);
         reached = stepper.errors().allReached();
         positionError = stepper.errors().positionError();
@@ -333,7 +421,7 @@ final class RestartingSolver {
                     return 0;
                 }
                 left--;
-                if (stepper.stepBelow(chain, goals, LevenbergMarquardtRule.INSTANCE, damping, rotationScale,
+                if (stepper.stepBelow(chain, solving, LevenbergMarquardtRule.INSTANCE, damping, rotationScale,
                         polishLevel) != TaskStepper.Outcome.MOVED) {
                     break;
                 }
@@ -345,39 +433,9 @@ final class RestartingSolver {
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
     private static double unreachableFloor(KinematicChain chain, Target goal) {
-        double beyond = outOfReachBy(chain, goal);
+        double beyond = OutOfReachGoals.beyondReach(chain, goal);
         // Only a position clearly out of reach: one within tolerance of the reach can still be met.
         return beyond > goal.distanceTolerance ? beyond + goal.distanceTolerance : 0;
-    }
-
-    /**
-     * How far goal's position lies beyond any configuration's reach (zero or less where it may be
-     * reached): its distance from the origin of the first joint on its effector's path, which no
-     * joint moves, less the path's reach.
-     */
-    static double outOfReachBy(KinematicChain chain, Target goal) {
-        if (!goal.hasPosition) {
-            return 0;
-        }
-        int root = chain.pathRoot(goal.effector);
-        if (root < 0) {
-            return 0;
-        }
-        double dx = goal.x - chain.originTranslation(root, 0);
-        double dy = goal.y - chain.originTranslation(root, 1);
-        double dz = goal.z - chain.originTranslation(root, 2);
-        return Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.pathReach(goal.effector);
-    }
-
-    /** Whether some goal's position lies clearly beyond its effector's reach, so that the goals cannot all be met. */
-    private static boolean someOutOfReach(KinematicChain chain, TargetSet goals) {
-        for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
-            if (outOfReachBy(chain, goal) > goal.distanceTolerance) {
-                return true;
-            }
-        }
-        return false;
     }
 
     /**

@@ -87,4 +87,33 @@ final class Target {
         System.arraycopy(rowMajor, 0, rotation, 0, 9);
         angleTolerance = tolerance;
     }
+
+    /** Makes this target the same goal as {@code other}. */
+    void copyFrom(Target other) {
+        revision++;
+        if (hasPosition != other.hasPosition || hasOrientation != other.hasOrientation || priority != other.priority) {
+            shape++;
+        }
+        hasPosition = other.hasPosition;
+        hasOrientation = other.hasOrientation;
+        x = other.x;
+        y = other.y;
+        z = other.z;
+        System.arraycopy(other.rotation, 0, rotation, 0, 9);
+        distanceTolerance = other.distanceTolerance;
+        angleTolerance = other.angleTolerance;
+        System.arraycopy(other.axisTolerances, 0, axisTolerances, 0, 6);
+        axesFree = other.axesFree;
+        effector = other.effector;
+        weight = other.weight;
+        priority = other.priority;
+    }
+
+    /** Moves the position, keeping everything else (the rows stay as they are). */
+    void moveTo(double targetX, double targetY, double targetZ) {
+        revision++;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+    }
 }

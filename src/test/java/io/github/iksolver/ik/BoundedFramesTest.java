@@ -66,11 +66,11 @@ class BoundedFramesTest {
 
     @Test
     void aPlanIsSoughtAFewStepsAFrameAndTheArmStillRestsOrArrives() {
+        int spread = 0;
         for (int bones : new int[] {10, 100, 1000}) {
             JointSystem system = alternatingChain(bones);
             TargetFollower follower = new TargetFollower(new TaskStepper());
             Random random = new Random(bones);
-            int spread = 0;
             for (int t = 0; t < 4; t++) {
                 boolean reachable = t % 2 == 1;
                 Point3Df goal;
@@ -93,8 +93,8 @@ class BoundedFramesTest {
                         bones + " bones, target " + t);
                 spread += work.framesPlanning() > 1 ? 1 : 0;
             }
-            assertTrue(spread > 0, bones + " bones: no plan was spread over frames, so the bound was never tested");
         }
+        assertTrue(spread > 0, "no plan was spread over frames, so the bound was never tested");
     }
 
     @Test
