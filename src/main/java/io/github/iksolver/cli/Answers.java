@@ -1,6 +1,5 @@
 package io.github.iksolver.cli;
 
-import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 
 /** How an answer is written: a line of {@code name=value} words, or a JSON object. */
@@ -8,17 +7,30 @@ final class Answers {
     private Answers() {
     }
 
-    /** Appends one answer; its errors are measured by forward kinematics of the values. */
-    static void write(StringBuilder out, boolean json, IkSolver.Status status, String[] names, double[] values, Goal goal,
-                      IkSolver solver) {
-        double positionError = solver.getPositionError(values, goal);
-        double orientationError = solver.getOrientationError(values, goal);
+    /** A joint's name as an answer writes it: JSON-escaped and quoted, or with spaces as underscores. */
+    static String name(String joint, boolean json) {
+        if (json) {
+            StringBuilder quoted = new StringBuilder();
+            string(quoted, joint);
+            return quoted.toString();
+        }
+        return joint.replace(' ', '_');
+    }
+
+    /**
+     * Appends one answer.
+     *
+     * @param names the joints' names as {@link #name} writes them
+     * @param positionError the distance of the effector from the goal's position at {@code values}
+     *     (by forward kinematics, as the solver measured it), metres
+     * @param orientationError the angle from the goal's orientation there, radians
+     */
+    static void write(StringBuilder out, boolean json, IkSolver.Status status, String[] names, double[] values,
+                      double positionError, double orientationError) {
         if (json) {
             out.append("{\"status\":\"").append(status).append("\",\"joints\":{");
             for (int j = 0; j < names.length; j++) {
-                out.append(j == 0 ? "" : ",");
-                string(out, names[j]);
-                out.append(':').append(values[j]);
+                out.append(j == 0 ? "" : ",").append(names[j]).append(':').append(values[j]);
             }
             out.append("},\"values\":[");
             for (int j = 0; j < values.length; j++) {
@@ -30,9 +42,23 @@ final class Answers {
         }
         out.append(status);
         for (int j = 0; j < names.length; j++) {
-            out.append(' ').append(names[j].replace(' ', '_')).append('=').append(values[j]);
+            out.append(' ').append(names[j]).append('=').append(values[j]);
         }
         out.append(" position_error=").append(positionError).append(" orientation_error=").append(orientationError);
+    }
+
+    /**
+     * Appends the answer of a batch line that could not be solved: {@code ERROR line=N message} or
+     * {@code {"status":"ERROR","line":N,"error":"message"}}.
+     */
+    static void error(StringBuilder out, boolean json, int line, String message) {
+        if (json) {
+            out.append("{\"status\":\"ERROR\",\"line\":").append(line).append(",\"error\":");
+            string(out, message);
+            out.append('}');
+            return;
+        }
+        out.append("ERROR line=").append(line).append(' ').append(message.replace('\n', ' '));
     }
 
     /** A JSON string, escaped. */

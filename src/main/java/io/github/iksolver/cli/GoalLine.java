@@ -53,8 +53,12 @@ record GoalLine(Goal goal, double[] start) {
                     goal = Goal.pose(Point3Df.of(p[0], p[1], p[2]),
                             new Quaternion((float) p[3], (float) p[4], (float) p[5], (float) p[6]).normalize());
                 }
-                case "--start" -> start = numbers(option, value, -1, Double.MAX_VALUE);
+                case "--start" -> {
+                    UsageException.once(start != null, option);
+                    start = numbers(option, value, -1, Double.MAX_VALUE);
+                }
                 default -> {
+                    UsageException.once(tolerance != null, option);
                     tolerance = numbers(option, value, 2, Double.MAX_VALUE);
                     if (!(tolerance[0] > 0 && tolerance[1] > 0)) {
                         throw new UsageException("--tolerance takes two positive numbers METRES,RADIANS, was " + value);
@@ -69,6 +73,26 @@ record GoalLine(Goal goal, double[] start) {
             goal = goal.withTolerances(tolerance[0], tolerance[1]);
         }
         return new GoalLine(goal, start);
+    }
+
+    /** The white-space separated words of a line, split by hand (a regular expression a line costs as much as parsing it). */
+    static String[] words(String text) {
+        List<String> words = new java.util.ArrayList<>(8);
+        int i = 0;
+        int length = text.length();
+        while (i < length) {
+            while (i < length && Character.isWhitespace(text.charAt(i))) {
+                i++;
+            }
+            int start = i;
+            while (i < length && !Character.isWhitespace(text.charAt(i))) {
+                i++;
+            }
+            if (i > start) {
+                words.add(text.substring(start, i));
+            }
+        }
+        return words.toArray(new String[0]);
     }
 
     private static void requireOneGoal(Goal goal, String option) throws UsageException {

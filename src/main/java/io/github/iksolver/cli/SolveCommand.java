@@ -26,7 +26,9 @@ import java.util.List;
  * configuration found), every joint value named after its URDF joint, in the URDF's joint order,
  * in radians or metres, and the final position and orientation errors (by forward kinematics):
  * as one line of {@code name=value} words, or as one JSON object with {@code --json}. Every
- * solve is bounded by work, not time, so the same command gives the same answer, cold or warm.
+ * solve is bounded by work, not time, so the same command gives the same answer, cold or warm,
+ * on any number of threads. In a batch every line stands alone ({@link BatchRun}): a line that
+ * cannot be read gets an {@code ERROR} line in its place and the exit status is 1.
  */
 public final class SolveCommand {
     /** The command's name, the first argument. */
@@ -42,7 +44,9 @@ public final class SolveCommand {
             "  --threads N     how many threads a batch solves on (default: every core)",
             "  --json          one JSON object an answer instead of a line of name=value words",
             "An answer: the status (SOLVED, or BEST_EFFORT: the closest configuration found), each joint's value",
-            "in the URDF's joint order, and the final position and orientation errors.");
+            "in the URDF's joint order, and the final position and orientation errors. A batch line that cannot",
+            "be read is answered ERROR line=N and why ({\"status\":\"ERROR\",\"line\":N,\"error\":...} with --json).",
+            "Exit status: 0 when every goal was answered, 1 when some batch line was refused, 2 for a usage error.");
     private static final List<String> COMMAND_OPTIONS = List.of("--urdf", "--base", "--tip", "--batch", "--threads");
 
     private SolveCommand() {
@@ -67,10 +71,11 @@ public final class SolveCommand {
             Options options = parse(args);
             JointSystem robot = load(options);
             IkSolver solver = robot.newSolver();
-            List<GoalLine> goals = options.batch == null ? List.of(GoalLine.parse(options.goalWords))
-                    : batch(options.batch, in);
-            solve(robot, solver, goals, options, out);
-            return 0;
+            if (options.batch == null) {
+                solveOne(robot, solver, GoalLine.parse(options.goalWords), options, out);
+                return 0;
+            }
+            return batch(robot, solver, options, in, out) == 0 ? 0 : 1;
         } catch (UsageException e) {
             err.println("iksolver solve: " + e.getMessage());
             err.println(HINT);
@@ -86,9 +91,11 @@ public final class SolveCommand {
         int threads = Runtime.getRuntime().availableProcessors();
         boolean json = false;
         List<String> goalWords = new ArrayList<>();
+        boolean threadsGiven = false;
         for (int i = 0; i < args.length; i++) {
             String option = args[i];
             if (option.equals("--json")) {
+                UsageException.once(json, option);
                 json = true;
                 continue;
             }
@@ -106,11 +113,27 @@ public final class SolveCommand {
                 continue;
             }
             switch (option) {
-                case "--urdf" -> urdf = Path.of(value);
-                case "--base" -> base = value;
-                case "--tip" -> tip = value;
-                case "--batch" -> batch = value;
-                default -> threads = threads(value);
+                case "--urdf" -> {
+                    UsageException.once(urdf != null, option);
+                    urdf = Path.of(value);
+                }
+                case "--base" -> {
+                    UsageException.once(base != null, option);
+                    base = value;
+                }
+                case "--tip" -> {
+                    UsageException.once(tip != null, option);
+                    tip = value;
+                }
+                case "--batch" -> {
+                    UsageException.once(batch != null, option);
+                    batch = value;
+                }
+                default -> {
+                    UsageException.once(threadsGiven, option);
+                    threadsGiven = true;
+                    threads = threads(value);
+                }
             }
         }
         if (urdf == null || base == null || tip == null) {
@@ -145,67 +168,42 @@ public final class SolveCommand {
         }
     }
 
-    private static List<GoalLine> batch(String source, InputStream in) throws UsageException {
-        List<GoalLine> goals = new ArrayList<>();
+    /** Answers a batch; returns how many lines got an error line. */
+    private static int batch(JointSystem robot, IkSolver solver, Options options, InputStream in, PrintStream out)
+            throws UsageException {
+        String source = options.batch;
         try (BufferedReader reader = source.equals("-")
-                ? new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8))
+                ? new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8), 1 << 16)
                 : Files.newBufferedReader(Path.of(source), StandardCharsets.UTF_8)) {
-            int number = 0;
-            for (String line = reader.readLine(); line != null; line = reader.readLine()) {
-                number++;
-                String text = line.strip();
-                if (text.isEmpty() || text.startsWith("#")) {
-                    continue;
-                }
-                try {
-                    goals.add(GoalLine.parse(Arrays.asList(text.split("\\s+"))));
-                } catch (UsageException e) {
-                    throw new UsageException("--batch " + source + " line " + number + ": " + e.getMessage());
-                }
-            }
+            return BatchRun.run(robot, solver, reader, source, options.threads, options.json, out);
         } catch (IOException e) {
             throw new UsageException("--batch " + source + ": " + (e instanceof java.nio.file.NoSuchFileException
                     ? "no such file" : e.getMessage()));
         }
-        return goals;
     }
 
-    private static void solve(JointSystem robot, IkSolver solver, List<GoalLine> lines, Options options,
-                              PrintStream out) throws UsageException {
+    private static void solveOne(JointSystem robot, IkSolver solver, GoalLine line, Options options, PrintStream out)
+            throws UsageException {
         int n = solver.getNumJoints();
-        double[] zeros = new double[n];
-        for (int j = 0; j < n; j++) {
-            zeros[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
+        double[] start = line.start();
+        if (start != null && start.length != n) {
+            throw new UsageException("--start takes " + n + " values (one per joint), had " + start.length);
         }
-        double[][] starts = new double[lines.size()][];
-        Goal[] goals = new Goal[lines.size()];
-        for (int i = 0; i < lines.size(); i++) {
-            double[] start = lines.get(i).start();
-            if (start != null && start.length != n) {
-                throw new UsageException((options.batch == null ? "" : "--batch " + options.batch + " goal " + (i + 1)
-                        + ": ") + "--start takes " + n + " values (one per joint), had " + start.length);
+        if (start == null) {
+            start = new double[n];
+            for (int j = 0; j < n; j++) {
+                start[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
             }
-            starts[i] = start == null ? zeros : start;
-            goals[i] = lines.get(i).goal();
         }
-        double[][] answers = new double[lines.size()][n];
-        IkSolver.Status[] statuses = lines.size() == 1
-                ? new IkSolver.Status[] {solver.solve(starts[0], goals[0], answers[0])}
-                : solver.solveAll(starts, goals, answers, options.threads);
         String[] names = new String[n];
         for (int j = 0; j < n; j++) {
-            names[j] = robot.get(j).getName();
+            names[j] = Answers.name(robot.get(j).getName(), options.json);
         }
+        double[] answer = new double[n];
+        IkSolver.Status status = solver.solve(start, line.goal(), answer);
         StringBuilder text = new StringBuilder();
-        for (int i = 0; i < lines.size(); i++) {
-            Answers.write(text, options.json, statuses[i], names, answers[i], goals[i], solver);
-            text.append('\n');
-            if (text.length() > 1 << 16) {
-                out.print(text);
-                text.setLength(0);
-            }
-        }
-        out.print(text);
+        Answers.write(text, options.json, status, names, answer, solver.getPositionError(), solver.getOrientationError());
+        out.println(text);
         out.flush();
     }
 }

@@ -7,4 +7,11 @@ final class UsageException extends Exception {
     UsageException(String message) {
         super(message);
     }
+
+    /** Refuses an option given a second time ({@code given}: it was already): no option takes the last of several silently. */
+    static void once(boolean given, String option) throws UsageException {
+        if (given) {
+            throw new UsageException(option + " is given twice; give it once");
+        }
+    }
 }

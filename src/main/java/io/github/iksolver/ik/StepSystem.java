@@ -29,11 +29,6 @@ final class StepSystem {
     /** Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link TargetLayout#components}. */
     int components = 1;
     int[] componentRow = {0, 0};
-    /**
-     * With one level: each component's own damping, in place of the one {@code solveDamped} is
-     * given; null for that one. Components share no joint, so each is a problem of its own.
-     */
-    double[] componentLambda;
 
     /** Goal {@code g} has the rows {@code [goalRow[g], goalRow[g + 1])}; {@code goalIndex[i]} is row i's goal. */
     int goals = 1;
@@ -312,7 +307,7 @@ final class StepSystem {
      * trace-relative 1e-12 keeps it definite: beyond six rows the eigen-decomposition of
      * {@link SymmetricSystem} would cost more than the step.
      */
-    private void manyRows(double uniformLambda) {
+    private void manyRows(double lambda) {
         if (y.length < rows) {
             y = new double[rows];
         }
@@ -321,7 +316,6 @@ final class StepSystem {
                 continue;
             }
             stale[c] = false;
-            double lambda = componentLambda != null ? componentLambda[c] : uniformLambda;
             int first = componentRow[c];
             int size = componentRow[c + 1] - first;
             if (branches.solve(this, first, first + size, lambda, y)) {

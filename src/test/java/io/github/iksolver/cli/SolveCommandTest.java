@@ -114,7 +114,7 @@ class SolveCommandTest {
     @Test
     void everyErrorIsOneLineAndAHintWithStatusTwo() throws Exception {
         Path bad = folder.resolve("bad.txt");
-        Files.writeString(bad, "--position 1,2,3\n--position 1,x,3\n");
+        Files.writeString(bad, "--position 1,2,3\n");
         String[][] cases = {
             {"--urdf " + folder.resolve("none.urdf"), "no such file"},
             {"--tip nolink", "nolink"},
@@ -123,7 +123,14 @@ class SolveCommandTest {
             {"--position 1e9,0,0", "within"},
             {"--position 0.3,0,0.3 --start 1,2", "--start takes 6 values"},
             {"--position 0.3,0,0.3 --colour red", "unknown option --colour"},
-            {"--batch " + bad, "line 2"},
+            {"--base base_link --position 0.3,0,0.3", "--base is given twice"},
+            {"--position 0.3,0,0.3 --tip ee_link", "--tip is given twice"},
+            {"--json --json --position 0.3,0,0.3", "--json is given twice"},
+            {"--threads 1 --threads 2 --position 0.3,0,0.3", "--threads is given twice"},
+            {"--batch " + bad + " --batch " + bad, "--batch is given twice"},
+            {"--position 0.3,0,0.3 --start 0,0,0,0,0,0 --start 0,0,0,0,0,0", "--start is given twice"},
+            {"--position 0.3,0,0.3 --tolerance 1,1 --tolerance 1,1", "--tolerance is given twice"},
+            {"--position 0.3,0,0.3 --pose 0,0,0,1,0,0,0", "one goal only"},
             {"--batch " + bad + " --position 1,2,3", "the goals come from the batch"},
             {"--threads 0 --position 1,2,3", "--threads"},
             {"", "a goal needs"},
@@ -146,6 +153,65 @@ class SolveCommandTest {
             assertEquals("", result[1], "nothing on standard output");
         }
         assertTrue(run("", "--help")[1].startsWith("usage:"));
+    }
+
+    @Test
+    void aBatchLineThatCannotBeReadGetsAnErrorLineInItsPlaceAndTheOthersTheirAnswers() throws Exception {
+        String good = "--position 0.3,0.1,0.4";
+        String[] body = {
+            "# line 1 is a comment, line 2 blank",
+            "",
+            good,
+            "--position 1,x,3",
+            good + " --start 1,2",
+            "--position 0.3,0.1,0.4 --colour red",
+            good + " --start 0,0,0,0,0,0 --start 0,0,0,0,0,0",
+            "--pose 0.3,0.1,0.4,1,0,0,0",
+        };
+        Path file = folder.resolve("mixed.txt");
+        Files.writeString(file, String.join("\n", body) + "\n");
+        String[] result = run("", with(UR5, "--batch", file.toString()));
+        assertEquals("1", result[0], "some line was refused: " + result[2]);
+        assertEquals("", result[2], "nothing on standard error: each line says its own");
+        String[] lines = result[1].split("\n");
+        assertEquals(6, lines.length, result[1]);
+        String single = run("", with(UR5, good.split(" ")))[1].trim();
+        assertEquals(single, lines[0]);
+        String[][] expected = {{"4", "--position takes numbers"}, {"5", "--start takes 6 values"},
+            {"6", "unknown option --colour"}, {"7", "--start is given twice"}};
+        for (int i = 0; i < expected.length; i++) {
+            String line = lines[1 + i];
+            assertTrue(line.startsWith("ERROR line=" + expected[i][0] + " --batch " + file + " line " + expected[i][0] + ": ")
+                    && line.contains(expected[i][1]), line);
+        }
+        assertTrue(lines[5].startsWith("SOLVED ") || lines[5].startsWith("BEST_EFFORT "), lines[5]);
+        String[] json = run(String.join("\n", body), with(UR5, "--batch", "-", "--json"));
+        assertEquals("1", json[0]);
+        String[] jsonLines = json[1].split("\n");
+        assertEquals(6, jsonLines.length);
+        assertTrue(jsonLines[1].startsWith("{\"status\":\"ERROR\",\"line\":4,\"error\":\"--batch - line 4: ")
+                && jsonLines[1].endsWith("\"}"), jsonLines[1]);
+        assertTrue(jsonLines[0].startsWith("{\"status\":\"SOLVED\""), jsonLines[0]);
+    }
+
+    @Test
+    void aBatchWritesTheSameBytesOnOneThreadOrTwo() throws Exception {
+        IkSolver solver = Robots.ur5().newSolver();
+        Random random = new Random(12);
+        StringBuilder text = new StringBuilder();
+        // Three chunks and a part, with a bad line in the second.
+        for (int i = 0; i < 3 * BatchRun.CHUNK + 17; i++) {
+            text.append(i == BatchRun.CHUNK + 3 ? "--pose 1,2" : "--pose " + pose(Robots.randomValues(random, solver), solver))
+                    .append('\n');
+        }
+        for (boolean json : new boolean[] {false, true}) {
+            String[] format = json ? new String[] {"--json"} : new String[0];
+            String[] one = run(text.toString(), with(with(UR5, "--batch", "-", "--threads", "1"), format));
+            String[] two = run(text.toString(), with(with(UR5, "--batch", "-", "--threads", "2"), format));
+            assertEquals("1", one[0]);
+            assertEquals(one[1], two[1], "the same bytes, json " + json);
+            assertEquals(3 * BatchRun.CHUNK + 17, one[1].split("\n").length);
+        }
     }
 
     @Test
