@@ -258,7 +258,6 @@ final class RestartingSolver {
         levelCount = stepper.errors().levels();
         // With priority levels the order of the goals decides; aiming is for goals weighed together.
         outOfReach = levelCount == 1 && !reachedAtStart && outOfReachGoals.begin(chain, solving, rotationScale);
-        stepper.dampEachComponent = outOfReach;
         if (bestLevels.length < levelCount) {
             bestLevels = new double[levelCount];
             levels = new double[levelCount];
@@ -396,7 +395,6 @@ final class RestartingSolver {
     static final double SAME_REST = 1e-6;
 
     private void finishOnce() {
-        stepper.dampEachComponent = false;
         stepper.errors().evaluate(chain, goals, rotationScale);
         reached = stepper.errors().allReached();
         positionError = stepper.errors().positionError();

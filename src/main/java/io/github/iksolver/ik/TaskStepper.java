@@ -135,10 +135,6 @@ final class TaskStepper {
         // it would keep the solve from ever settling at the least-squares optimum. One goal keeps
         // the tuned damping by its whole error.
         double lambda = rule.damping(damping, layout.count > 1 ? Math.min(start, reducibleError(-1)) : start);
-        system.componentLambda = null;
-        if (dampEachComponent && layout.levels == 1 && layout.components > 1) {
-            dampComponents(rule, damping);
-        }
         if (layout.levels > 1) {
             if (system.levelLambda.length < layout.levels) {
                 system.levelLambda = new double[layout.levels];
@@ -203,72 +199,6 @@ final class TaskStepper {
             system.delta[j] += wanted[j];
         }
         return system.delta;
-    }
-
-    /**
-     * Whether each independent component of the goals is damped by its own error rather than all
-     * by the whole one: for goals of which some lie out of reach, whose error would otherwise damp
-     * the steps of goals that share no joint with them.
-     */
-    boolean dampEachComponent;
-    private double[] componentGradient = new double[1];
-    private double[] componentNorms = new double[1];
-    private int[] componentJoints = new int[1];
-    private double[] componentLambda = new double[1];
-
-    /**
-     * Each component's damping: by the smaller of its own error and the part of it its joints can
-     * remove (see {@link #reducibleError}), as the whole is damped.
-     */
-    private void dampComponents(StepRule rule, double damping) {
-        int components = layout.components;
-        if (componentLambda.length < components) {
-            componentLambda = new double[components];
-            componentGradient = new double[components];
-            componentNorms = new double[components];
-            componentJoints = new int[components];
-        }
-        java.util.Arrays.fill(componentGradient, 0, components, 0);
-        java.util.Arrays.fill(componentNorms, 0, components, 0);
-        java.util.Arrays.fill(componentJoints, 0, components, 0);
-        int rows = layout.rows;
-        if (weighted.length < rows) {
-            weighted = new double[rows];
-        }
-        for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
-            double factor = goal.weight == 1 ? 1 : Math.sqrt(goal.weight);
-            int end = layout.rowStart[k] + goal.rows();
-            for (int i = layout.rowStart[k]; i < end; i++) {
-                weighted[i] = errors.error[i] * factor;
-            }
-        }
-        double[] columns = system.columns;
-        for (int j = 0; j < system.n; j++) {
-            int from = layout.rowFrom[j];
-            int to = layout.rowTo[j];
-            if (from >= to) {
-                continue;
-            }
-            int c = layout.componentOf[system.goalIndex[from]];
-            int o = rows * j;
-            double g = 0;
-            double c2 = 0;
-            for (int i = from; i < to; i++) {
-                double v = columns[o + i];
-                g += v * weighted[i];
-                c2 += v * v;
-            }
-            componentGradient[c] += g * g;
-            componentNorms[c] += c2;
-            componentJoints[c]++;
-        }
-        for (int c = 0; c < components; c++) {
-            double reducible = componentNorms[c] > 0
-                    ? Math.sqrt(componentGradient[c] / (componentNorms[c] / componentJoints[c])) : 0;
-            componentLambda[c] = rule.damping(damping, Math.min(Math.sqrt(errors.componentError[c]), reducible));
-        }
-        system.componentLambda = componentLambda;
     }
 
     /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */
