@@ -19,10 +19,11 @@ import java.util.Set;
  * Reads the tree spanned by a base link and one or more tip links of a URDF robot description
  * (one tip: a serial chain) with our own small XML
  * reader ({@link XmlElement}: no DTD, no entities, nothing fetched, and no start-up cost). Only the {@code link} and {@code joint} children of {@code robot} matter; of a joint,
- * its {@code type}, {@code parent}, {@code child}, {@code origin} ({@code xyz}, and {@code rpy}:
- * roll about x, then pitch about y, then yaw about z, in fixed axes), {@code axis} (default
- * {@code 1 0 0}) and the {@code lower} and {@code upper} of {@code limit}. Everything else is
- * accepted and ignored here; {@link UrdfShapeReader} reads the links' shapes when asked. Every link
+ * its {@code type}, {@code parent}, {@code child}, {@code origin} ({@code xyz}, and the rotation
+ * {@link UrdfOrigin} reads), {@code axis} (default {@code 1 0 0}) and the {@code lower} and
+ * {@code upper} of {@code limit}. Floating and planar joints are read, but solved through by no
+ * system: one between the base and a tip is refused by name, and the whole-robot form leaves them
+ * and what hangs from them out. Everything else is accepted and ignored here; {@link UrdfShapeReader} reads the links' shapes when asked. Every link
  * of the base's tree is placed on the joints' frames ({@link LinkPlacements}).
  */
 final class UrdfReader {
@@ -74,7 +75,14 @@ final class UrdfReader {
         }
         Set<JointElement> spanned = jointSet();
         for (String tip : tipLinks) {
-            spanned.addAll(path(model.parentJointOf(), baseLink, tip));
+            for (JointElement joint : path(model.parentJointOf(), baseLink, tip)) {
+                if (isFree(joint)) {
+                    throw new UrdfException(file + ": joint '" + joint.name() + "' (" + joint.type() + ") lies between link '"
+                            + baseLink + "' and link '" + tip + "'; iksolver solves through revolute, continuous and "
+                            + "prismatic joints: take a base below it or a tip above it");
+                }
+                spanned.add(joint);
+            }
         }
         return build(model, spanned, file, baseLink, tipLinks, false);
     }
@@ -101,9 +109,35 @@ final class UrdfReader {
             throw new UrdfException(file + " has " + roots.size() + " root links " + roots
                     + "; name the base: fromUrdf(file, baseLink, tipLinks...)");
         }
+        // A floating or planar joint and what hangs from it are left out (placed at rest, like
+        // links a system does not span): the rest of the robot is still a robot.
         Set<JointElement> all = jointSet();
-        all.addAll(model.joints());
-        return build(model, all, file, roots.get(0), leaves.toArray(new String[0]), true);
+        List<String> reachable = new ArrayList<>();
+        for (String leaf : leaves) {
+            boolean free = false;
+            for (JointElement joint = model.parentJointOf().get(leaf); joint != null && !free;
+                    joint = model.parentJointOf().get(joint.parent())) {
+                free = isFree(joint);
+            }
+            if (!free) {
+                reachable.add(leaf);
+            }
+        }
+        for (JointElement joint : model.joints()) {
+            boolean free = false;
+            for (JointElement above = joint; above != null && !free; above = model.parentJointOf().get(above.parent())) {
+                free = isFree(above);
+            }
+            if (!free) {
+                all.add(joint);
+            }
+        }
+        return build(model, all, file, roots.get(0), reachable.toArray(new String[0]), true);
+    }
+
+    /** Whether a joint is one iksolver does not solve through: floating (six variables) or planar (three). */
+    private static boolean isFree(JointElement joint) {
+        return joint.type().equals("floating") || joint.type().equals("planar");
     }
 
     /**
@@ -123,6 +157,12 @@ final class UrdfReader {
 
     static Model model(Path file) throws IOException {
         XmlElement robot = parse(file);
+        boolean quaternions;
+        try {
+            quaternions = UrdfOrigin.quaternions(robot);
+        } catch (IllegalArgumentException e) {
+            throw new UrdfException(file + ": " + e.getMessage());
+        }
         Set<String> links = new HashSet<>();
         Map<String, XmlElement> linkElements = new HashMap<>();
         List<String> linkOrder = new ArrayList<>();
@@ -139,7 +179,7 @@ final class UrdfReader {
                 linkOrder.add(name);
                 linkElements.put(name, element);
             } else if (element.tag().equals("joint")) {
-                JointElement joint = joint(element);
+                JointElement joint = joint(element, quaternions);
                 if (!jointNames.add(joint.name())) {
                     throw new UrdfException("joint '" + joint.name() + "' is defined twice");
                 }
@@ -193,13 +233,13 @@ final class UrdfReader {
         return root;
     }
 
-    private static JointElement joint(XmlElement element) throws UrdfException {
+    private static JointElement joint(XmlElement element, boolean quaternions) throws UrdfException {
         String name = required(element, "name", "a <joint>");
         String type = required(element, "type", "joint '" + name + "'");
         String where = "joint '" + name + "'";
-        if (!List.of("revolute", "continuous", "prismatic", "fixed").contains(type)) {
-            throw new UrdfException(where + " has type '" + type
-                    + "'; iksolver supports revolute, continuous, prismatic and fixed joints");
+        if (!List.of("revolute", "continuous", "prismatic", "fixed", "floating", "planar").contains(type)) {
+            throw new UrdfException(where + " has type '" + type + "'; URDF joints are revolute, continuous, "
+                    + "prismatic, fixed, floating and planar");
         }
         String parent = required(child(element, "parent", where), "link", where + " <parent>");
         String child = required(child(element, "child", where), "link", where + " <child>");
@@ -208,12 +248,17 @@ final class UrdfReader {
         for (double offset : xyz) {
             withinReach(offset, where + " <origin> xyz");
         }
-        double[] rpy = origin == null ? new double[3] : triple(origin, "rpy", new double[3], where + " <origin>");
+        double[] rotation;
+        try {
+            rotation = origin == null ? identity() : UrdfOrigin.rotation(origin, quaternions);
+        } catch (IllegalArgumentException e) {
+            throw new UrdfException(where + " has " + e.getMessage());
+        }
         XmlElement axisElement = element.child("axis");
         double[] axis = axisElement == null ? new double[] {1, 0, 0}
                 : triple(axisElement, "xyz", new double[] {1, 0, 0}, where + " <axis>");
         double length = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-        if (!type.equals("fixed") && length == 0) {
+        if (!type.equals("fixed") && !type.equals("floating") && length == 0) {
             throw new UrdfException(where + " has a zero <axis>");
         }
         double lower = Double.NEGATIVE_INFINITY;
@@ -234,7 +279,7 @@ final class UrdfReader {
             }
         }
         double[] unit = length == 0 ? axis : new double[] {axis[0] / length, axis[1] / length, axis[2] / length};
-        return new JointElement(name, type, parent, child, rollPitchYaw(rpy), xyz, unit, lower, upper);
+        return new JointElement(name, type, parent, child, rotation, xyz, unit, lower, upper);
     }
 
     /** The joints from the base to the tip, in order. */

@@ -16,8 +16,11 @@ import java.util.Map;
 final class UrdfShapeReader {
     /** Named materials at the robot's top level: their colours. */
     private final Map<String, UrdfColour> materials = new HashMap<>();
+    /** Whether the file's version allows quaternion origins (its version was checked when it was read). */
+    private final boolean quaternions;
 
     UrdfShapeReader(XmlElement robot) {
+        quaternions = UrdfOrigin.quaternions(robot);
         for (XmlElement element : robot.children()) {
             if (element.tag().equals("material")) {
                 UrdfColour colour = colour(element);
@@ -64,7 +67,7 @@ final class UrdfShapeReader {
         return new UrdfShape(link, origin, geometry, colour, material);
     }
 
-    private static Matrix4f origin(XmlElement origin) {
+    private Matrix4f origin(XmlElement origin) {
         if (origin == null) {
             return Matrix4f.identity();
         }
@@ -75,7 +78,7 @@ final class UrdfShapeReader {
                         + "' beyond the largest length iksolver takes (" + JointSystem.MAX_REACH + ")");
             }
         }
-        double[] r = UrdfReader.rollPitchYaw(numbers(origin, "rpy", 3, new double[3]));
+        double[] r = UrdfOrigin.rotation(origin, quaternions);
         return new Matrix4f(
                 (float) r[0], (float) r[1], (float) r[2], (float) xyz[0],
                 (float) r[3], (float) r[4], (float) r[5], (float) xyz[1],

@@ -13,7 +13,8 @@ import java.nio.file.StandardCopyOption;
  * Writes an image the command line names without harming what is there: only a regular file (or
  * a link to one) is replaced, or a new path created; never a folder, a named pipe or a device.
  * The image is written to a temporary file beside the target and moved into place, so a failed
- * write leaves the old file as it was.
+ * write leaves the old file as it was. The file gets the permissions a new file gets (the umask's),
+ * whatever the format, or keeps those of the file it replaces.
  */
 final class OutputFile {
     /** Writes the whole content into a fresh file. */
@@ -55,9 +56,12 @@ final class OutputFile {
             throw new NotDirectoryException(parent.toString());
         }
         Files.createDirectories(parent);
-        Path temporary = Files.createTempFile(parent, "." + file.getFileName() + ".", ".part");
+        Path temporary = newFile(parent, "." + file.getFileName() + ".");
         try {
             content.writeTo(temporary);
+            if (Files.isRegularFile(file) && Files.getFileStore(parent).supportsFileAttributeView("posix")) {
+                Files.setPosixFilePermissions(temporary, Files.getPosixFilePermissions(file));
+            }
             try {
                 Files.move(temporary, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
             } catch (AtomicMoveNotSupportedException e) {
@@ -67,5 +71,24 @@ final class OutputFile {
             Files.deleteIfExists(temporary);
         }
         return file;
+    }
+
+    /**
+     * A new empty file in {@code folder}, named {@code prefix}, a number and {@code .part}, with the
+     * permissions a new file gets. Not {@code Files.createTempFile}, whose files are private
+     * (0600): moved into place they would make an image nobody else can read.
+     */
+    private static Path newFile(Path folder, String prefix) throws IOException {
+        long number = System.nanoTime();
+        for (int attempt = 0; ; attempt++) {
+            Path candidate = folder.resolve(prefix + Long.toUnsignedString(number + attempt, 36) + ".part");
+            try {
+                return Files.createFile(candidate);
+            } catch (FileAlreadyExistsException e) {
+                if (attempt >= 100) {
+                    throw e;
+                }
+            }
+        }
     }
 }

@@ -163,8 +163,9 @@ class UrdfTest {
         assertTrue(e.getMessage().contains("<model>"), e.getMessage());
         assertRefused(UrdfException.class, "'j2'", links + ab + joint("j2", "revolute", "b", "ghost", limit), "a", "b");
         assertRefused(UrdfException.class, "'a'", links + "<link name=\"a\"/>", "a", "b");
-        assertRefused(UrdfException.class, "'floating'", links + joint("j1", "floating", "a", "b", ""), "a", "b");
-        assertRefused(UrdfException.class, "'planar'", links + joint("j1", "planar", "a", "b", ""), "a", "b");
+        assertRefused(UrdfException.class, "joint 'j1' (floating)", links + joint("j1", "floating", "a", "b", ""), "a", "b");
+        assertRefused(UrdfException.class, "joint 'j1' (planar)", links + joint("j1", "planar", "a", "b", ""), "a", "b");
+        assertRefused(UrdfException.class, "type 'hinge'", links + joint("j1", "hinge", "a", "b", ""), "a", "b");
         assertRefused(UrdfException.class, "NaN", links + joint("j1", "revolute", "a", "b",
                 "<origin xyz=\"0 NaN 0\"/>" + limit), "a", "b");
         assertRefused(UrdfException.class, "needs a <limit>", links + joint("j1", "revolute", "a", "b", ""), "a", "b");
