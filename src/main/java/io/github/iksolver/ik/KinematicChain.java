@@ -74,6 +74,8 @@ final class KinematicChain {
     private int[] parent = new int[4];
     /** One past the last joint of each joint's subtree. */
     private int[] subtreeEnd = new int[4];
+    /** Whether joints were appended below others since {@link #subtreeEnd} was last settled. */
+    private boolean subtreesStale;
     /** Each joint's children as a list: its first child (-1: none), and each joint's next sibling (-1: the last). */
     private int[] firstChild = {-1, -1, -1, -1};
     private int[] nextSibling = {-1, -1, -1, -1};
@@ -144,6 +146,9 @@ final class KinematicChain {
         copy.minimum = minimum.clone();
         copy.maximum = maximum.clone();
         copy.parent = parent.clone();
+        if (subtreesStale) {
+            settleSubtrees();
+        }
         copy.subtreeEnd = subtreeEnd.clone();
         copy.firstChild = firstChild.clone();
         copy.nextSibling = nextSibling.clone();
@@ -278,9 +283,9 @@ final class KinematicChain {
         }
         serial &= parentJoint == j - 1;
         subtreeEnd[j] = j + 1;
-        for (int a = parentJoint; a >= 0; a = parent[a]) {
-            subtreeEnd[a] = j + 1;
-        }
+        // The ancestors' ends, once something asks for them: raising them here, up the whole path
+        // on every append, made reading a 10,000-link chain quadratic.
+        subtreesStale |= parentJoint >= 0;
         type[j] = jointType;
         double[] r = originRotationRowMajor == null ? IDENTITY : originRotationRowMajor;
         System.arraycopy(r, 0, originRotation, 9 * j, 9);
@@ -496,7 +501,8 @@ final class KinematicChain {
         // And the values are no longer the ones handed over.
         writtenFrames = null;
         if (joint < size) {
-            int end = subtreeEnd[joint];
+            // The joint appended last has no descendants: no need to settle the others' ends for it.
+            int end = joint == size - 1 ? size : subtreeEnd(joint);
             if (staleFrom >= staleTo) {
                 staleFrom = joint;
                 staleTo = end;
@@ -1162,7 +1168,24 @@ final class KinematicChain {
 
     /** The end of joint {@code joint}'s subtree: its descendants are the joints {@code (joint, subtreeEnd(joint))}. */
     int subtreeEnd(int joint) {
+        if (subtreesStale) {
+            settleSubtrees();
+        }
         return subtreeEnd[joint];
+    }
+
+    /** Each joint's subtree ends where its last descendant's does: one pass from the last joint back. */
+    private void settleSubtrees() {
+        for (int j = 0; j < size; j++) {
+            subtreeEnd[j] = j + 1;
+        }
+        for (int j = size - 1; j >= 0; j--) {
+            int p = parent[j];
+            if (p >= 0 && subtreeEnd[j] > subtreeEnd[p]) {
+                subtreeEnd[p] = subtreeEnd[j];
+            }
+        }
+        subtreesStale = false;
     }
 
     /** After {@link #update()}: element {@code (row, column)} of the frame of joint {@code joint}'s child link. */

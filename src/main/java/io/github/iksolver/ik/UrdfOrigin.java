@@ -42,7 +42,7 @@ final class UrdfOrigin {
         String rpy = origin.attribute("rpy").trim();
         String quaternion = origin.attribute("quat_xyzw").trim();
         if (quaternion.isEmpty()) {
-            return UrdfReader.rollPitchYaw(rpy.isEmpty() ? new double[3] : numbers("rpy", rpy, 3));
+            return rpy.isEmpty() ? UrdfReader.identity() : UrdfReader.rollPitchYaw(numbers("rpy", rpy, 3));
         }
         if (!quaternions) {
             throw new IllegalArgumentException("an <origin> with quat_xyzw in a file of version 1.0: quaternion "
@@ -76,7 +76,7 @@ final class UrdfOrigin {
         double[] values = new double[count];
         for (int i = 0; i < count; i++) {
             try {
-                values[i] = Double.parseDouble(words[i]);
+                values[i] = DecimalNumbers.parse(words[i]);
             } catch (NumberFormatException e) {
                 values[i] = Double.NaN;
             }

@@ -163,13 +163,16 @@ final class UrdfReader {
         } catch (IllegalArgumentException e) {
             throw new UrdfException(file + ": " + e.getMessage());
         }
-        Set<String> links = new HashSet<>();
-        Map<String, XmlElement> linkElements = new HashMap<>();
-        List<String> linkOrder = new ArrayList<>();
-        Map<String, JointElement> parentJointOf = new HashMap<>();
-        Map<String, List<JointElement>> childJointsOf = new HashMap<>();
-        Set<String> jointNames = new HashSet<>();
-        List<JointElement> joints = new ArrayList<>();
+        // Sized for the file at once: growing maps of ten thousand links was a good part of reading them.
+        int elements = robot.children().size();
+        int capacity = Math.max(16, 2 * elements);
+        Set<String> links = new HashSet<>(capacity);
+        Map<String, XmlElement> linkElements = new HashMap<>(capacity);
+        List<String> linkOrder = new ArrayList<>(elements);
+        Map<String, JointElement> parentJointOf = new HashMap<>(capacity);
+        Map<String, List<JointElement>> childJointsOf = new HashMap<>(capacity);
+        Set<String> jointNames = new HashSet<>(capacity);
+        List<JointElement> joints = new ArrayList<>(elements);
         for (XmlElement element : robot.children()) {
             if (element.tag().equals("link")) {
                 String name = required(element, "name", "a <link>");
@@ -233,20 +236,30 @@ final class UrdfReader {
         return root;
     }
 
+    /** The joint types of the format. */
+    private static final List<String> TYPES = List.of("revolute", "continuous", "prismatic", "fixed", "floating", "planar");
+
+    /**
+     * One joint. Every message names the joint and the element, and is put together only when it is
+     * thrown: a large description's joints must not pay for words no one reads.
+     */
     private static JointElement joint(XmlElement element, boolean quaternions) throws UrdfException {
-        String name = required(element, "name", "a <joint>");
-        String type = required(element, "type", "joint '" + name + "'");
+        String name = required(element, "name", "a <joint>", "");
         String where = "joint '" + name + "'";
-        if (!List.of("revolute", "continuous", "prismatic", "fixed", "floating", "planar").contains(type)) {
+        String type = required(element, "type", where, "");
+        if (!TYPES.contains(type)) {
             throw new UrdfException(where + " has type '" + type + "'; URDF joints are revolute, continuous, "
                     + "prismatic, fixed, floating and planar");
         }
-        String parent = required(child(element, "parent", where), "link", where + " <parent>");
-        String child = required(child(element, "child", where), "link", where + " <child>");
+        String parent = required(child(element, "parent", where), "link", where, " <parent>");
+        String child = required(child(element, "child", where), "link", where, " <child>");
         XmlElement origin = element.child("origin");
-        double[] xyz = origin == null ? new double[3] : triple(origin, "xyz", new double[3], where + " <origin>");
+        double[] xyz = origin == null ? null : triple(origin, "xyz", null, where, " <origin>");
+        if (xyz == null) {
+            xyz = new double[3];
+        }
         for (double offset : xyz) {
-            withinReach(offset, where + " <origin> xyz");
+            withinReach(offset, where, " <origin> xyz");
         }
         double[] rotation;
         try {
@@ -255,8 +268,10 @@ final class UrdfReader {
             throw new UrdfException(where + " has " + e.getMessage());
         }
         XmlElement axisElement = element.child("axis");
-        double[] axis = axisElement == null ? new double[] {1, 0, 0}
-                : triple(axisElement, "xyz", new double[] {1, 0, 0}, where + " <axis>");
+        double[] axis = axisElement == null ? null : triple(axisElement, "xyz", null, where, " <axis>");
+        if (axis == null) {
+            axis = new double[] {1, 0, 0};
+        }
         double length = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
         if (!type.equals("fixed") && !type.equals("floating") && length == 0) {
             throw new UrdfException(where + " has a zero <axis>");
@@ -268,17 +283,18 @@ final class UrdfReader {
             if (limit == null) {
                 throw new UrdfException(where + " is " + type + " and needs a <limit>");
             }
-            lower = number(limit, "lower", 0, where + " <limit>");
-            upper = number(limit, "upper", 0, where + " <limit>");
+            lower = number(limit, "lower", 0, where, " <limit>");
+            upper = number(limit, "upper", 0, where, " <limit>");
             if (lower > upper) {
                 throw new UrdfException(where + " <limit> has lower " + lower + " above upper " + upper);
             }
             if (type.equals("prismatic")) {
-                withinReach(lower, where + " <limit> lower");
-                withinReach(upper, where + " <limit> upper");
+                withinReach(lower, where, " <limit> lower");
+                withinReach(upper, where, " <limit> upper");
             }
         }
-        double[] unit = length == 0 ? axis : new double[] {axis[0] / length, axis[1] / length, axis[2] / length};
+        double[] unit = length == 0 || length == 1 ? axis
+                : new double[] {axis[0] / length, axis[1] / length, axis[2] / length};
         return new JointElement(name, type, parent, child, rotation, xyz, unit, lower, upper);
     }
 
@@ -321,54 +337,15 @@ final class UrdfReader {
      */
     private static JointSystem build(Model model, Set<JointElement> spanned, Path file, String base, String[] tips,
                                      boolean skipStatic) throws UrdfException {
-        KinematicChain chain = new KinematicChain();
-        List<String> names = new ArrayList<>();
-        Map<String, Integer> tipIndex = new HashMap<>();
-        for (int i = 0; i < tips.length; i++) {
-            tipIndex.put(tips[i], i);
+        Walk walk = new Walk(model, spanned, file, base, tips);
+        walk.stack.push(new Step(null, base, -1, identity(), new double[3]));
+        while (!walk.stack.isEmpty()) {
+            walk.visit(walk.stack.pop());
         }
-        Step[] tipSteps = new Step[tips.length];
-        LinkPlacements placements = new LinkPlacements();
-        java.util.ArrayDeque<Step> stack = new java.util.ArrayDeque<>();
-        stack.push(new Step(null, base, -1, identity(), new double[3]));
-        Set<String> visited = new HashSet<>();
-        while (!stack.isEmpty()) {
-            Step step = stack.pop();
-            if (!visited.add(step.link())) {
-                throw new UrdfException(file + ": the joints below link '" + base + "' reach link '" + step.link()
-                        + "' twice");
-            }
-            int joint = step.joint();
-            double[] rotation = step.rotation();
-            double[] translation = step.translation();
-            JointElement via = step.via();
-            if (via != null) {
-                double[] composedRotation = multiply(rotation, via.rotation());
-                double[] composedTranslation = transform(rotation, translation, via.translation());
-                if (via.type().equals("fixed")) {
-                    rotation = composedRotation;
-                    translation = composedTranslation;
-                } else {
-                    joint = addJoint(chain, joint, via, composedRotation, composedTranslation);
-                    names.add(via.name());
-                    rotation = identity();
-                    translation = new double[3];
-                }
-            }
-            placements.add(step.link(), joint, rotation, translation);
-            Integer tip = tipIndex.get(step.link());
-            if (tip != null) {
-                tipSteps[tip] = new Step(null, step.link(), joint, rotation, translation);
-            }
-            List<JointElement> children = model.childJointsOf().getOrDefault(step.link(), List.of());
-            for (int c = children.size() - 1; c >= 0; c--) {
-                JointElement child = children.get(c);
-                if (spanned.contains(child)) {
-                    // Pushed last-first, so that the first child's subtree is walked first.
-                    stack.push(new Step(child, child.child(), joint, rotation, translation));
-                }
-            }
-        }
+        KinematicChain chain = walk.chain;
+        List<String> names = walk.names;
+        Step[] tipSteps = walk.tipSteps;
+        LinkPlacements placements = walk.placements;
         List<String> effectorNames = new ArrayList<>();
         List<Step> effectors = new ArrayList<>();
         Set<Integer> effectorJoints = new HashSet<>();
@@ -416,6 +393,73 @@ final class UrdfReader {
         }
         RestPlacements.placeTheRest(model, base, placements);
         return new JointSystem(chain, bones, effectorNames, placements);
+    }
+
+    /**
+     * The walk down from the base: each link visited once, in a method of its own rather than the
+     * loop's body, so that the JIT compiles it after a few hundred links; a long loop body runs
+     * interpreted until the loop has turned tens of thousands of times (a big robot's whole load).
+     */
+    private static final class Walk {
+        final KinematicChain chain = new KinematicChain();
+        final List<String> names = new ArrayList<>();
+        final Map<String, Integer> tipIndex = new HashMap<>();
+        final Step[] tipSteps;
+        final LinkPlacements placements = new LinkPlacements();
+        final java.util.ArrayDeque<Step> stack = new java.util.ArrayDeque<>();
+        final Set<String> visited = new HashSet<>();
+        final Model model;
+        final Set<JointElement> spanned;
+        final Path file;
+        final String base;
+
+        Walk(Model model, Set<JointElement> spanned, Path file, String base, String[] tips) {
+            this.model = model;
+            this.spanned = spanned;
+            this.file = file;
+            this.base = base;
+            tipSteps = new Step[tips.length];
+            for (int i = 0; i < tips.length; i++) {
+                tipIndex.put(tips[i], i);
+            }
+        }
+
+        void visit(Step step) throws UrdfException {
+            if (!visited.add(step.link())) {
+                throw new UrdfException(file + ": the joints below link '" + base + "' reach link '" + step.link()
+                        + "' twice");
+            }
+            int joint = step.joint();
+            double[] rotation = step.rotation();
+            double[] translation = step.translation();
+            JointElement via = step.via();
+            if (via != null) {
+                double[] composedRotation = multiply(rotation, via.rotation());
+                double[] composedTranslation = transform(rotation, translation, via.translation());
+                if (via.type().equals("fixed")) {
+                    rotation = composedRotation;
+                    translation = composedTranslation;
+                } else {
+                    joint = addJoint(chain, joint, via, composedRotation, composedTranslation);
+                    names.add(via.name());
+                    rotation = identity();
+                    translation = new double[3];
+                }
+            }
+            placements.add(step.link(), joint, rotation, translation);
+            Integer tip = tipIndex.get(step.link());
+            if (tip != null) {
+                tipSteps[tip] = new Step(null, step.link(), joint, rotation, translation);
+            }
+            List<JointElement> children = model.childJointsOf().getOrDefault(step.link(), List.of());
+            for (int c = children.size() - 1; c >= 0; c--) {
+                JointElement child = children.get(c);
+                if (spanned.contains(child)) {
+                    // Pushed last-first, so that the first child's subtree is walked first.
+                    stack.push(new Step(child, child.child(), joint, rotation, translation));
+                }
+            }
+        }
     }
 
     private static int addJoint(KinematicChain chain, int parent, JointElement joint, double[] rotation,
@@ -473,33 +517,41 @@ final class UrdfReader {
     }
 
     private static String required(XmlElement element, String attribute, String where) throws UrdfException {
+        return required(element, attribute, where, "");
+    }
+
+    /** The attribute's value; {@code where} and {@code part} name the element in the message, joined only when it is thrown. */
+    private static String required(XmlElement element, String attribute, String where, String part)
+            throws UrdfException {
         String value = element.attribute(attribute).trim();
         if (value.isEmpty()) {
-            throw new UrdfException(where + " has no '" + attribute + "' attribute");
+            throw new UrdfException(where + part + " has no '" + attribute + "' attribute");
         }
         return value;
     }
 
-    private static double number(XmlElement element, String attribute, double fallback, String where) throws UrdfException {
+    private static double number(XmlElement element, String attribute, double fallback, String where, String part)
+            throws UrdfException {
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
         }
-        return parse(text, where + " " + attribute);
+        return parse(text, where, part, " " + attribute);
     }
 
-    private static double[] triple(XmlElement element, String attribute, double[] fallback, String where) throws UrdfException {
+    private static double[] triple(XmlElement element, String attribute, double[] fallback, String where, String part)
+            throws UrdfException {
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
         }
         String[] parts = words(text);
         if (parts.length != 3) {
-            throw new UrdfException(where + " " + attribute + " needs three numbers, was '" + text + "'");
+            throw new UrdfException(where + part + " " + attribute + " needs three numbers, was '" + text + "'");
         }
         double[] values = new double[3];
         for (int i = 0; i < 3; i++) {
-            values[i] = parse(parts[i], where + " " + attribute + " '" + text + "'");
+            values[i] = parse(parts[i], where, part, text, attribute);
         }
         return values;
     }
@@ -527,22 +579,39 @@ final class UrdfReader {
     }
 
     /** A length (an offset, a travel) within what the float API can represent: see {@link JointSystem#MAX_REACH}. */
-    private static void withinReach(double value, String where) throws UrdfException {
+    private static void withinReach(double value, String where, String part) throws UrdfException {
         if (Math.abs(value) > JointSystem.MAX_REACH) {
-            throw new UrdfException(where + " is " + value + ", beyond the largest length iksolver takes ("
+            throw new UrdfException(where + part + " is " + value + ", beyond the largest length iksolver takes ("
                     + JointSystem.MAX_REACH + ")");
         }
     }
 
-    private static double parse(String text, String where) throws UrdfException {
+    private static double parse(String text, String where, String part, String attribute) throws UrdfException {
         try {
-            double value = Double.parseDouble(text);
+            double value = DecimalNumbers.parse(text);
             if (!Double.isFinite(value)) {
-                throw new UrdfException(where + " has a value that is not a finite number: '" + text + "'");
+                throw new UrdfException(where + part + attribute + " has a value that is not a finite number: '" + text
+                        + "'");
             }
             return value;
         } catch (NumberFormatException e) {
-            throw new UrdfException(where + " has a value that is not a number: '" + text + "'", e);
+            throw new UrdfException(where + part + attribute + " has a value that is not a number: '" + text + "'", e);
+        }
+    }
+
+    /** A number of a triple, named in the message with the whole triple's text. */
+    private static double parse(String word, String where, String part, String text, String attribute)
+            throws UrdfException {
+        try {
+            double value = DecimalNumbers.parse(word);
+            if (!Double.isFinite(value)) {
+                throw new UrdfException(where + part + " " + attribute + " '" + text
+                        + "' has a value that is not a finite number: '" + word + "'");
+            }
+            return value;
+        } catch (NumberFormatException e) {
+            throw new UrdfException(where + part + " " + attribute + " '" + text + "' has a value that is not a number: '"
+                    + word + "'", e);
         }
     }
 }

@@ -148,7 +148,7 @@ final class UrdfShapeReader {
         double[] values = new double[count];
         for (int i = 0; i < count; i++) {
             try {
-                values[i] = Double.parseDouble(words[i]);
+                values[i] = DecimalNumbers.parse(words[i]);
             } catch (NumberFormatException e) {
                 values[i] = Double.NaN;
             }

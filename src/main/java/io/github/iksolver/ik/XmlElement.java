@@ -3,11 +3,8 @@ package io.github.iksolver.ik;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
-import java.util.Collections;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 
 /**
  * A small, read-only XML element tree (tag, attributes, child elements; text is skipped), read by
@@ -33,11 +30,17 @@ final class XmlElement {
         }
     }
 
-    private final String tag;
-    private final Map<String, String> attributes;
-    private final List<XmlElement> children = new ArrayList<>();
+    private static final String[] NONE = new String[0];
 
-    private XmlElement(String tag, Map<String, String> attributes) {
+    private final String tag;
+    /**
+     * Names and values side by side ({@code name, value, name, value, …}): an element has a few,
+     * and a map for each of a large file's hundred thousand elements cost more than reading them.
+     */
+    private final String[] attributes;
+    private final List<XmlElement> children = new ArrayList<>(2);
+
+    private XmlElement(String tag, String[] attributes) {
         this.tag = tag;
         this.attributes = attributes;
     }
@@ -48,7 +51,12 @@ final class XmlElement {
 
     /** @return the attribute's value, or "" if there is none */
     String attribute(String name) {
-        return attributes.getOrDefault(name, "");
+        for (int i = 0; i < attributes.length; i += 2) {
+            if (attributes[i].equals(name)) {
+                return attributes[i + 1];
+            }
+        }
+        return "";
     }
 
     List<XmlElement> children() {
@@ -121,9 +129,10 @@ final class XmlElement {
             this.text = text;
         }
 
+        private XmlElement root;
+        private final List<XmlElement> open = new ArrayList<>();
+
         XmlElement document() throws XmlFormatException {
-            XmlElement root = null;
-            List<XmlElement> open = new ArrayList<>();
             while (at < text.length()) {
                 int lt = text.indexOf('<', at);
                 if (lt < 0) {
@@ -132,45 +141,7 @@ final class XmlElement {
                 }
                 checkText(at, lt, open.isEmpty());
                 at = lt;
-                if (text.startsWith("<!--", at)) {
-                    skipPast("-->", "a comment");
-                } else if (text.startsWith("<?", at)) {
-                    skipPast("?>", "a processing instruction");
-                } else if (text.startsWith("<![CDATA[", at)) {
-                    if (open.isEmpty()) {
-                        throw error("a CDATA section outside the root element");
-                    }
-                    skipPast("]]>", "a CDATA section");
-                } else if (text.startsWith("<!DOCTYPE", at) || text.startsWith("<!", at)) {
-                    throw error("a DOCTYPE (or other declaration) is not accepted: no DTD, no entities");
-                } else if (text.startsWith("</", at)) {
-                    at += 2;
-                    String name = name();
-                    space();
-                    expect('>');
-                    if (open.isEmpty() || !open.get(open.size() - 1).tag.equals(name)) {
-                        throw error("</" + name + "> closes " + (open.isEmpty() ? "nothing"
-                                : "<" + open.get(open.size() - 1).tag + ">"));
-                    }
-                    open.remove(open.size() - 1);
-                } else {
-                    at++;
-                    XmlElement element = startTag();
-                    if (open.isEmpty()) {
-                        if (root != null) {
-                            throw error("a second root element <" + element.tag + ">");
-                        }
-                        root = element;
-                    } else {
-                        open.get(open.size() - 1).children.add(element);
-                    }
-                    if (text.startsWith("/>", at)) {
-                        at += 2;
-                    } else {
-                        expect('>');
-                        open.add(element);
-                    }
-                }
+                markup();
             }
             if (!open.isEmpty()) {
                 throw error("<" + open.get(open.size() - 1).tag + "> is never closed");
@@ -181,13 +152,62 @@ final class XmlElement {
             return root;
         }
 
+        /**
+         * Reads the markup at {@code at}: a method of its own, not the loop's body, so that the JIT
+         * compiles it after a few hundred elements; a long loop body runs interpreted until the
+         * loop has turned tens of thousands of times (a large file's whole first half).
+         */
+        private void markup() throws XmlFormatException {
+            if (text.startsWith("<!--", at)) {
+                skipPast("-->", "a comment");
+            } else if (text.startsWith("<?", at)) {
+                skipPast("?>", "a processing instruction");
+            } else if (text.startsWith("<![CDATA[", at)) {
+                if (open.isEmpty()) {
+                    throw error("a CDATA section outside the root element");
+                }
+                skipPast("]]>", "a CDATA section");
+            } else if (text.startsWith("<!DOCTYPE", at) || text.startsWith("<!", at)) {
+                throw error("a DOCTYPE (or other declaration) is not accepted: no DTD, no entities");
+            } else if (text.startsWith("</", at)) {
+                at += 2;
+                String name = name();
+                space();
+                expect('>');
+                if (open.isEmpty() || !open.get(open.size() - 1).tag.equals(name)) {
+                    throw error("</" + name + "> closes " + (open.isEmpty() ? "nothing"
+                            : "<" + open.get(open.size() - 1).tag + ">"));
+                }
+                open.remove(open.size() - 1);
+            } else {
+                at++;
+                XmlElement element = startTag();
+                if (open.isEmpty()) {
+                    if (root != null) {
+                        throw error("a second root element <" + element.tag + ">");
+                    }
+                    root = element;
+                } else {
+                    open.get(open.size() - 1).children.add(element);
+                }
+                if (text.startsWith("/>", at)) {
+                    at += 2;
+                } else {
+                    expect('>');
+                    open.add(element);
+                }
+            }
+        }
+
         private XmlElement startTag() throws XmlFormatException {
             String name = name();
-            Map<String, String> attributes = Collections.emptyMap();
+            String[] attributes = NONE;
+            int count = 0;
             while (true) {
                 boolean spaced = space();
                 if (at >= text.length() || text.charAt(at) == '>' || text.charAt(at) == '/') {
-                    return new XmlElement(name, attributes);
+                    return new XmlElement(name, count == attributes.length ? attributes
+                            : java.util.Arrays.copyOf(attributes, count));
                 }
                 if (!spaced) {
                     throw error("white space is needed before an attribute");
@@ -197,12 +217,16 @@ final class XmlElement {
                 expect('=');
                 space();
                 String value = quoted();
-                if (attributes.isEmpty()) {
-                    attributes = new LinkedHashMap<>();
+                for (int i = 0; i < count; i += 2) {
+                    if (attributes[i].equals(attribute)) {
+                        throw error("attribute " + attribute + " appears twice in <" + name + ">");
+                    }
                 }
-                if (attributes.put(attribute, value) != null) {
-                    throw error("attribute " + attribute + " appears twice in <" + name + ">");
+                if (count == attributes.length) {
+                    attributes = java.util.Arrays.copyOf(attributes, Math.max(8, 2 * count));
                 }
+                attributes[count++] = attribute;
+                attributes[count++] = value;
             }
         }
 
@@ -267,7 +291,8 @@ final class XmlElement {
             int start = at;
             while (at < text.length()) {
                 char c = text.charAt(at);
-                if (Character.isLetterOrDigit(c) || c == '_' || c == ':' || c == '-' || c == '.' || c > 0x7F) {
+                if (c >= 'a' && c <= 'z' || c >= 'A' && c <= 'Z' || c >= '0' && c <= '9' || c == '_' || c == ':'
+                        || c == '-' || c == '.' || c > 0x7F) {
                     at++;
                 } else {
                     break;
