@@ -12,13 +12,15 @@ import java.util.Locale;
 import java.util.Random;
 
 /**
- * The tree protocol of issue #9, per robot: 1,000 targets made by forward kinematics of random
+ * The tree protocol, per robot: 1,000 targets made by forward kinematics of random
  * configurations within the limits, every effector at once, from all zeros clamped into the
  * limits; success = every effector within 1e-4 m (and 1e-3 rad where posed), every joint within
  * its limits, in at most 5 ms. Then one damped step of random trees of 100 effectors and up to
  * 1,000 joints. Steady state: 20 warm-up passes over the targets first.
  *
  * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.TreeBenchmark</pre>
+ *
+ * With arguments, published descriptions instead: {@code FILE BASE TIP... [pose]}, separated by {@code ;}.
  */
 public final class TreeBenchmark {
     private static final int TARGETS = 1_000;
@@ -28,9 +30,22 @@ public final class TreeBenchmark {
     private TreeBenchmark() {
     }
 
-    public static void main(String[] args) {
+    public static void main(String[] args) throws java.io.IOException {
         System.out.println("| robot | effectors | joints | success | median µs | p95 µs | p99 µs | max µs |");
         System.out.println("|---|---|---:|---:|---:|---:|---:|---:|");
+        String published = String.join(" ", args).trim();
+        if (!published.isEmpty() && !published.startsWith("io.github")) {
+            // Descriptions the project does not ship: "file base tip... [pose]" separated by ";".
+            for (String spec : published.split(";")) {
+                String[] words = spec.trim().split("\\s+");
+                boolean pose = words[words.length - 1].equals("pose");
+                int end = pose ? words.length - 1 : words.length;
+                java.nio.file.Path file = java.nio.file.Path.of(words[0]);
+                run(file.getFileName().toString(), pose ? "full poses" : "positions",
+                        JointSystem.fromUrdf(file, words[1], Arrays.copyOfRange(words, 2, end)), pose);
+            }
+            return;
+        }
         run("five-finger hand", "fingertip positions", Robots.hand(), false);
         run("two-armed robot", "two full poses", Robots.twoArms(), true);
         run("humanoid, pelvis fixed", "two hands and two soles, full poses", Robots.humanoid(), true);
