@@ -42,7 +42,7 @@ final class UrdfOrigin {
         String rpy = origin.attribute("rpy").trim();
         String quaternion = origin.attribute("quat_xyzw").trim();
         if (quaternion.isEmpty()) {
-            return rpy.isEmpty() ? UrdfReader.identity() : UrdfReader.rollPitchYaw(numbers("rpy", rpy, 3));
+            return rpy.isEmpty() ? UrdfReader.identity() : UrdfReader.rollPitchYaw(UrdfShapeReader.numbers(origin, "rpy", 3, null));
         }
         if (!quaternions) {
             throw new IllegalArgumentException("an <origin> with quat_xyzw in a file of version 1.0: quaternion "
@@ -51,7 +51,7 @@ final class UrdfOrigin {
         if (!rpy.isEmpty()) {
             throw new IllegalArgumentException("an <origin> with both rpy and quat_xyzw: give one");
         }
-        double[] q = numbers("quat_xyzw", quaternion, 4);
+        double[] q = UrdfShapeReader.numbers(origin, "quat_xyzw", 4, null);
         double length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         if (!(length > 0) || !Double.isFinite(length)) {
             throw new IllegalArgumentException("an <origin> quat_xyzw '" + quaternion + "' that is not a rotation");
@@ -65,25 +65,5 @@ final class UrdfOrigin {
             2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
             2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
         };
-    }
-
-    private static double[] numbers(String attribute, String text, int count) {
-        String[] words = UrdfReader.words(text);
-        if (words.length != count) {
-            throw new IllegalArgumentException("an <origin> " + attribute + " '" + text + "' that is not " + count
-                    + " numbers");
-        }
-        double[] values = new double[count];
-        for (int i = 0; i < count; i++) {
-            try {
-                values[i] = DecimalNumbers.parse(words[i]);
-            } catch (NumberFormatException e) {
-                values[i] = Double.NaN;
-            }
-            if (!Double.isFinite(values[i])) {
-                throw new IllegalArgumentException("an <origin> " + attribute + " '" + text + "' that is not finite numbers");
-            }
-        }
-        return values;
     }
 }

@@ -132,7 +132,13 @@ final class UrdfShapeReader {
     }
 
     /** {@code count} numbers from an attribute; {@code fallback} where it is absent (null: required). */
-    private static double[] numbers(XmlElement element, String attribute, int count, double[] fallback) {
+    /**
+     * The attribute's {@code count} finite numbers, or {@code fallback} without it.
+     *
+     * @throws IllegalArgumentException naming the element and attribute: none and no fallback,
+     *     another count, or a value that is not a finite number
+     */
+    static double[] numbers(XmlElement element, String attribute, int count, double[] fallback) {
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             if (fallback == null) {

@@ -54,6 +54,12 @@
  *       generator with the solver's seed ({@code IkSolver.DEFAULT_SEED} unless set), so its answer
  *       depends only on the tree, the start, the goals and the seed, unless a time budget cuts it
  *       short. {@code moveToTarget()} uses the same seed and a work bound: it never depends on the clock.</li>
+ *   <li><b>Work per frame</b>: every {@code moveToTarget()} does a bounded amount of work, whatever
+ *       the chain and the target; a plan is sought a slice of solver steps a call, counted in
+ *       steps, never timed.</li>
+ *   <li><b>Goals out of reach</b> (farther from the first joint of the effector's path than the
+ *       path reaches) spoil no other goal: goals on joints they do not share are met as if alone;
+ *       goals sharing joints with them end at the weighted least-squares optimum.</li>
  * </ul>
  */
 package io.github.iksolver.ik;

@@ -1,10 +1,11 @@
 package io.github.iksolver.benchmark;
 
-import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.StepStatus;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.RandomChains;
+import io.github.iksolver.testing.Robots;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -21,9 +22,10 @@ import java.util.Random;
  * How long one frame of the main loop takes, as the manual uses it: {@code moveToTarget()} once a
  * frame, sequences of targets each set where the last one left the arm, reachable and out of
  * reach. Per chain: the targets reached, the mean, 99th-percentile and worst frame, warm (the
- * last of {@link #WARM_PASSES} passes after the first), the worst frame of that first, cold pass,
- * whether both took the same frames (the loop is work-bounded, so they must), and the bytes the
- * frames allocated, a frame.
+ * last of {@link #WARM_PASSES} passes after the first), the worst of each frame's least time over
+ * the warm passes (its own cost: every pass does the same work), the worst frame of the first,
+ * cold pass, whether every pass took the same frames (the loop is work-bounded, so they must),
+ * and the bytes the frames allocated, a frame.
  *
  * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.FrameTimeBenchmark</pre>
  *
@@ -34,7 +36,7 @@ public final class FrameTimeBenchmark {
     /** Frames a target gets before the next one is set. */
     static final int MAX_FRAMES = 600;
     /** Passes over a scenario after the cold one; the last is reported as warm ({@code -Dframes.warmup}). */
-    static final int WARM_PASSES = Integer.getInteger("frames.warmup", 3);
+    static final int WARM_PASSES = Integer.getInteger("frames.warmup", 5);
 
     private FrameTimeBenchmark() {
     }
@@ -66,8 +68,8 @@ public final class FrameTimeBenchmark {
             scenarios.add(urdfChain(folder, "10,000-joint URDF chain, unreachable", 10_000, false,
                     new Random(seed + 8), 2));
         }
-        System.out.println("| chain | targets | reachable met | frames | mean frame | p99 frame | worst frame | worst frame cold | same frames cold | bytes a frame |");
-        System.out.println("|---|---:|---:|---:|---:|---:|---:|---:|---|---:|");
+        System.out.println("| chain | targets | reachable met | frames | mean frame | p99 frame | worst frame | worst frame, least over the warm passes | worst frame cold | same frames cold | bytes a frame |");
+        System.out.println("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|");
         for (Scenario scenario : scenarios) {
             if (!scenario.name().contains(only)) {
                 continue;
@@ -75,9 +77,25 @@ public final class FrameTimeBenchmark {
             double[] start = scenario.system().getJointValues();
             Run cold = run(scenario);
             Run warm = cold;
+            // Every pass does the same work frame by frame, so a frame's least time over the warm
+            // passes is its own cost, with the machine's and the JIT's pauses left out.
+            long[] least = null;
+            boolean same = true;
             for (int pass = 0; pass < WARM_PASSES; pass++) {
                 scenario.system().setJointValues(start);
                 warm = run(scenario);
+                same &= Arrays.equals(cold.perTarget, warm.perTarget);
+                if (least == null) {
+                    least = Arrays.copyOf(warm.times, warm.frames);
+                } else {
+                    for (int f = 0; f < Math.min(least.length, warm.frames); f++) {
+                        least[f] = Math.min(least[f], warm.times[f]);
+                    }
+                }
+            }
+            long leastWorst = 0;
+            for (long t : least == null ? new long[0] : least) {
+                leastWorst = Math.max(leastWorst, t);
             }
             if (Boolean.getBoolean("frames.trace")) {
                 System.out.println("worst frames at " + cold.worstFrame + " (cold), " + warm.worstFrame + " (warm)");
@@ -92,10 +110,10 @@ public final class FrameTimeBenchmark {
             for (boolean u : scenario.unreachable()) {
                 reachable += u ? 0 : 1;
             }
-            System.out.printf(Locale.ROOT, "| %s | %d | %d of %d | %d | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %s | %.1f |%n",
+            System.out.printf(Locale.ROOT, "| %s | %d | %d of %d | %d | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %s | %.1f |%n",
                     scenario.name(), scenario.targets().size(), warm.met, reachable, warm.frames,
                     sum / 1e6 / times.length, times[(int) Math.min(times.length - 1, Math.ceil(0.99 * times.length) - 1)] / 1e6,
-                    times[times.length - 1] / 1e6, cold.worst / 1e6, Arrays.equals(cold.perTarget, warm.perTarget),
+                    times[times.length - 1] / 1e6, leastWorst / 1e6, cold.worst / 1e6, same,
                     (double) warm.allocated / warm.frames);
         }
     }
@@ -157,21 +175,14 @@ public final class FrameTimeBenchmark {
      * rest the tip at random angles within the limits.
      */
     static Scenario boneChain(String name, int bones, Random random, int count, double unreachableShare) {
-        Bone root = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Y);
-        root.setAngleConstraint(-90, 90);
-        Bone last = root;
-        for (int i = 1; i < bones; i++) {
-            last = new Bone(last, 1, 0, i % 2 == 0 ? Vector3f.UNIT_Y : Vector3f.UNIT_Z);
-            last.setAngleConstraint(-90, 90);
-        }
-        JointSystem system = new JointSystem(root);
+        JointSystem system = Robots.alternatingHinges(bones, 1, Vector3f.UNIT_Y, Vector3f.UNIT_Z);
         List<Point3Df> targets = new ArrayList<>();
         boolean[] unreachable = new boolean[count];
         double[] angles = new double[bones];
         for (int t = 0; t < count; t++) {
             unreachable[t] = random.nextDouble() < unreachableShare;
             if (unreachable[t]) {
-                targets.add(direction(random, 1.5 * system.getMaxReach()));
+                targets.add(RandomChains.direction(random, 1.5 * system.getMaxReach()));
             } else {
                 for (int j = 0; j < bones; j++) {
                     angles[j] = (random.nextDouble() * 2 - 1) * Math.PI / 2;
@@ -182,14 +193,6 @@ public final class FrameTimeBenchmark {
         }
         system.setJointValues(new double[bones]);
         return new Scenario(name, system, targets, unreachable);
-    }
-
-    private static Point3Df direction(Random random, double length) {
-        double x = random.nextGaussian();
-        double y = random.nextGaussian();
-        double z = random.nextGaussian();
-        double scale = length / Math.sqrt(x * x + y * y + z * z);
-        return new Point3Df((float) (x * scale), (float) (y * scale), (float) (z * scale));
     }
 
     /**
@@ -217,10 +220,10 @@ public final class FrameTimeBenchmark {
             for (int t = 0; t < count; t++) {
                 unreachable[t] = true;
                 if (planar) {
-                    Point3Df in = direction(random, 0.5 * reach);
+                    Point3Df in = RandomChains.direction(random, 0.5 * reach);
                     targets.add(new Point3Df(in.getX(), in.getY(), (float) (0.2 * reach)));
                 } else {
-                    targets.add(direction(random, 1.5 * reach));
+                    targets.add(RandomChains.direction(random, 1.5 * reach));
                 }
             }
             return new Scenario(name, system, targets, unreachable);

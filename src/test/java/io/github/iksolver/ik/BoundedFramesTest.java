@@ -2,6 +2,8 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.RandomChains;
+import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 
 import java.util.Random;
@@ -20,22 +22,7 @@ class BoundedFramesTest {
 
     /** Unit bones whose axes alternate +Y and +Z, each within ±90°. */
     private static JointSystem alternatingChain(int bones) {
-        Bone root = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Y);
-        root.setAngleConstraint(-90, 90);
-        Bone last = root;
-        for (int i = 1; i < bones; i++) {
-            last = new Bone(last, 1, 0, i % 2 == 0 ? Vector3f.UNIT_Y : Vector3f.UNIT_Z);
-            last.setAngleConstraint(-90, 90);
-        }
-        return new JointSystem(root);
-    }
-
-    private static Point3Df randomDirection(Random random, double length) {
-        double x = random.nextGaussian();
-        double y = random.nextGaussian();
-        double z = random.nextGaussian();
-        double scale = length / Math.sqrt(x * x + y * y + z * z);
-        return new Point3Df((float) (x * scale), (float) (y * scale), (float) (z * scale));
+        return Robots.alternatingHinges(bones, 1, Vector3f.UNIT_Y, Vector3f.UNIT_Z);
     }
 
     /** The frames' plan work over one target: the most steps one frame took, and the frames that took any. */
@@ -84,7 +71,7 @@ class BoundedFramesTest {
                     goal = system.getEndEffectorPos();
                     system.setJointValues(start);
                 } else {
-                    goal = randomDirection(random, 1.5 * system.getMaxReach());
+                    goal = RandomChains.direction(random, 1.5 * system.getMaxReach());
                 }
                 PlanWork work = follow(system, follower, goal);
                 assertTrue(work.mostStepsInAFrame() <= TargetFollower.planStepsPerFrame(bones),
@@ -104,7 +91,7 @@ class BoundedFramesTest {
             JointSystem system = alternatingChain(20);
             Random random = new Random(5);
             for (int t = 0; t < 6; t++) {
-                system.setDesiredEndEffectorPos(randomDirection(random, (t % 2 == 0 ? 1.5 : 0.6) * system.getMaxReach()));
+                system.setDesiredEndEffectorPos(RandomChains.direction(random, (t % 2 == 0 ? 1.5 : 0.6) * system.getMaxReach()));
                 for (int f = 0; f < MAX_FRAMES; f++) {
                     system.moveToTarget();
                 }

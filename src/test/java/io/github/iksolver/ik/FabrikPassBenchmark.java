@@ -38,14 +38,8 @@ public class FabrikPassBenchmark extends JmhDefaults {
             bone = new Bone(bone, 1, BallJoint.cone(45));
         }
         chain = root.chain();
-        Bone hinge = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Z);
-        hinge.setAngleConstraint(-90, 90);
-        Bone first = hinge;
-        for (int i = 1; i < bones; i++) {
-            hinge = new Bone(hinge, 1, 0, i % 2 == 0 ? Vector3f.UNIT_Z : Vector3f.UNIT_Y);
-            hinge.setAngleConstraint(-90, 90);
-        }
-        hinges = first.chain();
+        hinges = io.github.iksolver.testing.Robots.alternatingHinges(bones, 1, Vector3f.UNIT_Z, Vector3f.UNIT_Y)
+                .getRoot().chain();
         double radius = bones * 0.5;
         for (int i = 0; i < orbit.length; i++) {
             double phase = 2 * Math.PI * i / orbit.length;

@@ -46,4 +46,13 @@ public final class RandomChains {
         system.setJointValues(new double[angles.length]);
         return target;
     }
+
+    /** A point at {@code length} from the origin in a direction uniform on the sphere. */
+    public static Point3Df direction(Random random, double length) {
+        double x = random.nextGaussian();
+        double y = random.nextGaussian();
+        double z = random.nextGaussian();
+        double scale = length / Math.sqrt(x * x + y * y + z * z);
+        return new Point3Df((float) (x * scale), (float) (y * scale), (float) (z * scale));
+    }
 }

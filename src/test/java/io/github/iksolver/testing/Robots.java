@@ -118,11 +118,19 @@ public final class Robots {
 
     /** A snake of 100 links of 0.1 m, axes alternating z and y, each within ±90°. */
     public static JointSystem snake() {
-        Bone root = new Bone(Point3Df.ORIGIN, 0.1, 0, Vector3f.UNIT_Z);
+        return alternatingHinges(100, 0.1, Vector3f.UNIT_Z, Vector3f.UNIT_Y);
+    }
+
+    /**
+     * A chain of {@code bones} bones of {@code length}, along +X at rest, their axes alternating
+     * {@code first} (the root's) and {@code second}, each within ±90°.
+     */
+    public static JointSystem alternatingHinges(int bones, double length, Vector3f first, Vector3f second) {
+        Bone root = new Bone(Point3Df.ORIGIN, length, 0, first);
         root.setAngleConstraint(-90, 90);
         Bone last = root;
-        for (int i = 1; i < 100; i++) {
-            last = new Bone(last, 0.1, 0, i % 2 == 0 ? Vector3f.UNIT_Z : Vector3f.UNIT_Y);
+        for (int i = 1; i < bones; i++) {
+            last = new Bone(last, length, 0, i % 2 == 0 ? first : second);
             last.setAngleConstraint(-90, 90);
         }
         return new JointSystem(root);
