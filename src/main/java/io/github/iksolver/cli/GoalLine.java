@@ -75,7 +75,7 @@ record GoalLine(Goal goal, double[] start) {
         return new GoalLine(goal, start);
     }
 
-    /** The white-space separated words of a line, split by hand (a regular expression a line costs as much as parsing it). */
+    /** The white-space separated words of a line, split by hand (no regular expression a line). */
     static String[] words(String text) {
         List<String> words = new java.util.ArrayList<>(8);
         int i = 0;

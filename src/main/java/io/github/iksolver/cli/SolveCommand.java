@@ -202,7 +202,8 @@ public final class SolveCommand {
         double[] answer = new double[n];
         IkSolver.Status status = solver.solve(start, line.goal(), answer);
         StringBuilder text = new StringBuilder();
-        Answers.write(text, options.json, status, names, answer, solver.getPositionError(), solver.getOrientationError());
+        Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
+                solver.getOrientationError());
         out.println(text);
         out.flush();
     }

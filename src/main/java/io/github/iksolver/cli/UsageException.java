@@ -8,7 +8,7 @@ final class UsageException extends Exception {
         super(message);
     }
 
-    /** Refuses an option given a second time ({@code given}: it was already): no option takes the last of several silently. */
+    /** Refuses an option given a second time ({@code given}: it was already): none takes the last of several. */
     static void once(boolean given, String option) throws UsageException {
         if (given) {
             throw new UsageException(option + " is given twice; give it once");

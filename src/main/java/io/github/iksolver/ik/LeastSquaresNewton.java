@@ -143,7 +143,7 @@ final class LeastSquaresNewton {
         return count;
     }
 
-    /** The Hessian (Gauss-Newton's and the far goals' second-order term) and the descent direction, at the present pose. */
+    /** The Hessian (Gauss-Newton's and the positions' second-order term) and the descent direction, here. */
     private void fill(KinematicChain chain, TargetSet goals, double rotationScale, int count) {
         TargetLayout layout = errors.layout;
         int rows = layout.rows;
@@ -192,7 +192,8 @@ final class LeastSquaresNewton {
             int j = joints[a];
             double v = chain.value(j);
             boolean continuous = chain.type(j) == KinematicChain.CONTINUOUS;
-            held[a] = !continuous && (v <= chain.minimum(j) && gradient[a] < 0 || v >= chain.maximum(j) && gradient[a] > 0);
+            held[a] = !continuous
+                    && (v <= chain.minimum(j) && gradient[a] < 0 || v >= chain.maximum(j) && gradient[a] > 0);
         }
     }
 

@@ -9,6 +9,16 @@ import java.util.Random;
  * configuration seen. It stops at the goal, at the iteration cap, at the time budget, or when a
  * position is out of reach and the chain already points straight at it.
  *
+ * <p>With a goal clearly out of reach ({@link OutOfReachGoals}), the goals' independent components
+ * are solved one after another, each on its share of the work bound, so that no other component
+ * trades anything for that goal; the component's steps aim the far goal near, each rest is taken
+ * to the true weighted optimum ({@link LeastSquaresNewton}), and the search ends when the best rest
+ * is found again ({@value #REPEATED_MINIMA} more time) or {@value #FRUITLESS_RESTS} rests in a row
+ * do no better.
+ *
+ * <p>A solve can be carried out a few steps at a time ({@link #begin}, {@link #advance}): the main
+ * loop's plans, spread over frames. {@link #solve} is the same steps at once.
+ *
  * <p>Every solve is Levenberg-Marquardt ({@link LevenbergMarquardtRule}, λ₀ from
  * {@link SolverSettings#solveDamping}) with no clamp on a step's error; the settings give the
  * work bound, the optional time cap and the seed.
@@ -200,9 +210,9 @@ final class RestartingSolver {
     private boolean prioritised;
     private int mergedIterations;
     private int mergedRestarts;
-    /** The goals the present descent solves: all of them, or one independent component's ({@link OutOfReachGoals#split}). */
+    /** The goals the present descent solves: all, or one independent component's ({@link OutOfReachGoals#split}). */
     private TargetSet solving;
-    /** How many components are solved apart (0: none, all goals at once), which one is under way, and their work so far. */
+    /** How many components are solved apart (0: none), which one is under way, and their work so far. */
     private int parts;
     private int part;
     private int partIterations;

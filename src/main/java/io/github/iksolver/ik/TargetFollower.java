@@ -13,7 +13,8 @@ package io.github.iksolver.ik;
  * Jacobian's (no joint turns more than 45°, the end effector moves at most the facade's step).
  * That line is monotone in every joint, so the arm never oscillates on its way, though the error
  * may grow for a while as it goes round a limit. When no plan reaches the target, the arm heads
- * for the closest configuration found (if it is closer than where it is) and then rests there.
+ * for the closest configuration found (if it is closer than where it is) and then rests there, or
+ * else rests where it stands.
  *
  * <p>A frame's work is bounded: the plan is sought a slice of solver steps a frame
  * ({@link #planStepsPerFrame}), the arm going on by its own frames meanwhile where they still
@@ -266,8 +267,10 @@ final class TargetFollower {
         }
     }
 
+    /** The plan steps a frame of a chain of {@code joints} joints takes at most. */
     static int planStepsPerFrame(int joints) {
-        return Math.max(FEWEST_PLAN_STEPS_PER_FRAME, Math.min(PLAN_STEPS_PER_FRAME, PLAN_WORK_PER_FRAME / Math.max(1, joints)));
+        return Math.max(FEWEST_PLAN_STEPS_PER_FRAME,
+                Math.min(PLAN_STEPS_PER_FRAME, PLAN_WORK_PER_FRAME / Math.max(1, joints)));
     }
 
     /** Weighs the solve just ended against the best so far; returns whether the search is over. */

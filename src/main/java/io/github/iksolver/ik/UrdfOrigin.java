@@ -28,8 +28,8 @@ final class UrdfOrigin {
             return true;
         }
         boolean form = version.matches("[0-9]+\\.[0-9]+");
-        throw new IllegalArgumentException("<robot version=\"" + version + "\"> is " + (form ? "a version" : "not a version")
-                + " iksolver reads (it reads " + VERSIONS + ")");
+        throw new IllegalArgumentException("<robot version=\"" + version + "\"> is "
+                + (form ? "a version" : "not a version") + " iksolver reads (it reads " + VERSIONS + ")");
     }
 
     /**
@@ -42,7 +42,8 @@ final class UrdfOrigin {
         String rpy = origin.attribute("rpy").trim();
         String quaternion = origin.attribute("quat_xyzw").trim();
         if (quaternion.isEmpty()) {
-            return rpy.isEmpty() ? UrdfReader.identity() : UrdfReader.rollPitchYaw(UrdfShapeReader.numbers(origin, "rpy", 3, null));
+            return rpy.isEmpty() ? UrdfReader.identity()
+                    : UrdfReader.rollPitchYaw(UrdfShapeReader.numbers(origin, "rpy", 3, null));
         }
         if (!quaternions) {
             throw new IllegalArgumentException("an <origin> with quat_xyzw in a file of version 1.0: quaternion "

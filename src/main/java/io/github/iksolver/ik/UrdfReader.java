@@ -17,14 +17,15 @@ import java.util.Set;
 
 /**
  * Reads the tree spanned by a base link and one or more tip links of a URDF robot description
- * (one tip: a serial chain) with our own small XML
- * reader ({@link XmlElement}: no DTD, no entities, nothing fetched, and no start-up cost). Only the {@code link} and {@code joint} children of {@code robot} matter; of a joint,
- * its {@code type}, {@code parent}, {@code child}, {@code origin} ({@code xyz}, and the rotation
- * {@link UrdfOrigin} reads), {@code axis} (default {@code 1 0 0}) and the {@code lower} and
- * {@code upper} of {@code limit}. Floating and planar joints are read, but solved through by no
- * system: one between the base and a tip is refused by name, and the whole-robot form leaves them
- * and what hangs from them out. Everything else is accepted and ignored here; {@link UrdfShapeReader} reads the links' shapes when asked. Every link
- * of the base's tree is placed on the joints' frames ({@link LinkPlacements}).
+ * (one tip: a serial chain) with our own small XML reader ({@link XmlElement}: no DTD, no
+ * entities, nothing fetched, and no start-up cost). Only the {@code link} and {@code joint}
+ * children of {@code robot} matter; of a joint, its {@code type}, {@code parent}, {@code child},
+ * {@code origin} ({@code xyz}, and the rotation {@link UrdfOrigin} reads), {@code axis} (default
+ * {@code 1 0 0}) and the {@code lower} and {@code upper} of {@code limit}. Floating and planar
+ * joints are read, but solved through by no system: one between the base and a tip is refused by
+ * name, and the whole-robot form leaves them and what hangs from them out. Everything else is
+ * accepted and ignored here; {@link UrdfShapeReader} reads the links' shapes when asked. Every
+ * link of the base's tree is placed on the joints' frames ({@link LinkPlacements}).
  */
 final class UrdfReader {
     /** The largest URDF file read (64 MiB: the largest published descriptions are a few MB), so that a wrong file cannot exhaust the memory. */
@@ -77,9 +78,9 @@ final class UrdfReader {
         for (String tip : tipLinks) {
             for (JointElement joint : path(model.parentJointOf(), baseLink, tip)) {
                 if (isFree(joint)) {
-                    throw new UrdfException(file + ": joint '" + joint.name() + "' (" + joint.type() + ") lies between link '"
-                            + baseLink + "' and link '" + tip + "'; iksolver solves through revolute, continuous and "
-                            + "prismatic joints: take a base below it or a tip above it");
+                    throw new UrdfException(file + ": joint '" + joint.name() + "' (" + joint.type()
+                            + ") lies between link '" + baseLink + "' and link '" + tip + "'; iksolver solves through "
+                            + "revolute, continuous and prismatic joints: take a base below it or a tip above it");
                 }
                 spanned.add(joint);
             }
@@ -125,7 +126,8 @@ final class UrdfReader {
         }
         for (JointElement joint : model.joints()) {
             boolean free = false;
-            for (JointElement above = joint; above != null && !free; above = model.parentJointOf().get(above.parent())) {
+            for (JointElement above = joint; above != null && !free;
+                    above = model.parentJointOf().get(above.parent())) {
                 free = isFree(above);
             }
             if (!free) {
@@ -237,7 +239,8 @@ final class UrdfReader {
     }
 
     /** The joint types of the format. */
-    private static final List<String> TYPES = List.of("revolute", "continuous", "prismatic", "fixed", "floating", "planar");
+    private static final List<String> TYPES =
+            List.of("revolute", "continuous", "prismatic", "fixed", "floating", "planar");
 
     /**
      * One joint. Every message names the joint and the element, and is put together only when it is
@@ -520,7 +523,7 @@ final class UrdfReader {
         return required(element, attribute, where, "");
     }
 
-    /** The attribute's value; {@code where} and {@code part} name the element in the message, joined only when it is thrown. */
+    /** The attribute's value; {@code where} and {@code part} name the element, joined only if it is thrown. */
     private static String required(XmlElement element, String attribute, String where, String part)
             throws UrdfException {
         String value = element.attribute(attribute).trim();
@@ -610,8 +613,8 @@ final class UrdfReader {
             }
             return value;
         } catch (NumberFormatException e) {
-            throw new UrdfException(where + part + " " + attribute + " '" + text + "' has a value that is not a number: '"
-                    + word + "'", e);
+            throw new UrdfException(where + part + " " + attribute + " '" + text
+                    + "' has a value that is not a number: '" + word + "'", e);
         }
     }
 }
