@@ -110,31 +110,41 @@ final class UrdfReader {
             throw new UrdfException(file + " has " + roots.size() + " root links " + roots
                     + "; name the base: fromUrdf(file, baseLink, tipLinks...)");
         }
-        // A floating or planar joint and what hangs from it are left out (placed at rest, like
-        // links a system does not span): the rest of the robot is still a robot.
+        // A robot hung from a world link by a floating or planar joint stands on the link below it.
+        String base = roots.get(0);
+        for (List<JointElement> below = model.childJointsOf().get(base);
+                below != null && below.size() == 1 && isFree(below.get(0));
+                below = model.childJointsOf().get(base)) {
+            base = below.get(0).child();
+        }
+        // Another floating or planar joint and what hangs from it are left out (placed at rest,
+        // like links a system does not span): the rest of the robot is still a robot. One walk
+        // down, not one up from every link: a chain of thousands would make that quadratic.
         Set<JointElement> all = jointSet();
+        Set<String> tips = new HashSet<>();
+        java.util.ArrayDeque<String> stack = new java.util.ArrayDeque<>();
+        stack.push(base);
+        while (!stack.isEmpty()) {
+            String link = stack.pop();
+            List<JointElement> below = model.childJointsOf().get(link);
+            if (below == null) {
+                tips.add(link);
+                continue;
+            }
+            for (JointElement joint : below) {
+                if (!isFree(joint)) {
+                    all.add(joint);
+                    stack.push(joint.child());
+                }
+            }
+        }
         List<String> reachable = new ArrayList<>();
         for (String leaf : leaves) {
-            boolean free = false;
-            for (JointElement joint = model.parentJointOf().get(leaf); joint != null && !free;
-                    joint = model.parentJointOf().get(joint.parent())) {
-                free = isFree(joint);
-            }
-            if (!free) {
+            if (tips.contains(leaf)) {
                 reachable.add(leaf);
             }
         }
-        for (JointElement joint : model.joints()) {
-            boolean free = false;
-            for (JointElement above = joint; above != null && !free;
-                    above = model.parentJointOf().get(above.parent())) {
-                free = isFree(above);
-            }
-            if (!free) {
-                all.add(joint);
-            }
-        }
-        return build(model, all, file, roots.get(0), reachable.toArray(new String[0]), true);
+        return build(model, all, file, base, reachable.toArray(new String[0]), true);
     }
 
     /** Whether a joint is one iksolver does not solve through: floating (six variables) or planar (three). */

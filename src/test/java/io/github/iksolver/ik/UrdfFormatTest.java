@@ -70,6 +70,20 @@ class UrdfFormatTest {
         assertEquals(2.0, whole.getLinkTransform("wheel").get(1, 3), 1e-6);
     }
 
+    @Test
+    void aRobotHungFromTheWorldByAFloatingJointStandsOnTheLinkBelowIt() throws IOException {
+        Path file = UrdfText.write(folder, "world.urdf", UrdfText.links("world", "base", "upper", "tip")
+                + UrdfText.joint("root_joint", "floating", "world", "base", UrdfText.origin(0, 0, 1))
+                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3, 3))
+                + UrdfText.joint("tip_joint", "fixed", "upper", "tip", UrdfText.origin(1, 0, 0)));
+        JointSystem whole = JointSystem.fromUrdf(file);
+        assertEquals(1, whole.getNumJoints());
+        assertEquals(java.util.List.of("tip"), whole.getEndEffectorNames());
+        // In the base's frame; the world link above it placed with the floating joint at rest.
+        assertPoint(1, 0, 0, whole.getEndEffectorPos(), 1e-6);
+        assertEquals(-1, whole.getLinkTransform("world").get(2, 3), 1e-6);
+    }
+
     /** The same arm with its elbow's origin turned a quarter about z, by rpy (1.0) or by quaternion (1.1). */
     private Path turnedElbow(String version, String rotation) {
         String body = UrdfText.links("base", "upper", "lower")
