@@ -23,6 +23,11 @@ import java.util.Arrays;
 final class LeastSquaresNewton {
     /** The most joints a polish solves for: {@code n³/6} a step. */
     static final int MOST_JOINTS = 64;
+    /**
+     * The most in a frame of the main loop, whose plans are sought a few steps a frame: a polish is
+     * not cut into slices, and one of 64 joints took 5 ms; one of 16 stays well within a frame.
+     */
+    static final int MOST_JOINTS_IN_A_FRAME = 16;
     /** The most steps of one polish: Newton's method, once near, gains digits a step. */
     static final int MOST_STEPS = 24;
     /** Tries of a step at ever stronger damping before the polish ends. */
@@ -47,13 +52,14 @@ final class LeastSquaresNewton {
 
     /**
      * Polishes the chain's configuration for {@code goals}; returns the steps taken (each a
-     * lowered error), -1 where the tree is not of the kind it takes.
+     * lowered error), -1 where the tree is not of the kind it takes or more than {@code mostJoints}
+     * (at most {@link #MOST_JOINTS}) joints move the goals.
      */
-    int polish(KinematicChain chain, TargetSet goals, double rotationScale, double tolerance) {
+    int polish(KinematicChain chain, TargetSet goals, double rotationScale, double tolerance, int mostJoints) {
         int n = chain.size();
         double error = errors.evaluate(chain, goals, rotationScale);
         int count = selectJoints(chain, n);
-        if (count == 0 || count > MOST_JOINTS) {
+        if (count == 0 || count > mostJoints) {
             return -1;
         }
         int rows = errors.layout.rows;

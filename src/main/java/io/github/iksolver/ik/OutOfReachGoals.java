@@ -153,10 +153,10 @@ final class OutOfReachGoals {
      * weighted error ({@link LeastSquaresNewton}), where goals that share joints with one out of
      * reach compromise as their weights say (the aimed steps weigh it by its aim), and which even
      * one goal's aimed steps approach only slowly; returns the steps taken, -1 for a tree it does
-     * not take.
+     * not take or with more than {@code mostJoints} joints to solve for.
      */
-    int polish(KinematicChain chain, double rotationScale, double tolerance) {
-        return newton.polish(chain, goals, rotationScale, tolerance);
+    int polish(KinematicChain chain, double rotationScale, double tolerance, int mostJoints) {
+        return newton.polish(chain, goals, rotationScale, tolerance, mostJoints);
     }
 
     /** The goals of each independent component, when a solve is split: see {@link #split}. */

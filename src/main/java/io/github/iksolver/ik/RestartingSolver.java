@@ -87,7 +87,7 @@ final class RestartingSolver {
 
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
     void solve(KinematicChain chain, TargetSet goals, SolverSettings settings) {
-        begin(chain, goals, settings);
+        begin(chain, goals, settings, false);
         advance(Integer.MAX_VALUE);
     }
 
@@ -99,9 +99,13 @@ final class RestartingSolver {
     /**
      * Starts a solve that {@link #advance} carries out a few steps at a time: the main loop's plans,
      * spread over frames. Until it is done, the tree, the goals and the settings must not change
-     * (else begin again). The steps taken, and so the answer, are those of {@link #solve}.
+     * (else begin again). The steps taken, and so the answer, are those of {@link #solve}, but for
+     * {@code inFrames}: then a rest with a goal out of reach is taken to its optimum by Newton's
+     * method only on at most {@value LeastSquaresNewton#MOST_JOINTS_IN_A_FRAME} joints (a polish is
+     * not cut into slices), more aimed steps settling it otherwise.
      */
-    void begin(KinematicChain chain, TargetSet goals, SolverSettings settings) {
+    void begin(KinematicChain chain, TargetSet goals, SolverSettings settings, boolean inFrames) {
+        newtonJoints = inFrames ? LeastSquaresNewton.MOST_JOINTS_IN_A_FRAME : LeastSquaresNewton.MOST_JOINTS;
         this.chain = chain;
         this.goals = goals;
         this.settings = settings;
@@ -234,6 +238,8 @@ final class RestartingSolver {
      */
     private boolean outOfReach;
     private final OutOfReachGoals outOfReachGoals = new OutOfReachGoals();
+    /** The most joints a rest's Newton polish solves for, in this solve. */
+    private int newtonJoints = LeastSquaresNewton.MOST_JOINTS;
     /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */
     private double restingBest;
     private int repeats;
@@ -332,7 +338,7 @@ final class RestartingSolver {
             } else if (resting && outOfReach) {
                 // Goals that share joints with one out of reach rest at the aimed steps' compromise,
                 // taken to the true error's optimum before they are judged; others descend on.
-                int polished = outOfReachGoals.polish(chain, rotationScale, sameMinimum);
+                int polished = outOfReachGoals.polish(chain, rotationScale, sameMinimum, newtonJoints);
                 if (polished < 0) {
                     settling = true;
                     settledError = error;
@@ -373,7 +379,7 @@ final class RestartingSolver {
             chain.setValues(best);
         }
         if (outOfReach) {
-            iterations += Math.max(0, outOfReachGoals.polish(chain, rotationScale, sameMinimum));
+            iterations += Math.max(0, outOfReachGoals.polish(chain, rotationScale, sameMinimum, newtonJoints));
         }
         polishLevel = 1;
         polishStep = 0;

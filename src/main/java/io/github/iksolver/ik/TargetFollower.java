@@ -263,7 +263,7 @@ final class TargetFollower {
             }
             planChain.setValues(start);
             planSettings.seed = planSeed + attempt;
-            planner.begin(planChain, target, planSettings);
+            planner.begin(planChain, target, planSettings, true);
         }
     }
 

@@ -55,7 +55,7 @@ public final class FrameTimeBenchmark {
         Path folder = Files.createTempDirectory("frame-time");
         List<Scenario> scenarios = new ArrayList<>();
         long seed = 20261218L;
-        for (int bones : new int[] {3, 10, 100}) {
+        for (int bones : new int[] {3, 10, 30, 60, 100}) {
             scenarios.add(boneChain(bones + " bones, unreachable", bones, new Random(seed + bones), 40, 1.0));
         }
         for (int bones : new int[] {3, 10, 100, 1000}) {
