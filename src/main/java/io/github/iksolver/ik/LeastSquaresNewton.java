@@ -21,11 +21,11 @@ import java.util.Arrays;
  * Allocation-free once grown; confined to its solver's thread.
  */
 final class LeastSquaresNewton {
-    /** The most joints a polish solves for: {@code n³/6} a step. */
-    static final int MOST_JOINTS = 64;
+    /** The most joints a polish solves for: {@code n³/6} a step (the 100-joint snake out of reach: a few ms). */
+    static final int MOST_JOINTS = 128;
     /**
      * The most in a frame of the main loop, whose plans are sought a few steps a frame: a polish is
-     * not cut into slices, and one of 64 joints took 5 ms; one of 16 stays well within a frame.
+     * not cut into slices, and one of 60 joints took 5 ms; one of 16 stays well within a frame.
      */
     static final int MOST_JOINTS_IN_A_FRAME = 16;
     /** The most steps of one polish: Newton's method, once near, gains digits a step. */
