@@ -5,6 +5,7 @@ import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 import java.util.Random;
 
@@ -99,5 +100,42 @@ class BoundedFramesTest {
             finals[run] = system.getJointValues();
         }
         assertArrayEquals(finals[0], finals[1], 0);
+    }
+
+    @TempDir
+    java.nio.file.Path folder;
+
+    @Test
+    void onATreeAGoalOutOfReachRestsTheArmWithTheOtherBranchesOnTheirGoals() throws java.io.IOException {
+        Random random = new Random(31);
+        for (int tree = 0; tree < 4; tree++) {
+            JointSystem system = Robots.forest(folder, random, 3);
+            java.util.List<Bone> tips = system.getEndEffectors();
+            double[] values = new double[system.getNumJoints()];
+            for (int j = 0; j < values.length; j++) {
+                values[j] = (random.nextDouble() * 2 - 1) * 1.5;
+            }
+            system.setJointValues(values);
+            Point3Df[] goals = new Point3Df[tips.size()];
+            for (int k = 0; k < goals.length; k++) {
+                goals[k] = system.getEndEffectorPos(tips.get(k));
+            }
+            system.setJointValues(new double[values.length]);
+            int far = tree % tips.size();
+            for (int k = 0; k < goals.length; k++) {
+                system.setDesiredEndEffectorPos(tips.get(k), k == far ? new Point3Df(10, 10, 10) : goals[k]);
+            }
+            StepStatus status = StepStatus.MOVING;
+            for (int f = 0; f < 3 * MAX_FRAMES && status == StepStatus.MOVING; f++) {
+                status = system.moveToTarget();
+            }
+            assertEquals(StepStatus.UNREACHABLE, status, "tree " + tree);
+            for (int k = 0; k < goals.length; k++) {
+                if (k != far) {
+                    assertTrue(system.getError(tips.get(k)) < 1e-4, "tree " + tree + ", effector " + k + " is "
+                            + system.getError(tips.get(k)) + " from its goal");
+                }
+            }
+        }
     }
 }

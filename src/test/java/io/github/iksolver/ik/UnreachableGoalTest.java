@@ -8,7 +8,6 @@ import org.junit.jupiter.api.io.TempDir;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Locale;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -25,36 +24,8 @@ class UnreachableGoalTest {
     @TempDir
     Path folder;
 
-    /**
-     * A fixed base with {@code arms} arms of 3 to 5 revolute joints each (random axes and offsets
-     * of 0.05 to 0.15 m, limits ±120°), each arm's last link an end effector.
-     */
     private JointSystem forest(Random random, int arms) throws IOException {
-        StringBuilder text = new StringBuilder("<?xml version=\"1.0\"?>\n<robot name=\"forest\">\n<link name=\"base\"/>\n");
-        String[] tips = new String[arms];
-        for (int a = 0; a < arms; a++) {
-            String parent = "base";
-            int joints = 3 + random.nextInt(3);
-            for (int j = 0; j < joints; j++) {
-                String link = "arm" + a + "_link" + j;
-                double x = j == 0 ? 0.2 * Math.cos(2 * Math.PI * a / arms) : 0.05 + 0.1 * random.nextDouble();
-                double y = j == 0 ? 0.2 * Math.sin(2 * Math.PI * a / arms) : 0.05 * random.nextGaussian();
-                double z = j == 0 ? 0 : 0.05 * random.nextGaussian();
-                double[] axis = {random.nextGaussian(), random.nextGaussian(), random.nextGaussian()};
-                text.append(String.format(Locale.ROOT, "<link name=\"%s\"/>\n<joint name=\"arm%d_joint%d\" type=\"revolute\">"
-                                + "<parent link=\"%s\"/><child link=\"%s\"/><origin xyz=\"%f %f %f\"/><axis xyz=\"%f %f %f\"/>"
-                                + "<limit lower=\"-2.1\" upper=\"2.1\" effort=\"1\" velocity=\"1\"/></joint>\n",
-                        link, a, j, parent, link, x, y, z, axis[0], axis[1], axis[2]));
-                parent = link;
-            }
-            tips[a] = "arm" + a + "_tip";
-            text.append(String.format(Locale.ROOT, "<link name=\"%s\"/>\n<joint name=\"arm%d_tip_joint\" type=\"fixed\">"
-                    + "<parent link=\"%s\"/><child link=\"%s\"/><origin xyz=\"0.1 0 0\"/></joint>\n", tips[a], a, parent, tips[a]));
-        }
-        text.append("</robot>\n");
-        Path file = folder.resolve("forest.urdf");
-        Files.writeString(file, text);
-        return JointSystem.fromUrdf(file, "base", tips);
+        return Robots.forest(folder, random, arms);
     }
 
     @Test
