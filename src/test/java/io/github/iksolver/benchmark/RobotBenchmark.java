@@ -24,6 +24,8 @@ public final class RobotBenchmark {
     private static final int POSE_TARGETS = 1000;
     private static final int POSITION_TARGETS = 10_000;
     private static final long BUDGET_NANOS = 5_000_000;
+    /** Seeds of the reference solves a target out of reach is measured against. */
+    private static final int REFERENCE_SEEDS = 8;
     /**
      * Passes over a robot's targets before they are timed. One pass leaves the JIT short of its
      * steady state (medians about twice the steady ones on UR5); twenty reach it, as JMH's warm-up
@@ -97,7 +99,7 @@ public final class RobotBenchmark {
     /** Targets at 1.5 × the reach: is the answer within 1e-3 of the best found with twenty times the budget? */
     private static void unreachable(String[] names, JointSystem[] robots) {
         System.out.println();
-        System.out.println("| robot, unreachable position (1.5 × reach) | within 1e-3 of the best found | median µs | max µs |");
+        System.out.println("| robot, unreachable position (1.5 × reach) | within 1e-3 of the best of 8 seeds | median µs | max µs |");
         System.out.println("|---|---:|---:|---:|");
         int count = 200;
         for (int r = 0; r < robots.length; r++) {
@@ -123,8 +125,14 @@ public final class RobotBenchmark {
                 solver.solve(start, goal, out);
                 times[i] = System.nanoTime() - begin;
                 double ours = solver.getPositionError();
-                reference.solve(start, goal, best);
-                double theirs = Math.min(ours, reference.getPositionError());
+                // The best of many seeds and long budgets: a search that ends once it finds the same
+                // best twice must still land where a far longer one does.
+                double theirs = ours;
+                for (long seed = 1; seed <= REFERENCE_SEEDS; seed++) {
+                    reference.setSeed(seed);
+                    reference.solve(start, goal, best);
+                    theirs = Math.min(theirs, reference.getPositionError());
+                }
                 if (ours <= theirs + 1e-3 && times[i] <= BUDGET_NANOS * 2) {
                     close++;
                 }
