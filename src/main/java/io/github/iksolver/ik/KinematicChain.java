@@ -884,15 +884,53 @@ final class KinematicChain {
      * steps aim inside them; this also absorbs the last ulp of rounding), wrapping continuous joints.
      */
     void setValues(double[] base, double[] step, double fraction) {
+        if (balls > 0 || valuesPending || framesPending) {
+            for (int j = 0; j < size; j++) {
+                double v = base[j] + fraction * step[j];
+                value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
+            }
+            if (balls > 0) {
+                projectBalls(value);
+            }
+            withinLimits = true;
+            allChanged();
+            return;
+        }
+        // Only the joints whose values change make frames stale: a line search that halves one
+        // component's share of a step and keeps another's recomputes the first alone.
+        int first = size;
+        int end = 0;
         for (int j = 0; j < size; j++) {
             double v = base[j] + fraction * step[j];
-            value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
-        }
-        if (balls > 0) {
-            projectBalls(value);
+            v = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
+            if (Double.doubleToRawLongBits(v) != Double.doubleToRawLongBits(value[j])) {
+                value[j] = v;
+                if (first == size) {
+                    first = j;
+                }
+                // A chain's subtree is the rest of it.
+                if (!serial) {
+                    end = Math.max(end, subtreeEnd(j));
+                }
+            }
         }
         withinLimits = true;
-        allChanged();
+        if (first == size) {
+            return;
+        }
+        if (serial) {
+            end = size;
+        }
+        writtenFrames = null;
+        if (staleFrom >= staleTo) {
+            staleFrom = first;
+            staleTo = end;
+        } else {
+            staleFrom = Math.min(staleFrom, first);
+            staleTo = Math.max(staleTo, end);
+        }
+        effectorValid = false;
+        revision++;
     }
 
     /** An angle in {@code (-π, π]}. */

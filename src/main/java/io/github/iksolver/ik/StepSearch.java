@@ -29,6 +29,11 @@ final class StepSearch {
     private long heldRevision;
     /** Per independent component of the goals: the squared weighted error at the step's start, and its step's fraction. */
     private double[] startComponentError = new double[1];
+    /**
+     * Per component, whether every goal of it was reached when the step began: its joints then stay
+     * where they are, so that the trials of the others recompute only their own frames.
+     */
+    private boolean[] componentReached = new boolean[1];
     private double[] componentFraction = new double[1];
     private boolean[] componentDone = new boolean[1];
     /** The trial change of each joint in a line search by components. */
@@ -100,6 +105,15 @@ final class StepSearch {
         }
         if (layout.components > 1) {
             System.arraycopy(errors.componentError, 0, startComponentError, 0, layout.components);
+            if (componentReached.length < components) {
+                componentReached = new boolean[components];
+            }
+            java.util.Arrays.fill(componentReached, 0, components, true);
+            for (int k = 0; k < layout.count; k++) {
+                if (!errors.reached(k)) {
+                    componentReached[layout.componentOf[k]] = false;
+                }
+            }
         }
         if (maxStep == Double.POSITIVE_INFINITY) {
             return;
@@ -197,11 +211,13 @@ final class StepSearch {
                                                 double[] delta) {
         int n = chain.size();
         int components = layout.components;
+        int open = 0;
         for (int c = 0; c < components; c++) {
-            componentFraction[c] = 1;
-            componentDone[c] = false;
+            componentDone[c] = componentReached[c];
+            componentFraction[c] = componentReached[c] ? 0 : 1;
+            open += componentReached[c] ? 0 : 1;
         }
-        int open = components;
+        int moving = open;
         for (int attempt = 0; attempt <= MAX_HALVINGS && open > 0; attempt++) {
             for (int j = 0; j < n; j++) {
                 int c = layout.jointComponent[j];
@@ -221,7 +237,7 @@ final class StepSearch {
                 }
             }
         }
-        if (open == components) {
+        if (open == moving) {
             chain.setValues(saved);
             errors.evaluate(chain, goals, rotationScale);
             return TaskStepper.Outcome.STALLED;
