@@ -205,7 +205,9 @@ final class StepSearch {
      * The line search of goals in independent components (no joint moves goals of two): each
      * component's share of the step is accepted or halved on its own error alone, since no other
      * component's joints change it. So a humanoid's legs and arms converge as fast as each alone,
-     * not held back by whichever overshoots.
+     * not held back by whichever overshoots. A component whose goals were all reached when the
+     * step began stays where it is, and the trials recompute only the frames of the joints they
+     * move.
      */
     private TaskStepper.Outcome componentSearch(KinematicChain chain, TargetSet goals, double rotationScale,
                                                 double[] delta) {
