@@ -1,6 +1,5 @@
 package io.github.iksolver.cli;
 
-import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 

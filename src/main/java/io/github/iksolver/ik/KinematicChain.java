@@ -502,17 +502,21 @@ final class KinematicChain {
         writtenFrames = null;
         if (joint < size) {
             // The joint appended last has no descendants: no need to settle the others' ends for it.
-            int end = joint == size - 1 ? size : subtreeEnd(joint);
-            if (staleFrom >= staleTo) {
-                staleFrom = joint;
-                staleTo = end;
-            } else {
-                staleFrom = Math.min(staleFrom, joint);
-                staleTo = Math.max(staleTo, end);
-            }
+            markStale(joint, joint == size - 1 ? size : subtreeEnd(joint));
         }
         effectorValid = false;
         revision++;
+    }
+
+    /** Adds the joints {@code [from, to)} to the range whose frames are out of date. */
+    private void markStale(int from, int to) {
+        if (staleFrom >= staleTo) {
+            staleFrom = from;
+            staleTo = to;
+        } else {
+            staleFrom = Math.min(staleFrom, from);
+            staleTo = Math.max(staleTo, to);
+        }
     }
 
     /** A length or the tip changed from {@code joint} on: the frames and the reach are stale. */
@@ -922,13 +926,7 @@ final class KinematicChain {
             end = size;
         }
         writtenFrames = null;
-        if (staleFrom >= staleTo) {
-            staleFrom = first;
-            staleTo = end;
-        } else {
-            staleFrom = Math.min(staleFrom, first);
-            staleTo = Math.max(staleTo, end);
-        }
+        markStale(first, end);
         effectorValid = false;
         revision++;
     }

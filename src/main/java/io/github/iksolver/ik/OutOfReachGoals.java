@@ -48,6 +48,12 @@ final class OutOfReachGoals {
         return Math.sqrt(dx * dx + dy * dy + dz * dz) - chain.pathReach(goal.effector);
     }
 
+    /** How far a goal lies beyond reach where that is more than its tolerance (it cannot be met); 0 otherwise. */
+    static double floor(KinematicChain chain, Target goal) {
+        double by = beyondReach(chain, goal);
+        return by > goal.distanceTolerance ? by : 0;
+    }
+
     /** Looks at a solve's goals; returns whether some lies clearly (beyond its tolerance) out of reach. */
     boolean begin(KinematicChain chain, TargetSet solveGoals, double rotationScale) {
         int count = solveGoals.count();
@@ -58,8 +64,7 @@ final class OutOfReachGoals {
         }
         for (int i = 0; i < count; i++) {
             Target goal = solveGoals.get(i);
-            double by = beyondReach(chain, goal);
-            beyond[i] = by > goal.distanceTolerance ? by : 0;
+            beyond[i] = floor(chain, goal);
             any |= beyond[i] > 0;
             aimLength[i] = AIM_FRACTION * Math.max(chain.pathReach(goal.effector), goal.distanceTolerance);
         }
@@ -87,8 +92,7 @@ final class OutOfReachGoals {
             windowMeasure = new double[laidOut];
         }
         for (int k = 0; k < laidOut; k++) {
-            double by = beyondReach(chain, truth.goal(k));
-            floorInLayout[k] = by > truth.goal(k).distanceTolerance ? by : 0;
+            floorInLayout[k] = floor(chain, truth.goal(k));
         }
         startWindow();
         return true;
@@ -177,8 +181,7 @@ final class OutOfReachGoals {
         }
         boolean any = false;
         for (int i = 0; i < solveGoals.count() && !any; i++) {
-            Target goal = solveGoals.get(i);
-            any = beyondReach(chain, goal) > goal.distanceTolerance;
+            any = floor(chain, solveGoals.get(i)) > 0;
         }
         if (!any) {
             return 0;

@@ -447,9 +447,9 @@ final class RestartingSolver {
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
     private static double unreachableFloor(KinematicChain chain, Target goal) {
-        double beyond = OutOfReachGoals.beyondReach(chain, goal);
         // Only a position clearly out of reach: one within tolerance of the reach can still be met.
-        return beyond > goal.distanceTolerance ? beyond + goal.distanceTolerance : 0;
+        double beyond = OutOfReachGoals.floor(chain, goal);
+        return beyond > 0 ? beyond + goal.distanceTolerance : 0;
     }
 
     /**
