@@ -8,8 +8,8 @@ final class CoordinateDescentMove implements MoveRule {
     }
 
     @Override
-    public TaskStepper.Outcome move(TaskStepper stepper, KinematicChain chain, TargetSet goals, double damping,
+    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, TargetSet goals, double damping,
                                     double maxStep, double rotationScale) {
-        return stepper.coordinateDescent().pass(stepper.errors(), chain, goals, maxStep, rotationScale);
+        return workspace.coordinateDescent().pass(workspace.stepper().errors(), chain, goals, maxStep, rotationScale);
     }
 }

@@ -5,9 +5,11 @@ import io.github.iksolver.math.Quaternion;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
+import java.util.function.Function;
+import java.util.function.ToIntFunction;
 
 /**
- * The desired positions and poses of a {@link JointSystem}'s end effectors, and the engine's
+ * The desired positions and poses of a tree's end effectors, keyed by whatever names them (a {@code JointSystem}'s bones), and the engine's
  * {@link TargetSet} made from them. The one-argument forms of the manual set the goal of the first
  * end effector (whichever bone that is when the system steps: bones added later move it); the
  * forms that name a bone set that bone's goal, and a goal named for the first effector's bone
@@ -15,7 +17,21 @@ import java.util.Map;
  * is added or removed or the tree changes, so that stepping toward unchanged goals allocates
  * nothing.
  */
-final class DesiredGoals {
+final class DesiredGoals<K> {
+    /** Where a keyed effector's goal goes: its effector index, -1 once it no longer is one. */
+    private final ToIntFunction<K> effectorIndex;
+    /** The key's name, for the error about a key that is no longer an effector. */
+    private final Function<K, String> name;
+
+    /**
+     * @param effectorIndex a key's effector index (-1: no longer an effector)
+     * @param name a key's name, for messages
+     */
+    DesiredGoals(ToIntFunction<K> effectorIndex, Function<K, String> name) {
+        this.effectorIndex = effectorIndex;
+        this.name = name;
+    }
+
     /** One effector's goal, and its engine target, refilled when the goal or the tolerance changes. */
     static final class Desired {
         Point3Df position;
@@ -36,7 +52,7 @@ final class DesiredGoals {
             if (stale || tolerance != currentTolerance) {
                 target.setPosition(position.getX(), position.getY(), position.getZ(), currentTolerance);
                 if (matrix != null) {
-                    target.setOrientation(matrix, Goal.DEFAULT_ANGLE_TOLERANCE);
+                    target.setOrientation(matrix, Target.DEFAULT_ANGLE_TOLERANCE);
                 }
                 tolerance = currentTolerance;
                 stale = false;
@@ -47,7 +63,7 @@ final class DesiredGoals {
 
     /** The one-argument goal, for the first end effector; position null while unset. */
     private final Desired first = new Desired();
-    private final Map<Bone, Desired> byBone = new LinkedHashMap<>();
+    private final Map<K, Desired> byKey = new LinkedHashMap<>();
     private final TargetSet set = new TargetSet();
     /** The goals in the set's order, so that refreshing them needs no iterator. */
     private Desired[] members = new Desired[1];
@@ -56,29 +72,29 @@ final class DesiredGoals {
     private long arrangedStructure = -1;
 
     /** A new goal for an effector that had one only refills its target: the main loop's case, allocation-free. */
-    void setFirst(Point3Df position, Quaternion orientation, Bone firstEffector) {
+    void setFirst(Point3Df position, Quaternion orientation, K firstEffector) {
         boolean wasGoal = first.position != null;
-        boolean replaced = byBone.remove(firstEffector) != null;
+        boolean replaced = byKey.remove(firstEffector) != null;
         first.set(position, orientation);
         membershipStale |= !wasGoal || replaced;
     }
 
-    void set(Bone tip, Point3Df position, Quaternion orientation, Bone firstEffector) {
+    void set(K tip, Point3Df position, Quaternion orientation, K firstEffector) {
         if (tip == firstEffector && first.position != null) {
             first.position = null;
             membershipStale = true;
         }
-        Desired desired = byBone.get(tip);
+        Desired desired = byKey.get(tip);
         if (desired == null) {
             desired = new Desired();
-            byBone.put(tip, desired);
+            byKey.put(tip, desired);
             membershipStale = true;
         }
         desired.set(position, orientation);
     }
 
-    void clear(Bone tip, Bone firstEffector) {
-        if (byBone.remove(tip) != null || tip == firstEffector && first.position != null) {
+    void clear(K tip, K firstEffector) {
+        if (byKey.remove(tip) != null || tip == firstEffector && first.position != null) {
             if (tip == firstEffector) {
                 first.position = null;
             }
@@ -87,19 +103,19 @@ final class DesiredGoals {
     }
 
     /** The goal of the first end effector: the one-argument goal, or the goal named for its bone; null for none. */
-    Desired firstGoal(Bone firstEffector) {
-        Desired named = byBone.get(firstEffector);
+    Desired firstGoal(K firstEffector) {
+        Desired named = byKey.get(firstEffector);
         return named != null ? named : first.position != null ? first : null;
     }
 
     /** The goal of {@code tip}; null for none. */
-    Desired goal(Bone tip, Bone firstEffector) {
-        Desired named = byBone.get(tip);
+    Desired goal(K tip, K firstEffector) {
+        Desired named = byKey.get(tip);
         return named != null ? named : tip == firstEffector && first.position != null ? first : null;
     }
 
     boolean isEmpty() {
-        return first.position == null && byBone.isEmpty();
+        return first.position == null && byKey.isEmpty();
     }
 
     /**
@@ -124,18 +140,18 @@ final class DesiredGoals {
             throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
         }
         set.clear();
-        if (members.length < byBone.size() + 1) {
-            members = new Desired[byBone.size() + 1];
+        if (members.length < byKey.size() + 1) {
+            members = new Desired[byKey.size() + 1];
         }
         if (first.position != null) {
             first.target.effector = 0;
             members[set.count()] = first;
             set.add(first.target);
         }
-        for (Map.Entry<Bone, Desired> entry : byBone.entrySet()) {
-            int effector = entry.getKey().effectorIndex();
+        for (Map.Entry<K, Desired> entry : byKey.entrySet()) {
+            int effector = effectorIndex.applyAsInt(entry.getKey());
             if (effector < 0) {
-                throw new IllegalStateException("bone '" + entry.getKey().getName()
+                throw new IllegalStateException("bone '" + name.apply(entry.getKey())
                         + "' has a desired position but is no longer an end effector (a bone was attached to it)");
             }
             entry.getValue().target.effector = effector;

@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-/** FABRIK: a frame is one backward and forward pass ({@link Fabrik}, the stepper's own). */
+/** FABRIK: a frame is one backward and forward pass ({@link Fabrik}, the workspace's own). */
 final class FabrikMove implements MoveRule {
     static final FabrikMove INSTANCE = new FabrikMove();
 
@@ -8,8 +8,8 @@ final class FabrikMove implements MoveRule {
     }
 
     @Override
-    public TaskStepper.Outcome move(TaskStepper stepper, KinematicChain chain, TargetSet goals, double damping,
+    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, TargetSet goals, double damping,
                                     double maxStep, double rotationScale) {
-        return stepper.fabrik().pass(stepper.errors(), chain, goals, maxStep, rotationScale);
+        return workspace.fabrik().pass(workspace.stepper().errors(), chain, goals, maxStep, rotationScale);
     }
 }

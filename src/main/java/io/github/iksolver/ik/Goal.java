@@ -27,9 +27,9 @@ public final class Goal {
     /** Default distance tolerance, in length units (metres for a URDF robot). */
     public static final double DEFAULT_DISTANCE_TOLERANCE = 1e-5;
     /** Default angle tolerance, in radians. */
-    public static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
+    public static final double DEFAULT_ANGLE_TOLERANCE = Target.DEFAULT_ANGLE_TOLERANCE;
     /** The lowest priority level a goal may have (levels run from 0, the highest, to this). */
-    public static final int MAX_PRIORITY = 15;
+    public static final int MAX_PRIORITY = Target.MAX_PRIORITY;
 
     private final boolean hasPosition;
     private final boolean hasOrientation;
@@ -206,25 +206,10 @@ public final class Goal {
         return angleTolerance;
     }
 
-    double x() {
-        return x;
-    }
-
-    double y() {
-        return y;
-    }
-
-    double z() {
-        return z;
-    }
-
-    /** The target orientation's rotation matrix, row-major. */
-    double[] rotation() {
-        return rotation;
-    }
-
-    double axisTolerance(int axis) {
-        return axisTolerances[axis];
+    /** Hands this goal's terms to the engine's form of a goal. */
+    void writeTo(Target target) {
+        target.set(hasPosition, hasOrientation, x, y, z, rotation, distanceTolerance, angleTolerance, axisTolerances,
+                weight, priority);
     }
 
     @Override

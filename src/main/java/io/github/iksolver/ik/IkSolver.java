@@ -78,7 +78,7 @@ public final class IkSolver {
     private double positionError;
     private double orientationError;
     /** Made on the first {@link #solveAll}. */
-    private BatchSolver batch;
+    private BatchSolver<IkSolver> batch;
 
     IkSolver(KinematicChain chain, long seed, List<String> jointNames, List<String> effectorNames) {
         this.chain = chain;
@@ -190,9 +190,12 @@ public final class IkSolver {
             check("starts[" + i + "]", starts[i], "goals[" + i + "]", goals[i], "out[" + i + "]", out[i]);
         }
         if (batch == null) {
-            batch = new BatchSolver();
+            batch = new BatchSolver<>(IkSolver::copy, IkSolver::copySettingsTo);
         }
-        return batch.solveAll(this, starts, goals, out, threads);
+        Status[] statuses = new Status[goals.length];
+        batch.solveAll(this, goals.length, threads,
+                (solver, i) -> statuses[i] = solver.solveChecked(starts[i], goals[i], out[i]));
+        return statuses;
     }
 
     /** A solver on its own copy of the chain, with this one's settings. */
@@ -209,7 +212,7 @@ public final class IkSolver {
 
     /** {@link #solve} once its arguments are known to be good. */
     Status solveChecked(double[] start, Goal goal, double[] out) {
-        target.set(goal);
+        goal.writeTo(target);
         targets.setOnly(target);
         return solveTargets(start, out);
     }
@@ -231,7 +234,7 @@ public final class IkSolver {
         targets.clear();
         for (int k = 0; k < goals.length; k++) {
             if (goals[k] != null) {
-                effectorTargets[k].set(goals[k]);
+                goals[k].writeTo(effectorTargets[k]);
                 targets.add(effectorTargets[k]);
             }
         }
@@ -357,7 +360,7 @@ public final class IkSolver {
         Validation.values("values", values, chain.size());
         Validation.notNull("goal", goal);
         chain.setValues(values);
-        measuredTarget.set(goal);
+        goal.writeTo(measuredTarget);
         measuredTargets.setOnly(measuredTarget);
         measured.evaluate(chain, measuredTargets, settings.rotationScale(chain));
     }

@@ -9,8 +9,8 @@ final class JacobianMove implements MoveRule {
     }
 
     @Override
-    public TaskStepper.Outcome move(TaskStepper stepper, KinematicChain chain, TargetSet goals, double damping,
+    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, TargetSet goals, double damping,
                                     double maxStep, double rotationScale) {
-        return stepper.step(chain, goals, rule, damping, maxStep, rotationScale);
+        return workspace.stepper().step(chain, goals, rule, damping, maxStep, rotationScale);
     }
 }

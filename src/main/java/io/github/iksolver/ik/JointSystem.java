@@ -64,7 +64,7 @@ public final class JointSystem {
      * position a chain reaches is a float and every squared error a double; a bone or a URDF file
      * beyond it is refused when it is built or read.
      */
-    public static final double MAX_REACH = 1e12;
+    public static final double MAX_REACH = Validation.MAX_REACH;
     /** How much a radian of orientation error weighs, as a fraction of the reach. */
     public static final double ROTATION_WEIGHT_FRACTION = SolverSettings.ROTATION_WEIGHT_FRACTION;
 
@@ -74,10 +74,12 @@ public final class JointSystem {
     private Engine engine;
     /** The method, damping, tolerance, step, work and time bounds and seed: one object, one set of defaults. */
     private final SolverSettings settings = SolverSettings.forJointSystem();
+    /** Null for the default, {@link SolverMethod#DAMPED_LEAST_SQUARES}: so that loading a robot loads no step rule. */
+    private SolverMethod method;
     /** The tip link of each end effector, for a URDF tree; null for bones, whose names serve. */
     private final List<String> effectorNames;
     /** Made on the first goal: loading a robot loads none of the goal machinery. */
-    private DesiredGoals goals;
+    private DesiredGoals<Bone> goals;
     /** Where each link of a URDF robot sits on the joints' frames; none for bones. */
     private final LinkPlacements links;
 
@@ -99,12 +101,19 @@ public final class JointSystem {
         this.links = LinkPlacements.NONE;
     }
 
-    JointSystem(KinematicChain chain, List<Bone> bones, List<String> effectorNames, LinkPlacements links) {
-        this.chain = chain;
-        this.bones = bones;
-        this.effectorNames = List.copyOf(effectorNames);
-        this.links = links;
+    /** A robot as the URDF reader made it: one bone a joint, named after it. */
+    JointSystem(UrdfReader.UrdfChain read) {
+        this.chain = read.chain();
+        List<Bone> made = new ArrayList<>();
+        for (int j = 0; j < read.jointNames().size(); j++) {
+            new Bone(chain, made, j, read.jointNames().get(j));
+        }
+        this.bones = made;
+        this.effectorNames = List.copyOf(read.effectorNames());
+        this.links = read.placements();
     }
+
+
 
     /**
      * Builds the serial chain from {@code baseLink} to {@code tipLink} of a URDF robot description,
@@ -119,7 +128,11 @@ public final class JointSystem {
      * @throws IOException if the file cannot be read
      */
     public static JointSystem fromUrdf(Path file, String baseLink, String tipLink) throws IOException {
-        return UrdfReader.read(file, baseLink, tipLink);
+        try {
+            return new JointSystem(UrdfReader.read(file, baseLink, tipLink));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
     }
 
     /**
@@ -135,7 +148,11 @@ public final class JointSystem {
      * @throws IOException if the file cannot be read
      */
     public static JointSystem fromUrdf(Path file, String baseLink, String... tipLinks) throws IOException {
-        return UrdfReader.read(file, baseLink, tipLinks);
+        try {
+            return new JointSystem(UrdfReader.read(file, baseLink, tipLinks));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
     }
 
     /**
@@ -148,7 +165,11 @@ public final class JointSystem {
      * @throws IOException if the file cannot be read
      */
     public static JointSystem fromUrdf(Path file) throws IOException {
-        return UrdfReader.readWhole(file);
+        try {
+            return new JointSystem(UrdfReader.readWhole(file));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
     }
 
     /**
@@ -484,9 +505,9 @@ public final class JointSystem {
         return goal == null ? null : goal.position;
     }
 
-    private DesiredGoals goals() {
+    private DesiredGoals<Bone> goals() {
         if (goals == null) {
-            goals = new DesiredGoals();
+            goals = new DesiredGoals<>(Bone::effectorIndex, Bone::getName);
         }
         return goals;
     }
@@ -562,8 +583,13 @@ public final class JointSystem {
      */
     public StepStatus moveToTarget() {
         TargetSet current = targets();
-        return engine().follower.step(chain, current, settings.method(), getDamping(), settings.maxStep(chain),
-                rotationScale(), settings.seed);
+        TargetFollower.Status status = engine().follower.step(chain, current, getMethod().move(), getDamping(),
+                settings.maxStep(chain), rotationScale(), settings.seed);
+        return switch (status) {
+            case REACHED -> StepStatus.REACHED;
+            case MOVING -> StepStatus.MOVING;
+            case UNREACHABLE -> StepStatus.UNREACHABLE;
+        };
     }
 
     /**
@@ -587,9 +613,9 @@ public final class JointSystem {
      */
     public SolveResult solve() {
         TargetSet current = targets();
-        if (settings.method().solvesByItsOwnPasses()) {
+        if (getMethod().solvesByItsOwnPasses()) {
             MethodSolver solver = engine().methodSolver;
-            solver.solve(chain, current, settings);
+            solver.solve(chain, current, getMethod().move(), settings);
             return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
                     solver.positionError(), solver.orientationError(), solver.iterations());
         }
@@ -637,9 +663,10 @@ public final class JointSystem {
     /** One step rule's state, one plan's state and one solver's, sharing the evaluation cache. */
     private static final class Engine {
         final TaskStepper stepper = new TaskStepper();
-        final TargetFollower follower = new TargetFollower(stepper);
+        final MoveWorkspace moves = new MoveWorkspace(stepper);
+        final TargetFollower follower = new TargetFollower(moves);
         final RestartingSolver solver = new RestartingSolver(stepper);
-        final MethodSolver methodSolver = new MethodSolver(stepper, solver);
+        final MethodSolver methodSolver = new MethodSolver(moves, solver);
     }
 
     private double rotationScale() {
@@ -648,7 +675,7 @@ public final class JointSystem {
 
     /** @return the step rule of {@link #moveToTarget()}; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */
     public SolverMethod getMethod() {
-        return settings.method();
+        return method == null ? SolverMethod.DAMPED_LEAST_SQUARES : method;
     }
 
     /**
@@ -657,7 +684,7 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code method} is null
      */
     public void setMethod(SolverMethod method) {
-        settings.method = Validation.notNull("method", method);
+        this.method = Validation.notNull("method", method);
     }
 
     /** @return the damping λ of {@link SolverMethod#DAMPED_LEAST_SQUARES}, in length units */

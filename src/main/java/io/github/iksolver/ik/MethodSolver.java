@@ -12,22 +12,23 @@ package io.github.iksolver.ik;
  * Deterministic without a time budget (the clock is then never read); allocation-free per solve.
  */
 final class MethodSolver {
+    private final MoveWorkspace workspace;
     private final TaskStepper stepper;
     private final RestartingSolver finisher;
     private final SolverSettings finishing = SolverSettings.forEngine();
     private int iterations;
     private boolean reached;
 
-    MethodSolver(TaskStepper stepper, RestartingSolver finisher) {
-        this.stepper = stepper;
+    MethodSolver(MoveWorkspace workspace, RestartingSolver finisher) {
+        this.workspace = workspace;
+        this.stepper = workspace.stepper();
         this.finisher = finisher;
     }
 
-    /** Solves from the chain's current values by {@code settings}'s method; leaves the chain where it ends. */
-    void solve(KinematicChain chain, TargetSet goals, SolverSettings settings) {
+    /** Solves from the chain's current values by {@code move}, a method's frame; leaves the chain where it ends. */
+    void solve(KinematicChain chain, TargetSet goals, MoveRule move, SolverSettings settings) {
         boolean timed = settings.budgetNanos != Long.MAX_VALUE;
         long started = timed ? System.nanoTime() : 0;
-        MoveRule move = settings.method().move();
         double damping = settings.frameDamping(chain);
         double rotationScale = settings.rotationScale(chain);
         GoalErrors errors = stepper.errors();
@@ -39,7 +40,7 @@ final class MethodSolver {
         boolean stalled = false;
         while (!reached && !stalled && iterations < settings.maxIterations
                 && !(timed && System.nanoTime() - started >= settings.budgetNanos)) {
-            TaskStepper.Outcome outcome = move.move(stepper, chain, goals, damping, Double.POSITIVE_INFINITY,
+            TaskStepper.Outcome outcome = move.move(workspace, chain, goals, damping, Double.POSITIVE_INFINITY,
                     rotationScale);
             iterations++;
             reached = outcome == TaskStepper.Outcome.WITHIN_TOLERANCE || errors.allReached();

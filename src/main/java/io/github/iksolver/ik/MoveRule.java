@@ -7,17 +7,17 @@ package io.github.iksolver.ik;
  * class here and a constant of {@link SolverMethod}. The main loop's plans, which keep it from
  * resting short of a reachable target, work the same over every kind.
  *
- * <p>Rules hold no state: what a move needs between frames lives in the {@link TaskStepper}.
+ * <p>Rules hold no state: what a move needs between frames lives in the {@link MoveWorkspace}.
  */
 interface MoveRule {
     /**
-     * Moves the chain one frame toward the goals, leaving {@code stepper.errors()} evaluated at
+     * Moves the chain one frame toward the goals, leaving {@code workspace.stepper().errors()} evaluated at
      * the new configuration.
      *
      * @param maxStep the farthest an effector is aimed in one frame (length units)
      * @return {@link TaskStepper.Outcome#STALLED} if nothing it could do reduced the error (the
      *     chain then stays as it was)
      */
-    TaskStepper.Outcome move(TaskStepper stepper, KinematicChain chain, TargetSet goals, double damping, double maxStep,
+    TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, TargetSet goals, double damping, double maxStep,
                              double rotationScale);
 }

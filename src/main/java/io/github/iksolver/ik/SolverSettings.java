@@ -31,8 +31,6 @@ final class SolverSettings {
     /** The seed every solve reseeds its restart generator with. */
     static final long SEED = 42;
 
-    /** Null for the default, {@link SolverMethod#DAMPED_LEAST_SQUARES}: so that loading a robot loads no step rule. */
-    SolverMethod method;
     double damping = Double.NaN;
     double tolerance = Double.NaN;
     double maxStepFraction = MAX_STEP_FRACTION;
@@ -56,13 +54,8 @@ final class SolverSettings {
         return new SolverSettings(ENGINE_MAX_ITERATIONS);
     }
 
-    SolverMethod method() {
-        return method == null ? SolverMethod.DAMPED_LEAST_SQUARES : method;
-    }
-
     /** Copies every value of {@code other} into these settings. */
     void copyFrom(SolverSettings other) {
-        method = other.method;
         damping = other.damping;
         tolerance = other.tolerance;
         maxStepFraction = other.maxStepFraction;

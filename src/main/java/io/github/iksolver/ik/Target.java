@@ -5,6 +5,11 @@ package io.github.iksolver.ik;
  * and refills it for every goal, so that changing targets allocates nothing.
  */
 final class Target {
+    /** The default angle tolerance, in radians (the public {@code Goal.DEFAULT_ANGLE_TOLERANCE}). */
+    static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
+    /** The lowest priority level (the public {@code Goal.MAX_PRIORITY}): levels run from 0, the highest, to this. */
+    static final int MAX_PRIORITY = 15;
+
     boolean hasPosition;
     boolean hasOrientation;
     double x;
@@ -30,30 +35,34 @@ final class Target {
         return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
     }
 
-    void set(Goal goal) {
+    /**
+     * Takes a public goal's terms (the API hands them over: {@code Goal.writeTo}); the rotation is
+     * row-major, {@code axisTolerances} the six per-axis tolerances.
+     */
+    void set(boolean position, boolean orientation, double targetX, double targetY, double targetZ,
+             double[] targetRotation, double distance, double angle, double[] axes, double goalWeight, int level) {
         revision++;
-        if (hasPosition != goal.hasPosition() || hasOrientation != goal.hasOrientation()
-                || priority != goal.getPriority()) {
+        if (hasPosition != position || hasOrientation != orientation || priority != level) {
             shape++;
         }
-        hasPosition = goal.hasPosition();
-        hasOrientation = goal.hasOrientation();
-        x = goal.x();
-        y = goal.y();
-        z = goal.z();
+        hasPosition = position;
+        hasOrientation = orientation;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
         if (hasOrientation) {
-            System.arraycopy(goal.rotation(), 0, rotation, 0, 9);
+            System.arraycopy(targetRotation, 0, rotation, 0, 9);
         }
-        distanceTolerance = goal.getDistanceTolerance();
-        angleTolerance = goal.getAngleTolerance();
+        distanceTolerance = distance;
+        angleTolerance = angle;
         boolean free = true;
         for (int i = 0; i < 6; i++) {
-            axisTolerances[i] = goal.axisTolerance(i);
+            axisTolerances[i] = axes[i];
             free &= axisTolerances[i] == Double.POSITIVE_INFINITY;
         }
         axesFree = free;
-        weight = goal.getWeight();
-        priority = goal.getPriority();
+        weight = goalWeight;
+        priority = level;
     }
 
     /** A position, in any orientation, within {@code tolerance}. */
@@ -68,7 +77,7 @@ final class Target {
         y = targetY;
         z = targetZ;
         distanceTolerance = tolerance;
-        angleTolerance = Goal.DEFAULT_ANGLE_TOLERANCE;
+        angleTolerance = DEFAULT_ANGLE_TOLERANCE;
         if (!axesFree) {
             java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
             axesFree = true;

@@ -23,6 +23,16 @@ package io.github.iksolver.ik;
  * chain; a plan is sought at most once per stall.
  */
 final class TargetFollower {
+    /** What a frame did: the API's {@code StepStatus}, one for one. */
+    enum Status {
+        /** Every goal is within its tolerance. */
+        REACHED,
+        /** The joints moved toward the goals. */
+        MOVING,
+        /** The goals are out of reach: the joints rest at the closest pose found. */
+        UNREACHABLE
+    }
+
     /** Frames over which progress is judged. */
     static final int PROGRESS_WINDOW = 12;
     /** A window of Jacobian frames that removes less than this fraction of the error is a stall. */
@@ -45,6 +55,7 @@ final class TargetFollower {
     static final int PLAN_WORK_PER_FRAME = 16_384;
     private static final int MAX_HALVINGS = 30;
 
+    private final MoveWorkspace workspace;
     private final TaskStepper stepper;
     private final TaskStepper planStepper = new TaskStepper();
     private final RestartingSolver planner = new RestartingSolver(planStepper);
@@ -77,8 +88,9 @@ final class TargetFollower {
     private int windowFrames;
     private double windowError;
 
-    TargetFollower(TaskStepper stepper) {
-        this.stepper = stepper;
+    TargetFollower(MoveWorkspace workspace) {
+        this.workspace = workspace;
+        this.stepper = workspace.stepper();
     }
 
     /** The steps the plan searches have taken so far: what bounds a frame's work. */
@@ -101,7 +113,7 @@ final class TargetFollower {
         windowError = Double.POSITIVE_INFINITY;
     }
 
-    StepStatus step(KinematicChain chain, TargetSet target, SolverMethod method, double damping, double maxStep,
+    Status step(KinematicChain chain, TargetSet target, MoveRule move, double damping, double maxStep,
                     double rotationScale, long seed) {
         int n = chain.size();
         if (plan.length < n) {
@@ -123,11 +135,11 @@ final class TargetFollower {
         if (stepper.errors().allReached()) {
             following = false;
             searching = false;
-            return StepStatus.REACHED;
+            return Status.REACHED;
         }
         if (atRest) {
             if (sameValues(chain, resting)) {
-                return StepStatus.UNREACHABLE;
+                return Status.UNREACHABLE;
             }
             // Moved by hand: look again from here.
             atRest = false;
@@ -137,12 +149,12 @@ final class TargetFollower {
             boolean arrived = headForPlan(chain, maxStep);
             stepper.errors().evaluate(chain, target, rotationScale);
             if (!arrived) {
-                return stepper.errors().allReached() ? StepStatus.REACHED : StepStatus.MOVING;
+                return stepper.errors().allReached() ? Status.REACHED : Status.MOVING;
             }
             following = false;
             restartWindow();
             if (stepper.errors().allReached()) {
-                return StepStatus.REACHED;
+                return Status.REACHED;
             }
             // The plan was the closest pose, not a solution: it is where the arm rests.
             return rest(chain);
@@ -150,22 +162,22 @@ final class TargetFollower {
         if (searching) {
             if (!holding) {
                 // The arm's own frames still helped, if slowly: they go on while the plan is sought.
-                TaskStepper.Outcome outcome = method.move().move(stepper, chain, target, damping, maxStep,
+                TaskStepper.Outcome outcome = move.move(workspace, chain, target, damping, maxStep,
                         rotationScale);
                 if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE || stepper.errors().allReached()) {
                     searching = false;
-                    return StepStatus.REACHED;
+                    return Status.REACHED;
                 }
                 holding = outcome == TaskStepper.Outcome.STALLED;
             }
             return searchPlan(chain, target, rotationScale);
         }
-        TaskStepper.Outcome outcome = method.move().move(stepper, chain, target, damping, maxStep, rotationScale);
+        TaskStepper.Outcome outcome = move.move(workspace, chain, target, damping, maxStep, rotationScale);
         if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
-            return StepStatus.REACHED;
+            return Status.REACHED;
         }
         if (stepper.errors().allReached()) {
-            return StepStatus.REACHED;
+            return Status.REACHED;
         }
         boolean stalled = outcome == TaskStepper.Outcome.STALLED;
         if (windowError == Double.POSITIVE_INFINITY) {
@@ -177,10 +189,10 @@ final class TargetFollower {
             windowError = stepper.errors().weightedError();
         }
         if (!stalled) {
-            return StepStatus.MOVING;
+            return Status.MOVING;
         }
         if (planFailed) {
-            return outcome == TaskStepper.Outcome.STALLED ? rest(chain) : StepStatus.MOVING;
+            return outcome == TaskStepper.Outcome.STALLED ? rest(chain) : Status.MOVING;
         }
         beginPlan(chain, seed);
         holding = outcome == TaskStepper.Outcome.STALLED;
@@ -191,24 +203,24 @@ final class TargetFollower {
      * One frame's slice of the plan search; when the search ends, the arm follows the plan found,
      * or, with none, rests where it stands.
      */
-    private StepStatus searchPlan(KinematicChain chain, TargetSet target, double rotationScale) {
+    private Status searchPlan(KinematicChain chain, TargetSet target, double rotationScale) {
         if (!advancePlan(chain, target, rotationScale)) {
-            return StepStatus.MOVING;
+            return Status.MOVING;
         }
         searching = false;
         if (found) {
             following = true;
-            return StepStatus.MOVING;
+            return Status.MOVING;
         }
         // Nothing found reaches the target or comes nearer it than the arm stands: it rests here.
         planFailed = true;
         return rest(chain);
     }
 
-    private StepStatus rest(KinematicChain chain) {
+    private Status rest(KinematicChain chain) {
         atRest = true;
         chain.copyValuesTo(resting);
-        return StepStatus.UNREACHABLE;
+        return Status.UNREACHABLE;
     }
 
     private static boolean sameValues(KinematicChain chain, double[] values) {

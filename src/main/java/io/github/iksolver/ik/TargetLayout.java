@@ -22,7 +22,7 @@ final class TargetLayout {
     private long sortedMembership = -1;
     private KinematicChain sortedChain;
     private long sortedStructure = -1;
-    private final int[] denseLevel = new int[Goal.MAX_PRIORITY + 1];
+    private final int[] denseLevel = new int[Target.MAX_PRIORITY + 1];
     /**
      * Goals whose effectors share no joint are independent: their block of the Gram matrix is
      * apart from the others', so each is solved alone (a humanoid's legs and arms). Goals come

@@ -32,8 +32,6 @@ final class TaskStepper {
     static final double MAX_JOINT_STEP = Math.PI / 4;
     /** Largest change of a prismatic joint in one step, as a fraction of the reach. */
     static final double MAX_SLIDE_FRACTION = 0.25;
-    private CoordinateDescent coordinateDescent;
-    private Fabrik fabrik;
     /** Each pass fixes at least one more joint at a limit; past this many the rest just clamp. */
     private static final int MAX_LIMIT_PASSES = 6;
 
@@ -47,22 +45,6 @@ final class TaskStepper {
     private double[] weighted = new double[0];
 
     /** The error of the pose the last step or evaluation left, against its goals. */
-    /** The workspace of {@link FabrikMove}, this stepper's own; made on first use. */
-    Fabrik fabrik() {
-        if (fabrik == null) {
-            fabrik = new Fabrik();
-        }
-        return fabrik;
-    }
-
-    /** The workspace of {@link CoordinateDescentMove}, this stepper's own; made on first use. */
-    CoordinateDescent coordinateDescent() {
-        if (coordinateDescent == null) {
-            coordinateDescent = new CoordinateDescent();
-        }
-        return coordinateDescent;
-    }
-
     GoalErrors errors() {
         return errors;
     }

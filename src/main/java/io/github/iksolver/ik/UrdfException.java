@@ -13,4 +13,11 @@ public final class UrdfException extends IOException {
     UrdfException(String message, Throwable cause) {
         super(message, cause);
     }
+
+    /** The reader's report as the public exception: the same message, cause and stack. */
+    static UrdfException of(UrdfReadException report) {
+        UrdfException exception = new UrdfException(report.getMessage(), report.getCause());
+        exception.setStackTrace(report.getStackTrace());
+        return exception;
+    }
 }

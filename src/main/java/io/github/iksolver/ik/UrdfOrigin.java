@@ -43,7 +43,7 @@ final class UrdfOrigin {
         String quaternion = origin.attribute("quat_xyzw").trim();
         if (quaternion.isEmpty()) {
             return rpy.isEmpty() ? UrdfReader.identity()
-                    : UrdfReader.rollPitchYaw(UrdfShapeReader.numbers(origin, "rpy", 3, null));
+                    : UrdfReader.rollPitchYaw(numbers(origin, "rpy", 3, null));
         }
         if (!quaternions) {
             throw new IllegalArgumentException("an <origin> with quat_xyzw in a file of version 1.0: quaternion "
@@ -52,7 +52,7 @@ final class UrdfOrigin {
         if (!rpy.isEmpty()) {
             throw new IllegalArgumentException("an <origin> with both rpy and quat_xyzw: give one");
         }
-        double[] q = UrdfShapeReader.numbers(origin, "quat_xyzw", 4, null);
+        double[] q = numbers(origin, "quat_xyzw", 4, null);
         double length = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         if (!(length > 0) || !Double.isFinite(length)) {
             throw new IllegalArgumentException("an <origin> quat_xyzw '" + quaternion + "' that is not a rotation");
@@ -66,5 +66,39 @@ final class UrdfOrigin {
             2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
             2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
         };
+    }
+
+    /**
+     * The attribute's {@code count} finite numbers, or {@code fallback} without it.
+     *
+     * @throws IllegalArgumentException naming the element and attribute: none and no fallback,
+     *     another count, or a value that is not a finite number
+     */
+    static double[] numbers(XmlElement element, String attribute, int count, double[] fallback) {
+        String text = element.attribute(attribute).trim();
+        if (text.isEmpty()) {
+            if (fallback == null) {
+                throw new IllegalArgumentException("a <" + element.tag() + "> without " + attribute);
+            }
+            return fallback;
+        }
+        String[] words = UrdfReader.words(text);
+        if (words.length != count) {
+            throw new IllegalArgumentException("a <" + element.tag() + "> " + attribute + " '" + text + "' that is not "
+                    + count + " number" + (count == 1 ? "" : "s"));
+        }
+        double[] values = new double[count];
+        for (int i = 0; i < count; i++) {
+            try {
+                values[i] = DecimalNumbers.parse(words[i]);
+            } catch (NumberFormatException e) {
+                values[i] = Double.NaN;
+            }
+            if (!Double.isFinite(values[i])) {
+                throw new IllegalArgumentException("a <" + element.tag() + "> " + attribute + " '" + text
+                        + "' that is not finite numbers");
+            }
+        }
+        return values;
     }
 }

@@ -45,18 +45,26 @@ final class UrdfReader {
                  Map<String, List<JointElement>> childJointsOf) {
     }
 
-    static JointSystem read(Path file, String baseLink, String tipLink) throws IOException {
+    /**
+     * What the reader makes of a robot: the engine's tree, its joints' names in index order, the
+     * end effectors' link names in effector order, and where every link lies.
+     */
+    record UrdfChain(KinematicChain chain, List<String> jointNames, List<String> effectorNames,
+                     LinkPlacements placements) {
+    }
+
+    static UrdfChain read(Path file, String baseLink, String tipLink) throws IOException {
         return read(file, baseLink, new String[] {tipLink});
     }
 
     /** The tree spanned by {@code baseLink} and every tip: the joints on the paths from the base to the tips, each once. */
-    static JointSystem read(Path file, String baseLink, String... tipLinks) throws IOException {
+    static UrdfChain read(Path file, String baseLink, String... tipLinks) throws IOException {
         Validation.notNull("file", file);
         return read(model(file), file, baseLink, tipLinks);
     }
 
     /** {@link #read(Path, String, String...)} from a model already read. */
-    static JointSystem read(Model model, Path file, String baseLink, String... tipLinks) throws UrdfException {
+    static UrdfChain read(Model model, Path file, String baseLink, String... tipLinks) throws UrdfReadException {
         Validation.notNull("baseLink", baseLink);
         Validation.notNull("tipLinks", tipLinks);
         if (tipLinks.length == 0) {
@@ -78,7 +86,7 @@ final class UrdfReader {
         for (String tip : tipLinks) {
             for (JointElement joint : path(model.parentJointOf(), baseLink, tip)) {
                 if (isFree(joint)) {
-                    throw new UrdfException(file + ": joint '" + joint.name() + "' (" + joint.type()
+                    throw new UrdfReadException(file + ": joint '" + joint.name() + "' (" + joint.type()
                             + ") lies between link '" + baseLink + "' and link '" + tip + "'; iksolver solves through "
                             + "revolute, continuous and prismatic joints: take a base below it or a tip above it");
                 }
@@ -89,13 +97,13 @@ final class UrdfReader {
     }
 
     /** The whole robot: from its root link (the one link no joint has as child) to every leaf link. */
-    static JointSystem readWhole(Path file) throws IOException {
+    static UrdfChain readWhole(Path file) throws IOException {
         Validation.notNull("file", file);
         return readWhole(model(file), file);
     }
 
     /** {@link #readWhole(Path)} from a model already read. */
-    static JointSystem readWhole(Model model, Path file) throws UrdfException {
+    static UrdfChain readWhole(Model model, Path file) throws UrdfReadException {
         List<String> roots = new ArrayList<>();
         List<String> leaves = new ArrayList<>();
         for (String link : model.linkOrder()) {
@@ -107,7 +115,7 @@ final class UrdfReader {
             }
         }
         if (roots.size() != 1) {
-            throw new UrdfException(file + " has " + roots.size() + " root links " + roots
+            throw new UrdfReadException(file + " has " + roots.size() + " root links " + roots
                     + "; name the base: fromUrdf(file, baseLink, tipLinks...)");
         }
         // A robot hung from a world link by a floating or planar joint stands on the link below it.
@@ -173,7 +181,7 @@ final class UrdfReader {
         try {
             quaternions = UrdfOrigin.quaternions(robot);
         } catch (IllegalArgumentException e) {
-            throw new UrdfException(file + ": " + e.getMessage());
+            throw new UrdfReadException(file + ": " + e.getMessage());
         }
         // Sized for the file at once: growing maps of ten thousand links was a good part of reading them.
         int elements = robot.children().size();
@@ -189,14 +197,14 @@ final class UrdfReader {
             if (element.tag().equals("link")) {
                 String name = required(element, "name", "a <link>");
                 if (!links.add(name)) {
-                    throw new UrdfException("link '" + name + "' is defined twice");
+                    throw new UrdfReadException("link '" + name + "' is defined twice");
                 }
                 linkOrder.add(name);
                 linkElements.put(name, element);
             } else if (element.tag().equals("joint")) {
                 JointElement joint = joint(element, quaternions);
                 if (!jointNames.add(joint.name())) {
-                    throw new UrdfException("joint '" + joint.name() + "' is defined twice");
+                    throw new UrdfReadException("joint '" + joint.name() + "' is defined twice");
                 }
                 joints.add(joint);
             }
@@ -204,12 +212,12 @@ final class UrdfReader {
         for (JointElement joint : joints) {
             for (String link : new String[] {joint.parent(), joint.child()}) {
                 if (!links.contains(link)) {
-                    throw new UrdfException("joint '" + joint.name() + "' names link '" + link + "', which is not defined");
+                    throw new UrdfReadException("joint '" + joint.name() + "' names link '" + link + "', which is not defined");
                 }
             }
             JointElement other = parentJointOf.put(joint.child(), joint);
             if (other != null) {
-                throw new UrdfException("link '" + joint.child() + "' is the child of two joints, '" + other.name()
+                throw new UrdfReadException("link '" + joint.child() + "' is the child of two joints, '" + other.name()
                         + "' and '" + joint.name() + "': a robot description is a tree");
             }
             // No lambda here: the first one in a JVM costs a cold load its bootstrap, milliseconds.
@@ -231,7 +239,7 @@ final class UrdfReader {
             // Refused by its size before reading, and by what was read should it grow meanwhile.
             bytes = file.toFile().length() > MAX_FILE_BYTES ? null : in.readNBytes(MAX_FILE_BYTES + 1);
             if (bytes == null || bytes.length > MAX_FILE_BYTES) {
-                throw new UrdfException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
+                throw new UrdfReadException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
             }
         } catch (FileNotFoundException e) {
             throw Files.exists(file) ? e : new NoSuchFileException(file.toString());
@@ -240,10 +248,10 @@ final class UrdfReader {
         try {
             root = XmlElement.parse(bytes);
         } catch (XmlElement.XmlFormatException e) {
-            throw new UrdfException(file + " is not well-formed XML: " + e.getMessage(), e);
+            throw new UrdfReadException(file + " is not well-formed XML: " + e.getMessage(), e);
         }
         if (!root.tag().equals("robot")) {
-            throw new UrdfException(file + ": the root element is <" + root.tag() + ">, not <robot>");
+            throw new UrdfReadException(file + ": the root element is <" + root.tag() + ">, not <robot>");
         }
         return root;
     }
@@ -256,12 +264,12 @@ final class UrdfReader {
      * One joint. Every message names the joint and the element, and is put together only when it is
      * thrown: a large description's joints must not pay for words no one reads.
      */
-    private static JointElement joint(XmlElement element, boolean quaternions) throws UrdfException {
+    private static JointElement joint(XmlElement element, boolean quaternions) throws UrdfReadException {
         String name = required(element, "name", "a <joint>", "");
         String where = "joint '" + name + "'";
         String type = required(element, "type", where, "");
         if (!TYPES.contains(type)) {
-            throw new UrdfException(where + " has type '" + type + "'; URDF joints are revolute, continuous, "
+            throw new UrdfReadException(where + " has type '" + type + "'; URDF joints are revolute, continuous, "
                     + "prismatic, fixed, floating and planar");
         }
         String parent = required(child(element, "parent", where), "link", where, " <parent>");
@@ -278,7 +286,7 @@ final class UrdfReader {
         try {
             rotation = origin == null ? identity() : UrdfOrigin.rotation(origin, quaternions);
         } catch (IllegalArgumentException e) {
-            throw new UrdfException(where + " has " + e.getMessage());
+            throw new UrdfReadException(where + " has " + e.getMessage());
         }
         XmlElement axisElement = element.child("axis");
         double[] axis = axisElement == null ? null : triple(axisElement, "xyz", null, where, " <axis>");
@@ -287,19 +295,19 @@ final class UrdfReader {
         }
         double length = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
         if (!type.equals("fixed") && !type.equals("floating") && length == 0) {
-            throw new UrdfException(where + " has a zero <axis>");
+            throw new UrdfReadException(where + " has a zero <axis>");
         }
         double lower = Double.NEGATIVE_INFINITY;
         double upper = Double.POSITIVE_INFINITY;
         if (type.equals("revolute") || type.equals("prismatic")) {
             XmlElement limit = element.child("limit");
             if (limit == null) {
-                throw new UrdfException(where + " is " + type + " and needs a <limit>");
+                throw new UrdfReadException(where + " is " + type + " and needs a <limit>");
             }
             lower = number(limit, "lower", 0, where, " <limit>");
             upper = number(limit, "upper", 0, where, " <limit>");
             if (lower > upper) {
-                throw new UrdfException(where + " <limit> has lower " + lower + " above upper " + upper);
+                throw new UrdfReadException(where + " <limit> has lower " + lower + " above upper " + upper);
             }
             if (type.equals("prismatic")) {
                 withinReach(lower, where, " <limit> lower");
@@ -348,8 +356,8 @@ final class UrdfReader {
      * {@code skipStatic}: leave out tips with no movable joint above them, or behind the same joint
      * as an earlier tip (the whole-robot form, whose leaves include sensor frames).
      */
-    private static JointSystem build(Model model, Set<JointElement> spanned, Path file, String base, String[] tips,
-                                     boolean skipStatic) throws UrdfException {
+    private static UrdfChain build(Model model, Set<JointElement> spanned, Path file, String base, String[] tips,
+                                     boolean skipStatic) throws UrdfReadException {
         Walk walk = new Walk(model, spanned, file, base, tips);
         walk.stack.push(new Step(null, base, -1, identity(), new double[3]));
         while (!walk.stack.isEmpty()) {
@@ -370,18 +378,18 @@ final class UrdfReader {
                 continue;
             }
             if (noJoint) {
-                throw new UrdfException(file + ": no movable joint between link '" + base + "' and link '" + tips[i]
+                throw new UrdfReadException(file + ": no movable joint between link '" + base + "' and link '" + tips[i]
                         + "'");
             }
             if (shared) {
-                throw new UrdfException(file + ": link '" + tips[i] + "' is behind the same joint ('"
+                throw new UrdfReadException(file + ": link '" + tips[i] + "' is behind the same joint ('"
                         + names.get(tip.joint()) + "') as another tip; name one of them");
             }
             effectorNames.add(tips[i]);
             effectors.add(tip);
         }
         if (chain.size() == 0 || effectors.isEmpty()) {
-            throw new UrdfException(file + ": no movable joint between link '" + base + "' and the tips "
+            throw new UrdfReadException(file + ": no movable joint between link '" + base + "' and the tips "
                     + List.of(tips));
         }
         if (effectors.size() == 1) {
@@ -396,16 +404,12 @@ final class UrdfReader {
                         tip.translation()[2]);
             }
         }
-        if (chain.reach() > JointSystem.MAX_REACH) {
-            throw new UrdfException(file + ": the robot from link '" + base + "' reaches " + chain.reach()
-                    + ", beyond the largest reach iksolver takes (" + JointSystem.MAX_REACH + ")");
-        }
-        List<Bone> bones = new ArrayList<>();
-        for (int j = 0; j < names.size(); j++) {
-            new Bone(chain, bones, j, names.get(j));
+        if (chain.reach() > Validation.MAX_REACH) {
+            throw new UrdfReadException(file + ": the robot from link '" + base + "' reaches " + chain.reach()
+                    + ", beyond the largest reach iksolver takes (" + Validation.MAX_REACH + ")");
         }
         RestPlacements.placeTheRest(model, base, placements);
-        return new JointSystem(chain, bones, effectorNames, placements);
+        return new UrdfChain(chain, names, effectorNames, placements);
     }
 
     /**
@@ -437,9 +441,9 @@ final class UrdfReader {
             }
         }
 
-        void visit(Step step) throws UrdfException {
+        void visit(Step step) throws UrdfReadException {
             if (!visited.add(step.link())) {
-                throw new UrdfException(file + ": the joints below link '" + base + "' reach link '" + step.link()
+                throw new UrdfReadException(file + ": the joints below link '" + base + "' reach link '" + step.link()
                         + "' twice");
             }
             int joint = step.joint();
@@ -521,30 +525,30 @@ final class UrdfReader {
         return product;
     }
 
-    private static XmlElement child(XmlElement parent, String tag, String where) throws UrdfException {
+    private static XmlElement child(XmlElement parent, String tag, String where) throws UrdfReadException {
         XmlElement child = parent.child(tag);
         if (child == null) {
-            throw new UrdfException(where + " has no <" + tag + ">");
+            throw new UrdfReadException(where + " has no <" + tag + ">");
         }
         return child;
     }
 
-    private static String required(XmlElement element, String attribute, String where) throws UrdfException {
+    private static String required(XmlElement element, String attribute, String where) throws UrdfReadException {
         return required(element, attribute, where, "");
     }
 
     /** The attribute's value; {@code where} and {@code part} name the element, joined only if it is thrown. */
     private static String required(XmlElement element, String attribute, String where, String part)
-            throws UrdfException {
+            throws UrdfReadException {
         String value = element.attribute(attribute).trim();
         if (value.isEmpty()) {
-            throw new UrdfException(where + part + " has no '" + attribute + "' attribute");
+            throw new UrdfReadException(where + part + " has no '" + attribute + "' attribute");
         }
         return value;
     }
 
     private static double number(XmlElement element, String attribute, double fallback, String where, String part)
-            throws UrdfException {
+            throws UrdfReadException {
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
@@ -553,14 +557,14 @@ final class UrdfReader {
     }
 
     private static double[] triple(XmlElement element, String attribute, double[] fallback, String where, String part)
-            throws UrdfException {
+            throws UrdfReadException {
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
         }
         String[] parts = words(text);
         if (parts.length != 3) {
-            throw new UrdfException(where + part + " " + attribute + " needs three numbers, was '" + text + "'");
+            throw new UrdfReadException(where + part + " " + attribute + " needs three numbers, was '" + text + "'");
         }
         double[] values = new double[3];
         for (int i = 0; i < 3; i++) {
@@ -592,38 +596,38 @@ final class UrdfReader {
     }
 
     /** A length (an offset, a travel) within what the float API can represent: see {@link JointSystem#MAX_REACH}. */
-    private static void withinReach(double value, String where, String part) throws UrdfException {
-        if (Math.abs(value) > JointSystem.MAX_REACH) {
-            throw new UrdfException(where + part + " is " + value + ", beyond the largest length iksolver takes ("
-                    + JointSystem.MAX_REACH + ")");
+    private static void withinReach(double value, String where, String part) throws UrdfReadException {
+        if (Math.abs(value) > Validation.MAX_REACH) {
+            throw new UrdfReadException(where + part + " is " + value + ", beyond the largest length iksolver takes ("
+                    + Validation.MAX_REACH + ")");
         }
     }
 
-    private static double parse(String text, String where, String part, String attribute) throws UrdfException {
+    private static double parse(String text, String where, String part, String attribute) throws UrdfReadException {
         try {
             double value = DecimalNumbers.parse(text);
             if (!Double.isFinite(value)) {
-                throw new UrdfException(where + part + attribute + " has a value that is not a finite number: '" + text
+                throw new UrdfReadException(where + part + attribute + " has a value that is not a finite number: '" + text
                         + "'");
             }
             return value;
         } catch (NumberFormatException e) {
-            throw new UrdfException(where + part + attribute + " has a value that is not a number: '" + text + "'", e);
+            throw new UrdfReadException(where + part + attribute + " has a value that is not a number: '" + text + "'", e);
         }
     }
 
     /** A number of a triple, named in the message with the whole triple's text. */
     private static double parse(String word, String where, String part, String text, String attribute)
-            throws UrdfException {
+            throws UrdfReadException {
         try {
             double value = DecimalNumbers.parse(word);
             if (!Double.isFinite(value)) {
-                throw new UrdfException(where + part + " " + attribute + " '" + text
+                throw new UrdfReadException(where + part + " " + attribute + " '" + text
                         + "' has a value that is not a finite number: '" + word + "'");
             }
             return value;
         } catch (NumberFormatException e) {
-            throw new UrdfException(where + part + " " + attribute + " '" + text
+            throw new UrdfReadException(where + part + " " + attribute + " '" + text
                     + "' has a value that is not a number: '" + word + "'", e);
         }
     }

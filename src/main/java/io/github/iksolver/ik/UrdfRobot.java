@@ -35,7 +35,11 @@ public final class UrdfRobot {
      */
     public static UrdfRobot read(Path file) throws IOException {
         Validation.notNull("file", file);
-        return new UrdfRobot(file, UrdfReader.model(file));
+        try {
+            return new UrdfRobot(file, UrdfReader.model(file));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
     }
 
     /** @return the file it was read from */
@@ -103,7 +107,11 @@ public final class UrdfRobot {
      * @throws IllegalArgumentException if a link is unknown or not below the base, or the tips are empty or repeat
      */
     public JointSystem newJointSystem(String baseLink, String... tipLinks) throws UrdfException {
-        return UrdfReader.read(model, file, baseLink, tipLinks);
+        try {
+            return new JointSystem(UrdfReader.read(model, file, baseLink, tipLinks));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
     }
 
     /**
@@ -112,6 +120,10 @@ public final class UrdfRobot {
      * @throws UrdfException if the robot has more than one root link or no movable joint
      */
     public JointSystem newJointSystem() throws UrdfException {
-        return UrdfReader.readWhole(model, file);
+        try {
+            return new JointSystem(UrdfReader.readWhole(model, file));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
     }
 }

@@ -71,11 +71,11 @@ final class UrdfShapeReader {
         if (origin == null) {
             return Matrix4f.identity();
         }
-        double[] xyz = numbers(origin, "xyz", 3, new double[3]);
+        double[] xyz = UrdfOrigin.numbers(origin, "xyz", 3, new double[3]);
         for (double offset : xyz) {
-            if (Math.abs(offset) > JointSystem.MAX_REACH) {
+            if (Math.abs(offset) > Validation.MAX_REACH) {
                 throw new IllegalArgumentException("an <origin> xyz '" + origin.attribute("xyz").trim()
-                        + "' beyond the largest length iksolver takes (" + JointSystem.MAX_REACH + ")");
+                        + "' beyond the largest length iksolver takes (" + Validation.MAX_REACH + ")");
             }
         }
         double[] r = UrdfOrigin.rotation(origin, quaternions);
@@ -93,24 +93,24 @@ final class UrdfShapeReader {
         XmlElement shape = geometry.children().get(0);
         switch (shape.tag()) {
             case "box": {
-                double[] size = positive(numbers(shape, "size", 3, null), "<box> size");
+                double[] size = positive(UrdfOrigin.numbers(shape, "size", 3, null), "<box> size");
                 return new UrdfGeometry.Box(size[0], size[1], size[2]);
             }
             case "cylinder": {
-                double radius = positive(numbers(shape, "radius", 1, null), "<cylinder> radius")[0];
-                double length = positive(numbers(shape, "length", 1, null), "<cylinder> length")[0];
+                double radius = positive(UrdfOrigin.numbers(shape, "radius", 1, null), "<cylinder> radius")[0];
+                double length = positive(UrdfOrigin.numbers(shape, "length", 1, null), "<cylinder> length")[0];
                 return new UrdfGeometry.Cylinder(radius, length);
             }
             case "sphere":
-                return new UrdfGeometry.Sphere(positive(numbers(shape, "radius", 1, null), "<sphere> radius")[0]);
+                return new UrdfGeometry.Sphere(positive(UrdfOrigin.numbers(shape, "radius", 1, null), "<sphere> radius")[0]);
             case "mesh": {
                 String filename = shape.attribute("filename").trim();
                 if (filename.isEmpty()) {
                     return new UrdfGeometry.Unsupported("a <mesh> without a filename");
                 }
-                double[] scale = numbers(shape, "scale", 3, new double[] {1, 1, 1});
+                double[] scale = UrdfOrigin.numbers(shape, "scale", 3, new double[] {1, 1, 1});
                 for (double s : scale) {
-                    if (s == 0 || Math.abs(s) > JointSystem.MAX_REACH) {
+                    if (s == 0 || Math.abs(s) > Validation.MAX_REACH) {
                         return new UrdfGeometry.Unsupported("a <mesh> " + filename + " with scale '"
                                 + shape.attribute("scale").trim() + "'");
                     }
@@ -124,7 +124,7 @@ final class UrdfShapeReader {
 
     private static double[] positive(double[] values, String what) {
         for (double value : values) {
-            if (!(value > 0 && value <= JointSystem.MAX_REACH)) {
+            if (!(value > 0 && value <= Validation.MAX_REACH)) {
                 throw new IllegalArgumentException("a " + what + " of " + value);
             }
         }
@@ -132,40 +132,6 @@ final class UrdfShapeReader {
     }
 
     /** {@code count} numbers from an attribute; {@code fallback} where it is absent (null: required). */
-    /**
-     * The attribute's {@code count} finite numbers, or {@code fallback} without it.
-     *
-     * @throws IllegalArgumentException naming the element and attribute: none and no fallback,
-     *     another count, or a value that is not a finite number
-     */
-    static double[] numbers(XmlElement element, String attribute, int count, double[] fallback) {
-        String text = element.attribute(attribute).trim();
-        if (text.isEmpty()) {
-            if (fallback == null) {
-                throw new IllegalArgumentException("a <" + element.tag() + "> without " + attribute);
-            }
-            return fallback;
-        }
-        String[] words = UrdfReader.words(text);
-        if (words.length != count) {
-            throw new IllegalArgumentException("a <" + element.tag() + "> " + attribute + " '" + text + "' that is not "
-                    + count + " number" + (count == 1 ? "" : "s"));
-        }
-        double[] values = new double[count];
-        for (int i = 0; i < count; i++) {
-            try {
-                values[i] = DecimalNumbers.parse(words[i]);
-            } catch (NumberFormatException e) {
-                values[i] = Double.NaN;
-            }
-            if (!Double.isFinite(values[i])) {
-                throw new IllegalArgumentException("a <" + element.tag() + "> " + attribute + " '" + text
-                        + "' that is not finite numbers");
-            }
-        }
-        return values;
-    }
-
     /** The colour of a {@code <material>}'s {@code <color rgba>}, clamped into [0, 1]; null if it has none or it is malformed. */
     private static UrdfColour colour(XmlElement material) {
         XmlElement color = material.child("color");
@@ -174,7 +140,7 @@ final class UrdfShapeReader {
         }
         double[] rgba;
         try {
-            rgba = numbers(color, "rgba", 4, null);
+            rgba = UrdfOrigin.numbers(color, "rgba", 4, null);
         } catch (IllegalArgumentException e) {
             return null;
         }

@@ -4,6 +4,9 @@ import io.github.iksolver.math.Vector3f;
 
 /** The checks every public entry of this package makes before it changes anything. */
 final class Validation {
+    /** The largest length or reach taken (the public {@code JointSystem.MAX_REACH}): so that positions stay floats. */
+    static final double MAX_REACH = 1e12;
+
     private Validation() {
     }
 
@@ -21,20 +24,20 @@ final class Validation {
         return value;
     }
 
-    /** A bone length: finite, not negative, and at most {@link JointSystem#MAX_REACH}, so that positions stay floats. */
+    /** A bone length: finite, not negative, and at most {@link #MAX_REACH}, so that positions stay floats. */
     static double length(String name, double value) {
-        if (!(value >= 0) || value > JointSystem.MAX_REACH) {
-            throw new IllegalArgumentException(name + " must be a length from 0 to " + JointSystem.MAX_REACH + ", was "
+        if (!(value >= 0) || value > MAX_REACH) {
+            throw new IllegalArgumentException(name + " must be a length from 0 to " + MAX_REACH + ", was "
                     + value);
         }
         return value;
     }
 
-    /** A chain's reach after a change: at most {@link JointSystem#MAX_REACH}. */
+    /** A chain's reach after a change: at most {@link #MAX_REACH}. */
     static void reach(String name, double value, double reach) {
-        if (!(reach <= JointSystem.MAX_REACH)) {
+        if (!(reach <= MAX_REACH)) {
             throw new IllegalArgumentException(name + " " + value + " would make the chain's reach " + reach
-                    + ", beyond " + JointSystem.MAX_REACH);
+                    + ", beyond " + MAX_REACH);
         }
     }
 

@@ -66,7 +66,7 @@ class BadInputTest {
     void badSettingsOnAJointSystemChangeNothing() {
         Bone root = new Bone(Point3Df.ORIGIN, 2, 30, Vector3f.UNIT_Y);
         Bone child = new Bone(root, 1, 0, Vector3f.UNIT_Y);
-        refused("rootBone", "null", () -> new JointSystem(null));
+        refused("rootBone", "null", () -> new JointSystem((Bone) null));
         refused("rootBone", "bone1", () -> new JointSystem(child));
         JointSystem arm = new JointSystem(root);
         double[] angles = arm.getJointValues();

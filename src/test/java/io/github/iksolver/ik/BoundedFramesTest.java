@@ -27,7 +27,7 @@ class BoundedFramesTest {
     }
 
     /** The frames' plan work over one target: the most steps one frame took, and the frames that took any. */
-    private record PlanWork(StepStatus status, long mostStepsInAFrame, int framesPlanning) {
+    private record PlanWork(TargetFollower.Status status, long mostStepsInAFrame, int framesPlanning) {
     }
 
     /** Follows {@code goal} frame by frame, as {@link JointSystem#moveToTarget()} does, with the facade's defaults. */
@@ -40,10 +40,10 @@ class BoundedFramesTest {
         goals.setOnly(target);
         long most = 0;
         int planning = 0;
-        StepStatus status = StepStatus.MOVING;
-        for (int f = 0; f < MAX_FRAMES && status == StepStatus.MOVING; f++) {
+        TargetFollower.Status status = TargetFollower.Status.MOVING;
+        for (int f = 0; f < MAX_FRAMES && status == TargetFollower.Status.MOVING; f++) {
             long before = follower.planStepsTaken();
-            status = follower.step(chain, goals, settings.method(), settings.frameDamping(chain),
+            status = follower.step(chain, goals, SolverMethod.DAMPED_LEAST_SQUARES.move(), settings.frameDamping(chain),
                     settings.maxStep(chain), settings.rotationScale(chain), settings.seed);
             long took = follower.planStepsTaken() - before;
             most = Math.max(most, took);
@@ -57,7 +57,7 @@ class BoundedFramesTest {
         int spread = 0;
         for (int bones : new int[] {10, 100, 1000}) {
             JointSystem system = alternatingChain(bones);
-            TargetFollower follower = new TargetFollower(new TaskStepper());
+            TargetFollower follower = new TargetFollower(new MoveWorkspace(new TaskStepper()));
             Random random = new Random(bones);
             for (int t = 0; t < 4; t++) {
                 boolean reachable = t % 2 == 1;
@@ -77,7 +77,7 @@ class BoundedFramesTest {
                 PlanWork work = follow(system, follower, goal);
                 assertTrue(work.mostStepsInAFrame() <= TargetFollower.planStepsPerFrame(bones),
                         bones + " bones: a frame took " + work.mostStepsInAFrame() + " plan steps");
-                assertEquals(reachable ? StepStatus.REACHED : StepStatus.UNREACHABLE, work.status(),
+                assertEquals(reachable ? TargetFollower.Status.REACHED : TargetFollower.Status.UNREACHABLE, work.status(),
                         bones + " bones, target " + t);
                 spread += work.framesPlanning() > 1 ? 1 : 0;
             }

@@ -45,11 +45,12 @@ class FabrikTest {
     private static boolean passesReach(JointSystem system) {
         KinematicChain chain = system.getRoot().chain();
         TaskStepper stepper = new TaskStepper();
+        Fabrik fabrik = new Fabrik();
         Point3Df p = system.getDesiredEndEffectorPos();
         TargetSet goals = positionGoal(p.getX(), p.getY(), p.getZ(), system.getTolerance());
         chain.setValues(new double[chain.size()]);
         for (int pass = 0; pass < 200; pass++) {
-            TaskStepper.Outcome outcome = stepper.fabrik().pass(stepper.errors(), chain, goals, Double.POSITIVE_INFINITY,
+            TaskStepper.Outcome outcome = fabrik.pass(stepper.errors(), chain, goals, Double.POSITIVE_INFINITY,
                     1);
             if (outcome == TaskStepper.Outcome.WITHIN_TOLERANCE) {
                 return true;

@@ -75,7 +75,8 @@ class HingeChainFabrikTest {
             fast.update();
             pass.pass(fast, aim.x, aim.y, aim.z);
             TaskStepper stepper = new TaskStepper();
-            TaskStepper.Outcome outcome = stepper.fabrik().pass(stepper.errors(), general, goals,
+            Fabrik fabrik = new Fabrik();
+            TaskStepper.Outcome outcome = fabrik.pass(stepper.errors(), general, goals,
                     Double.POSITIVE_INFINITY, 1);
             if (outcome == TaskStepper.Outcome.STALLED) {
                 // The general pass left the error larger and was undone: no pose to compare.

@@ -52,6 +52,7 @@ class MethodSolverTest {
                 KinematicChain engine = chain.getRoot().chain();
                 engine.setValues(start);
                 TaskStepper stepper = new TaskStepper();
+                MoveWorkspace moves = new MoveWorkspace(stepper);
                 TargetSet goals = FabrikTest.positionGoal(target.getX(), target.getY(), target.getZ(),
                         chain.getTolerance());
                 SolverSettings settings = SolverSettings.forJointSystem();
@@ -59,7 +60,7 @@ class MethodSolverTest {
                 int passes = 0;
                 TaskStepper.Outcome outcome = TaskStepper.Outcome.MOVED;
                 while (outcome == TaskStepper.Outcome.MOVED && !stepper.errors().allReached() && passes < 10_000) {
-                    outcome = method.move().move(stepper, engine, goals, settings.frameDamping(engine),
+                    outcome = method.move().move(moves, engine, goals, settings.frameDamping(engine),
                             Double.POSITIVE_INFINITY, settings.rotationScale(engine));
                     passes++;
                 }
