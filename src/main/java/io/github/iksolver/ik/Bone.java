@@ -1,5 +1,9 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.kinematics.BallRotation;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.Orientations;
+import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;

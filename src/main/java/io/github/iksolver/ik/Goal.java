@@ -1,5 +1,8 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.goals.Target;
+import io.github.iksolver.engine.kinematics.Orientations;
+import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 

@@ -1,5 +1,16 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.goals.GoalErrors;
+import io.github.iksolver.engine.goals.Target;
+import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.Orientations;
+import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.solve.BatchSolver;
+import io.github.iksolver.engine.solve.PostureRefiner;
+import io.github.iksolver.engine.solve.RestartingSolver;
+import io.github.iksolver.engine.solve.SolverSettings;
+import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 

@@ -1,5 +1,19 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.goals.DesiredGoals;
+import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.Orientations;
+import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.solve.MethodSolver;
+import io.github.iksolver.engine.solve.MoveWorkspace;
+import io.github.iksolver.engine.solve.RestartingSolver;
+import io.github.iksolver.engine.solve.SolverSettings;
+import io.github.iksolver.engine.solve.TargetFollower;
+import io.github.iksolver.engine.step.TaskStepper;
+import io.github.iksolver.engine.urdf.LinkPlacements;
+import io.github.iksolver.engine.urdf.UrdfReadException;
+import io.github.iksolver.engine.urdf.UrdfReader;
 import io.github.iksolver.math.Matrix;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
@@ -112,8 +126,6 @@ public final class JointSystem {
         this.effectorNames = List.copyOf(read.effectorNames());
         this.links = read.placements();
     }
-
-
 
     /**
      * Builds the serial chain from {@code baseLink} to {@code tipLink} of a URDF robot description,

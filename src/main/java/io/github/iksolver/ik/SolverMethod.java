@@ -1,5 +1,15 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.solve.CoordinateDescentMove;
+import io.github.iksolver.engine.solve.FabrikMove;
+import io.github.iksolver.engine.solve.JacobianMove;
+import io.github.iksolver.engine.solve.MoveRule;
+import io.github.iksolver.engine.step.DampedLeastSquaresRule;
+import io.github.iksolver.engine.step.PseudoinverseRule;
+import io.github.iksolver.engine.step.SelectivelyDampedRule;
+import io.github.iksolver.engine.step.StepRule;
+import io.github.iksolver.engine.step.TransposeRule;
+
 /**
  * How a step of {@link JointSystem#moveToTarget()} turns the end-effector error {@code e} into a
  * joint change {@code Δθ}, with {@code J} the Jacobian (per radian) of the goal's rows: 3×N for a

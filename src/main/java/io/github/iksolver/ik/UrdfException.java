@@ -1,5 +1,7 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.urdf.UrdfReadException;
+
 import java.io.IOException;
 
 /** A URDF file that is not well-formed XML, or not a robot description iksolver can use; the message names the element. */

@@ -1,5 +1,10 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.urdf.UrdfReadException;
+import io.github.iksolver.engine.urdf.UrdfReader;
+import io.github.iksolver.engine.urdf.XmlElement;
+
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;

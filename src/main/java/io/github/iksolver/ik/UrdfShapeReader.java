@@ -1,5 +1,8 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.urdf.UrdfOrigin;
+import io.github.iksolver.engine.urdf.XmlElement;
 import io.github.iksolver.math.Matrix4f;
 
 import java.util.ArrayList;

@@ -1,13 +1,20 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.goals.Target;
+import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.solve.MoveWorkspace;
+import io.github.iksolver.engine.solve.SolverSettings;
+import io.github.iksolver.engine.solve.TargetFollower;
+import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 
 import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

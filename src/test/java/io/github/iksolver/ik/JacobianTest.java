@@ -1,10 +1,11 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.testing.RandomChains;
+import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.math.Matrix;
-import org.junit.jupiter.api.Test;
+import io.github.iksolver.testing.RandomChains;
 
 import java.util.Random;
+import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

@@ -1,10 +1,17 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.fabrik.FabrikTest;
+import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.solve.MoveWorkspace;
+import io.github.iksolver.engine.solve.SolverSettings;
+import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
-import org.junit.jupiter.api.Test;
 
 import java.util.Random;
+import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -35,7 +42,7 @@ class MethodSolverTest {
         for (SolverMethod method : OWN) {
             int byPassesAlone = 0;
             for (int trial = 0; trial < 10; trial++) {
-                JointSystem chain = FabrikTest.balls(6, BallJoint.cone(50));
+                JointSystem chain = RandomChains.balls(6, BallJoint.cone(50));
                 FabrikTest.randomPose(chain, random, 50);
                 Point3Df target = chain.getEndEffectorPos();
                 double[] start = new double[chain.getNumJoints()];
@@ -112,7 +119,7 @@ class MethodSolverTest {
     @Test
     void anUnreachableTargetEndsNoFartherThanLevenbergMarquardt() {
         for (SolverMethod method : OWN) {
-            JointSystem chain = FabrikTest.balls(5, BallJoint.cone(40));
+            JointSystem chain = RandomChains.balls(5, BallJoint.cone(40));
             Point3Df target = new Point3Df(3, 9, -2);
             chain.setDesiredEndEffectorPos(target);
             chain.setMethod(SolverMethod.DAMPED_LEAST_SQUARES);

@@ -1,5 +1,10 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.goals.Target;
+import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.solve.SolverSettings;
+import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.testing.FollowingScenarios;
 import io.github.iksolver.testing.FollowingScenarios.Result;
 import io.github.iksolver.testing.FollowingScenarios.Scenario;

@@ -1,8 +1,10 @@
 package io.github.iksolver.ik;
 
-import org.junit.jupiter.api.Test;
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.urdf.UrdfReader;
 
 import java.util.Random;
+import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

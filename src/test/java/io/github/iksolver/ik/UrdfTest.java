@@ -1,16 +1,17 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.urdf.UrdfReader;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.Robots;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 import static io.github.iksolver.ik.ManualExampleTest.assertPoint;
 import static org.junit.jupiter.api.Assertions.assertEquals;

@@ -1,5 +1,6 @@
 package io.github.iksolver.testing;
 
+import io.github.iksolver.ik.BallJoint;
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.math.Point3Df;
@@ -54,5 +55,15 @@ public final class RandomChains {
         double z = random.nextGaussian();
         double scale = length / Math.sqrt(x * x + y * y + z * z);
         return new Point3Df((float) (x * scale), (float) (y * scale), (float) (z * scale));
+    }
+
+    /** A straight chain of {@code bones} unit bones, every joint the same ball. */
+    public static JointSystem balls(int bones, BallJoint cone) {
+        Bone root = new Bone(Point3Df.ORIGIN, 1, cone);
+        Bone bone = root;
+        for (int i = 1; i < bones; i++) {
+            bone = new Bone(bone, 1, cone);
+        }
+        return new JointSystem(root);
     }
 }

@@ -1,0 +1,285 @@
+package io.github.iksolver.engine.goals;
+
+import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.Orientations;
+
+/**
+ * The error of a tree's pose against its goals (a {@link TargetSet}): each goal's rows (position
+ * {@code target − effector}, orientation the rotation vector to the target, scaled by a length per
+ * radian), each goal's distance and angle, whether it is reached (its tolerances, and each axis's),
+ * and the weighted sums per priority level and per independent component that the stepper's line
+ * search compares. An evaluation is cached: the same tree, pose and goals give it back at once, as
+ * the steps of a solve ask for it again and again. Allocation-free once grown.
+ */
+public final class GoalErrors {
+    public final TargetLayout layout = new TargetLayout();
+    /** Unweighted error rows of the last evaluation, in the layout's order. */
+    public double[] error = new double[6];
+    private final double[] quaternion = new double[4];
+    /** What the last evaluation was of, so that the next one can be reused. */
+    private KinematicChain evaluatedChain;
+    private long evaluatedChainRevision;
+    private long evaluatedStructure = -1;
+    private TargetSet evaluatedTargets;
+    private long evaluatedTargetsRevision;
+    private double evaluatedScale;
+    private double weightedError;
+    private double positionError;
+    private double orientationError;
+    /** Per priority level: the weighted error and whether every goal of it is reached. */
+    public double[] levelError = new double[1];
+    public boolean[] levelReached = new boolean[1];
+    /** Per independent component: the squared weighted error. */
+    public double[] componentError = new double[1];
+
+    /**
+     * Takes every goal as one priority level ({@code true}) or each at its own ({@code false}); the
+     * next evaluation arranges the goals again. Goals that can all be met are met the same either
+     * way, and one level converges in far fewer steps: the solver tries that first.
+     */
+    public void mergeLevels(boolean merge) {
+        if (layout.merged != merge) {
+            layout.merged = merge;
+            evaluatedTargets = null;
+        }
+    }
+
+    /** The goal set and its revision the last evaluation was of: a new solve's goals show as a change here. */
+    public TargetSet evaluatedTargets() {
+        return evaluatedTargets;
+    }
+
+    public long evaluatedTargetsRevision() {
+        return evaluatedTargetsRevision;
+    }
+
+    /** The weighted error (length units, orientation rows scaled) after the last step or evaluation. */
+    public double weightedError() {
+        return weightedError;
+    }
+
+    /** The largest distance from an end effector to its goal's position after the last step; 0 without one. */
+    public double positionError() {
+        return positionError;
+    }
+
+    /** The largest angle between an end effector's and its goal's orientation after the last step; 0 without one. */
+    public double orientationError() {
+        return orientationError;
+    }
+
+    /** After an evaluation: the distance of goal {@code i}'s effector from its position (0 without one). */
+    public double positionError(int i) {
+        return layout.positionError[i];
+    }
+
+    /** After an evaluation: the orientation error of goal {@code i} in radians (0 without one). */
+    public double orientationError(int i) {
+        return layout.orientationError[i];
+    }
+
+    /** After an evaluation: whether goal {@code i} (in the layout's order) is reached. */
+    public boolean reached(int i) {
+        return reached(layout.target(i), layout.rowStart[i], layout.positionError[i], layout.orientationError[i],
+                evaluatedScale);
+    }
+
+    /** After an evaluation: how many goals there are. */
+    public int goalCount() {
+        return layout.count;
+    }
+
+    /** After an evaluation: goal {@code i}, in the order of the per-goal accessors. */
+    public Target goal(int i) {
+        return layout.target(i);
+    }
+
+    /** After an evaluation: whether joint {@code joint} moves some goal's effector. */
+    public boolean movesGoal(int joint) {
+        return layout.rowFrom[joint] < layout.rowTo[joint];
+    }
+
+    /** After an evaluation: how many priority levels the goals have. */
+    public int levels() {
+        return layout.levels;
+    }
+
+    /**
+     * After an evaluation: writes each level's weighted error into {@code out}, 0 for a level
+     * whose goals are all reached, so that two configurations compare lexicographically.
+     */
+    public void levelErrors(double[] out) {
+        allReached();
+        for (int l = 0; l < layout.levels; l++) {
+            out[l] = levelReached[l] ? 0 : levelError[l];
+        }
+    }
+
+    /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */
+    public double evaluate(KinematicChain chain, TargetSet goals, double rotationScale) {
+        long goalsRevision = goals.revision();
+        // The same goals on the same tree (a line search's trials): the layout stands.
+        boolean sameGoals = chain == evaluatedChain && goals == evaluatedTargets
+                && goalsRevision == evaluatedTargetsRevision && chain.structureRevision() == evaluatedStructure;
+        if (sameGoals && chain.revision() == evaluatedChainRevision && rotationScale == evaluatedScale) {
+            return weightedError;
+        }
+        // Kept apart, so that this check, the common case of the steps' own evaluations, inlines.
+        return recompute(chain, goals, rotationScale, goalsRevision, sameGoals);
+    }
+
+    private double recompute(KinematicChain chain, TargetSet goals, double rotationScale, long goalsRevision,
+                             boolean sameGoals) {
+        evaluatedChain = chain;
+        evaluatedChainRevision = chain.revision();
+        evaluatedStructure = chain.structureRevision();
+        evaluatedTargets = goals;
+        evaluatedTargetsRevision = goalsRevision;
+        evaluatedScale = rotationScale;
+        chain.update();
+        if (!sameGoals) {
+            layout.arrange(chain, goals, goalsRevision);
+        }
+        if (error.length < layout.rows) {
+            error = new double[layout.rows];
+        }
+        return layout.count == 1 ? evaluateOne(chain, rotationScale) : evaluateMany(chain, rotationScale);
+    }
+
+    /** One goal, the manual's case and every chain's: no levels or components to add up. */
+    private double evaluateOne(KinematicChain chain, double rotationScale) {
+        Target goal = layout.target(0);
+        double own = goalError(chain, goal, 0, rotationScale);
+        positionError = lastDistance;
+        orientationError = lastAngle;
+        layout.positionError[0] = lastDistance;
+        layout.orientationError[0] = lastAngle;
+        weightedError = Math.sqrt(goal.weight * own);
+        componentError[0] = goal.weight * own;
+        levelError[0] = weightedError;
+        judged = false;
+        return weightedError;
+    }
+
+    private double evaluateMany(KinematicChain chain, double rotationScale) {
+        int levels = layout.levels;
+        if (levelError.length < levels) {
+            levelError = new double[levels];
+            levelReached = new boolean[levels];
+        }
+        for (int l = 0; l < levels; l++) {
+            levelError[l] = 0;
+            levelReached[l] = true;
+        }
+        int components = layout.components;
+        if (componentError.length < components) {
+            componentError = new double[components];
+        }
+        for (int c = 0; c < components; c++) {
+            componentError[c] = 0;
+        }
+        positionError = 0;
+        orientationError = 0;
+        double squared = 0;
+        for (int k = 0; k < layout.count; k++) {
+            Target goal = layout.target(k);
+            double own = goalError(chain, goal, layout.rowStart[k], rotationScale);
+            layout.positionError[k] = lastDistance;
+            layout.orientationError[k] = lastAngle;
+            positionError = Math.max(positionError, lastDistance);
+            orientationError = Math.max(orientationError, lastAngle);
+            squared += goal.weight * own;
+            componentError[layout.componentOf[k]] += goal.weight * own;
+            if (levels > 1) {
+                // Reached-ness is judged lazily with one level; the line search needs it per level with several.
+                int level = layout.level[k];
+                levelError[level] += goal.weight * own;
+                levelReached[level] &= reached(goal, layout.rowStart[k], lastDistance, lastAngle, rotationScale);
+            }
+        }
+        if (levels > 1) {
+            for (int l = 0; l < levels; l++) {
+                levelError[l] = Math.sqrt(levelError[l]);
+            }
+        }
+        weightedError = Math.sqrt(squared);
+        if (levels == 1) {
+            levelError[0] = weightedError;
+            judged = false;
+        }
+        return weightedError;
+    }
+
+    private double lastDistance;
+    private double lastAngle;
+    /** With one level, whether {@link #levelReached} has been judged since the last evaluation. */
+    private boolean judged;
+
+    /** Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle in the fields. */
+    private double goalError(KinematicChain chain, Target goal, int row, double rotationScale) {
+        int e = goal.effector;
+        double own = 0;
+        lastDistance = 0;
+        lastAngle = 0;
+        if (goal.hasPosition) {
+            double ex = goal.x - chain.effector(e, 0);
+            double ey = goal.y - chain.effector(e, 1);
+            double ez = goal.z - chain.effector(e, 2);
+            error[row] = ex;
+            error[row + 1] = ey;
+            error[row + 2] = ez;
+            own = ex * ex + ey * ey + ez * ez;
+            lastDistance = Math.sqrt(own);
+            row += 3;
+        }
+        if (goal.hasOrientation) {
+            lastAngle = Orientations.error(goal.rotation, chain, e, error, row, rotationScale, quaternion);
+            own += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
+        }
+        return own;
+    }
+
+    private boolean reached(Target goal, int row, double distance, double angle, double rotationScale) {
+        if (distance > goal.distanceTolerance || angle > goal.angleTolerance) {
+            return false;
+        }
+        if (goal.axesFree) {
+            return true;
+        }
+        if (goal.hasPosition) {
+            for (int i = 0; i < 3; i++) {
+                if (Math.abs(error[row + i]) > goal.axisTolerances[i]) {
+                    return false;
+                }
+            }
+            row += 3;
+        }
+        if (goal.hasOrientation) {
+            for (int i = 0; i < 3; i++) {
+                if (Math.abs(error[row + i]) > goal.axisTolerances[3 + i] * rotationScale) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /** After {@link #evaluate}: whether every goal counts as reached. */
+    public boolean allReached() {
+        if (layout.levels == 1 && !judged) {
+            boolean all = true;
+            for (int k = 0; k < layout.count; k++) {
+                all &= reached(layout.target(k), layout.rowStart[k], layout.positionError[k],
+                        layout.orientationError[k], evaluatedScale);
+            }
+            levelReached[0] = all;
+            judged = true;
+        }
+        for (int l = 0; l < layout.levels; l++) {
+            if (!levelReached[l]) {
+                return false;
+            }
+        }
+        return true;
+    }
+}

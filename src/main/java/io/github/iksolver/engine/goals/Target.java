@@ -1,0 +1,128 @@
+package io.github.iksolver.engine.goals;
+
+/**
+ * The engine's mutable copy of a {@link Goal}: what {@link TaskStepper} aims at. A solver owns one
+ * and refills it for every goal, so that changing targets allocates nothing.
+ */
+public final class Target {
+    /** The default angle tolerance, in radians (the public {@code Goal.DEFAULT_ANGLE_TOLERANCE}). */
+    public static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
+    /** The lowest priority level (the public {@code Goal.MAX_PRIORITY}): levels run from 0, the highest, to this. */
+    public static final int MAX_PRIORITY = 15;
+
+    public boolean hasPosition;
+    public boolean hasOrientation;
+    public double x;
+    public double y;
+    public double z;
+    /** The target orientation, row-major. */
+    public final double[] rotation = new double[9];
+    public double distanceTolerance;
+    double angleTolerance;
+    final double[] axisTolerances = new double[6];
+    /** Whether every axis tolerance is infinite, so that a refill of a plain position need not write them. */
+    boolean axesFree;
+    /** The end effector this goal is for. */
+    public int effector;
+    public double weight = 1;
+    int priority;
+    /** Counts changes, so that an evaluation against this target can be reused. */
+    long revision;
+    /** Counts changes to what sets a step's rows (position, orientation, priority), not to the values. */
+    long shape;
+
+    public int rows() {
+        return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
+    }
+
+    /**
+     * Takes a public goal's terms (the API hands them over: {@code Goal.writeTo}); the rotation is
+     * row-major, {@code axisTolerances} the six per-axis tolerances.
+     */
+    public void set(boolean position, boolean orientation, double targetX, double targetY, double targetZ,
+             double[] targetRotation, double distance, double angle, double[] axes, double goalWeight, int level) {
+        revision++;
+        if (hasPosition != position || hasOrientation != orientation || priority != level) {
+            shape++;
+        }
+        hasPosition = position;
+        hasOrientation = orientation;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+        if (hasOrientation) {
+            System.arraycopy(targetRotation, 0, rotation, 0, 9);
+        }
+        distanceTolerance = distance;
+        angleTolerance = angle;
+        boolean free = true;
+        for (int i = 0; i < 6; i++) {
+            axisTolerances[i] = axes[i];
+            free &= axisTolerances[i] == Double.POSITIVE_INFINITY;
+        }
+        axesFree = free;
+        weight = goalWeight;
+        priority = level;
+    }
+
+    /** A position, in any orientation, within {@code tolerance}. */
+    public void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
+        revision++;
+        if (!hasPosition || hasOrientation || priority != 0) {
+            shape++;
+        }
+        hasPosition = true;
+        hasOrientation = false;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+        distanceTolerance = tolerance;
+        angleTolerance = DEFAULT_ANGLE_TOLERANCE;
+        if (!axesFree) {
+            java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+            axesFree = true;
+        }
+        weight = 1;
+        priority = 0;
+    }
+
+    /** Adds an orientation, a row-major rotation, within {@code tolerance} radians. */
+    void setOrientation(double[] rowMajor, double tolerance) {
+        revision++;
+        if (!hasOrientation) {
+            shape++;
+        }
+        hasOrientation = true;
+        System.arraycopy(rowMajor, 0, rotation, 0, 9);
+        angleTolerance = tolerance;
+    }
+
+    /** Makes this target the same goal as {@code other}. */
+    public void copyFrom(Target other) {
+        revision++;
+        if (hasPosition != other.hasPosition || hasOrientation != other.hasOrientation || priority != other.priority) {
+            shape++;
+        }
+        hasPosition = other.hasPosition;
+        hasOrientation = other.hasOrientation;
+        x = other.x;
+        y = other.y;
+        z = other.z;
+        System.arraycopy(other.rotation, 0, rotation, 0, 9);
+        distanceTolerance = other.distanceTolerance;
+        angleTolerance = other.angleTolerance;
+        System.arraycopy(other.axisTolerances, 0, axisTolerances, 0, 6);
+        axesFree = other.axesFree;
+        effector = other.effector;
+        weight = other.weight;
+        priority = other.priority;
+    }
+
+    /** Moves the position, keeping everything else (the rows stay as they are). */
+    public void moveTo(double targetX, double targetY, double targetZ) {
+        revision++;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+    }
+}

@@ -1,0 +1,243 @@
+package io.github.iksolver.engine.goals;
+
+import io.github.iksolver.engine.kinematics.KinematicChain;
+
+/**
+ * Where each goal of a {@link TargetSet} sits in a step's rows: goals grouped by independent
+ * component (goals whose effectors share no joint), then ordered by their effector's joint (so
+ * that in a depth-first tree the goals below any joint have neighbouring rows); each goal's first
+ * row, its priority level counted densely from 0, each joint's range of rows and component, each
+ * effector's component, and per goal what the last evaluation found. Rearranged only when the
+ * goals' kinds or the tree change; allocation-free once grown.
+ */
+public final class TargetLayout {
+    public int count;
+    public int rows;
+    public int levels;
+    public int[] rowStart = new int[1];
+    public int[] level = new int[1];
+    double[] positionError = new double[1];
+    double[] orientationError = new double[1];
+    private int[] order = new int[1];
+    private TargetSet goals;
+    private TargetSet sortedGoals;
+    private long sortedMembership = -1;
+    private KinematicChain sortedChain;
+    private long sortedStructure = -1;
+    private final int[] denseLevel = new int[Target.MAX_PRIORITY + 1];
+    /**
+     * Goals whose effectors share no joint are independent: their block of the Gram matrix is
+     * apart from the others', so each is solved alone (a humanoid's legs and arms). Goals come
+     * ordered by component, so component {@code c} has the rows {@code [componentRow[c],
+     * componentRow[c + 1])}.
+     */
+    public int components;
+    public int[] componentRow = new int[2];
+    /** The component of the goal in place {@code k}. */
+    public int[] componentOf = new int[1];
+    private int[] component = new int[1];
+    private int[] owner = new int[0];
+
+    /** The goals in their order, refilled at each arrangement: {@link #target} is one load. */
+    private Target[] ordered = new Target[1];
+
+    /** The goal in place {@code k}. */
+    public Target target(int k) {
+        return ordered[k];
+    }
+
+    private long arrangedRevision;
+    /** Whether every goal is taken as one level, whatever its priority (see {@link GoalErrors#mergeLevels}). */
+    boolean merged;
+    private boolean arrangedMerged;
+    /** {@link TargetSet#shape()} at the last arrangement: while it stands, rows and levels do. */
+    private long arrangedShape;
+
+    /**
+     * Orders the goals, assigns rows and dense levels; nothing to do when neither the goals
+     * ({@code revision}, {@link TargetSet#revision()}) nor the tree's structure changed, as between
+     * the steps of one solve.
+     */
+    void arrange(KinematicChain chain, TargetSet set, long revision) {
+        if (set == goals && chain == sortedChain && chain.structureRevision() == sortedStructure
+                && merged == arrangedMerged && (revision == arrangedRevision || set.shape() == arrangedShape)) {
+            // Only where the goals are changed (a main loop's new target): rows and levels stand.
+            arrangedRevision = revision;
+            return;
+        }
+        rearrange(chain, set, revision);
+    }
+
+    /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
+    private void rearrange(KinematicChain chain, TargetSet set, long revision) {
+        arrangedRevision = revision;
+        arrangedShape = set.shape();
+        arrangedMerged = merged;
+        goals = set;
+        count = set.count();
+        if (order.length < count) {
+            int capacity = Math.max(2 * order.length, count);
+            order = new int[capacity];
+            rowStart = new int[capacity];
+            level = new int[capacity];
+            positionError = new double[capacity];
+            orientationError = new double[capacity];
+            component = new int[capacity];
+            componentRow = new int[capacity + 1];
+            componentOf = new int[capacity];
+            ordered = new Target[capacity];
+            sortedGoals = null;
+        }
+        if (set != sortedGoals || set.membershipRevision() != sortedMembership || chain != sortedChain
+                || chain.structureRevision() != sortedStructure) {
+            sort(chain, set);
+            sortedGoals = set;
+            sortedMembership = set.membershipRevision();
+            sortedChain = chain;
+            sortedStructure = chain.structureRevision();
+        }
+        for (int k = 0; k < count; k++) {
+            ordered[k] = set.get(order[k]);
+        }
+        java.util.Arrays.fill(denseLevel, -1);
+        for (int k = 0; k < count; k++) {
+            denseLevel[merged ? 0 : set.get(order[k]).priority] = 0;
+        }
+        levels = 0;
+        for (int p = 0; p < denseLevel.length; p++) {
+            if (denseLevel[p] == 0) {
+                denseLevel[p] = levels++;
+            }
+        }
+        rows = 0;
+        components = 0;
+        for (int k = 0; k < count; k++) {
+            Target goal = set.get(order[k]);
+            if (k == 0 || component[order[k]] != component[order[k - 1]]) {
+                componentRow[components++] = rows;
+            }
+            componentOf[k] = components - 1;
+            rowStart[k] = rows;
+            rows += goal.rows();
+            level[k] = denseLevel[merged ? 0 : goal.priority];
+        }
+        componentRow[components] = rows;
+        rowRanges(chain);
+    }
+
+    /** Per joint: the rows of the goals whose effectors it moves (see {@link StepSystem#rowFrom}), and their component, -1 for none. */
+    public int[] rowFrom = new int[0];
+    public int[] rowTo = new int[0];
+    public int[] jointComponent = new int[0];
+    /** Per end effector: the component whose joints can move it (goal or not), -1 if none can. */
+    public int[] effectorComponent = new int[0];
+
+    /**
+     * Finds the independent components (goals joined when their effectors share a joint), then
+     * insertion-sorts by component and effector joint: stable, and run only when the goals change.
+     */
+    private void sort(KinematicChain chain, TargetSet set) {
+        int n = chain.size();
+        if (owner.length < n) {
+            owner = new int[n];
+        }
+        java.util.Arrays.fill(owner, 0, n, -1);
+        for (int k = 0; k < count; k++) {
+            component[k] = k;
+        }
+        for (int k = 0; k < count; k++) {
+            for (int j = chain.effectorJoint(set.get(k).effector); j >= 0; j = chain.parent(j)) {
+                if (owner[j] >= 0) {
+                    // Shared from here up: the rest of the path already joins owner[j]'s component.
+                    union(k, owner[j]);
+                    break;
+                }
+                owner[j] = k;
+            }
+        }
+        for (int k = 0; k < count; k++) {
+            component[k] = find(k);
+        }
+        for (int k = 0; k < count; k++) {
+            int joint = chain.effectorJoint(set.get(k).effector);
+            int at = k;
+            while (at > 0 && after(chain, set, order[at - 1], component[k], joint)) {
+                order[at] = order[at - 1];
+                at--;
+            }
+            order[at] = k;
+        }
+    }
+
+    private boolean after(KinematicChain chain, TargetSet set, int goal, int otherComponent, int otherJoint) {
+        return component[goal] != otherComponent ? component[goal] > otherComponent
+                : chain.effectorJoint(set.get(goal).effector) > otherJoint;
+    }
+
+    private int find(int k) {
+        while (component[k] != k) {
+            component[k] = component[component[k]];
+            k = component[k];
+        }
+        return k;
+    }
+
+    private void union(int a, int b) {
+        int ra = find(a);
+        int rb = find(b);
+        if (ra != rb) {
+            component[Math.max(ra, rb)] = Math.min(ra, rb);
+        }
+    }
+
+    /** For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero), and its component. */
+    private void rowRanges(KinematicChain chain) {
+        int n = chain.size();
+        if (rowFrom.length < n) {
+            rowFrom = new int[n];
+            rowTo = new int[n];
+            jointComponent = new int[n];
+        }
+        int[] from = rowFrom;
+        int[] to = rowTo;
+        for (int j = 0; j < n; j++) {
+            from[j] = rows;
+            to[j] = 0;
+        }
+        for (int k = 0; k < count; k++) {
+            int first = rowStart[k];
+            int end = first + target(k).rows();
+            for (int j = chain.effectorJoint(target(k).effector); j >= 0; j = chain.parent(j)) {
+                from[j] = Math.min(from[j], first);
+                to[j] = Math.max(to[j], end);
+            }
+        }
+        for (int j = 0; j < n; j++) {
+            jointComponent[j] = -1;
+            if (from[j] > to[j]) {
+                from[j] = 0;
+                to[j] = 0;
+                continue;
+            }
+            for (int c = 0; c < components; c++) {
+                if (from[j] < componentRow[c + 1]) {
+                    jointComponent[j] = c;
+                    break;
+                }
+            }
+        }
+        // Every joint on one path that moves a goal is in one component (an ancestor of a goal's
+        // joint moves that goal too), so the first such joint above an effector names its component.
+        int effectors = chain.effectorCount();
+        if (effectorComponent.length < effectors) {
+            effectorComponent = new int[effectors];
+        }
+        for (int e = 0; e < effectors; e++) {
+            int component = -1;
+            for (int j = chain.effectorJoint(e); j >= 0 && component < 0; j = chain.parent(j)) {
+                component = jointComponent[j];
+            }
+            effectorComponent[e] = component;
+        }
+    }
+}

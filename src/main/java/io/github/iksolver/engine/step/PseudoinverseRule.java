@@ -1,0 +1,14 @@
+package io.github.iksolver.engine.step;
+
+/** J+: {@code Δθ = J⁺ e}, the least-squares change of smallest norm ({@link SolverMethod#JACOBIAN_PSEUDOINVERSE}). */
+public final class PseudoinverseRule implements StepRule {
+    public static final PseudoinverseRule INSTANCE = new PseudoinverseRule();
+
+    private PseudoinverseRule() {
+    }
+
+    @Override
+    public void direction(StepSystem system, double lambda) {
+        system.solveDamped(0);
+    }
+}

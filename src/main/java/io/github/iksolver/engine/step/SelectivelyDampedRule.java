@@ -1,0 +1,23 @@
+package io.github.iksolver.engine.step;
+
+/**
+ * SDLS: selectively damped least squares, Buss and Kim's rule ({@link SolverMethod#SELECTIVELY_DAMPED_LEAST_SQUARES};
+ * see {@link SelectiveDamping}). No damping constant: the configured damping is not used. Goals
+ * of several priority levels are solved level by level as damped least squares does, since the
+ * selective clamp is defined for one task.
+ */
+public final class SelectivelyDampedRule implements StepRule {
+    public static final SelectivelyDampedRule INSTANCE = new SelectivelyDampedRule();
+
+    private SelectivelyDampedRule() {
+    }
+
+    @Override
+    public void direction(StepSystem system, double lambda) {
+        if (system.levels > 1) {
+            system.solveDamped(lambda);
+        } else {
+            system.selectiveDamping().solve(system);
+        }
+    }
+}
