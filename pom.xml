@@ -86,6 +86,14 @@
           <execution>
             <id>default-testCompile</id>
             <configuration>
+              <!-- The tests are compiled into the module (patched in); a few benchmarks read
+                   java.lang.management, which the library itself does not need. -->
+              <compilerArgs combine.children="append">
+                <arg>--add-modules</arg>
+                <arg>java.management,jdk.management</arg>
+                <arg>--add-reads</arg>
+                <arg>io.github.iksolver=java.management,jdk.management</arg>
+              </compilerArgs>
               <annotationProcessorPaths>
                 <path>
                   <groupId>org.openjdk.jmh</groupId>
@@ -101,6 +109,10 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
+        <configuration>
+          <!-- The tests run inside the module, on the module path, as a user's modular code meets it. -->
+          <argLine>--add-modules java.management,jdk.management --add-reads io.github.iksolver=java.management,jdk.management</argLine>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -14,8 +14,8 @@ import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.engine.urdf.LinkPlacements;
 import io.github.iksolver.engine.urdf.UrdfReadException;
 import io.github.iksolver.engine.urdf.UrdfReader;
-import io.github.iksolver.math.Matrix;
 import io.github.iksolver.math.Matrix4f;
+import io.github.iksolver.math.Matrix;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 

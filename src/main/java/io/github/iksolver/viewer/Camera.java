@@ -7,6 +7,8 @@ import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.viewer.projection.Framing;
+import io.github.iksolver.viewer.projection.Matrices;
 
 /**
  * The vantage point from which a scene is drawn, and the off-screen image it is drawn into: the
@@ -526,8 +528,18 @@ public final class Camera implements ChainView {
         unresolved = samples != buffer;
     }
 
-    /** {@link #drawPoint}, drawn over any marker at the same place: one marker inside another. */
-    void drawPointOverMarkers(Point3Df point, int rgb, int size) {
+    /**
+     * {@link #drawPoint}, drawn over any marker at the same place: one marker inside another.
+     *
+     * @param point the marker's centre, world frame
+     * @param rgb its colour, {@code 0xRRGGBB}
+     * @param size its side in pixels of the render target
+     * @throws IllegalArgumentException if {@code point} is null
+     */
+    public void drawPointOverMarkers(Point3Df point, int rgb, int size) {
+        if (point == null) {
+            throw new IllegalArgumentException("point must not be null");
+        }
         renderer.drawPoint(viewProjection(), point, rgb, size * supersampling, 2 * Renderer.MARKER_BIAS);
         unresolved = samples != buffer;
     }

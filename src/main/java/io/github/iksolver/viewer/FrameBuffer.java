@@ -1,5 +1,7 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.viewer.files.OutputFile;
+
 import java.awt.image.BufferedImage;
 import java.awt.image.DataBufferInt;
 import java.awt.image.DirectColorModel;

@@ -3,6 +3,8 @@ package io.github.iksolver.viewer;
 import io.github.iksolver.ik.BoneShape;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.viewer.arrays.FloatList;
+import io.github.iksolver.viewer.files.ModelFiles;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -157,6 +159,37 @@ public final class Mesh implements BoneShape {
             throw new IllegalArgumentException("file and libraryFolder must not be null");
         }
         return new Mesh(readFile(file, libraryFolder));
+    }
+
+    /**
+     * Reads a mesh file in any format the viewer reads, chosen by the file name's ending (any
+     * case): OBJ as {@link #load(Path, Path)} reads it, files it names read only from inside
+     * {@code folder}; binary or ASCII STL, its facets as flat-shaded triangles.
+     *
+     * @throws IOException if the file is malformed (naming where), not a regular file, too large
+     *     or unreadable
+     * @throws IllegalArgumentException if an argument is null, or no format reads the file's
+     *     ending (see {@link #canRead(Path)})
+     */
+    public static Mesh read(Path file, Path folder) throws IOException {
+        if (file == null || folder == null) {
+            throw new IllegalArgumentException((file == null ? "file" : "folder") + " must not be null");
+        }
+        MeshFormat format = MeshFormats.forFile(file);
+        if (format == null) {
+            throw new IllegalArgumentException("file must end in one of " + readableEndings() + ", was " + file);
+        }
+        return format.read(file, folder);
+    }
+
+    /** @return whether {@link #read(Path, Path)} reads {@code file}, by its name's ending (any case) */
+    public static boolean canRead(Path file) {
+        return MeshFormats.forFile(file) != null;
+    }
+
+    /** @return every file name ending {@link #read(Path, Path)} reads, for a message: {@code "obj, stl"} */
+    public static String readableEndings() {
+        return MeshFormats.endings();
     }
 
     private static MeshData readFile(Path file, Path root) throws IOException {

@@ -1,5 +1,7 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.viewer.arrays.IntTripleMap;
+
 import java.util.Arrays;
 
 /**

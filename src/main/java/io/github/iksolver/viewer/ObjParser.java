@@ -1,5 +1,8 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.viewer.arrays.FloatList;
+import io.github.iksolver.viewer.arrays.IntList;
+
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.HashMap;

@@ -1,6 +1,7 @@
 package io.github.iksolver.viewer;
 
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.viewer.projection.Matrices;
 
 /**
  * Transforms and lights meshes, lines and points in world space and hands them to a

@@ -1,5 +1,8 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.viewer.arrays.FloatList;
+import io.github.iksolver.viewer.files.ModelFiles;
+
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;

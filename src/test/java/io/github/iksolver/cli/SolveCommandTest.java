@@ -4,6 +4,7 @@ import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.testing.ChildJvm;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -18,7 +19,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Random;
-import java.util.concurrent.TimeUnit;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -216,19 +216,28 @@ class SolveCommandTest {
 
     @Test
     void theJarsEntryPointRunsTheSolverInAFreshJvm() throws Exception {
-        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        List<String> command = new ArrayList<>(List.of(java, "-cp", System.getProperty("java.class.path"),
-                Launcher.class.getName(), "solve"));
-        command.addAll(List.of(UR5));
-        command.addAll(List.of("--position", "0.4,0.2,0.3"));
-        Process process = new ProcessBuilder(command).redirectErrorStream(true).start();
-        assertTrue(process.waitFor(60, TimeUnit.SECONDS));
-        String said = new String(process.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
-        assertEquals(0, process.exitValue(), said);
-        assertTrue(said.startsWith("SOLVED shoulder_pan_joint="), said);
-        Process failing = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), Launcher.class.getName(),
-                "solve", "--urdf", "missing.urdf", "--base", "a", "--tip", "b", "--position", "1,2,3").start();
-        assertTrue(failing.waitFor(60, TimeUnit.SECONDS));
-        assertEquals(2, failing.exitValue());
+        String[] solve = with(UR5, "--position", "0.4,0.2,0.3");
+        String[] arguments = new String[solve.length + 1];
+        arguments[0] = "solve";
+        System.arraycopy(solve, 0, arguments, 1, solve.length);
+        ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(), arguments));
+        assertEquals(0, onClassPath.status(), onClassPath.output());
+        assertTrue(onClassPath.output().startsWith("SOLVED shoulder_pan_joint="), onClassPath.output());
+        ChildJvm.Result failing = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(), "solve",
+                "--urdf", "missing.urdf", "--base", "a", "--tip", "b", "--position", "1,2,3"));
+        assertEquals(2, failing.status(), failing.output());
+    }
+
+    @Test
+    void theLibraryRunsFromTheModulePathAsFromTheClassPath() throws Exception {
+        String[] solve = with(UR5, "--pose", "0.3,-0.2,0.5,0,0.7071068,0.7071068,0");
+        String[] arguments = new String[solve.length + 1];
+        arguments[0] = "solve";
+        System.arraycopy(solve, 0, arguments, 1, solve.length);
+        ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(), arguments));
+        ChildJvm.Result onModulePath = ChildJvm.run(ChildJvm.onModulePath(Launcher.class.getName(), arguments));
+        assertEquals(0, onModulePath.status(), onModulePath.output());
+        assertTrue(onModulePath.output().startsWith("SOLVED "), onModulePath.output());
+        assertEquals(onClassPath.output(), onModulePath.output(), "the same answer to the bit either way");
     }
 }

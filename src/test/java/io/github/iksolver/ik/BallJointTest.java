@@ -5,10 +5,10 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.MainLoopRuns;
+import org.junit.jupiter.api.Test;
 
 import java.util.List;
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotSame;

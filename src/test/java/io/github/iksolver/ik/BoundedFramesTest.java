@@ -11,10 +11,10 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
-
-import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+
+import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

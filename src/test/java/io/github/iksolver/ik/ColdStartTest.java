@@ -1,15 +1,13 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.testing.ChildJvm;
 import io.github.iksolver.testing.FirstSolve;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Random;
-import java.util.concurrent.TimeUnit;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -22,13 +20,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 class ColdStartTest {
     @Test
     void theFirstSolveInAFreshJvmSucceedsAndEqualsTheWarmOneToTheBit() throws Exception {
-        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process process = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
-                FirstSolve.class.getName()).redirectErrorStream(true).start();
-        assertTrue(process.waitFor(120, TimeUnit.SECONDS), "the fresh JVM finished");
-        List<String> cold = Arrays.asList(new String(process.getInputStream().readAllBytes(),
-                StandardCharsets.UTF_8).trim().split("\\R"));
-        assertEquals(0, process.exitValue(), String.join("\n", cold));
+        ChildJvm.Result fresh = ChildJvm.run(ChildJvm.onClassPath(List.of(), FirstSolve.class.getName()));
+        List<String> cold = Arrays.asList(fresh.output().trim().split("\\R"));
+        assertEquals(0, fresh.status(), fresh.output());
 
         // Warm the JIT with many solves of other targets first.
         IkSolver warmUp = Robots.panda().newSolver();

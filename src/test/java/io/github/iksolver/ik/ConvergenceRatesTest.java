@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.testing.RandomChains;
 import org.junit.jupiter.api.Test;
 
 import java.util.Random;

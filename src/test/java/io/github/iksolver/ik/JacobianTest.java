@@ -3,9 +3,9 @@ package io.github.iksolver.ik;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.math.Matrix;
 import io.github.iksolver.testing.RandomChains;
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.testing.RandomChains;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;

@@ -9,9 +9,9 @@ import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

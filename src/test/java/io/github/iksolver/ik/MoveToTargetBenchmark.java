@@ -5,9 +5,9 @@ import io.github.iksolver.engine.goals.TargetSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
-import io.github.iksolver.testing.FollowingScenarios;
 import io.github.iksolver.testing.FollowingScenarios.Result;
 import io.github.iksolver.testing.FollowingScenarios.Scenario;
+import io.github.iksolver.testing.FollowingScenarios;
 
 import java.util.List;
 import java.util.Locale;

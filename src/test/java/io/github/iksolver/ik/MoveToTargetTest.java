@@ -2,9 +2,9 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
-import io.github.iksolver.testing.FollowingScenarios;
 import io.github.iksolver.testing.FollowingScenarios.Result;
 import io.github.iksolver.testing.FollowingScenarios.Scenario;
+import io.github.iksolver.testing.FollowingScenarios;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 

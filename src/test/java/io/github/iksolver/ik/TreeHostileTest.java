@@ -3,11 +3,11 @@ package io.github.iksolver.ik;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
+import org.junit.jupiter.api.Test;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 

@@ -2,9 +2,9 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.urdf.UrdfReader;
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

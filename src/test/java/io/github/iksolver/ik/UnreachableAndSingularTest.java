@@ -1,8 +1,8 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.RandomChains;
 import org.junit.jupiter.api.Test;
 
 import java.util.Random;

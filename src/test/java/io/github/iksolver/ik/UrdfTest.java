@@ -5,13 +5,13 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.Robots;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Random;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 
 import static io.github.iksolver.ik.ManualExampleTest.assertPoint;
 import static org.junit.jupiter.api.Assertions.assertEquals;

@@ -2,6 +2,8 @@ package io.github.iksolver.viewer;
 
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
 import org.junit.jupiter.api.Test;
 
 import java.util.Random;
@@ -174,5 +176,21 @@ class CameraTest {
         camera.orbit(0, -5);
         Point3Df down = camera.getPosition();
         assertEquals(Math.toRadians(10), Math.atan2(down.getY(), Math.hypot(down.getX(), down.getZ())), 1e-5, "and at the minimum");
+    }
+
+    @Test
+    void aBoneMeshIsScaledEvenlySoTheBallStaysRoundAndTheTipReachesTheEnd() {
+        Mesh bone = new Mesh("Bone.obj");
+        Quaternion turn = new Quaternion(Vector3f.UNIT_Y, (float) Math.toRadians(30));
+        Matrix4f model = Camera.boneModel(bone, new Point3Df(1, 2, 3), turn, 3);
+        Point3Df tip = model.transformPoint(new Point3Df(1, 0, 0));
+        assertEquals(1 + 3 * Math.cos(Math.toRadians(30)), tip.getX(), 1e-5);
+        assertEquals(3 - 3 * Math.sin(Math.toRadians(30)), tip.getZ(), 1e-5);
+        double radius = BoneModelGenerator.BALL_RADIUS;
+        Point3Df joint = new Point3Df(1, 2, 3);
+        for (Point3Df ballPoint : new Point3Df[] {new Point3Df((float) radius, 0, 0),
+            new Point3Df(0, (float) radius, 0), new Point3Df(0, 0, (float) -radius)}) {
+            assertEquals(3 * radius, model.transformPoint(ballPoint).distance(joint), 1e-5, "round");
+        }
     }
 }

@@ -1,5 +1,6 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.viewer.files.OutputFile;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

@@ -1,6 +1,7 @@
 package io.github.iksolver.viewer;
 
 import io.github.iksolver.testing.Robots;
+import io.github.iksolver.testing.StlFiles;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -25,23 +26,6 @@ class StlLoaderTest {
 
     private static final StlFormat STL = new StlFormat();
 
-    /** A binary STL of {@code triangles} copies of one triangle, with the given header text. */
-    static byte[] binary(String header, int triangles, float[] corners) {
-        ByteBuffer buffer = ByteBuffer.allocate(84 + 50 * triangles).order(ByteOrder.LITTLE_ENDIAN);
-        byte[] text = header.getBytes(StandardCharsets.US_ASCII);
-        buffer.put(text, 0, Math.min(80, text.length));
-        buffer.position(80);
-        buffer.putInt(triangles);
-        for (int t = 0; t < triangles; t++) {
-            buffer.putFloat(0).putFloat(0).putFloat(0);
-            for (int k = 0; k < 9; k++) {
-                buffer.putFloat(corners[k] + t);
-            }
-            buffer.putShort((short) 0);
-        }
-        return buffer.array();
-    }
-
     private Mesh load(String name, byte[] bytes) throws Exception {
         Path file = folder.resolve(name);
         Files.write(file, bytes);
@@ -52,7 +36,7 @@ class StlLoaderTest {
 
     @Test
     void aBinaryFileWhoseHeaderSaysSolidIsReadAsBinaryByItsSize() throws Exception {
-        Mesh mesh = load("solid.stl", binary("solid exported by a CAD tool", 3, TRIANGLE));
+        Mesh mesh = load("solid.stl", StlFiles.binary("solid exported by a CAD tool", 3, TRIANGLE));
         assertEquals(3, mesh.triangleCount());
         assertEquals(9, mesh.positionCount());
         assertEquals(0, mesh.bounds().min().getX());
@@ -78,13 +62,13 @@ class StlLoaderTest {
 
     @Test
     void aBinaryFileWithAZeroOrWrongCountIsReadByItsSize() throws Exception {
-        byte[] zero = binary("binary", 5, TRIANGLE);
+        byte[] zero = StlFiles.binary("binary", 5, TRIANGLE);
         ByteBuffer.wrap(zero).order(ByteOrder.LITTLE_ENDIAN).putInt(80, 0);
         Mesh counted = load("zero.stl", zero);
         assertEquals(5, counted.triangleCount());
         assertTrue(counted.warnings().get(0).detail().contains("declares 0 triangles but holds 5"));
 
-        byte[] solid = binary("solid part", 6, TRIANGLE);
+        byte[] solid = StlFiles.binary("solid part", 6, TRIANGLE);
         ByteBuffer.wrap(solid).order(ByteOrder.LITTLE_ENDIAN).putInt(80, 7);
         Mesh wrong = load("wrong.stl", solid);
         assertEquals(6, wrong.triangleCount(), "not text after all: read by its size");
@@ -105,7 +89,7 @@ class StlLoaderTest {
 
     @Test
     void truncatedTrailingAndMalformedFilesNameTheOffset() throws Exception {
-        byte[] whole = binary("binary", 4, TRIANGLE);
+        byte[] whole = StlFiles.binary("binary", 4, TRIANGLE);
         StlFormatException truncated = assertThrows(StlFormatException.class,
                 () -> load("truncated.stl", java.util.Arrays.copyOf(whole, whole.length - 10)));
         assertEquals(84 + 3 * 50, truncated.getOffset(), "after the last whole triangle");
@@ -136,7 +120,7 @@ class StlLoaderTest {
 
     @Test
     void aTriangleWithANonFiniteCoordinateIsLeftOutWithAWarning() throws Exception {
-        byte[] bytes = binary("binary", 3, TRIANGLE);
+        byte[] bytes = StlFiles.binary("binary", 3, TRIANGLE);
         ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN).putFloat(84 + 50 + 12 + 4, Float.NaN);
         Mesh mesh = load("nan.stl", bytes);
         assertEquals(2, mesh.triangleCount());

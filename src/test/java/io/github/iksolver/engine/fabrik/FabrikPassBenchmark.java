@@ -9,12 +9,12 @@ import io.github.iksolver.ik.EngineAccess;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.JmhDefaults;
-
-import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
 import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Setup;
+
+import java.util.concurrent.TimeUnit;
 
 /**
  * One FABRIK pass alone (backward, forward, the values and frames handed to the engine, which

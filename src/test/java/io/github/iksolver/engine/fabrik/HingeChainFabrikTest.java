@@ -9,9 +9,9 @@ import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.EngineAccess;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

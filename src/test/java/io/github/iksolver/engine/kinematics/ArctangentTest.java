@@ -1,8 +1,8 @@
 package io.github.iksolver.engine.kinematics;
 
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

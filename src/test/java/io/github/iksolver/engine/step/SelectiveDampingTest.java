@@ -10,9 +10,9 @@ import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.MainLoopRuns;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;

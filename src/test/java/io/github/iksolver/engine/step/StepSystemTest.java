@@ -1,9 +1,9 @@
 package io.github.iksolver.engine.step;
 
 import io.github.iksolver.math.Matrix;
+import org.junit.jupiter.api.Test;
 
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

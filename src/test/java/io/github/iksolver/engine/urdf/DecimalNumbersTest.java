@@ -1,9 +1,9 @@
 package io.github.iksolver.engine.urdf;
 
+import org.junit.jupiter.api.Test;
 
 import java.util.Locale;
 import java.util.Random;
-import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;

@@ -1,0 +1,13 @@
+/**
+ * The kinematic tree the engine solves on: joints with their parents, origins, axes and limits,
+ * end effectors, the joint values and every frame and end-effector pose they give (forward
+ * kinematics, recomputed only from the first changed joint), Jacobians, ball-joint rotations,
+ * orientation errors, and the argument checks every public entry makes.
+ *
+ * <h2>Conventions</h2>
+ * Joints are numbered depth first from the base, so a parent always comes before its children
+ * and every subtree is a run of indices; values are radians (metres for a prismatic joint), a
+ * ball joint three values (its rotation vector). Rotations are row-major 3 × 3 {@code double}
+ * arrays, frames world-frame. May use {@code math} and the JDK only.
+ */
+package io.github.iksolver.engine.kinematics;
