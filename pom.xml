@@ -135,7 +135,7 @@
   </build>
 
   <profiles>
-    <!-- mvn -q -P benchmark -DskipTests test : runs the JMH benchmarks and prints the README's table.
+    <!-- mvn -q -P benchmark -DskipTests test : runs the JMH benchmarks and prints the table of the benchmarks page.
          -Dbenchmark.main=io.github.iksolver.benchmark.RobotBenchmark runs the robot protocol instead. -->
     <profile>
       <id>benchmark</id>

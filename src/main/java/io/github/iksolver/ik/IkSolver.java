@@ -59,8 +59,8 @@ public final class IkSolver {
     /**
      * The default work bound of one solve, in steps (restarts included): almost nine times the
      * most that any of 33,000 reachable targets on the shipped robots and the 100-joint snake
-     * needed (226). An unreachable target spends all of it: about 0.8 to 0.9 ms warm on a 6- or
-     * 7-joint arm, 7 ms on the snake.
+     * needed (226). An unreachable target on a chain spends all of it (its cost is on the
+     * benchmarks page).
      */
     public static final int DEFAULT_MAX_ITERATIONS = SolverSettings.ENGINE_MAX_ITERATIONS;
     /**

@@ -16,7 +16,7 @@ import java.util.Locale;
 import java.util.Random;
 
 /**
- * The ball-joint protocol of issue #10, the problem Caliko (the Java FABRIK library) was measured
+ * The ball-joint protocol: the problem Caliko (the Java FABRIK library) was measured
  * on: chains of 10 bones of length 10 (reach 100), every joint a ball within a 45° cone, 1,000
  * targets made by forward kinematics of random rotations within the cones (seed 42); each solve
  * from the straight chain; success within 0.01 (1e-4 of the reach). A solve is frames of

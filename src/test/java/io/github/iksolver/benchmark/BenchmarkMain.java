@@ -11,7 +11,7 @@ import org.openjdk.jmh.runner.options.OptionsBuilder;
 import java.util.Collection;
 
 /**
- * Runs the JMH benchmarks with the allocation profiler and prints the README's table: time per
+ * Runs the JMH benchmarks with the allocation profiler and prints the table of the benchmarks page: time per
  * operation and bytes allocated per operation. Arguments, if any, are a regular expression that
  * selects benchmarks.
  */

@@ -16,7 +16,7 @@ import java.util.function.Consumer;
 import java.util.function.Supplier;
 
 /**
- * The main loop's reliability, published in the README: for each kind of chain, how many targets
+ * The main loop's reliability, published on the benchmarks page: for each kind of chain, how many targets
  * one {@code moveToTarget()} a frame reaches within 600 frames, and in how many frames, against
  * the loop of plain Jacobian steps that {@code moveToTarget()} was before it learnt to find its way
  * (the same steps, without the plans), each target from the same start for both. Also the largest move of one frame, and the time of a frame.

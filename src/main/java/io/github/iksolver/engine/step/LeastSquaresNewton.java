@@ -28,11 +28,12 @@ import java.util.Arrays;
  * Allocation-free once grown; confined to its solver's thread.
  */
 public final class LeastSquaresNewton {
-    /** The most joints a polish solves for: {@code n³/6} a step (the 100-joint snake out of reach: a few ms). */
+    /** The most joints a polish solves for: a step costs {@code n³/6}, a few milliseconds at 100 joints. */
     public static final int MOST_JOINTS = 128;
     /**
      * The most in a frame of the main loop, whose plans are sought a few steps a frame: a polish is
-     * not cut into slices, and one of 60 joints took 5 ms; one of 16 stays well within a frame.
+     * not cut into slices, and one of 60 joints takes milliseconds; one of 16 stays well within a
+     * frame.
      */
     public static final int MOST_JOINTS_IN_A_FRAME = 16;
     /** The most steps of one polish: Newton's method, once near, gains digits a step. */

@@ -339,11 +339,10 @@ public final class TaskStepper {
     /**
      * Fixes, before the first solve, each joint that sits at a limit with the gradient of the error
      * pushing it outward: a pass would most likely fix it anyway, and leaving it out from the start
-     * lets the other joints take its share at once. Measured on the tree protocol: the two-armed
-     * robot from 40 to 31 µs (19 to 16 steps, fewer passes), the humanoid from 90 to 85; a step that
-     * needs the joint after all frees it again, as the next step re-judges from scratch. Chains keep
-     * the plain passes: on the robot protocol the gain was within the noise (Panda's mean 7% faster,
-     * the snake 8% slower), and their figures are tuned and published.
+     * lets the other joints take its share at once (on the tree protocol the two-armed robot needs
+     * fewer steps and passes); a step that needs the joint after all frees it again, as the next
+     * step re-judges from scratch. Chains keep the plain passes: on the robot protocol the gain was
+     * within the noise.
      */
     private void holdAtLimits(KinematicChain chain, int n) {
         int rows = system.rows;

@@ -238,7 +238,7 @@ public final class UrdfReader {
     private static XmlElement parse(Path file) throws IOException {
         byte[] bytes;
         // A FileInputStream, not Files.readAllBytes: its classes are in the JDK's shared archive,
-        // where the NIO channels' are not (5 ms of a cold load).
+        // where the NIO channels' are not (their loading shows in a cold load).
         try (FileInputStream in = new FileInputStream(file.toFile())) {
             // Refused by its size before reading, and by what was read should it grow meanwhile.
             bytes = file.toFile().length() > MAX_FILE_BYTES ? null : in.readNBytes(MAX_FILE_BYTES + 1);

@@ -8,9 +8,9 @@ import java.util.Locale;
 
 /**
  * A small, read-only XML element tree (tag, attributes, child elements; text is skipped), read by
- * a parser of our own. The JDK's XML parsers take 30 to 60 ms to start in a fresh JVM (their
- * classes are not in the JDK's shared archive), which was most of what a user waited for a robot
- * to load; this one reads a URDF file in well under a millisecond of its own.
+ * a parser of our own. The JDK's XML parsers are slow to start in a fresh JVM (their classes are
+ * not in the JDK's shared archive), which was most of what a user waited for a robot to load;
+ * this one starts at once (the cold load's figures are on the benchmarks page).
  *
  * <p>It reads what robot descriptions use: the XML declaration (its {@code encoding}: UTF-8,
  * UTF-16 with a byte-order mark, ISO-8859-1 or US-ASCII), elements and attributes (quoted with
