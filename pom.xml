@@ -11,12 +11,25 @@
 
   <name>iksolver</name>
   <description>Inverse kinematics for Java: a faithful, corrected port of the Inverse Kinematics Solver API v1.3.</description>
+  <url>https://github.com/iksolver/iksolver</url>
+  <inceptionYear>2026</inceptionYear>
   <licenses>
     <license>
       <name>Apache License, Version 2.0</name>
       <url>https://www.apache.org/licenses/LICENSE-2.0</url>
     </license>
   </licenses>
+  <developers>
+    <developer>
+      <id>iksolver</id>
+      <name>The iksolver developers</name>
+      <url>https://github.com/iksolver/iksolver</url>
+    </developer>
+  </developers>
+  <scm>
+    <url>https://github.com/iksolver/iksolver</url>
+    <connection>scm:git:https://github.com/iksolver/iksolver.git</connection>
+  </scm>
 
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
@@ -125,6 +138,43 @@
             </manifest>
           </archive>
         </configuration>
+      </plugin>
+      <plugin>
+        <!-- The sources jar, beside the library's, for IDEs and publishing. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-source-plugin</artifactId>
+        <version>3.4.0</version>
+        <executions>
+          <execution>
+            <id>attach-sources</id>
+            <goals>
+              <goal>jar-no-fork</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <!-- The Javadoc jar of the exported API, built with every doclint check on; a warning fails the build. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-javadoc-plugin</artifactId>
+        <version>3.12.0</version>
+        <configuration>
+          <doclint>all</doclint>
+          <failOnWarnings>true</failOnWarnings>
+          <quiet>true</quiet>
+          <additionalOptions>
+            <additionalOption>-Xmaxwarns</additionalOption>
+            <additionalOption>10000</additionalOption>
+          </additionalOptions>
+        </configuration>
+        <executions>
+          <execution>
+            <id>attach-javadocs</id>
+            <goals>
+              <goal>jar</goal>
+            </goals>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -409,6 +409,8 @@ public final class Bone {
      * Limits the joint angle to {@code [min, max]}, in <b>degrees</b>. The manual's defaults are 0
      * and 180. An unlimited (continuous) joint becomes a limited one.
      *
+     * @param min the lower limit, degrees
+     * @param max the upper limit, degrees, at least {@code min}
      * @throws IllegalArgumentException if a bound is not finite or {@code min > max}
      * @throws IllegalStateException for a prismatic joint
      */
@@ -510,6 +512,7 @@ public final class Bone {
      * Sets the ball joint's limits. As with an angle's, the rotation is not moved by it; the next
      * step brings a rotation outside them onto the nearest allowed one.
      *
+     * @param joint the new limits
      * @throws IllegalArgumentException if {@code joint} is null
      * @throws IllegalStateException if the joint is not a ball joint
      */
@@ -571,6 +574,7 @@ public final class Bone {
      * Sets the ball joint's rotation relative to its parent's frame, without bringing it within
      * the limits (the next step does).
      *
+     * @param rotation the rotation from the parent's frame to this bone's (normalised)
      * @throws IllegalArgumentException if {@code rotation} is null or has a zero or non-finite norm
      * @throws IllegalStateException if the joint is not a ball joint
      */

@@ -8,6 +8,8 @@ public interface ChainView {
     /**
      * Draws one bone, whose pose can be read from it ({@link Bone#getJointPos()},
      * {@link Bone#getWorldOrientation()}, {@link Bone#getLength()}, {@link Bone#getMesh()}).
+     *
+     * @param bone the bone to draw
      */
     void drawBone(Bone bone);
 }

@@ -75,6 +75,7 @@ public final class Goal {
     }
 
     /**
+     * @param position the target position, world frame
      * @return the goal of reaching {@code position}, in any orientation
      * @throws IllegalArgumentException if {@code position} is null
      */
@@ -85,6 +86,7 @@ public final class Goal {
     }
 
     /**
+     * @param orientation the target orientation, world frame (normalised)
      * @return the goal of turning the end effector to {@code orientation}, anywhere
      * @throws IllegalArgumentException if {@code orientation} is null or the zero quaternion
      */
@@ -94,6 +96,8 @@ public final class Goal {
     }
 
     /**
+     * @param position the target position, world frame
+     * @param orientation the target orientation, world frame
      * @return the goal of reaching {@code position} in {@code orientation} (normalised)
      * @throws IllegalArgumentException if an argument is null, or the quaternion is zero
      */
@@ -120,6 +124,12 @@ public final class Goal {
      * Per-axis tolerances in the world frame: position along x, y, z, and rotation about x, y, z
      * (radians). {@code Double.POSITIVE_INFINITY} leaves an axis free.
      *
+     * @param positionX the tolerance along x, length units
+     * @param positionY the tolerance along y, length units
+     * @param positionZ the tolerance along z, length units
+     * @param rotationX the tolerance about x, radians
+     * @param rotationY the tolerance about y, radians
+     * @param rotationZ the tolerance about z, radians
      * @return this goal with those tolerances
      * @throws IllegalArgumentException if a tolerance is not positive, or NaN
      */

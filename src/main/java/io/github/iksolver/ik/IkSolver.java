@@ -291,6 +291,8 @@ public final class IkSolver {
      * After a solve: whether the goal of effector {@code effector} was reached (false for an
      * effector that had no goal).
      *
+     * @param effector the end effector's index
+     * @return whether its goal was met within its tolerances
      * @throws IndexOutOfBoundsException if {@code effector} is out of range
      */
     public boolean isReached(int effector) {
@@ -344,6 +346,8 @@ public final class IkSolver {
      * Measures a configuration against a goal, in double precision (the float points of
      * {@link #getEndEffectorPos} would round small errors away).
      *
+     * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
+     * @param goal the goal to measure against
      * @return the distance from the end effector at {@code values} to the goal's position; 0 for a goal without one
      * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
      *     non-finite value, or the goal is null
@@ -354,6 +358,8 @@ public final class IkSolver {
     }
 
     /**
+     * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
+     * @param goal the goal to measure against
      * @return the angle in radians between the end effector's orientation at {@code values} and the goal's; 0 for a goal without one
      * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
      *     non-finite value, or the goal is null

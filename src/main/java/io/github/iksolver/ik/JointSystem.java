@@ -101,6 +101,7 @@ public final class JointSystem {
      * Creates the joint system of the chain that starts at {@code rootBone}. Bones attached to the
      * chain later belong to it too.
      *
+     * @param rootBone the first bone of the chain
      * @throws IllegalArgumentException if {@code rootBone} is null or not a root bone
      */
     public JointSystem(Bone rootBone) {
@@ -135,6 +136,10 @@ public final class JointSystem {
      * are accepted and ignored; visuals and collisions too (read them with {@link UrdfRobot}).
      * Every link of the file's tree is placed ({@link #getLinkTransform(String)}).
      *
+     * @param file the URDF file
+     * @param baseLink the link the chain stands on (its frame is the world's)
+     * @param tipLink the link whose origin is the end effector
+     * @return the chain
      * @throws UrdfException if the file is not well-formed XML or not a usable URDF (naming the element)
      * @throws IllegalArgumentException if a link is unknown or no chain leads from the base to the tip
      * @throws IOException if the file cannot be read
@@ -155,6 +160,9 @@ public final class JointSystem {
      * {@link #getEndEffector(String)}); the joints are numbered depth first from the base.
      *
      * @param tipLinks one or more distinct links, each with a movable joint above it that no other tip shares
+     * @param file the URDF file
+     * @param baseLink the link the tree stands on (its frame is the world's)
+     * @return the tree
      * @throws UrdfException if the file is not a usable URDF, or two tips are behind the same joint
      * @throws IllegalArgumentException if a link is unknown or not below the base, or the tips are empty or repeat
      * @throws IOException if the file cannot be read
@@ -173,6 +181,8 @@ public final class JointSystem {
      * movable joint above it, or behind the same joint as an earlier leaf (a sensor frame on a
      * flange, say), is left out.
      *
+     * @param file the URDF file
+     * @return the whole robot
      * @throws UrdfException if the file is not a usable URDF or has more than one root link
      * @throws IOException if the file cannot be read
      */

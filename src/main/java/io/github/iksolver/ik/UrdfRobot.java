@@ -34,6 +34,8 @@ public final class UrdfRobot {
     /**
      * Reads a URDF file.
      *
+     * @param file the URDF file
+     * @return the robot as the file describes it
      * @throws UrdfException if the file is not well-formed XML or not a usable URDF (naming the element)
      * @throws IOException if the file cannot be read
      * @throws IllegalArgumentException if {@code file} is null
@@ -63,6 +65,7 @@ public final class UrdfRobot {
     }
 
     /**
+     * @param link a link's name
      * @return the link's parent link (through the joint whose child it is), or null for a root link
      * @throws IllegalArgumentException if there is no such link
      */
@@ -76,6 +79,7 @@ public final class UrdfRobot {
     }
 
     /**
+     * @param link a link's name
      * @return the {@code <visual>} shapes of a link, in the file's order; unmodifiable, empty for a link without any
      * @throws IllegalArgumentException if there is no such link
      */
@@ -84,6 +88,7 @@ public final class UrdfRobot {
     }
 
     /**
+     * @param link a link's name
      * @return the {@code <collision>} shapes of a link, in the file's order; unmodifiable, empty for a link without any
      * @throws IllegalArgumentException if there is no such link
      */
@@ -108,6 +113,9 @@ public final class UrdfRobot {
     /**
      * The tree spanned by {@code baseLink} and the tips, as {@link JointSystem#fromUrdf(Path, String, String...)} makes it.
      *
+     * @param baseLink the link the tree stands on
+     * @param tipLinks one or more links, each an end effector
+     * @return a new joint system, every value at 0 clamped into its limits
      * @throws UrdfException if two tips are behind the same joint, or no movable joint leads to a tip
      * @throws IllegalArgumentException if a link is unknown or not below the base, or the tips are empty or repeat
      */
@@ -122,6 +130,7 @@ public final class UrdfRobot {
     /**
      * The whole robot, as {@link JointSystem#fromUrdf(Path)} makes it.
      *
+     * @return a new joint system, every value at 0 clamped into its limits
      * @throws UrdfException if the robot has more than one root link or no movable joint
      */
     public JointSystem newJointSystem() throws UrdfException {

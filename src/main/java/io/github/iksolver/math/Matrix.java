@@ -23,6 +23,8 @@ public final class Matrix {
     /**
      * Creates a {@code rows × columns} matrix of zeros.
      *
+     * @param rows the number of rows, positive
+     * @param columns the number of columns, positive
      * @throws IllegalArgumentException if a dimension is not positive
      */
     public Matrix(int rows, int columns) {
@@ -42,6 +44,10 @@ public final class Matrix {
     /**
      * Creates a matrix from row-major values, copied.
      *
+     * @param rows the number of rows, positive
+     * @param columns the number of columns, positive
+     * @param values {@code rows * columns} values, row by row
+     * @return the matrix
      * @throws IllegalArgumentException if the length is not {@code rows * columns} or a value is not finite
      */
     public static Matrix ofRowMajor(int rows, int columns, double... values) {
@@ -58,7 +64,10 @@ public final class Matrix {
         return new Matrix(rows, columns, values.clone());
     }
 
-    /** @return the {@code size × size} identity matrix */
+    /**
+     * @param size the number of rows and columns, positive
+     * @return the {@code size × size} identity matrix
+     */
     public static Matrix identity(int size) {
         positive("size", size);
         double[] values = new double[size * size];
@@ -79,6 +88,8 @@ public final class Matrix {
     }
 
     /**
+     * @param row the row, 0-based
+     * @param column the column, 0-based
      * @return element {@code (row, column)}
      * @throws IndexOutOfBoundsException if either index is out of range
      */
@@ -102,6 +113,7 @@ public final class Matrix {
     }
 
     /**
+     * @param other the right-hand factor, with as many rows as this has columns
      * @return the product {@code this · other}
      * @throws IllegalArgumentException if {@code this.getColumnCount() != other.getRowCount()}
      */
@@ -139,12 +151,18 @@ public final class Matrix {
         return checked(rows, columns, scaled, "scaled matrix");
     }
 
-    /** @return {@code this + other}, element by element */
+    /**
+     * @param other a matrix of the same dimensions
+     * @return {@code this + other}, element by element
+     */
     public Matrix add(Matrix other) {
         return combine(other, 1, "add");
     }
 
-    /** @return {@code this - other}, element by element */
+    /**
+     * @param other a matrix of the same dimensions
+     * @return {@code this - other}, element by element
+     */
     public Matrix subtract(Matrix other) {
         return combine(other, -1, "subtract");
     }
@@ -181,6 +199,7 @@ public final class Matrix {
     /**
      * The inverse, by LU decomposition with partial pivoting.
      *
+     * @return the inverse
      * @throws IllegalStateException if the matrix is not square
      * @throws ArithmeticException if the matrix is singular to working precision (a pivot is
      *     smaller than {@code n · ε} times the largest element)

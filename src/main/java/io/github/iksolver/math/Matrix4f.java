@@ -20,6 +20,7 @@ public final class Matrix4f {
     /**
      * Creates a matrix from 16 row-major values, copied.
      *
+     * @param rowMajor the 16 values, row by row
      * @throws IllegalArgumentException if there are not 16 values or one is not finite
      */
     public Matrix4f(float... rowMajor) {
@@ -46,7 +47,10 @@ public final class Matrix4f {
         return IDENTITY;
     }
 
-    /** @return the matrix that moves points by {@code offset} */
+    /**
+     * @param offset the translation
+     * @return the matrix that moves points by {@code offset}
+     */
     public static Matrix4f translation(Vector3f offset) {
         Arguments.notNull("offset", offset);
         return new Matrix4f(new float[] {
@@ -57,6 +61,9 @@ public final class Matrix4f {
     }
 
     /**
+     * @param x the factor along X
+     * @param y the factor along Y
+     * @param z the factor along Z
      * @return the matrix that scales by the given factors along X, Y and Z
      * @throws IllegalArgumentException if a factor is not finite
      */
@@ -69,6 +76,7 @@ public final class Matrix4f {
     }
 
     /**
+     * @param rotation the rotation
      * @return the rotation of {@code rotation}, normalised first
      * @throws IllegalStateException if {@code rotation} is the zero quaternion
      */
@@ -89,6 +97,7 @@ public final class Matrix4f {
      * @param aspect width over height, positive
      * @param near the distance to the near plane, positive
      * @param far the distance to the far plane, greater than {@code near}
+     * @return the projection matrix
      * @throws IllegalArgumentException if a parameter is out of its range
      */
     public static Matrix4f perspective(float fieldOfView, float aspect, float near, float far) {
@@ -108,6 +117,13 @@ public final class Matrix4f {
      * A perspective projection of the view volume whose near-plane rectangle is
      * {@code [left, right] × [bottom, top]}, as OpenGL's {@code glFrustum}.
      *
+     * @param left the near plane's left edge
+     * @param right the near plane's right edge, greater than {@code left}
+     * @param bottom the near plane's bottom edge
+     * @param top the near plane's top edge, greater than {@code bottom}
+     * @param near the distance to the near plane, positive
+     * @param far the distance to the far plane, greater than {@code near}
+     * @return the projection matrix
      * @throws IllegalArgumentException if {@code left == right}, {@code bottom == top}, a value is
      *     not finite, {@code near} is not positive or {@code far} is not greater than {@code near}
      */
@@ -128,6 +144,13 @@ public final class Matrix4f {
     /**
      * An orthographic projection, as OpenGL's {@code glOrtho}.
      *
+     * @param left the left clipping plane
+     * @param right the right clipping plane, other than {@code left}
+     * @param bottom the bottom clipping plane
+     * @param top the top clipping plane, other than {@code bottom}
+     * @param near the near clipping plane's distance (negative: behind the viewer)
+     * @param far the far clipping plane's distance, other than {@code near}
+     * @return the projection matrix
      * @throws IllegalArgumentException if an extent is empty or a value is not finite
      */
     public static Matrix4f orthographic(float left, float right, float bottom, float top, float near, float far) {
@@ -154,6 +177,10 @@ public final class Matrix4f {
      * The view matrix of an eye at {@code eye} looking at {@code target} with {@code up} pointing
      * up, as {@code gluLookAt}: it maps world coordinates to eye coordinates.
      *
+     * @param eye where the eye is, world frame
+     * @param target the point it looks at, other than {@code eye}
+     * @param up the direction that appears up, not along the line of sight
+     * @return the view matrix
      * @throws IllegalArgumentException if {@code eye == target} or {@code up} is parallel to the view direction
      */
     public static Matrix4f lookAt(Point3Df eye, Point3Df target, Vector3f up) {
@@ -216,6 +243,8 @@ public final class Matrix4f {
     }
 
     /**
+     * @param row the row, 0 to 3
+     * @param column the column, 0 to 3
      * @return element {@code (row, column)}
      * @throws IndexOutOfBoundsException if an index is outside {@code [0, 4)}
      */
@@ -245,7 +274,10 @@ public final class Matrix4f {
         return columnMajor;
     }
 
-    /** @return {@code this · other}: {@code other} is applied first */
+    /**
+     * @param other the matrix applied first
+     * @return {@code this · other}: {@code other} is applied first
+     */
     public Matrix4f multiply(Matrix4f other) {
         Arguments.notNull("other", other);
         double[] product = new double[16];
@@ -294,6 +326,8 @@ public final class Matrix4f {
     /**
      * Transforms a point {@code (x, y, z, 1)} and divides by the resulting {@code w}.
      *
+     * @param point the point
+     * @return the transformed point
      * @throws ArithmeticException if the resulting {@code w} is zero (the point maps to infinity)
      */
     public Point3Df transformPoint(Point3Df point) {
@@ -311,7 +345,12 @@ public final class Matrix4f {
                 (values[8] * x + values[9] * y + values[10] * z + values[11]) / w);
     }
 
-    /** Transforms a direction {@code (x, y, z, 0)}: translation does not apply. */
+    /**
+     * Transforms a direction {@code (x, y, z, 0)}: translation does not apply.
+     *
+     * @param vector the direction
+     * @return the transformed direction
+     */
     public Vector3f transformVector(Vector3f vector) {
         Arguments.notNull("vector", vector);
         double x = vector.getX();

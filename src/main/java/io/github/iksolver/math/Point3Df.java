@@ -17,6 +17,9 @@ public final class Point3Df {
     /**
      * Creates a point.
      *
+     * @param x the x coordinate
+     * @param y the y coordinate
+     * @param z the z coordinate
      * @throws IllegalArgumentException if a coordinate is NaN or infinite
      */
     public Point3Df(float x, float y, float z) {
@@ -28,6 +31,10 @@ public final class Point3Df {
     /**
      * Creates a point from double coordinates, rounded to float.
      *
+     * @param x the x coordinate
+     * @param y the y coordinate
+     * @param z the z coordinate
+     * @return the point
      * @throws IllegalArgumentException if a coordinate is NaN or infinite
      * @throws ArithmeticException if a coordinate is finite but beyond the float range
      */
@@ -53,19 +60,28 @@ public final class Point3Df {
         return z;
     }
 
-    /** @return this point moved by {@code offset} */
+    /**
+     * @param offset the displacement
+     * @return this point moved by {@code offset}
+     */
     public Point3Df add(Vector3f offset) {
         Arguments.notNull("offset", offset);
         return of((double) x + offset.getX(), (double) y + offset.getY(), (double) z + offset.getZ());
     }
 
-    /** @return the vector from {@code origin} to this point, {@code this - origin} */
+    /**
+     * @param origin the point the vector starts at
+     * @return the vector from {@code origin} to this point, {@code this - origin}
+     */
     public Vector3f subtract(Point3Df origin) {
         Arguments.notNull("origin", origin);
         return Vector3f.of((double) x - origin.x, (double) y - origin.y, (double) z - origin.z);
     }
 
-    /** @return the Euclidean distance to {@code other}, computed in double precision */
+    /**
+     * @param other the other point
+     * @return the Euclidean distance to {@code other}, computed in double precision
+     */
     public double distance(Point3Df other) {
         Arguments.notNull("other", other);
         double dx = (double) x - other.x;

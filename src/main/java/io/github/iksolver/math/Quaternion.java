@@ -19,6 +19,10 @@ public final class Quaternion {
     /**
      * Creates the quaternion {@code w + xi + yj + zk}.
      *
+     * @param w the real part
+     * @param x the i component
+     * @param y the j component
+     * @param z the k component
      * @throws IllegalArgumentException if a component is NaN or infinite
      */
     public Quaternion(float w, float x, float y, float z) {
@@ -98,6 +102,7 @@ public final class Quaternion {
     }
 
     /**
+     * @param other the right-hand factor: the rotation applied first
      * @return the Hamilton product {@code this · other}: as rotations, {@code other} is applied first
      * @throws ArithmeticException if the product overflows the float range
      */
@@ -115,6 +120,8 @@ public final class Quaternion {
      * Rotates a vector by this quaternion, normalised first (so a non-unit quaternion still
      * rotates without scaling).
      *
+     * @param vector the vector to rotate
+     * @return the rotated vector
      * @throws IllegalStateException if this is the zero quaternion
      */
     public Vector3f rotate(Vector3f vector) {
@@ -132,6 +139,8 @@ public final class Quaternion {
      * The smallest angle of the rotation that takes this orientation to {@code other}, in radians,
      * in {@code [0, π]}; {@code q} and {@code -q} are the same orientation.
      *
+     * @param other the other orientation
+     * @return the angle, radians, in {@code [0, π]}
      * @throws IllegalStateException if either quaternion is zero
      */
     public double angleTo(Quaternion other) {

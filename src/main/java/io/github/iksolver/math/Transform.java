@@ -31,6 +31,7 @@ public final class Transform {
     /**
      * Creates a transform attached to {@code parent}, coincident with it.
      *
+     * @param parent the frame this one is given in
      * @throws IllegalArgumentException if {@code parent} is null
      */
     public Transform(Transform parent) {
@@ -53,7 +54,11 @@ public final class Transform {
         return rotation;
     }
 
-    /** Moves this frame's origin to {@code translation} in the parent's frame. */
+    /**
+     * Moves this frame's origin to {@code translation} in the parent's frame.
+     *
+     * @param translation the origin, in the parent's frame
+     */
     public void setTranslation(Vector3f translation) {
         this.translation = Arguments.notNull("translation", translation);
         invalidate();
@@ -62,6 +67,7 @@ public final class Transform {
     /**
      * Sets this frame's rotation relative to the parent's frame.
      *
+     * @param rotation the rotation from the parent's frame (normalised)
      * @throws IllegalArgumentException if {@code rotation} is null or the zero quaternion
      */
     public void setRotation(Quaternion rotation) {
@@ -92,7 +98,10 @@ public final class Transform {
         return getWorldMatrix().transformPoint(Point3Df.ORIGIN);
     }
 
-    /** @return {@code point}, given in this frame, in world coordinates */
+    /**
+     * @param point a point in this frame
+     * @return {@code point}, given in this frame, in world coordinates
+     */
     public Point3Df toWorld(Point3Df point) {
         return getWorldMatrix().transformPoint(Arguments.notNull("point", point));
     }

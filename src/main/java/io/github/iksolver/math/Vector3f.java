@@ -24,6 +24,9 @@ public final class Vector3f {
     /**
      * Creates a vector.
      *
+     * @param x the x component
+     * @param y the y component
+     * @param z the z component
      * @throws IllegalArgumentException if a component is NaN or infinite
      */
     public Vector3f(float x, float y, float z) {
@@ -35,6 +38,10 @@ public final class Vector3f {
     /**
      * Creates a vector from double components, rounded to float.
      *
+     * @param x the x component
+     * @param y the y component
+     * @param z the z component
+     * @return the vector
      * @throws IllegalArgumentException if a component is NaN or infinite
      * @throws ArithmeticException if a component is finite but beyond the float range
      */
@@ -82,13 +89,19 @@ public final class Vector3f {
         return of(x / length, y / length, z / length);
     }
 
-    /** @return {@code this + other} */
+    /**
+     * @param other the vector to add
+     * @return {@code this + other}
+     */
     public Vector3f add(Vector3f other) {
         Arguments.notNull("other", other);
         return of((double) x + other.x, (double) y + other.y, (double) z + other.z);
     }
 
-    /** @return {@code this - other} */
+    /**
+     * @param other the vector to subtract
+     * @return {@code this - other}
+     */
     public Vector3f subtract(Vector3f other) {
         Arguments.notNull("other", other);
         return of((double) x - other.x, (double) y - other.y, (double) z - other.z);
@@ -108,13 +121,19 @@ public final class Vector3f {
         return new Vector3f(-x, -y, -z);
     }
 
-    /** @return the dot product {@code this · other} */
+    /**
+     * @param other the other vector
+     * @return the dot product {@code this · other}
+     */
     public float dot(Vector3f other) {
         Arguments.notNull("other", other);
         return Arguments.toFloat("dot product", (double) x * other.x + (double) y * other.y + (double) z * other.z);
     }
 
-    /** @return the right-handed cross product {@code this × other} */
+    /**
+     * @param other the right-hand factor
+     * @return the right-handed cross product {@code this × other}
+     */
     public Vector3f cross(Vector3f other) {
         Arguments.notNull("other", other);
         return of((double) y * other.z - (double) z * other.y,

@@ -70,6 +70,12 @@ public final class Camera implements ChainView {
      * A perspective camera whose near-plane rectangle is {@code [left, right] × [bottom, top]}, as
      * OpenGL's {@code glFrustum}.
      *
+     * @param left the near plane's left edge, eye frame
+     * @param right the near plane's right edge, greater than {@code left}
+     * @param bottom the near plane's bottom edge
+     * @param top the near plane's top edge, greater than {@code bottom}
+     * @param near the distance to the near plane, positive
+     * @param far the distance to the far plane, greater than {@code near}
      * @throws IllegalArgumentException if an extent is empty, {@code near <= 0} or {@code far <= near}
      */
     public Camera(float left, float right, float bottom, float top, float near, float far) {
@@ -112,6 +118,7 @@ public final class Camera implements ChainView {
     /**
      * A camera with a projection matrix of its own, kept as given.
      *
+     * @param projection the projection matrix, eye frame to clip space
      * @throws IllegalArgumentException if {@code projection} is null
      */
     public Camera(Matrix4f projection) {
@@ -195,6 +202,8 @@ public final class Camera implements ChainView {
      * built once here only to refuse a view it cannot make, before anything changes; the camera
      * builds it again when it draws.
      *
+     * @param eye where the camera stands, world frame
+     * @param target the point it looks at, other than {@code eye}
      * @throws IllegalArgumentException if a point is null, they coincide, or the view is straight up or down
      */
     public void lookAt(Point3Df eye, Point3Df target) {
@@ -242,6 +251,8 @@ public final class Camera implements ChainView {
      * Bounds the elevation that {@link #orbit} keeps, in radians; for example a minimum of a few
      * degrees keeps a camera that looks at the floor from going under it.
      *
+     * @param minimum the lowest elevation, radians
+     * @param maximum the highest elevation, radians, at least {@code minimum}
      * @throws IllegalArgumentException if a bound is outside ±89° or {@code minimum > maximum}
      */
     public void setElevationLimits(double minimum, double maximum) {
@@ -342,6 +353,8 @@ public final class Camera implements ChainView {
      * Gives the camera a new render target of {@code width × height} pixels. A perspective or
      * frustum camera takes the new aspect, keeping its vertical extent.
      *
+     * @param width the width in pixels, positive
+     * @param height the height in pixels, positive
      * @throws IllegalArgumentException if a dimension is not positive
      */
     public void setViewport(int width, int height) {
@@ -409,7 +422,10 @@ public final class Camera implements ChainView {
         return viewProjection;
     }
 
-    /** @return where {@code point} lands on the render target, or null if it is behind the camera */
+    /**
+     * @param point a point, world frame
+     * @return where {@code point} lands on the render target, or null if it is behind the camera
+     */
     public ScreenPoint project(Point3Df point) {
         if (point == null) {
             throw new IllegalArgumentException("point must not be null");
@@ -422,7 +438,11 @@ public final class Camera implements ChainView {
                 (1 - clip[1] / clip[3]) / 2 * buffer.getHeight(), clip[2] / clip[3]);
     }
 
-    /** @return the ray from the eye through screen position {@code (x, y)}, in pixels */
+    /**
+     * @param x pixels from the left edge
+     * @param y pixels from the top edge
+     * @return the ray from the eye through screen position {@code (x, y)}, in pixels
+     */
     public Ray ray(double x, double y) {
         double[] inverse = Matrices.inverse(viewProjection());
         double nx = 2 * x / buffer.getWidth() - 1;
@@ -443,6 +463,8 @@ public final class Camera implements ChainView {
      * The point of the ground plane seen at screen position {@code (x, y)}: mouse picking. The
      * ground is the plane through the origin across the up axis: the x-z plane (y = 0) by default.
      *
+     * @param x pixels from the left edge
+     * @param y pixels from the top edge
      * @return the point, or null where the plane is not seen (above the horizon)
      */
     public Point3Df unproject(double x, double y) {
@@ -453,6 +475,9 @@ public final class Camera implements ChainView {
      * The point of the horizontal plane at {@code height} along the up axis ({@code y = height} by
      * default) seen at screen position {@code (x, y)}.
      *
+     * @param x pixels from the left edge
+     * @param y pixels from the top edge
+     * @param height the plane's height along the up axis, world units
      * @return the point, or null where the plane is not seen there
      */
     public Point3Df unproject(double x, double y, double height) {
@@ -471,7 +496,11 @@ public final class Camera implements ChainView {
         return length > 0 ? new double[] {x / length, y / length, z / length} : new double[] {0, 0, 1};
     }
 
-    /** Fills the render target with {@code rgb} ({@code 0xRRGGBB}) and clears its depth. */
+    /**
+     * Fills the render target with {@code rgb} ({@code 0xRRGGBB}) and clears its depth.
+     *
+     * @param rgb the colour, {@code 0xRRGGBB}
+     */
     public void clear(int rgb) {
         samples.clear(rgb);
         unresolved = samples != buffer;
@@ -480,6 +509,8 @@ public final class Camera implements ChainView {
     /**
      * Draws a mesh placed by {@code model}, lit by the scene's light.
      *
+     * @param mesh the mesh
+     * @param model the mesh's placement: its frame to the world's
      * @throws IllegalArgumentException if an argument is null
      */
     public void drawMesh(Mesh mesh, Matrix4f model) {
@@ -495,6 +526,8 @@ public final class Camera implements ChainView {
      * Draws a mesh placed by {@code model} in one colour, lit by the scene's light.
      *
      * @param rgb the diffuse colour, {@code 0xRRGGBB}
+     * @param mesh the mesh
+     * @param model the mesh's placement: its frame to the world's
      * @throws IllegalArgumentException if an argument is null
      */
     public void drawMesh(Mesh mesh, Matrix4f model, int rgb) {
@@ -507,7 +540,13 @@ public final class Camera implements ChainView {
         unresolved = samples != buffer;
     }
 
-    /** Draws a depth-tested line of colour {@code rgb}; a later line over an earlier one wins. */
+    /**
+     * Draws a depth-tested line of colour {@code rgb}; a later line over an earlier one wins.
+     *
+     * @param a one end, world frame
+     * @param b the other end, world frame
+     * @param rgb the colour, {@code 0xRRGGBB}
+     */
     public void drawLine(Point3Df a, Point3Df b, int rgb) {
         if (a == null || b == null) {
             throw new IllegalArgumentException("a and b must not be null");
@@ -519,6 +558,10 @@ public final class Camera implements ChainView {
     /**
      * Draws a square marker of {@code size × size} pixels of the render target, depth-tested but
      * favoured over a surface through it.
+     *
+     * @param point the marker's centre, world frame
+     * @param rgb the colour, {@code 0xRRGGBB}
+     * @param size the marker's side in pixels of the render target
      */
     public void drawPoint(Point3Df point, int rgb, int size) {
         if (point == null) {

@@ -52,13 +52,19 @@ public final class FrameBuffer {
         return height;
     }
 
-    /** Fills every pixel with {@code rgb} and makes it infinitely far. */
+    /**
+     * Fills every pixel with {@code rgb} and makes it infinitely far.
+     *
+     * @param rgb the colour, {@code 0xRRGGBB}
+     */
     public void clear(int rgb) {
         Arrays.fill(colours, rgb & 0xFFFFFF);
         Arrays.fill(depths, Float.POSITIVE_INFINITY);
     }
 
     /**
+     * @param x pixels from the left edge
+     * @param y pixels from the top edge
      * @return the colour of pixel {@code (x, y)} as {@code 0xRRGGBB}
      * @throws IndexOutOfBoundsException if the pixel is outside the buffer
      */
@@ -67,6 +73,8 @@ public final class FrameBuffer {
     }
 
     /**
+     * @param x pixels from the left edge
+     * @param y pixels from the top edge
      * @return the depth of pixel {@code (x, y)}: normalised device z, or +∞ where nothing was drawn
      * @throws IndexOutOfBoundsException if the pixel is outside the buffer
      */
@@ -143,6 +151,8 @@ public final class FrameBuffer {
     /**
      * A {@link BufferedImage} that shares this buffer's colour array: it shows every later change
      * without a copy. Its type is {@link BufferedImage#TYPE_INT_RGB}.
+     *
+     * @return the image, sharing this buffer's colours
      */
     public BufferedImage asImage() {
         if (image == null) {
@@ -167,6 +177,7 @@ public final class FrameBuffer {
      * link to one) is replaced, through a temporary file moved into place; a folder, a pipe or a
      * device at that path is left alone.
      *
+     * @param file the PNG file to write
      * @throws IOException if the file cannot be written, naming why
      */
     public void savePng(Path file) throws IOException {

@@ -130,6 +130,8 @@ public final class Mesh implements BoneShape {
      * Reads an OBJ file; a material library ({@code mtllib}) it names is read only from inside the
      * file's own folder (see {@link #load(Path, Path)}).
      *
+     * @param file the OBJ file
+     * @return the mesh
      * @throws ObjFormatException if the file is malformed (naming the line), not text, or larger
      *     than {@link #MAX_FILE_BYTES}
      * @throws IOException if it is not a regular file or cannot be read
@@ -149,6 +151,9 @@ public final class Mesh implements BoneShape {
      * one that is missing or unreadable, is skipped with a {@link MeshWarning}, its materials
      * drawn in the default colour. Each library is read at most once, however often it is named.
      *
+     * @param file the OBJ file
+     * @param libraryFolder the folder its material libraries may lie in
+     * @return the mesh
      * @throws ObjFormatException if the file is malformed (naming the line), not text, or larger
      *     than {@link #MAX_FILE_BYTES}
      * @throws IOException if it is not a regular file or cannot be read
@@ -166,6 +171,9 @@ public final class Mesh implements BoneShape {
      * case): OBJ as {@link #load(Path, Path)} reads it, files it names read only from inside
      * {@code folder}; binary or ASCII STL, its facets as flat-shaded triangles.
      *
+     * @param file the mesh file
+     * @param folder the folder the files it names may lie in
+     * @return the mesh
      * @throws IOException if the file is malformed (naming where), not a regular file, too large
      *     or unreadable
      * @throws IllegalArgumentException if an argument is null, or no format reads the file's
@@ -182,7 +190,10 @@ public final class Mesh implements BoneShape {
         return format.read(file, folder);
     }
 
-    /** @return whether {@link #read(Path, Path)} reads {@code file}, by its name's ending (any case) */
+    /**
+     * @param file a mesh file
+     * @return whether {@link #read(Path, Path)} reads {@code file}, by its name's ending (any case)
+     */
     public static boolean canRead(Path file) {
         return MeshFormats.forFile(file) != null;
     }
@@ -264,6 +275,7 @@ public final class Mesh implements BoneShape {
      *
      * @param positions three floats per position
      * @param triangles three 0-based position indices per triangle, counter-clockwise seen from outside
+     * @return the mesh
      * @throws IllegalArgumentException if an array is null, not a multiple of three long, holds a
      *     non-finite coordinate or an index out of range
      */

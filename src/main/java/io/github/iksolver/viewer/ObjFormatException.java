@@ -6,8 +6,11 @@ import java.io.IOException;
 public final class ObjFormatException extends IOException {
     private static final long serialVersionUID = 1L;
 
+    /** The file's name, as given. */
     private final String fileName;
+    /** The 1-based number of the line at fault. */
     private final int lineNumber;
+    /** The line at fault, trimmed. */
     private final String line;
 
     ObjFormatException(String fileName, int lineNumber, String line, String problem) {

@@ -6,7 +6,9 @@ import java.io.IOException;
 public final class StlFormatException extends IOException {
     private static final long serialVersionUID = 1L;
 
+    /** The file's name, as given. */
     private final String fileName;
+    /** The byte offset at fault. */
     private final long offset;
 
     StlFormatException(String fileName, long offset, int line, String problem) {
