@@ -48,12 +48,14 @@ class ArchitectureTest {
     private static final int MOST_TYPES = 25;
 
     private static final Pattern FORBIDDEN_IMPORT =
-            Pattern.compile("^\\s*import\\s+(static\\s+)?(java\\.awt|javax\\.swing|io\\.github\\.iksolver\\.viewer)\\b.*",
+            Pattern.compile(
+                    "^\\s*import\\s+(static\\s+)?(java\\.awt|javax\\.swing|io\\.github\\.iksolver\\.viewer)\\b.*",
                     Pattern.MULTILINE);
     private static final Pattern FORBIDDEN_USE =
             Pattern.compile("java\\.awt\\.|javax\\.swing\\.|iksolver\\.viewer\\.|System\\.(out|err)|printStackTrace");
     /** A use of one of our packages: an import or a qualified name, outside comments and strings. */
-    private static final Pattern OUR_PACKAGE = Pattern.compile("io\\.github\\.iksolver\\.((?:[a-z]+\\.)*[a-z]+)\\.[A-Z]");
+    private static final Pattern OUR_PACKAGE = Pattern.compile(
+            "io\\.github\\.iksolver\\.((?:[a-z]+\\.)*[a-z]+)\\.[A-Z]");
 
     private static List<Path> sources(String... packages) throws IOException {
         List<Path> files = new ArrayList<>();
@@ -67,7 +69,8 @@ class ArchitectureTest {
 
     /** The package of a source file, as a layer name: {@code engine.step}. */
     private static String packageOf(Path file) {
-        String relative = SOURCES.relativize(file.getParent()).toString().replace(file.getFileSystem().getSeparator(), ".");
+        String relative = SOURCES.relativize(file.getParent()).toString().replace(file.getFileSystem().getSeparator(),
+                ".");
         String own = relative + "." + file.getFileName().toString().replace(".java", "");
         return ENTRY_POINTS.getOrDefault(own, relative);
     }
@@ -133,7 +136,8 @@ class ArchitectureTest {
                 upwardUses("engine.step", "import io.github.iksolver.engine.solve.SolverSettings;\n"));
         assertEquals(Set.of("ik"), upwardUses("engine.kinematics", "x = io.github.iksolver.ik.Goal.MAX_PRIORITY;"));
         assertEquals(Set.of(), upwardUses("ik", "import io.github.iksolver.engine.step.TaskStepper;"));
-        assertEquals(Set.of(), upwardUses("engine.step", "/** See {@link io.github.iksolver.ik.Goal}. */ \"io.github.iksolver.ik.X\""));
+        assertEquals(Set.of(), upwardUses("engine.step",
+                "/** See {@link io.github.iksolver.ik.Goal}. */ \"io.github.iksolver.ik.X\""));
     }
 
     @Test

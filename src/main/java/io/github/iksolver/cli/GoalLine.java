@@ -115,7 +115,8 @@ record GoalLine(Goal goal, double[] start) {
                 throw new UsageException(option + " takes numbers, was " + value);
             }
             if (!(Math.abs(numbers[i]) <= limit)) {
-                throw new UsageException(option + " takes finite numbers" + (limit < Double.MAX_VALUE ? " within ±" + limit
+                throw new UsageException(option + " takes finite numbers" + (limit < Double.MAX_VALUE ? " within ±"
+                        + limit
                         : "") + ", was " + value);
             }
         }

@@ -35,9 +35,11 @@ public final class SolveCommand {
     static final String HINT = "Run java -jar iksolver.jar solve --help for the usage.";
     static final String USAGE = String.join("\n",
             "usage: java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK GOAL [--json]",
-            "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK --batch FILE|- [--threads N] [--json]",
+            "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK --batch FILE|- [--threads N] "
+                    + "[--json]",
             "  GOAL is --position x,y,z | --pose x,y,z,qw,qx,qy,qz (metres; a quaternion w first),",
-            "          with optional --start v1,... (radians or metres, one per joint; default zeros within the limits)",
+            "          with optional --start v1,... (radians or metres, one per joint; default zeros within the "
+                    + "limits)",
             "          and --tolerance METRES,RADIANS (default 1e-5,1e-4)",
             "  --batch FILE|-  one GOAL a line (# starts a comment), one answer a line, in order, on every core",
             "  --threads N     how many threads a batch solves on (default: every core)",
@@ -139,7 +141,8 @@ public final class SolveCommand {
             throw new UsageException("--urdf FILE, --base LINK and --tip LINK are all needed");
         }
         if (batch != null && !goalWords.isEmpty()) {
-            throw new UsageException("--batch " + batch + ": the goals come from the batch, not from " + goalWords.get(0));
+            throw new UsageException("--batch " + batch + ": the goals come from the batch, not from "
+                    + goalWords.get(0));
         }
         return new Options(urdf, base, tip, batch, threads, json, goalWords);
     }

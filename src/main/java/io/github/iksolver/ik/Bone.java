@@ -243,7 +243,10 @@ public final class Bone {
         return Validation.unitAxis("axis", axis);
     }
 
-    /** Joins the system's list of bones, once for each of its engine joints (three for a ball), so that a joint index finds its bone. */
+    /**
+     * Joins the system's list of bones, once for each of its engine joints (three for a ball), so that a joint index
+     * finds its bone.
+     */
     private void register() {
         for (int j = index; j <= frame; j++) {
             bones.add(this);
@@ -259,7 +262,10 @@ public final class Bone {
         return bones;
     }
 
-    /** @return this bone's place in its tree, the index of its joint: 0 for the root, a parent always before its children */
+    /**
+     * @return this bone's place in its tree, the index of its joint: 0 for the root, a parent always before its
+     *     children
+     */
     public int getIndex() {
         return index;
     }
@@ -369,7 +375,8 @@ public final class Bone {
     private void requireLimited() {
         requireRotating();
         if (chain.type(index) == KinematicChain.CONTINUOUS) {
-            throw new IllegalStateException("joint '" + name + "' is unlimited (continuous): set both limits with setAngleConstraint");
+            throw new IllegalStateException("joint '" + name
+                    + "' is unlimited (continuous): set both limits with setAngleConstraint");
         }
     }
 
@@ -540,7 +547,8 @@ public final class Bone {
 
     /**
      * Sets the ball joint's limits to an elliptical cone and a twist range, degrees: the same as
-     * {@code setBallJoint(BallJoint.ellipse(swingYDegrees, swingZDegrees).withTwist(twistMinDegrees, twistMaxDegrees))}.
+     * {@code setBallJoint(BallJoint.ellipse(swingYDegrees, swingZDegrees).withTwist(twistMinDegrees,
+     * twistMaxDegrees))}.
      *
      * @param swingYDegrees the most the bone tilts toward its parent's ±Y, in (0, 180]
      * @param swingZDegrees the most it tilts toward ±Z, in (0, 180]

@@ -52,7 +52,10 @@ public final class IkSolver {
     public enum Status {
         /** The goal was reached within its tolerances. */
         SOLVED,
-        /** The goal was not reached before the budget ran out (or it is out of reach): the answer is the closest configuration found. */
+        /**
+         * The goal was not reached before the budget ran out (or it is out of reach): the answer is the closest
+         * configuration found.
+         */
         BEST_EFFORT
     }
 
@@ -337,7 +340,10 @@ public final class IkSolver {
         return positionError;
     }
 
-    /** @return the angle in radians between the end effector's and the goal's orientation after the last solve; 0 without one */
+    /**
+     * @return the angle in radians between the end effector's and the goal's orientation after the last solve; 0
+     *     without one
+     */
     public double getOrientationError() {
         return orientationError;
     }
@@ -360,7 +366,8 @@ public final class IkSolver {
     /**
      * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
      * @param goal the goal to measure against
-     * @return the angle in radians between the end effector's orientation at {@code values} and the goal's; 0 for a goal without one
+     * @return the angle in radians between the end effector's orientation at {@code values} and the goal's; 0 for a
+     *     goal without one
      * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
      *     non-finite value, or the goal is null
      */
@@ -483,7 +490,10 @@ public final class IkSolver {
         settings.setTimeBudget(null);
     }
 
-    /** @return the work bound of one solve: the most steps it takes, restarts included; {@value #DEFAULT_MAX_ITERATIONS} by default */
+    /**
+     * @return the work bound of one solve: the most steps it takes, restarts included; {@value #DEFAULT_MAX_ITERATIONS}
+     *     by default
+     */
     public int getMaxIterations() {
         return settings.maxIterations;
     }

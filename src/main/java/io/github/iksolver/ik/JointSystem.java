@@ -130,7 +130,8 @@ public final class JointSystem {
 
     /**
      * Builds the serial chain from {@code baseLink} to {@code tipLink} of a URDF robot description,
-     * read with a small XML reader of our own (no DTD, no entities, nothing fetched): revolute (limited), continuous and prismatic joints, with
+     * read with a small XML reader of our own (no DTD, no entities, nothing fetched): revolute (limited), continuous
+     * and prismatic joints, with
      * fixed joints folded into their neighbours. The end effector is {@code tipLink}'s origin;
      * every value starts at 0 (clamped into its limits). Inertia, transmissions and Gazebo tags
      * are accepted and ignored; visuals and collisions too (read them with {@link UrdfRobot}).
@@ -311,7 +312,10 @@ public final class JointSystem {
         return Collections.unmodifiableList(distinct);
     }
 
-    /** Whether engine joint {@code j} is its bone's first (every joint but a ball's second and third; {@code bones} lists a ball's bone once a value). */
+    /**
+     * Whether engine joint {@code j} is its bone's first (every joint but a ball's second and third; {@code bones}
+     * lists a ball's bone once a value).
+     */
     private boolean isFirstJointOfItsBone(int j) {
         return j == 0 || bones.get(j - 1) != bones.get(j);
     }
@@ -325,7 +329,9 @@ public final class JointSystem {
         return chain.size();
     }
 
-    /** @return the sum of the link lengths (and prismatic travel): no farther point from the first joint can be reached */
+    /**
+     * @return the sum of the link lengths (and prismatic travel): no farther point from the first joint can be reached
+     */
     public float getMaxReach() {
         return (float) chain.reach();
     }
@@ -665,12 +671,17 @@ public final class JointSystem {
         return new IkSolver(chain.copy(), settings.seed, jointNames, effectorNames());
     }
 
-    /** @return the seed that {@link #solve()} and the plans of {@link #moveToTarget()} reseed their generator with; {@link IkSolver#DEFAULT_SEED} by default */
+    /**
+     * @return the seed that {@link #solve()} and the plans of {@link #moveToTarget()} reseed their generator with;
+     *     {@link IkSolver#DEFAULT_SEED} by default
+     */
     public long getSeed() {
         return settings.seed;
     }
 
-    /** @param seed the seed of the restart generator, used afresh by every {@link #solve()} and by {@link #newSolver()} */
+    /**
+     * @param seed the seed of the restart generator, used afresh by every {@link #solve()} and by {@link #newSolver()}
+     */
     public void setSeed(long seed) {
         settings.seed = seed;
     }

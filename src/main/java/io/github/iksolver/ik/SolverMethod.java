@@ -98,7 +98,10 @@ public enum SolverMethod {
         return rule;
     }
 
-    /** How a frame of the main loop moves by this method: a new method of another kind is a new {@link MoveRule} and a constant here. */
+    /**
+     * How a frame of the main loop moves by this method: a new method of another kind is a new {@link MoveRule} and a
+     * constant here.
+     */
     MoveRule move() {
         return move;
     }

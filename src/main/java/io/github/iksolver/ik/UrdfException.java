@@ -4,7 +4,9 @@ import io.github.iksolver.engine.urdf.UrdfReadException;
 
 import java.io.IOException;
 
-/** A URDF file that is not well-formed XML, or not a robot description iksolver can use; the message names the element. */
+/**
+ * A URDF file that is not well-formed XML, or not a robot description iksolver can use; the message names the element.
+ */
 public final class UrdfException extends IOException {
     private static final long serialVersionUID = 1L;
 

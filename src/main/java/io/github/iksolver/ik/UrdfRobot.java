@@ -111,7 +111,8 @@ public final class UrdfRobot {
     }
 
     /**
-     * The tree spanned by {@code baseLink} and the tips, as {@link JointSystem#fromUrdf(Path, String, String...)} makes it.
+     * The tree spanned by {@code baseLink} and the tips, as {@link JointSystem#fromUrdf(Path, String, String...)} makes
+     * it.
      *
      * @param baseLink the link the tree stands on
      * @param tipLinks one or more links, each an end effector

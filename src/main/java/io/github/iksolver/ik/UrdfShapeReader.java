@@ -105,7 +105,8 @@ final class UrdfShapeReader {
                 return new UrdfGeometry.Cylinder(radius, length);
             }
             case "sphere":
-                return new UrdfGeometry.Sphere(positive(UrdfOrigin.numbers(shape, "radius", 1, null), "<sphere> radius")[0]);
+                return new UrdfGeometry.Sphere(positive(UrdfOrigin.numbers(shape, "radius", 1, null),
+                        "<sphere> radius")[0]);
             case "mesh": {
                 String filename = shape.attribute("filename").trim();
                 if (filename.isEmpty()) {
@@ -135,7 +136,10 @@ final class UrdfShapeReader {
     }
 
     /** {@code count} numbers from an attribute; {@code fallback} where it is absent (null: required). */
-    /** The colour of a {@code <material>}'s {@code <color rgba>}, clamped into [0, 1]; null if it has none or it is malformed. */
+    /**
+     * The colour of a {@code <material>}'s {@code <color rgba>}, clamped into [0, 1]; null if it has none or it is
+     * malformed.
+     */
     private static UrdfColour colour(XmlElement material) {
         XmlElement color = material.child("color");
         if (color == null) {

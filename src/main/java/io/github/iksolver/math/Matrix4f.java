@@ -8,7 +8,8 @@ package io.github.iksolver.math;
  * −Z axis and the view volume maps to the cube {@code [-1, 1]³} of normalised device coordinates.
  */
 public final class Matrix4f {
-    private static final Matrix4f IDENTITY = new Matrix4f(new float[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, true);
+    private static final Matrix4f IDENTITY = new Matrix4f(new float[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1},
+            true);
 
     /** Row-major. */
     private final float[] values;

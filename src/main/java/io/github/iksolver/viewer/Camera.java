@@ -165,7 +165,8 @@ public final class Camera implements ChainView {
         double dz = ownEye.getZ() - ownTarget.getZ();
         if (Math.sqrt(dx * dx + dz * dz) < 1e-3 * Math.max(1e-9, distance(ownEye, ownTarget))) {
             // Straight along the new axis: lookAt could not make a view; tilt the eye off it.
-            ownEye = Point3Df.of(ownEye.getX(), ownEye.getY(), ownEye.getZ() + 0.01 * distance(ownEye, ownTarget) + 1e-6);
+            ownEye = Point3Df.of(ownEye.getX(), ownEye.getY(), ownEye.getZ() + 0.01 * distance(ownEye, ownTarget)
+                    + 1e-6);
         }
         lookAtOwn(ownEye, ownTarget);
     }
@@ -243,7 +244,8 @@ public final class Camera implements ChainView {
 
     private void place(double azimuth, double elevation, double distance) {
         double horizontal = distance * Math.cos(elevation);
-        lookAtOwn(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance * Math.sin(elevation),
+        lookAtOwn(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance
+                * Math.sin(elevation),
                 target.getZ() + horizontal * Math.cos(azimuth)), target);
     }
 
@@ -282,7 +284,8 @@ public final class Camera implements ChainView {
         double limitNear = kind == Kind.GIVEN ? 0 : 2 * near;
         double limitFar = kind == Kind.GIVEN ? Double.POSITIVE_INFINITY : far / 2;
         double scale = Math.max(limitNear, Math.min(limitFar, distance * factor)) / distance;
-        lookAtOwn(Point3Df.of(target.getX() + dx * scale, target.getY() + dy * scale, target.getZ() + dz * scale), target);
+        lookAtOwn(Point3Df.of(target.getX() + dx * scale, target.getY() + dy * scale, target.getZ() + dz * scale),
+                target);
     }
 
     /**
@@ -297,7 +300,8 @@ public final class Camera implements ChainView {
      */
     public void frame(Iterable<Point3Df> points, double margin) {
         if (points == null || !(margin >= 0 && margin <= 0.9)) {
-            throw new IllegalArgumentException("points must not be null and margin must lie in [0, 0.9], was " + margin);
+            throw new IllegalArgumentException("points must not be null and margin must lie in [0, 0.9], was "
+                    + margin);
         }
         java.util.List<Point3Df> own = new java.util.ArrayList<>();
         for (Point3Df world : points) {

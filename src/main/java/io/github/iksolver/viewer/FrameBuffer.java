@@ -33,7 +33,8 @@ public final class FrameBuffer {
      */
     public FrameBuffer(int width, int height) {
         if (width <= 0 || height <= 0 || (long) width * height > Integer.MAX_VALUE / 2) {
-            throw new IllegalArgumentException("width and height must be positive and modest, were " + width + "×" + height);
+            throw new IllegalArgumentException("width and height must be positive and modest, were " + width + "×"
+                    + height);
         }
         this.width = width;
         this.height = height;
@@ -159,7 +160,8 @@ public final class FrameBuffer {
             DirectColorModel model = new DirectColorModel(24, 0xFF0000, 0x00FF00, 0x0000FF);
             SinglePixelPackedSampleModel layout = new SinglePixelPackedSampleModel(
                     java.awt.image.DataBuffer.TYPE_INT, width, height, model.getMasks());
-            WritableRaster raster = Raster.createWritableRaster(layout, new DataBufferInt(colours, colours.length), null);
+            WritableRaster raster = Raster.createWritableRaster(layout, new DataBufferInt(colours, colours.length),
+                    null);
             image = new BufferedImage(model, raster, false, null);
         }
         return image;

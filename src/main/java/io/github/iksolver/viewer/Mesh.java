@@ -110,7 +110,8 @@ public final class Mesh implements BoneShape {
 
     private static MeshData read(String name) {
         if (name == null || name.isEmpty()) {
-            throw new IllegalArgumentException("name must name a model or a file, was " + (name == null ? "null" : "empty"));
+            throw new IllegalArgumentException("name must name a model or a file, was " + (name == null ? "null"
+                    : "empty"));
         }
         try {
             if (!name.contains("/") && !name.contains("\\")) {
@@ -379,12 +380,18 @@ public final class Mesh implements BoneShape {
         return bounds;
     }
 
-    /** @return what the loader read leniently (see {@link MeshWarning}), in the order found; unmodifiable, empty for a clean file */
+    /**
+     * @return what the loader read leniently (see {@link MeshWarning}), in the order found; unmodifiable, empty for a
+     *     clean file
+     */
     public List<MeshWarning> warnings() {
         return warnings;
     }
 
-    /** @return whether some face has a colour of its own (its material's {@code Kd}); a mesh without is drawn in the default colour or one its user gives */
+    /**
+     * @return whether some face has a colour of its own (its material's {@code Kd}); a mesh without is drawn in the
+     *     default colour or one its user gives
+     */
     public boolean hasColours() {
         return coloured;
     }
@@ -399,7 +406,8 @@ public final class Mesh implements BoneShape {
         float scale = reach > 0 ? boneLength / reach : 1;
         Matrix4f placement = Matrix4f.scaling(scale, scale, scale);
         if (!(bounds.max().getX() > 0)) {
-            placement = placement.multiply(Matrix4f.translation(new io.github.iksolver.math.Vector3f(-bounds.min().getX(),
+            placement = placement.multiply(Matrix4f.translation(new io.github.iksolver.math.Vector3f(
+                    -bounds.min().getX(),
                     0, 0)));
         }
         return placement;

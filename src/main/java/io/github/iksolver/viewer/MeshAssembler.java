@@ -28,7 +28,10 @@ final class MeshAssembler {
     private double[] smoothNormals;
     private final double[] newell = new double[3];
 
-    /** Per vertex: its position, normal key, material, first face (for a flat normal) and the next vertex at its position. */
+    /**
+     * Per vertex: its position, normal key, material, first face (for a flat normal) and the next vertex at its
+     * position.
+     */
     private int[] vertexPosition;
     private int[] vertexKey;
     private int[] vertexMaterial;
@@ -198,7 +201,9 @@ final class MeshAssembler {
         }
     }
 
-    /** Newell's method into {@link #newell}: a polygon's normal, of length twice its area, robust for non-planar faces. */
+    /**
+     * Newell's method into {@link #newell}: a polygon's normal, of length twice its area, robust for non-planar faces.
+     */
     private void faceNormal(int face) {
         int start = obj.faceStarts.get(face);
         int end = faceEnd(face);

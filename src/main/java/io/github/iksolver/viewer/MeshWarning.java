@@ -12,7 +12,10 @@ package io.github.iksolver.viewer;
 public record MeshWarning(Kind kind, String file, int line, String detail) {
     /** What a loader read leniently. */
     public enum Kind {
-        /** A vertex with a coordinate that is not a finite float (NaN, an infinity, or beyond the float range): kept in {@link Mesh#positionCount()}, left out of {@link Mesh#bounds()}. */
+        /**
+         * A vertex with a coordinate that is not a finite float (NaN, an infinity, or beyond the float range): kept in
+         * {@link Mesh#positionCount()}, left out of {@link Mesh#bounds()}.
+         */
         NON_FINITE_VERTEX,
         /** A normal that is not finite: its corners get a computed normal instead. */
         NON_FINITE_NORMAL,

@@ -3,7 +3,10 @@ package io.github.iksolver.viewer;
 import java.util.ArrayList;
 import java.util.List;
 
-/** The warnings of one load, at most {@link Mesh#MAX_WARNINGS} kept, so that a hostile file cannot fill the memory with them. */
+/**
+ * The warnings of one load, at most {@link Mesh#MAX_WARNINGS} kept, so that a hostile file cannot fill the memory with
+ * them.
+ */
 final class MeshWarnings {
     private final List<MeshWarning> kept = new ArrayList<>();
     private int dropped;

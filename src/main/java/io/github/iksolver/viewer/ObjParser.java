@@ -30,7 +30,10 @@ final class ObjParser {
     private static final byte NEWLINE = '\n';
     private static final byte RETURN = '\r';
 
-    /** The text, while parsing; released afterwards, so that a mesh keeping the lists until it is drawn does not keep a reused read buffer. */
+    /**
+     * The text, while parsing; released afterwards, so that a mesh keeping the lists until it is drawn does not keep a
+     * reused read buffer.
+     */
     private byte[] data;
     /** The end of the text in {@link #data}, which may be a reused buffer longer than the file. */
     private final int limit;
@@ -88,7 +91,10 @@ final class ObjParser {
         faceStarts = new IntList(counts.faces);
     }
 
-    /** How many {@code v}, {@code vn} and {@code f} lines, and face corners, a text has: an estimate where lines are continued. */
+    /**
+     * How many {@code v}, {@code vn} and {@code f} lines, and face corners, a text has: an estimate where lines are
+     * continued.
+     */
     private record Counts(int vertices, int normals, int faces, int corners) {
         static Counts of(byte[] data, int from, int to) {
             int vertices = 0;
@@ -102,7 +108,8 @@ final class ObjParser {
                 }
                 if (i + 1 < to && data[i] == 'v' && (data[i + 1] == ' ' || data[i + 1] == '\t')) {
                     vertices++;
-                } else if (i + 2 < to && data[i] == 'v' && data[i + 1] == 'n' && (data[i + 2] == ' ' || data[i + 2] == '\t')) {
+                } else if (i + 2 < to && data[i] == 'v' && data[i + 1] == 'n' && (data[i + 2] == ' ' || data[i
+                        + 2] == '\t')) {
                     normals++;
                 } else if (i + 1 < to && data[i] == 'f' && (data[i + 1] == ' ' || data[i + 1] == '\t')) {
                     faces++;
@@ -232,7 +239,8 @@ final class ObjParser {
         skipOptionalNumbers(3);
         if (!finite) {
             nonFinitePositions = true;
-            warn(MeshWarning.Kind.NON_FINITE_VERTEX, "vertex " + positions.size() / 3 + " is not finite: kept, not drawn");
+            warn(MeshWarning.Kind.NON_FINITE_VERTEX, "vertex " + positions.size() / 3
+                    + " is not finite: kept, not drawn");
         }
     }
 
@@ -290,7 +298,8 @@ final class ObjParser {
             return;
         }
         int runs = runStarts.size();
-        if (runs == 0 || runMaterials.get(runs - 1) != currentMaterial || runSmoothing.get(runs - 1) != currentSmoothing) {
+        if (runs == 0 || runMaterials.get(runs - 1) != currentMaterial || runSmoothing.get(runs
+                - 1) != currentSmoothing) {
             runStarts.add(faceStarts.size());
             runMaterials.add(currentMaterial);
             runSmoothing.add(currentSmoothing);

@@ -20,7 +20,8 @@ final class StlFormat implements MeshFormat {
         try {
             contents = ModelFiles.readReusing(file, Mesh.MAX_FILE_BYTES);
         } catch (ModelFiles.TooLargeException e) {
-            throw new StlFormatException(file.toString(), Mesh.MAX_FILE_BYTES, 0, "the file is larger than the limit of "
+            throw new StlFormatException(file.toString(), Mesh.MAX_FILE_BYTES, 0,
+                    "the file is larger than the limit of "
                     + Mesh.MAX_FILE_BYTES + " bytes");
         }
         MeshWarnings warnings = new MeshWarnings();

@@ -2,7 +2,10 @@ package io.github.iksolver.viewer;
 
 import java.io.IOException;
 
-/** An STL file that cannot be read: it names the file, the byte offset where reading failed and (for ASCII STL) the line. */
+/**
+ * An STL file that cannot be read: it names the file, the byte offset where reading failed and (for ASCII STL) the
+ * line.
+ */
 public final class StlFormatException extends IOException {
     private static final long serialVersionUID = 1L;
 

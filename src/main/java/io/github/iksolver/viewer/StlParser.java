@@ -11,7 +11,8 @@ import java.nio.ByteOrder;
  * files begin with. A binary file is exactly {@code 84 + 50 n} bytes for the {@code n} triangles
  * it declares; a shorter one is refused (truncated), a longer one read for its {@code n}
  * triangles with a warning; one that declares 0 triangles, or begins {@code solid} but is not
- * text, is read for as many whole triangles as its size holds, with a warning. ASCII STL is read by its keywords ({@code solid}, {@code facet
+ * text, is read for as many whole triangles as its size holds, with a warning. ASCII STL is read by its keywords
+ * ({@code solid}, {@code facet
  * normal}, {@code outer loop}, {@code vertex}, {@code endloop}, {@code endfacet},
  * {@code endsolid}), any case, any white space, several solids one after another; a loop of more
  * than three vertices is fanned. The files' normals are not used (many are zero or wrong):
@@ -45,7 +46,8 @@ final class StlParser {
             if (startsWithSolid(data, length)) {
                 return new StlParser(data, length, fileName, warnings, 0).ascii();
             }
-            throw new StlFormatException(fileName, length, 0, "an STL file needs at least 84 bytes (a binary one's header"
+            throw new StlFormatException(fileName, length, 0,
+                    "an STL file needs at least 84 bytes (a binary one's header"
                     + " and count) or ASCII text starting 'solid'; this one has " + length + " bytes");
         }
         long count = Integer.toUnsignedLong(ByteBuffer.wrap(data, HEADER, 4).order(ByteOrder.LITTLE_ENDIAN).getInt());

@@ -27,7 +27,8 @@ import java.util.Random;
  * 100-joint snake (positions, from straight, targets by forward kinematics of random values
  * within its ±90° limits) by frames and by {@code solve()}.
  *
- * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.BallChainBenchmark [-Dbenchmark.include=balls|snake]</pre>
+ * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.BallChainBenchmark
+ * [-Dbenchmark.include=balls|snake]</pre>
  */
 public final class BallChainBenchmark {
     private static final int TARGETS = 1_000;
@@ -45,7 +46,9 @@ public final class BallChainBenchmark {
         }
         if (!part.equals("balls")) {
             System.out.println();
-            System.out.println("| snake, 100 joints, positions | method | how | success | median µs | p95 µs | mean frames (steps) |");
+            System.out.println(
+                    "| snake, 100 joints, positions | method | how | success | median µs | p95 µs | mean frames "
+                            + "(steps) |");
             System.out.println("|---|---|---|---:|---:|---:|---:|");
             for (SolverMethod method : new SolverMethod[] {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
                 SolverMethod.DAMPED_LEAST_SQUARES}) {
@@ -91,7 +94,9 @@ public final class BallChainBenchmark {
         return targets;
     }
 
-    /** How a target is solved: frames of {@code moveToTarget()} with the default step clamp or none, or {@code solve()}. */
+    /**
+     * How a target is solved: frames of {@code moveToTarget()} with the default step clamp or none, or {@code solve()}.
+     */
     private enum Mode {
         FRAMES("frames, 10% of the reach a frame (default)"),
         UNCLAMPED_FRAMES("frames, no step clamp"),
@@ -173,7 +178,9 @@ public final class BallChainBenchmark {
         return MAX_FRAMES;
     }
 
-    /** One FABRIK frame of a chain of {@code bones} coned balls chasing a target that circles faster than it follows. */
+    /**
+     * One FABRIK frame of a chain of {@code bones} coned balls chasing a target that circles faster than it follows.
+     */
     private static void pass(int bones) {
         JointSystem chain = coned(bones, 1);
         chain.setMethod(SolverMethod.FABRIK);
@@ -181,7 +188,8 @@ public final class BallChainBenchmark {
         Point3Df[] orbit = new Point3Df[64];
         for (int i = 0; i < orbit.length; i++) {
             double phase = 2 * Math.PI * i / orbit.length;
-            orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius * Math.sin(phase)));
+            orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius
+                    * Math.sin(phase)));
         }
         com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
         long thread = Thread.currentThread().getId();

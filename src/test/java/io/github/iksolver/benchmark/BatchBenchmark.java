@@ -61,7 +61,8 @@ public final class BatchBenchmark {
             Arrays.sort(batchTimes);
             Arrays.sort(singleTimes);
             System.out.printf(Locale.ROOT,
-                    "solveAll on %d threads: %.1f ms (one thread, one by one: %.1f ms), %.2f × one thread, %.2f to %.2f over the pairs (goal: at least %.1f)%n",
+                    "solveAll on %d threads: %.1f ms (one thread, one by one: %.1f ms), %.2f × one thread, %.2f to "
+                            + "%.2f over the pairs (goal: at least %.1f)%n",
                     k, batchTimes[PAIRS / 2], singleTimes[PAIRS / 2], ratios[PAIRS / 2], ratios[0], ratios[PAIRS - 1],
                     0.8 * Math.min(k, cores));
         }

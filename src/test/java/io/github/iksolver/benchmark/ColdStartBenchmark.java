@@ -14,7 +14,8 @@ import java.util.Random;
  * solve of a reachable full pose from zeros. Run it once per measurement, each in a new JVM (the
  * first robot named pays for loading the XML and solver classes):
  *
- * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.ColdStartBenchmark -Dbenchmark.include=panda</pre>
+ * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.ColdStartBenchmark
+ * -Dbenchmark.include=panda</pre>
  */
 public final class ColdStartBenchmark {
     private ColdStartBenchmark() {

@@ -22,7 +22,8 @@ import java.util.Random;
  * wall time including the JVM's start; the answers must be the same bytes every time. Needs the
  * jar ({@code mvn -q -DskipTests package} first).
  *
- * <pre>mvn -q -DskipTests package &amp;&amp; mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.CommandLineBatchBenchmark</pre>
+ * <pre>mvn -q -DskipTests package &amp;&amp; mvn -q -P benchmark -DskipTests test
+ * -Dbenchmark.main=io.github.iksolver.benchmark.CommandLineBatchBenchmark</pre>
  */
 public final class CommandLineBatchBenchmark {
     private static final int GOALS = 100_000;

@@ -68,7 +68,9 @@ public final class FrameTimeBenchmark {
             scenarios.add(urdfChain(folder, "10,000-joint URDF chain, unreachable", 10_000, false,
                     new Random(seed + 8), 2));
         }
-        System.out.println("| chain | targets | reachable met | frames | mean frame | p99 frame | worst frame | worst frame, least over the warm passes | worst frame cold | same frames cold | bytes a frame |");
+        System.out.println(
+                "| chain | targets | reachable met | frames | mean frame | p99 frame | worst frame | worst frame, "
+                        + "least over the warm passes | worst frame cold | same frames cold | bytes a frame |");
         System.out.println("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|");
         for (Scenario scenario : scenarios) {
             if (!scenario.name().contains(only)) {
@@ -110,9 +112,11 @@ public final class FrameTimeBenchmark {
             for (boolean u : scenario.unreachable()) {
                 reachable += u ? 0 : 1;
             }
-            System.out.printf(Locale.ROOT, "| %s | %d | %d of %d | %d | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %s | %.1f |%n",
+            System.out.printf(Locale.ROOT,
+                    "| %s | %d | %d of %d | %d | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %s | %.1f |%n",
                     scenario.name(), scenario.targets().size(), warm.met, reachable, warm.frames,
-                    sum / 1e6 / times.length, times[(int) Math.min(times.length - 1, Math.ceil(0.99 * times.length) - 1)] / 1e6,
+                    sum / 1e6 / times.length, times[(int) Math.min(times.length - 1, Math.ceil(0.99 * times.length)
+                            - 1)] / 1e6,
                     times[times.length - 1] / 1e6, leastWorst / 1e6, cold.worst / 1e6, same,
                     (double) warm.allocated / warm.frames);
         }
@@ -200,7 +204,8 @@ public final class FrameTimeBenchmark {
      * targets then off the plane, reachable in it) or alternating y and z (its targets beyond reach).
      */
     static Scenario urdfChain(Path folder, String name, int joints, boolean planar, Random random, int count) {
-        StringBuilder text = new StringBuilder("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+        StringBuilder text = new StringBuilder(
+                "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
         for (int j = 1; j <= joints; j++) {
             String axis = planar || j % 2 == 0 ? "0 0 1" : "0 1 0";
             text.append("<link name=\"l").append(j).append("\"/>\n<joint name=\"j").append(j)

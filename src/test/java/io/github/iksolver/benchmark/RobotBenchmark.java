@@ -14,10 +14,12 @@ import java.util.Random;
 
 /**
  * The issue's protocol: per robot, 1,000 random reachable targets (10,000 for position goals, so
- * that 99.99% can show; forward kinematics of random configurations within the limits, seed 42); every solve starts from all zeros clamped into the
+ * that 99.99% can show; forward kinematics of random configurations within the limits, seed 42); every solve starts
+ * from all zeros clamped into the
  * limits; success is a position error under 1e-4 m, an orientation error under 1e-3 rad (full pose),
  * joints within limits, and at most 5 ms. Each robot's targets are solved twenty times over to
- * warm up ({@link #WARM_UP_PASSES}), then timed one by one with {@link System#nanoTime()}. Errors are checked again by forward
+ * warm up ({@link #WARM_UP_PASSES}), then timed one by one with {@link System#nanoTime()}. Errors are checked again by
+ * forward
  * kinematics through the {@link JointSystem}, independently of what the solver reports.
  */
 public final class RobotBenchmark {
@@ -99,7 +101,9 @@ public final class RobotBenchmark {
     /** Targets at 1.5 × the reach: is the answer within 1e-3 of the best found with twenty times the budget? */
     private static void unreachable(String[] names, JointSystem[] robots) {
         System.out.println();
-        System.out.println("| robot, unreachable position (1.5 × reach) | within 1e-3 of the best of 8 seeds | median µs | max µs |");
+        System.out.println(
+                "| robot, unreachable position (1.5 × reach) | within 1e-3 of the best of 8 seeds | median µs | max µs "
+                        + "|");
         System.out.println("|---|---:|---:|---:|");
         int count = 200;
         for (int r = 0; r < robots.length; r++) {
@@ -117,9 +121,11 @@ public final class RobotBenchmark {
             int close = 0;
             for (int i = 0; i < count; i++) {
                 double[] direction = {random.nextGaussian(), random.nextGaussian(), random.nextGaussian()};
-                double length = Math.sqrt(direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2]);
+                double length = Math.sqrt(direction[0] * direction[0] + direction[1] * direction[1] + direction[2]
+                        * direction[2]);
                 Point3Df target = Point3Df.of(base.getX() + 1.5 * reach * direction[0] / length,
-                        base.getY() + 1.5 * reach * direction[1] / length, base.getZ() + 1.5 * reach * direction[2] / length);
+                        base.getY() + 1.5 * reach * direction[1] / length, base.getZ() + 1.5 * reach
+                                * direction[2] / length);
                 Goal goal = Goal.position(target);
                 long begin = System.nanoTime();
                 solver.solve(start, goal, out);

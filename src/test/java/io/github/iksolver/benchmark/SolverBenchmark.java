@@ -48,7 +48,8 @@ public class SolverBenchmark extends JmhDefaults {
         float radius = system.getMaxReach() * 0.5f;
         for (int i = 0; i < TARGETS; i++) {
             double phase = 2 * Math.PI * i / TARGETS;
-            orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius * Math.sin(phase)));
+            orbit[i] = new Point3Df((float) (radius * Math.cos(phase)), radius * 0.3f, (float) (radius
+                    * Math.sin(phase)));
         }
         system.setJointValues(zeros);
         selective = RandomChains.chain(new Random(42), joints);

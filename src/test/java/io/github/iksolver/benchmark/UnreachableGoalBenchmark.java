@@ -20,7 +20,8 @@ import java.util.Random;
  * (every one, on branches that share no joint with the pushed one; on shared joints, those the
  * least-squares best leaves met). Warm: the targets are solved {@link #WARM_UP_PASSES} times first.
  *
- * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.UnreachableGoalBenchmark</pre>
+ * <pre>mvn -q -P benchmark -DskipTests test
+ * -Dbenchmark.main=io.github.iksolver.benchmark.UnreachableGoalBenchmark</pre>
  *
  * Arguments: URDF files to measure as well, each {@code file base tip tip...} separated by {@code ;}.
  */
@@ -32,7 +33,9 @@ public final class UnreachableGoalBenchmark {
     }
 
     public static void main(String[] args) throws Exception {
-        System.out.println("| robot | joints, effectors | reachable: success, median µs | one pushed away: median µs | ratio | other goals met |");
+        System.out.println(
+                "| robot | joints, effectors | reachable: success, median µs | one pushed away: median µs | ratio | "
+                        + "other goals met |");
         System.out.println("|---|---:|---:|---:|---:|---:|");
         run("five-finger hand (wrist shared)", Robots.hand());
         run("two-armed robot (torso shared)", Robots.twoArms());
@@ -42,7 +45,8 @@ public final class UnreachableGoalBenchmark {
             for (String spec : joined.split(";")) {
                 String[] words = spec.trim().split("\\s+");
                 Path file = Path.of(words[0]);
-                run(file.getFileName().toString(), JointSystem.fromUrdf(file, words[1], Arrays.copyOfRange(words, 2, words.length)));
+                run(file.getFileName().toString(), JointSystem.fromUrdf(file, words[1], Arrays.copyOfRange(words, 2,
+                        words.length)));
             }
         }
     }

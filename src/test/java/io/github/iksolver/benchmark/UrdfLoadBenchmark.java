@@ -12,7 +12,8 @@ import java.util.Locale;
  * 10,000; every joint with an origin, an axis and limits), {@code JointSystem.fromUrdf} timed once
  * in this JVM, then {@code -Dwarm=K} more times. Run it in a fresh JVM for each cold figure:
  *
- * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.UrdfLoadBenchmark -Dbenchmark.include=10000</pre>
+ * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.UrdfLoadBenchmark
+ * -Dbenchmark.include=10000</pre>
  */
 public final class UrdfLoadBenchmark {
     private UrdfLoadBenchmark() {
@@ -21,11 +22,14 @@ public final class UrdfLoadBenchmark {
     public static void main(String[] args) throws IOException {
         int links = args.length > 0 && !args[0].startsWith("io.github") ? Integer.parseInt(args[0]) : 10_000;
         Path file = Files.createTempFile("chain", ".urdf");
-        StringBuilder text = new StringBuilder("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+        StringBuilder text = new StringBuilder(
+                "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
         for (int j = 1; j <= links; j++) {
             text.append("<link name=\"l").append(j).append("\"/>\n<joint name=\"j").append(j)
-                    .append("\" type=\"revolute\"><parent link=\"l").append(j - 1).append("\"/><child link=\"l").append(j)
-                    .append("\"/><origin xyz=\"0.01 0 0\" rpy=\"0 0 0\"/><axis xyz=\"").append(j % 2 == 0 ? "0 0 1" : "0 1 0")
+                    .append("\" type=\"revolute\"><parent link=\"l").append(j
+                            - 1).append("\"/><child link=\"l").append(j)
+                    .append("\"/><origin xyz=\"0.01 0 0\" rpy=\"0 0 0\"/><axis xyz=\"").append(j % 2 == 0 ? "0 0 1"
+                            : "0 1 0")
                     .append("\"/><limit lower=\"-1.5708\" upper=\"1.5708\" effort=\"1\" velocity=\"1\"/></joint>\n");
         }
         Files.writeString(file, text.append("</robot>\n"));

@@ -28,7 +28,8 @@ class SolveCommandTest {
     @TempDir
     Path folder;
 
-    private static final String[] UR5 = {"--urdf", Robots.urdf("ur5").toString(), "--base", "base_link", "--tip", "ee_link"};
+    private static final String[] UR5 = {"--urdf", Robots.urdf("ur5").toString(), "--base", "base_link", "--tip",
+            "ee_link"};
 
     /** Runs the command; returns {status, standard output, standard error}. */
     private static String[] run(String input, String... args) {
@@ -36,7 +37,8 @@ class SolveCommandTest {
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         int status = SolveCommand.run(args, new ByteArrayInputStream(input.getBytes(StandardCharsets.UTF_8)),
                 new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new String[] {Integer.toString(status), out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8)};
+        return new String[] {Integer.toString(status), out.toString(StandardCharsets.UTF_8),
+                err.toString(StandardCharsets.UTF_8)};
     }
 
     private static String[] with(String[] first, String... more) {
@@ -61,7 +63,8 @@ class SolveCommandTest {
     private static String pose(double[] values, IkSolver solver) {
         Point3Df p = solver.getEndEffectorPos(values);
         Quaternion q = solver.getEndEffectorOrientation(values);
-        return String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%s", p.getX(), p.getY(), p.getZ(), q.getW(), q.getX(), q.getY(), q.getZ());
+        return String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%s", p.getX(), p.getY(), p.getZ(), q.getW(), q.getX(),
+                q.getY(), q.getZ());
     }
 
     @Test
@@ -93,7 +96,8 @@ class SolveCommandTest {
         for (int i = 0; i < 40; i++) {
             double[] values = Robots.randomValues(random, solver);
             String[] pose = pose(values, solver).split(",");
-            goals.add(i % 4 == 0 ? "--position " + pose[0] + "," + pose[1] + "," + pose[2] : "--pose " + String.join(",", pose));
+            goals.add(i % 4 == 0 ? "--position " + pose[0] + "," + pose[1] + "," + pose[2] : "--pose "
+                    + String.join(",", pose));
         }
         goals.add("--position 5,0,0 --start 0.1,0.2,0.3,0.4,0.5,0.6 --tolerance 1e-6,1e-5");
         Path file = folder.resolve("goals.txt");
@@ -181,7 +185,8 @@ class SolveCommandTest {
             {"6", "unknown option --colour"}, {"7", "--start is given twice"}};
         for (int i = 0; i < expected.length; i++) {
             String line = lines[1 + i];
-            assertTrue(line.startsWith("ERROR line=" + expected[i][0] + " --batch " + file + " line " + expected[i][0] + ": ")
+            assertTrue(line.startsWith("ERROR line=" + expected[i][0] + " --batch " + file + " line " + expected[i][0]
+                    + ": ")
                     && line.contains(expected[i][1]), line);
         }
         assertTrue(lines[5].startsWith("SOLVED ") || lines[5].startsWith("BEST_EFFORT "), lines[5]);
@@ -201,7 +206,8 @@ class SolveCommandTest {
         StringBuilder text = new StringBuilder();
         // Three chunks and a part, with a bad line in the second.
         for (int i = 0; i < 3 * BatchRun.CHUNK + 17; i++) {
-            text.append(i == BatchRun.CHUNK + 3 ? "--pose 1,2" : "--pose " + pose(Robots.randomValues(random, solver), solver))
+            text.append(i == BatchRun.CHUNK + 3 ? "--pose 1,2" : "--pose " + pose(Robots.randomValues(random, solver),
+                    solver))
                     .append('\n');
         }
         for (boolean json : new boolean[] {false, true}) {
@@ -220,7 +226,8 @@ class SolveCommandTest {
         String[] arguments = new String[solve.length + 1];
         arguments[0] = "solve";
         System.arraycopy(solve, 0, arguments, 1, solve.length);
-        ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(), arguments));
+        ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(),
+                arguments));
         assertEquals(0, onClassPath.status(), onClassPath.output());
         assertTrue(onClassPath.output().startsWith("SOLVED shoulder_pan_joint="), onClassPath.output());
         ChildJvm.Result failing = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(), "solve",
@@ -234,7 +241,8 @@ class SolveCommandTest {
         String[] arguments = new String[solve.length + 1];
         arguments[0] = "solve";
         System.arraycopy(solve, 0, arguments, 1, solve.length);
-        ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(), arguments));
+        ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(),
+                arguments));
         ChildJvm.Result onModulePath = ChildJvm.run(ChildJvm.onModulePath(Launcher.class.getName(), arguments));
         assertEquals(0, onModulePath.status(), onModulePath.output());
         assertTrue(onModulePath.output().startsWith("SOLVED "), onModulePath.output());

@@ -80,10 +80,12 @@ class BadInputTest {
         refused("budget", "PT0S", () -> arm.setTimeBudget(Duration.ZERO));
         refused("method", "null", () -> arm.setMethod(null));
         refused("view", "null", () -> arm.draw(0.01, null));
-        refused("position", "null", () -> arm.setDesiredEndEffectorPose(null, io.github.iksolver.math.Quaternion.IDENTITY));
+        refused("position", "null", () -> arm.setDesiredEndEffectorPose(null,
+                io.github.iksolver.math.Quaternion.IDENTITY));
         refused("orientation", "null", () -> arm.setDesiredEndEffectorPose(Point3Df.ORIGIN, null));
         refused("orientation", "Quaternion(0.0, 0.0, 0.0, 0.0)",
-                () -> arm.setDesiredEndEffectorPose(Point3Df.ORIGIN, new io.github.iksolver.math.Quaternion(0, 0, 0, 0)));
+                () -> arm.setDesiredEndEffectorPose(Point3Df.ORIGIN, new io.github.iksolver.math.Quaternion(0, 0, 0,
+                        0)));
         assertArrayEquals(angles, arm.getJointValues(), 0.0);
         assertNull(arm.getDesiredEndEffectorPos());
         assertEquals(SolverMethod.DAMPED_LEAST_SQUARES, arm.getMethod());

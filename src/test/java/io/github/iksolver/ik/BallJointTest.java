@@ -15,7 +15,9 @@ import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** Ball joints: their Jacobian against finite differences, their limits against an independent swing-twist, their reach. */
+/**
+ * Ball joints: their Jacobian against finite differences, their limits against an independent swing-twist, their reach.
+ */
 class BallJointTest {
     /** A ball, a hinge about Y, a ball: lengths 2, 1.5, 1. */
     private static JointSystem mixed(BallJoint first, BallJoint last) {
@@ -42,7 +44,8 @@ class BallJointTest {
         assertEquals(15, bone.getBallJoint().getSwingY());
         assertEquals(70, bone.getBallJoint().getSwingZ());
         assertEquals(Math.toRadians(70), chain.ballLimit(0, 1), 1e-15);
-        IllegalArgumentException bad = assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(0, -10, 20));
+        IllegalArgumentException bad = assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(0, -10,
+                20));
         assertTrue(bad.getMessage().contains("0"), bad.getMessage());
         assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(30, 20, -10));
         assertThrows(IllegalArgumentException.class, () -> bone.setBallJoint(30, Double.NaN, 0, 10));
@@ -120,7 +123,10 @@ class BallJointTest {
         return new double[] {(d[7] - d[5]) / 2, (d[2] - d[6]) / 2, (d[3] - d[1]) / 2};
     }
 
-    /** Swing (toward Y, toward Z) and twist, in radians, of a rotation about the bone's +X: computed here, apart from the engine. */
+    /**
+     * Swing (toward Y, toward Z) and twist, in radians, of a rotation about the bone's +X: computed here, apart from
+     * the engine.
+     */
     private static double[] swingTwist(Quaternion q) {
         double w = q.getW();
         double x = q.getX();

@@ -84,7 +84,8 @@ class BoundedFramesTest {
                 PlanWork work = follow(system, follower, goal);
                 assertTrue(work.mostStepsInAFrame() <= TargetFollower.planStepsPerFrame(bones),
                         bones + " bones: a frame took " + work.mostStepsInAFrame() + " plan steps");
-                assertEquals(reachable ? TargetFollower.Status.REACHED : TargetFollower.Status.UNREACHABLE, work.status(),
+                assertEquals(reachable ? TargetFollower.Status.REACHED : TargetFollower.Status.UNREACHABLE,
+                        work.status(),
                         bones + " bones, target " + t);
                 spread += work.framesPlanning() > 1 ? 1 : 0;
             }
@@ -99,7 +100,8 @@ class BoundedFramesTest {
             JointSystem system = alternatingChain(20);
             Random random = new Random(5);
             for (int t = 0; t < 6; t++) {
-                system.setDesiredEndEffectorPos(RandomChains.direction(random, (t % 2 == 0 ? 1.5 : 0.6) * system.getMaxReach()));
+                system.setDesiredEndEffectorPos(RandomChains.direction(random, (t % 2 == 0 ? 1.5 : 0.6)
+                        * system.getMaxReach()));
                 for (int f = 0; f < MAX_FRAMES; f++) {
                     system.moveToTarget();
                 }

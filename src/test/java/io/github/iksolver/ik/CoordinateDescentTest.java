@@ -48,7 +48,8 @@ class CoordinateDescentTest {
         Quaternion aimed = new Quaternion(Vector3f.UNIT_Z, (float) Math.toRadians(20));
         turning.setDesiredEndEffectorPose(Point3Df.ORIGIN, aimed);
         turning.moveToTarget();
-        assertEquals(Math.toRadians(20), turning.getJointValues()[0], 1e-6, "the angle between the frames about the axis");
+        assertEquals(Math.toRadians(20), turning.getJointValues()[0], 1e-6,
+                "the angle between the frames about the axis");
 
         JointSystem sliding = ccd(JointSystem.fromUrdf(urdf, "base", "slide"));
         sliding.setMaxStepFraction(1);
@@ -67,7 +68,8 @@ class CoordinateDescentTest {
     void aPanTiltHeadThatReachesNowhereStillAims() throws Exception {
         String body = UrdfText.links("base", "pan", "tilt")
                 + UrdfText.joint("pan_joint", "revolute", "base", "pan", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3, 3))
-                + UrdfText.joint("tilt_joint", "revolute", "pan", "tilt", UrdfText.axis(0, 1, 0) + UrdfText.limit(-1.5, 1.5));
+                + UrdfText.joint("tilt_joint", "revolute", "pan", "tilt", UrdfText.axis(0, 1, 0) + UrdfText.limit(-1.5,
+                        1.5));
         Path urdf = UrdfText.write(folder, "pan_tilt.urdf", body);
         Quaternion aimed = new Quaternion(Vector3f.UNIT_Z, 0.7f).multiply(new Quaternion(Vector3f.UNIT_Y, -0.4f));
         for (SolverMethod method : SolverMethod.values()) {
@@ -90,7 +92,8 @@ class CoordinateDescentTest {
 
     @Test
     void theMainLoopReachesWhatDampedLeastSquaresReaches() {
-        assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.CYCLIC_COORDINATE_DESCENT, 2027), "every target reached");
+        assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.CYCLIC_COORDINATE_DESCENT, 2027),
+                "every target reached");
     }
 
     @Test

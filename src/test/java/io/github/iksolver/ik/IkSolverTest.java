@@ -30,7 +30,8 @@ class IkSolverTest {
         for (int i = 0; i < count; i++) {
             double[] values = Robots.randomValues(random, solver);
             Point3Df position = solver.getEndEffectorPos(values);
-            goals.add(orientation ? Goal.pose(position, solver.getEndEffectorOrientation(values)) : Goal.position(position));
+            goals.add(orientation ? Goal.pose(position, solver.getEndEffectorOrientation(values))
+                    : Goal.position(position));
         }
         return goals;
     }
@@ -157,7 +158,8 @@ class IkSolverTest {
                 new double[6]));
         assertThrows(IllegalArgumentException.class, () -> solver.solve(new double[6], (Goal) null, new double[6]));
         assertThrows(IllegalArgumentException.class, () -> solver.setTimeBudget(Duration.ZERO));
-        assertThrows(IllegalArgumentException.class, () -> Goal.pose(Point3Df.ORIGIN, new io.github.iksolver.math.Quaternion(0, 0, 0, 0)));
+        assertThrows(IllegalArgumentException.class, () -> Goal.pose(Point3Df.ORIGIN,
+                new io.github.iksolver.math.Quaternion(0, 0, 0, 0)));
         assertThrows(IllegalArgumentException.class, () -> goal.withTolerances(0, 1));
         assertThrows(IllegalArgumentException.class, () -> goal.withAxisTolerances(1, 1, Double.NaN, 1, 1, 1));
     }

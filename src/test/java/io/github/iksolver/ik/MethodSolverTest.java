@@ -18,7 +18,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** {@code solve()} by SDLS, CCD and FABRIK: their own passes to tolerance, Levenberg-Marquardt only where they stall. */
+/**
+ * {@code solve()} by SDLS, CCD and FABRIK: their own passes to tolerance, Levenberg-Marquardt only where they stall.
+ */
 class MethodSolverTest {
     private static final SolverMethod[] OWN = {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
         SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES};
@@ -92,7 +94,10 @@ class MethodSolverTest {
         }
     }
 
-    /** Where the passes stall (CCD crawls on the snake), Levenberg-Marquardt finishes: every target reached, within the work bound. */
+    /**
+     * Where the passes stall (CCD crawls on the snake), Levenberg-Marquardt finishes: every target reached, within the
+     * work bound.
+     */
     @Test
     void whereThePassesStallLevenbergMarquardtFinishes() {
         Random random = new Random(5102);

@@ -19,7 +19,8 @@ import java.util.function.Supplier;
  * The main loop's reliability, published on the benchmarks page: for each kind of chain, how many targets
  * one {@code moveToTarget()} a frame reaches within 600 frames, and in how many frames, against
  * the loop of plain Jacobian steps that {@code moveToTarget()} was before it learnt to find its way
- * (the same steps, without the plans), each target from the same start for both. Also the largest move of one frame, and the time of a frame.
+ * (the same steps, without the plans), each target from the same start for both. Also the largest move of one frame,
+ * and the time of a frame.
  *
  * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.ik.MoveToTargetBenchmark</pre>
  *
@@ -37,7 +38,11 @@ public final class MoveToTargetBenchmark {
                 () -> FollowingScenarios.manualArm(new Random(seed + 1), 400),
                 () -> FollowingScenarios.randomChains(new Random(seed + 2), 40, 30),
                 () -> FollowingScenarios.straightChains(new Random(seed + 3), 40, 5));
-        System.out.println("| chains | targets | reached, steps alone, own sequence | reached, steps alone, same starts | reached, moveToTarget() | mean frames, steps alone | mean frames, moveToTarget() (same targets) | largest move of a frame / reach | largest joint turn | mean / max frame time |");
+        System.out.println(
+                "| chains | targets | reached, steps alone, own sequence | reached, steps alone, same starts | "
+                        + "reached, moveToTarget() | mean frames, steps alone | mean frames, moveToTarget() (same "
+                                + "targets) | largest move of a frame / reach | largest joint turn | mean / max frame "
+                                        + "time |");
         System.out.println("|---|---|---|---|---|---|---|---|---|---|");
         for (Supplier<Scenario> kind : kinds) {
             Scenario scenario = kind.get();
@@ -50,7 +55,9 @@ public final class MoveToTargetBenchmark {
                 frames += f < 0 ? FollowingScenarios.MAX_FRAMES : f;
             }
             int n = scenario.targets().size();
-            System.out.printf(Locale.ROOT, "| %s | %d | %d (%.1f%%) | %d (%.1f%%) | %d (%.2f%%) | %.1f | %.1f | %.3f | %.1f° | %.2f µs / %.2f ms |%n",
+            System.out.printf(Locale.ROOT,
+                    "| %s | %d | %d (%.1f%%) | %d (%.1f%%) | %d (%.2f%%) | %.1f | %.1f | %.3f | %.1f° | %.2f µs / %.2f "
+                            + "ms |%n",
                     scenario.name(), n, oldAlone.reached(), 100.0 * oldAlone.reached() / n, old.reached(),
                     100.0 * old.reached() / n, now.reached(),
                     100.0 * now.reached() / n, old.meanFrames(null), now.meanFrames(old), now.maxDisplacement(),
@@ -59,10 +66,14 @@ public final class MoveToTargetBenchmark {
         byMethod(kinds);
     }
 
-    /** The same scenarios by every method: targets reached, mean frames over the targets all methods reach, time a frame. */
+    /**
+     * The same scenarios by every method: targets reached, mean frames over the targets all methods reach, time a
+     * frame.
+     */
     private static void byMethod(List<Supplier<Scenario>> kinds) {
         System.out.println();
-        System.out.println("| chains | method | reached | mean frames (targets every method reaches) | mean frame time |");
+        System.out.println(
+                "| chains | method | reached | mean frames (targets every method reaches) | mean frame time |");
         System.out.println("|---|---|---|---|---|");
         for (Supplier<Scenario> kind : kinds) {
             SolverMethod[] methods = SolverMethod.values();
@@ -83,8 +94,10 @@ public final class MoveToTargetBenchmark {
                 for (int f : results[m].frames()) {
                     frames += f < 0 ? FollowingScenarios.MAX_FRAMES : f;
                 }
-                System.out.printf(Locale.ROOT, "| %s | %s | %d of %d | %.1f | %.2f µs |%n", kind.get().name(), methods[m],
-                        results[m].reached(), n, results[m].meanFrames(everyReached(results)), times[m][0] / 1e3 / frames);
+                System.out.printf(Locale.ROOT, "| %s | %s | %d of %d | %.1f | %.2f µs |%n", kind.get().name(),
+                        methods[m],
+                        results[m].reached(), n, results[m].meanFrames(everyReached(results)),
+                                times[m][0] / 1e3 / frames);
             }
         }
     }

@@ -96,7 +96,8 @@ class MoveToTargetTest {
             assertEquals(scenario.targets().size(), result.reached(), scenario.name() + ": frames "
                     + Arrays.toString(result.frames()));
             assertTrue(result.maxDisplacement() <= JointSystem.DEFAULT_MAX_STEP_FRACTION * (1 + 1e-9),
-                    scenario.name() + ": the end effector moved " + result.maxDisplacement() + " of the reach in a frame");
+                    scenario.name() + ": the end effector moved " + result.maxDisplacement()
+                            + " of the reach in a frame");
             assertTrue(result.maxJointTurn() <= MAX_JOINT_TURN + 1e-9, scenario.name() + ": a joint turned "
                     + result.maxJointTurn() + " rad in a frame");
         }

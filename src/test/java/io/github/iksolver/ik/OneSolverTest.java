@@ -69,7 +69,8 @@ class OneSolverTest {
         ur5.setDesiredEndEffectorPose(new Point3Df(0, 0, 0.2f), new Quaternion(1, 0, 0, 0));
         SolveResult result = ur5.solve();
         assertEquals(IkSolver.Status.BEST_EFFORT, result.status());
-        assertTrue(result.positionError() > ur5.getTolerance() || result.orientationError() > Goal.DEFAULT_ANGLE_TOLERANCE,
+        assertTrue(result.positionError() > ur5.getTolerance()
+                || result.orientationError() > Goal.DEFAULT_ANGLE_TOLERANCE,
                 "an error says why: " + result);
     }
 }

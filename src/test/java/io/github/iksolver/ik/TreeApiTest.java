@@ -108,7 +108,8 @@ class TreeApiTest {
         assertTrue(notAnEffector.getMessage().startsWith("tip must be an end effector"), notAnEffector.getMessage());
         Bone stranger = new Bone(Point3Df.ORIGIN, 1, 0, Vector3f.UNIT_Z);
         assertThrows(IllegalArgumentException.class, () -> system.setDesiredEndEffectorPos(stranger, Point3Df.ORIGIN));
-        assertThrows(IllegalArgumentException.class, () -> system.setDesiredEndEffectorPos((Bone) null, Point3Df.ORIGIN));
+        assertThrows(IllegalArgumentException.class, () -> system.setDesiredEndEffectorPos((Bone) null,
+                Point3Df.ORIGIN));
         assertThrows(IllegalArgumentException.class, () -> system.getEndEffector("no such bone"));
         IkSolver solver = system.newSolver();
         assertEquals(List.of("bone3", "bone5", "bone4"), solver.getEffectorNames());

@@ -25,7 +25,8 @@ class TreeJacobianTest {
             int n = tree.size();
             double[] values = new double[n];
             for (int j = 0; j < n; j++) {
-                values[j] = tree.type(j) == KinematicChain.PRISMATIC ? random.nextDouble() : (2 * random.nextDouble() - 1) * 3;
+                values[j] = tree.type(j) == KinematicChain.PRISMATIC ? random.nextDouble() : (2 * random.nextDouble()
+                        - 1) * 3;
             }
             for (int k = 0; k < tree.effectorCount(); k++) {
                 tree.setValues(values);
@@ -45,7 +46,8 @@ class TreeJacobianTest {
                     double[] omega = angularVelocity(plus[1], minus[1], rotationAt(tree, values, k));
                     for (int row = 0; row < 3; row++) {
                         assertEquals(omega[row], columns[6 * j + 3 + row], 1e-6,
-                                "trial " + trial + ", effector " + k + ", d(orientation " + row + ")/d(joint " + j + ")");
+                                "trial " + trial + ", effector " + k + ", d(orientation " + row + ")/d(joint " + j
+                                        + ")");
                     }
                 }
             }
@@ -65,7 +67,8 @@ class TreeJacobianTest {
                 fresh.update();
                 for (int k = 0; k < tree.effectorCount(); k++) {
                     for (int c = 0; c < 3; c++) {
-                        assertEquals(fresh.effector(k, c), tree.effector(k, c), 0, "trial " + trial + ", change " + change);
+                        assertEquals(fresh.effector(k, c), tree.effector(k, c), 0, "trial " + trial + ", change "
+                                + change);
                     }
                 }
                 for (int joint = 0; joint < tree.size(); joint++) {
@@ -77,7 +80,10 @@ class TreeJacobianTest {
         }
     }
 
-    /** Joints with random parents, origins (rotated or not), axes (coordinate or not) and types; effectors on random joints. */
+    /**
+     * Joints with random parents, origins (rotated or not), axes (coordinate or not) and types; effectors on random
+     * joints.
+     */
     static KinematicChain randomTree(Random random, int joints, int effectors) {
         KinematicChain tree = new KinematicChain();
         for (int j = 0; j < joints; j++) {
@@ -90,7 +96,8 @@ class TreeJacobianTest {
                     axis[0], axis[1], axis[2], 0, -10, 10);
         }
         for (int k = 0; k < effectors; k++) {
-            tree.addEffector(random.nextInt(joints), UrdfReader.rollPitchYaw(new double[] {random.nextDouble(), 0.3, 0}),
+            tree.addEffector(random.nextInt(joints), UrdfReader.rollPitchYaw(new double[] {random.nextDouble(), 0.3,
+                    0}),
                     random.nextDouble(), 0.2, -0.1);
         }
         return tree;

@@ -24,7 +24,8 @@ class TreeMainLoopTest {
             bones.add(new Bone(Point3Df.ORIGIN, 0.5 + random.nextDouble(), 0, axis(random)));
             int count = 2 + random.nextInt(10);
             for (int b = 1; b < count; b++) {
-                Bone bone = new Bone(bones.get(random.nextInt(bones.size())), 0.2 + random.nextDouble(), 0, axis(random));
+                Bone bone = new Bone(bones.get(random.nextInt(bones.size())), 0.2 + random.nextDouble(), 0,
+                        axis(random));
                 bone.setAngleConstraint(-90 - random.nextInt(90), 90 + random.nextInt(90));
                 bones.add(bone);
             }

@@ -30,9 +30,11 @@ class TreeSolveTest {
             Goal[] goals = new Goal[effectors];
             for (int k = 0; k < effectors; k++) {
                 Point3Df position = solver.getEndEffectorPos(values, k);
-                goals[k] = pose ? Goal.pose(position, solver.getEndEffectorOrientation(values, k)) : Goal.position(position);
+                goals[k] = pose ? Goal.pose(position, solver.getEndEffectorOrientation(values, k))
+                        : Goal.position(position);
             }
-            assertEquals(IkSolver.Status.SOLVED, solver.solve(start, goals, out), robot.getEndEffectors() + " target " + t);
+            assertEquals(IkSolver.Status.SOLVED, solver.solve(start, goals, out), robot.getEndEffectors() + " target "
+                    + t);
             assertTrue(Robots.withinLimits(solver, out));
             for (int k = 0; k < effectors; k++) {
                 assertTrue(solver.isReached(k));
@@ -43,7 +45,8 @@ class TreeSolveTest {
                 double distance = solver.getEndEffectorPos(out, k).distance(goals[k].getPosition());
                 assertTrue(distance < 1e-4, "effector " + k + " is " + distance + " from its goal");
                 if (pose) {
-                    double angle = Robots.angleBetween(goals[k].getOrientation(), solver.getEndEffectorOrientation(out, k));
+                    double angle = Robots.angleBetween(goals[k].getOrientation(), solver.getEndEffectorOrientation(out,
+                            k));
                     assertTrue(angle < 1e-3, "effector " + k + " is " + angle + " rad off");
                 }
             }

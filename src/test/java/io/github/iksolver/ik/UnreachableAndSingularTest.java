@@ -83,7 +83,8 @@ class UnreachableAndSingularTest {
                 assertTrue(Double.isFinite(angle));
             }
             assertTrue(Double.isFinite(arm.getError()));
-            assertTrue(arm.getError() >= arm.getJointPos(0).distance(arm.getDesiredEndEffectorPos()) - arm.getMaxReach() - 1e-4,
+            assertTrue(arm.getError() >= arm.getJointPos(0).distance(arm.getDesiredEndEffectorPos())
+                    - arm.getMaxReach() - 1e-4,
                     "no closer than the reach allows");
         }
     }

@@ -42,7 +42,8 @@ class UnreachableGoalTest {
                 Goal[] goals = new Goal[count];
                 for (int k = 0; k < count; k++) {
                     goals[k] = target % 2 == 0 ? Goal.position(solver.getEndEffectorPos(values, k))
-                            : Goal.pose(solver.getEndEffectorPos(values, k), solver.getEndEffectorOrientation(values, k));
+                            : Goal.pose(solver.getEndEffectorPos(values, k), solver.getEndEffectorOrientation(values,
+                                    k));
                 }
                 assertEquals(IkSolver.Status.SOLVED, solver.solve(start, goals, out), "all reachable");
                 int reachable = solver.getIterations();
@@ -155,7 +156,10 @@ class UnreachableGoalTest {
         return 0.5 * (square(goalA[0] - ax) + square(goalA[1] - ay) + square(goalB[0] - bx) + square(goalB[1] - by));
     }
 
-    /** The error with the torso at {@code t} and each arm pointed at its goal (within the limits, which a pointing angle is). */
+    /**
+     * The error with the torso at {@code t} and each arm pointed at its goal (within the limits, which a pointing angle
+     * is).
+     */
     private static double bestFor(double t, double[] goalA, double[] goalB) {
         double c = Math.cos(t);
         double s = Math.sin(t);

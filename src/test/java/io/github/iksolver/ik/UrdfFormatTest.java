@@ -23,15 +23,22 @@ class UrdfFormatTest {
     @TempDir
     Path folder;
 
-    /** An arm of two revolute joints about z, 1 m apart along x, a tip 0.5 m on; a camera on a floating joint and a cart on a planar one. */
+    /**
+     * An arm of two revolute joints about z, 1 m apart along x, a tip 0.5 m on; a camera on a floating joint and a cart
+     * on a planar one.
+     */
     private Path robotWithFreeJoints() {
-        return UrdfText.write(folder, "free.urdf", UrdfText.links("base", "upper", "lower", "tip", "camera", "cart", "wheel")
-                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3, 3))
-                + UrdfText.joint("elbow", "revolute", "upper", "lower", UrdfText.origin(1, 0, 0) + UrdfText.axis(0, 0, 1)
+        return UrdfText.write(folder, "free.urdf", UrdfText.links("base", "upper", "lower", "tip", "camera", "cart",
+                "wheel")
+                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3,
+                        3))
+                + UrdfText.joint("elbow", "revolute", "upper", "lower", UrdfText.origin(1, 0, 0) + UrdfText.axis(0, 0,
+                        1)
                         + UrdfText.limit(-3, 3))
                 + UrdfText.joint("tip_joint", "fixed", "lower", "tip", UrdfText.origin(0.5, 0, 0))
                 + UrdfText.joint("camera_joint", "floating", "upper", "camera", UrdfText.origin(0, 0, 0.3))
-                + UrdfText.joint("cart_joint", "planar", "base", "cart", UrdfText.origin(0, 2, 0) + UrdfText.axis(0, 0, 1))
+                + UrdfText.joint("cart_joint", "planar", "base", "cart", UrdfText.origin(0, 2, 0) + UrdfText.axis(0, 0,
+                        1))
                 + UrdfText.joint("wheel_joint", "continuous", "cart", "wheel", UrdfText.origin(0.1, 0, 0)
                         + UrdfText.axis(0, 1, 0)));
     }
@@ -74,7 +81,8 @@ class UrdfFormatTest {
     void aRobotHungFromTheWorldByAFloatingJointStandsOnTheLinkBelowIt() throws IOException {
         Path file = UrdfText.write(folder, "world.urdf", UrdfText.links("world", "base", "upper", "tip")
                 + UrdfText.joint("root_joint", "floating", "world", "base", UrdfText.origin(0, 0, 1))
-                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3, 3))
+                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3,
+                        3))
                 + UrdfText.joint("tip_joint", "fixed", "upper", "tip", UrdfText.origin(1, 0, 0)));
         JointSystem whole = JointSystem.fromUrdf(file);
         assertEquals(1, whole.getNumJoints());
@@ -87,7 +95,8 @@ class UrdfFormatTest {
     /** The same arm with its elbow's origin turned a quarter about z, by rpy (1.0) or by quaternion (1.1). */
     private Path turnedElbow(String version, String rotation) {
         String body = UrdfText.links("base", "upper", "lower")
-                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3, 3))
+                + UrdfText.joint("shoulder", "revolute", "base", "upper", UrdfText.axis(0, 0, 1) + UrdfText.limit(-3,
+                        3))
                 + UrdfText.joint("elbow", "revolute", "upper", "lower", "<origin xyz=\"1 0 0\" " + rotation + "/>"
                         + UrdfText.axis(0, 0, 1) + UrdfText.limit(-3, 3))
                 + UrdfText.joint("tip_joint", "fixed", "lower", "tip", UrdfText.origin(0.5, 0, 0))
@@ -109,7 +118,8 @@ class UrdfFormatTest {
     @Test
     void version11QuaternionOriginsTurnAsTheirRollPitchYawTwinDoes() throws IOException {
         double half = Math.sqrt(0.5);
-        JointSystem byQuaternion = JointSystem.fromUrdf(turnedElbow("1.1", "quat_xyzw=\"0 0 " + half + " " + half + "\""),
+        JointSystem byQuaternion = JointSystem.fromUrdf(turnedElbow("1.1", "quat_xyzw=\"0 0 " + half + " " + half
+                + "\""),
                 "base", "tip");
         JointSystem byAngles = JointSystem.fromUrdf(turnedElbow(null, "rpy=\"0 0 1.5707963267948966\""), "base", "tip");
         // By hand: the tip 0.5 along the lower link, which the quarter turn points along +y.
@@ -138,7 +148,8 @@ class UrdfFormatTest {
         for (String version : new String[] {"2.0", "1", "1.0.0", "1.0~pre6"}) {
             UrdfException refused = assertThrows(UrdfException.class,
                     () -> JointSystem.fromUrdf(turnedElbow(version, "rpy=\"0 0 0\""), "base", "tip"));
-            assertTrue(refused.getMessage().contains("version=\"" + version + "\"") && refused.getMessage().contains("1.0, 1.1"),
+            assertTrue(refused.getMessage().contains("version=\"" + version + "\"")
+                    && refused.getMessage().contains("1.0, 1.1"),
                     refused.getMessage());
         }
     }

@@ -48,7 +48,10 @@ class UrdfFuzzTest {
         }
     }
 
-    /** The same for trees: the shipped humanoid mutated, read whole (every leaf an effector), solved for all effectors at once. */
+    /**
+     * The same for trees: the shipped humanoid mutated, read whole (every leaf an effector), solved for all effectors
+     * at once.
+     */
     @Property(tries = 1000, seed = "20261215")
     void mutatedTreesAreRefusedOrSolvable(@ForAll long mutation, @ForAll @IntRange(min = 1, max = 8) int edits)
             throws IOException {
@@ -80,7 +83,10 @@ class UrdfFuzzTest {
         }
     }
 
-    /** A shipped robot's file with {@code edits} bytes changed at random (seeded by {@code mutation}), in a temporary file. */
+    /**
+     * A shipped robot's file with {@code edits} bytes changed at random (seeded by {@code mutation}), in a temporary
+     * file.
+     */
     private static Path mutated(String robot, long mutation, int edits) throws IOException {
         byte[] bytes = Files.readAllBytes(Robots.urdf(robot));
         Random random = new Random(mutation);

@@ -30,7 +30,8 @@ class UrdfShapesTest {
         assertEquals(0.08, cylinder.radius());
         assertEquals(0.1, cylinder.length());
         assertEquals(0.05f, base.origin().get(2, 3), "origin xyz");
-        assertEquals(new UrdfColour(0.55f, 0.57f, 0.6f, 1), base.colour(), "the named material of the robot's top level");
+        assertEquals(new UrdfColour(0.55f, 0.57f, 0.6f, 1), base.colour(),
+                "the named material of the robot's top level");
         assertEquals("grey", base.material());
 
         UrdfGeometry.MeshFile forearm = assertInstanceOf(UrdfGeometry.MeshFile.class,
@@ -60,14 +61,16 @@ class UrdfShapesTest {
                 + "<visual><origin xyz=\"1 2 3\" rpy=\"0 0 1.5707963267948966\"/>"
                 + "<geometry><cylinder radius=\"nan\" length=\"1\"/></geometry></visual>"
                 + "<visual><origin xyz=\"1 2 3\" rpy=\"0 0 1.5707963267948966\"/>"
-                + "<geometry><box size=\"1 2 3\"/></geometry><material name=\"x\"><color rgba=\"2 -1 0.5\"/></material></visual>"
+                + "<geometry><box size=\"1 2 3\"/></geometry><material name=\"x\"><color rgba=\"2 -1 "
+                        + "0.5\"/></material></visual>"
                 + "<visual><origin xyz=\"3e38 0 0\"/><geometry><box size=\"1 1 1\"/></geometry></visual>"
                 + "</link><link name=\"b\"/>"
                 + UrdfText.joint("j", "revolute", "a", "b", UrdfText.limit(-1, 1));
         UrdfRobot robot = UrdfRobot.read(UrdfText.write(folder, "shapes.urdf", visuals));
         List<UrdfShape> shapes = robot.getVisuals("a");
         assertEquals(7, shapes.size());
-        assertTrue(((UrdfGeometry.Unsupported) shapes.get(6).geometry()).description().contains("beyond the largest length"),
+        assertTrue(((UrdfGeometry.Unsupported) shapes.get(6).geometry()).description().contains(
+                "beyond the largest length"),
                 "an origin beyond the reach iksolver takes");
         for (int i = 0; i < 5; i++) {
             assertInstanceOf(UrdfGeometry.Unsupported.class, shapes.get(i).geometry(), "shape " + i);
@@ -102,7 +105,8 @@ class UrdfShapesTest {
     private static void assertMatrix(Matrix4f expected, Matrix4f actual, String what) {
         for (int row = 0; row < 4; row++) {
             for (int column = 0; column < 4; column++) {
-                assertEquals(expected.get(row, column), actual.get(row, column), 2e-6, what + " at " + row + "," + column);
+                assertEquals(expected.get(row, column), actual.get(row, column), 2e-6, what + " at " + row + ","
+                        + column);
             }
         }
     }

@@ -77,7 +77,8 @@ class UrdfTest {
     }
 
     private static String joint(String name, String type, String parent, String child, String inside) {
-        return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child
+        return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\""
+                + child
                 + "\"/>" + inside + "</joint>\n";
     }
 
@@ -86,7 +87,8 @@ class UrdfTest {
         String limit = "<axis xyz=\"0 2 0\"/><limit lower=\"-3.2\" upper=\"3.2\"/>";
         Path file = write("bones.urdf", "<link name=\"world\"/><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
                 + "<link name=\"end\"><visual><geometry><mesh filename=\"package://x/bone.dae\"/></geometry></visual>"
-                + "<inertial><mass value=\"1\"/></inertial></link><gazebo reference=\"end\"><material>x</material></gazebo>"
+                + "<inertial><mass value=\"1\"/></inertial></link><gazebo "
+                        + "reference=\"end\"><material>x</material></gazebo>"
                 + "<transmission name=\"t\"><type>simple</type></transmission>"
                 + joint("root", "revolute", "world", "a", "<origin xyz=\"1 2 3\"/>" + limit)
                 + joint("bicep", "revolute", "a", "b", "<origin xyz=\"2 0 0\"/>" + limit)
@@ -116,8 +118,10 @@ class UrdfTest {
 
     @Test
     void continuousJointsWrapAndPrismaticJointsSlideWithinLimits() throws IOException {
-        Path file = write("mixed.urdf", "<link name=\"base\"/><link name=\"carriage\"/><link name=\"arm\"/><link name=\"hand\"/>"
-                + joint("slide", "prismatic", "base", "carriage", "<axis xyz=\"1 0 0\"/><limit lower=\"-0.5\" upper=\"0.5\"/>")
+        Path file = write("mixed.urdf",
+                "<link name=\"base\"/><link name=\"carriage\"/><link name=\"arm\"/><link name=\"hand\"/>"
+                + joint("slide", "prismatic", "base", "carriage",
+                        "<axis xyz=\"1 0 0\"/><limit lower=\"-0.5\" upper=\"0.5\"/>")
                 + joint("spin", "continuous", "carriage", "arm", "<origin xyz=\"0 0 0.2\"/><axis xyz=\"0 0 1\"/>")
                 + joint("wrist", "fixed", "arm", "hand", "<origin xyz=\"0.3 0 0\" rpy=\"0 0 0\"/>"));
         JointSystem robot = JointSystem.fromUrdf(file, "base", "hand");
@@ -140,7 +144,8 @@ class UrdfTest {
         boolean second = Math.abs(out[0] + 0.05) < 1e-4 && Math.abs(out[1] + 2 * Math.PI / 3) < 1e-3;
         assertTrue(first || second, "slide " + out[0] + ", spin " + out[1]);
         // Out of the slide's reach: it stops at its limit.
-        assertEquals(IkSolver.Status.BEST_EFFORT, solver.solve(new double[2], Goal.position(new Point3Df(2, 0, 0.2f)), out));
+        assertEquals(IkSolver.Status.BEST_EFFORT, solver.solve(new double[2], Goal.position(new Point3Df(2, 0, 0.2f)),
+                out));
         assertEquals(0.5, out[0], 1e-12);
         assertEquals(1.2, solver.getPositionError(), 1e-4);
     }
@@ -164,8 +169,10 @@ class UrdfTest {
         assertTrue(e.getMessage().contains("<model>"), e.getMessage());
         assertRefused(UrdfException.class, "'j2'", links + ab + joint("j2", "revolute", "b", "ghost", limit), "a", "b");
         assertRefused(UrdfException.class, "'a'", links + "<link name=\"a\"/>", "a", "b");
-        assertRefused(UrdfException.class, "joint 'j1' (floating)", links + joint("j1", "floating", "a", "b", ""), "a", "b");
-        assertRefused(UrdfException.class, "joint 'j1' (planar)", links + joint("j1", "planar", "a", "b", ""), "a", "b");
+        assertRefused(UrdfException.class, "joint 'j1' (floating)", links + joint("j1", "floating", "a", "b", ""), "a",
+                "b");
+        assertRefused(UrdfException.class, "joint 'j1' (planar)", links + joint("j1", "planar", "a", "b", ""), "a",
+                "b");
         assertRefused(UrdfException.class, "type 'hinge'", links + joint("j1", "hinge", "a", "b", ""), "a", "b");
         assertRefused(UrdfException.class, "NaN", links + joint("j1", "revolute", "a", "b",
                 "<origin xyz=\"0 NaN 0\"/>" + limit), "a", "b");
@@ -204,14 +211,16 @@ class UrdfTest {
             UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(file, "a", tip), c[0]);
             assertTrue(e.getMessage().contains(c[1]), e.getMessage());
         }
-        Path fine = write("fine.urdf", links + joint("j1", "continuous", "a", "b", "<origin xyz=\"1e11 0 0\"/>" + spin));
+        Path fine = write("fine.urdf", links + joint("j1", "continuous", "a", "b", "<origin xyz=\"1e11 0 0\"/>"
+                + spin));
         assertEquals(1e11, JointSystem.fromUrdf(fine, "a", "b").getJointPos(0).getX(), 1e5);
     }
 
     @Test
     void anUnknownEncodingIsAUrdfExceptionNamingTheFile() throws IOException {
         Path file = folder.resolve("encoding.urdf");
-        Files.writeString(file, "<?xml version=\"1.0\" encoding=\"utf-9\"?>\n<robot name=\"x\"><link name=\"a\"/></robot>\n");
+        Files.writeString(file,
+                "<?xml version=\"1.0\" encoding=\"utf-9\"?>\n<robot name=\"x\"><link name=\"a\"/></robot>\n");
         UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(file, "a", "a"));
         assertTrue(e.getMessage().contains(file.toString()), e.getMessage());
         assertTrue(e.getMessage().contains("utf-9"), e.getMessage());
@@ -222,7 +231,8 @@ class UrdfTest {
         Path secret = folder.resolve("secret.txt");
         Files.writeString(secret, "s3cret");
         String[] hostile = {
-            "<!DOCTYPE robot [<!ENTITY x SYSTEM \"" + secret.toUri() + "\">]><robot name=\"&x;\"><link name=\"a\"/></robot>",
+            "<!DOCTYPE robot [<!ENTITY x SYSTEM \"" + secret.toUri()
+                    + "\">]><robot name=\"&x;\"><link name=\"a\"/></robot>",
             "<!DOCTYPE robot [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;\">"
                 + "<!ENTITY c \"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\">]><robot name=\"&c;\"><link name=\"a\"/></robot>",
             "<robot name=\"r\"><link name=\"&undefined;\"/></robot>",

@@ -16,7 +16,9 @@ import java.util.concurrent.TimeUnit;
  * same classes.
  */
 public final class ChildJvm {
-    /** The most a child may take: far beyond what any needs, so that a hung child fails the test rather than hanging it. */
+    /**
+     * The most a child may take: far beyond what any needs, so that a hung child fails the test rather than hanging it.
+     */
     private static final long DEADLINE_SECONDS = 120;
 
     private ChildJvm() {

@@ -31,7 +31,8 @@ public final class FollowingScenarios {
      * @param name what it is, for the tables
      * @param systems the chains; target {@code i} goes to {@code systems.get(i % systems.size())}
      * @param targets the targets, in order
-     * @param fromRest whether each target starts from the chain's rest pose (all zeros) instead of where the last one left it
+     * @param fromRest whether each target starts from the chain's rest pose (all zeros) instead of where the last one
+     *     left it
      */
     public record Scenario(String name, List<JointSystem> systems, List<Point3Df> targets, boolean fromRest) {
     }
@@ -52,7 +53,10 @@ public final class FollowingScenarios {
             return count;
         }
 
-        /** The mean frames to reach, over the targets that {@code among} also reached (all of them, for {@code among == null}). */
+        /**
+         * The mean frames to reach, over the targets that {@code among} also reached (all of them, for {@code among ==
+         * null}).
+         */
         public double meanFrames(Result among) {
             long sum = 0;
             int count = 0;
@@ -66,7 +70,9 @@ public final class FollowingScenarios {
         }
     }
 
-    /** The viewer's demo arm (2, 3, 2 about +Y), its joints unlimited or within ±180°, targets anywhere in its reach. */
+    /**
+     * The viewer's demo arm (2, 3, 2 about +Y), its joints unlimited or within ±180°, targets anywhere in its reach.
+     */
     public static Scenario demoArm(Random random, int targets, boolean unlimited) {
         JointSystem arm = planarArm(new double[] {2, 3, 2}, unlimited ? Double.NaN : 180);
         return new Scenario(unlimited ? "demo arm, unlimited joints" : "demo arm, joints within ±180°", List.of(arm),
@@ -78,7 +84,8 @@ public final class FollowingScenarios {
         Bone root = new Bone(Point3Df.ORIGIN, 2, 0, Vector3f.UNIT_Y);
         new Bone(new Bone(root, 3, 0, Vector3f.UNIT_Y), 2, 0, Vector3f.UNIT_Y);
         JointSystem arm = new JointSystem(root);
-        return new Scenario("manual arm, limits 0..180°", List.of(arm), targets(random, arm, targets, 0, Math.PI), false);
+        return new Scenario("manual arm, limits 0..180°", List.of(arm), targets(random, arm, targets, 0, Math.PI),
+                false);
     }
 
     /** Random 3D chains of 4 to 10 bones with mixed axes and ±180° limits, {@code each} targets per chain. */
@@ -154,7 +161,10 @@ public final class FollowingScenarios {
         return targets;
     }
 
-    /** Runs {@code frame} (one frame of a loop) on every target of the scenario, in order, from the chains' current poses. */
+    /**
+     * Runs {@code frame} (one frame of a loop) on every target of the scenario, in order, from the chains' current
+     * poses.
+     */
     public static Result run(Scenario scenario, Consumer<JointSystem> frame) {
         return run(scenario, frame, null);
     }
@@ -190,7 +200,8 @@ public final class FollowingScenarios {
                 maxDisplacement = Math.max(maxDisplacement, system.getEndEffectorPos().distance(before) / reach);
                 double[] valuesAfter = system.getJointValues();
                 for (int j = 0; j < valuesAfter.length; j++) {
-                    maxTurn = Math.max(maxTurn, Math.abs(Math.IEEEremainder(valuesAfter[j] - valuesBefore[j], 2 * Math.PI)));
+                    maxTurn = Math.max(maxTurn, Math.abs(Math.IEEEremainder(valuesAfter[j] - valuesBefore[j], 2
+                            * Math.PI)));
                 }
                 if (system.getError() <= REACHED_FRACTION * reach) {
                     frames[i] = f;

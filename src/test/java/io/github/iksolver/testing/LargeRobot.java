@@ -32,25 +32,31 @@ public final class LargeRobot {
         StringBuilder urdf = new StringBuilder("<?xml version=\"1.0\"?>\n<robot name=\"large_robot\">\n");
         for (int i = 0; i < links; i++) {
             writeTube(meshes.resolve("link" + i + ".stl"), 0.05 - 0.03 * i / links, length, trianglesPerLink);
-            urdf.append("<link name=\"link").append(i).append("\"><visual><geometry><mesh filename=\"package://large_robot/meshes/link")
+            urdf.append("<link name=\"link").append(i).append(
+                    "\"><visual><geometry><mesh filename=\"package://large_robot/meshes/link")
                     .append(i).append(".stl\"/></geometry><material name=\"m").append(i).append("\"><color rgba=\"")
-                    .append(0.3 + 0.6 * i / links).append(" 0.5 ").append(0.9 - 0.6 * i / links).append(" 1\"/></material>")
+                    .append(0.3 + 0.6 * i / links).append(" 0.5 ").append(0.9 - 0.6
+                            * i / links).append(" 1\"/></material>")
                     .append("</visual></link>\n");
             if (i > 0) {
-                urdf.append("<joint name=\"joint").append(i).append("\" type=\"revolute\"><parent link=\"link").append(i - 1)
+                urdf.append("<joint name=\"joint").append(i).append("\" type=\"revolute\"><parent link=\"link").append(
+                        i - 1)
                         .append("\"/><child link=\"link").append(i).append("\"/><origin xyz=\"0 0 ")
                         .append(i == 1 ? 0.1 : length).append("\"/><axis xyz=\"").append(i % 2 == 0 ? "0 0 1" : "0 1 0")
                         .append("\"/><limit lower=\"-2.5\" upper=\"2.5\" effort=\"1\" velocity=\"1\"/></joint>\n");
             }
         }
         urdf.append("<link name=\"tool0\"/><joint name=\"tool\" type=\"fixed\"><parent link=\"link").append(links - 1)
-                .append("\"/><child link=\"tool0\"/><origin xyz=\"0 0 ").append(length).append("\"/></joint>\n</robot>\n");
+                .append("\"/><child link=\"tool0\"/><origin xyz=\"0 0 ").append(length).append(
+                        "\"/></joint>\n</robot>\n");
         Path file = urdfFolder.resolve("large_robot.urdf");
         Files.writeString(file, urdf.toString());
         return file;
     }
 
-    /** A tube along z from 0 to {@code length}, bulging in the middle: {@code triangles / 200} rings of 100 segments. */
+    /**
+     * A tube along z from 0 to {@code length}, bulging in the middle: {@code triangles / 200} rings of 100 segments.
+     */
     private static void writeTube(Path file, double radius, double length, int triangles) throws IOException {
         int segments = 100;
         int rings = triangles / (2 * segments);

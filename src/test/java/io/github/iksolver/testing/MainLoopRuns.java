@@ -18,7 +18,10 @@ public final class MainLoopRuns {
     private MainLoopRuns() {
     }
 
-    /** From all zeros, frames of {@code moveToTarget()} by {@code method} until the loop rests; whether it reached {@code target}. */
+    /**
+     * From all zeros, frames of {@code moveToTarget()} by {@code method} until the loop rests; whether it reached
+     * {@code target}.
+     */
     public static boolean follows(JointSystem system, SolverMethod method, Point3Df target) {
         system.setMethod(method);
         system.setJointValues(new double[system.getNumJoints()]);
@@ -43,7 +46,9 @@ public final class MainLoopRuns {
         return -1;
     }
 
-    /** Frames until the loop says something other than MOVING, at most {@link #MAX_FRAMES}; returns what it said last. */
+    /**
+     * Frames until the loop says something other than MOVING, at most {@link #MAX_FRAMES}; returns what it said last.
+     */
     public static StepStatus run(JointSystem system) {
         StepStatus status = StepStatus.MOVING;
         for (int frame = 0; frame < MAX_FRAMES && status == StepStatus.MOVING; frame++) {
@@ -61,7 +66,8 @@ public final class MainLoopRuns {
         double[] pose = system.getJointValues();
         for (int j = 0; j < pose.length; j++) {
             Bone bone = system.get(j);
-            pose[j] = Math.toRadians(bone.getMinAngle() + random.nextDouble() * (bone.getMaxAngle() - bone.getMinAngle()));
+            pose[j] = Math.toRadians(bone.getMinAngle() + random.nextDouble() * (bone.getMaxAngle()
+                    - bone.getMinAngle()));
         }
         system.setJointValues(pose);
         List<Point3Df> tips = new ArrayList<>();

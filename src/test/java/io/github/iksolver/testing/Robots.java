@@ -124,7 +124,8 @@ public final class Robots {
      * branches share no joint, written to {@code folder/forest.urdf}.
      */
     public static JointSystem forest(Path folder, Random random, int arms) throws IOException {
-        StringBuilder text = new StringBuilder("<?xml version=\"1.0\"?>\n<robot name=\"forest\">\n<link name=\"base\"/>\n");
+        StringBuilder text = new StringBuilder(
+                "<?xml version=\"1.0\"?>\n<robot name=\"forest\">\n<link name=\"base\"/>\n");
         String[] tips = new String[arms];
         for (int a = 0; a < arms; a++) {
             String parent = "base";
@@ -135,15 +136,19 @@ public final class Robots {
                 double y = j == 0 ? 0.2 * Math.sin(2 * Math.PI * a / arms) : 0.05 * random.nextGaussian();
                 double z = j == 0 ? 0 : 0.05 * random.nextGaussian();
                 double[] axis = {random.nextGaussian(), random.nextGaussian(), random.nextGaussian()};
-                text.append(String.format(Locale.ROOT, "<link name=\"%s\"/>\n<joint name=\"arm%d_joint%d\" type=\"revolute\">"
-                                + "<parent link=\"%s\"/><child link=\"%s\"/><origin xyz=\"%f %f %f\"/><axis xyz=\"%f %f %f\"/>"
+                text.append(String.format(Locale.ROOT,
+                        "<link name=\"%s\"/>\n<joint name=\"arm%d_joint%d\" type=\"revolute\">"
+                                + "<parent link=\"%s\"/><child link=\"%s\"/><origin xyz=\"%f %f %f\"/><axis xyz=\"%f "
+                                        + "%f %f\"/>"
                                 + "<limit lower=\"-2.1\" upper=\"2.1\" effort=\"1\" velocity=\"1\"/></joint>\n",
                         link, a, j, parent, link, x, y, z, axis[0], axis[1], axis[2]));
                 parent = link;
             }
             tips[a] = "arm" + a + "_tip";
-            text.append(String.format(Locale.ROOT, "<link name=\"%s\"/>\n<joint name=\"arm%d_tip_joint\" type=\"fixed\">"
-                    + "<parent link=\"%s\"/><child link=\"%s\"/><origin xyz=\"0.1 0 0\"/></joint>\n", tips[a], a, parent, tips[a]));
+            text.append(String.format(Locale.ROOT,
+                    "<link name=\"%s\"/>\n<joint name=\"arm%d_tip_joint\" type=\"fixed\">"
+                    + "<parent link=\"%s\"/><child link=\"%s\"/><origin xyz=\"0.1 0 0\"/></joint>\n", tips[a], a,
+                            parent, tips[a]));
         }
         text.append("</robot>\n");
         Path file = folder.resolve("forest.urdf");
@@ -206,7 +211,10 @@ public final class Robots {
         return values;
     }
 
-    /** The angle between two orientations, computed as 2 atan2(|v|, |w|) of their relative quaternion: precise near zero. */
+    /**
+     * The angle between two orientations, computed as 2 atan2(|v|, |w|) of their relative quaternion: precise near
+     * zero.
+     */
     public static double angleBetween(Quaternion a, Quaternion b) {
         double aw = a.getW();
         double ax = a.getX();

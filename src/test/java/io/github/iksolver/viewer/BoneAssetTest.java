@@ -15,7 +15,8 @@ class BoneAssetTest {
     void theCommittedBoneModelIsWhatOurGeneratorWrites() throws IOException {
         String committed = Files.readString(Path.of("assets/Bone.obj"), StandardCharsets.US_ASCII);
         assertEquals(BoneModelGenerator.generate(), committed,
-                "regenerate with: java -cp target/test-classes io.github.iksolver.viewer.BoneModelGenerator assets/Bone.obj");
+                "regenerate with: java -cp target/test-classes io.github.iksolver.viewer.BoneModelGenerator "
+                        + "assets/Bone.obj");
     }
 
     @Test

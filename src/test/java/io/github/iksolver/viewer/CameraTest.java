@@ -62,7 +62,8 @@ class CameraTest {
         Camera camera = originalView();
         Random random = new Random(3);
         for (int i = 0; i < 500; i++) {
-            Point3Df p = new Point3Df((float) (random.nextDouble() * 10 - 5), 0, (float) (random.nextDouble() * 10 - 5));
+            Point3Df p = new Point3Df((float) (random.nextDouble() * 10 - 5), 0, (float) (random.nextDouble() * 10
+                    - 5));
             ScreenPoint screen = camera.project(p);
             assertNotNull(screen);
             Point3Df back = camera.unproject(screen.x(), screen.y());
@@ -172,10 +173,12 @@ class CameraTest {
         camera.setElevationLimits(Math.toRadians(10), Math.toRadians(20));
         camera.orbit(0, 5);
         Point3Df up = camera.getPosition();
-        assertEquals(Math.toRadians(20), Math.atan2(up.getY(), Math.hypot(up.getX(), up.getZ())), 1e-5, "held at the maximum");
+        assertEquals(Math.toRadians(20), Math.atan2(up.getY(), Math.hypot(up.getX(), up.getZ())), 1e-5,
+                "held at the maximum");
         camera.orbit(0, -5);
         Point3Df down = camera.getPosition();
-        assertEquals(Math.toRadians(10), Math.atan2(down.getY(), Math.hypot(down.getX(), down.getZ())), 1e-5, "and at the minimum");
+        assertEquals(Math.toRadians(10), Math.atan2(down.getY(), Math.hypot(down.getX(), down.getZ())), 1e-5,
+                "and at the minimum");
     }
 
     @Test

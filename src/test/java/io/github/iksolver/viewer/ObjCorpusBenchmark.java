@@ -83,7 +83,8 @@ public final class ObjCorpusBenchmark {
         System.out.printf(Locale.ROOT, "cold (first pass): %.0f MB/s, %.2f bytes allocated per input byte%n",
                 megabytes / seconds[0], allocated[0]);
         if (passes > 0) {
-            System.out.printf(Locale.ROOT, "warm (median of %d passes): %.0f MB/s, %.2f bytes allocated per input byte%n",
+            System.out.printf(Locale.ROOT,
+                    "warm (median of %d passes): %.0f MB/s, %.2f bytes allocated per input byte%n",
                     passes, megabytes / warm[warm.length / 2], warmAllocated[warmAllocated.length / 2]);
         }
     }

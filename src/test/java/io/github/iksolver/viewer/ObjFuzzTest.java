@@ -66,7 +66,8 @@ class ObjFuzzTest {
             try {
                 mesh = Mesh.load(file);
             } catch (ObjFormatException refused) {
-                assertTrue(refused.getLineNumber() >= 0 && refused.getMessage().contains("fuzz.obj"), refused.getMessage());
+                assertTrue(refused.getLineNumber() >= 0 && refused.getMessage().contains("fuzz.obj"),
+                        refused.getMessage());
                 return;
             }
             float[] positions = mesh.positions();

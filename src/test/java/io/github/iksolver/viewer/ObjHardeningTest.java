@@ -22,7 +22,10 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** The OBJ loader against hostile and real-world input: exact numbers, contained file access, bounded work, leniency with warnings. */
+/**
+ * The OBJ loader against hostile and real-world input: exact numbers, contained file access, bounded work, leniency
+ * with warnings.
+ */
 class ObjHardeningTest {
     @TempDir
     Path folder;
@@ -190,7 +193,8 @@ class ObjHardeningTest {
                 + "v 1e39 0 0\nf 1 2 3\nf 1 2 4\nf 1 5 3\nf 5 6\nf 1\n"));
         assertEquals(6, mesh.positionCount(), "every v line counts");
         assertEquals(1, mesh.triangleCount(), "only the finite face");
-        assertEquals(new Bounds(new io.github.iksolver.math.Point3Df(0, 0, 0), new io.github.iksolver.math.Point3Df(1, 1, 0)),
+        assertEquals(new Bounds(new io.github.iksolver.math.Point3Df(0, 0, 0), new io.github.iksolver.math.Point3Df(1,
+                1, 0)),
                 mesh.bounds());
         for (float value : mesh.positions()) {
             assertTrue(Float.isFinite(value));

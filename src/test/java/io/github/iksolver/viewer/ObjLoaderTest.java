@@ -86,7 +86,8 @@ class ObjLoaderTest {
 
     @Test
     void crlfAndCrLoadTheSameAsLf() throws IOException {
-        String lf = "# cube-ish\nmtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\ns off\nf 1 2 3 4\nf 1 5 2\n";
+        String lf = "# cube-ish\nmtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\ns off\nf 1 2 3 4\nf 1 5 "
+                + "2\n";
         Files.writeString(folder.resolve("m.mtl"), "newmtl red\r\nKd 1 0 0\r\n");
         Mesh a = load("lf.obj", lf);
         Mesh b = load("crlf.obj", lf.replace("\n", "\r\n"));
@@ -101,7 +102,8 @@ class ObjLoaderTest {
 
     @Test
     void materialsGiveColoursAndMissingOnesGiveTheDefault() throws IOException {
-        Files.writeString(folder.resolve("colours.mtl"), "# materials\nnewmtl red\nKd 1 0 0\nKs 1 1 1\nnewmtl blue\n Kd 0 0 1\n");
+        Files.writeString(folder.resolve("colours.mtl"),
+                "# materials\nnewmtl red\nKd 1 0 0\nKs 1 1 1\nnewmtl blue\n Kd 0 0 1\n");
         Mesh mesh = load("coloured.obj", "mtllib colours.mtl\n" + SQUARE
                 + "usemtl red\nf 1 2 3\nusemtl blue\nf 1 3 4\nusemtl nowhere\nf 2 3 4\n");
         float[] colours = mesh.colours();

@@ -109,7 +109,8 @@ class StlLoaderTest {
         assertTrue(number.getMessage().contains(":5 ") && number.getMessage().contains("'zero'"), number.getMessage());
 
         StlFormatException keyword = assertThrows(StlFormatException.class, () -> load("keyword.stl",
-                "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n".getBytes(StandardCharsets.US_ASCII)));
+                "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n".getBytes(
+                        StandardCharsets.US_ASCII)));
         assertTrue(keyword.getMessage().contains("at least three vertices"), keyword.getMessage());
         assertThrows(StlFormatException.class, () -> load("empty.stl", new byte[0]));
         assertThrows(StlFormatException.class, () -> load("short.stl", new byte[40]));
@@ -133,7 +134,10 @@ class StlLoaderTest {
         assertFalse(ascii.warnings().isEmpty());
     }
 
-    /** Mutated shipped files: each read, or refused with an StlFormatException; never anything else, never a non-finite position. */
+    /**
+     * Mutated shipped files: each read, or refused with an StlFormatException; never anything else, never a non-finite
+     * position.
+     */
     @Test
     void mutatedFilesAreReadOrRefusedCleanly() throws Exception {
         Path meshes = Robots.meshedArm().getParent().getParent().resolve("meshes");

@@ -20,9 +20,13 @@ public abstract class ChainPass {
     private double[] frames = new double[0];
     private double[] otherFrames = new double[0];
 
-    /** Whether the pass serves {@code chain} toward {@code goals}: one position goal on its one effector, and a structure of its kind. */
+    /**
+     * Whether the pass serves {@code chain} toward {@code goals}: one position goal on its one effector, and a
+     * structure of its kind.
+     */
     final boolean fits(KinematicChain chain, TargetSet goals) {
-        if (goals.count() != 1 || goals.get(0).hasOrientation || !goals.get(0).hasPosition || goals.get(0).effector != 0) {
+        if (goals.count() != 1 || goals.get(0).hasOrientation || !goals.get(0).hasPosition
+                || goals.get(0).effector != 0) {
             return false;
         }
         if (chain != fittedChain || chain.structureRevision() != fitted) {

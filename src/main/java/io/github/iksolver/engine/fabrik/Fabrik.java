@@ -209,7 +209,10 @@ public final class Fabrik {
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
-    /** The point at {@code length} from {@code (fx, fy, fz)} toward {@code (tx, ty, tz)}; the first point where they coincide. */
+    /**
+     * The point at {@code length} from {@code (fx, fy, fz)} toward {@code (tx, ty, tz)}; the first point where they
+     * coincide.
+     */
     private final double[] point = new double[3];
 
     private double[] along(double fx, double fy, double fz, double tx, double ty, double tz, double length) {

@@ -8,7 +8,8 @@ import io.github.iksolver.engine.kinematics.KinematicChain;
  * end. Backward ({@link BackwardSweep}), each joint at its link's length from where the next one
  * was put; forward, from the base, each joint's angle set outright to the one that best points
  * its link at where the backward sweep put the next joint, within its limits (outside them, the
- * limit the short way round from its angle meets first: it never flips to its other side). In the joint's frame, with the link
+ * limit the short way round from its angle meets first: it never flips to its other side). In the joint's frame, with
+ * the link
  * {@code t} and the axis {@code u}, the link at angle θ points at {@code l} best at
  * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products a joint,
  * both vectors made when the structure changes, and the angle kept as that cosine and sine
@@ -48,7 +49,8 @@ public final class HingeChainFabrik extends ChainPass {
     boolean structureFits(KinematicChain chain) {
         for (int j = 0; j < chain.size(); j++) {
             byte type = chain.type(j);
-            if (type != KinematicChain.REVOLUTE && type != KinematicChain.CONTINUOUS || !chain.originIsTranslationOnly(j)) {
+            if (type != KinematicChain.REVOLUTE && type != KinematicChain.CONTINUOUS
+                    || !chain.originIsTranslationOnly(j)) {
                 return false;
             }
             // The angle is made from its cosine and sine, in (−π, π]: limits beyond a half turn

@@ -10,7 +10,8 @@ import java.util.function.Function;
 import java.util.function.ToIntFunction;
 
 /**
- * The desired positions and poses of a tree's end effectors, keyed by whatever names them (a {@code JointSystem}'s bones), and the engine's
+ * The desired positions and poses of a tree's end effectors, keyed by whatever names them (a {@code JointSystem}'s
+ * bones), and the engine's
  * {@link TargetSet} made from them. The one-argument forms of the manual set the goal of the first
  * end effector (whichever bone that is when the system steps: bones added later move it); the
  * forms that name a bone set that bone's goal, and a goal named for the first effector's bone
@@ -135,7 +136,10 @@ public final class DesiredGoals<K> {
         return set;
     }
 
-    /** Rebuilds the set: a goal was added or removed, or the tree changed (kept apart so that the per-frame path stays small). */
+    /**
+     * Rebuilds the set: a goal was added or removed, or the tree changed (kept apart so that the per-frame path stays
+     * small).
+     */
     private void arrange(KinematicChain chain) {
         if (isEmpty()) {
             throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");

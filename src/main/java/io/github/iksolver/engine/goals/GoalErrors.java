@@ -215,7 +215,10 @@ public final class GoalErrors {
     /** With one level, whether {@link #levelReached} has been judged since the last evaluation. */
     private boolean judged;
 
-    /** Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle in the fields. */
+    /**
+     * Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle
+     * in the fields.
+     */
     private double goalError(KinematicChain chain, Target goal, int row, double rotationScale) {
         int e = goal.effector;
         double own = 0;

@@ -125,7 +125,10 @@ public final class TargetLayout {
         rowRanges(chain);
     }
 
-    /** Per joint: the rows of the goals whose effectors it moves (see {@link StepSystem#rowFrom}), and their component, -1 for none. */
+    /**
+     * Per joint: the rows of the goals whose effectors it moves (see {@link StepSystem#rowFrom}), and their component,
+     * -1 for none.
+     */
     public int[] rowFrom = new int[0];
     public int[] rowTo = new int[0];
     public int[] jointComponent = new int[0];
@@ -190,7 +193,10 @@ public final class TargetLayout {
         }
     }
 
-    /** For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero), and its component. */
+    /**
+     * For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero),
+     * and its component.
+     */
     private void rowRanges(KinematicChain chain) {
         int n = chain.size();
         if (rowFrom.length < n) {

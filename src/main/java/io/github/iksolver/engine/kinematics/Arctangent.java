@@ -23,7 +23,9 @@ public final class Arctangent {
     private Arctangent() {
     }
 
-    /** The angle of the point {@code (x, y)} from +x, radians in {@code [−π, π]}, as {@link Math#atan2(double, double)}. */
+    /**
+     * The angle of the point {@code (x, y)} from +x, radians in {@code [−π, π]}, as {@link Math#atan2(double, double)}.
+     */
     public static double atan2(double y, double x) {
         double ay = Math.abs(y);
         double ax = Math.abs(x);
@@ -45,7 +47,8 @@ public final class Arctangent {
         double t = (double) k / POINTS;
         double u = (r - t) / (1 + r * t);
         double u2 = u * u;
-        double series = u * (1 + u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2 * (-1.0 / 11))))));
+        double series = u * (1 + u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2
+                * (-1.0 / 11))))));
         return TABLE[k] + series;
     }
 }

@@ -99,7 +99,10 @@ public final class BallRotation {
         }
     }
 
-    /** The rotation vector of the rotation matrix {@code m} into {@code out} at {@code o}; {@code q} is scratch for four values. */
+    /**
+     * The rotation vector of the rotation matrix {@code m} into {@code out} at {@code o}; {@code q} is scratch for four
+     * values.
+     */
     public static void fromMatrix(double[] m, double[] out, int o, double[] q) {
         Orientations.quaternion(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], q);
         fromQuaternion(q[0], q[1], q[2], q[3], out, o);

@@ -468,7 +468,10 @@ public final class KinematicChain {
         return effectorCount;
     }
 
-    /** Removes every end effector, for the caller to add them again ({@link #addEffector}) as the tree's structure changed. */
+    /**
+     * Removes every end effector, for the caller to add them again ({@link #addEffector}) as the tree's structure
+     * changed.
+     */
     public void clearEffectors() {
         chainTip = false;
         effectorCount = 0;
@@ -480,7 +483,10 @@ public final class KinematicChain {
         return chainTip ? size - 1 : effectorJoint[effector];
     }
 
-    /** Whether effector {@code effector} moves with every joint (the chain's case), so that its Jacobian has no zero column. */
+    /**
+     * Whether effector {@code effector} moves with every joint (the chain's case), so that its Jacobian has no zero
+     * column.
+     */
     private boolean dependsOnAll(int effector) {
         return serial && effectorJoint(effector) == size - 1;
     }
@@ -565,7 +571,10 @@ public final class KinematicChain {
         return type[joint];
     }
 
-    /** Makes a rotating joint revolute (limited) or continuous (wrapping); its value stays as it is until the next clamp. */
+    /**
+     * Makes a rotating joint revolute (limited) or continuous (wrapping); its value stays as it is until the next
+     * clamp.
+     */
     public void setType(int joint, byte jointType) {
         type[joint] = jointType;
         withinLimits = false;
@@ -728,12 +737,18 @@ public final class KinematicChain {
     /** Numbers per link in {@link #writeChainFrames}'s array. */
     public static final int FRAME_STRIDE = 16;
 
-    /** The frames last handed over by {@link #writeChainFrames} while they still hold the values, or null: the pass reads where it left the links. */
+    /**
+     * The frames last handed over by {@link #writeChainFrames} while they still hold the values, or null: the pass
+     * reads where it left the links.
+     */
     public double[] writtenChainFrames() {
         return writtenFrames;
     }
 
-    /** Copies the frames {@link #writeChainFrames} was given into the frame caches, a revolute joint's world axis with them. */
+    /**
+     * Copies the frames {@link #writeChainFrames} was given into the frame caches, a revolute joint's world axis with
+     * them.
+     */
     private void copyWrittenFrames() {
         double[] frames = writtenFrames;
         framesPending = false;
@@ -756,7 +771,8 @@ public final class KinematicChain {
             if (links == 1) {
                 // The rotation about the axis leaves it: the world axis is the rotated frame's.
                 for (int row = 0; row < 3; row++) {
-                    worldAxis[3 * j + row] = frames[fo + 3 * row] * axis[3 * j] + frames[fo + 3 * row + 1] * axis[3 * j + 1]
+                    worldAxis[3 * j + row] = frames[fo + 3 * row] * axis[3 * j] + frames[fo + 3 * row + 1] * axis[3 * j
+                            + 1]
                             + frames[fo + 3 * row + 2] * axis[3 * j + 2];
                 }
             }
@@ -764,14 +780,18 @@ public final class KinematicChain {
         }
     }
 
-    /** Copies the values {@link #writeChainFrames} was given: a revolute joint's angle, a ball's rotation vector from its quaternion. */
+    /**
+     * Copies the values {@link #writeChainFrames} was given: a revolute joint's angle, a ball's rotation vector from
+     * its quaternion.
+     */
     private void copyWrittenValues() {
         double[] frames = writtenFrames;
         valuesPending = false;
         int fo = 0;
         for (int j = 0; j < size; fo += FRAME_STRIDE) {
             if (type[j] == BALL) {
-                BallRotation.fromQuaternion(frames[fo + 12], frames[fo + 13], frames[fo + 14], frames[fo + 15], value, j);
+                BallRotation.fromQuaternion(frames[fo + 12], frames[fo + 13], frames[fo + 14], frames[fo + 15], value,
+                        j);
                 j += 3;
             } else {
                 // Clamped as well: the arctangent of a limit's cosine and sine is the limit to an ulp.
@@ -845,7 +865,10 @@ public final class KinematicChain {
         }
     }
 
-    /** Every ball's world axes ({@code A · J_l(r)}, see {@link #BALL}) from its frame before its rotation and its values. */
+    /**
+     * Every ball's world axes ({@code A · J_l(r)}, see {@link #BALL}) from its frame before its rotation and its
+     * values.
+     */
     private void computeBallAxes() {
         ballAxesStale = false;
         for (int first = 0; first < size; first++) {
@@ -865,7 +888,10 @@ public final class KinematicChain {
         }
     }
 
-    /** {@link #setValues(double[])} for values known to lie within their limits (a pass that kept them), so that the next clamp is skipped. */
+    /**
+     * {@link #setValues(double[])} for values known to lie within their limits (a pass that kept them), so that the
+     * next clamp is skipped.
+     */
     void setValuesWithinLimits(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
         withinLimits = true;
@@ -1242,7 +1268,10 @@ public final class KinematicChain {
         return effectorPosition[3 * effector + component];
     }
 
-    /** After {@link #update()}: the squared distance of effector {@code effector} from the point at {@code point[offset..offset + 2]}. */
+    /**
+     * After {@link #update()}: the squared distance of effector {@code effector} from the point at {@code
+     * point[offset..offset + 2]}.
+     */
     public double effectorDistanceSquared(int effector, double[] point, int offset) {
         double dx = effectorPosition[3 * effector] - point[offset];
         double dy = effectorPosition[3 * effector + 1] - point[offset + 1];

@@ -80,7 +80,8 @@ public final class Orientations {
      * {@code scale}, for end effector {@code effector}; returns its angle, in {@code [0, π]}. {@code q}
      * is scratch for four values.
      */
-    public static double error(double[] target, KinematicChain chain, int effector, double[] out, int offset, double scale,
+    public static double error(double[] target, KinematicChain chain, int effector, double[] out, int offset,
+            double scale,
                         double[] q) {
         // m = target · effectorᵀ
         double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;

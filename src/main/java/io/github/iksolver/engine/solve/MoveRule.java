@@ -22,6 +22,7 @@ public interface MoveRule {
      * @return {@link TaskStepper.Outcome#STALLED} if nothing it could do reduced the error (the
      *     chain then stays as it was)
      */
-    TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, TargetSet goals, double damping, double maxStep,
+    TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, TargetSet goals, double damping,
+            double maxStep,
                              double rotationScale);
 }

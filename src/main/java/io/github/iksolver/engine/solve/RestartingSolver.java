@@ -509,7 +509,8 @@ public final class RestartingSolver {
         for (int i = 0; i < stepper.errors().goalCount(); i++) {
             if (stepper.errors().reached(i)) {
                 anyReached = true;
-                for (int j = chain.effectorJoint(stepper.errors().goal(i).effector); j >= 0 && !kept[j]; j = chain.parent(j)) {
+                for (int j = chain.effectorJoint(stepper.errors().goal(i).effector); j >= 0
+                        && !kept[j]; j = chain.parent(j)) {
                     kept[j] = true;
                 }
             }

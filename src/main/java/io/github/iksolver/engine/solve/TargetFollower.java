@@ -323,7 +323,10 @@ public final class TargetFollower {
         return smallest;
     }
 
-    /** The squared joint-space distance from {@code values} to the chain's configuration, the short way round for continuous joints. */
+    /**
+     * The squared joint-space distance from {@code values} to the chain's configuration, the short way round for
+     * continuous joints.
+     */
     private static double squaredDistance(KinematicChain chain, double[] values) {
         double sum = 0;
         for (int j = 0; j < chain.size(); j++) {

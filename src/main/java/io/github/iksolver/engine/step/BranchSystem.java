@@ -43,7 +43,8 @@ public final class BranchSystem {
         for (int j = 0; j < n; j++) {
             // A joint that moves no goal has an empty range (and no column to share).
             if (system.free[j] && system.rowFrom[j] < system.rowTo[j] && system.rowFrom[j] >= first
-                    && system.rowFrom[j] < end && system.goalOf(system.rowFrom[j]) != system.goalOf(system.rowTo[j] - 1)) {
+                    && system.rowFrom[j] < end && system.goalOf(system.rowFrom[j]) != system.goalOf(system.rowTo[j]
+                            - 1)) {
                 shared[k++] = j;
             }
         }
@@ -284,7 +285,10 @@ public final class BranchSystem {
         blocks[p + 20] = g55;
     }
 
-    /** Factors the packed lower triangle of a 3 × 3 block at {@code p} (plus {@code d} on the diagonal) in place; reciprocal pivots at {@code inverse[q..q + 3)}. */
+    /**
+     * Factors the packed lower triangle of a 3 × 3 block at {@code p} (plus {@code d} on the diagonal) in place;
+     * reciprocal pivots at {@code inverse[q..q + 3)}.
+     */
     private boolean factor3(int p, int q, double d) {
         double a00 = blocks[p + 0];
         double a10 = blocks[p + 1];
@@ -338,7 +342,10 @@ public final class BranchSystem {
         v[at + 2] = y2;
     }
 
-    /** Factors the packed lower triangle of a 6 × 6 block at {@code p} (plus {@code d} on the diagonal) in place; reciprocal pivots at {@code inverse[q..q + 6)}. */
+    /**
+     * Factors the packed lower triangle of a 6 × 6 block at {@code p} (plus {@code d} on the diagonal) in place;
+     * reciprocal pivots at {@code inverse[q..q + 6)}.
+     */
     private boolean factor6(int p, int q, double d) {
         double a00 = blocks[p + 0];
         double a10 = blocks[p + 1];

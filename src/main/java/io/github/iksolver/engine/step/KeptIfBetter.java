@@ -28,7 +28,10 @@ public final class KeptIfBetter {
         return true;
     }
 
-    /** Keeps the pass if the error fell, else restores the chain; leaves {@code errors} measured at the chain as it ends. */
+    /**
+     * Keeps the pass if the error fell, else restores the chain; leaves {@code errors} measured at the chain as it
+     * ends.
+     */
     public TaskStepper.Outcome finish(GoalErrors errors, KinematicChain chain, TargetSet goals, double rotationScale) {
         double end = errors.evaluate(chain, goals, rotationScale);
         if (end < start) {

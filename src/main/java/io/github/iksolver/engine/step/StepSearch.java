@@ -32,7 +32,9 @@ public final class StepSearch {
     private double[] held = new double[1];
     private TargetSet heldGoals;
     private long heldRevision;
-    /** Per independent component of the goals: the squared weighted error at the step's start, and its step's fraction. */
+    /**
+     * Per independent component of the goals: the squared weighted error at the step's start, and its step's fraction.
+     */
     private double[] startComponentError = new double[1];
     /**
      * Per component, whether every goal of it was reached when the step began: its joints then stay
@@ -96,7 +98,8 @@ public final class StepSearch {
                 held = new double[layout.levels];
                 heldGoals = null;
             }
-            boolean sameGoals = errors.evaluatedTargets() == heldGoals && errors.evaluatedTargetsRevision() == heldRevision;
+            boolean sameGoals = errors.evaluatedTargets() == heldGoals
+                    && errors.evaluatedTargetsRevision() == heldRevision;
             heldGoals = errors.evaluatedTargets();
             heldRevision = errors.evaluatedTargetsRevision();
             for (int l = 0; l < layout.levels; l++) {

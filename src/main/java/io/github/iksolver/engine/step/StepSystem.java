@@ -29,7 +29,9 @@ public final class StepSystem {
     boolean[] free = new boolean[0];
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
-    /** Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link TargetLayout#components}. */
+    /**
+     * Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link TargetLayout#components}.
+     */
     int components = 1;
     int[] componentRow = {0, 0};
 
@@ -351,7 +353,8 @@ public final class StepSystem {
             if (dense.factor(d)) {
                 dense.solve(residual, first, y, first);
             } else {
-                // Only rounding can make a damped Gram matrix indefinite: no step for this block rather than a wild one.
+                // Only rounding can make a damped Gram matrix indefinite: no step for this block rather than a wild
+                // one.
                 java.util.Arrays.fill(y, first, first + size, 0);
             }
         }

@@ -160,7 +160,8 @@ public final class TaskStepper {
      * {@code Δ = d + Jᵀ (JJᵀ + λ²I)⁻¹ (e − J d)}, the part of {@code d} in the goals' null space
      * plus the correction that holds them; returns it, one entry per joint. The chain is not moved.
      */
-    public double[] nullSpaceStep(KinematicChain chain, TargetSet goals, double[] wanted, double lambda, double rotationScale) {
+    public double[] nullSpaceStep(KinematicChain chain, TargetSet goals, double[] wanted, double lambda,
+            double rotationScale) {
         int n = chain.size();
         errors.evaluate(chain, goals, rotationScale);
         system.resize(n, layout.rows);
@@ -368,7 +369,10 @@ public final class TaskStepper {
         }
     }
 
-    /** Fixes every joint that moves the effector of a goal above level {@code level}; returns whether a joint moving one of that level's goals stays free. */
+    /**
+     * Fixes every joint that moves the effector of a goal above level {@code level}; returns whether a joint moving one
+     * of that level's goals stays free.
+     */
     private boolean holdAbove(KinematicChain chain, int level) {
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] < level) {

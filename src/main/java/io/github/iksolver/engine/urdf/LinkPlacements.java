@@ -27,7 +27,10 @@ public final class LinkPlacements {
     /** Per link: a row-major rotation (9) and a translation (3), from the link to its joint's frame. */
     private double[] offsets = new double[96];
 
-    /** Places {@code link} on {@code joint}'s frame (-1: the base) at {@code rotation} and {@code translation}; a link placed twice keeps its first place. */
+    /**
+     * Places {@code link} on {@code joint}'s frame (-1: the base) at {@code rotation} and {@code translation}; a link
+     * placed twice keeps its first place.
+     */
     void add(String link, int joint, double[] rotation, double[] translation) {
         if (index.containsKey(link)) {
             return;

@@ -107,7 +107,8 @@ public final class RestPlacements {
         }
         if (joint.type().equals("prismatic")) {
             double[] along = {axis[0] * value, axis[1] * value, axis[2] * value};
-            return new double[][] {joint.rotation(), UrdfReader.transform(joint.rotation(), joint.translation(), along)};
+            return new double[][] {joint.rotation(), UrdfReader.transform(joint.rotation(), joint.translation(),
+                    along)};
         }
         double[] turn = new double[9];
         BallRotation.axisAngle(axis[0], axis[1], axis[2], value, turn);

@@ -32,7 +32,10 @@ import java.util.Set;
  * link of the base's tree is placed on the joints' frames ({@link LinkPlacements}).
  */
 public final class UrdfReader {
-    /** The largest URDF file read (64 MiB: the largest published descriptions are a few MB), so that a wrong file cannot exhaust the memory. */
+    /**
+     * The largest URDF file read (64 MiB: the largest published descriptions are a few MB), so that a wrong file cannot
+     * exhaust the memory.
+     */
     public static final int MAX_FILE_BYTES = 64 << 20;
 
     private UrdfReader() {
@@ -44,7 +47,8 @@ public final class UrdfReader {
     }
 
     /** The links and joints of a file, checked to form a forest. */
-    public record Model(XmlElement robot, Set<String> links, List<String> linkOrder, Map<String, XmlElement> linkElements,
+    public record Model(XmlElement robot, Set<String> links, List<String> linkOrder,
+            Map<String, XmlElement> linkElements,
                  List<JointElement> joints, Map<String, JointElement> parentJointOf,
                  Map<String, List<JointElement>> childJointsOf) {
     }
@@ -61,7 +65,9 @@ public final class UrdfReader {
         return read(file, baseLink, new String[] {tipLink});
     }
 
-    /** The tree spanned by {@code baseLink} and every tip: the joints on the paths from the base to the tips, each once. */
+    /**
+     * The tree spanned by {@code baseLink} and every tip: the joints on the paths from the base to the tips, each once.
+     */
     public static UrdfChain read(Path file, String baseLink, String... tipLinks) throws IOException {
         Validation.notNull("file", file);
         return read(model(file), file, baseLink, tipLinks);
@@ -216,7 +222,8 @@ public final class UrdfReader {
         for (JointElement joint : joints) {
             for (String link : new String[] {joint.parent(), joint.child()}) {
                 if (!links.contains(link)) {
-                    throw new UrdfReadException("joint '" + joint.name() + "' names link '" + link + "', which is not defined");
+                    throw new UrdfReadException("joint '" + joint.name() + "' names link '" + link
+                            + "', which is not defined");
                 }
             }
             JointElement other = parentJointOf.put(joint.child(), joint);
@@ -243,7 +250,8 @@ public final class UrdfReader {
             // Refused by its size before reading, and by what was read should it grow meanwhile.
             bytes = file.toFile().length() > MAX_FILE_BYTES ? null : in.readNBytes(MAX_FILE_BYTES + 1);
             if (bytes == null || bytes.length > MAX_FILE_BYTES) {
-                throw new UrdfReadException(file + " is larger than " + MAX_FILE_BYTES + " bytes: not a robot description");
+                throw new UrdfReadException(file + " is larger than " + MAX_FILE_BYTES
+                        + " bytes: not a robot description");
             }
         } catch (FileNotFoundException e) {
             throw Files.exists(file) ? e : new NoSuchFileException(file.toString());
@@ -611,12 +619,14 @@ public final class UrdfReader {
         try {
             double value = DecimalNumbers.parse(text);
             if (!Double.isFinite(value)) {
-                throw new UrdfReadException(where + part + attribute + " has a value that is not a finite number: '" + text
+                throw new UrdfReadException(where + part + attribute + " has a value that is not a finite number: '"
+                        + text
                         + "'");
             }
             return value;
         } catch (NumberFormatException e) {
-            throw new UrdfReadException(where + part + attribute + " has a value that is not a number: '" + text + "'", e);
+            throw new UrdfReadException(where + part + attribute + " has a value that is not a number: '" + text + "'",
+                    e);
         }
     }
 

@@ -113,7 +113,8 @@ public final class XmlElement {
                     case "ISO-8859-1", "LATIN1", "ISO8859-1" -> StandardCharsets.ISO_8859_1;
                     case "US-ASCII", "ASCII" -> StandardCharsets.US_ASCII;
                     default -> throw new XmlFormatException("line 1: the encoding \"" + name
-                            + "\" is not one this reader decodes (UTF-8, UTF-16 with a byte-order mark, ISO-8859-1, US-ASCII)");
+                            + "\" is not one this reader decodes (UTF-8, UTF-16 with a byte-order mark, ISO-8859-1, "
+                                    + "US-ASCII)");
                 };
             }
         }
@@ -332,7 +333,10 @@ public final class XmlElement {
             at = close + end.length();
         }
 
-        /** Text between tags is skipped; outside the root only white space may stand, and inside no bare entity but the predefined. */
+        /**
+         * Text between tags is skipped; outside the root only white space may stand, and inside no bare entity but the
+         * predefined.
+         */
         private void checkText(int from, int to, boolean outside) throws XmlFormatException {
             for (int i = from; i < to; i++) {
                 char c = text.charAt(i);

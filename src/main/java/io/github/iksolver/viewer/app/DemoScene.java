@@ -19,7 +19,8 @@ import java.util.Locale;
  * and forearm, drawn with Bone.obj, its joints unlimited) over a white 10 × 10 grid on the x-z
  * plane with red, green and blue x, y and z axes of length 5, the target as a red point and the
  * cursor's point on the picking plane as a green one; 800 × 600 on black, 2 × 2 supersampled, with
- * a 70° vertical field of view, near 0.4 and far 1000 (so that a far target still fits), seen from the original's direction (from
+ * a 70° vertical field of view, near 0.4 and far 1000 (so that a far target still fits), seen from the original's
+ * direction (from
  * (0, 5, 5) toward the origin) and just far enough that the grid and the arm at rest fit.
  *
  * <p>The picking plane is the horizontal plane where a click puts the target: the floor, or
@@ -83,7 +84,10 @@ public final class DemoScene implements SimulatedScene {
         reset();
     }
 
-    /** The manual's arm. Its joints are unlimited (free to turn, as the demo means them), so any point within reach on the plane can be picked. */
+    /**
+     * The manual's arm. Its joints are unlimited (free to turn, as the demo means them), so any point within reach on
+     * the plane can be picked.
+     */
     static JointSystem manualArm() {
         Mesh boneMesh = new Mesh("Bone.obj");
         Bone root = new Bone(new Point3Df(0, 0, 0), 2, 0, new Vector3f(0, 1, 0));

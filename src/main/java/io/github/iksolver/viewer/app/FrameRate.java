@@ -1,6 +1,8 @@
 package io.github.iksolver.viewer.app;
 
-/** A window's frame rate: a running average of the ticks a second, so that the display is readable. Event thread only. */
+/**
+ * A window's frame rate: a running average of the ticks a second, so that the display is readable. Event thread only.
+ */
 public final class FrameRate {
     private long lastTick = System.nanoTime();
     private double perSecond;

@@ -42,7 +42,8 @@ public final class RobotMain {
             scene.setJointValues(checkedJoints(scene.system(), options.joints()));
         }
         if (options.poses().size() > scene.effectorCount()) {
-            throw new IllegalArgumentException("--pose is given " + options.poses().size() + " times, but the robot has "
+            throw new IllegalArgumentException("--pose is given " + options.poses().size()
+                    + " times, but the robot has "
                     + scene.effectorCount() + " tips " + scene.system().getEndEffectorNames());
         }
         for (int k = 0; k < options.poses().size(); k++) {
@@ -82,7 +83,10 @@ public final class RobotMain {
         }
     }
 
-    /** The values, refused with a message naming the joint if there are not one per joint or one lies outside its limits. */
+    /**
+     * The values, refused with a message naming the joint if there are not one per joint or one lies outside its
+     * limits.
+     */
     static double[] checkedJoints(JointSystem system, double[] values) {
         if (values.length != system.getNumJoints()) {
             throw new IllegalArgumentException("--joints takes " + system.getNumJoints() + " values, one per joint "

@@ -19,7 +19,8 @@ import java.util.List;
  * @param robot the URDF description
  * @param system the joints from the base to the tips
  * @param shapes what each link draws
- * @param size the diagonal of the box of its link origins and shapes at rest, within [{@link #MIN_SIZE}, {@link #MAX_SIZE}]
+ * @param size the diagonal of the box of its link origins and shapes at rest, within [{@link #MIN_SIZE}, {@link
+ *     #MAX_SIZE}]
  */
 public record RobotModel(UrdfRobot robot, JointSystem system, RobotShapes shapes, double size) {
     /** The smallest size a robot is taken to have: a millimetre. */
@@ -31,7 +32,8 @@ public record RobotModel(UrdfRobot robot, JointSystem system, RobotShapes shapes
      *
      * @param base the base link, or null for the robot's root link
      * @param tipLinks the end effectors' links; none for every leaf of the robot
-     * @throws IOException if the URDF cannot be read (its meshes' problems are warnings: {@link RobotShapes#warnings()})
+     * @throws IOException if the URDF cannot be read (its meshes' problems are warnings: {@link
+     *     RobotShapes#warnings()})
      * @throws IllegalArgumentException if a link is unknown or no chain leads from the base to a tip
      */
     static RobotModel load(Path urdf, String base, List<String> tipLinks, List<Path> packagePath, boolean collision)
@@ -112,7 +114,9 @@ public record RobotModel(UrdfRobot robot, JointSystem system, RobotShapes shapes
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
-    /** Adds every link origin, the corners of every shape's box and every effector, in the world, as the robot is now. */
+    /**
+     * Adds every link origin, the corners of every shape's box and every effector, in the world, as the robot is now.
+     */
     void addShown(List<Point3Df> points) {
         addShown(system, shapes, points);
     }

@@ -22,21 +22,26 @@ import java.util.List;
  * @param joints joint values to show (radians, metres), or null
  * @param hud whether to draw the heads-up display into an image
  */
-public record RobotOptions(Path urdf, String base, List<String> tips, List<Path> packagePath, boolean collision, Path png,
+public record RobotOptions(Path urdf, String base, List<String> tips, List<Path> packagePath, boolean collision,
+        Path png,
                     Path gif, int frames, List<double[]> poses, double[] joints, boolean hud) {
     static final String USAGE = String.join("\n",
-            "usage: java -jar iksolver.jar --urdf FILE [--base LINK] [--tip LINK]... [--package-path DIR]... [--collision]",
+            "usage: java -jar iksolver.jar --urdf FILE [--base LINK] [--tip LINK]... [--package-path DIR]... "
+                    + "[--collision]",
             "                              [--png FILE | --gif FILE [--frames N]] [--pose x,y,z,qw,qx,qy,qz]... "
                     + "[--joints v1,v2,...] [--hud]",
-            "  --urdf FILE          a URDF robot: every link drawn with its OBJ and STL meshes, boxes, cylinders and spheres",
+            "  --urdf FILE          a URDF robot: every link drawn with its OBJ and STL meshes, boxes, cylinders and "
+                    + "spheres",
             "  --base LINK          the link the robot stands on (default: the root link)",
             "  --tip LINK           an end effector, with a handle to drag; repeat for several (default: every leaf)",
             "  --package-path DIR   a folder holding the packages package://NAME/... names (besides upward from FILE);",
             "                       repeat, or separate folders with '" + java.io.File.pathSeparator + "'",
             "  --collision          draw the collision geometry of every link instead of its visual",
             "  --png FILE           render one image; --gif FILE records the robot moving to its pose",
-            "  --pose x,y,z,qw,qx,qy,qz   a target pose (metres, a unit quaternion w first) for the first tip, then the next",
-            "  --joints v1,v2,...   the joint values to show, in radians (metres for prismatic joints), in the URDF's order",
+            "  --pose x,y,z,qw,qx,qy,qz   a target pose (metres, a unit quaternion w first) for the first tip, then "
+                    + "the next",
+            "  --joints v1,v2,...   the joint values to show, in radians (metres for prismatic joints), in the URDF's "
+                    + "order",
             "  --hud                draw the heads-up display into the image",
             "Without --png or --gif: the window (drag a red handle to move a target, Shift-drag to turn it); without a",
             "display, the robot is rendered to " + RobotMain.HEADLESS_FILE + ".");
@@ -109,7 +114,10 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
                 frames == null ? ViewerCommand.DEFAULT_FRAMES : frames, List.copyOf(poses), joints, hud);
     }
 
-    /** A pose's seven numbers, its quaternion normalised; refused if it is not seven finite numbers or the quaternion is zero. */
+    /**
+     * A pose's seven numbers, its quaternion normalised; refused if it is not seven finite numbers or the quaternion is
+     * zero.
+     */
     private static double[] pose(String value) {
         double[] pose = numbers("--pose", value, 7, "x,y,z,qw,qx,qy,qz");
         double norm = Math.sqrt(pose[3] * pose[3] + pose[4] * pose[4] + pose[5] * pose[5] + pose[6] * pose[6]);
@@ -121,7 +129,8 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
         }
         for (int i = 0; i < 3; i++) {
             if (!(Math.abs(pose[i]) <= ViewerCommand.MAX_TARGET)) {
-                throw new IllegalArgumentException("--pose takes a position within ±" + ViewerCommand.MAX_TARGET + ", was "
+                throw new IllegalArgumentException("--pose takes a position within ±" + ViewerCommand.MAX_TARGET
+                        + ", was "
                         + value);
             }
         }

@@ -40,7 +40,10 @@ public final class RobotScene implements SimulatedScene {
     static final int EFFECTOR = 0xFFD800;
     static final int TARGET = 0xFF3030;
     static final int SELECTED = 0xFFFFFF;
-    /** A handle's marker, drawn first; the effector's smaller one is drawn over it, so a reached target is a red frame with a yellow centre. */
+    /**
+     * A handle's marker, drawn first; the effector's smaller one is drawn over it, so a reached target is a red frame
+     * with a yellow centre.
+     */
     static final int HANDLE_SIZE = 11;
     static final int EFFECTOR_SIZE = 5;
     static final int SUPERSAMPLING = 2;
@@ -424,12 +427,15 @@ public final class RobotScene implements SimulatedScene {
         Point3Df t = targetPositions[k];
         double distance = Math.sqrt(square(e.getX() - t.getX()) + square(e.getY() - t.getY())
                 + square(e.getZ() - t.getZ()));
-        String state = reached(k) ? "reached" : status == StepStatus.UNREACHABLE ? "unreachable: closest pose" : "moving";
+        String state = reached(k) ? "reached" : status == StepStatus.UNREACHABLE ? "unreachable: closest pose"
+                : "moving";
         if (!posed[k]) {
-            return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm (position)", effectorName(k), state, 1000 * distance);
+            return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm (position)", effectorName(k), state, 1000
+                    * distance);
         }
         double angle = Math.toDegrees(effectorOrientation(k).angleTo(targetOrientations[k]));
-        return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm %6.2f°", effectorName(k), state, 1000 * distance, angle);
+        return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm %6.2f°", effectorName(k), state, 1000 * distance,
+                angle);
     }
 
     private static double square(double v) {

@@ -183,7 +183,8 @@ public final class RobotShapes {
                 }
                 return mesh;
             } catch (IOException | RuntimeException e) {
-                failure = filename + ": " + ViewerCommand.describe(e instanceof IOException io ? io : new IOException(e));
+                failure = filename + ": " + ViewerCommand.describe(e instanceof IOException io ? io
+                        : new IOException(e));
                 failures.put(file, failure);
             }
         }

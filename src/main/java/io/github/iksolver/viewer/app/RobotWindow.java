@@ -55,7 +55,10 @@ public final class RobotWindow extends JComponent {
     private static final double RADIANS_PER_PIXEL = 0.01;
     private static final double ZOOM_PER_NOTCH = 1.1;
     private static final int SIDE_WIDTH = 330;
-    /** Above this drawing time (a running mean, ms), anti-aliasing is turned off to keep the frame rate; below {@link #SHARPEN_MILLIS} without it, on again. */
+    /**
+     * Above this drawing time (a running mean, ms), anti-aliasing is turned off to keep the frame rate; below {@link
+     * #SHARPEN_MILLIS} without it, on again.
+     */
     static final double COARSEN_MILLIS = 11;
     static final double SHARPEN_MILLIS = 2.5;
     /** The side panel follows the robot every this many frames. */
@@ -168,7 +171,10 @@ public final class RobotWindow extends JComponent {
         return Math.max(0, scene.selected());
     }
 
-    /** Sets the selected target (the first, if none is selected) to the pose typed; a bad pose says why beside the field. */
+    /**
+     * Sets the selected target (the first, if none is selected) to the pose typed; a bad pose says why beside the
+     * field.
+     */
     void typePose() {
         String[] parts = poseField.getText().split(",");
         try {

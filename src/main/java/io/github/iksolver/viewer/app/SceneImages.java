@@ -20,7 +20,10 @@ public final class SceneImages {
     private SceneImages() {
     }
 
-    /** Frames the view, renders one frame (with the HUD drawn in, if asked) and writes it; returns the file's absolute path. */
+    /**
+     * Frames the view, renders one frame (with the HUD drawn in, if asked) and writes it; returns the file's absolute
+     * path.
+     */
     static Path png(SimulatedScene scene, Path file, boolean hud) throws IOException {
         scene.frameView(List.of());
         BufferedImage image = scene.render().asImage();

@@ -36,13 +36,18 @@ public interface SimulatedScene {
     /** @return the heads-up display's lines for an image (no frame rate), the simulation running or not */
     List<String> hudLines(boolean simulating);
 
-    /** @return the method after {@code method}, in {@link SolverMethod}'s order, round again after the last: what the method key picks */
+    /**
+     * @return the method after {@code method}, in {@link SolverMethod}'s order, round again after the last: what the
+     *     method key picks
+     */
     static SolverMethod nextMethod(SolverMethod method) {
         SolverMethod[] methods = SolverMethod.values();
         return methods[(method.ordinal() + 1) % methods.length];
     }
 
-    /** Steps until the scene rests (reached, or out of reach), at most {@code limit} steps; returns how many moved it. */
+    /**
+     * Steps until the scene rests (reached, or out of reach), at most {@code limit} steps; returns how many moved it.
+     */
     default int settle(int limit) {
         int steps = 0;
         while (steps < limit && step() == StepStatus.MOVING) {

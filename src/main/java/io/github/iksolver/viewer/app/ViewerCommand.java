@@ -25,7 +25,10 @@ public final class ViewerCommand {
     /** The most frames of a GIF by default: 24 seconds. */
     static final int DEFAULT_FRAMES = 600;
     private static final int SETTLE_STEPS = 2000;
-    /** The farthest target the command line takes in each coordinate: far beyond the arm, still in the view that fits it. */
+    /**
+     * The farthest target the command line takes in each coordinate: far beyond the arm, still in the view that fits
+     * it.
+     */
     static final double MAX_TARGET = 100;
 
     private ViewerCommand() {
@@ -50,7 +53,8 @@ public final class ViewerCommand {
             return 0;
         }
         String option = options.gif() != null ? "--gif" : options.png() != null ? "--png" : "the demo image";
-        Path file = options.gif() != null ? options.gif() : options.png() != null ? options.png() : Path.of(HEADLESS_FILE);
+        Path file = options.gif() != null ? options.gif() : options.png() != null ? options.png()
+                : Path.of(HEADLESS_FILE);
         try {
             run(options, out);
             return 0;
@@ -140,12 +144,14 @@ public final class ViewerCommand {
                 "usage: java -jar iksolver.jar [--png FILE | --gif FILE [--frames N]] [--target x,y,z] [--hud]",
                 "  (no options)    open the viewer window; without a display, render " + HEADLESS_FILE,
                 "  --png FILE      render one frame of the demo to a PNG",
-                "  --gif FILE      record the arm moving as an animated GIF, one step a frame, until a second after it rests",
+                "  --gif FILE      record the arm moving as an animated GIF, one step a frame, until a second after it "
+                        + "rests",
                 "  --frames N      the most frames the GIF has (default " + DEFAULT_FRAMES + ")",
                 "  --target x,y,z  set the target first; a PNG then shows the arm after it came to rest",
                 "  --hud           draw the heads-up display (target, error, joint angles, status) into the image;",
                 "                  the window always shows it",
-                "java -jar iksolver.jar --urdf FILE ...  a URDF robot in the viewer (--urdf FILE --help for its options)",
+                "java -jar iksolver.jar --urdf FILE ...  a URDF robot in the viewer (--urdf FILE --help for its "
+                        + "options)",
                 "java -jar iksolver.jar solve --help   the command-line solver for URDF robots");
 
         static Options parse(String[] args) {

@@ -24,7 +24,8 @@ import javax.swing.SwingUtilities;
  *     down (vertically); it never goes under the floor</td></tr>
  * <tr><td>right-click, right-drag</td><td>set (drag) the target on the picking plane, shown red</td></tr>
  * <tr><td>mouse wheel</td><td>zoom</td></tr>
- * <tr><td>Shift + wheel, Page Up / Page Down</td><td>move the picking plane up or down (drawn faintly off the floor)</td></tr>
+ * <tr><td>Shift + wheel, Page Up / Page Down</td><td>move the picking plane up or down (drawn faintly off the
+ * floor)</td></tr>
  * <tr><td>space</td><td>start or stop the simulation: one {@code moveToTarget()} a frame</td></tr>
  * <tr><td>arrow keys</td><td>move the camera forward, back, left and right</td></tr>
  * <tr><td>M</td><td>the next solving method (shown in the HUD)</td></tr>

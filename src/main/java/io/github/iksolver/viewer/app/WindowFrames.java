@@ -14,7 +14,10 @@ import javax.swing.JFrame;
 import javax.swing.Timer;
 import javax.swing.WindowConstants;
 
-/** What the viewer's windows share: a frame around a view, its frame timer, and a camera that follows the view's size. Event thread only. */
+/**
+ * What the viewer's windows share: a frame around a view, its frame timer, and a camera that follows the view's size.
+ * Event thread only.
+ */
 public final class WindowFrames {
     /** A frame every 16 ms: 60 a second where drawing keeps up. */
     static final int FRAME_MILLIS = 16;

@@ -44,7 +44,9 @@ public class FabrikTest {
         }
     }
 
-    /** FABRIK passes alone (no plans, no step clamp) from the straight pose; whether the goals were reached within 200. */
+    /**
+     * FABRIK passes alone (no plans, no step clamp) from the straight pose; whether the goals were reached within 200.
+     */
     private static boolean passesReach(JointSystem system) {
         KinematicChain chain = EngineAccess.chainOf(system.getRoot());
         TaskStepper stepper = new TaskStepper();
@@ -79,7 +81,8 @@ public class FabrikTest {
 
     @Test
     void theMainLoopReachesWhatDampedLeastSquaresReaches() {
-        assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.FABRIK, 2031), "every target reached");
+        assertEquals(-1, MainLoopRuns.firstMissedBesideDampedLeastSquares(SolverMethod.FABRIK, 2031),
+                "every target reached");
     }
 
     /**
@@ -217,7 +220,8 @@ public class FabrikTest {
             chain.setDesiredEndEffectorPose(position, orientation);
             assertEquals(StepStatus.REACHED, MainLoopRuns.run(chain), "trial " + trial + ": " + chain.getError()
                     + ", " + chain.getOrientationError());
-            assertTrue(chain.getOrientationError() <= Goal.DEFAULT_ANGLE_TOLERANCE, "the last bone's direction and twist");
+            assertTrue(chain.getOrientationError() <= Goal.DEFAULT_ANGLE_TOLERANCE,
+                    "the last bone's direction and twist");
         }
     }
 

@@ -17,7 +17,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** The fast FABRIK pass for revolute chains against the general pass, hand-computed limits and the forward kinematics. */
+/**
+ * The fast FABRIK pass for revolute chains against the general pass, hand-computed limits and the forward kinematics.
+ */
 class HingeChainFabrikTest {
     /** Random axes (coordinate axes either way, and any), random link offsets, continuous or limited. */
     private static KinematicChain randomChain(Random random, int joints, boolean limited) {
@@ -29,7 +31,8 @@ class HingeChainFabrikTest {
             double tz = j == 0 ? random.nextGaussian() : 0.3 * random.nextGaussian();
             double low = -Math.PI * (0.2 + 0.7 * random.nextDouble());
             double high = Math.PI * (0.2 + 0.7 * random.nextDouble());
-            double initial = limited ? low + (high - low) * random.nextDouble() : Math.PI * (2 * random.nextDouble() - 1);
+            double initial = limited ? low + (high - low) * random.nextDouble() : Math.PI * (2 * random.nextDouble()
+                    - 1);
             chain.add(j - 1, limited ? KinematicChain.REVOLUTE : KinematicChain.CONTINUOUS, null, tx, ty, tz, axis[0],
                     axis[1], axis[2], initial, limited ? low : Double.NEGATIVE_INFINITY,
                     limited ? high : Double.POSITIVE_INFINITY);
@@ -137,7 +140,8 @@ class HingeChainFabrikTest {
                         : Vector3f.UNIT_Z);
                 lastBall = new Bone(lastBall, i == 3 ? 1 : tiny, BallJoint.cone(30));
             }
-            for (KinematicChain chain : new KinematicChain[] {EngineAccess.chainOf(hinge), EngineAccess.chainOf(ball)}) {
+            for (KinematicChain chain : new KinematicChain[] {EngineAccess.chainOf(hinge),
+                    EngineAccess.chainOf(ball)}) {
                 HingeChainFabrik hinges = new HingeChainFabrik();
                 BallChainFabrik balls = new BallChainFabrik();
                 TargetSet goals = goal(0, 0, 0);
@@ -162,7 +166,10 @@ class HingeChainFabrikTest {
         }
     }
 
-    /** A joint that may turn beyond a half turn either way takes the general pass: an angle made from its cosine and sine could not be told from the same angle a turn later. */
+    /**
+     * A joint that may turn beyond a half turn either way takes the general pass: an angle made from its cosine and
+     * sine could not be told from the same angle a turn later.
+     */
     @Test
     void limitsBeyondAHalfTurnTakeTheGeneralPass() {
         KinematicChain chain = new KinematicChain();

@@ -24,7 +24,8 @@ class ArctangentTest {
     void theTableBoundariesAndTheAxesAreExact() {
         for (int k = 0; k <= 32; k++) {
             double r = k / 32.0;
-            assertEquals(Math.atan(r), Arctangent.atan2(r, 1), 2 * Math.ulp(Math.atan(r)) + Double.MIN_VALUE, "r = " + r);
+            assertEquals(Math.atan(r), Arctangent.atan2(r, 1), 2 * Math.ulp(Math.atan(r)) + Double.MIN_VALUE, "r = "
+                    + r);
             assertEquals(Math.atan2(1, r), Arctangent.atan2(1, r), 2 * Math.ulp(Math.PI / 2), "1 / r, r = " + r);
         }
         assertEquals(Math.PI, Arctangent.atan2(0.0, -1));

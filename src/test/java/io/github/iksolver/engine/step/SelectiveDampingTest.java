@@ -99,7 +99,8 @@ class SelectiveDampingTest {
             StepSystem system = system(columns, random.nextGaussian(), random.nextGaussian(), random.nextGaussian());
             SelectivelyDampedRule.INSTANCE.direction(system, 0);
             for (int j = 0; j < 4; j++) {
-                assertTrue(Math.abs(system.delta[j]) <= SelectiveDamping.MAX_CHANGE + 1e-12, trial + ": " + system.delta[j]);
+                assertTrue(Math.abs(system.delta[j]) <= SelectiveDamping.MAX_CHANGE + 1e-12, trial + ": "
+                        + system.delta[j]);
             }
         }
     }
@@ -141,6 +142,7 @@ class SelectiveDampingTest {
         io.github.iksolver.math.Quaternion orientation = ur5.getEndEffectorOrientation();
         ur5.setJointValues(new double[6]);
         ur5.setDesiredEndEffectorPose(position, orientation);
-        assertEquals(StepStatus.REACHED, MainLoopRuns.run(ur5), "the UR5's pose: " + ur5.getError() + ", " + ur5.getOrientationError());
+        assertEquals(StepStatus.REACHED, MainLoopRuns.run(ur5), "the UR5's pose: " + ur5.getError() + ", "
+                + ur5.getOrientationError());
     }
 }

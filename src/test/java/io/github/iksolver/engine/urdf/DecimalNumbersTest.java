@@ -18,7 +18,8 @@ class DecimalNumbersTest {
             assertThrows(NumberFormatException.class, () -> DecimalNumbers.parse(text), text);
             return;
         }
-        assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(DecimalNumbers.parse(text)), text);
+        assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(DecimalNumbers.parse(text)),
+                text);
     }
 
     @Test

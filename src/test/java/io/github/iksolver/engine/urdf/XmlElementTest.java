@@ -17,7 +17,9 @@ class XmlElementTest {
 
     @Test
     void readsElementsAttributesAndSkipsWhatDoesNotMatter() throws Exception {
-        XmlElement robot = parse("<?xml version='1.0' encoding='UTF-8'?>\n<!-- a robot -->\n<robot name=\"r &amp; &lt;2&gt; &#65;&#x42;\">"
+        XmlElement robot = parse(
+                "<?xml version='1.0' encoding='UTF-8'?>\n<!-- a robot -->\n<robot name=\"r &amp; &lt;2&gt; "
+                        + "&#65;&#x42;\">"
                 + "<link name='a'><visual><![CDATA[ <not> parsed ]]>text &quot;here&quot;</visual></link>"
                 + "<?pi ignored?><joint name=\"j\" type=\"fixed\"/>\n</robot>\n");
         assertEquals("robot", robot.tag());
@@ -28,7 +30,8 @@ class XmlElementTest {
         assertEquals("fixed", robot.child("joint").attribute("type"));
         assertEquals("", robot.child("joint").attribute("missing"));
         assertNull(robot.child("nothing"));
-        byte[] latin = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><r n=\"\u00e9\"/>".getBytes(StandardCharsets.ISO_8859_1);
+        byte[] latin = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><r n=\"\u00e9\"/>".getBytes(
+                StandardCharsets.ISO_8859_1);
         assertEquals("\u00e9", XmlElement.parse(latin).attribute("n"));
         byte[] utf16 = "\uFEFF<r n=\"x\"/>".getBytes(StandardCharsets.UTF_16LE);
         assertEquals("x", XmlElement.parse(utf16).attribute("n"));
@@ -40,7 +43,8 @@ class XmlElementTest {
             "<a x='&bogus;'/>", "<a>&bogus;</a>", "<a x='1/>", "<a><!-- never closed</a>", "", "<1a/>", "</a>",
             "<!DOCTYPE a><a/>", "<a x='<'/>", "<?xml version='1.0' encoding='EBCDIC'?><a/>"};
         for (String text : bad) {
-            XmlElement.XmlFormatException e = assertThrows(XmlElement.XmlFormatException.class, () -> parse(text), text);
+            XmlElement.XmlFormatException e = assertThrows(XmlElement.XmlFormatException.class, () -> parse(text),
+                    text);
             assertTrue(e.getMessage().startsWith("line "), e.getMessage());
         }
         XmlElement.XmlFormatException e = assertThrows(XmlElement.XmlFormatException.class,

@@ -6,8 +6,6 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.Camera;
 import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.DemoScene;
-import io.github.iksolver.viewer.app.Hud;
 import org.junit.jupiter.api.Test;
 
 import java.util.ArrayList;
@@ -60,11 +58,14 @@ class DemoScenePolishTest {
             // may fall across two (anti-aliased, half each), so its colour need not be full; but it
             // is the axis's own, with none of the grid's white mixed in.
             int onX = strongest(frame, camera.project(Point3Df.of(t, 0, 0)), 16);
-            assertTrue(red(onX) >= 100 && green(onX) < 40 && blue(onX) < 40, "x axis at " + t + ": " + Integer.toHexString(onX));
+            assertTrue(red(onX) >= 100 && green(onX) < 40 && blue(onX) < 40, "x axis at " + t + ": "
+                    + Integer.toHexString(onX));
             int onZ = strongest(frame, camera.project(Point3Df.of(0, 0, t)), 0);
-            assertTrue(blue(onZ) >= 100 && red(onZ) < 40 && green(onZ) < 40, "z axis at " + t + ": " + Integer.toHexString(onZ));
+            assertTrue(blue(onZ) >= 100 && red(onZ) < 40 && green(onZ) < 40, "z axis at " + t + ": "
+                    + Integer.toHexString(onZ));
             int gridBehind = strongest(frame, camera.project(Point3Df.of(-t, 0, 0)), 8);
-            assertTrue(red(gridBehind) >= 100 && red(gridBehind) == green(gridBehind) && green(gridBehind) == blue(gridBehind),
+            assertTrue(red(gridBehind) >= 100 && red(gridBehind) == green(gridBehind)
+                    && green(gridBehind) == blue(gridBehind),
                     "the grid's centre line goes on behind the origin, white: " + Integer.toHexString(gridBehind));
         }
     }
@@ -82,7 +83,8 @@ class DemoScenePolishTest {
         FrameBuffer frame = scene.render();
         ScreenPoint tip = camera.project(new Point3Df(6.8f, 0, 0));
         int pixel = frame.getPixel(tip.pixelX(), tip.pixelY());
-        assertTrue(red(pixel) > 60 && red(pixel) >= blue(pixel), "the forearm's tip is drawn: " + Integer.toHexString(pixel));
+        assertTrue(red(pixel) > 60 && red(pixel) >= blue(pixel), "the forearm's tip is drawn: "
+                + Integer.toHexString(pixel));
     }
 
     @Test
@@ -160,7 +162,8 @@ class DemoScenePolishTest {
     void theHudListsEveryJointAndTheStatus() {
         DemoScene scene = new DemoScene();
         List<String> waiting = scene.hudLines(60, false);
-        assertTrue(waiting.stream().anyMatch(line -> line.startsWith("root") && line.contains("0.0°")), waiting.toString());
+        assertTrue(waiting.stream().anyMatch(line -> line.startsWith("root") && line.contains("0.0°")),
+                waiting.toString());
         assertTrue(waiting.stream().anyMatch(line -> line.startsWith("bicep")));
         assertTrue(waiting.stream().anyMatch(line -> line.startsWith("forearm")));
         assertTrue(waiting.contains("status        waiting (space starts)"), waiting.toString());

@@ -5,7 +5,6 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.Camera;
 import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.DemoScene;
 import org.junit.jupiter.api.Test;
 
 import java.util.HashSet;

@@ -5,8 +5,6 @@ import io.github.iksolver.testing.ChildJvm;
 import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.Main;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.DemoScene;
-import io.github.iksolver.viewer.app.SceneImages;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -176,12 +174,18 @@ class MainTest {
     void badOptionsAreRefusedWithAReason() {
         assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--png"}));
         assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--frames", "3"}));
-        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--gif", "a", "--frames", "0"}));
-        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--target", "1,2"}));
-        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--target", "1,NaN,2"}));
-        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--png", "a", "--gif", "b"}));
-        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--colour", "red"}));
-        ViewerCommand.Options options = ViewerCommand.Options.parse(new String[] {"--gif", "a.gif", "--target", "1, 0 ,-2"});
+        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--gif", "a",
+                "--frames", "0"}));
+        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--target",
+                "1,2"}));
+        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--target",
+                "1,NaN,2"}));
+        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--png", "a",
+                "--gif", "b"}));
+        assertThrows(IllegalArgumentException.class, () -> ViewerCommand.Options.parse(new String[] {"--colour",
+                "red"}));
+        ViewerCommand.Options options = ViewerCommand.Options.parse(new String[] {"--gif", "a.gif", "--target",
+                "1, 0 ,-2"});
         assertEquals(new Point3Df(1, 0, -2), options.target());
         assertEquals(ViewerCommand.DEFAULT_FRAMES, options.frames());
         assertTrue(ViewerCommand.Options.parse(new String[] {"--help"}).help());

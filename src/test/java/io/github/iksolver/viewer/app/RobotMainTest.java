@@ -3,8 +3,6 @@ package io.github.iksolver.viewer.app;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.Robots;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.RobotScene;
-import io.github.iksolver.viewer.app.SceneImages;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -94,11 +92,13 @@ class RobotMainTest {
             {"--urdf", arm(), "--pose", "0,0,1,0,0,0,0", "--png", png.toString()},
             {"--urdf", arm(), "--png", png.toString(), "--gif", png.toString()},
             {"--urdf", arm(), "--frames", "10", "--png", png.toString()},
-            {"--urdf", arm(), "--tip", "tool0", "--pose", "0,0,1,1,0,0,0", "--pose", "0,0,1,1,0,0,0", "--png", png.toString()},
+            {"--urdf", arm(), "--tip", "tool0", "--pose", "0,0,1,1,0,0,0", "--pose", "0,0,1,1,0,0,0", "--png",
+                    png.toString()},
             {"--urdf"},
         };
         String[] said = {"--urdf " + folder.resolve("none.urdf") + ": no such file", "no_such_link",
-            "--joints takes 6 values", "--joints value 1 (joint1) is 9.0, outside its limits", "--pose takes x,y,z,qw,qx,qy,qz",
+            "--joints takes 6 values", "--joints value 1 (joint1) is 9.0, outside its limits",
+                    "--pose takes x,y,z,qw,qx,qy,qz",
             "non-zero quaternion", "--png and --gif", "--frames goes with --gif", "--pose is given 2 times",
             "--urdf needs a value"};
         for (int i = 0; i < cases.length; i++) {
@@ -118,7 +118,8 @@ class RobotMainTest {
         Path png = folder.resolve("whole.png");
         Run whole = run("--urdf", arm(), "--png", png.toString(), "--collision");
         assertEquals(0, whole.status(), whole.err());
-        assertTrue(whole.out().contains("sensor_link") && whole.out().contains("tool0"), "every leaf a tip: " + whole.out());
+        assertTrue(whole.out().contains("sensor_link") && whole.out().contains("tool0"), "every leaf a tip: "
+                + whole.out());
         assertEquals("", whole.err(), "every collision mesh read");
     }
 }

@@ -8,7 +8,6 @@ import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.Robots;
 import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.RobotScene;
 import org.junit.jupiter.api.Test;
 
 import java.util.List;
@@ -22,14 +21,18 @@ class RobotSceneTest {
         return RobotScene.load(Robots.meshedArm(), null, List.of("tool0"), List.of(), false);
     }
 
-    /** The arm's forward kinematics by hand, from the URDF: returns the world transform of joint {@code upTo}'s child link. */
+    /**
+     * The arm's forward kinematics by hand, from the URDF: returns the world transform of joint {@code upTo}'s child
+     * link.
+     */
     static Matrix4f byHand(double[] q, int upTo) {
         float[][] offsets = {{0, 0, 0.1f}, {0, 0, 0.12f}, {0, 0, 0.4f}, {0, 0, 0.35f}, {0, 0, 0.08f}, {0, 0, 0.08f}};
         int[] axes = {2, 1, 1, 2, 1, 2};
         Matrix4f transform = Matrix4f.identity();
         for (int j = 0; j <= upTo; j++) {
             Vector3f axis = new Vector3f(axes[j] == 0 ? 1 : 0, axes[j] == 1 ? 1 : 0, axes[j] == 2 ? 1 : 0);
-            transform = transform.multiply(Matrix4f.translation(new Vector3f(offsets[j][0], offsets[j][1], offsets[j][2])))
+            transform = transform.multiply(Matrix4f.translation(new Vector3f(offsets[j][0], offsets[j][1],
+                    offsets[j][2])))
                     .multiply(Matrix4f.rotation(new Quaternion(axis, (float) q[j])));
         }
         return transform;
@@ -111,7 +114,8 @@ class RobotSceneTest {
                 + java.util.Arrays.toString(shoulder));
         assertTrue(scene.warnings().stream().anyMatch(w -> w.contains("hand_link") && w.contains("missing.stl")));
         int[] hand = rgb(image, scene.camera().project(new Point3Df(0, 0, 1.05f)));
-        assertTrue(hand[0] > 100 && hand[0] > hand[1] + 30 && hand[1] > hand[2] + 30, "the hand's stand-in box: " + java.util.Arrays.toString(hand));
+        assertTrue(hand[0] > 100 && hand[0] > hand[1] + 30 && hand[1] > hand[2] + 30, "the hand's stand-in box: "
+                + java.util.Arrays.toString(hand));
         int[] flange = rgb(image, scene.camera().project(new Point3Df(0, 0, 1.12f)));
         assertTrue(flange[0] > 120 && flange[1] < 60 && flange[2] < 60, "the flange's red sphere: "
                 + java.util.Arrays.toString(flange));
@@ -184,12 +188,16 @@ class RobotSceneTest {
         assertTrue(near >= 8, "the upper arm's line from its joint to the elbow: " + near + " of 9 points");
     }
 
-    /** Whether some pixel within one of {@code p} has about colour {@code rgb} (a thin line's pixels blend with the background). */
+    /**
+     * Whether some pixel within one of {@code p} has about colour {@code rgb} (a thin line's pixels blend with the
+     * background).
+     */
     private static boolean closeTo(FrameBuffer image, ScreenPoint p, int rgb) {
         for (int dy = -1; dy <= 1; dy++) {
             for (int dx = -1; dx <= 1; dx++) {
                 int c = image.getPixel(p.pixelX() + dx, p.pixelY() + dy);
-                if (Math.abs((c >> 16 & 255) - (rgb >> 16 & 255)) < 30 && Math.abs((c >> 8 & 255) - (rgb >> 8 & 255)) < 30
+                if (Math.abs((c >> 16 & 255) - (rgb >> 16 & 255)) < 30 && Math.abs((c >> 8 & 255)
+                        - (rgb >> 8 & 255)) < 30
                         && Math.abs((c & 255) - (rgb & 255)) < 30) {
                     return true;
                 }
@@ -201,12 +209,14 @@ class RobotSceneTest {
     @Test
     void theMethodKeyCyclesAndTheViewFramesTheRobot() throws Exception {
         RobotScene scene = meshedArm();
-        java.util.Set<io.github.iksolver.ik.SolverMethod> seen = java.util.EnumSet.noneOf(io.github.iksolver.ik.SolverMethod.class);
+        java.util.Set<io.github.iksolver.ik.SolverMethod> seen = java.util.EnumSet.noneOf(
+                io.github.iksolver.ik.SolverMethod.class);
         for (int i = 0; i < io.github.iksolver.ik.SolverMethod.values().length; i++) {
             seen.add(scene.nextMethod());
         }
         assertEquals(io.github.iksolver.ik.SolverMethod.values().length, seen.size(), "every method once");
-        assertEquals(io.github.iksolver.ik.SolverMethod.DAMPED_LEAST_SQUARES, scene.system().getMethod(), "round again");
+        assertEquals(io.github.iksolver.ik.SolverMethod.DAMPED_LEAST_SQUARES, scene.system().getMethod(),
+                "round again");
         List<Point3Df> shown = new java.util.ArrayList<>();
         scene.addShown(shown);
         for (Point3Df p : shown) {

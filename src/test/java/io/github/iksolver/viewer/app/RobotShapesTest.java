@@ -7,10 +7,6 @@ import io.github.iksolver.testing.StlFiles;
 import io.github.iksolver.testing.UrdfText;
 import io.github.iksolver.viewer.Mesh;
 import io.github.iksolver.viewer.MeshAccess;
-import io.github.iksolver.viewer.app.LinkShape;
-import io.github.iksolver.viewer.app.Primitives;
-import io.github.iksolver.viewer.app.RobotScene;
-import io.github.iksolver.viewer.app.RobotShapes;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -67,7 +63,8 @@ class RobotShapesTest {
         Path robot = folder.resolve("workspace/src/my_robot");
         Files.createDirectories(robot.resolve("urdf"));
         Files.createDirectories(robot.resolve("meshes"));
-        Files.write(robot.resolve("meshes/part.stl"), StlFiles.binary("part", 2, new float[] {0, 0, 0, 1, 0, 0, 0, 1, 0}));
+        Files.write(robot.resolve("meshes/part.stl"), StlFiles.binary("part", 2, new float[] {0, 0, 0, 1, 0, 0, 0, 1,
+                0}));
         Files.writeString(folder.resolve("outside.stl"), "solid x\nendsolid x\n");
         return UrdfText.write(robot.resolve("urdf"), "my_robot.urdf", urdfBody);
     }
@@ -75,7 +72,8 @@ class RobotShapesTest {
     private static String linksWithMeshes(String... filenames) {
         StringBuilder body = new StringBuilder();
         for (int i = 0; i < filenames.length; i++) {
-            body.append("<link name=\"l").append(i).append("\"><visual><geometry><mesh filename=\"").append(filenames[i])
+            body.append("<link name=\"l").append(i).append("\"><visual><geometry><mesh filename=\"").append(
+                    filenames[i])
                     .append("\"/></geometry></visual></link>\n");
             if (i > 0) {
                 body.append(UrdfText.joint("j" + i, "revolute", "l" + (i - 1), "l" + i, UrdfText.limit(-1, 1)));
@@ -98,7 +96,8 @@ class RobotShapesTest {
     @Test
     void packageUrisAreFoundUpwardOrOnThePackagePathAndNothingOutsideIsRead() throws Exception {
         Path urdf = meshedCopy(linksWithMeshes("package://other_robot/meshes/part.stl",
-                "../../../outside.stl", "package://my_robot/../../../outside.stl", "file://" + folder.resolve("outside.stl"),
+                "../../../outside.stl", "package://my_robot/../../../outside.stl", "file://"
+                        + folder.resolve("outside.stl"),
                 "/no/such/absolute.stl", "package://my_robot/meshes/part.dae"));
         RobotShapes shapes = load(urdf, List.of(), false);
         List<String> warnings = shapes.warnings();
@@ -125,7 +124,8 @@ class RobotShapesTest {
     void aFullyTransparentShapeIsNotDrawn() throws Exception {
         String body = "<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>"
                 + "<material name=\"hidden\"><color rgba=\"0 0 0 0\"/></material></visual>"
-                + "<visual><geometry><sphere radius=\"1\"/></geometry><material name=\"glass\"><color rgba=\"0 0 1 0.3\"/>"
+                + "<visual><geometry><sphere radius=\"1\"/></geometry><material name=\"glass\"><color rgba=\"0 0 1 "
+                        + "0.3\"/>"
                 + "</material></visual></link><link name=\"b\"/>" + UrdfText.joint("j", "revolute", "a", "b",
                 UrdfText.limit(-1, 1));
         RobotShapes shapes = load(UrdfText.write(folder, "hidden.urdf", body), List.of(), false);
@@ -160,7 +160,8 @@ class RobotShapesTest {
                 double[] u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
                 double[] v = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
                 double[] n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-                double outward = n[0] * (a[0] + b[0] + c[0]) + n[1] * (a[1] + b[1] + c[1]) + n[2] * (a[2] + b[2] + c[2]);
+                double outward = n[0] * (a[0] + b[0] + c[0]) + n[1] * (a[1] + b[1] + c[1]) + n[2] * (a[2] + b[2]
+                        + c[2]);
                 assertTrue(outward > 0, mesh + " triangle " + i / 3 + " faces inward");
             }
             assertEquals(0.5f, Math.max(mesh.bounds().max().getZ(), 0.5f), 0.5f);
@@ -172,6 +173,7 @@ class RobotShapesTest {
 
     @Test
     void anUnreadableUrdfIsAnErrorNotAWarning() {
-        assertThrows(java.nio.file.NoSuchFileException.class, () -> load(folder.resolve("none.urdf"), List.of(), false));
+        assertThrows(java.nio.file.NoSuchFileException.class, () -> load(folder.resolve("none.urdf"), List.of(),
+                false));
     }
 }

@@ -4,7 +4,6 @@ import io.github.iksolver.testing.JmhDefaults;
 import io.github.iksolver.testing.LargeRobot;
 import io.github.iksolver.testing.Robots;
 import io.github.iksolver.viewer.FrameBuffer;
-import io.github.iksolver.viewer.app.RobotScene;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Level;

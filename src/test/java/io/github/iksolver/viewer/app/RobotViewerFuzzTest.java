@@ -3,7 +3,6 @@ package io.github.iksolver.viewer.app;
 import io.github.iksolver.ik.UrdfException;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.Robots;
-import io.github.iksolver.viewer.app.RobotScene;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

@@ -3,8 +3,6 @@ package io.github.iksolver.viewer.app;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.LargeRobot;
 import io.github.iksolver.testing.Robots;
-import io.github.iksolver.viewer.app.RobotScene;
-import io.github.iksolver.viewer.app.RobotWindow;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -31,7 +29,8 @@ public final class RobotWindowBenchmark {
 
     public static void main(String[] args) throws Exception {
         Path folder = Files.createTempDirectory("iksolver-window-benchmark");
-        Path large = LargeRobot.write(folder, RobotViewerBenchmark.RENDER_LINKS, RobotViewerBenchmark.TRIANGLES_PER_LINK);
+        Path large = LargeRobot.write(folder, RobotViewerBenchmark.RENDER_LINKS,
+                RobotViewerBenchmark.TRIANGLES_PER_LINK);
         measure("meshed arm", RobotScene.load(Robots.meshedArm(), null, List.of("tool0"), List.of(), false));
         measure("200,000 triangles", RobotScene.load(large, null, List.of(), List.of(), false));
         System.exit(0);

@@ -4,9 +4,6 @@ import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.JointPanel;
-import io.github.iksolver.viewer.app.RobotScene;
-import io.github.iksolver.viewer.app.RobotWindow;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -101,7 +98,8 @@ class RobotWindowTest {
             window.poseField().setText("0.3, -0.2");
             window.typePose();
         });
-        assertEquals(new Point3Df(0.3f, -0.2f, 0.6f), onEventThread(() -> scene.targetPosition(0)), "a bad pose changes nothing");
+        assertEquals(new Point3Df(0.3f, -0.2f, 0.6f), onEventThread(() -> scene.targetPosition(0)),
+                "a bad pose changes nothing");
     }
 
     @Test
@@ -111,7 +109,8 @@ class RobotWindowTest {
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         driver.key(KeyEvent.VK_M);
-        driver.await("the next method", () -> scene.system().getMethod() == SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
+        driver.await("the next method", () ->
+                scene.system().getMethod() == SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES);
         for (int i = 1; i < SolverMethod.values().length; i++) {
             driver.key(KeyEvent.VK_M);
         }

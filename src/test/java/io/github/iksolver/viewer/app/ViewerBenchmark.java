@@ -7,8 +7,6 @@ import io.github.iksolver.testing.LargeObj;
 import io.github.iksolver.viewer.Camera;
 import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.Mesh;
-import io.github.iksolver.viewer.app.DemoScene;
-import io.github.iksolver.viewer.app.Primitives;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Level;

@@ -2,8 +2,6 @@ package io.github.iksolver.viewer.app;
 
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.ScreenPoint;
-import io.github.iksolver.viewer.app.DemoScene;
-import io.github.iksolver.viewer.app.ViewerWindow;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -113,7 +111,8 @@ class ViewerWindowTest {
         await("the arm at the target", () -> window.isSimulating() && scene.arm().getError() < 1e-3);
         awaitRepaint();
         BufferedImage after = screenshot();
-        assertTrue(bonePixelsAround(after, pixel.pixelX(), pixel.pixelY(), 14) > 20, "the arm reached the marker on screen");
+        assertTrue(bonePixelsAround(after, pixel.pixelX(), pixel.pixelY(), 14) > 20,
+                "the arm reached the marker on screen");
         assertEquals(DemoScene.TARGET, after.getRGB(pixel.pixelX(), pixel.pixelY()) & 0xFFFFFF);
     }
 
