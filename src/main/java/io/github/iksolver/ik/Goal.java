@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.goals.Target;
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.math.Point3Df;
@@ -30,9 +30,9 @@ public final class Goal {
     /** Default distance tolerance, in length units (metres for a URDF robot). */
     public static final double DEFAULT_DISTANCE_TOLERANCE = 1e-5;
     /** Default angle tolerance, in radians. */
-    public static final double DEFAULT_ANGLE_TOLERANCE = Target.DEFAULT_ANGLE_TOLERANCE;
+    public static final double DEFAULT_ANGLE_TOLERANCE = EffectorGoal.DEFAULT_ANGLE_TOLERANCE;
     /** The lowest priority level a goal may have (levels run from 0, the highest, to this). */
-    public static final int MAX_PRIORITY = Target.MAX_PRIORITY;
+    public static final int MAX_PRIORITY = EffectorGoal.MAX_PRIORITY;
 
     private final boolean hasPosition;
     private final boolean hasOrientation;
@@ -220,7 +220,7 @@ public final class Goal {
     }
 
     /** Hands this goal's terms to the engine's form of a goal. */
-    void writeTo(Target target) {
+    void writeTo(EffectorGoal target) {
         target.set(hasPosition, hasOrientation, x, y, z, rotation, distanceTolerance, angleTolerance, axisTolerances,
                 weight, priority);
     }

@@ -1,8 +1,8 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
@@ -77,16 +77,16 @@ public final class IkSolver {
     private final TaskStepper stepper = new TaskStepper();
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final SolverSettings settings = SolverSettings.forEngine();
-    private final Target target = new Target();
+    private final EffectorGoal target = new EffectorGoal();
     /** What {@link #getPositionError(double[], Goal)} and its kin measure with, apart from the solver's. */
     private final GoalErrors measured = new GoalErrors();
-    private final Target measuredTarget = new Target();
-    private final TargetSet measuredTargets = new TargetSet();
+    private final EffectorGoal measuredTarget = new EffectorGoal();
+    private final GoalSet measuredTargets = new GoalSet();
     private final List<String> jointNames;
     private final List<String> effectorNames;
     /** One target per effector, and the set of those with a goal in the current solve. */
-    private final Target[] effectorTargets;
-    private final TargetSet targets = new TargetSet();
+    private final EffectorGoal[] effectorTargets;
+    private final GoalSet targets = new GoalSet();
     private final PostureRefiner posture = new PostureRefiner();
     /** The errors of the last solve's answer. */
     private double positionError;
@@ -99,9 +99,9 @@ public final class IkSolver {
         this.jointNames = List.copyOf(jointNames);
         this.effectorNames = List.copyOf(effectorNames);
         settings.seed = seed;
-        effectorTargets = new Target[chain.effectorCount()];
+        effectorTargets = new EffectorGoal[chain.effectorCount()];
         for (int k = 0; k < effectorTargets.length; k++) {
-            effectorTargets[k] = new Target();
+            effectorTargets[k] = new EffectorGoal();
             effectorTargets[k].effector = k;
         }
     }

@@ -1,15 +1,15 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.goals.DesiredGoals;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.solve.GoalFollower;
 import io.github.iksolver.engine.solve.MethodSolver;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.RestartingSolver;
 import io.github.iksolver.engine.solve.SolverSettings;
-import io.github.iksolver.engine.solve.TargetFollower;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.engine.urdf.LinkPlacements;
 import io.github.iksolver.engine.urdf.UrdfReadException;
@@ -540,7 +540,7 @@ public final class JointSystem {
         return goals;
     }
 
-    private TargetSet targets() {
+    private GoalSet targets() {
         return goals().targets(chain, getTolerance());
     }
 
@@ -599,7 +599,7 @@ public final class JointSystem {
      * rests short of a target the chain can reach. On the way round a limit the error may grow
      * for a while; the arm never oscillates. A target out of reach leaves the arm at rest in the
      * closest pose found (stretched toward it). Every call does a bounded amount of work: the
-     * plan is sought a few solver steps a call ({@value TargetFollower#PLAN_STEPS_PER_FRAME} at
+     * plan is sought a few solver steps a call ({@value GoalFollower#PLAN_STEPS_PER_FRAME} at
      * most, fewer on chains of hundreds of joints), over as many calls as it needs, while the arm
      * goes on by its own steps if they still help and otherwise holds still. Deterministic (work,
      * never the clock, bounds it), and allocation-free per call. Afterwards every angle lies
@@ -610,8 +610,8 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public StepStatus moveToTarget() {
-        TargetSet current = targets();
-        TargetFollower.Status status = engine().follower.step(chain, current, getMethod().move(), getDamping(),
+        GoalSet current = targets();
+        GoalFollower.Status status = engine().follower.step(chain, current, getMethod().move(), getDamping(),
                 settings.maxStep(chain), rotationScale(), settings.seed);
         return switch (status) {
             case REACHED -> StepStatus.REACHED;
@@ -640,7 +640,7 @@ public final class JointSystem {
      * @throws IllegalStateException if no desired position was set
      */
     public SolveResult solve() {
-        TargetSet current = targets();
+        GoalSet current = targets();
         if (getMethod().solvesByItsOwnPasses()) {
             MethodSolver solver = engine().methodSolver;
             solver.solve(chain, current, getMethod().move(), settings);
@@ -697,7 +697,7 @@ public final class JointSystem {
     private static final class Engine {
         final TaskStepper stepper = new TaskStepper();
         final MoveWorkspace moves = new MoveWorkspace(stepper);
-        final TargetFollower follower = new TargetFollower(moves);
+        final GoalFollower follower = new GoalFollower(moves);
         final RestartingSolver solver = new RestartingSolver(stepper);
         final MethodSolver methodSolver = new MethodSolver(moves, solver);
     }

@@ -219,7 +219,6 @@ class BallJointTest {
     @Test
     void chainsOfConedBallsReachWhatTheirConesAllow() {
         Random random = new Random(2029);
-        int reached = 0;
         for (int trial = 0; trial < 30; trial++) {
             Bone root = new Bone(Point3Df.ORIGIN, 1, BallJoint.cone(45));
             Bone bone = root;
@@ -242,12 +241,10 @@ class BallJointTest {
                 }
                 chain.setMethod(method);
                 chain.setDesiredEndEffectorPos(target);
-                boolean ok = MainLoopRuns.run(chain) == StepStatus.REACHED;
-                assertTrue(ok, method + " trial " + trial + ": " + chain.getError());
-                reached += ok ? 1 : 0;
+                assertEquals(StepStatus.REACHED, MainLoopRuns.run(chain), method + " trial " + trial + ": "
+                        + chain.getError());
             }
         }
-        assertEquals(90, reached);
     }
 
     @Test

@@ -1,11 +1,11 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.EffectorGoal;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.solve.GoalFollower;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.SolverSettings;
-import io.github.iksolver.engine.solve.TargetFollower;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
@@ -34,21 +34,21 @@ class BoundedFramesTest {
     }
 
     /** The frames' plan work over one target: the most steps one frame took, and the frames that took any. */
-    private record PlanWork(TargetFollower.Status status, long mostStepsInAFrame, int framesPlanning) {
+    private record PlanWork(GoalFollower.Status status, long mostStepsInAFrame, int framesPlanning) {
     }
 
     /** Follows {@code goal} frame by frame, as {@link JointSystem#moveToTarget()} does, with the facade's defaults. */
-    private static PlanWork follow(JointSystem system, TargetFollower follower, Point3Df goal) {
+    private static PlanWork follow(JointSystem system, GoalFollower follower, Point3Df goal) {
         KinematicChain chain = system.getRoot().chain();
         SolverSettings settings = SolverSettings.forJointSystem();
-        Target target = new Target();
+        EffectorGoal target = new EffectorGoal();
         target.setPosition(goal.getX(), goal.getY(), goal.getZ(), settings.tolerance(chain));
-        TargetSet goals = new TargetSet();
+        GoalSet goals = new GoalSet();
         goals.setOnly(target);
         long most = 0;
         int planning = 0;
-        TargetFollower.Status status = TargetFollower.Status.MOVING;
-        for (int f = 0; f < MAX_FRAMES && status == TargetFollower.Status.MOVING; f++) {
+        GoalFollower.Status status = GoalFollower.Status.MOVING;
+        for (int f = 0; f < MAX_FRAMES && status == GoalFollower.Status.MOVING; f++) {
             long before = follower.planStepsTaken();
             status = follower.step(chain, goals, SolverMethod.DAMPED_LEAST_SQUARES.move(), settings.frameDamping(chain),
                     settings.maxStep(chain), settings.rotationScale(chain), settings.seed);
@@ -64,7 +64,7 @@ class BoundedFramesTest {
         int spread = 0;
         for (int bones : new int[] {10, 100, 1000}) {
             JointSystem system = alternatingChain(bones);
-            TargetFollower follower = new TargetFollower(new MoveWorkspace(new TaskStepper()));
+            GoalFollower follower = new GoalFollower(new MoveWorkspace(new TaskStepper()));
             Random random = new Random(bones);
             for (int t = 0; t < 4; t++) {
                 boolean reachable = t % 2 == 1;
@@ -82,9 +82,9 @@ class BoundedFramesTest {
                     goal = RandomChains.direction(random, 1.5 * system.getMaxReach());
                 }
                 PlanWork work = follow(system, follower, goal);
-                assertTrue(work.mostStepsInAFrame() <= TargetFollower.planStepsPerFrame(bones),
+                assertTrue(work.mostStepsInAFrame() <= GoalFollower.planStepsPerFrame(bones),
                         bones + " bones: a frame took " + work.mostStepsInAFrame() + " plan steps");
-                assertEquals(reachable ? TargetFollower.Status.REACHED : TargetFollower.Status.UNREACHABLE,
+                assertEquals(reachable ? GoalFollower.Status.REACHED : GoalFollower.Status.UNREACHABLE,
                         work.status(),
                         bones + " bones, target " + t);
                 spread += work.framesPlanning() > 1 ? 1 : 0;

@@ -41,7 +41,6 @@ class ConvergenceRatesTest {
             JointSystem system = RandomChains.chain(random, 2 + random.nextInt(11));
             Point3Df target = RandomChains.reachableTarget(random, system);
             system.setDesiredEndEffectorPos(target);
-            system.setTimeBudget(java.time.Duration.ofSeconds(10));
             SolveResult result = system.solve();
             assertTrue(result.iterations() > 0, "the zero pose is not already at a random target");
             if (result.converged() && system.getError() <= REACH_FRACTION * system.getMaxReach()) {

@@ -35,7 +35,23 @@ class ManualExampleTest {
         assertPoint(7, 0, 0, p_e, 0);
         Point3Df p_d = new Point3Df(3, 4, 5);
         RobotArm.setDesiredEndEffectorPos(p_d);
-        RobotArm.moveToTarget();
+        double before = p_e.distance(p_d);
+        StepStatus first = RobotArm.moveToTarget();
+        // Out of reach (|p_d| > 7, and y = 4 off the arm's plane): the frames go on, never farther,
+        // never more than a tenth of the reach a frame, and end at rest in the closest pose found.
+        assertEquals(StepStatus.MOVING, first);
+        StepStatus status = first;
+        double distance = RobotArm.getEndEffectorPos().distance(p_d);
+        assertTrue(distance <= before, "no farther: " + before + " -> " + distance);
+        for (int frame = 1; frame < 600 && status == StepStatus.MOVING; frame++) {
+            Point3Df was = RobotArm.getEndEffectorPos();
+            status = RobotArm.moveToTarget();
+            assertTrue(was.distance(RobotArm.getEndEffectorPos()) <= 0.1 * 7 * (1 + 1e-6), "frame " + frame);
+        }
+        assertEquals(StepStatus.UNREACHABLE, status);
+        double closest = RobotArm.getEndEffectorPos().distance(p_d);
+        // Never nearer than 4: y = 4 lies off the plane the arm turns in.
+        assertTrue(closest < before && closest >= 4 - 1e-6, "at rest " + closest + " away, from " + before);
 
         assertEquals(3, RobotArm.getNumJoints());
         assertEquals(7f, RobotArm.getMaxReach());

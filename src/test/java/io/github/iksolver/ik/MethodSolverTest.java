@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.fabrik.FabrikTest;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.SolverSettings;
@@ -11,6 +11,9 @@ import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 
+import java.util.Arrays;
+import java.util.EnumMap;
+import java.util.Map;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
@@ -22,15 +25,43 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * {@code solve()} by SDLS, CCD and FABRIK: their own passes to tolerance, Levenberg-Marquardt only where they stall.
  */
 class MethodSolverTest {
+    private static final int TRIALS = 20;
     private static final SolverMethod[] OWN = {SolverMethod.FABRIK, SolverMethod.CYCLIC_COORDINATE_DESCENT,
         SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES};
 
     @Test
-    void theMethodsThatSolveByTheirOwnPassesAreTheNewOnes() {
+    void jacobianMethodsSolveByOneEngineAndTheOthersEachByTheirOwnPasses() {
+        Random random = new Random(31);
+        Map<SolverMethod, Integer> ownAnswers = new EnumMap<>(SolverMethod.class);
+        for (int trial = 0; trial < TRIALS; trial++) {
+            JointSystem chain = RandomChains.chain(random, 4 + random.nextInt(5));
+            Point3Df target = RandomChains.reachableTarget(random, chain);
+            double[] start = chain.getJointValues();
+            Map<SolverMethod, double[]> answers = new EnumMap<>(SolverMethod.class);
+            for (SolverMethod method : SolverMethod.values()) {
+                chain.setJointValues(start);
+                chain.setMethod(method);
+                chain.setDesiredEndEffectorPos(target);
+                chain.solve();
+                answers.put(method, chain.getJointValues());
+            }
+            double[] engine = answers.get(SolverMethod.DAMPED_LEAST_SQUARES);
+            for (SolverMethod method : SolverMethod.values()) {
+                boolean same = Arrays.equals(engine, answers.get(method));
+                if (!method.solvesByItsOwnPasses()) {
+                    // J+, JT and DLS iterate to Levenberg-Marquardt: one answer, to the bit.
+                    assertTrue(same, method + ", trial " + trial);
+                } else if (!same) {
+                    ownAnswers.merge(method, 1, Integer::sum);
+                }
+            }
+        }
+        // SDLS, CCD and FABRIK each reach a pose of their own (where their passes stall at once,
+        // Levenberg-Marquardt finishes from the start and the answers coincide: rarely).
         for (SolverMethod method : SolverMethod.values()) {
-            boolean own = method == SolverMethod.FABRIK || method == SolverMethod.CYCLIC_COORDINATE_DESCENT
-                    || method == SolverMethod.SELECTIVELY_DAMPED_LEAST_SQUARES;
-            assertEquals(own, method.solvesByItsOwnPasses(), method.name());
+            if (method.solvesByItsOwnPasses()) {
+                assertTrue(ownAnswers.getOrDefault(method, 0) >= TRIALS * 7 / 10, method + ": " + ownAnswers);
+            }
         }
     }
 
@@ -62,7 +93,7 @@ class MethodSolverTest {
                 engine.setValues(start);
                 TaskStepper stepper = new TaskStepper();
                 MoveWorkspace moves = new MoveWorkspace(stepper);
-                TargetSet goals = FabrikTest.positionGoal(target.getX(), target.getY(), target.getZ(),
+                GoalSet goals = FabrikTest.positionGoal(target.getX(), target.getY(), target.getZ(),
                         chain.getTolerance());
                 SolverSettings settings = SolverSettings.forJointSystem();
                 stepper.errors().evaluate(engine, goals, settings.rotationScale(engine));

@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.EffectorGoal;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
@@ -127,8 +127,8 @@ public final class MoveToTargetBenchmark {
 
     /** The old moveToTarget(): the Jacobian step alone, with the facade's settings. */
     private static final TaskStepper OLD = new TaskStepper();
-    private static final Target TARGET = new Target();
-    private static final TargetSet GOALS = new TargetSet();
+    private static final EffectorGoal TARGET = new EffectorGoal();
+    private static final GoalSet GOALS = new GoalSet();
 
     private static void jacobianStepAlone(JointSystem system) {
         KinematicChain chain = system.getRoot().chain();

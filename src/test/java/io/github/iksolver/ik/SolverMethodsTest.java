@@ -121,6 +121,7 @@ class SolverMethodsTest {
         arm.setDesiredEndEffectorPos(new Point3Df(-3, 0, -5));
         arm.moveToTarget();
         double moved = start.distance(arm.getEndEffectorPos());
-        assertTrue(moved > 0.1 && moved < 0.1 * 7 * 1.5, "moved " + moved);
+        // The clamp the documentation promises, a tenth of the reach 7, with float rounding's slack alone.
+        assertTrue(moved > 0.1 && moved <= 0.1 * 7 * (1 + 1e-6), "moved " + moved);
     }
 }

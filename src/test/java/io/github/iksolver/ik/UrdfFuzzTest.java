@@ -4,6 +4,7 @@ import io.github.iksolver.testing.Robots;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
+import net.jqwik.api.statistics.Statistics;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -32,8 +33,10 @@ class UrdfFuzzTest {
                 robot = JointSystem.fromUrdf(file, "base_link", "ee_link");
             } catch (UrdfException | IllegalArgumentException refused) {
                 assertTrue(refused.getMessage() != null && !refused.getMessage().isEmpty());
+                countAccepted(false);
                 return;
             }
+            countAccepted(true);
             assertTrue(robot.getMaxReach() <= JointSystem.MAX_REACH);
             IkSolver solver = robot.newSolver();
             solver.setMaxIterations(200);
@@ -62,8 +65,10 @@ class UrdfFuzzTest {
                 robot = JointSystem.fromUrdf(file);
             } catch (UrdfException | IllegalArgumentException refused) {
                 assertTrue(refused.getMessage() != null && !refused.getMessage().isEmpty());
+                countAccepted(false);
                 return;
             }
+            countAccepted(true);
             assertTrue(robot.getMaxReach() <= JointSystem.MAX_REACH);
             IkSolver solver = robot.newSolver();
             solver.setMaxIterations(200);
@@ -98,4 +103,16 @@ class UrdfFuzzTest {
         Files.write(file, bytes);
         return file;
     }
+
+    /**
+     * Counts a mutant as read or refused, and requires enough of them read: a property that passed
+     * because every mutant was refused would test nothing of the solving.
+     */
+    private static void countAccepted(boolean accepted) {
+        Statistics.collect(accepted ? "read" : "refused");
+        Statistics.coverage(coverage -> coverage.check("read").percentage(p -> p >= LEAST_READ_PERCENT));
+    }
+
+    /** At least this share of the mutants must read: the seeds read 5 to 9% (jqwik prints the share). */
+    private static final double LEAST_READ_PERCENT = 3;
 }

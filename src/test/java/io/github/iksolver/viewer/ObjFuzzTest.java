@@ -3,6 +3,7 @@ package io.github.iksolver.viewer;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
+import net.jqwik.api.statistics.Statistics;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -68,8 +69,10 @@ class ObjFuzzTest {
             } catch (ObjFormatException refused) {
                 assertTrue(refused.getLineNumber() >= 0 && refused.getMessage().contains("fuzz.obj"),
                         refused.getMessage());
+                countAccepted(false);
                 return;
             }
+            countAccepted(true);
             float[] positions = mesh.positions();
             float[] normals = mesh.normals();
             float[] colours = mesh.colours();
@@ -99,4 +102,16 @@ class ObjFuzzTest {
             Files.delete(folder);
         }
     }
+
+    /**
+     * Counts a mutant as read or refused, and requires enough of them read: a property that passed
+     * because every mutant was refused would test nothing of the drawing.
+     */
+    private static void countAccepted(boolean accepted) {
+        Statistics.collect(accepted ? "read" : "refused");
+        Statistics.coverage(coverage -> coverage.check("read").percentage(p -> p >= LEAST_READ_PERCENT));
+    }
+
+    /** At least this share of the mutants must read: the seeds read 5 to 9% (jqwik prints the share). */
+    private static final double LEAST_READ_PERCENT = 3;
 }

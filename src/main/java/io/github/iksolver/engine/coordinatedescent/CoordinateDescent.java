@@ -1,11 +1,11 @@
 package io.github.iksolver.engine.coordinatedescent;
 
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.BallRotation;
 import io.github.iksolver.engine.kinematics.KinematicChain;
-import io.github.iksolver.engine.step.KeptIfBetter;
+import io.github.iksolver.engine.step.PassKeeper;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
@@ -29,7 +29,7 @@ import io.github.iksolver.engine.step.TaskStepper;
  * <p>One per {@link TaskStepper}; it allocates nothing once grown.
  */
 public final class CoordinateDescent {
-    private final KeptIfBetter kept = new KeptIfBetter();
+    private final PassKeeper kept = new PassKeeper();
     /** The aimed-at position of each goal this pass: its target, no farther than maxStep from its effector. */
     private double[] aim = new double[0];
     private final ExactTurn exact = new ExactTurn();
@@ -54,7 +54,7 @@ public final class CoordinateDescent {
      * puts the chain back and says {@link TaskStepper.Outcome#STALLED}. Leaves {@code errors}
      * evaluated at the chain as it ends.
      */
-    public TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
+    public TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, GoalSet goals, double maxStep,
                              double rotationScale) {
         int n = chain.size();
         if (aim.length < 3 * goals.count()) {
@@ -162,10 +162,10 @@ public final class CoordinateDescent {
     }
 
     /** Where each position goal is aimed this pass: its target, pulled to within maxStep of its effector. */
-    private void aim(KinematicChain chain, TargetSet goals, double maxStep) {
+    private void aim(KinematicChain chain, GoalSet goals, double maxStep) {
         chain.update();
         for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
+            EffectorGoal goal = goals.get(i);
             if (!goal.hasPosition) {
                 continue;
             }
@@ -188,7 +188,7 @@ public final class CoordinateDescent {
     }
 
     /** The best turn of revolute joint {@code j} for the goals below it (radians). */
-    private double turn(KinematicChain chain, TargetSet goals, int j, double rotationScale) {
+    private double turn(KinematicChain chain, GoalSet goals, int j, double rotationScale) {
         return turnAbout(chain, goals, j, chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2),
                 rotationScale);
     }
@@ -198,7 +198,7 @@ public final class CoordinateDescent {
      * rotation (fixed axes, so that each turn is exact and the effectors follow it exactly),
      * composed onto its rotation, which is then brought within its limits.
      */
-    private void turnBall(KinematicChain chain, TargetSet goals, int first, double rotationScale) {
+    private void turnBall(KinematicChain chain, GoalSet goals, int first, double rotationScale) {
         double[] local = ballLocal;
         BallRotation.matrix(chain.value(first), chain.value(first + 1), chain.value(first + 2), local, 0);
         for (int k = 0; k < 3; k++) {
@@ -259,7 +259,7 @@ public final class CoordinateDescent {
     /**
      * The best turn about world axis {@code a} through joint {@code j}'s position, for the goals below it (radians).
      */
-    private double turnAbout(KinematicChain chain, TargetSet goals, int j, double ax, double ay, double az,
+    private double turnAbout(KinematicChain chain, GoalSet goals, int j, double ax, double ay, double az,
                              double rotationScale) {
         double px = chain.position(j, 0);
         double py = chain.position(j, 1);
@@ -267,7 +267,7 @@ public final class CoordinateDescent {
         double rho2 = rotationScale * rotationScale;
         exact.begin(ax, ay, az);
         for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
+            EffectorGoal goal = goals.get(i);
             int k = goal.effector;
             if (!below(chain, j, k)) {
                 continue;
@@ -285,14 +285,14 @@ public final class CoordinateDescent {
     }
 
     /** The best slide of prismatic joint {@code j}: the weighted mean of the aimed-at errors along its axis. */
-    private double slide(KinematicChain chain, TargetSet goals, int j) {
+    private double slide(KinematicChain chain, GoalSet goals, int j) {
         double ax = chain.worldAxis(j, 0);
         double ay = chain.worldAxis(j, 1);
         double az = chain.worldAxis(j, 2);
         double sum = 0;
         double weights = 0;
         for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
+            EffectorGoal goal = goals.get(i);
             if (!goal.hasPosition || !below(chain, j, goal.effector)) {
                 continue;
             }

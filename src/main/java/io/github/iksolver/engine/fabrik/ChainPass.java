@@ -1,13 +1,13 @@
 package io.github.iksolver.engine.fabrik;
 
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 
 /**
  * What FABRIK's fast passes ({@link BallChainFabrik}, {@link HingeChainFabrik}) share: whether a
  * chain qualifies, told once per structure; the two buffers they hand the engine in turn
  * ({@link KinematicChain#writeChainFrames}: the chain keeps the one handed over last, and
- * {@link KeptIfBetter} may save it to hand it back, while the pass fills the other); and whether
+ * {@link PassKeeper} may save it to hand it back, while the pass fills the other); and whether
  * the chain is still as the last pass left it, so that a pass starts from its own buffer rather
  * than asking the chain.
  */
@@ -24,7 +24,7 @@ public abstract class ChainPass {
      * Whether the pass serves {@code chain} toward {@code goals}: one position goal on its one effector, and a
      * structure of its kind.
      */
-    final boolean fits(KinematicChain chain, TargetSet goals) {
+    final boolean fits(KinematicChain chain, GoalSet goals) {
         if (goals.count() != 1 || goals.get(0).hasOrientation || !goals.get(0).hasPosition
                 || goals.get(0).effector != 0) {
             return false;

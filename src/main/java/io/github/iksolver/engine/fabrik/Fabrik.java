@@ -1,12 +1,12 @@
 package io.github.iksolver.engine.fabrik;
 
 import io.github.iksolver.engine.coordinatedescent.ExactTurn;
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.BallRotation;
 import io.github.iksolver.engine.kinematics.KinematicChain;
-import io.github.iksolver.engine.step.KeptIfBetter;
+import io.github.iksolver.engine.step.PassKeeper;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
@@ -36,14 +36,14 @@ import io.github.iksolver.engine.step.TaskStepper;
  * <p>The goals are aimed beyond themselves by an adaptive factor ({@link Overshoot}), for a
  * constrained chain realises only part of each aim, but never farther than {@code maxStep} from
  * where the effectors are, so that the arm visibly travels. A pass that leaves the error larger
- * is undone ({@link KeptIfBetter}); one aimed beyond is then made again at half the overshoot.
+ * is undone ({@link PassKeeper}); one aimed beyond is then made again at half the overshoot.
  * Priority levels are not told apart. One per {@link TaskStepper}; allocation-free once grown.
  */
 public final class Fabrik {
     private final ExactTurn exact = new ExactTurn();
     private final BallChainFabrik ballChain = new BallChainFabrik();
     private final HingeChainFabrik hingeChain = new HingeChainFabrik();
-    private final KeptIfBetter kept = new KeptIfBetter();
+    private final PassKeeper kept = new PassKeeper();
     /** Per joint: where the backward sweep put it, and whether it put it (a goal lies below). */
     private double[] wanted = new double[0];
     private int[] pulls = new int[0];
@@ -61,7 +61,7 @@ public final class Fabrik {
     /** Whether the last aims were cut short by the step bound, so that the overshoot played no part. */
     private boolean aimClamped;
 
-    public TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, TargetSet goals, double maxStep,
+    public TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, GoalSet goals, double maxStep,
                              double rotationScale) {
         int n = chain.size();
         if (pulls.length < n) {
@@ -94,11 +94,11 @@ public final class Fabrik {
     }
 
     /** A backward and a forward sweep toward the aims ({@link #aimAt}). */
-    private void sweeps(KinematicChain chain, TargetSet goals, double maxStep, double rotationScale) {
+    private void sweeps(KinematicChain chain, GoalSet goals, double maxStep, double rotationScale) {
         chain.update();
         boolean balls = ballChain.fits(chain, goals);
         if (balls || hingeChain.fits(chain, goals)) {
-            Target goal = goals.get(0);
+            EffectorGoal goal = goals.get(0);
             aimAt(0, chain.effector(0, 0), chain.effector(0, 1), chain.effector(0, 2), goal.x, goal.y, goal.z, maxStep);
             if (balls) {
                 ballChain.pass(chain, aim[0], aim[1], aim[2]);
@@ -134,12 +134,12 @@ public final class Fabrik {
         aim[3 * i + 2] = ez + scale * dz;
     }
 
-    private void backward(KinematicChain chain, TargetSet goals, double maxStep) {
+    private void backward(KinematicChain chain, GoalSet goals, double maxStep) {
         int n = chain.size();
         java.util.Arrays.fill(pulls, 0, n, 0);
         java.util.Arrays.fill(wanted, 0, 3 * n, 0);
         for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
+            EffectorGoal goal = goals.get(i);
             int k = goal.effector;
             double ex = chain.effector(k, 0);
             double ey = chain.effector(k, 1);
@@ -227,7 +227,7 @@ public final class Fabrik {
         return point;
     }
 
-    private void forward(KinematicChain chain, TargetSet goals, double rotationScale) {
+    private void forward(KinematicChain chain, GoalSet goals, double rotationScale) {
         int n = chain.size();
         double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
         double rho2 = rotationScale * rotationScale;
@@ -295,7 +295,7 @@ public final class Fabrik {
      * where the backward sweep put it, each goal effector on it at its aim (its frame at its
      * orientation goal); {@code pivot} is the joint whose position the turn is about.
      */
-    private void addAims(KinematicChain chain, TargetSet goals, int j, int pivot, double rho2) {
+    private void addAims(KinematicChain chain, GoalSet goals, int j, int pivot, double rho2) {
         double px = chain.position(pivot, 0);
         double py = chain.position(pivot, 1);
         double pz = chain.position(pivot, 2);
@@ -310,7 +310,7 @@ public final class Fabrik {
                     wanted[3 * c + 1] / pulls[c] - py, wanted[3 * c + 2] / pulls[c] - pz, 1);
         }
         for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
+            EffectorGoal goal = goals.get(i);
             int k = goal.effector;
             if (chain.effectorJoint(k) != j) {
                 continue;
@@ -350,7 +350,7 @@ public final class Fabrik {
     }
 
     /** The slide of prismatic joint {@code j} that best puts its children and effectors where they are wanted. */
-    private double slide(KinematicChain chain, TargetSet goals, int j) {
+    private double slide(KinematicChain chain, GoalSet goals, int j) {
         double ax = chain.worldAxis(j, 0);
         double ay = chain.worldAxis(j, 1);
         double az = chain.worldAxis(j, 2);
@@ -365,7 +365,7 @@ public final class Fabrik {
             }
         }
         for (int i = 0; i < goals.count(); i++) {
-            Target goal = goals.get(i);
+            EffectorGoal goal = goals.get(i);
             int k = goal.effector;
             if (goal.hasPosition && chain.effectorJoint(k) == j) {
                 double[] e = effectorNow(chain, j, k);
@@ -384,7 +384,7 @@ public final class Fabrik {
      * rotation, each composed onto the rotation and applied to the frame the aims are measured
      * from, then the limits.
      */
-    private void fitBall(KinematicChain chain, TargetSet goals, int first, double rho2) {
+    private void fitBall(KinematicChain chain, GoalSet goals, int first, double rho2) {
         int last = first + 2;
         BallRotation.matrix(chain.value(first), chain.value(first + 1), chain.value(last), local, 0);
         for (int k = 0; k < 3; k++) {

@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.fabrik;
 
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 
 /**
  * How far beyond its goal FABRIK aims each effector, as a multiple of its way there. On a
@@ -22,11 +22,11 @@ public final class Overshoot {
     static final double GROWTH = 2;
     private double factor = 1;
     private double ceiling = MAX;
-    private TargetSet goals;
+    private GoalSet goals;
     private long goalsRevision;
 
     /** The factor for a pass toward {@code goals}: back to 1 if they are new or changed. */
-    double factor(TargetSet goals) {
+    double factor(GoalSet goals) {
         if (goals != this.goals || goals.revision() != goalsRevision) {
             this.goals = goals;
             goalsRevision = goals.revision();

@@ -12,7 +12,7 @@ import java.util.function.ToIntFunction;
 /**
  * The desired positions and poses of a tree's end effectors, keyed by whatever names them (a {@code JointSystem}'s
  * bones), and the engine's
- * {@link TargetSet} made from them. The one-argument forms of the manual set the goal of the first
+ * {@link GoalSet} made from them. The one-argument forms of the manual set the goal of the first
  * end effector (whichever bone that is when the system steps: bones added later move it); the
  * forms that name a bone set that bone's goal, and a goal named for the first effector's bone
  * replaces the one-argument goal (and the other way round). The set is rebuilt only when a goal
@@ -39,7 +39,7 @@ public final class DesiredGoals<K> {
         public Point3Df position;
         public Quaternion orientation;
         private double[] matrix;
-        public final Target target = new Target();
+        public final EffectorGoal target = new EffectorGoal();
         private boolean stale = true;
         private double tolerance = Double.NaN;
 
@@ -50,11 +50,11 @@ public final class DesiredGoals<K> {
             stale = true;
         }
 
-        public Target target(double currentTolerance) {
+        public EffectorGoal target(double currentTolerance) {
             if (stale || tolerance != currentTolerance) {
                 target.setPosition(position.getX(), position.getY(), position.getZ(), currentTolerance);
                 if (matrix != null) {
-                    target.setOrientation(matrix, Target.DEFAULT_ANGLE_TOLERANCE);
+                    target.setOrientation(matrix, EffectorGoal.DEFAULT_ANGLE_TOLERANCE);
                 }
                 tolerance = currentTolerance;
                 stale = false;
@@ -66,7 +66,7 @@ public final class DesiredGoals<K> {
     /** The one-argument goal, for the first end effector; position null while unset. */
     private final Desired first = new Desired();
     private final Map<K, Desired> byKey = new LinkedHashMap<>();
-    private final TargetSet set = new TargetSet();
+    private final GoalSet set = new GoalSet();
     /** The goals in the set's order, so that refreshing them needs no iterator. */
     private Desired[] members = new Desired[1];
     private boolean membershipStale = true;
@@ -125,7 +125,7 @@ public final class DesiredGoals<K> {
      *
      * @throws IllegalStateException if there is none, or a goal's bone no longer ends the tree
      */
-    public TargetSet targets(KinematicChain chain, double tolerance) {
+    public GoalSet targets(KinematicChain chain, double tolerance) {
         if (membershipStale || chain != arrangedChain || chain.structureRevision() != arrangedStructure) {
             arrange(chain);
         }

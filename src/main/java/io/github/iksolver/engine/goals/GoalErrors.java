@@ -4,7 +4,7 @@ import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.kinematics.Orientations;
 
 /**
- * The error of a tree's pose against its goals (a {@link TargetSet}): each goal's rows (position
+ * The error of a tree's pose against its goals (a {@link GoalSet}): each goal's rows (position
  * {@code target − effector}, orientation the rotation vector to the target, scaled by a length per
  * radian), each goal's distance and angle, whether it is reached (its tolerances, and each axis's),
  * and the weighted sums per priority level and per independent component that the stepper's line
@@ -12,7 +12,7 @@ import io.github.iksolver.engine.kinematics.Orientations;
  * the steps of a solve ask for it again and again. Allocation-free once grown.
  */
 public final class GoalErrors {
-    public final TargetLayout layout = new TargetLayout();
+    public final GoalLayout layout = new GoalLayout();
     /** Unweighted error rows of the last evaluation, in the layout's order. */
     public double[] error = new double[6];
     private final double[] quaternion = new double[4];
@@ -20,7 +20,7 @@ public final class GoalErrors {
     private KinematicChain evaluatedChain;
     private long evaluatedChainRevision;
     private long evaluatedStructure = -1;
-    private TargetSet evaluatedTargets;
+    private GoalSet evaluatedTargets;
     private long evaluatedTargetsRevision;
     private double evaluatedScale;
     private double weightedError;
@@ -45,7 +45,7 @@ public final class GoalErrors {
     }
 
     /** The goal set and its revision the last evaluation was of: a new solve's goals show as a change here. */
-    public TargetSet evaluatedTargets() {
+    public GoalSet evaluatedTargets() {
         return evaluatedTargets;
     }
 
@@ -90,7 +90,7 @@ public final class GoalErrors {
     }
 
     /** After an evaluation: goal {@code i}, in the order of the per-goal accessors. */
-    public Target goal(int i) {
+    public EffectorGoal goal(int i) {
         return layout.target(i);
     }
 
@@ -116,7 +116,7 @@ public final class GoalErrors {
     }
 
     /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */
-    public double evaluate(KinematicChain chain, TargetSet goals, double rotationScale) {
+    public double evaluate(KinematicChain chain, GoalSet goals, double rotationScale) {
         long goalsRevision = goals.revision();
         // The same goals on the same tree (a line search's trials): the layout stands.
         boolean sameGoals = chain == evaluatedChain && goals == evaluatedTargets
@@ -128,7 +128,7 @@ public final class GoalErrors {
         return recompute(chain, goals, rotationScale, goalsRevision, sameGoals);
     }
 
-    private double recompute(KinematicChain chain, TargetSet goals, double rotationScale, long goalsRevision,
+    private double recompute(KinematicChain chain, GoalSet goals, double rotationScale, long goalsRevision,
                              boolean sameGoals) {
         evaluatedChain = chain;
         evaluatedChainRevision = chain.revision();
@@ -148,7 +148,7 @@ public final class GoalErrors {
 
     /** One goal, the manual's case and every chain's: no levels or components to add up. */
     private double evaluateOne(KinematicChain chain, double rotationScale) {
-        Target goal = layout.target(0);
+        EffectorGoal goal = layout.target(0);
         double own = goalError(chain, goal, 0, rotationScale);
         positionError = lastDistance;
         orientationError = lastAngle;
@@ -182,7 +182,7 @@ public final class GoalErrors {
         orientationError = 0;
         double squared = 0;
         for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
+            EffectorGoal goal = layout.target(k);
             double own = goalError(chain, goal, layout.rowStart[k], rotationScale);
             layout.positionError[k] = lastDistance;
             layout.orientationError[k] = lastAngle;
@@ -219,7 +219,7 @@ public final class GoalErrors {
      * Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle
      * in the fields.
      */
-    private double goalError(KinematicChain chain, Target goal, int row, double rotationScale) {
+    private double goalError(KinematicChain chain, EffectorGoal goal, int row, double rotationScale) {
         int e = goal.effector;
         double own = 0;
         lastDistance = 0;
@@ -242,7 +242,7 @@ public final class GoalErrors {
         return own;
     }
 
-    private boolean reached(Target goal, int row, double distance, double angle, double rotationScale) {
+    private boolean reached(EffectorGoal goal, int row, double distance, double angle, double rotationScale) {
         if (distance > goal.distanceTolerance || angle > goal.angleTolerance) {
             return false;
         }

@@ -1,7 +1,7 @@
 /**
- * Goals inside the engine: one mutable goal an end effector ({@code Target}: a position, an
+ * Goals inside the engine: one mutable goal an end effector ({@code EffectorGoal}: a position, an
  * orientation or both, tolerances, a weight and a priority level), the set a solve aims at, how
- * their rows lie in a step's linear problem ({@code TargetLayout}), the error of a pose against
+ * their rows lie in a step's linear problem ({@code GoalLayout}), the error of a pose against
  * them ({@code GoalErrors}), and the desired goals of the manual's face kept per bone.
  *
  * <h2>Conventions</h2>

@@ -813,7 +813,7 @@ public final class KinematicChain {
     }
 
     /**
-     * A configuration saved to go back to ({@link KeptIfBetter}): the values, or, while the chain
+     * A configuration saved to go back to ({@link PassKeeper}): the values, or, while the chain
      * holds frames handed over by {@link #writeChainFrames}, those frames themselves (nothing is
      * converted to save them; their owner writes its next sweep into another array).
      */

@@ -5,7 +5,7 @@ import java.util.Arrays;
 /**
  * Solves {@code (A + d I) y = r} for a symmetric positive semi-definite {@code m × m} matrix of any
  * size, by Cholesky factorisation {@code A + d I = Uᵀ U}: the system of a step with more rows than
- * {@link SymmetricSystem} takes (several end effectors). The factor is computed row by row with
+ * {@link SymmetricEquations} takes (several end effectors). The factor is computed row by row with
  * each update a contiguous multiply-add over two rows, which the JIT turns into vector
  * instructions; {@code m³/6} of them in all. Grows to the largest size it has seen; allocation-free
  * after that.

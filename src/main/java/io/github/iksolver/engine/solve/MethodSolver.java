@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.step.TaskStepper;
 
@@ -10,8 +10,8 @@ import io.github.iksolver.engine.step.TaskStepper;
  * ({@link SolverMethod#solvesByItsOwnPasses()}: SDLS, CCD, FABRIK), whose answer is a pose of its
  * own kind, not Levenberg-Marquardt's: the method's frames, unclamped (each aims at the goals
  * themselves), from the current pose until the goals are within tolerance. Where the passes stop
- * making progress (a pass that helps nothing, or {@value TargetFollower#PROGRESS_WINDOW} passes
- * that remove less than {@value TargetFollower#MINIMUM_PROGRESS} of the error), the rest of the
+ * making progress (a pass that helps nothing, or {@value GoalFollower#PROGRESS_WINDOW} passes
+ * that remove less than {@value GoalFollower#MINIMUM_PROGRESS} of the error), the rest of the
  * work bound (and of the time budget, if one is set) goes to {@link RestartingSolver} from that
  * pose, so that such a solve never ends short of what Levenberg-Marquardt reaches from there.
  * Deterministic without a time budget (the clock is then never read); allocation-free per solve.
@@ -31,7 +31,7 @@ public final class MethodSolver {
     }
 
     /** Solves from the chain's current values by {@code move}, a method's frame; leaves the chain where it ends. */
-    public void solve(KinematicChain chain, TargetSet goals, MoveRule move, SolverSettings settings) {
+    public void solve(KinematicChain chain, GoalSet goals, MoveRule move, SolverSettings settings) {
         boolean timed = settings.budgetNanos != Long.MAX_VALUE;
         long started = timed ? System.nanoTime() : 0;
         double damping = settings.frameDamping(chain);
@@ -50,8 +50,8 @@ public final class MethodSolver {
             iterations++;
             reached = outcome == TaskStepper.Outcome.WITHIN_TOLERANCE || errors.allReached();
             stalled = outcome == TaskStepper.Outcome.STALLED;
-            if (iterations % TargetFollower.PROGRESS_WINDOW == 0) {
-                stalled |= errors.weightedError() > (1 - TargetFollower.MINIMUM_PROGRESS) * windowError;
+            if (iterations % GoalFollower.PROGRESS_WINDOW == 0) {
+                stalled |= errors.weightedError() > (1 - GoalFollower.MINIMUM_PROGRESS) * windowError;
                 windowError = errors.weightedError();
             }
         }

@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.solve;
 
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.step.LevenbergMarquardtRule;
 import io.github.iksolver.engine.step.TaskStepper;
@@ -47,14 +47,14 @@ public final class PostureRefiner {
     }
 
     /** From a configuration that meets every goal, moves toward the rest pose while they stay met. */
-    public void refine(KinematicChain chain, TargetSet goals, TaskStepper stepper, SolverSettings settings) {
+    public void refine(KinematicChain chain, GoalSet goals, TaskStepper stepper, SolverSettings settings) {
         // Every goal is met: the posture moves in the null space of all of them, as one level.
         stepper.errors().mergeLevels(true);
         refineMerged(chain, goals, stepper, settings);
         stepper.errors().mergeLevels(false);
     }
 
-    private void refineMerged(KinematicChain chain, TargetSet goals, TaskStepper stepper, SolverSettings settings) {
+    private void refineMerged(KinematicChain chain, GoalSet goals, TaskStepper stepper, SolverSettings settings) {
         double damping = settings.solveDamping(chain);
         double rotationScale = settings.rotationScale(chain);
         int n = chain.size();

@@ -1,8 +1,8 @@
 package io.github.iksolver.engine.solve;
 
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.step.LeastSquaresNewton;
 import io.github.iksolver.engine.step.LevenbergMarquardtRule;
@@ -95,7 +95,7 @@ public final class RestartingSolver {
     }
 
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
-    public void solve(KinematicChain chain, TargetSet goals, SolverSettings settings) {
+    public void solve(KinematicChain chain, GoalSet goals, SolverSettings settings) {
         begin(chain, goals, settings, false);
         advance(Integer.MAX_VALUE);
     }
@@ -113,7 +113,7 @@ public final class RestartingSolver {
      * method only on at most {@value LeastSquaresNewton#MOST_JOINTS_IN_A_FRAME} joints (a polish is
      * not cut into slices), more aimed steps settling it otherwise.
      */
-    void begin(KinematicChain chain, TargetSet goals, SolverSettings settings, boolean inFrames) {
+    void begin(KinematicChain chain, GoalSet goals, SolverSettings settings, boolean inFrames) {
         newtonJoints = inFrames ? LeastSquaresNewton.MOST_JOINTS_IN_A_FRAME : LeastSquaresNewton.MOST_JOINTS;
         this.chain = chain;
         this.goals = goals;
@@ -214,7 +214,7 @@ public final class RestartingSolver {
 
     private Phase phase = Phase.DONE;
     private KinematicChain chain;
-    private TargetSet goals;
+    private GoalSet goals;
     private SolverSettings settings;
     private long started;
     /** Whether the goals are being solved as one level, before the prioritised solve. */
@@ -224,7 +224,7 @@ public final class RestartingSolver {
     private int mergedIterations;
     private int mergedRestarts;
     /** The goals the present descent solves: all, or one independent component's ({@link OutOfReachGoals#split}). */
-    private TargetSet solving;
+    private GoalSet solving;
     /** How many components are solved apart (0: none), which one is under way, and their work so far. */
     private int parts;
     private int part;
@@ -455,7 +455,7 @@ public final class RestartingSolver {
     }
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
-    private static double unreachableFloor(KinematicChain chain, Target goal) {
+    private static double unreachableFloor(KinematicChain chain, EffectorGoal goal) {
         // Only a position clearly out of reach: one within tolerance of the reach can still be met.
         double beyond = OutOfReachGoals.floor(chain, goal);
         return beyond > 0 ? beyond + goal.distanceTolerance : 0;

@@ -2,7 +2,7 @@
  * Whole solves and the main loop: the restarting Levenberg-Marquardt solver with its posture
  * polish and goals solved component by component ({@code RestartingSolver}), a method's own
  * passes iterated ({@code MethodSolver}), batches on several threads ({@code BatchSolver}), the
- * main loop's frames and its plans spread over frames ({@code TargetFollower}), one move rule a
+ * main loop's frames and its plans spread over frames ({@code GoalFollower}), one move rule a
  * kind of frame ({@code MoveRule}: Jacobian, FABRIK, CCD), and the one settings object with its
  * one set of defaults ({@code SolverSettings}).
  *

@@ -8,7 +8,7 @@ public final class DampedLeastSquaresRule implements StepRule {
     }
 
     @Override
-    public void direction(StepSystem system, double lambda) {
-        system.solveDamped(lambda);
+    public void direction(StepEquations equations, double lambda) {
+        equations.solveDamped(lambda);
     }
 }

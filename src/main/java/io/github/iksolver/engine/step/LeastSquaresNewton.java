@@ -1,9 +1,9 @@
 package io.github.iksolver.engine.step;
 
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetLayout;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalLayout;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.linalg.DenseCholesky;
 
@@ -63,7 +63,7 @@ public final class LeastSquaresNewton {
      * lowered error), -1 where the tree is not of the kind it takes or more than {@code mostJoints}
      * (at most {@link #MOST_JOINTS}) joints move the goals.
      */
-    int polish(KinematicChain chain, TargetSet goals, double rotationScale, double tolerance, int mostJoints) {
+    int polish(KinematicChain chain, GoalSet goals, double rotationScale, double tolerance, int mostJoints) {
         int n = chain.size();
         double error = errors.evaluate(chain, goals, rotationScale);
         int count = selectJoints(chain, n);
@@ -158,13 +158,13 @@ public final class LeastSquaresNewton {
     }
 
     /** The Hessian (Gauss-Newton's and the positions' second-order term) and the descent direction, here. */
-    private void fill(KinematicChain chain, TargetSet goals, double rotationScale, int count) {
-        TargetLayout layout = errors.layout;
+    private void fill(KinematicChain chain, GoalSet goals, double rotationScale, int count) {
+        GoalLayout layout = errors.layout;
         int rows = layout.rows;
         Arrays.fill(hessian, 0, count * count, 0);
         Arrays.fill(gradient, 0, count, 0);
         for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
+            EffectorGoal goal = layout.target(k);
             int row = layout.rowStart[k];
             double root = Math.sqrt(goal.weight);
             if (goal.hasPosition) {
@@ -218,7 +218,7 @@ public final class LeastSquaresNewton {
      * {@code (ωₐ × ω_b) × (p − o_b) + ω_b × (ωₐ × (p − o_b))}, respectively {@code ωₐ × ω_b}, and
      * nothing with a prismatic {@code a}.
      */
-    private void addCurvature(KinematicChain chain, Target goal, int count) {
+    private void addCurvature(KinematicChain chain, EffectorGoal goal, int count) {
         int e = goal.effector;
         double px = chain.effector(e, 0);
         double py = chain.effector(e, 1);

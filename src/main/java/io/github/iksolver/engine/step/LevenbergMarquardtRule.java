@@ -18,8 +18,8 @@ public final class LevenbergMarquardtRule implements StepRule {
     }
 
     @Override
-    public void direction(StepSystem system, double lambda) {
-        system.solveDamped(lambda);
+    public void direction(StepEquations equations, double lambda) {
+        equations.solveDamped(lambda);
     }
 
     @Override

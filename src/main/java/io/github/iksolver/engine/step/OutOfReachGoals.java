@@ -1,9 +1,9 @@
 package io.github.iksolver.engine.step;
 
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetLayout;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalLayout;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 
 /**
@@ -23,8 +23,8 @@ public final class OutOfReachGoals {
     static final double AIM_FRACTION = 1.0;
 
     /** The goals a step aims at: copies of the solve's, the out-of-reach ones moved before each step. */
-    private final TargetSet aimed = new TargetSet();
-    private Target[] copies = new Target[0];
+    private final GoalSet aimed = new GoalSet();
+    private EffectorGoal[] copies = new EffectorGoal[0];
     /** Per goal of the solve, in its order: how far it lies beyond reach (0 for none), and the aim's length. */
     private double[] beyond = new double[0];
     private double[] aimLength = new double[0];
@@ -33,14 +33,14 @@ public final class OutOfReachGoals {
     /** Per goal, in the true evaluation's order: its error above its floor at the window's start. */
     private double[] windowMeasure = new double[0];
     private double[] floorInLayout = new double[0];
-    private TargetSet goals;
+    private GoalSet goals;
 
     /**
      * How far goal's position lies beyond any configuration's reach (zero or less where it may be
      * reached): its distance from the origin of the first joint on its effector's path, which no
      * joint moves, less the path's reach.
      */
-    static double beyondReach(KinematicChain chain, Target goal) {
+    static double beyondReach(KinematicChain chain, EffectorGoal goal) {
         if (!goal.hasPosition) {
             return 0;
         }
@@ -55,13 +55,13 @@ public final class OutOfReachGoals {
     }
 
     /** How far a goal lies beyond reach where that is more than its tolerance (it cannot be met); 0 otherwise. */
-    public static double floor(KinematicChain chain, Target goal) {
+    public static double floor(KinematicChain chain, EffectorGoal goal) {
         double by = beyondReach(chain, goal);
         return by > goal.distanceTolerance ? by : 0;
     }
 
     /** Looks at a solve's goals; returns whether some lies clearly (beyond its tolerance) out of reach. */
-    public boolean begin(KinematicChain chain, TargetSet solveGoals, double rotationScale) {
+    public boolean begin(KinematicChain chain, GoalSet solveGoals, double rotationScale) {
         int count = solveGoals.count();
         boolean any = false;
         if (beyond.length < count) {
@@ -69,7 +69,7 @@ public final class OutOfReachGoals {
             aimLength = new double[count];
         }
         for (int i = 0; i < count; i++) {
-            Target goal = solveGoals.get(i);
+            EffectorGoal goal = solveGoals.get(i);
             beyond[i] = floor(chain, goal);
             any |= beyond[i] > 0;
             aimLength[i] = AIM_FRACTION * Math.max(chain.pathReach(goal.effector), goal.distanceTolerance);
@@ -79,10 +79,10 @@ public final class OutOfReachGoals {
         }
         goals = solveGoals;
         if (copies.length < count) {
-            Target[] grown = new Target[count];
+            EffectorGoal[] grown = new EffectorGoal[count];
             System.arraycopy(copies, 0, grown, 0, copies.length);
             for (int i = copies.length; i < count; i++) {
-                grown[i] = new Target();
+                grown[i] = new EffectorGoal();
             }
             copies = grown;
         }
@@ -105,11 +105,11 @@ public final class OutOfReachGoals {
     }
 
     /** The goals the next step aims at, from the tree's present pose. */
-    public TargetSet aim(KinematicChain chain) {
+    public GoalSet aim(KinematicChain chain) {
         chain.update();
         for (int i = 0; i < goals.count(); i++) {
             if (beyond[i] > 0) {
-                Target goal = goals.get(i);
+                EffectorGoal goal = goals.get(i);
                 int e = goal.effector;
                 double ex = chain.effector(e, 0);
                 double ey = chain.effector(e, 1);
@@ -170,7 +170,7 @@ public final class OutOfReachGoals {
     }
 
     /** The goals of each independent component, when a solve is split: see {@link #split}. */
-    private TargetSet[] parts = new TargetSet[0];
+    private GoalSet[] parts = new GoalSet[0];
 
     /**
      * With some goal clearly out of reach and the goals in several independent components (no
@@ -180,8 +180,8 @@ public final class OutOfReachGoals {
      *
      * @param evaluated an evaluation of {@code solveGoals}, for its components
      */
-    public int split(KinematicChain chain, TargetSet solveGoals, GoalErrors evaluated) {
-        TargetLayout layout = evaluated.layout;
+    public int split(KinematicChain chain, GoalSet solveGoals, GoalErrors evaluated) {
+        GoalLayout layout = evaluated.layout;
         if (layout.components < 2 || layout.levels > 1) {
             return 0;
         }
@@ -194,10 +194,10 @@ public final class OutOfReachGoals {
         }
         int components = layout.components;
         if (parts.length < components) {
-            TargetSet[] grown = new TargetSet[components];
+            GoalSet[] grown = new GoalSet[components];
             System.arraycopy(parts, 0, grown, 0, parts.length);
             for (int c = parts.length; c < components; c++) {
-                grown[c] = new TargetSet();
+                grown[c] = new GoalSet();
             }
             parts = grown;
         }
@@ -211,7 +211,7 @@ public final class OutOfReachGoals {
     }
 
     /** After {@link #split}: the goals of component {@code c}. */
-    public TargetSet part(int c) {
+    public GoalSet part(int c) {
         return parts[c];
     }
 }

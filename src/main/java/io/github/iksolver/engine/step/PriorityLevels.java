@@ -42,7 +42,7 @@ public final class PriorityLevels {
         }
     }
 
-    void solve(StepSystem s, double lambda) {
+    void solve(StepEquations s, double lambda) {
         int n = s.n;
         int rows = s.rows;
         resize(n, rows);
@@ -92,7 +92,7 @@ public final class PriorityLevels {
     }
 
     /** {@code p ← p − J_Aᵀ (J_A J_Aᵀ + εI)⁻¹ J_A p} for the row of {@link #projected} at offset {@code p}. */
-    private void project(StepSystem s, int p, int aboveCount) {
+    private void project(StepEquations s, int p, int aboveCount) {
         int n = s.n;
         int rows = s.rows;
         double[] c = s.columns;
@@ -145,7 +145,7 @@ public final class PriorityLevels {
         }
     }
 
-    private void factorAbove(StepSystem s, int aboveCount) {
+    private void factorAbove(StepEquations s, int aboveCount) {
         int n = s.n;
         int rows = s.rows;
         double[] c = s.columns;

@@ -8,7 +8,7 @@ public final class PseudoinverseRule implements StepRule {
     }
 
     @Override
-    public void direction(StepSystem system, double lambda) {
-        system.solveDamped(0);
+    public void direction(StepEquations equations, double lambda) {
+        equations.solveDamped(0);
     }
 }

@@ -3,7 +3,7 @@ package io.github.iksolver.engine.step;
 import io.github.iksolver.engine.linalg.SymmetricEigen;
 
 /**
- * Selectively damped least squares (Buss and Kim, 2005) over a {@link StepSystem}: the step is
+ * Selectively damped least squares (Buss and Kim, 2005) over a {@link StepEquations}: the step is
  * the pseudo-inverse's, split along the singular vectors of {@code J}, each part clamped by how
  * far that direction moves the joints for what it moves the effectors. Near a singularity a
  * direction that needs a large joint motion for a small effector motion is damped hard, the
@@ -14,7 +14,7 @@ import io.github.iksolver.engine.linalg.SymmetricEigen;
  * {@code M_i = σ_i⁻¹ Σ_j |v_ji| ρ_j} with {@code ρ_j = Σ_blocks |J_block,j|}, the clamp
  * {@code γ_i = min(1, N_i / M_i) γ_max}, and the step
  * {@code Δθ = clampMaxAbs(Σ_i clampMaxAbs(σ_i⁻¹ (u_iᵀ e) v_i, γ_i), γ_max)} with
- * {@code γ_max = π/4}. One per {@link StepSystem}; it allocates nothing once grown.
+ * {@code γ_max = π/4}. One per {@link StepEquations}; it allocates nothing once grown.
  */
 public final class SelectiveDamping {
     /** The largest joint change of a step, and of each direction's part: 45°, Buss and Kim's value. */
@@ -29,11 +29,11 @@ public final class SelectiveDamping {
     private double[] total = new double[0];
 
     /** Fills {@code system.delta} for the free joints. */
-    void solve(StepSystem system) {
-        int n = system.n;
-        int m = system.rows;
-        double[] columns = system.columns;
-        boolean[] free = system.free;
+    void solve(StepEquations equations) {
+        int n = equations.n;
+        int m = equations.rows;
+        double[] columns = equations.columns;
+        boolean[] free = equations.free;
         if (gram.length < m * m) {
             gram = new double[m * m];
         }
@@ -76,7 +76,7 @@ public final class SelectiveDamping {
         for (int k = 0; k < m; k++) {
             largest = Math.max(largest, eigen.value(k));
         }
-        double[] e = system.residual;
+        double[] e = equations.residual;
         for (int k = 0; k < m; k++) {
             double squared = eigen.value(k);
             if (!(squared > SINGULAR * SINGULAR * largest)) {
@@ -124,7 +124,7 @@ public final class SelectiveDamping {
         double scale = largestChange > MAX_CHANGE ? MAX_CHANGE / largestChange : 1;
         for (int j = 0; j < n; j++) {
             if (free[j]) {
-                system.delta[j] = scale * total[j];
+                equations.delta[j] = scale * total[j];
             }
         }
     }

@@ -13,11 +13,11 @@ public final class SelectivelyDampedRule implements StepRule {
     }
 
     @Override
-    public void direction(StepSystem system, double lambda) {
-        if (system.levels > 1) {
-            system.solveDamped(lambda);
+    public void direction(StepEquations equations, double lambda) {
+        if (equations.levels > 1) {
+            equations.solveDamped(lambda);
         } else {
-            system.selectiveDamping().solve(system);
+            equations.selectiveDamping().solve(equations);
         }
     }
 }

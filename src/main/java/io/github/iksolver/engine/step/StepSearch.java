@@ -1,8 +1,8 @@
 package io.github.iksolver.engine.step;
 
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.TargetLayout;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalLayout;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 
 /**
@@ -25,12 +25,12 @@ public final class StepSearch {
     static final double HOLD_SLACK = 1e-6;
 
     private final GoalErrors errors;
-    private final TargetLayout layout;
+    private final GoalLayout layout;
     private double[] saved = new double[0];
     private double[] startLevelError = new double[1];
     /** Per level, the least error it has had toward the current goals: what a held level must stay near. */
     private double[] held = new double[1];
-    private TargetSet heldGoals;
+    private GoalSet heldGoals;
     private long heldRevision;
     /**
      * Per independent component of the goals: the squared weighted error at the step's start, and its step's fraction.
@@ -175,7 +175,7 @@ public final class StepSearch {
      * levels, for one that improves level {@code firstWorking} or a later one. Leaves the chain at
      * the pose taken, or where it began.
      */
-    TaskStepper.Outcome search(KinematicChain chain, TargetSet goals, double rotationScale, double start,
+    TaskStepper.Outcome search(KinematicChain chain, GoalSet goals, double rotationScale, double start,
                                int firstWorking, double[] delta) {
         chain.copyValuesTo(saved);
         int levels = layout.levels;
@@ -217,7 +217,7 @@ public final class StepSearch {
      * step began stays where it is, and the trials recompute only the frames of the joints they
      * move.
      */
-    private TaskStepper.Outcome componentSearch(KinematicChain chain, TargetSet goals, double rotationScale,
+    private TaskStepper.Outcome componentSearch(KinematicChain chain, GoalSet goals, double rotationScale,
                                                 double[] delta) {
         int n = chain.size();
         int components = layout.components;

@@ -1,13 +1,13 @@
 package io.github.iksolver.engine.step;
 
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetLayout;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalLayout;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 
 /**
- * One bounded Jacobian step of a tree toward its goals (a {@link TargetSet}, one {@link Target}
+ * One bounded Jacobian step of a tree toward its goals (a {@link GoalSet}, one {@link EffectorGoal}
  * per end effector with a goal): the heart of {@link JointSystem#moveToTarget()},
  * {@link JointSystem#solve()} and {@link IkSolver}.
  *
@@ -41,10 +41,10 @@ public final class TaskStepper {
     /** Each pass fixes at least one more joint at a limit; past this many the rest just clamp. */
     private static final int MAX_LIMIT_PASSES = 6;
 
-    private final StepSystem system = new StepSystem();
+    private final StepEquations equations = new StepEquations();
     /** The error of the pose against the goals: what the steps reduce and the line search compares. */
     private final GoalErrors errors = new GoalErrors();
-    private final TargetLayout layout = errors.layout;
+    private final GoalLayout layout = errors.layout;
     /** The line search along a step, and what it remembers of the pose the step began at. */
     private final StepSearch search = new StepSearch(errors);
     /** The error rows weighted as the Jacobian's, for {@link #reducibleError}. */
@@ -89,7 +89,7 @@ public final class TaskStepper {
      *     move any end effector
      * @param rotationScale the length per radian that weights orientation rows
      */
-    public Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
+    public Outcome step(KinematicChain chain, GoalSet goals, StepRule rule, double damping, double maxStep,
                  double rotationScale) {
         return step(chain, goals, rule, damping, maxStep, rotationScale, 0);
     }
@@ -99,12 +99,12 @@ public final class TaskStepper {
      * effector of a higher level's goal: those levels cannot change, however far it goes. The
      * polish of a prioritised solve, once the higher levels have reached their best.
      */
-    public Outcome stepBelow(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double rotationScale,
+    public Outcome stepBelow(KinematicChain chain, GoalSet goals, StepRule rule, double damping, double rotationScale,
                       int level) {
         return step(chain, goals, rule, damping, Double.POSITIVE_INFINITY, rotationScale, level);
     }
 
-    private Outcome step(KinematicChain chain, TargetSet goals, StepRule rule, double damping, double maxStep,
+    private Outcome step(KinematicChain chain, GoalSet goals, StepRule rule, double damping, double maxStep,
                          double rotationScale, int onlyBelow) {
         stepsTaken++;
         int n = chain.size();
@@ -114,7 +114,7 @@ public final class TaskStepper {
             return Outcome.WITHIN_TOLERANCE;
         }
         int rows = layout.rows;
-        system.resize(n, rows);
+        equations.resize(n, rows);
         search.remember(chain, maxStep);
         double scale = start > maxStep ? maxStep / start : 1;
         fillJacobian(chain, rotationScale);
@@ -124,24 +124,24 @@ public final class TaskStepper {
         // the tuned damping by its whole error.
         double lambda = rule.damping(damping, layout.count > 1 ? Math.min(start, reducibleError(-1)) : start);
         if (layout.levels > 1) {
-            if (system.levelLambda.length < layout.levels) {
-                system.levelLambda = new double[layout.levels];
+            if (equations.levelLambda.length < layout.levels) {
+                equations.levelLambda = new double[layout.levels];
             }
             for (int l = 0; l < layout.levels; l++) {
-                system.levelLambda[l] = rule.damping(damping, Math.min(errors.levelError[l], reducibleError(l)));
+                equations.levelLambda[l] = rule.damping(damping, Math.min(errors.levelError[l], reducibleError(l)));
             }
         }
         if (onlyBelow > 0) {
             return solveWithinLimits(chain, n, rule, lambda, scale, onlyBelow)
-                    ? search.search(chain, goals, rotationScale, start, onlyBelow, system.delta) : Outcome.STALLED;
+                    ? search.search(chain, goals, rotationScale, start, onlyBelow, equations.delta) : Outcome.STALLED;
         }
         solveWithinLimits(chain, n, rule, lambda, scale, -1);
-        Outcome outcome = search.search(chain, goals, rotationScale, start, 0, system.delta);
+        Outcome outcome = search.search(chain, goals, rotationScale, start, 0, equations.delta);
         if (outcome == Outcome.STALLED && rule != TransposeRule.INSTANCE) {
             // The gradient is a descent direction wherever the error can fall at all; a
             // (pseudo)inverse step that overshoots its linear model may not be.
             solveWithinLimits(chain, n, TransposeRule.INSTANCE, lambda, scale, -1);
-            outcome = search.search(chain, goals, rotationScale, start, 0, system.delta);
+            outcome = search.search(chain, goals, rotationScale, start, 0, equations.delta);
         }
         for (int working = 1; outcome == Outcome.STALLED && working < layout.levels; working++) {
             // A higher level at a singular least-squares best (an arm stretched toward a point out
@@ -149,7 +149,7 @@ public final class TaskStepper {
             // level's step that mixes them in is refused. Its joints that move no higher level's
             // effector at all are free at every order: step with those alone.
             if (solveWithinLimits(chain, n, rule, lambda, scale, working)) {
-                outcome = search.search(chain, goals, rotationScale, start, working, system.delta);
+                outcome = search.search(chain, goals, rotationScale, start, working, equations.delta);
             }
         }
         return outcome;
@@ -160,42 +160,42 @@ public final class TaskStepper {
      * {@code Δ = d + Jᵀ (JJᵀ + λ²I)⁻¹ (e − J d)}, the part of {@code d} in the goals' null space
      * plus the correction that holds them; returns it, one entry per joint. The chain is not moved.
      */
-    public double[] nullSpaceStep(KinematicChain chain, TargetSet goals, double[] wanted, double lambda,
+    public double[] nullSpaceStep(KinematicChain chain, GoalSet goals, double[] wanted, double lambda,
             double rotationScale) {
         int n = chain.size();
         errors.evaluate(chain, goals, rotationScale);
-        system.resize(n, layout.rows);
+        equations.resize(n, layout.rows);
         fillJacobian(chain, rotationScale);
         fillResidual(1);
         int rows = layout.rows;
-        double[] columns = system.columns;
+        double[] columns = equations.columns;
         if (layout.levels > 1) {
-            if (system.levelLambda.length < layout.levels) {
-                system.levelLambda = new double[layout.levels];
+            if (equations.levelLambda.length < layout.levels) {
+                equations.levelLambda = new double[layout.levels];
             }
-            java.util.Arrays.fill(system.levelLambda, 0, layout.levels, lambda);
+            java.util.Arrays.fill(equations.levelLambda, 0, layout.levels, lambda);
         }
         // A new Jacobian: every block is to be solved afresh.
-        system.freeAll();
+        equations.freeAll();
         for (int j = 0; j < n; j++) {
             int o = rows * j;
             for (int i = 0; i < rows; i++) {
-                system.residual[i] -= columns[o + i] * wanted[j];
+                equations.residual[i] -= columns[o + i] * wanted[j];
             }
         }
-        system.solveDamped(lambda);
+        equations.solveDamped(lambda);
         for (int j = 0; j < n; j++) {
-            system.delta[j] += wanted[j];
+            equations.delta[j] += wanted[j];
         }
-        return system.delta;
+        return equations.delta;
     }
 
     /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */
     private void fillJacobian(KinematicChain chain, double rotationScale) {
         int rows = layout.rows;
-        double[] columns = system.columns;
+        double[] columns = equations.columns;
         for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
+            EffectorGoal goal = layout.target(k);
             int row = layout.rowStart[k];
             int first = row;
             if (goal.hasPosition) {
@@ -216,24 +216,24 @@ public final class TaskStepper {
             }
             if (layout.count > 1) {
                 for (int i = first; i < row; i++) {
-                    system.rowLevel[i] = layout.level[k];
-                    system.goalIndex[i] = k;
+                    equations.rowLevel[i] = layout.level[k];
+                    equations.goalIndex[i] = k;
                 }
             }
         }
         if (layout.count > 1) {
-            if (system.goalRow.length < layout.count + 1) {
-                system.goalRow = new int[layout.count + 1];
+            if (equations.goalRow.length < layout.count + 1) {
+                equations.goalRow = new int[layout.count + 1];
             }
-            System.arraycopy(layout.rowStart, 0, system.goalRow, 0, layout.count);
-            system.goalRow[layout.count] = rows;
+            System.arraycopy(layout.rowStart, 0, equations.goalRow, 0, layout.count);
+            equations.goalRow[layout.count] = rows;
         }
-        system.goals = layout.count;
-        system.levels = layout.levels;
-        system.components = layout.components;
-        system.componentRow = layout.componentRow;
-        system.rowFrom = layout.rowFrom;
-        system.rowTo = layout.rowTo;
+        equations.goals = layout.count;
+        equations.levels = layout.levels;
+        equations.components = layout.components;
+        equations.componentRow = layout.componentRow;
+        equations.rowFrom = layout.rowFrom;
+        equations.rowTo = layout.rowTo;
     }
 
     /**
@@ -248,23 +248,23 @@ public final class TaskStepper {
             weighted = new double[rows];
         }
         for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
+            EffectorGoal goal = layout.target(k);
             double factor = goal.weight == 1 ? 1 : Math.sqrt(goal.weight);
             int end = layout.rowStart[k] + goal.rows();
             for (int i = layout.rowStart[k]; i < end; i++) {
                 weighted[i] = errors.error[i] * factor;
             }
         }
-        double[] columns = system.columns;
+        double[] columns = equations.columns;
         double gradient = 0;
         double norms = 0;
-        int n = system.n;
+        int n = equations.n;
         for (int j = 0; j < n; j++) {
             int o = rows * j;
             double g = 0;
             double c2 = 0;
             for (int i = layout.rowFrom[j]; i < layout.rowTo[j]; i++) {
-                if (level >= 0 && system.rowLevel[i] != level) {
+                if (level >= 0 && equations.rowLevel[i] != level) {
                     continue;
                 }
                 double c = columns[o + i];
@@ -281,16 +281,16 @@ public final class TaskStepper {
     private void fillResidual(double scale) {
         if (layout.count == 1 && layout.target(0).weight == 1) {
             for (int i = 0; i < layout.rows; i++) {
-                system.residual[i] = errors.error[i] * scale;
+                equations.residual[i] = errors.error[i] * scale;
             }
             return;
         }
         for (int k = 0; k < layout.count; k++) {
-            Target goal = layout.target(k);
+            EffectorGoal goal = layout.target(k);
             double factor = goal.weight == 1 ? scale : scale * Math.sqrt(goal.weight);
             int end = layout.rowStart[k] + goal.rows();
             for (int i = layout.rowStart[k]; i < end; i++) {
-                system.residual[i] = errors.error[i] * factor;
+                equations.residual[i] = errors.error[i] * factor;
             }
         }
     }
@@ -303,9 +303,9 @@ public final class TaskStepper {
     private boolean solveWithinLimits(KinematicChain chain, int n, StepRule rule, double lambda, double scale,
                                       int onlyBelow) {
         fillResidual(scale);
-        boolean[] free = system.free;
-        double[] delta = system.delta;
-        system.freeAll();
+        boolean[] free = equations.free;
+        double[] delta = equations.delta;
+        equations.freeAll();
         if (onlyBelow > 0 && !holdAbove(chain, onlyBelow)) {
             return false;
         }
@@ -314,7 +314,7 @@ public final class TaskStepper {
         }
         double maxSlide = MAX_SLIDE_FRACTION * chain.reach();
         for (int pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
-            rule.direction(system, lambda);
+            rule.direction(equations, lambda);
             limitJointStep(chain, n, maxSlide);
             boolean clamped = false;
             for (int j = 0; j < n; j++) {
@@ -326,7 +326,7 @@ public final class TaskStepper {
                 double limited = Math.max(chain.minimum(j), Math.min(chain.maximum(j), wanted));
                 if (limited != wanted) {
                     // Fix this joint at its limit and let the free joints take up what it cannot do.
-                    system.fix(j, limited - value);
+                    equations.fix(j, limited - value);
                     clamped = true;
                 }
             }
@@ -346,8 +346,8 @@ public final class TaskStepper {
      * within the noise.
      */
     private void holdAtLimits(KinematicChain chain, int n) {
-        int rows = system.rows;
-        double[] columns = system.columns;
+        int rows = equations.rows;
+        double[] columns = equations.columns;
         for (int j = 0; j < n; j++) {
             if (chain.type(j) == KinematicChain.CONTINUOUS) {
                 continue;
@@ -360,11 +360,11 @@ public final class TaskStepper {
             }
             int o = rows * j;
             double g = 0;
-            for (int i = system.rowFrom[j]; i < system.rowTo[j]; i++) {
-                g += columns[o + i] * system.residual[i];
+            for (int i = equations.rowFrom[j]; i < equations.rowTo[j]; i++) {
+                g += columns[o + i] * equations.residual[i];
             }
             if (atMin && g < 0 || atMax && g > 0) {
-                system.fix(j, 0);
+                equations.fix(j, 0);
             }
         }
     }
@@ -377,8 +377,8 @@ public final class TaskStepper {
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] < level) {
                 for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
-                    if (system.free[j]) {
-                        system.fix(j, 0);
+                    if (equations.free[j]) {
+                        equations.fix(j, 0);
                     }
                 }
             }
@@ -386,7 +386,7 @@ public final class TaskStepper {
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] == level) {
                 for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
-                    if (system.free[j]) {
+                    if (equations.free[j]) {
                         return true;
                     }
                 }
@@ -397,8 +397,8 @@ public final class TaskStepper {
 
     /** Scales the free joints' change so that none exceeds its cap; zeroes it if it is not finite. */
     private void limitJointStep(KinematicChain chain, int n, double maxSlide) {
-        boolean[] free = system.free;
-        double[] delta = system.delta;
+        boolean[] free = equations.free;
+        double[] delta = equations.delta;
         double scale = 1;
         for (int j = 0; j < n; j++) {
             if (free[j]) {

@@ -12,7 +12,7 @@ public final class TransposeRule implements StepRule {
     }
 
     @Override
-    public void direction(StepSystem system, double lambda) {
-        system.transposeStep();
+    public void direction(StepEquations equations, double lambda) {
+        equations.transposeStep();
     }
 }

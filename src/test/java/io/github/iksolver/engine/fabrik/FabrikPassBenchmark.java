@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.fabrik;
 
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.EffectorGoal;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.ik.BallJoint;
 import io.github.iksolver.ik.Bone;
@@ -51,8 +51,8 @@ public class FabrikPassBenchmark extends JmhDefaults {
             double phase = 2 * Math.PI * i / orbit.length;
             orbit[i] = new double[] {radius * Math.cos(phase), radius * 0.3, radius * Math.sin(phase)};
         }
-        TargetSet goals = new TargetSet();
-        Target target = new Target();
+        GoalSet goals = new GoalSet();
+        EffectorGoal target = new EffectorGoal();
         target.setPosition(0, 0, 0, 1e-6);
         goals.setOnly(target);
         if (!pass.fits(chain, goals) || !hingePass.fits(hinges, goals)) {

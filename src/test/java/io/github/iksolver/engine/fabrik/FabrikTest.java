@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.fabrik;
 
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.EffectorGoal;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.ik.BallJoint;
@@ -27,9 +27,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 public class FabrikTest {
     /** A chain of {@code bones} ball joints of length 1, each within {@code cone}. */
     /** One goal, a position within {@code tolerance}: the fast passes' kind. */
-    public static TargetSet positionGoal(double x, double y, double z, double tolerance) {
-        TargetSet goals = new TargetSet();
-        Target target = new Target();
+    public static GoalSet positionGoal(double x, double y, double z, double tolerance) {
+        GoalSet goals = new GoalSet();
+        EffectorGoal target = new EffectorGoal();
         target.setPosition(x, y, z, tolerance);
         goals.setOnly(target);
         return goals;
@@ -52,7 +52,7 @@ public class FabrikTest {
         TaskStepper stepper = new TaskStepper();
         Fabrik fabrik = new Fabrik();
         Point3Df p = system.getDesiredEndEffectorPos();
-        TargetSet goals = positionGoal(p.getX(), p.getY(), p.getZ(), system.getTolerance());
+        GoalSet goals = positionGoal(p.getX(), p.getY(), p.getZ(), system.getTolerance());
         chain.setValues(new double[chain.size()]);
         for (int pass = 0; pass < 200; pass++) {
             TaskStepper.Outcome outcome = fabrik.pass(stepper.errors(), chain, goals, Double.POSITIVE_INFINITY,
@@ -112,7 +112,7 @@ public class FabrikTest {
     }
 
     /**
-     * A pass undone ({@link KeptIfBetter}'s save and restore) leaves the chain exactly as it was,
+     * A pass undone ({@link PassKeeper}'s save and restore) leaves the chain exactly as it was,
      * whether the values saved were the frames a pass handed over (nothing converted) or plain
      * values; and the next pass after it starts from there.
      */

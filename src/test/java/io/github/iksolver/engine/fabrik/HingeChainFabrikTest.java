@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.fabrik;
 
-import io.github.iksolver.engine.goals.Target;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.EffectorGoal;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.ik.BallJoint;
@@ -55,7 +55,7 @@ class HingeChainFabrikTest {
         return new double[] {x / norm, y / norm, z / norm};
     }
 
-    private static TargetSet goal(double x, double y, double z) {
+    private static GoalSet goal(double x, double y, double z) {
         return FabrikTest.positionGoal(x, y, z, 1e-9);
     }
 
@@ -77,11 +77,11 @@ class HingeChainFabrikTest {
                     fast.tipTranslation(0, 2));
             general.addEffector(general.size() - 1, null, fast.tipTranslation(0, 0), fast.tipTranslation(0, 1),
                     fast.tipTranslation(0, 2));
-            TargetSet goals = goal(3 * random.nextGaussian(), 3 * random.nextGaussian(), 3 * random.nextGaussian());
+            GoalSet goals = goal(3 * random.nextGaussian(), 3 * random.nextGaussian(), 3 * random.nextGaussian());
             HingeChainFabrik pass = new HingeChainFabrik();
             assertTrue(pass.fits(fast, goals));
             assertFalse(new HingeChainFabrik().fits(general, goals), "two effectors take the general pass");
-            Target aim = goals.get(0);
+            EffectorGoal aim = goals.get(0);
             fast.update();
             pass.pass(fast, aim.x, aim.y, aim.z);
             TaskStepper stepper = new TaskStepper();
@@ -144,7 +144,7 @@ class HingeChainFabrikTest {
                     EngineAccess.chainOf(ball)}) {
                 HingeChainFabrik hinges = new HingeChainFabrik();
                 BallChainFabrik balls = new BallChainFabrik();
-                TargetSet goals = goal(0, 0, 0);
+                GoalSet goals = goal(0, 0, 0);
                 for (int pass = 0; pass < 5; pass++) {
                     double x = 0.3 * pass - 0.5;
                     if (hinges.fits(chain, goals)) {

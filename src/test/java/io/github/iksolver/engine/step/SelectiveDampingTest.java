@@ -20,8 +20,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 /** SDLS (Buss and Kim 2005): its step against hand-computed and independent expectations, and its reach. */
 class SelectiveDampingTest {
     /** A step system of one 3-row goal over the given columns (three values a joint), every joint free. */
-    private static StepSystem system(double[][] columns, double... error) {
-        StepSystem system = new StepSystem();
+    private static StepEquations system(double[][] columns, double... error) {
+        StepEquations system = new StepEquations();
         system.resize(columns.length, 3);
         for (int j = 0; j < columns.length; j++) {
             System.arraycopy(columns[j], 0, system.columns, 3 * j, 3);
@@ -36,7 +36,7 @@ class SelectiveDampingTest {
         // J = [[0.05, 0], [0, 2], [0, 0]]: σ = 0.05 along x (joint 0), 2 along y (joint 1).
         // N = 1, ρ = (0.05, 2), M = ρ_j |v_j| / σ = 1: γ = 45° for both. e = (0.1, 0.4, 0):
         // joint 0 would turn 0.1 / 0.05 = 2 rad, clamped to π/4; joint 1 turns 0.4 / 2 = 0.2.
-        StepSystem system = system(new double[][] {{0.05, 0, 0}, {0, 2, 0}}, 0.1, 0.4, 0);
+        StepEquations system = system(new double[][] {{0.05, 0, 0}, {0, 2, 0}}, 0.1, 0.4, 0);
         SelectivelyDampedRule.INSTANCE.direction(system, 0);
         assertEquals(Math.PI / 4, Math.abs(system.delta[0]), 1e-12);
         assertEquals(0.2, Math.abs(system.delta[1]), 1e-12);
@@ -56,7 +56,7 @@ class SelectiveDampingTest {
                 }
             }
             double[] e = {1e-3 * random.nextGaussian(), 1e-3 * random.nextGaussian(), 1e-3 * random.nextGaussian()};
-            StepSystem system = system(columns, e);
+            StepEquations system = system(columns, e);
             SelectivelyDampedRule.INSTANCE.direction(system, 0);
             Matrix expected = Matrix.ofRowMajor(3, 5, entries).pseudoInverse().multiply(Matrix.ofRowMajor(3, 1, e));
             for (int j = 0; j < 5; j++) {
@@ -96,7 +96,7 @@ class SelectiveDampingTest {
                     column[a] = random.nextGaussian() * Math.pow(10, random.nextInt(5) - 3);
                 }
             }
-            StepSystem system = system(columns, random.nextGaussian(), random.nextGaussian(), random.nextGaussian());
+            StepEquations system = system(columns, random.nextGaussian(), random.nextGaussian(), random.nextGaussian());
             SelectivelyDampedRule.INSTANCE.direction(system, 0);
             for (int j = 0; j < 4; j++) {
                 assertTrue(Math.abs(system.delta[j]) <= SelectiveDamping.MAX_CHANGE + 1e-12, trial + ": "

@@ -1,8 +1,8 @@
 package io.github.iksolver.viewer.app;
 
+import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.testing.ChildJvm;
-import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.Main;
 import io.github.iksolver.viewer.ScreenPoint;
 import org.junit.jupiter.api.Test;
@@ -24,6 +24,7 @@ import javax.imageio.stream.ImageInputStream;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -50,19 +51,27 @@ class MainTest {
         BufferedImage image = ImageIO.read(file.toFile());
         assertEquals(800, image.getWidth());
         assertEquals(600, image.getHeight());
-        // Compare with the scene drawn here: the same frame, pixel for pixel.
+        // Checked against the geometry, not against a second rendering: where the camera projects
+        // the target, the arm's bones and an empty corner of the view.
         DemoScene scene = new DemoScene();
         scene.setTarget(new Point3Df(-2, 0, -3));
         scene.settle(2000);
         scene.frameView(List.of());
-        FrameBuffer expected = scene.render();
+        JointSystem arm = scene.arm();
+        assertTrue(arm.getEndEffectorPos().distance(scene.target()) <= arm.getTolerance(),
+                "the arm rests at the target");
         ScreenPoint target = scene.camera().project(scene.target());
-        assertEquals(0xFF0000, image.getRGB(target.pixelX(), target.pixelY()) & 0xFFFFFF);
-        for (int y = 0; y < 600; y += 7) {
-            for (int x = 0; x < 800; x += 7) {
-                assertEquals(expected.getPixel(x, y), image.getRGB(x, y) & 0xFFFFFF, "pixel " + x + ", " + y);
-            }
+        assertEquals(DemoScene.TARGET, image.getRGB(target.pixelX(), target.pixelY()) & 0xFFFFFF, "the target marker");
+        for (int i = 0; i < arm.getNumJoints(); i++) {
+            Point3Df start = arm.getJointPos(i);
+            Point3Df end = i + 1 < arm.getNumJoints() ? arm.getJointPos(i + 1) : arm.getEndEffectorPos();
+            Point3Df middle = Point3Df.of((start.getX() + end.getX()) / 2, (start.getY() + end.getY()) / 2,
+                    (start.getZ() + end.getZ()) / 2);
+            ScreenPoint bone = scene.camera().project(middle);
+            int rgb = image.getRGB(bone.pixelX(), bone.pixelY()) & 0xFFFFFF;
+            assertNotEquals(DemoScene.BACKGROUND, rgb, "bone " + i + " is drawn at its projected middle");
         }
+        assertEquals(DemoScene.BACKGROUND, image.getRGB(2, 2) & 0xFFFFFF, "the sky above the grid is the background");
     }
 
     @Test

@@ -164,8 +164,11 @@ class RobotShapesTest {
                         + c[2]);
                 assertTrue(outward > 0, mesh + " triangle " + i / 3 + " faces inward");
             }
-            assertEquals(0.5f, Math.max(mesh.bounds().max().getZ(), 0.5f), 0.5f);
         }
+        // The documented shapes: a unit cube, a cylinder of radius 1 and length 1 about z, a sphere of radius 1.
+        assertBounds(Primitives.CUBE, 0.5, 0.5, 0.5);
+        assertBounds(Primitives.CYLINDER, 1, 1, 0.5);
+        assertBounds(Primitives.SPHERE, 1, 1, 1);
         assertEquals(1f, Primitives.CUBE.bounds().width(), 1e-6, "edge 1");
         assertEquals(1f, Primitives.SPHERE.bounds().max().getZ(), 1e-6, "radius 1");
         assertEquals(0.5f, Primitives.CYLINDER.bounds().max().getZ(), 1e-6, "length 1");
@@ -175,5 +178,16 @@ class RobotShapesTest {
     void anUnreadableUrdfIsAnErrorNotAWarning() {
         assertThrows(java.nio.file.NoSuchFileException.class, () -> load(folder.resolve("none.urdf"), List.of(),
                 false));
+    }
+
+    /** The mesh's box is {@code [-x, x] × [-y, y] × [-z, z]}, to float rounding. */
+    private static void assertBounds(Mesh mesh, double x, double y, double z) {
+        double[] half = {x, y, z};
+        double[] min = {mesh.bounds().min().getX(), mesh.bounds().min().getY(), mesh.bounds().min().getZ()};
+        double[] max = {mesh.bounds().max().getX(), mesh.bounds().max().getY(), mesh.bounds().max().getZ()};
+        for (int axis = 0; axis < 3; axis++) {
+            assertEquals(-half[axis], min[axis], 1e-6, mesh + " min along axis " + axis);
+            assertEquals(half[axis], max[axis], 1e-6, mesh + " max along axis " + axis);
+        }
     }
 }

@@ -17,7 +17,7 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** The demo's view, picking plane and heads-up display, checked at projected pixels. */
-class DemoScenePolishTest {
+class DemoSceneViewTest {
     private static int red(int rgb) {
         return rgb >> 16 & 255;
     }

@@ -13,7 +13,7 @@ import io.github.iksolver.engine.linalg.DenseCholesky;
  * dense one. Used for a damped step ({@code λ > 0}) when the shared joints are fewer than half
  * the rows; otherwise the caller solves the dense system. Allocation-free once grown.
  */
-public final class BranchSystem {
+public final class BranchEquations {
     private double[] blocks = new double[0];
     private double[] inverse = new double[0];
     private double[] w = new double[0];
@@ -29,12 +29,12 @@ public final class BranchSystem {
      * {@code system.goalRow}) into {@code y[first..end)}; returns false, touching nothing, if the
      * shortcut does not apply.
      */
-    boolean solve(StepSystem system, int first, int end, double lambda, double[] y) {
+    boolean solve(StepEquations equations, int first, int end, double lambda, double[] y) {
         if (!(lambda > 0)) {
             return false;
         }
-        int n = system.n;
-        int rows = system.rows;
+        int n = equations.n;
+        int rows = equations.rows;
         int size = end - first;
         if (shared.length < n) {
             shared = new int[n];
@@ -42,8 +42,9 @@ public final class BranchSystem {
         int k = 0;
         for (int j = 0; j < n; j++) {
             // A joint that moves no goal has an empty range (and no column to share).
-            if (system.free[j] && system.rowFrom[j] < system.rowTo[j] && system.rowFrom[j] >= first
-                    && system.rowFrom[j] < end && system.goalOf(system.rowFrom[j]) != system.goalOf(system.rowTo[j]
+            if (equations.free[j] && equations.rowFrom[j] < equations.rowTo[j] && equations.rowFrom[j] >= first
+                    && equations.rowFrom[j] < end
+                            && equations.goalOf(equations.rowFrom[j]) != equations.goalOf(equations.rowTo[j]
                             - 1)) {
                 shared[k++] = j;
             }
@@ -51,9 +52,9 @@ public final class BranchSystem {
         if (2 * k >= size) {
             return false;
         }
-        if (blocks.length < 21 * system.goals) {
-            blocks = new double[21 * system.goals];
-            inverse = new double[6 * system.goals];
+        if (blocks.length < 21 * equations.goals) {
+            blocks = new double[21 * equations.goals];
+            inverse = new double[6 * equations.goals];
         }
         if (w.length < rows * Math.max(1, k)) {
             w = new double[rows * Math.max(1, k)];
@@ -63,34 +64,34 @@ public final class BranchSystem {
             s = new double[Math.max(1, k)];
         }
         double d = lambda * lambda;
-        double[] c = system.columns;
+        double[] c = equations.columns;
         // D: per goal (three or six rows), the Gram matrix of its own free joints plus λ²I, factored.
-        int firstGoal = system.goalOf(first);
-        int lastGoal = system.goalOf(end - 1);
+        int firstGoal = equations.goalOf(first);
+        int lastGoal = equations.goalOf(end - 1);
         boolean refactored = false;
         for (int g = firstGoal; g <= lastGoal; g++) {
-            if (!system.blockStale[g]) {
+            if (!equations.blockStale[g]) {
                 // Its joints are as they were at the last factoring in this step.
                 continue;
             }
             refactored = true;
-            int a = system.goalRow[g];
-            boolean six = system.goalRow[g + 1] - a == 6;
+            int a = equations.goalRow[g];
+            boolean six = equations.goalRow[g + 1] - a == 6;
             if (six) {
-                gram6(system, a, 21 * g);
+                gram6(equations, a, 21 * g);
             } else {
-                gram3(system, a, 21 * g);
+                gram3(equations, a, 21 * g);
             }
             if (!(six ? factor6(21 * g, 6 * g, d) : factor3(21 * g, 6 * g, d))) {
                 return false;
             }
-            system.blockStale[g] = false;
+            equations.blockStale[g] = false;
         }
         // z = D⁻¹ r into y; W = D⁻¹ U, column p at w[p * rows].
         for (int i = first; i < end; i++) {
-            y[i] = system.residual[i];
+            y[i] = equations.residual[i];
         }
-        blockSolve(system, firstGoal, lastGoal, y, 0);
+        blockSolve(equations, firstGoal, lastGoal, y, 0);
         // With one shared joint, W = D⁻¹u stands between the passes of a step while neither D nor
         // the joint changed (a pass after a limit fixed some other joint).
         if (cachedJoint.length < rows) {
@@ -104,7 +105,7 @@ public final class BranchSystem {
             for (int i = first; i < end; i++) {
                 w[base + i] = c[o + i];
             }
-            blockSolve(system, firstGoal, lastGoal, w, base);
+            blockSolve(equations, firstGoal, lastGoal, w, base);
         }
         if (k == 0) {
             return true;
@@ -157,10 +158,10 @@ public final class BranchSystem {
     }
 
     /** {@code v[base + i] ← D⁻¹ v} over the goals' blocks. */
-    private void blockSolve(StepSystem system, int firstGoal, int lastGoal, double[] v, int base) {
+    private void blockSolve(StepEquations equations, int firstGoal, int lastGoal, double[] v, int base) {
         for (int g = firstGoal; g <= lastGoal; g++) {
-            int a = system.goalRow[g];
-            if (system.goalRow[g + 1] - a == 6) {
+            int a = equations.goalRow[g];
+            if (equations.goalRow[g + 1] - a == 6) {
                 solve6(21 * g, 6 * g, v, base + a);
             } else {
                 solve3(21 * g, 6 * g, v, base + a);
@@ -172,17 +173,17 @@ public final class BranchSystem {
     // several times faster than loops this short. Written out by src/test/scripts/unrolled-blocks.py.
 
     /** The packed lower triangle of the Gram matrix of the free joints whose rows are exactly {@code [a, a + 3)}. */
-    private void gram3(StepSystem system, int a, int p) {
+    private void gram3(StepEquations equations, int a, int p) {
         double g00 = 0;
         double g10 = 0;
         double g11 = 0;
         double g20 = 0;
         double g21 = 0;
         double g22 = 0;
-        double[] c = system.columns;
-        int rows = system.rows;
-        for (int j = 0; j < system.n; j++) {
-            if (!system.free[j] || system.rowFrom[j] != a || system.rowTo[j] != a + 3) {
+        double[] c = equations.columns;
+        int rows = equations.rows;
+        for (int j = 0; j < equations.n; j++) {
+            if (!equations.free[j] || equations.rowFrom[j] != a || equations.rowTo[j] != a + 3) {
                 continue;
             }
             int o = rows * j + a;
@@ -205,7 +206,7 @@ public final class BranchSystem {
     }
 
     /** The packed lower triangle of the Gram matrix of the free joints whose rows are exactly {@code [a, a + 6)}. */
-    private void gram6(StepSystem system, int a, int p) {
+    private void gram6(StepEquations equations, int a, int p) {
         double g00 = 0;
         double g10 = 0;
         double g11 = 0;
@@ -227,10 +228,10 @@ public final class BranchSystem {
         double g53 = 0;
         double g54 = 0;
         double g55 = 0;
-        double[] c = system.columns;
-        int rows = system.rows;
-        for (int j = 0; j < system.n; j++) {
-            if (!system.free[j] || system.rowFrom[j] != a || system.rowTo[j] != a + 6) {
+        double[] c = equations.columns;
+        int rows = equations.rows;
+        for (int j = 0; j < equations.n; j++) {
+            if (!equations.free[j] || equations.rowFrom[j] != a || equations.rowTo[j] != a + 6) {
                 continue;
             }
             int o = rows * j + a;

@@ -12,12 +12,12 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
  * whichever path solves it (the 6-row registers, the shared-joint Woodbury blocks, the dense
  * Cholesky), and priority levels whose lower level leaves the higher one's motion unchanged.
  */
-class StepSystemTest {
+class StepEquationsTest {
     /**
      * Goals of 3 or 6 rows on branches: joint j moves the goals {@code [firstGoal[j], lastGoal[j]]}
      * (one goal: its own joint; several: a shared joint nearer the root).
      */
-    private static StepSystem system(Random random, int[] goalRows, int[][] jointGoals) {
+    private static StepEquations system(Random random, int[] goalRows, int[][] jointGoals) {
         int rows = 0;
         int[] goalRow = new int[goalRows.length + 1];
         for (int g = 0; g < goalRows.length; g++) {
@@ -26,7 +26,7 @@ class StepSystemTest {
         }
         goalRow[goalRows.length] = rows;
         int n = jointGoals.length;
-        StepSystem s = new StepSystem();
+        StepEquations s = new StepEquations();
         s.resize(n, rows);
         s.goals = goalRows.length;
         s.goalRow = goalRow;
@@ -55,7 +55,7 @@ class StepSystemTest {
         return s;
     }
 
-    private static Matrix jacobian(StepSystem s) {
+    private static Matrix jacobian(StepEquations s) {
         double[] values = new double[s.rows * s.n];
         for (int j = 0; j < s.n; j++) {
             for (int i = 0; i < s.rows; i++) {
@@ -65,7 +65,7 @@ class StepSystemTest {
         return Matrix.ofRowMajor(s.rows, s.n, values);
     }
 
-    private static double[] expected(StepSystem s, double lambda) {
+    private static double[] expected(StepEquations s, double lambda) {
         Matrix j = jacobian(s);
         Matrix gram = j.multiply(j.transpose()).add(Matrix.identity(s.rows).multiply(lambda * lambda));
         Matrix r = Matrix.ofRowMajor(s.rows, 1, java.util.Arrays.copyOf(s.residual, s.rows));
@@ -77,7 +77,7 @@ class StepSystemTest {
         return out;
     }
 
-    private static void check(StepSystem s, double lambda, String what) {
+    private static void check(StepEquations s, double lambda, String what) {
         double[] wanted = expected(s, lambda);
         s.solveDamped(lambda);
         for (int j = 0; j < s.n; j++) {
@@ -114,7 +114,7 @@ class StepSystemTest {
     void aLowerLevelMovesOnlyInTheHigherLevelsNullSpace() {
         Random random = new Random(7);
         for (int trial = 0; trial < 50; trial++) {
-            StepSystem s = system(random, new int[] {3, 3}, new int[][] {{0, 1}, {0, 1}, {0, 0}, {0, 0}, {1, 1},
+            StepEquations s = system(random, new int[] {3, 3}, new int[][] {{0, 1}, {0, 1}, {0, 0}, {0, 0}, {1, 1},
                 {1, 1}, {1, 1}, {0, 1}});
             double lambda = 0.01;
             s.levelLambda = new double[] {lambda, lambda};
@@ -126,7 +126,7 @@ class StepSystemTest {
             double[] both = s.delta.clone();
             // The level-0 motion J0·Δ must equal that of the step solved for level 0 alone.
             double[] levelZero = new double[s.n];
-            StepSystem only = new StepSystem();
+            StepEquations only = new StepEquations();
             only.resize(s.n, 3);
             for (int j = 0; j < s.n; j++) {
                 System.arraycopy(s.columns, s.rows * j, only.columns, 3 * j, 3);

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.step;
 
 import io.github.iksolver.engine.linalg.DenseCholesky;
-import io.github.iksolver.engine.linalg.SymmetricSystem;
+import io.github.iksolver.engine.linalg.SymmetricEquations;
 
 /**
  * The linear problem of one Jacobian step, and the kernels the {@link StepRule}s build on.
@@ -20,7 +20,7 @@ import io.github.iksolver.engine.linalg.SymmetricSystem;
  *
  * <p>Allocation-free once grown to the largest problem seen.
  */
-public final class StepSystem {
+public final class StepEquations {
     int n;
     int rows;
     double[] columns = new double[0];
@@ -30,7 +30,7 @@ public final class StepSystem {
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
     /**
-     * Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link TargetLayout#components}.
+     * Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link GoalLayout#components}.
      */
     int components = 1;
     int[] componentRow = {0, 0};
@@ -38,7 +38,7 @@ public final class StepSystem {
     /** Goal {@code g} has the rows {@code [goalRow[g], goalRow[g + 1])}; {@code goalIndex[i]} is row i's goal. */
     int goals = 1;
     /**
-     * Per goal: whether the Gram block of its own joints must be factored again ({@link BranchSystem}),
+     * Per goal: whether the Gram block of its own joints must be factored again ({@link BranchEquations}),
      * because a step began or one of those joints was fixed since.
      */
     boolean[] blockStale = new boolean[1];
@@ -50,10 +50,10 @@ public final class StepSystem {
     int[] rowLevel = new int[6];
     int levels = 1;
 
-    private final SymmetricSystem small = new SymmetricSystem();
+    private final SymmetricEquations small = new SymmetricEquations();
     private final DenseCholesky dense = new DenseCholesky();
     private final PriorityLevels priorities = new PriorityLevels();
-    private final BranchSystem branches = new BranchSystem();
+    private final BranchEquations branches = new BranchEquations();
     /** Made on first use: only a solver set to SDLS needs it. */
     private SelectiveDamping selective;
 
@@ -101,7 +101,7 @@ public final class StepSystem {
      * priority level where there are several.
      */
     void solveDamped(double lambda) {
-        if (levels == 1 && (rows > SymmetricSystem.MAX || components > 1)) {
+        if (levels == 1 && (rows > SymmetricEquations.MAX || components > 1)) {
             manyRows(lambda);
             return;
         }
@@ -125,7 +125,7 @@ public final class StepSystem {
             free[j] = true;
             delta[j] = 0;
         }
-        if (rows <= SymmetricSystem.MAX && components == 1) {
+        if (rows <= SymmetricEquations.MAX && components == 1) {
             // One small block, solved whole every pass: nothing to mark.
             return;
         }
@@ -148,7 +148,7 @@ public final class StepSystem {
         delta[j] = change;
         free[j] = false;
         int o = rows * j;
-        boolean ranged = rows > SymmetricSystem.MAX || components > 1;
+        boolean ranged = rows > SymmetricEquations.MAX || components > 1;
         int from = ranged ? rowFrom[j] : 0;
         int to = ranged ? rowTo[j] : rows;
         for (int i = from; i < to; i++) {
@@ -310,7 +310,7 @@ public final class StepSystem {
      * Any number of rows: for each independent block of goals, the Gram matrix from each joint's
      * nonzero rows only, then a dense Cholesky solve of that block. Without damping (J+) a
      * trace-relative 1e-12 keeps it definite: beyond six rows the eigen-decomposition of
-     * {@link SymmetricSystem} would cost more than the step.
+     * {@link SymmetricEquations} would cost more than the step.
      */
     private void manyRows(double lambda) {
         if (y.length < rows) {
@@ -363,7 +363,7 @@ public final class StepSystem {
 
     /** {@code delta = Jᵀ y} for the free joints, over each joint's nonzero rows. */
     private void transposeTimes(double[] y) {
-        boolean ranged = rows > SymmetricSystem.MAX || components > 1;
+        boolean ranged = rows > SymmetricEquations.MAX || components > 1;
         for (int j = 0; j < n; j++) {
             if (free[j]) {
                 int o = rows * j;

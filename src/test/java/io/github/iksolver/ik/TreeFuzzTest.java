@@ -16,7 +16,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * goals (some unreachable, some free), random weights and priorities, postures, starts anywhere.
  * Every answer must be finite and within the limits, and every call must return.
  */
-class TreeHostileTest {
+class TreeFuzzTest {
     @Test
     void randomTreesAndGoalMixesAlwaysAnswerWithFiniteValuesWithinTheLimits() {
         Random random = new Random(2026);

@@ -3,14 +3,14 @@ package io.github.iksolver.engine.goals;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 
 /**
- * Where each goal of a {@link TargetSet} sits in a step's rows: goals grouped by independent
+ * Where each goal of a {@link GoalSet} sits in a step's rows: goals grouped by independent
  * component (goals whose effectors share no joint), then ordered by their effector's joint (so
  * that in a depth-first tree the goals below any joint have neighbouring rows); each goal's first
  * row, its priority level counted densely from 0, each joint's range of rows and component, each
  * effector's component, and per goal what the last evaluation found. Rearranged only when the
  * goals' kinds or the tree change; allocation-free once grown.
  */
-public final class TargetLayout {
+public final class GoalLayout {
     public int count;
     public int rows;
     public int levels;
@@ -19,12 +19,12 @@ public final class TargetLayout {
     double[] positionError = new double[1];
     double[] orientationError = new double[1];
     private int[] order = new int[1];
-    private TargetSet goals;
-    private TargetSet sortedGoals;
+    private GoalSet goals;
+    private GoalSet sortedGoals;
     private long sortedMembership = -1;
     private KinematicChain sortedChain;
     private long sortedStructure = -1;
-    private final int[] denseLevel = new int[Target.MAX_PRIORITY + 1];
+    private final int[] denseLevel = new int[EffectorGoal.MAX_PRIORITY + 1];
     /**
      * Goals whose effectors share no joint are independent: their block of the Gram matrix is
      * apart from the others', so each is solved alone (a humanoid's legs and arms). Goals come
@@ -39,10 +39,10 @@ public final class TargetLayout {
     private int[] owner = new int[0];
 
     /** The goals in their order, refilled at each arrangement: {@link #target} is one load. */
-    private Target[] ordered = new Target[1];
+    private EffectorGoal[] ordered = new EffectorGoal[1];
 
     /** The goal in place {@code k}. */
-    public Target target(int k) {
+    public EffectorGoal target(int k) {
         return ordered[k];
     }
 
@@ -50,15 +50,15 @@ public final class TargetLayout {
     /** Whether every goal is taken as one level, whatever its priority (see {@link GoalErrors#mergeLevels}). */
     boolean merged;
     private boolean arrangedMerged;
-    /** {@link TargetSet#shape()} at the last arrangement: while it stands, rows and levels do. */
+    /** {@link GoalSet#shape()} at the last arrangement: while it stands, rows and levels do. */
     private long arrangedShape;
 
     /**
      * Orders the goals, assigns rows and dense levels; nothing to do when neither the goals
-     * ({@code revision}, {@link TargetSet#revision()}) nor the tree's structure changed, as between
+     * ({@code revision}, {@link GoalSet#revision()}) nor the tree's structure changed, as between
      * the steps of one solve.
      */
-    void arrange(KinematicChain chain, TargetSet set, long revision) {
+    void arrange(KinematicChain chain, GoalSet set, long revision) {
         if (set == goals && chain == sortedChain && chain.structureRevision() == sortedStructure
                 && merged == arrangedMerged && (revision == arrangedRevision || set.shape() == arrangedShape)) {
             // Only where the goals are changed (a main loop's new target): rows and levels stand.
@@ -69,7 +69,7 @@ public final class TargetLayout {
     }
 
     /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
-    private void rearrange(KinematicChain chain, TargetSet set, long revision) {
+    private void rearrange(KinematicChain chain, GoalSet set, long revision) {
         arrangedRevision = revision;
         arrangedShape = set.shape();
         arrangedMerged = merged;
@@ -85,7 +85,7 @@ public final class TargetLayout {
             component = new int[capacity];
             componentRow = new int[capacity + 1];
             componentOf = new int[capacity];
-            ordered = new Target[capacity];
+            ordered = new EffectorGoal[capacity];
             sortedGoals = null;
         }
         if (set != sortedGoals || set.membershipRevision() != sortedMembership || chain != sortedChain
@@ -112,7 +112,7 @@ public final class TargetLayout {
         rows = 0;
         components = 0;
         for (int k = 0; k < count; k++) {
-            Target goal = set.get(order[k]);
+            EffectorGoal goal = set.get(order[k]);
             if (k == 0 || component[order[k]] != component[order[k - 1]]) {
                 componentRow[components++] = rows;
             }
@@ -126,7 +126,8 @@ public final class TargetLayout {
     }
 
     /**
-     * Per joint: the rows of the goals whose effectors it moves (see {@link StepSystem#rowFrom}), and their component,
+     * Per joint: the rows of the goals whose effectors it moves (see {@link StepEquations#rowFrom}), and their
+     * component,
      * -1 for none.
      */
     public int[] rowFrom = new int[0];
@@ -139,7 +140,7 @@ public final class TargetLayout {
      * Finds the independent components (goals joined when their effectors share a joint), then
      * insertion-sorts by component and effector joint: stable, and run only when the goals change.
      */
-    private void sort(KinematicChain chain, TargetSet set) {
+    private void sort(KinematicChain chain, GoalSet set) {
         int n = chain.size();
         if (owner.length < n) {
             owner = new int[n];
@@ -172,7 +173,7 @@ public final class TargetLayout {
         }
     }
 
-    private boolean after(KinematicChain chain, TargetSet set, int goal, int otherComponent, int otherJoint) {
+    private boolean after(KinematicChain chain, GoalSet set, int goal, int otherComponent, int otherJoint) {
         return component[goal] != otherComponent ? component[goal] > otherComponent
                 : chain.effectorJoint(set.get(goal).effector) > otherJoint;
     }

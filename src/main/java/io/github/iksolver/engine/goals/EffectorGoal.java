@@ -4,7 +4,7 @@ package io.github.iksolver.engine.goals;
  * The engine's mutable copy of a {@link Goal}: what {@link TaskStepper} aims at. A solver owns one
  * and refills it for every goal, so that changing targets allocates nothing.
  */
-public final class Target {
+public final class EffectorGoal {
     /** The default angle tolerance, in radians (the public {@code Goal.DEFAULT_ANGLE_TOLERANCE}). */
     public static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
     /** The lowest priority level (the public {@code Goal.MAX_PRIORITY}): levels run from 0, the highest, to this. */
@@ -98,7 +98,7 @@ public final class Target {
     }
 
     /** Makes this target the same goal as {@code other}. */
-    public void copyFrom(Target other) {
+    public void copyFrom(EffectorGoal other) {
         revision++;
         if (hasPosition != other.hasPosition || hasOrientation != other.hasOrientation || priority != other.priority) {
             shape++;

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.step;
 
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 
 /**
@@ -10,7 +10,7 @@ import io.github.iksolver.engine.kinematics.KinematicChain;
  * fell, otherwise put the chain back and say {@link TaskStepper.Outcome#STALLED}, so that the main
  * loop's plans take over. Allocation-free once grown.
  */
-public final class KeptIfBetter {
+public final class PassKeeper {
     private final KinematicChain.Saved before = new KinematicChain.Saved();
     private double start;
 
@@ -18,7 +18,7 @@ public final class KeptIfBetter {
      * Brings the chain within its limits and measures it; returns false if every goal is reached
      * already (nothing to do), else remembers the values to go back to.
      */
-    public boolean begin(GoalErrors errors, KinematicChain chain, TargetSet goals, double rotationScale) {
+    public boolean begin(GoalErrors errors, KinematicChain chain, GoalSet goals, double rotationScale) {
         chain.clampIntoLimits();
         start = errors.evaluate(chain, goals, rotationScale);
         if (errors.allReached()) {
@@ -32,7 +32,7 @@ public final class KeptIfBetter {
      * Keeps the pass if the error fell, else restores the chain; leaves {@code errors} measured at the chain as it
      * ends.
      */
-    public TaskStepper.Outcome finish(GoalErrors errors, KinematicChain chain, TargetSet goals, double rotationScale) {
+    public TaskStepper.Outcome finish(GoalErrors errors, KinematicChain chain, GoalSet goals, double rotationScale) {
         double end = errors.evaluate(chain, goals, rotationScale);
         if (end < start) {
             return errors.allReached() ? TaskStepper.Outcome.WITHIN_TOLERANCE : TaskStepper.Outcome.MOVED;

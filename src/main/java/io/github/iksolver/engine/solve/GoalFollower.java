@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.solve;
 
-import io.github.iksolver.engine.goals.TargetSet;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicChain;
 import io.github.iksolver.engine.step.TaskStepper;
 
@@ -26,7 +26,7 @@ import io.github.iksolver.engine.step.TaskStepper;
  * bound and a fixed seed, never the clock) and allocation-free per frame once its arrays fit the
  * chain; a plan is sought at most once per stall.
  */
-public final class TargetFollower {
+public final class GoalFollower {
     /** What a frame did: the API's {@code StepStatus}, one for one. */
     public enum Status {
         /** Every goal is within its tolerance. */
@@ -87,12 +87,12 @@ public final class TargetFollower {
     private double bestDistance;
     private boolean solved;
     private boolean found;
-    private TargetSet lastTargets;
+    private GoalSet lastTargets;
     private long lastTargetsRevision;
     private int windowFrames;
     private double windowError;
 
-    public TargetFollower(MoveWorkspace workspace) {
+    public GoalFollower(MoveWorkspace workspace) {
         this.workspace = workspace;
         this.stepper = workspace.stepper();
     }
@@ -117,7 +117,7 @@ public final class TargetFollower {
         windowError = Double.POSITIVE_INFINITY;
     }
 
-    public Status step(KinematicChain chain, TargetSet target, MoveRule move, double damping, double maxStep,
+    public Status step(KinematicChain chain, GoalSet target, MoveRule move, double damping, double maxStep,
                     double rotationScale, long seed) {
         int n = chain.size();
         if (plan.length < n) {
@@ -207,7 +207,7 @@ public final class TargetFollower {
      * One frame's slice of the plan search; when the search ends, the arm follows the plan found,
      * or, with none, rests where it stands.
      */
-    private Status searchPlan(KinematicChain chain, TargetSet target, double rotationScale) {
+    private Status searchPlan(KinematicChain chain, GoalSet target, double rotationScale) {
         if (!advancePlan(chain, target, rotationScale)) {
             return Status.MOVING;
         }
@@ -262,7 +262,7 @@ public final class TargetFollower {
      * Takes at most {@link #planStepsPerFrame} steps of the plan search; returns whether it has
      * ended, with {@link #found} telling whether {@link #plan} holds a configuration to head for.
      */
-    private boolean advancePlan(KinematicChain chain, TargetSet target, double rotationScale) {
+    private boolean advancePlan(KinematicChain chain, GoalSet target, double rotationScale) {
         int steps = planStepsPerFrame(chain.size());
         while (true) {
             if (attempt >= 0) {
@@ -290,7 +290,7 @@ public final class TargetFollower {
     }
 
     /** Weighs the solve just ended against the best so far; returns whether the search is over. */
-    private boolean attemptEnded(KinematicChain chain, TargetSet target, double rotationScale) {
+    private boolean attemptEnded(KinematicChain chain, GoalSet target, double rotationScale) {
         double distance = squaredDistance(planChain, start);
         if (planner.reached()) {
             if (!solved || distance < bestDistance) {
@@ -315,7 +315,7 @@ public final class TargetFollower {
         return true;
     }
 
-    private static double smallestTolerance(TargetSet targets) {
+    private static double smallestTolerance(GoalSet targets) {
         double smallest = Double.POSITIVE_INFINITY;
         for (int i = 0; i < targets.count(); i++) {
             smallest = Math.min(smallest, targets.get(i).distanceTolerance);

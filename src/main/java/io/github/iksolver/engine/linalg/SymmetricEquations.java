@@ -7,7 +7,7 @@ package io.github.iksolver.engine.linalg;
  * the pseudo-inverse's, from a Jacobi eigendecomposition, which ignores the directions the chain
  * cannot move in. Reused across steps; it allocates nothing.
  */
-public final class SymmetricSystem {
+public final class SymmetricEquations {
     public static final int MAX = 6;
     /** Relative size below which an eigenvalue of J Jᵀ is taken for zero (a singular direction). */
     private static final double SINGULAR = 1e-12;

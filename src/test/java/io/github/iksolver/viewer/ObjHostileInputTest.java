@@ -2,6 +2,7 @@ package io.github.iksolver.viewer;
 
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
+import net.jqwik.api.Assume;
 import net.jqwik.api.Combinators;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
@@ -26,7 +27,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * The OBJ loader against hostile and real-world input: exact numbers, contained file access, bounded work, leniency
  * with warnings.
  */
-class ObjHardeningTest {
+class ObjHostileInputTest {
     @TempDir
     Path folder;
 
@@ -106,9 +107,7 @@ class ObjHardeningTest {
     @Property(tries = 20_000, seed = "20261215")
     void everyFloatsShortestAndLongFormsReadBack(@ForAll int bits) throws ObjFormatException {
         float value = Float.intBitsToFloat(bits);
-        if (!Float.isFinite(value)) {
-            return;
-        }
+        Assume.that(Float.isFinite(value));
         assertExact(Float.toString(value));
         assertExact(Double.toString(value));
         assertExact(new java.math.BigDecimal(value).toPlainString());

@@ -1,11 +1,11 @@
 package io.github.iksolver.engine.goals;
 
 /**
- * The goals one solve or step aims at: one {@link Target} per end effector that has a goal, in any
+ * The goals one solve or step aims at: one {@link EffectorGoal} per end effector that has a goal, in any
  * order. A solver owns one and refills it, so that changing goals allocates nothing.
  */
-public final class TargetSet {
-    private Target[] targets = new Target[1];
+public final class GoalSet {
+    private EffectorGoal[] targets = new EffectorGoal[1];
     private int count;
     /** Counts changes to membership, so that an evaluation can be reused only for the same goals. */
     private long revision;
@@ -14,7 +14,7 @@ public final class TargetSet {
         return count;
     }
 
-    public Target get(int i) {
+    public EffectorGoal get(int i) {
         return targets[i];
     }
 
@@ -24,7 +24,7 @@ public final class TargetSet {
     }
 
     /** Makes {@code target} the only goal. */
-    public void setOnly(Target target) {
+    public void setOnly(EffectorGoal target) {
         if (count != 1 || targets[0] != target) {
             targets[0] = target;
             count = 1;
@@ -32,7 +32,7 @@ public final class TargetSet {
         }
     }
 
-    public void add(Target target) {
+    public void add(EffectorGoal target) {
         if (count == targets.length) {
             targets = java.util.Arrays.copyOf(targets, 2 * count);
         }
