@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.kinematics.BallRotation;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.math.Point3Df;
@@ -48,7 +48,7 @@ public final class Bone {
     /** The manual's default limits, in degrees. */
     public static final double DEFAULT_MAX_ANGLE = 180;
 
-    private final KinematicChain chain;
+    private final KinematicTree chain;
     /** The chain's bones in order, shared by all of them. */
     private final List<Bone> bones;
     /** The engine joint of this bone's value: for a ball joint, the first of its three. */
@@ -77,11 +77,11 @@ public final class Bone {
     public Bone(Point3Df position, double length, double angle, Vector3f axis) {
         Validation.notNull("position", position);
         double[] unit = checked(length, angle, axis);
-        this.chain = new KinematicChain();
+        this.chain = new KinematicTree();
         this.bones = new ArrayList<>();
         this.parent = null;
         this.fromUrdf = false;
-        this.index = chain.add(KinematicChain.REVOLUTE, null, position.getX(), position.getY(), position.getZ(),
+        this.index = chain.add(KinematicTree.REVOLUTE, null, position.getX(), position.getY(), position.getZ(),
                 unit[0], unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
                 Math.toRadians(DEFAULT_MAX_ANGLE));
         this.frame = index;
@@ -102,7 +102,7 @@ public final class Bone {
         Validation.notNull("position", position);
         Validation.notNull("joint", joint);
         Validation.length("length", length);
-        this.chain = new KinematicChain();
+        this.chain = new KinematicTree();
         this.bones = new ArrayList<>();
         this.parent = null;
         this.fromUrdf = false;
@@ -176,7 +176,7 @@ public final class Bone {
             this.index = chain.addBall(parent.frame, end[0], end[1], end[2]);
             this.frame = index + 2;
         } else {
-            this.index = chain.add(parent.frame, KinematicChain.REVOLUTE, null, end[0], end[1], end[2], unit[0],
+            this.index = chain.add(parent.frame, KinematicTree.REVOLUTE, null, end[0], end[1], end[2], unit[0],
                     unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
                     Math.toRadians(DEFAULT_MAX_ANGLE));
             this.frame = index;
@@ -222,7 +222,7 @@ public final class Bone {
     }
 
     /** A view of joint {@code index} of a tree built elsewhere (from a URDF file). */
-    Bone(KinematicChain chain, List<Bone> bones, int index, String name) {
+    Bone(KinematicTree chain, List<Bone> bones, int index, String name) {
         this.chain = chain;
         this.bones = bones;
         this.index = index;
@@ -254,7 +254,7 @@ public final class Bone {
         name = "bone" + index;
     }
 
-    KinematicChain chain() {
+    KinematicTree chain() {
         return chain;
     }
 
@@ -360,7 +360,7 @@ public final class Bone {
 
     private void requireRotating() {
         requireScalar();
-        if (chain.type(index) == KinematicChain.PRISMATIC) {
+        if (chain.type(index) == KinematicTree.PRISMATIC) {
             throw new IllegalStateException("joint '" + name + "' is prismatic: use JointSystem.getJointValues()");
         }
     }
@@ -374,7 +374,7 @@ public final class Bone {
 
     private void requireLimited() {
         requireRotating();
-        if (chain.type(index) == KinematicChain.CONTINUOUS) {
+        if (chain.type(index) == KinematicTree.CONTINUOUS) {
             throw new IllegalStateException("joint '" + name
                     + "' is unlimited (continuous): set both limits with setAngleConstraint");
         }
@@ -425,7 +425,7 @@ public final class Bone {
         Validation.limits(min, max);
         requireRotating();
         chain.setLimits(index, Math.toRadians(min), Math.toRadians(max));
-        chain.setType(index, KinematicChain.REVOLUTE);
+        chain.setType(index, KinematicTree.REVOLUTE);
     }
 
     /**
@@ -436,17 +436,17 @@ public final class Bone {
      */
     public void setUnlimited() {
         requireRotating();
-        chain.setType(index, KinematicChain.CONTINUOUS);
+        chain.setType(index, KinematicTree.CONTINUOUS);
     }
 
     /** @return whether the joint slides along its axis (a URDF prismatic joint), its value a length, not an angle */
     public boolean isPrismatic() {
-        return chain.type(index) == KinematicChain.PRISMATIC;
+        return chain.type(index) == KinematicTree.PRISMATIC;
     }
 
     /** @return whether the joint turns without limit (a continuous joint) */
     public boolean isUnlimited() {
-        return chain.type(index) == KinematicChain.CONTINUOUS;
+        return chain.type(index) == KinematicTree.CONTINUOUS;
     }
 
     /**

@@ -3,7 +3,7 @@ package io.github.iksolver.ik;
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.engine.solve.BatchSolver;
@@ -73,7 +73,7 @@ public final class IkSolver {
      */
     public static final long DEFAULT_SEED = SolverSettings.SEED;
 
-    private final KinematicChain chain;
+    private final KinematicTree chain;
     private final TaskStepper stepper = new TaskStepper();
     private final RestartingSolver solver = new RestartingSolver(stepper);
     private final SolverSettings settings = SolverSettings.forEngine();
@@ -94,7 +94,7 @@ public final class IkSolver {
     /** Made on the first {@link #solveAll}. */
     private BatchSolver<IkSolver> batch;
 
-    IkSolver(KinematicChain chain, long seed, List<String> jointNames, List<String> effectorNames) {
+    IkSolver(KinematicTree chain, long seed, List<String> jointNames, List<String> effectorNames) {
         this.chain = chain;
         this.jointNames = List.copyOf(jointNames);
         this.effectorNames = List.copyOf(effectorNames);

@@ -2,7 +2,7 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.goals.DesiredGoals;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.engine.solve.GoalFollower;
@@ -82,7 +82,7 @@ public final class JointSystem {
     /** How much a radian of orientation error weighs, as a fraction of the reach. */
     public static final double ROTATION_WEIGHT_FRACTION = SolverSettings.ROTATION_WEIGHT_FRACTION;
 
-    private final KinematicChain chain;
+    private final KinematicTree chain;
     private final List<Bone> bones;
     /** The solving machinery, made on first use: a robot loaded only to be drawn or copied never loads it. */
     private Engine engine;

@@ -31,7 +31,6 @@ import io.github.iksolver.viewer.projection.Matrices;
 public final class Camera implements ChainView {
     /** The default width of the render target, in pixels. */
     public static final int DEFAULT_WIDTH = 800;
-    private static final double MAX_ELEVATION = Math.toRadians(89);
     /** The largest supersampling factor: 16 samples a pixel. */
     public static final int MAX_SUPERSAMPLING = 4;
     private static final int BONE_LINE_COLOUR = 0xDDD5C0;
@@ -51,8 +50,8 @@ public final class Camera implements ChainView {
      * The eye and target in the camera's own frame, in which the up axis is +Y: every method that
      * orbits, frames or moves works there, and the view matrix turns the world into it first.
      */
-    private Point3Df eye = Point3Df.ORIGIN;
-    private Point3Df target = new Point3Df(0, 0, -1);
+    /** Where the eye stands and looks, in the camera's own frame, and how it moves: orbit, zoom, move. */
+    private final OrbitController controller = new OrbitController();
     /** The camera's own frame: the world turned so that the up axis is +Y. */
     private UpFrame upFrame = UpFrame.Y_UP;
     private FrameBuffer buffer;
@@ -62,8 +61,6 @@ public final class Camera implements ChainView {
     private int supersampling = 1;
     /** Whether {@link #samples} holds drawing that {@link #buffer} does not show yet. */
     private boolean unresolved;
-    private double minimumElevation = -MAX_ELEVATION;
-    private double maximumElevation = MAX_ELEVATION;
     private double[] viewProjection;
 
     /**
@@ -141,7 +138,7 @@ public final class Camera implements ChainView {
 
     /** @return the view matrix, world to eye coordinates */
     public Matrix4f getView() {
-        return Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y).multiply(upFrame.matrix());
+        return Matrix4f.lookAt(controller.eye(), controller.target(), Vector3f.UNIT_Y).multiply(upFrame.matrix());
     }
 
     /**
@@ -190,12 +187,12 @@ public final class Camera implements ChainView {
 
     /** @return where the camera is */
     public Point3Df getPosition() {
-        return upFrame.toWorld(eye.getX(), eye.getY(), eye.getZ());
+        return upFrame.toWorld(controller.eye().getX(), controller.eye().getY(), controller.eye().getZ());
     }
 
     /** @return the point the camera looks at */
     public Point3Df getTarget() {
-        return upFrame.toWorld(target.getX(), target.getY(), target.getZ());
+        return upFrame.toWorld(controller.target().getX(), controller.target().getY(), controller.target().getZ());
     }
 
     /**
@@ -216,9 +213,7 @@ public final class Camera implements ChainView {
 
     /** {@link #lookAt} with points of the camera's own frame. */
     private void lookAtOwn(Point3Df eye, Point3Df target) {
-        Matrix4f.lookAt(eye, target, Vector3f.UNIT_Y);
-        this.eye = eye;
-        this.target = target;
+        controller.lookAt(eye, target);
         viewProjection = null;
     }
 
@@ -232,21 +227,8 @@ public final class Camera implements ChainView {
      * @param pitch radians
      */
     public void orbit(double yaw, double pitch) {
-        double dx = (double) eye.getX() - target.getX();
-        double dy = (double) eye.getY() - target.getY();
-        double dz = (double) eye.getZ() - target.getZ();
-        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        double azimuth = Math.atan2(dx, dz) + yaw;
-        double elevation = Math.max(minimumElevation, Math.min(maximumElevation,
-                Math.atan2(dy, Math.sqrt(dx * dx + dz * dz)) + pitch));
-        place(azimuth, elevation, distance);
-    }
-
-    private void place(double azimuth, double elevation, double distance) {
-        double horizontal = distance * Math.cos(elevation);
-        lookAtOwn(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance
-                * Math.sin(elevation),
-                target.getZ() + horizontal * Math.cos(azimuth)), target);
+        controller.orbit(yaw, pitch);
+        viewProjection = null;
     }
 
     /**
@@ -258,12 +240,7 @@ public final class Camera implements ChainView {
      * @throws IllegalArgumentException if a bound is outside ±89° or {@code minimum > maximum}
      */
     public void setElevationLimits(double minimum, double maximum) {
-        if (!(minimum >= -MAX_ELEVATION && maximum <= MAX_ELEVATION && minimum <= maximum)) {
-            throw new IllegalArgumentException("elevation limits must lie within ±89° with minimum <= maximum, were "
-                    + minimum + " and " + maximum + " rad");
-        }
-        minimumElevation = minimum;
-        maximumElevation = maximum;
+        controller.setElevationLimits(minimum, maximum);
     }
 
     /**
@@ -277,15 +254,9 @@ public final class Camera implements ChainView {
         if (!(factor > 0 && factor < Double.POSITIVE_INFINITY)) {
             throw new IllegalArgumentException("factor must be positive and finite, was " + factor);
         }
-        double dx = (double) eye.getX() - target.getX();
-        double dy = (double) eye.getY() - target.getY();
-        double dz = (double) eye.getZ() - target.getZ();
-        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        double limitNear = kind == Kind.GIVEN ? 0 : 2 * near;
-        double limitFar = kind == Kind.GIVEN ? Double.POSITIVE_INFINITY : far / 2;
-        double scale = Math.max(limitNear, Math.min(limitFar, distance * factor)) / distance;
-        lookAtOwn(Point3Df.of(target.getX() + dx * scale, target.getY() + dy * scale, target.getZ() + dz * scale),
-                target);
+        controller.zoom(factor, kind == Kind.GIVEN ? 0 : 2 * near, kind == Kind.GIVEN ? Double.POSITIVE_INFINITY
+                : far / 2);
+        viewProjection = null;
     }
 
     /**
@@ -314,7 +285,8 @@ public final class Camera implements ChainView {
             throw new IllegalArgumentException("points must hold at least one point");
         }
         double[] m = Matrices.of(projection);
-        double[] view = Framing.view(own, eye, target, (1 - margin) / m[0], (1 - margin) / m[5],
+        double[] view = Framing.view(own, controller.eye(), controller.target(), (1 - margin) / m[0], (1
+                - margin) / m[5],
                 kind == Kind.GIVEN ? 0 : 2 * near, 2 * near);
         double ex = view[0];
         double ey = view[1];
@@ -338,19 +310,8 @@ public final class Camera implements ChainView {
      * @param sideways how far to the right
      */
     public void move(double forward, double sideways) {
-        double fx = (double) target.getX() - eye.getX();
-        double fz = (double) target.getZ() - eye.getZ();
-        double length = Math.sqrt(fx * fx + fz * fz);
-        if (length == 0) {
-            return;
-        }
-        fx /= length;
-        fz /= length;
-        // Right of the view direction, in the camera's own frame (+Y up): (-fz, 0, fx).
-        double mx = forward * fx - sideways * fz;
-        double mz = forward * fz + sideways * fx;
-        lookAtOwn(Point3Df.of(eye.getX() + mx, eye.getY(), eye.getZ() + mz),
-                Point3Df.of(target.getX() + mx, target.getY(), target.getZ() + mz));
+        controller.move(forward, sideways);
+        viewProjection = null;
     }
 
     /**

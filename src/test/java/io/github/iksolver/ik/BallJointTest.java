@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
@@ -37,7 +37,7 @@ class BallJointTest {
         assertEquals(30, bone.getBallJoint().getSwingZ());
         assertEquals(-10, bone.getBallJoint().getTwistMin());
         assertEquals(20, bone.getBallJoint().getTwistMax());
-        KinematicChain chain = bone.chain();
+        KinematicTree chain = bone.chain();
         assertEquals(Math.toRadians(30), chain.ballLimit(0, 0), 1e-15);
         assertEquals(Math.toRadians(20), chain.ballLimit(0, 3), 1e-15);
         bone.setBallJoint(15, 70, -45, 45);
@@ -58,7 +58,7 @@ class BallJointTest {
     @Test
     void theJacobianOfABallsValuesIsTheirFiniteDifference() {
         JointSystem arm = mixed(BallJoint.unlimited(), BallJoint.unlimited());
-        KinematicChain chain = arm.getRoot().chain();
+        KinematicTree chain = arm.getRoot().chain();
         assertEquals(7, chain.size(), "three values a ball, one for the hinge");
         Random random = new Random(31);
         double h = 1e-6;
@@ -99,7 +99,7 @@ class BallJointTest {
         }
     }
 
-    private static double[] rotation(KinematicChain chain) {
+    private static double[] rotation(KinematicTree chain) {
         double[] r = new double[9];
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {

@@ -2,7 +2,7 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.solve.GoalFollower;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.SolverSettings;
@@ -39,7 +39,7 @@ class BoundedFramesTest {
 
     /** Follows {@code goal} frame by frame, as {@link JointSystem#moveToTarget()} does, with the facade's defaults. */
     private static PlanWork follow(JointSystem system, GoalFollower follower, Point3Df goal) {
-        KinematicChain chain = system.getRoot().chain();
+        KinematicTree chain = system.getRoot().chain();
         SolverSettings settings = SolverSettings.forJointSystem();
         EffectorGoal target = new EffectorGoal();
         target.setPosition(goal.getX(), goal.getY(), goal.getZ(), settings.tolerance(chain));

@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * What the engine's own tests reach through the API: the tree a bone's system stands on. The API
@@ -12,7 +12,7 @@ public final class EngineAccess {
     }
 
     /** @return the engine tree that {@code bone} is a joint of */
-    public static KinematicChain chainOf(Bone bone) {
+    public static KinematicTree chainOf(Bone bone) {
         return bone.chain();
     }
 }

@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.math.Matrix;
 import io.github.iksolver.testing.RandomChains;
 import org.junit.jupiter.api.Test;
@@ -24,7 +24,7 @@ class JacobianTest {
             }
             system.setJointValues(angles);
             Matrix jacobian = system.getJacobian();
-            KinematicChain chain = system.getRoot().chain();
+            KinematicTree chain = system.getRoot().chain();
             for (int j = 0; j < n; j++) {
                 double[] plus = effectorAt(chain, angles, j, h);
                 double[] minus = effectorAt(chain, angles, j, -h);
@@ -38,7 +38,7 @@ class JacobianTest {
         }
     }
 
-    private static double[] effectorAt(KinematicChain chain, double[] angles, int joint, double offset) {
+    private static double[] effectorAt(KinematicTree chain, double[] angles, int joint, double offset) {
         double[] moved = angles.clone();
         moved[joint] += offset;
         chain.setValues(moved);

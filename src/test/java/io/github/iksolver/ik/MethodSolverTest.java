@@ -2,7 +2,7 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.fabrik.FabrikTest;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
@@ -89,7 +89,7 @@ class MethodSolverTest {
                 double[] solved = chain.getJointValues();
 
                 // The same passes by hand, from the same start.
-                KinematicChain engine = chain.getRoot().chain();
+                KinematicTree engine = chain.getRoot().chain();
                 engine.setValues(start);
                 TaskStepper stepper = new TaskStepper();
                 MoveWorkspace moves = new MoveWorkspace(stepper);

@@ -2,7 +2,7 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.testing.FollowingScenarios.Result;
@@ -131,7 +131,7 @@ public final class MoveToTargetBenchmark {
     private static final GoalSet GOALS = new GoalSet();
 
     private static void jacobianStepAlone(JointSystem system) {
-        KinematicChain chain = system.getRoot().chain();
+        KinematicTree chain = system.getRoot().chain();
         TARGET.setPosition(system.getDesiredEndEffectorPos().getX(), system.getDesiredEndEffectorPos().getY(),
                 system.getDesiredEndEffectorPos().getZ(), system.getTolerance());
         GOALS.setOnly(TARGET);

@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import org.junit.jupiter.api.Test;
@@ -21,7 +21,7 @@ class TreeFuzzTest {
     void randomTreesAndGoalMixesAlwaysAnswerWithFiniteValuesWithinTheLimits() {
         Random random = new Random(2026);
         for (int trial = 0; trial < 1500; trial++) {
-            KinematicChain tree = TreeJacobianTest.randomTree(random, 1 + random.nextInt(16), 1 + random.nextInt(5));
+            KinematicTree tree = TreeJacobianTest.randomTree(random, 1 + random.nextInt(16), 1 + random.nextInt(5));
             List<String> joints = new ArrayList<>();
             for (int j = 0; j < tree.size(); j++) {
                 joints.add("j" + j);

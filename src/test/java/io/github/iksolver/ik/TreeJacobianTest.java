@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.urdf.UrdfReader;
 import org.junit.jupiter.api.Test;
 
@@ -21,11 +21,11 @@ class TreeJacobianTest {
     void everyEffectorsJacobianMatchesFiniteDifferences() {
         Random random = new Random(42);
         for (int trial = 0; trial < 40; trial++) {
-            KinematicChain tree = randomTree(random, 2 + random.nextInt(14), 1 + random.nextInt(4));
+            KinematicTree tree = randomTree(random, 2 + random.nextInt(14), 1 + random.nextInt(4));
             int n = tree.size();
             double[] values = new double[n];
             for (int j = 0; j < n; j++) {
-                values[j] = tree.type(j) == KinematicChain.PRISMATIC ? random.nextDouble() : (2 * random.nextDouble()
+                values[j] = tree.type(j) == KinematicTree.PRISMATIC ? random.nextDouble() : (2 * random.nextDouble()
                         - 1) * 3;
             }
             for (int k = 0; k < tree.effectorCount(); k++) {
@@ -58,12 +58,12 @@ class TreeJacobianTest {
     void changingOneJointUpdatesExactlyWhatAFullRecomputationGives() {
         Random random = new Random(7);
         for (int trial = 0; trial < 40; trial++) {
-            KinematicChain tree = randomTree(random, 2 + random.nextInt(20), 1 + random.nextInt(5));
+            KinematicTree tree = randomTree(random, 2 + random.nextInt(20), 1 + random.nextInt(5));
             for (int change = 0; change < 30; change++) {
                 int j = random.nextInt(tree.size());
                 tree.setValue(j, tree.value(j) + random.nextGaussian());
                 tree.update();
-                KinematicChain fresh = tree.copy();
+                KinematicTree fresh = tree.copy();
                 fresh.update();
                 for (int k = 0; k < tree.effectorCount(); k++) {
                     for (int c = 0; c < 3; c++) {
@@ -84,12 +84,12 @@ class TreeJacobianTest {
      * Joints with random parents, origins (rotated or not), axes (coordinate or not) and types; effectors on random
      * joints.
      */
-    static KinematicChain randomTree(Random random, int joints, int effectors) {
-        KinematicChain tree = new KinematicChain();
+    static KinematicTree randomTree(Random random, int joints, int effectors) {
+        KinematicTree tree = new KinematicTree();
         for (int j = 0; j < joints; j++) {
             int parent = j == 0 ? -1 : random.nextInt(j + 1) - 1;
             double[] axis = random.nextBoolean() ? coordinateAxis(random) : unit(random);
-            byte type = random.nextInt(5) == 0 ? KinematicChain.PRISMATIC : KinematicChain.REVOLUTE;
+            byte type = random.nextInt(5) == 0 ? KinematicTree.PRISMATIC : KinematicTree.REVOLUTE;
             double[] rotation = random.nextBoolean() ? null : UrdfReader.rollPitchYaw(new double[] {
                 random.nextDouble() * 3, random.nextDouble() * 3, random.nextDouble() * 3});
             tree.add(parent, type, rotation, random.nextDouble(), random.nextDouble() - 0.5, random.nextDouble() - 0.5,
@@ -117,7 +117,7 @@ class TreeJacobianTest {
         return new double[] {x / length, y / length, z / length};
     }
 
-    private static double[][] effectorAt(KinematicChain tree, double[] values, int joint, double offset, int k) {
+    private static double[][] effectorAt(KinematicTree tree, double[] values, int joint, double offset, int k) {
         double[] moved = values.clone();
         moved[joint] += offset;
         tree.setValues(moved);
@@ -129,7 +129,7 @@ class TreeJacobianTest {
         return new double[][] {{tree.effector(k, 0), tree.effector(k, 1), tree.effector(k, 2)}, rotation};
     }
 
-    private static double[] rotationAt(KinematicChain tree, double[] values, int k) {
+    private static double[] rotationAt(KinematicTree tree, double[] values, int k) {
         tree.setValues(values);
         tree.update();
         double[] rotation = new double[9];

@@ -4,7 +4,7 @@ import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.BallRotation;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.PassKeeper;
 import io.github.iksolver.engine.step.TaskStepper;
 
@@ -54,7 +54,7 @@ public final class CoordinateDescent {
      * puts the chain back and says {@link TaskStepper.Outcome#STALLED}. Leaves {@code errors}
      * evaluated at the chain as it ends.
      */
-    public TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, GoalSet goals, double maxStep,
+    public TaskStepper.Outcome pass(GoalErrors errors, KinematicTree chain, GoalSet goals, double maxStep,
                              double rotationScale) {
         int n = chain.size();
         if (aim.length < 3 * goals.count()) {
@@ -73,7 +73,7 @@ public final class CoordinateDescent {
                 j = first;
                 continue;
             }
-            boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
+            boolean prismatic = chain.type(j) == KinematicTree.PRISMATIC;
             double change = prismatic ? slide(chain, goals, j) : turn(chain, goals, j, rotationScale);
             double cap = prismatic ? maxSlide : TaskStepper.MAX_JOINT_STEP;
             change = Math.max(-cap, Math.min(cap, change));
@@ -82,8 +82,8 @@ public final class CoordinateDescent {
             }
             double old = chain.value(j);
             double value;
-            if (chain.type(j) == KinematicChain.CONTINUOUS) {
-                value = KinematicChain.wrap(old + change);
+            if (chain.type(j) == KinematicTree.CONTINUOUS) {
+                value = KinematicTree.wrap(old + change);
             } else {
                 value = Math.max(chain.minimum(j), Math.min(chain.maximum(j), old + change));
                 change = value - old;
@@ -98,7 +98,7 @@ public final class CoordinateDescent {
         return kept.finish(errors, chain, goals, rotationScale);
     }
 
-    private void copyEffectors(KinematicChain chain) {
+    private void copyEffectors(KinematicTree chain) {
         int count = chain.effectorCount();
         if (effectorPosition.length < 3 * count) {
             effectorPosition = new double[3 * count];
@@ -115,13 +115,13 @@ public final class CoordinateDescent {
     }
 
     /** Turns the effectors below joint {@code j} by {@code angle} about its axis. */
-    private void turnEffectors(KinematicChain chain, int j, double angle) {
+    private void turnEffectors(KinematicTree chain, int j, double angle) {
         BallRotation.axisAngle(chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2), angle, turn);
         rotateEffectors(chain, j, turn);
     }
 
     /** Rotates the effectors below joint {@code j} by the world rotation {@code m} about the joint's position. */
-    private void rotateEffectors(KinematicChain chain, int j, double[] m) {
+    private void rotateEffectors(KinematicTree chain, int j, double[] m) {
         double r00 = m[0], r01 = m[1], r02 = m[2], r10 = m[3], r11 = m[4], r12 = m[5], r20 = m[6], r21 = m[7];
         double r22 = m[8];
         double px = chain.position(j, 0);
@@ -151,7 +151,7 @@ public final class CoordinateDescent {
     }
 
     /** Slides the effectors below joint {@code j} by {@code distance} along its axis. */
-    private void slideEffectors(KinematicChain chain, int j, double distance) {
+    private void slideEffectors(KinematicTree chain, int j, double distance) {
         for (int k = 0; k < chain.effectorCount(); k++) {
             if (below(chain, j, k)) {
                 for (int c = 0; c < 3; c++) {
@@ -162,7 +162,7 @@ public final class CoordinateDescent {
     }
 
     /** Where each position goal is aimed this pass: its target, pulled to within maxStep of its effector. */
-    private void aim(KinematicChain chain, GoalSet goals, double maxStep) {
+    private void aim(KinematicTree chain, GoalSet goals, double maxStep) {
         chain.update();
         for (int i = 0; i < goals.count(); i++) {
             EffectorGoal goal = goals.get(i);
@@ -182,13 +182,13 @@ public final class CoordinateDescent {
     }
 
     /** Whether effector {@code k} moves with joint {@code j}: its joint lies in j's subtree. */
-    private static boolean below(KinematicChain chain, int j, int k) {
+    private static boolean below(KinematicTree chain, int j, int k) {
         int e = chain.effectorJoint(k);
         return e >= j && e < chain.subtreeEnd(j);
     }
 
     /** The best turn of revolute joint {@code j} for the goals below it (radians). */
-    private double turn(KinematicChain chain, GoalSet goals, int j, double rotationScale) {
+    private double turn(KinematicTree chain, GoalSet goals, int j, double rotationScale) {
         return turnAbout(chain, goals, j, chain.worldAxis(j, 0), chain.worldAxis(j, 1), chain.worldAxis(j, 2),
                 rotationScale);
     }
@@ -198,7 +198,7 @@ public final class CoordinateDescent {
      * rotation (fixed axes, so that each turn is exact and the effectors follow it exactly),
      * composed onto its rotation, which is then brought within its limits.
      */
-    private void turnBall(KinematicChain chain, GoalSet goals, int first, double rotationScale) {
+    private void turnBall(KinematicTree chain, GoalSet goals, int first, double rotationScale) {
         double[] local = ballLocal;
         BallRotation.matrix(chain.value(first), chain.value(first + 1), chain.value(first + 2), local, 0);
         for (int k = 0; k < 3; k++) {
@@ -240,7 +240,7 @@ public final class CoordinateDescent {
     }
 
     /** {@code m ← A m Aᵀ}, A the frame of joint {@code joint}: a rotation in its frame, in the world. */
-    private void toWorld(KinematicChain chain, int joint, double[] m) {
+    private void toWorld(KinematicTree chain, int joint, double[] m) {
         double[] am = product;
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {
@@ -259,7 +259,7 @@ public final class CoordinateDescent {
     /**
      * The best turn about world axis {@code a} through joint {@code j}'s position, for the goals below it (radians).
      */
-    private double turnAbout(KinematicChain chain, GoalSet goals, int j, double ax, double ay, double az,
+    private double turnAbout(KinematicTree chain, GoalSet goals, int j, double ax, double ay, double az,
                              double rotationScale) {
         double px = chain.position(j, 0);
         double py = chain.position(j, 1);
@@ -285,7 +285,7 @@ public final class CoordinateDescent {
     }
 
     /** The best slide of prismatic joint {@code j}: the weighted mean of the aimed-at errors along its axis. */
-    private double slide(KinematicChain chain, GoalSet goals, int j) {
+    private double slide(KinematicTree chain, GoalSet goals, int j) {
         double ax = chain.worldAxis(j, 0);
         double ay = chain.worldAxis(j, 1);
         double az = chain.worldAxis(j, 2);

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.fabrik;
 
 import io.github.iksolver.engine.kinematics.Arctangent;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * FABRIK's fast pass for the animation case: a chain of the manual's bones, every joint a ball
@@ -11,7 +11,7 @@ import io.github.iksolver.engine.kinematics.KinematicChain;
  * cone about its parent's direction by rescaling (no angle is computed), its frame the shortest
  * turn from its parent's direction times the twist it had (clamped once, then carried). Its value
  * is that rotation's quaternion, of any length, from half-way vectors: no trigonometry. The
- * values and the frames go to the engine once, at the end ({@link KinematicChain#writeChainFrames}),
+ * values and the frames go to the engine once, at the end ({@link KinematicTree#writeChainFrames}),
  * which turns a quaternion into the rotation vector it keeps only if the value is read.
  * {@link Fabrik} uses it where the chain qualifies ({@link #fits}) and does the general pass
  * otherwise. One per {@link Fabrik}; allocation-free once grown.
@@ -34,13 +34,13 @@ public final class BallChainFabrik extends ChainPass {
 
     /** A serial chain of ball joints on the manual's bones, circular cones, an untwisted tip. */
     @Override
-    boolean structureFits(KinematicChain chain) {
+    boolean structureFits(KinematicTree chain) {
         int n = chain.size();
         if (n % 3 != 0 || chain.tipTranslation(0, 1) != 0 || chain.tipTranslation(0, 2) != 0) {
             return false;
         }
         for (int first = 0; first < n; first += 3) {
-            if (chain.type(first) != KinematicChain.BALL || !chain.originIsTranslationOnly(first)
+            if (chain.type(first) != KinematicTree.BALL || !chain.originIsTranslationOnly(first)
                     || chain.ballLimit(first, 0) != chain.ballLimit(first, 1)) {
                 return false;
             }
@@ -52,7 +52,7 @@ public final class BallChainFabrik extends ChainPass {
     }
 
     @Override
-    int fit(KinematicChain chain) {
+    int fit(KinematicTree chain) {
         int bones = chain.size() / 3;
         lengths = new double[bones];
         cones = new double[4 * bones];
@@ -71,14 +71,14 @@ public final class BallChainFabrik extends ChainPass {
     }
 
     /** One pass toward {@code aim} (x, y, z): the chain's values and frames set once, at the end. */
-    void pass(KinematicChain chain, double ax, double ay, double az) {
+    void pass(KinematicTree chain, double ax, double ay, double az) {
         int bones = chain.size() / 3;
         double[] left = left(chain);
         boolean known = left != null;
         // Where the balls are: as this pass left the chain, the centres in the frames it handed
         // over; otherwise asked for.
         double[] from = left;
-        int stride = KinematicChain.FRAME_STRIDE;
+        int stride = KinematicTree.FRAME_STRIDE;
         int offset = 9;
         if (!known) {
             from = points;
@@ -217,7 +217,7 @@ public final class BallChainFabrik extends ChainPass {
             // any length; its rotation vector is made only if it is read.
             double tw = twists[4 * i];
             double tx = twists[4 * i + 1];
-            int fo = KinematicChain.FRAME_STRIDE * i;
+            int fo = KinematicTree.FRAME_STRIDE * i;
             out[fo + 12] = sw * tw;
             out[fo + 13] = sw * tx;
             out[fo + 14] = sy * tw + sz * tx;
@@ -245,7 +245,7 @@ public final class BallChainFabrik extends ChainPass {
      * range: per bone the half angle's cosine and sine (for the value's quaternion) and the
      * angle's (for the frame).
      */
-    private void twistsFromValues(KinematicChain chain, int bones) {
+    private void twistsFromValues(KinematicTree chain, int bones) {
         for (int i = 0; i < bones; i++) {
             int first = 3 * i;
             double rx = chain.value(first);

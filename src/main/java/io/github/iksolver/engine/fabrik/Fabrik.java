@@ -5,7 +5,7 @@ import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.BallRotation;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.PassKeeper;
 import io.github.iksolver.engine.step.TaskStepper;
 
@@ -29,7 +29,7 @@ import io.github.iksolver.engine.step.TaskStepper;
  *
  * A turn is not capped at 45° as a Jacobian step's is: the forward sweep re-aligns each joint to
  * the backward sweep's positions, a turn of any size, exact about its axis. Each frame is computed
- * once a pass ({@link KinematicChain#updateThrough}), so a pass is O(N). Two common chains take a
+ * once a pass ({@link KinematicTree#updateThrough}), so a pass is O(N). Two common chains take a
  * fast pass with the same sweeps on flat arrays: coned balls ({@link BallChainFabrik}) and
  * revolute joints ({@link HingeChainFabrik}), each with one position goal.
  *
@@ -61,7 +61,7 @@ public final class Fabrik {
     /** Whether the last aims were cut short by the step bound, so that the overshoot played no part. */
     private boolean aimClamped;
 
-    public TaskStepper.Outcome pass(GoalErrors errors, KinematicChain chain, GoalSet goals, double maxStep,
+    public TaskStepper.Outcome pass(GoalErrors errors, KinematicTree chain, GoalSet goals, double maxStep,
                              double rotationScale) {
         int n = chain.size();
         if (pulls.length < n) {
@@ -94,7 +94,7 @@ public final class Fabrik {
     }
 
     /** A backward and a forward sweep toward the aims ({@link #aimAt}). */
-    private void sweeps(KinematicChain chain, GoalSet goals, double maxStep, double rotationScale) {
+    private void sweeps(KinematicTree chain, GoalSet goals, double maxStep, double rotationScale) {
         chain.update();
         boolean balls = ballChain.fits(chain, goals);
         if (balls || hingeChain.fits(chain, goals)) {
@@ -134,7 +134,7 @@ public final class Fabrik {
         aim[3 * i + 2] = ez + scale * dz;
     }
 
-    private void backward(KinematicChain chain, GoalSet goals, double maxStep) {
+    private void backward(KinematicTree chain, GoalSet goals, double maxStep) {
         int n = chain.size();
         java.util.Arrays.fill(pulls, 0, n, 0);
         java.util.Arrays.fill(wanted, 0, 3 * n, 0);
@@ -202,7 +202,7 @@ public final class Fabrik {
         pulls[j]++;
     }
 
-    private static double linkLength(KinematicChain chain, int j, double x, double y, double z) {
+    private static double linkLength(KinematicTree chain, int j, double x, double y, double z) {
         double dx = x - chain.position(j, 0);
         double dy = y - chain.position(j, 1);
         double dz = z - chain.position(j, 2);
@@ -227,7 +227,7 @@ public final class Fabrik {
         return point;
     }
 
-    private void forward(KinematicChain chain, GoalSet goals, double rotationScale) {
+    private void forward(KinematicTree chain, GoalSet goals, double rotationScale) {
         int n = chain.size();
         double maxSlide = TaskStepper.MAX_SLIDE_FRACTION * chain.reach();
         double rho2 = rotationScale * rotationScale;
@@ -245,7 +245,7 @@ public final class Fabrik {
                 continue;
             }
             chain.updateThrough(j);
-            boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
+            boolean prismatic = chain.type(j) == KinematicTree.PRISMATIC;
             double change;
             if (prismatic) {
                 change = slide(chain, goals, j);
@@ -259,7 +259,7 @@ public final class Fabrik {
                 continue;
             }
             double value = chain.value(j) + change;
-            if (!prismatic && chain.type(j) != KinematicChain.CONTINUOUS
+            if (!prismatic && chain.type(j) != KinematicTree.CONTINUOUS
                     && (value < chain.minimum(j) || value > chain.maximum(j))) {
                 // The short way round leaves the limits: the same angle the long way may lie
                 // within them (a pass is not capped as a step is). If not, the clamp keeps the
@@ -269,19 +269,19 @@ public final class Fabrik {
                     value = other;
                 }
             }
-            value = chain.type(j) == KinematicChain.CONTINUOUS ? KinematicChain.wrap(value)
+            value = chain.type(j) == KinematicTree.CONTINUOUS ? KinematicTree.wrap(value)
                     : Math.max(chain.minimum(j), Math.min(chain.maximum(j), value));
             chain.setValue(j, value);
         }
     }
 
     /** Whether the backward sweep put some child or effector of joint {@code j} (a ball's last joint, for a ball). */
-    private boolean hasPull(KinematicChain chain, int j) {
+    private boolean hasPull(KinematicTree chain, int j) {
         int last = chain.isBall(j) ? chain.ballStart(j) + 2 : j;
         return pulls[last] > 0 || hasPulledChild(chain, last);
     }
 
-    private boolean hasPulledChild(KinematicChain chain, int j) {
+    private boolean hasPulledChild(KinematicTree chain, int j) {
         for (int c = chain.firstChild(j); c >= 0; c = chain.nextSibling(c)) {
             if (pulls[c] > 0) {
                 return true;
@@ -295,7 +295,7 @@ public final class Fabrik {
      * where the backward sweep put it, each goal effector on it at its aim (its frame at its
      * orientation goal); {@code pivot} is the joint whose position the turn is about.
      */
-    private void addAims(KinematicChain chain, GoalSet goals, int j, int pivot, double rho2) {
+    private void addAims(KinematicTree chain, GoalSet goals, int j, int pivot, double rho2) {
         double px = chain.position(pivot, 0);
         double py = chain.position(pivot, 1);
         double pz = chain.position(pivot, 2);
@@ -336,7 +336,7 @@ public final class Fabrik {
     private final double[] framed = new double[3];
 
     /** The point at {@code (x, y, z)} in joint {@code j}'s child frame, in the world, as the frame is now. */
-    private double[] inFrame(KinematicChain chain, int j, double x, double y, double z) {
+    private double[] inFrame(KinematicTree chain, int j, double x, double y, double z) {
         for (int row = 0; row < 3; row++) {
             framed[row] = chain.position(j, row) + chain.rotation(j, row, 0) * x + chain.rotation(j, row, 1) * y
                     + chain.rotation(j, row, 2) * z;
@@ -345,12 +345,12 @@ public final class Fabrik {
     }
 
     /** Where effector {@code k}, on joint {@code j}, is as j's frame is now. */
-    private double[] effectorNow(KinematicChain chain, int j, int k) {
+    private double[] effectorNow(KinematicTree chain, int j, int k) {
         return inFrame(chain, j, chain.tipTranslation(k, 0), chain.tipTranslation(k, 1), chain.tipTranslation(k, 2));
     }
 
     /** The slide of prismatic joint {@code j} that best puts its children and effectors where they are wanted. */
-    private double slide(KinematicChain chain, GoalSet goals, int j) {
+    private double slide(KinematicTree chain, GoalSet goals, int j) {
         double ax = chain.worldAxis(j, 0);
         double ay = chain.worldAxis(j, 1);
         double az = chain.worldAxis(j, 2);
@@ -384,7 +384,7 @@ public final class Fabrik {
      * rotation, each composed onto the rotation and applied to the frame the aims are measured
      * from, then the limits.
      */
-    private void fitBall(KinematicChain chain, GoalSet goals, int first, double rho2) {
+    private void fitBall(KinematicTree chain, GoalSet goals, int first, double rho2) {
         int last = first + 2;
         BallRotation.matrix(chain.value(first), chain.value(first + 1), chain.value(last), local, 0);
         for (int k = 0; k < 3; k++) {
@@ -409,7 +409,7 @@ public final class Fabrik {
     }
 
     /** Sets ball {@code first}'s values from {@link #local}, projected onto its limits if {@code limited}. */
-    private void setBall(KinematicChain chain, int first, boolean limited) {
+    private void setBall(KinematicTree chain, int first, boolean limited) {
         BallRotation.fromMatrix(local, ballVector, 0, quaternion);
         if (limited) {
             BallRotation.project(ballVector, 0, chain.ballLimit(first, 0), chain.ballLimit(first, 1),

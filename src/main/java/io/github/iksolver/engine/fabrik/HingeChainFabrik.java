@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.fabrik;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * FABRIK's fast pass for the manual's own case: a serial chain of revolute joints on
@@ -14,7 +14,7 @@ import io.github.iksolver.engine.kinematics.KinematicChain;
  * {@code θ = atan2((u × t)·l, t⊥·l)}, {@code t⊥} the part of t across u: two dot products a joint,
  * both vectors made when the structure changes, and the angle kept as that cosine and sine
  * (limits are told by them too), its arctangent taken only when the value is read. The values, and the frames
- * the sweep made, go to the engine once at the end ({@link KinematicChain#writeChainFrames}).
+ * the sweep made, go to the engine once at the end ({@link KinematicTree#writeChainFrames}).
  * {@link Fabrik} uses it where the chain qualifies ({@link #fits}); where no limit binds, the
  * general pass gives the same angles by {@link ExactTurn}, a joint at a time through the engine.
  * One per {@link Fabrik}; allocation-free once grown.
@@ -46,16 +46,16 @@ public final class HingeChainFabrik extends ChainPass {
 
     /** A serial chain of revolute joints on translation-only origins, a translation-only tip. */
     @Override
-    boolean structureFits(KinematicChain chain) {
+    boolean structureFits(KinematicTree chain) {
         for (int j = 0; j < chain.size(); j++) {
             byte type = chain.type(j);
-            if (type != KinematicChain.REVOLUTE && type != KinematicChain.CONTINUOUS
+            if (type != KinematicTree.REVOLUTE && type != KinematicTree.CONTINUOUS
                     || !chain.originIsTranslationOnly(j)) {
                 return false;
             }
             // The angle is made from its cosine and sine, in (−π, π]: limits beyond a half turn
             // either way (a joint that may turn twice round) take the general pass.
-            if (type == KinematicChain.REVOLUTE && (chain.minimum(j) < -Math.PI || chain.maximum(j) > Math.PI)) {
+            if (type == KinematicTree.REVOLUTE && (chain.minimum(j) < -Math.PI || chain.maximum(j) > Math.PI)) {
                 return false;
             }
         }
@@ -63,7 +63,7 @@ public final class HingeChainFabrik extends ChainPass {
     }
 
     @Override
-    int fit(KinematicChain chain) {
+    int fit(KinematicTree chain) {
         int n = chain.size();
         axes = new double[3 * n];
         axisKinds = new int[n];
@@ -99,7 +99,7 @@ public final class HingeChainFabrik extends ChainPass {
             links[o + 1] = ty;
             links[o + 2] = tz;
             lengths[j] = Math.sqrt(tx * tx + ty * ty + tz * tz);
-            wraps[j] = chain.type(j) == KinematicChain.CONTINUOUS;
+            wraps[j] = chain.type(j) == KinematicTree.CONTINUOUS;
             double low = chain.minimum(j);
             double high = chain.maximum(j);
             int l = LIMIT_STRIDE * j;
@@ -115,13 +115,13 @@ public final class HingeChainFabrik extends ChainPass {
     }
 
     /** One pass toward {@code aim} (x, y, z): the chain's values and frames set once, at the end. */
-    void pass(KinematicChain chain, double ax, double ay, double az) {
+    void pass(KinematicTree chain, double ax, double ay, double az) {
         int n = chain.size();
         double[] left = left(chain);
         // As this pass left the chain: its values, and the joints where the frames it handed over
         // put them; otherwise asked for.
         double[] from = left;
-        int stride = KinematicChain.FRAME_STRIDE;
+        int stride = KinematicTree.FRAME_STRIDE;
         int offset = 9;
         if (left == null) {
             from = points;
@@ -213,7 +213,7 @@ public final class HingeChainFabrik extends ChainPass {
                 double g22 = f20 * r02 + f21 * r12 + f22 * r22;
                 f00 = g00; f01 = g01; f02 = g02; f10 = g10; f11 = g11; f12 = g12; f20 = g20; f21 = g21; f22 = g22;
             }
-            int fo = KinematicChain.FRAME_STRIDE * j;
+            int fo = KinematicTree.FRAME_STRIDE * j;
             out[fo] = f00; out[fo + 1] = f01; out[fo + 2] = f02;
             out[fo + 3] = f10; out[fo + 4] = f11; out[fo + 5] = f12;
             out[fo + 6] = f20; out[fo + 7] = f21; out[fo + 8] = f22;

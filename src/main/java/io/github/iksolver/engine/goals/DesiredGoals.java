@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.goals;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 
@@ -70,7 +70,7 @@ public final class DesiredGoals<K> {
     /** The goals in the set's order, so that refreshing them needs no iterator. */
     private Desired[] members = new Desired[1];
     private boolean membershipStale = true;
-    private KinematicChain arrangedChain;
+    private KinematicTree arrangedChain;
     private long arrangedStructure = -1;
 
     /** A new goal for an effector that had one only refills its target: the main loop's case, allocation-free. */
@@ -125,7 +125,7 @@ public final class DesiredGoals<K> {
      *
      * @throws IllegalStateException if there is none, or a goal's bone no longer ends the tree
      */
-    public GoalSet targets(KinematicChain chain, double tolerance) {
+    public GoalSet targets(KinematicTree chain, double tolerance) {
         if (membershipStale || chain != arrangedChain || chain.structureRevision() != arrangedStructure) {
             arrange(chain);
         }
@@ -140,7 +140,7 @@ public final class DesiredGoals<K> {
      * Rebuilds the set: a goal was added or removed, or the tree changed (kept apart so that the per-frame path stays
      * small).
      */
-    private void arrange(KinematicChain chain) {
+    private void arrange(KinematicTree chain) {
         if (isEmpty()) {
             throw new IllegalStateException("no desired end-effector position: call setDesiredEndEffectorPos first");
         }

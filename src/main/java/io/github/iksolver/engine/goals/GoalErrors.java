@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.goals;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Orientations;
 
 /**
@@ -17,7 +17,7 @@ public final class GoalErrors {
     public double[] error = new double[6];
     private final double[] quaternion = new double[4];
     /** What the last evaluation was of, so that the next one can be reused. */
-    private KinematicChain evaluatedChain;
+    private KinematicTree evaluatedChain;
     private long evaluatedChainRevision;
     private long evaluatedStructure = -1;
     private GoalSet evaluatedTargets;
@@ -116,7 +116,7 @@ public final class GoalErrors {
     }
 
     /** Evaluates the error of the tree's current pose against its goals; returns the weighted error. */
-    public double evaluate(KinematicChain chain, GoalSet goals, double rotationScale) {
+    public double evaluate(KinematicTree chain, GoalSet goals, double rotationScale) {
         long goalsRevision = goals.revision();
         // The same goals on the same tree (a line search's trials): the layout stands.
         boolean sameGoals = chain == evaluatedChain && goals == evaluatedTargets
@@ -128,7 +128,7 @@ public final class GoalErrors {
         return recompute(chain, goals, rotationScale, goalsRevision, sameGoals);
     }
 
-    private double recompute(KinematicChain chain, GoalSet goals, double rotationScale, long goalsRevision,
+    private double recompute(KinematicTree chain, GoalSet goals, double rotationScale, long goalsRevision,
                              boolean sameGoals) {
         evaluatedChain = chain;
         evaluatedChainRevision = chain.revision();
@@ -147,7 +147,7 @@ public final class GoalErrors {
     }
 
     /** One goal, the manual's case and every chain's: no levels or components to add up. */
-    private double evaluateOne(KinematicChain chain, double rotationScale) {
+    private double evaluateOne(KinematicTree chain, double rotationScale) {
         EffectorGoal goal = layout.target(0);
         double own = goalError(chain, goal, 0, rotationScale);
         positionError = lastDistance;
@@ -161,7 +161,7 @@ public final class GoalErrors {
         return weightedError;
     }
 
-    private double evaluateMany(KinematicChain chain, double rotationScale) {
+    private double evaluateMany(KinematicTree chain, double rotationScale) {
         int levels = layout.levels;
         if (levelError.length < levels) {
             levelError = new double[levels];
@@ -219,7 +219,7 @@ public final class GoalErrors {
      * Writes one goal's error rows from {@code row}; returns its squared (unweighted) length, leaves distance and angle
      * in the fields.
      */
-    private double goalError(KinematicChain chain, EffectorGoal goal, int row, double rotationScale) {
+    private double goalError(KinematicTree chain, EffectorGoal goal, int row, double rotationScale) {
         int e = goal.effector;
         double own = 0;
         lastDistance = 0;

@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.goals;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * Where each goal of a {@link GoalSet} sits in a step's rows: goals grouped by independent
@@ -22,7 +22,7 @@ public final class GoalLayout {
     private GoalSet goals;
     private GoalSet sortedGoals;
     private long sortedMembership = -1;
-    private KinematicChain sortedChain;
+    private KinematicTree sortedChain;
     private long sortedStructure = -1;
     private final int[] denseLevel = new int[EffectorGoal.MAX_PRIORITY + 1];
     /**
@@ -58,7 +58,7 @@ public final class GoalLayout {
      * ({@code revision}, {@link GoalSet#revision()}) nor the tree's structure changed, as between
      * the steps of one solve.
      */
-    void arrange(KinematicChain chain, GoalSet set, long revision) {
+    void arrange(KinematicTree chain, GoalSet set, long revision) {
         if (set == goals && chain == sortedChain && chain.structureRevision() == sortedStructure
                 && merged == arrangedMerged && (revision == arrangedRevision || set.shape() == arrangedShape)) {
             // Only where the goals are changed (a main loop's new target): rows and levels stand.
@@ -69,7 +69,7 @@ public final class GoalLayout {
     }
 
     /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
-    private void rearrange(KinematicChain chain, GoalSet set, long revision) {
+    private void rearrange(KinematicTree chain, GoalSet set, long revision) {
         arrangedRevision = revision;
         arrangedShape = set.shape();
         arrangedMerged = merged;
@@ -140,7 +140,7 @@ public final class GoalLayout {
      * Finds the independent components (goals joined when their effectors share a joint), then
      * insertion-sorts by component and effector joint: stable, and run only when the goals change.
      */
-    private void sort(KinematicChain chain, GoalSet set) {
+    private void sort(KinematicTree chain, GoalSet set) {
         int n = chain.size();
         if (owner.length < n) {
             owner = new int[n];
@@ -173,7 +173,7 @@ public final class GoalLayout {
         }
     }
 
-    private boolean after(KinematicChain chain, GoalSet set, int goal, int otherComponent, int otherJoint) {
+    private boolean after(KinematicTree chain, GoalSet set, int goal, int otherComponent, int otherJoint) {
         return component[goal] != otherComponent ? component[goal] > otherComponent
                 : chain.effectorJoint(set.get(goal).effector) > otherJoint;
     }
@@ -198,7 +198,7 @@ public final class GoalLayout {
      * For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero),
      * and its component.
      */
-    private void rowRanges(KinematicChain chain) {
+    private void rowRanges(KinematicTree chain) {
         int n = chain.size();
         if (rowFrom.length < n) {
             rowFrom = new int[n];

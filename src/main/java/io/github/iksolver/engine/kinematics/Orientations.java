@@ -8,12 +8,12 @@ public final class Orientations {
     }
 
     /** The unit quaternion of the end effector's world orientation. */
-    public static Quaternion effector(KinematicChain chain) {
+    public static Quaternion effector(KinematicTree chain) {
         return effector(chain, 0);
     }
 
     /** The orientation of end effector {@code effector}, after an update. */
-    public static Quaternion effector(KinematicChain chain, int effector) {
+    public static Quaternion effector(KinematicTree chain, int effector) {
         double[] q = new double[4];
         int e = effector;
         quaternion(chain.effectorRotation(e, 0, 0), chain.effectorRotation(e, 0, 1), chain.effectorRotation(e, 0, 2),
@@ -23,7 +23,7 @@ public final class Orientations {
     }
 
     /** The unit quaternion of the world orientation of joint {@code joint}'s child link. */
-    public static Quaternion link(KinematicChain chain, int joint) {
+    public static Quaternion link(KinematicTree chain, int joint) {
         double[] q = new double[4];
         quaternion(chain.rotation(joint, 0, 0), chain.rotation(joint, 0, 1), chain.rotation(joint, 0, 2),
                 chain.rotation(joint, 1, 0), chain.rotation(joint, 1, 1), chain.rotation(joint, 1, 2),
@@ -80,7 +80,7 @@ public final class Orientations {
      * {@code scale}, for end effector {@code effector}; returns its angle, in {@code [0, π]}. {@code q}
      * is scratch for four values.
      */
-    public static double error(double[] target, KinematicChain chain, int effector, double[] out, int offset,
+    public static double error(double[] target, KinematicTree chain, int effector, double[] out, int offset,
             double scale,
                         double[] q) {
         // m = target · effectorᵀ

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /** FABRIK: a frame is one backward and forward pass ({@link Fabrik}, the workspace's own). */
@@ -12,7 +12,7 @@ public final class FabrikMove implements MoveRule {
     }
 
     @Override
-    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, GoalSet goals, double damping,
+    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicTree chain, GoalSet goals, double damping,
                                     double maxStep, double rotationScale) {
         return workspace.fabrik().pass(workspace.stepper().errors(), chain, goals, maxStep, rotationScale);
     }

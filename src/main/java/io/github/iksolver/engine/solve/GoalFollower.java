@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
@@ -63,7 +63,7 @@ public final class GoalFollower {
     private final TaskStepper stepper;
     private final TaskStepper planStepper = new TaskStepper();
     private final RestartingSolver planner = new RestartingSolver(planStepper);
-    private KinematicChain planChain;
+    private KinematicTree planChain;
     private final SolverSettings planSettings = SolverSettings.forEngine();
     private long planGeometry = -1;
     private double[] plan = new double[0];
@@ -117,7 +117,7 @@ public final class GoalFollower {
         windowError = Double.POSITIVE_INFINITY;
     }
 
-    public Status step(KinematicChain chain, GoalSet target, MoveRule move, double damping, double maxStep,
+    public Status step(KinematicTree chain, GoalSet target, MoveRule move, double damping, double maxStep,
                     double rotationScale, long seed) {
         int n = chain.size();
         if (plan.length < n) {
@@ -207,7 +207,7 @@ public final class GoalFollower {
      * One frame's slice of the plan search; when the search ends, the arm follows the plan found,
      * or, with none, rests where it stands.
      */
-    private Status searchPlan(KinematicChain chain, GoalSet target, double rotationScale) {
+    private Status searchPlan(KinematicTree chain, GoalSet target, double rotationScale) {
         if (!advancePlan(chain, target, rotationScale)) {
             return Status.MOVING;
         }
@@ -221,13 +221,13 @@ public final class GoalFollower {
         return rest(chain);
     }
 
-    private Status rest(KinematicChain chain) {
+    private Status rest(KinematicTree chain) {
         atRest = true;
         chain.copyValuesTo(resting);
         return Status.UNREACHABLE;
     }
 
-    private static boolean sameValues(KinematicChain chain, double[] values) {
+    private static boolean sameValues(KinematicTree chain, double[] values) {
         for (int j = 0; j < chain.size(); j++) {
             if (chain.value(j) != values[j]) {
                 return false;
@@ -242,7 +242,7 @@ public final class GoalFollower {
      * that, the closest configuration found, if it is clearly closer to the target than where the
      * arm stands when the search ends. {@link #advancePlan} carries it out a slice a frame.
      */
-    private void beginPlan(KinematicChain chain, long seed) {
+    private void beginPlan(KinematicTree chain, long seed) {
         if (planChain == null || planGeometry != chain.structureRevision()) {
             // Only when the bones themselves changed: a plan per stall allocates nothing.
             planChain = chain.copy();
@@ -262,7 +262,7 @@ public final class GoalFollower {
      * Takes at most {@link #planStepsPerFrame} steps of the plan search; returns whether it has
      * ended, with {@link #found} telling whether {@link #plan} holds a configuration to head for.
      */
-    private boolean advancePlan(KinematicChain chain, GoalSet target, double rotationScale) {
+    private boolean advancePlan(KinematicTree chain, GoalSet target, double rotationScale) {
         int steps = planStepsPerFrame(chain.size());
         while (true) {
             if (attempt >= 0) {
@@ -290,7 +290,7 @@ public final class GoalFollower {
     }
 
     /** Weighs the solve just ended against the best so far; returns whether the search is over. */
-    private boolean attemptEnded(KinematicChain chain, GoalSet target, double rotationScale) {
+    private boolean attemptEnded(KinematicTree chain, GoalSet target, double rotationScale) {
         double distance = squaredDistance(planChain, start);
         if (planner.reached()) {
             if (!solved || distance < bestDistance) {
@@ -327,12 +327,12 @@ public final class GoalFollower {
      * The squared joint-space distance from {@code values} to the chain's configuration, the short way round for
      * continuous joints.
      */
-    private static double squaredDistance(KinematicChain chain, double[] values) {
+    private static double squaredDistance(KinematicTree chain, double[] values) {
         double sum = 0;
         for (int j = 0; j < chain.size(); j++) {
             double d = chain.value(j) - values[j];
-            if (chain.type(j) == KinematicChain.CONTINUOUS) {
-                d = KinematicChain.wrap(d);
+            if (chain.type(j) == KinematicTree.CONTINUOUS) {
+                d = KinematicTree.wrap(d);
             }
             sum += d * d;
         }
@@ -345,7 +345,7 @@ public final class GoalFollower {
      * effector moves no farther than {@code maxStep}, never below the fraction that the
      * per-joint bound {@code Σ |Δ_j| · beyond_j} already guarantees.
      */
-    private boolean headForPlan(KinematicChain chain, double maxStep) {
+    private boolean headForPlan(KinematicTree chain, double maxStep) {
         int n = chain.size();
         chain.copyValuesTo(start);
         chain.reachesBeyond(beyond);
@@ -354,12 +354,12 @@ public final class GoalFollower {
         double bound = 0;
         for (int j = 0; j < n; j++) {
             double d = plan[j] - start[j];
-            if (chain.type(j) == KinematicChain.CONTINUOUS) {
-                d = KinematicChain.wrap(d);
+            if (chain.type(j) == KinematicTree.CONTINUOUS) {
+                d = KinematicTree.wrap(d);
             }
             direction[j] = d;
             double size = Math.abs(d);
-            boolean prismatic = chain.type(j) == KinematicChain.PRISMATIC;
+            boolean prismatic = chain.type(j) == KinematicTree.PRISMATIC;
             double cap = prismatic ? maxSlide : TaskStepper.MAX_JOINT_STEP;
             if (size > cap) {
                 fraction = Math.min(fraction, cap / size);
@@ -398,7 +398,7 @@ public final class GoalFollower {
     }
 
     /** Whether no end effector moved farther than {@code maxStep} from where the frame began. */
-    private boolean withinStep(KinematicChain chain, double maxStep) {
+    private boolean withinStep(KinematicTree chain, double maxStep) {
         for (int k = 0; k < chain.effectorCount(); k++) {
             if (chain.effectorDistanceSquared(k, startEffectors, 3 * k) > maxStep * maxStep) {
                 return false;

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.StepRule;
 import io.github.iksolver.engine.step.TaskStepper;
 
@@ -14,7 +14,7 @@ public final class JacobianMove implements MoveRule {
     }
 
     @Override
-    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, GoalSet goals, double damping,
+    public TaskStepper.Outcome move(MoveWorkspace workspace, KinematicTree chain, GoalSet goals, double damping,
                                     double maxStep, double rotationScale) {
         return workspace.stepper().step(chain, goals, rule, damping, maxStep, rotationScale);
     }

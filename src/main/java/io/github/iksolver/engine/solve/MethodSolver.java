@@ -2,7 +2,7 @@ package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
@@ -31,7 +31,7 @@ public final class MethodSolver {
     }
 
     /** Solves from the chain's current values by {@code move}, a method's frame; leaves the chain where it ends. */
-    public void solve(KinematicChain chain, GoalSet goals, MoveRule move, SolverSettings settings) {
+    public void solve(KinematicTree chain, GoalSet goals, MoveRule move, SolverSettings settings) {
         boolean timed = settings.budgetNanos != Long.MAX_VALUE;
         long started = timed ? System.nanoTime() : 0;
         double damping = settings.frameDamping(chain);

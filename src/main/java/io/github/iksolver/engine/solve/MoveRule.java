@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
@@ -22,7 +22,7 @@ public interface MoveRule {
      * @return {@link TaskStepper.Outcome#STALLED} if nothing it could do reduced the error (the
      *     chain then stays as it was)
      */
-    TaskStepper.Outcome move(MoveWorkspace workspace, KinematicChain chain, GoalSet goals, double damping,
+    TaskStepper.Outcome move(MoveWorkspace workspace, KinematicTree chain, GoalSet goals, double damping,
             double maxStep,
                              double rotationScale);
 }

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.LevenbergMarquardtRule;
 import io.github.iksolver.engine.step.TaskStepper;
 
@@ -47,14 +47,14 @@ public final class PostureRefiner {
     }
 
     /** From a configuration that meets every goal, moves toward the rest pose while they stay met. */
-    public void refine(KinematicChain chain, GoalSet goals, TaskStepper stepper, SolverSettings settings) {
+    public void refine(KinematicTree chain, GoalSet goals, TaskStepper stepper, SolverSettings settings) {
         // Every goal is met: the posture moves in the null space of all of them, as one level.
         stepper.errors().mergeLevels(true);
         refineMerged(chain, goals, stepper, settings);
         stepper.errors().mergeLevels(false);
     }
 
-    private void refineMerged(KinematicChain chain, GoalSet goals, TaskStepper stepper, SolverSettings settings) {
+    private void refineMerged(KinematicTree chain, GoalSet goals, TaskStepper stepper, SolverSettings settings) {
         double damping = settings.solveDamping(chain);
         double rotationScale = settings.rotationScale(chain);
         int n = chain.size();
@@ -100,12 +100,12 @@ public final class PostureRefiner {
         }
     }
 
-    private double difference(KinematicChain chain, int j) {
+    private double difference(KinematicTree chain, int j) {
         double d = rest[j] - chain.value(j);
-        return chain.type(j) == KinematicChain.CONTINUOUS ? KinematicChain.wrap(d) : d;
+        return chain.type(j) == KinematicTree.CONTINUOUS ? KinematicTree.wrap(d) : d;
     }
 
-    private double distance(KinematicChain chain) {
+    private double distance(KinematicTree chain) {
         double sum = 0;
         for (int j = 0; j < chain.size(); j++) {
             double d = difference(chain, j);

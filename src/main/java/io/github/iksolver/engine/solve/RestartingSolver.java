@@ -3,7 +3,7 @@ package io.github.iksolver.engine.solve;
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.LeastSquaresNewton;
 import io.github.iksolver.engine.step.LevenbergMarquardtRule;
 import io.github.iksolver.engine.step.OutOfReachGoals;
@@ -95,7 +95,7 @@ public final class RestartingSolver {
     }
 
     /** Solves for every goal at once from the tree's current values; leaves it at the best configuration found. */
-    public void solve(KinematicChain chain, GoalSet goals, SolverSettings settings) {
+    public void solve(KinematicTree chain, GoalSet goals, SolverSettings settings) {
         begin(chain, goals, settings, false);
         advance(Integer.MAX_VALUE);
     }
@@ -113,7 +113,7 @@ public final class RestartingSolver {
      * method only on at most {@value LeastSquaresNewton#MOST_JOINTS_IN_A_FRAME} joints (a polish is
      * not cut into slices), more aimed steps settling it otherwise.
      */
-    void begin(KinematicChain chain, GoalSet goals, SolverSettings settings, boolean inFrames) {
+    void begin(KinematicTree chain, GoalSet goals, SolverSettings settings, boolean inFrames) {
         newtonJoints = inFrames ? LeastSquaresNewton.MOST_JOINTS_IN_A_FRAME : LeastSquaresNewton.MOST_JOINTS;
         this.chain = chain;
         this.goals = goals;
@@ -213,7 +213,7 @@ public final class RestartingSolver {
     private enum Phase { STEPPING, POLISHING, FINISHING, DONE }
 
     private Phase phase = Phase.DONE;
-    private KinematicChain chain;
+    private KinematicTree chain;
     private GoalSet goals;
     private SolverSettings settings;
     private long started;
@@ -455,7 +455,7 @@ public final class RestartingSolver {
     }
 
     /** No configuration comes nearer a position than its distance from the first joint minus the reach. */
-    private static double unreachableFloor(KinematicChain chain, EffectorGoal goal) {
+    private static double unreachableFloor(KinematicTree chain, EffectorGoal goal) {
         // Only a position clearly out of reach: one within tolerance of the reach can still be met.
         double beyond = OutOfReachGoals.floor(chain, goal);
         return beyond > 0 ? beyond + goal.distanceTolerance : 0;
@@ -470,7 +470,7 @@ public final class RestartingSolver {
     static final int FULL_RESTART_EVERY = 3;
     private boolean[] kept = new boolean[0];
 
-    private void restart(KinematicChain chain, boolean severalGoals, long seed) {
+    private void restart(KinematicTree chain, boolean severalGoals, long seed) {
         if (!seeded) {
             random.setSeed(seed);
             seeded = true;
@@ -483,7 +483,7 @@ public final class RestartingSolver {
             }
             double low;
             double span;
-            if (chain.type(j) == KinematicChain.CONTINUOUS || chain.isBall(j)) {
+            if (chain.type(j) == KinematicTree.CONTINUOUS || chain.isBall(j)) {
                 // A ball's rotation vector drawn in a cube of ±π is any rotation; the step after
                 // it brings it within the ball's limits.
                 low = -Math.PI;
@@ -492,14 +492,14 @@ public final class RestartingSolver {
                 // Limits wider than a turn repeat themselves; one turn of them is enough to sample.
                 low = chain.minimum(j);
                 double width = chain.maximum(j) - low;
-                span = chain.type(j) == KinematicChain.PRISMATIC ? width : Math.min(width, 2 * Math.PI);
+                span = chain.type(j) == KinematicTree.PRISMATIC ? width : Math.min(width, 2 * Math.PI);
             }
             chain.setValue(j, low + span * random.nextDouble());
         }
     }
 
     /** Marks the joints that move a reached goal's effector; returns whether some joint is left to redraw. */
-    private boolean markKept(KinematicChain chain) {
+    private boolean markKept(KinematicTree chain) {
         int n = chain.size();
         if (kept.length < n) {
             kept = new boolean[n];

@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.solve;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Validation;
 
 import java.time.Duration;
@@ -78,31 +78,31 @@ public final class SolverSettings {
      * that reaches nowhere (every effector on its joints' axes: a pan-tilt head that only aims),
      * whose orientation goals must still weigh and whose frames must still step.
      */
-    private static double scale(KinematicChain chain) {
+    private static double scale(KinematicTree chain) {
         double reach = chain.reach();
         return reach > 0 ? reach : 1;
     }
 
     /** λ of a frame's damped least squares, length units. */
-    public double frameDamping(KinematicChain chain) {
+    public double frameDamping(KinematicTree chain) {
         return Double.isNaN(damping) ? FRAME_DAMPING_FRACTION * scale(chain) : damping;
     }
 
     /** λ₀ of the Levenberg-Marquardt solve; never zero, so that the damping stays positive. */
-    double solveDamping(KinematicChain chain) {
+    double solveDamping(KinematicTree chain) {
         return SOLVE_DAMPING_FRACTION * scale(chain);
     }
 
-    public double tolerance(KinematicChain chain) {
+    public double tolerance(KinematicTree chain) {
         return Double.isNaN(tolerance) ? TOLERANCE_FRACTION * scale(chain) : tolerance;
     }
 
-    public double maxStep(KinematicChain chain) {
+    public double maxStep(KinematicTree chain) {
         return maxStepFraction * scale(chain);
     }
 
     /** The length per radian that weighs orientation errors against position errors. */
-    public double rotationScale(KinematicChain chain) {
+    public double rotationScale(KinematicTree chain) {
         return ROTATION_WEIGHT_FRACTION * scale(chain);
     }
 }

@@ -4,7 +4,7 @@ import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalLayout;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.linalg.DenseCholesky;
 
 import java.util.Arrays;
@@ -63,7 +63,7 @@ public final class LeastSquaresNewton {
      * lowered error), -1 where the tree is not of the kind it takes or more than {@code mostJoints}
      * (at most {@link #MOST_JOINTS}) joints move the goals.
      */
-    int polish(KinematicChain chain, GoalSet goals, double rotationScale, double tolerance, int mostJoints) {
+    int polish(KinematicTree chain, GoalSet goals, double rotationScale, double tolerance, int mostJoints) {
         int n = chain.size();
         double error = errors.evaluate(chain, goals, rotationScale);
         int count = selectJoints(chain, n);
@@ -102,7 +102,7 @@ public final class LeastSquaresNewton {
                 for (int a = 0; a < count; a++) {
                     int j = joints[a];
                     double value = start[j] + step[a];
-                    if (chain.type(j) != KinematicChain.CONTINUOUS) {
+                    if (chain.type(j) != KinematicTree.CONTINUOUS) {
                         value = Math.max(chain.minimum(j), Math.min(chain.maximum(j), value));
                     }
                     chain.setValue(j, value);
@@ -130,7 +130,7 @@ public final class LeastSquaresNewton {
     }
 
     /** The joints that move some goal, if none is a ball; returns how many (0 with a ball). */
-    private int selectJoints(KinematicChain chain, int n) {
+    private int selectJoints(KinematicTree chain, int n) {
         if (local.length < n) {
             local = new int[n];
             joints = new int[n];
@@ -158,7 +158,7 @@ public final class LeastSquaresNewton {
     }
 
     /** The Hessian (Gauss-Newton's and the positions' second-order term) and the descent direction, here. */
-    private void fill(KinematicChain chain, GoalSet goals, double rotationScale, int count) {
+    private void fill(KinematicTree chain, GoalSet goals, double rotationScale, int count) {
         GoalLayout layout = errors.layout;
         int rows = layout.rows;
         Arrays.fill(hessian, 0, count * count, 0);
@@ -205,7 +205,7 @@ public final class LeastSquaresNewton {
         for (int a = 0; a < count; a++) {
             int j = joints[a];
             double v = chain.value(j);
-            boolean continuous = chain.type(j) == KinematicChain.CONTINUOUS;
+            boolean continuous = chain.type(j) == KinematicTree.CONTINUOUS;
             held[a] = !continuous
                     && (v <= chain.minimum(j) && gradient[a] < 0 || v >= chain.maximum(j) && gradient[a] > 0);
         }
@@ -218,7 +218,7 @@ public final class LeastSquaresNewton {
      * {@code (ωₐ × ω_b) × (p − o_b) + ω_b × (ωₐ × (p − o_b))}, respectively {@code ωₐ × ω_b}, and
      * nothing with a prismatic {@code a}.
      */
-    private void addCurvature(KinematicChain chain, EffectorGoal goal, int count) {
+    private void addCurvature(KinematicTree chain, EffectorGoal goal, int count) {
         int e = goal.effector;
         double px = chain.effector(e, 0);
         double py = chain.effector(e, 1);
@@ -231,12 +231,12 @@ public final class LeastSquaresNewton {
             double bx = chain.worldAxis(b, 0);
             double by = chain.worldAxis(b, 1);
             double bz = chain.worldAxis(b, 2);
-            boolean prismaticB = chain.type(b) == KinematicChain.PRISMATIC;
+            boolean prismaticB = chain.type(b) == KinematicTree.PRISMATIC;
             double rx = px - chain.position(b, 0);
             double ry = py - chain.position(b, 1);
             double rz = pz - chain.position(b, 2);
             for (int a = b; a >= 0; a = chain.parent(a)) {
-                if (chain.type(a) == KinematicChain.PRISMATIC) {
+                if (chain.type(a) == KinematicTree.PRISMATIC) {
                     continue;
                 }
                 double ax = chain.worldAxis(a, 0);
@@ -277,7 +277,7 @@ public final class LeastSquaresNewton {
      * moved to the right-hand side, and the rest solved again. Returns false if a system is not
      * definite.
      */
-    private boolean solve(KinematicChain chain, int count, double damping) {
+    private boolean solve(KinematicTree chain, int count, double damping) {
         double scale = Double.MIN_NORMAL;
         for (int a = 0; a < count; a++) {
             scale = Math.max(scale, Math.abs(hessian[a * count + a]));
@@ -315,7 +315,7 @@ public final class LeastSquaresNewton {
                     return false;
                 }
                 int j = joints[a];
-                if (fixed[a] || chain.type(j) == KinematicChain.CONTINUOUS) {
+                if (fixed[a] || chain.type(j) == KinematicTree.CONTINUOUS) {
                     continue;
                 }
                 double wanted = chain.value(j) + step[a];
@@ -332,7 +332,7 @@ public final class LeastSquaresNewton {
         }
         double largest = 0;
         for (int a = 0; a < count; a++) {
-            if (chain.type(joints[a]) != KinematicChain.PRISMATIC) {
+            if (chain.type(joints[a]) != KinematicTree.PRISMATIC) {
                 largest = Math.max(largest, Math.abs(step[a]));
             }
         }

@@ -4,7 +4,7 @@ import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalLayout;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * The goals of a solve that lie clearly beyond their effectors' reach, and how a solve steps with
@@ -40,7 +40,7 @@ public final class OutOfReachGoals {
      * reached): its distance from the origin of the first joint on its effector's path, which no
      * joint moves, less the path's reach.
      */
-    static double beyondReach(KinematicChain chain, EffectorGoal goal) {
+    static double beyondReach(KinematicTree chain, EffectorGoal goal) {
         if (!goal.hasPosition) {
             return 0;
         }
@@ -55,13 +55,13 @@ public final class OutOfReachGoals {
     }
 
     /** How far a goal lies beyond reach where that is more than its tolerance (it cannot be met); 0 otherwise. */
-    public static double floor(KinematicChain chain, EffectorGoal goal) {
+    public static double floor(KinematicTree chain, EffectorGoal goal) {
         double by = beyondReach(chain, goal);
         return by > goal.distanceTolerance ? by : 0;
     }
 
     /** Looks at a solve's goals; returns whether some lies clearly (beyond its tolerance) out of reach. */
-    public boolean begin(KinematicChain chain, GoalSet solveGoals, double rotationScale) {
+    public boolean begin(KinematicTree chain, GoalSet solveGoals, double rotationScale) {
         int count = solveGoals.count();
         boolean any = false;
         if (beyond.length < count) {
@@ -105,7 +105,7 @@ public final class OutOfReachGoals {
     }
 
     /** The goals the next step aims at, from the tree's present pose. */
-    public GoalSet aim(KinematicChain chain) {
+    public GoalSet aim(KinematicTree chain) {
         chain.update();
         for (int i = 0; i < goals.count(); i++) {
             if (beyond[i] > 0) {
@@ -126,7 +126,7 @@ public final class OutOfReachGoals {
     }
 
     /** The weighted error of the solve's own goals at the tree's present pose. */
-    public double error(KinematicChain chain, double rotationScale) {
+    public double error(KinematicTree chain, double rotationScale) {
         return truth.evaluate(chain, goals, rotationScale);
     }
 
@@ -165,7 +165,7 @@ public final class OutOfReachGoals {
      * one goal's aimed steps approach only slowly; returns the steps taken, -1 for a tree it does
      * not take or with more than {@code mostJoints} joints to solve for.
      */
-    public int polish(KinematicChain chain, double rotationScale, double tolerance, int mostJoints) {
+    public int polish(KinematicTree chain, double rotationScale, double tolerance, int mostJoints) {
         return newton.polish(chain, goals, rotationScale, tolerance, mostJoints);
     }
 
@@ -180,7 +180,7 @@ public final class OutOfReachGoals {
      *
      * @param evaluated an evaluation of {@code solveGoals}, for its components
      */
-    public int split(KinematicChain chain, GoalSet solveGoals, GoalErrors evaluated) {
+    public int split(KinematicTree chain, GoalSet solveGoals, GoalErrors evaluated) {
         GoalLayout layout = evaluated.layout;
         if (layout.components < 2 || layout.levels > 1) {
             return 0;

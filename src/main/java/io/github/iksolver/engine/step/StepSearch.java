@@ -3,7 +3,7 @@ package io.github.iksolver.engine.step;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalLayout;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * The line search of a step (see {@link TaskStepper}): from the pose the step began at, tries the
@@ -58,7 +58,7 @@ public final class StepSearch {
     }
 
     /** Before a step: what the search compares against, the error and where every effector is. */
-    void remember(KinematicChain chain, double maxStep) {
+    void remember(KinematicTree chain, double maxStep) {
         if (saved.length < chain.size()) {
             saved = new double[chain.size()];
         }
@@ -78,7 +78,7 @@ public final class StepSearch {
         rememberMany(chain, maxStep);
     }
 
-    private void rememberMany(KinematicChain chain, double maxStep) {
+    private void rememberMany(KinematicTree chain, double maxStep) {
         int levels = layout.levels;
         if (startLevelError.length < levels) {
             startLevelError = new double[levels];
@@ -143,7 +143,7 @@ public final class StepSearch {
      * error clamp aims there, and this holds the nonlinear remainder to it too, so that a frame
      * never jumps.
      */
-    private boolean withinDisplacement(KinematicChain chain) {
+    private boolean withinDisplacement(KinematicTree chain) {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
@@ -154,7 +154,7 @@ public final class StepSearch {
     }
 
     /** The same for the goals of component {@code component} alone, or of all for -1. */
-    private boolean withinDisplacement(KinematicChain chain, int component) {
+    private boolean withinDisplacement(KinematicTree chain, int component) {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
@@ -175,7 +175,7 @@ public final class StepSearch {
      * levels, for one that improves level {@code firstWorking} or a later one. Leaves the chain at
      * the pose taken, or where it began.
      */
-    TaskStepper.Outcome search(KinematicChain chain, GoalSet goals, double rotationScale, double start,
+    TaskStepper.Outcome search(KinematicTree chain, GoalSet goals, double rotationScale, double start,
                                int firstWorking, double[] delta) {
         chain.copyValuesTo(saved);
         int levels = layout.levels;
@@ -217,7 +217,7 @@ public final class StepSearch {
      * step began stays where it is, and the trials recompute only the frames of the joints they
      * move.
      */
-    private TaskStepper.Outcome componentSearch(KinematicChain chain, GoalSet goals, double rotationScale,
+    private TaskStepper.Outcome componentSearch(KinematicTree chain, GoalSet goals, double rotationScale,
                                                 double[] delta) {
         int n = chain.size();
         int components = layout.components;

@@ -4,7 +4,7 @@ import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalLayout;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * One bounded Jacobian step of a tree toward its goals (a {@link GoalSet}, one {@link EffectorGoal}
@@ -89,7 +89,7 @@ public final class TaskStepper {
      *     move any end effector
      * @param rotationScale the length per radian that weights orientation rows
      */
-    public Outcome step(KinematicChain chain, GoalSet goals, StepRule rule, double damping, double maxStep,
+    public Outcome step(KinematicTree chain, GoalSet goals, StepRule rule, double damping, double maxStep,
                  double rotationScale) {
         return step(chain, goals, rule, damping, maxStep, rotationScale, 0);
     }
@@ -99,12 +99,12 @@ public final class TaskStepper {
      * effector of a higher level's goal: those levels cannot change, however far it goes. The
      * polish of a prioritised solve, once the higher levels have reached their best.
      */
-    public Outcome stepBelow(KinematicChain chain, GoalSet goals, StepRule rule, double damping, double rotationScale,
+    public Outcome stepBelow(KinematicTree chain, GoalSet goals, StepRule rule, double damping, double rotationScale,
                       int level) {
         return step(chain, goals, rule, damping, Double.POSITIVE_INFINITY, rotationScale, level);
     }
 
-    private Outcome step(KinematicChain chain, GoalSet goals, StepRule rule, double damping, double maxStep,
+    private Outcome step(KinematicTree chain, GoalSet goals, StepRule rule, double damping, double maxStep,
                          double rotationScale, int onlyBelow) {
         stepsTaken++;
         int n = chain.size();
@@ -160,7 +160,7 @@ public final class TaskStepper {
      * {@code Δ = d + Jᵀ (JJᵀ + λ²I)⁻¹ (e − J d)}, the part of {@code d} in the goals' null space
      * plus the correction that holds them; returns it, one entry per joint. The chain is not moved.
      */
-    public double[] nullSpaceStep(KinematicChain chain, GoalSet goals, double[] wanted, double lambda,
+    public double[] nullSpaceStep(KinematicTree chain, GoalSet goals, double[] wanted, double lambda,
             double rotationScale) {
         int n = chain.size();
         errors.evaluate(chain, goals, rotationScale);
@@ -191,7 +191,7 @@ public final class TaskStepper {
     }
 
     /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */
-    private void fillJacobian(KinematicChain chain, double rotationScale) {
+    private void fillJacobian(KinematicTree chain, double rotationScale) {
         int rows = layout.rows;
         double[] columns = equations.columns;
         for (int k = 0; k < layout.count; k++) {
@@ -300,7 +300,7 @@ public final class TaskStepper {
      * move no effector of a goal above that level, and returns whether any of those moves one of
      * its goals (else there is nothing to solve).
      */
-    private boolean solveWithinLimits(KinematicChain chain, int n, StepRule rule, double lambda, double scale,
+    private boolean solveWithinLimits(KinematicTree chain, int n, StepRule rule, double lambda, double scale,
                                       int onlyBelow) {
         fillResidual(scale);
         boolean[] free = equations.free;
@@ -318,7 +318,7 @@ public final class TaskStepper {
             limitJointStep(chain, n, maxSlide);
             boolean clamped = false;
             for (int j = 0; j < n; j++) {
-                if (!free[j] || chain.type(j) == KinematicChain.CONTINUOUS) {
+                if (!free[j] || chain.type(j) == KinematicTree.CONTINUOUS) {
                     continue;
                 }
                 double value = chain.value(j);
@@ -345,11 +345,11 @@ public final class TaskStepper {
      * step re-judges from scratch. Chains keep the plain passes: on the robot protocol the gain was
      * within the noise.
      */
-    private void holdAtLimits(KinematicChain chain, int n) {
+    private void holdAtLimits(KinematicTree chain, int n) {
         int rows = equations.rows;
         double[] columns = equations.columns;
         for (int j = 0; j < n; j++) {
-            if (chain.type(j) == KinematicChain.CONTINUOUS) {
+            if (chain.type(j) == KinematicTree.CONTINUOUS) {
                 continue;
             }
             double v = chain.value(j);
@@ -373,7 +373,7 @@ public final class TaskStepper {
      * Fixes every joint that moves the effector of a goal above level {@code level}; returns whether a joint moving one
      * of that level's goals stays free.
      */
-    private boolean holdAbove(KinematicChain chain, int level) {
+    private boolean holdAbove(KinematicTree chain, int level) {
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] < level) {
                 for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
@@ -396,13 +396,13 @@ public final class TaskStepper {
     }
 
     /** Scales the free joints' change so that none exceeds its cap; zeroes it if it is not finite. */
-    private void limitJointStep(KinematicChain chain, int n, double maxSlide) {
+    private void limitJointStep(KinematicTree chain, int n, double maxSlide) {
         boolean[] free = equations.free;
         double[] delta = equations.delta;
         double scale = 1;
         for (int j = 0; j < n; j++) {
             if (free[j]) {
-                double cap = chain.type(j) == KinematicChain.PRISMATIC ? maxSlide : MAX_JOINT_STEP;
+                double cap = chain.type(j) == KinematicTree.PRISMATIC ? maxSlide : MAX_JOINT_STEP;
                 double size = Math.abs(delta[j]);
                 if (!(size <= cap)) {
                     scale = Double.isFinite(size) ? Math.min(scale, cap / size) : 0;

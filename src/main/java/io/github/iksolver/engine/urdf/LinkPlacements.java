@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.urdf;
 
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.math.Matrix4f;
 
 import java.util.ArrayList;
@@ -77,11 +77,11 @@ public final class LinkPlacements {
     }
 
     /**
-     * The link's world transform with the chain as it is now ({@link KinematicChain#update()} done).
+     * The link's world transform with the chain as it is now ({@link KinematicTree#update()} done).
      *
      * @throws IllegalArgumentException if there is no such link
      */
-    public Matrix4f transform(KinematicChain chain, String link) {
+    public Matrix4f transform(KinematicTree chain, String link) {
         Integer i = link == null ? null : index.get(link);
         if (i == null) {
             throw new IllegalArgumentException("link must be one of the robot's links " + names + ", was "

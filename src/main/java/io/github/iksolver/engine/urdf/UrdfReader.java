@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.urdf;
 
 import io.github.iksolver.engine.kinematics.BallRotation;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Validation;
 
 import java.io.FileInputStream;
@@ -57,7 +57,7 @@ public final class UrdfReader {
      * What the reader makes of a robot: the engine's tree, its joints' names in index order, the
      * end effectors' link names in effector order, and where every link lies.
      */
-    public record UrdfChain(KinematicChain chain, List<String> jointNames, List<String> effectorNames,
+    public record UrdfChain(KinematicTree chain, List<String> jointNames, List<String> effectorNames,
                      LinkPlacements placements) {
     }
 
@@ -375,7 +375,7 @@ public final class UrdfReader {
         while (!walk.stack.isEmpty()) {
             walk.visit(walk.stack.pop());
         }
-        KinematicChain chain = walk.chain;
+        KinematicTree chain = walk.chain;
         List<String> names = walk.names;
         Step[] tipSteps = walk.tipSteps;
         LinkPlacements placements = walk.placements;
@@ -430,7 +430,7 @@ public final class UrdfReader {
      * interpreted until the loop has turned tens of thousands of times (a big robot's whole load).
      */
     private static final class Walk {
-        final KinematicChain chain = new KinematicChain();
+        final KinematicTree chain = new KinematicTree();
         final List<String> names = new ArrayList<>();
         final Map<String, Integer> tipIndex = new HashMap<>();
         final Step[] tipSteps;
@@ -491,14 +491,14 @@ public final class UrdfReader {
         }
     }
 
-    private static int addJoint(KinematicChain chain, int parent, JointElement joint, double[] rotation,
+    private static int addJoint(KinematicTree chain, int parent, JointElement joint, double[] rotation,
                                 double[] translation) {
         byte type = switch (joint.type()) {
-            case "revolute" -> KinematicChain.REVOLUTE;
-            case "continuous" -> KinematicChain.CONTINUOUS;
-            default -> KinematicChain.PRISMATIC;
+            case "revolute" -> KinematicTree.REVOLUTE;
+            case "continuous" -> KinematicTree.CONTINUOUS;
+            default -> KinematicTree.PRISMATIC;
         };
-        double initial = type == KinematicChain.CONTINUOUS ? 0 : Math.max(joint.lower(), Math.min(joint.upper(), 0));
+        double initial = type == KinematicTree.CONTINUOUS ? 0 : Math.max(joint.lower(), Math.min(joint.upper(), 0));
         return chain.add(parent, type, rotation, translation[0], translation[1], translation[2], joint.axis()[0],
                 joint.axis()[1], joint.axis()[2], initial, joint.lower(), joint.upper());
     }

@@ -2,7 +2,7 @@ package io.github.iksolver.engine.fabrik;
 
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.ik.BallJoint;
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.EngineAccess;
@@ -29,8 +29,8 @@ public class FabrikPassBenchmark extends JmhDefaults {
     @Param({"10", "100"})
     public int bones;
 
-    private KinematicChain chain;
-    private KinematicChain hinges;
+    private KinematicTree chain;
+    private KinematicTree hinges;
     private final BallChainFabrik pass = new BallChainFabrik();
     private final HingeChainFabrik hingePass = new HingeChainFabrik();
     private final double[][] orbit = new double[64][];

@@ -2,7 +2,7 @@ package io.github.iksolver.engine.fabrik;
 
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.ik.BallJoint;
 import io.github.iksolver.ik.Bone;
@@ -48,7 +48,7 @@ public class FabrikTest {
      * FABRIK passes alone (no plans, no step clamp) from the straight pose; whether the goals were reached within 200.
      */
     private static boolean passesReach(JointSystem system) {
-        KinematicChain chain = EngineAccess.chainOf(system.getRoot());
+        KinematicTree chain = EngineAccess.chainOf(system.getRoot());
         TaskStepper stepper = new TaskStepper();
         Fabrik fabrik = new Fabrik();
         Point3Df p = system.getDesiredEndEffectorPos();
@@ -97,7 +97,7 @@ public class FabrikTest {
         for (int trial = 0; trial < 30; trial++) {
             JointSystem chain = RandomChains.balls(8, BallJoint.cone(50).withTwist(-20, 30));
             randomPose(chain, random, 50);
-            KinematicChain engine = EngineAccess.chainOf(chain.getRoot());
+            KinematicTree engine = EngineAccess.chainOf(chain.getRoot());
             BallChainFabrik pass = new BallChainFabrik();
             assertTrue(pass.fits(engine, positionGoal(0, 0, 0, 1e-6)));
             int passes = 1 + trial % 4;
@@ -122,7 +122,7 @@ public class FabrikTest {
         for (int trial = 0; trial < 20; trial++) {
             JointSystem chain = RandomChains.balls(7, BallJoint.cone(40).withTwist(-30, 30));
             randomPose(chain, random, 40);
-            KinematicChain engine = EngineAccess.chainOf(chain.getRoot());
+            KinematicTree engine = EngineAccess.chainOf(chain.getRoot());
             BallChainFabrik pass = new BallChainFabrik();
             assertTrue(pass.fits(engine, positionGoal(0, 0, 0, 1e-6)));
             boolean handedOver = trial % 2 == 0;
@@ -133,10 +133,10 @@ public class FabrikTest {
                 engine.setValue(0, engine.value(0));
                 assertTrue(engine.writtenChainFrames() == null, "plain values");
             }
-            KinematicChain.Saved saved = new KinematicChain.Saved();
+            KinematicTree.Saved saved = new KinematicTree.Saved();
             engine.save(saved);
             double[] before = new double[engine.size()];
-            KinematicChain expected = engine.copy();
+            KinematicTree expected = engine.copy();
             expected.copyValuesTo(before);
             expected.update();
             pass.pass(engine, random.nextGaussian() * 3, random.nextGaussian() * 3, random.nextGaussian() * 3);
@@ -160,10 +160,10 @@ public class FabrikTest {
         }
     }
 
-    static void assertMatchesForwardKinematics(KinematicChain engine, String context) {
+    static void assertMatchesForwardKinematics(KinematicTree engine, String context) {
         double[] values = new double[engine.size()];
         engine.copyValuesTo(values);
-        KinematicChain fresh = engine.copy();
+        KinematicTree fresh = engine.copy();
         fresh.setValues(values);
         fresh.update();
         engine.update();

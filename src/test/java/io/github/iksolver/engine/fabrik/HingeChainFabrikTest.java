@@ -2,7 +2,7 @@ package io.github.iksolver.engine.fabrik;
 
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
-import io.github.iksolver.engine.kinematics.KinematicChain;
+import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.ik.BallJoint;
 import io.github.iksolver.ik.Bone;
@@ -22,8 +22,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  */
 class HingeChainFabrikTest {
     /** Random axes (coordinate axes either way, and any), random link offsets, continuous or limited. */
-    private static KinematicChain randomChain(Random random, int joints, boolean limited) {
-        KinematicChain chain = new KinematicChain();
+    private static KinematicTree randomChain(Random random, int joints, boolean limited) {
+        KinematicTree chain = new KinematicTree();
         for (int j = 0; j < joints; j++) {
             double[] axis = randomAxis(random);
             double tx = j == 0 ? random.nextGaussian() : 0.2 + random.nextDouble();
@@ -33,7 +33,7 @@ class HingeChainFabrikTest {
             double high = Math.PI * (0.2 + 0.7 * random.nextDouble());
             double initial = limited ? low + (high - low) * random.nextDouble() : Math.PI * (2 * random.nextDouble()
                     - 1);
-            chain.add(j - 1, limited ? KinematicChain.REVOLUTE : KinematicChain.CONTINUOUS, null, tx, ty, tz, axis[0],
+            chain.add(j - 1, limited ? KinematicTree.REVOLUTE : KinematicTree.CONTINUOUS, null, tx, ty, tz, axis[0],
                     axis[1], axis[2], initial, limited ? low : Double.NEGATIVE_INFINITY,
                     limited ? high : Double.POSITIVE_INFINITY);
         }
@@ -71,8 +71,8 @@ class HingeChainFabrikTest {
         Random random = new Random(4101);
         int compared = 0;
         for (int trial = 0; trial < 200; trial++) {
-            KinematicChain fast = randomChain(random, 2 + random.nextInt(12), trial % 2 == 1);
-            KinematicChain general = fast.copy();
+            KinematicTree fast = randomChain(random, 2 + random.nextInt(12), trial % 2 == 1);
+            KinematicTree general = fast.copy();
             general.addEffector(general.size() - 1, null, fast.tipTranslation(0, 0), fast.tipTranslation(0, 1),
                     fast.tipTranslation(0, 2));
             general.addEffector(general.size() - 1, null, fast.tipTranslation(0, 0), fast.tipTranslation(0, 1),
@@ -94,7 +94,7 @@ class HingeChainFabrikTest {
             }
             compared++;
             for (int j = 0; j < fast.size(); j++) {
-                double difference = KinematicChain.wrap(fast.value(j) - general.value(j));
+                double difference = KinematicTree.wrap(fast.value(j) - general.value(j));
                 assertEquals(0, difference, 1e-9, "trial " + trial + ", joint " + j);
             }
         }
@@ -111,8 +111,8 @@ class HingeChainFabrikTest {
         double[][] cases = {{0, -160, -90}, {0, 160, 90}, {0, -100, -90}, {0, 100, 90}, {0, 45, 45}, {0, -179, -90},
             {0, 179, 90}, {-80, 170, -90}, {80, -170, 90}, {-89, 100, -90}, {60, -95, -90}};
         for (double[] c : cases) {
-            KinematicChain chain = new KinematicChain();
-            chain.add(-1, KinematicChain.REVOLUTE, null, 0, 0, 0, 0, 0, 1, Math.toRadians(c[0]), -Math.PI / 2,
+            KinematicTree chain = new KinematicTree();
+            chain.add(-1, KinematicTree.REVOLUTE, null, 0, 0, 0, 0, 0, 1, Math.toRadians(c[0]), -Math.PI / 2,
                     Math.PI / 2);
             chain.setTip(null, 1, 0, 0);
             double angle = Math.toRadians(c[1]);
@@ -140,7 +140,7 @@ class HingeChainFabrikTest {
                         : Vector3f.UNIT_Z);
                 lastBall = new Bone(lastBall, i == 3 ? 1 : tiny, BallJoint.cone(30));
             }
-            for (KinematicChain chain : new KinematicChain[] {EngineAccess.chainOf(hinge),
+            for (KinematicTree chain : new KinematicTree[] {EngineAccess.chainOf(hinge),
                     EngineAccess.chainOf(ball)}) {
                 HingeChainFabrik hinges = new HingeChainFabrik();
                 BallChainFabrik balls = new BallChainFabrik();
@@ -172,8 +172,8 @@ class HingeChainFabrikTest {
      */
     @Test
     void limitsBeyondAHalfTurnTakeTheGeneralPass() {
-        KinematicChain chain = new KinematicChain();
-        chain.add(-1, KinematicChain.REVOLUTE, null, 0, 0, 0, 0, 0, 1, 0, -Math.PI, Math.PI);
+        KinematicTree chain = new KinematicTree();
+        chain.add(-1, KinematicTree.REVOLUTE, null, 0, 0, 0, 0, 0, 1, 0, -Math.PI, Math.PI);
         chain.setTip(null, 1, 0, 0);
         assertTrue(new HingeChainFabrik().fits(chain, goal(1, 0, 0)), "±180° fits");
         chain.setLimits(0, -2 * Math.PI, 0.5);
@@ -190,7 +190,7 @@ class HingeChainFabrikTest {
     void itsFramesAreTheForwardKinematicsOfItsValues() {
         Random random = new Random(4102);
         for (int trial = 0; trial < 60; trial++) {
-            KinematicChain chain = randomChain(random, 2 + random.nextInt(12), trial % 2 == 0);
+            KinematicTree chain = randomChain(random, 2 + random.nextInt(12), trial % 2 == 0);
             HingeChainFabrik pass = new HingeChainFabrik();
             assertTrue(pass.fits(chain, goal(0, 0, 0)));
             int passes = 1 + trial % 4;

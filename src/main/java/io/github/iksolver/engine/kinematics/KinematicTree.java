@@ -1,0 +1,975 @@
+package io.github.iksolver.engine.kinematics;
+
+import java.util.Arrays;
+
+/**
+ * The engine behind {@link Bone}, {@link JointSystem} and {@link IkSolver}: a tree of joints
+ * held in flat {@code double} arrays, in radians and length units, with cached forward
+ * kinematics. A serial chain is the tree in which each joint's parent is the joint before it.
+ *
+ * <p>Joints are numbered so that a parent comes before its children ({@code parent(j) < j}, or
+ * -1 for a joint on the base). Joint {@code j} has an origin: a rigid transform {@code O_j}
+ * (rotation and translation) from the frame of its parent's child link (the world, for a joint on
+ * the base) to the joint's frame. The joint then moves its child link by its value {@code q_j}: a
+ * rotation {@code Rot(axis_j, q_j)} for a revolute or continuous joint, a translation
+ * {@code q_j · axis_j} for a prismatic one, with the axis given in the joint's frame. So
+ * {@code F_j = F_parent(j) · O_j · Motion_j}.
+ *
+ * <p>End effectors are points on links: effector {@code k} sits on the child link of joint
+ * {@code effectorJoint(k)} at a fixed tip transform {@code T_k}, so {@code E_k = F_joint · T_k}.
+ * Until {@link #addEffector} is called the chain has one effector, on the last joint, whose tip
+ * {@link #setTip} sets: the manual's chains never name one.
+ *
+ * <p>A chain of {@link Bone}s is the case where every origin is a pure translation
+ * {@code (L_parent, 0, 0)} (the root's: its world position) and every joint is revolute.
+ *
+ * <p>Forward kinematics is recomputed only for the subtrees of the joints that changed (joints
+ * {@code [j, subtreeEnd(j))} hold joint {@code j}'s subtree, since descendants come later), in
+ * O(N), and nothing here allocates once the arrays have grown to the tree's size. Not thread-safe.
+ */
+public final class KinematicTree {
+    public static final byte REVOLUTE = 0;
+    public static final byte CONTINUOUS = 1;
+    public static final byte PRISMATIC = 2;
+    /**
+     * The first of a ball joint's three values, its rotation vector ({@link BallRotation}); the
+     * other two are {@link #BALL_PART}s. A ball is three joints in a row, each the parent of the
+     * next: the first has the origin, all three the frame before the rotation (so each one's
+     * position is the ball's centre), the last the rotated frame that children and effectors
+     * ride on. Their world axes are the columns of {@code A · J(r)}, A the frame before the
+     * rotation and J the left Jacobian: the Jacobian of the additive changes the solvers make.
+     */
+    public static final byte BALL = 3;
+    static final byte BALL_PART = 4;
+
+    static final double[] IDENTITY = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+    /** Scratch for a ball's frame: its rotation and its left Jacobian. */
+    final double[] ballRotation = new double[9];
+    final double[] ballJacobian = new double[9];
+    final double[] ballFrameBefore = new double[9];
+    double[] value = new double[4];
+
+    /** Frame of each joint's child link, nine per joint, row-major. */
+    double[] rotation = new double[36];
+    /** World axis of each joint, three per joint. */
+    double[] worldAxis = new double[12];
+    /** Origin of each joint in the world, three per joint. */
+    double[] position = new double[12];
+    /** Each end effector's position (three) and orientation (nine, row-major) in the world. */
+    double[] effectorPosition = new double[3];
+    double[] effectorRotation = IDENTITY.clone();
+    /** The frames of joints in {@code [staleFrom, staleTo)} may be out of date; the rest are current. */
+    private int staleFrom;
+    private int staleTo;
+    private boolean effectorValid;
+    /** NaN while stale. */
+    private double reach = Double.NaN;
+    private long revision;
+    /** Counts changes to the joints themselves (geometry, axes, types, limits), not to their values. */
+    private long structureRevision;
+    /** Whether every value is known to lie within its limits, so that clamping can be skipped. */
+    private boolean withinLimits;
+    /** Whether the balls' world axes wait to be computed ({@link #writeChainFrames}): a FABRIK pass needs none. */
+    boolean ballAxesStale;
+    /** Values and frames handed over by {@link #writeChainFrames} while they are the chain's, or null. */
+    double[] writtenFrames;
+    /**
+     * Whether {@link #writtenFrames}' values, and their frames, are yet to be copied into the
+     * caches: each when first read (the array stays the chain's values until those change).
+     */
+    boolean valuesPending;
+    boolean framesPending;
+    final SineCosine trigonometry = new SineCosine();
+
+    TreeModel model = new TreeModel();
+    /** Whether {@link #model} is also a copy's: then the next change to the structure copies it first. */
+    private boolean modelShared;
+
+    public int size() {
+        return model.size;
+    }
+
+    /** An independent copy with the same joints, values and limits. */
+    public KinematicTree copy() {
+        if (valuesPending) {
+            ChainFrameHandover.copyWrittenValues(this);
+        }
+        if (model.subtreesStale) {
+            settleSubtrees();
+        }
+        KinematicTree copy = new KinematicTree();
+        // The model is shared from here on, settled first: neither tree changes it again, each
+        // copies it before its first change to the structure.
+        copy.model = model;
+        copy.modelShared = true;
+        modelShared = true;
+        copy.value = value.clone();
+        copy.reach = reach;
+        copy.rotation = new double[rotation.length];
+        copy.worldAxis = new double[worldAxis.length];
+        copy.position = new double[position.length];
+        copy.effectorPosition = new double[effectorPosition.length];
+        copy.effectorRotation = new double[effectorRotation.length];
+        copy.staleTo = model.size;
+        return copy;
+    }
+
+    /** The model, this tree's own: copied first if a copy of the tree shares it. */
+    private TreeModel ownModel() {
+        if (modelShared) {
+            model = model.copy();
+            modelShared = false;
+        }
+        return model;
+    }
+
+    /**
+     * An upper bound on the distance from the base's first joint to any end effector: the lengths
+     * of the links between the joints and to the tip, plus each prismatic joint's longest travel,
+     * the largest over the effectors.
+     */
+    public double reach() {
+        if (!(reach >= 0)) {
+            reach = reaches(null);
+        }
+        return reach;
+    }
+
+    /**
+     * Sums the reach from each tip back to the base; on the way, if {@code beyond} is not null,
+     * writes into it the reach beyond each joint (see {@link #reachesBeyond}). Returns the largest.
+     */
+    private double reaches(double[] beyond) {
+        if (beyond != null) {
+            Arrays.fill(beyond, 0, model.size, 0);
+        }
+        double largest = 0;
+        for (int k = 0; k < model.effectorCount; k++) {
+            double sum = norm(model.tipTranslation, 3 * k);
+            for (int j = effectorJoint(k); j >= 0; j = model.parent[j]) {
+                if (beyond != null) {
+                    beyond[j] = Math.max(beyond[j], sum);
+                }
+                if (model.parent[j] >= 0) {
+                    sum += norm(model.originTranslation, 3 * j);
+                }
+                if (model.type[j] == PRISMATIC) {
+                    sum += Math.max(Math.abs(model.minimum[j]), Math.abs(model.maximum[j]));
+                }
+            }
+            largest = Math.max(largest, sum);
+        }
+        return largest;
+    }
+
+    /**
+     * The first joint on the base's side of effector {@code k}'s path, whose origin no joint
+     * moves; -1 for an effector that no joint moves.
+     */
+    public int pathRoot(int k) {
+        int root = -1;
+        for (int j = effectorJoint(k); j >= 0; j = model.parent[j]) {
+            root = j;
+        }
+        return root;
+    }
+
+    /**
+     * An upper bound on the distance from {@link #pathRoot}'s origin to effector {@code k} in any
+     * configuration: the lengths of the links on its path and to its tip, plus each prismatic
+     * joint's longest travel.
+     */
+    public double pathReach(int k) {
+        double sum = norm(model.tipTranslation, 3 * k);
+        for (int j = effectorJoint(k); j >= 0; j = model.parent[j]) {
+            if (model.parent[j] >= 0) {
+                sum += norm(model.originTranslation, 3 * j);
+            }
+            if (model.type[j] == PRISMATIC) {
+                sum += Math.max(Math.abs(model.minimum[j]), Math.abs(model.maximum[j]));
+            }
+        }
+        return sum;
+    }
+
+    private static double norm(double[] v, int o) {
+        return Math.sqrt(v[o] * v[o] + v[o + 1] * v[o + 1] + v[o + 2] * v[o + 2]);
+    }
+
+    /**
+     * Appends a joint whose origin is {@code rotation} (row-major, or null for none) and
+     * {@code translation}; the axis must be a unit vector, values radians or length units.
+     */
+    public int add(byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
+            double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
+        return add(model.size - 1, jointType, originRotationRowMajor, tx, ty, tz, axisX, axisY, axisZ, initial, lower,
+                upper);
+    }
+
+    /** Appends a joint on the child link of joint {@code parentJoint} (-1: on the base); otherwise as {@link #add}. */
+    public int add(int parentJoint, byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
+            double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
+        ownModel();
+        if (parentJoint < -1 || parentJoint >= model.size) {
+            throw new IllegalArgumentException("parentJoint must be -1 or a joint before this one, was " + parentJoint);
+        }
+        if (valuesPending || framesPending) {
+            // They describe the chain as it was.
+            copyWritten();
+        }
+        writtenFrames = null;
+        if (model.size == model.type.length) {
+            grow(model.size * 2);
+        }
+        int j = model.size++;
+        model.parent[j] = parentJoint;
+        model.firstChild[j] = -1;
+        model.nextSibling[j] = -1;
+        if (parentJoint >= 0) {
+            // Appended last, so that children are listed in the order they were added.
+            if (model.firstChild[parentJoint] < 0) {
+                model.firstChild[parentJoint] = j;
+            } else {
+                int c = model.firstChild[parentJoint];
+                while (model.nextSibling[c] >= 0) {
+                    c = model.nextSibling[c];
+                }
+                model.nextSibling[c] = j;
+            }
+        }
+        model.serial &= parentJoint == j - 1;
+        model.subtreeEnd[j] = j + 1;
+        // The ancestors' ends, once something asks for them: raising them here, up the whole path
+        // on every append, made reading a 10,000-link chain quadratic.
+        model.subtreesStale |= parentJoint >= 0;
+        model.type[j] = jointType;
+        double[] r = originRotationRowMajor == null ? IDENTITY : originRotationRowMajor;
+        System.arraycopy(r, 0, model.originRotation, 9 * j, 9);
+        model.translationOnly[j] = Arrays.equals(r, IDENTITY);
+        model.originTranslation[3 * j] = tx;
+        model.originTranslation[3 * j + 1] = ty;
+        model.originTranslation[3 * j + 2] = tz;
+        model.axis[3 * j] = axisX;
+        model.axis[3 * j + 1] = axisY;
+        model.axis[3 * j + 2] = axisZ;
+        model.axisKind[j] = axisKind(axisX, axisY, axisZ);
+        value[j] = initial;
+        withinLimits = false;
+        model.minimum[j] = lower;
+        model.maximum[j] = upper;
+        geometryChangedFrom(j);
+        return j;
+    }
+
+    /**
+     * Appends a ball joint on joint {@code parentJoint}'s child link at {@code (tx, ty, tz)} in its
+     * frame, unlimited; returns its first joint (its rotated frame is that plus 2).
+     */
+    public int addBall(int parentJoint, double tx, double ty, double tz) {
+        ownModel();
+        int first = add(parentJoint, BALL, null, tx, ty, tz, 1, 0, 0, 0, Double.NEGATIVE_INFINITY,
+                Double.POSITIVE_INFINITY);
+        add(first, BALL_PART, null, 0, 0, 0, 0, 1, 0, 0, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY);
+        add(first + 1, BALL_PART, null, 0, 0, 0, 0, 0, 1, 0, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY);
+        setBallLimits(first, Math.PI, Math.PI, -Math.PI, Math.PI);
+        model.balls++;
+        return first;
+    }
+
+    /** Whether joint {@code joint} is one of a ball's three. */
+    public boolean isBall(int joint) {
+        return model.type[joint] == BALL || model.type[joint] == BALL_PART;
+    }
+
+    /** The first joint of the ball that joint {@code joint} belongs to. */
+    public int ballStart(int joint) {
+        return model.type[joint] == BALL ? joint : model.type[joint - 1] == BALL ? joint - 1 : joint - 2;
+    }
+
+    /** Sets ball {@code first}'s limits, radians (see {@link BallRotation}). */
+    public void setBallLimits(int first, double swingY, double swingZ, double twistMin, double twistMax) {
+        ownModel();
+        model.ballLimits[4 * first] = swingY;
+        model.ballLimits[4 * first + 1] = swingZ;
+        model.ballLimits[4 * first + 2] = twistMin;
+        model.ballLimits[4 * first + 3] = twistMax;
+        withinLimits = false;
+        structureRevision++;
+    }
+
+    /** Limit {@code which} (0 swing toward Y, 1 toward Z, 2 twist minimum, 3 twist maximum) of ball {@code first}. */
+    public double ballLimit(int first, int which) {
+        return model.ballLimits[4 * first + which];
+    }
+
+    /** Moves every ball's rotation onto its limits in {@code values}; returns whether any moved. */
+    private boolean projectBalls(double[] values) {
+        boolean changed = false;
+        for (int j = 0; j < model.size; j++) {
+            if (model.type[j] == BALL) {
+                int l = 4 * j;
+                changed |= BallRotation.project(values, j, model.ballLimits[l], model.ballLimits[l + 1],
+                        model.ballLimits[l + 2],
+                        model.ballLimits[l + 3]);
+            }
+        }
+        return changed;
+    }
+
+    private void grow(int capacity) {
+        ownModel().grow(capacity);
+        value = Arrays.copyOf(value, capacity);
+        rotation = Arrays.copyOf(rotation, 9 * capacity);
+        worldAxis = Arrays.copyOf(worldAxis, 3 * capacity);
+        position = Arrays.copyOf(position, 3 * capacity);
+    }
+
+    /** The joint whose child link joint {@code joint} is on, or -1 for the base. */
+    public int parent(int joint) {
+        return model.parent[joint];
+    }
+
+    /** Whether the joints form one chain, each on the one before it. */
+    public boolean isSerial() {
+        return model.serial;
+    }
+
+    /**
+     * Adds an end effector on the child link of joint {@code joint} at the tip transform given
+     * ({@code rotationRowMajor} may be null for none); returns its index. The first call replaces
+     * the chain's single effector on the last joint.
+     */
+    public int addEffector(int joint, double[] rotationRowMajor, double tx, double ty, double tz) {
+        ownModel();
+        if (joint < 0 || joint >= model.size) {
+            throw new IllegalArgumentException("joint must be a joint of the tree, was " + joint);
+        }
+        if (model.chainTip) {
+            model.chainTip = false;
+            model.effectorCount = 0;
+        }
+        int k = model.effectorCount++;
+        if (model.effectorJoint.length < model.effectorCount) {
+            int capacity = 2 * model.effectorCount;
+            model.effectorJoint = Arrays.copyOf(model.effectorJoint, capacity);
+            model.tipRotation = Arrays.copyOf(model.tipRotation, 9 * capacity);
+            model.tipTranslation = Arrays.copyOf(model.tipTranslation, 3 * capacity);
+            model.tipTranslationOnly = Arrays.copyOf(model.tipTranslationOnly, capacity);
+            effectorPosition = Arrays.copyOf(effectorPosition, 3 * capacity);
+            effectorRotation = Arrays.copyOf(effectorRotation, 9 * capacity);
+        }
+        model.effectorJoint[k] = joint;
+        setTip(k, rotationRowMajor, tx, ty, tz);
+        return k;
+    }
+
+    public int effectorCount() {
+        return model.effectorCount;
+    }
+
+    /**
+     * Removes every end effector, for the caller to add them again ({@link #addEffector}) as the tree's structure
+     * changed.
+     */
+    public void clearEffectors() {
+        ownModel();
+        model.chainTip = false;
+        model.effectorCount = 0;
+        geometryChangedFrom(model.size);
+    }
+
+    /** The joint whose child link effector {@code effector} is on. */
+    public int effectorJoint(int effector) {
+        return model.chainTip ? model.size - 1 : model.effectorJoint[effector];
+    }
+
+    /**
+     * Whether effector {@code effector} moves with every joint (the chain's case), so that its Jacobian has no zero
+     * column.
+     */
+    boolean dependsOnAll(int effector) {
+        return model.serial && effectorJoint(effector) == model.size - 1;
+    }
+
+    /**
+     * The frames of joint {@code joint}'s subtree (and the end effectors) are stale; {@code size}
+     * means the tips alone, -1 every joint (a tree may have several joints on its base).
+     */
+    private void changedFrom(int joint) {
+        if (joint < 0) {
+            allChanged();
+            return;
+        }
+        if (valuesPending || framesPending) {
+            // The frames outside the stale range must be current.
+            copyWritten();
+        }
+        // And the values are no longer the ones handed over.
+        writtenFrames = null;
+        if (joint < model.size) {
+            // The joint appended last has no descendants: no need to settle the others' ends for it.
+            markStale(joint, joint == model.size - 1 ? model.size : subtreeEnd(joint));
+        }
+        effectorValid = false;
+        revision++;
+    }
+
+    /** Adds the joints {@code [from, to)} to the range whose frames are out of date. */
+    private void markStale(int from, int to) {
+        if (staleFrom >= staleTo) {
+            staleFrom = from;
+            staleTo = to;
+        } else {
+            staleFrom = Math.min(staleFrom, from);
+            staleTo = Math.max(staleTo, to);
+        }
+    }
+
+    /** A length or the tip changed from {@code joint} on: the frames and the reach are stale. */
+    private void geometryChangedFrom(int joint) {
+        changedFrom(joint);
+        reach = Double.NaN;
+        structureRevision++;
+    }
+
+    /** Counts changes to the joints other than their values, so that a copy can tell it is out of date. */
+    public long structureRevision() {
+        return structureRevision;
+    }
+
+    /** Counts changes that move the end effector, so that an evaluation of it can be reused. */
+    public long revision() {
+        return revision;
+    }
+
+    /** Sets the fixed transform from the last joint's child frame to the end effector (effector 0). */
+    public void setTip(double[] rotationRowMajor, double tx, double ty, double tz) {
+        setTip(0, rotationRowMajor, tx, ty, tz);
+    }
+
+    /** Sets the fixed transform from effector {@code effector}'s link frame to the effector. */
+    public void setTip(int effector, double[] rotationRowMajor, double tx, double ty, double tz) {
+        ownModel();
+        double[] r = rotationRowMajor == null ? IDENTITY : rotationRowMajor;
+        System.arraycopy(r, 0, model.tipRotation, 9 * effector, 9);
+        model.tipTranslationOnly[effector] = Arrays.equals(r, IDENTITY);
+        model.tipTranslation[3 * effector] = tx;
+        model.tipTranslation[3 * effector + 1] = ty;
+        model.tipTranslation[3 * effector + 2] = tz;
+        geometryChangedFrom(model.size);
+    }
+
+    /** Whether joint {@code joint}'s origin is a translation alone (its rotation the identity). */
+    public boolean originIsTranslationOnly(int joint) {
+        return model.translationOnly[joint];
+    }
+
+    public boolean tipIsTranslationOnly(int effector) {
+        return model.tipTranslationOnly[effector];
+    }
+
+    public byte type(int joint) {
+        return model.type[joint];
+    }
+
+    /**
+     * Makes a rotating joint revolute (limited) or continuous (wrapping); its value stays as it is until the next
+     * clamp.
+     */
+    public void setType(int joint, byte jointType) {
+        ownModel();
+        model.type[joint] = jointType;
+        withinLimits = false;
+        geometryChangedFrom(joint);
+    }
+
+    /**
+     * Writes, for each joint, an upper bound on the distance from that joint's origin to the end
+     * effector in any configuration: the links after it, the tip and the travel of the prismatic
+     * joints after it, the largest over the effectors it moves. A rotation of joint {@code j} by
+     * {@code Δ} moves an end effector at most {@code Δ · beyond[j]}.
+     */
+    public void reachesBeyond(double[] beyond) {
+        reaches(beyond);
+    }
+
+    /** Coordinate {@code component} of joint {@code joint}'s origin translation. */
+    public double originTranslation(int joint, int component) {
+        return model.originTranslation[3 * joint + component];
+    }
+
+    public void setOriginTranslation(int joint, double x, double y, double z) {
+        ownModel();
+        model.originTranslation[3 * joint] = x;
+        model.originTranslation[3 * joint + 1] = y;
+        model.originTranslation[3 * joint + 2] = z;
+        geometryChangedFrom(joint);
+    }
+
+    public double tipTranslation(int component) {
+        return model.tipTranslation[component];
+    }
+
+    /** Coordinate {@code component} of effector {@code effector}'s tip translation. */
+    public double tipTranslation(int effector, int component) {
+        return model.tipTranslation[3 * effector + component];
+    }
+
+    public void setTipTranslation(int effector, double x, double y, double z) {
+        ownModel();
+        int r = 9 * effector;
+        model.tipTranslation[3 * effector] = x;
+        model.tipTranslation[3 * effector + 1] = y;
+        model.tipTranslation[3 * effector + 2] = z;
+        model.tipTranslationOnly[effector] = Arrays.equals(model.tipRotation, r, r + 9, IDENTITY, 0, 9);
+        geometryChangedFrom(model.size);
+    }
+
+    public double axis(int joint, int component) {
+        return model.axis[3 * joint + component];
+    }
+
+    private static byte axisKind(double x, double y, double z) {
+        if (y == 0 && z == 0 && Math.abs(x) == 1) {
+            return (byte) (x > 0 ? 1 : -1);
+        }
+        if (x == 0 && z == 0 && Math.abs(y) == 1) {
+            return (byte) (y > 0 ? 2 : -2);
+        }
+        if (x == 0 && y == 0 && Math.abs(z) == 1) {
+            return (byte) (z > 0 ? 3 : -3);
+        }
+        return 0;
+    }
+
+    public void setAxis(int joint, double x, double y, double z) {
+        ownModel();
+        model.axis[3 * joint] = x;
+        model.axis[3 * joint + 1] = y;
+        model.axis[3 * joint + 2] = z;
+        model.axisKind[joint] = axisKind(x, y, z);
+        changedFrom(joint);
+        structureRevision++;
+    }
+
+    public double value(int joint) {
+        if (valuesPending) {
+            ChainFrameHandover.copyWrittenValues(this);
+        }
+        return value[joint];
+    }
+
+    public void setValue(int joint, double newValue) {
+        if (valuesPending || framesPending) {
+            copyWritten();
+        }
+        value[joint] = newValue;
+        withinLimits = false;
+        changedFrom(joint);
+    }
+
+    public double minimum(int joint) {
+        return model.minimum[joint];
+    }
+
+    public double maximum(int joint) {
+        return model.maximum[joint];
+    }
+
+    /** The joint's lower limit as users see it: -∞ for a continuous joint, whose stored limits do not bind. */
+    public double lowerLimit(int joint) {
+        return model.type[joint] == CONTINUOUS ? Double.NEGATIVE_INFINITY : model.minimum[joint];
+    }
+
+    /** The joint's upper limit as users see it: +∞ for a continuous joint. */
+    public double upperLimit(int joint) {
+        return model.type[joint] == CONTINUOUS ? Double.POSITIVE_INFINITY : model.maximum[joint];
+    }
+
+    public void setLimits(int joint, double lower, double upper) {
+        ownModel();
+        model.minimum[joint] = lower;
+        model.maximum[joint] = upper;
+        withinLimits = false;
+        reach = Double.NaN;
+        structureRevision++;
+    }
+
+    public void copyValuesTo(double[] destination) {
+        if (valuesPending) {
+            ChainFrameHandover.copyWrittenValues(this);
+        }
+        System.arraycopy(value, 0, destination, 0, model.size);
+    }
+
+    public void setValues(double[] source) {
+        System.arraycopy(source, 0, value, 0, model.size);
+        withinLimits = false;
+        allChanged();
+    }
+
+    /**
+     * Takes the values and frames of a serial chain on translation-only origins, every link a ball
+     * (see {@link #BALL}) or a revolute joint, as a sweep computed them: per link,
+     * {@value #FRAME_STRIDE} numbers from {@code 16 i}: its rotated frame (row-major; for a ball,
+     * the frame before its rotation is the previous link's rotated frame, the identity for the
+     * first), its joint's position, and its value: a revolute joint's angle as its cosine and sine
+     * (of any common length), or a ball's rotation as a quaternion {@code (w, x, y, z)} of any
+     * length; the values lie within their limits. Then the effector's position. For a sweep that
+     * has it all at hand ({@link BallChainFabrik}, {@link HingeChainFabrik}): nothing is computed
+     * again, and nothing is copied until it is read ({@link #settle}): a FABRIK frame of the main
+     * loop reads none, so an angle or a ball's rotation vector is made only when its value is
+     * asked for, and a world axis when a Jacobian is. The chain keeps {@code frames} while they
+     * hold its values: the caller must not change the array until the values change (or it hands
+     * over another).
+     */
+    public void writeChainFrames(double[] frames, int links, double ex, double ey, double ez) {
+        allChanged();
+        writtenFrames = frames;
+        valuesPending = true;
+        framesPending = true;
+        withinLimits = true;
+        staleFrom = model.size;
+        staleTo = model.size;
+        ballAxesStale = model.balls > 0;
+        effectorPosition[0] = ex;
+        effectorPosition[1] = ey;
+        effectorPosition[2] = ez;
+        // The tip is a translation: the effector turns with the last frame.
+        System.arraycopy(frames, FRAME_STRIDE * (links - 1), effectorRotation, 0, 9);
+        effectorValid = true;
+    }
+
+    /** Numbers per link in {@link #writeChainFrames}'s array. */
+    public static final int FRAME_STRIDE = 16;
+
+    /**
+     * The frames last handed over by {@link #writeChainFrames} while they still hold the values, or null: the pass
+     * reads where it left the links.
+     */
+    public double[] writtenChainFrames() {
+        return writtenFrames;
+    }
+
+    /** Copies whatever {@link #writeChainFrames} left waiting: values and frames. */
+    private void copyWritten() {
+        if (valuesPending) {
+            ChainFrameHandover.copyWrittenValues(this);
+        }
+        if (framesPending) {
+            ChainFrameHandover.copyWrittenFrames(this);
+        }
+    }
+
+    /**
+     * A configuration saved to go back to ({@link PassKeeper}): the values, or, while the chain
+     * holds frames handed over by {@link #writeChainFrames}, those frames themselves (nothing is
+     * converted to save them; their owner writes its next sweep into another array).
+     */
+    public static final class Saved {
+        private double[] values = new double[0];
+        private double[] frames;
+        private int links;
+        private final double[] effector = new double[3];
+    }
+
+    /** Saves the present values into {@code saved}. */
+    public void save(Saved saved) {
+        if (writtenFrames != null) {
+            saved.frames = writtenFrames;
+            saved.links = linkCount();
+            System.arraycopy(effectorPosition, 0, saved.effector, 0, 3);
+            return;
+        }
+        saved.frames = null;
+        if (saved.values.length < model.size) {
+            saved.values = new double[model.size];
+        }
+        System.arraycopy(value, 0, saved.values, 0, model.size);
+    }
+
+    /** Puts back the values {@link #save} saved (the chain's joints unchanged since). */
+    public void restore(Saved saved) {
+        if (saved.frames != null) {
+            writeChainFrames(saved.frames, saved.links, saved.effector[0], saved.effector[1], saved.effector[2]);
+        } else {
+            setValues(saved.values);
+        }
+    }
+
+    /** Links of a chain of balls and single joints: a ball counts once. */
+    private int linkCount() {
+        int links = 0;
+        for (int j = 0; j < model.size; j += model.type[j] == BALL ? 3 : 1) {
+            links++;
+        }
+        return links;
+    }
+
+    /** Makes the values, frames and world axes current where {@link #writeChainFrames} left them waiting. */
+    void settle() {
+        copyWritten();
+        if (ballAxesStale) {
+            ForwardKinematics.computeBallAxes(this);
+        }
+    }
+
+    /**
+     * {@link #setValues(double[])} for values known to lie within their limits (a pass that kept them), so that the
+     * next clamp is skipped.
+     */
+    void setValuesWithinLimits(double[] source) {
+        System.arraycopy(source, 0, value, 0, model.size);
+        withinLimits = true;
+        allChanged();
+    }
+
+    /** Every frame is stale: the hot path of a line search, kept small enough to inline. */
+    private void allChanged() {
+        writtenFrames = null;
+        valuesPending = false;
+        framesPending = false;
+        staleFrom = 0;
+        staleTo = model.size;
+        effectorValid = false;
+        revision++;
+    }
+
+    /**
+     * Sets every value to {@code base[j] + fraction * step[j]}, within the limits (the solvers'
+     * steps aim inside them; this also absorbs the last ulp of rounding), wrapping continuous joints.
+     */
+    public void setValues(double[] base, double[] step, double fraction) {
+        if (model.balls > 0 || valuesPending || framesPending) {
+            for (int j = 0; j < model.size; j++) {
+                double v = base[j] + fraction * step[j];
+                value[j] = model.type[j] == CONTINUOUS ? wrap(v) : Math.max(model.minimum[j], Math.min(model.maximum[j],
+                        v));
+            }
+            if (model.balls > 0) {
+                projectBalls(value);
+            }
+            withinLimits = true;
+            allChanged();
+            return;
+        }
+        // Only the joints whose values change make frames stale: a line search that halves one
+        // component's share of a step and keeps another's recomputes the first alone.
+        int first = model.size;
+        int end = 0;
+        for (int j = 0; j < model.size; j++) {
+            double v = base[j] + fraction * step[j];
+            v = model.type[j] == CONTINUOUS ? wrap(v) : Math.max(model.minimum[j], Math.min(model.maximum[j], v));
+            if (Double.doubleToRawLongBits(v) != Double.doubleToRawLongBits(value[j])) {
+                value[j] = v;
+                if (first == model.size) {
+                    first = j;
+                }
+                // A chain's subtree is the rest of it.
+                if (!model.serial) {
+                    end = Math.max(end, subtreeEnd(j));
+                }
+            }
+        }
+        withinLimits = true;
+        if (first == model.size) {
+            return;
+        }
+        if (model.serial) {
+            end = model.size;
+        }
+        writtenFrames = null;
+        markStale(first, end);
+        effectorValid = false;
+        revision++;
+    }
+
+    /** An angle in {@code (-π, π]}. */
+    public static double wrap(double angle) {
+        if (angle > -Math.PI && angle <= Math.PI) {
+            return angle;
+        }
+        double wrapped = Math.IEEEremainder(angle, 2 * Math.PI);
+        return wrapped <= -Math.PI ? wrapped + 2 * Math.PI : wrapped;
+    }
+
+    /** Moves every value outside its limits onto the nearer limit, and wraps continuous joints. */
+    public void clampIntoLimits() {
+        if (withinLimits) {
+            return;
+        }
+        if (valuesPending) {
+            ChainFrameHandover.copyWrittenValues(this);
+        }
+        for (int j = 0; j < model.size; j++) {
+            double v = model.type[j] == CONTINUOUS ? wrap(value[j]) : Math.max(model.minimum[j],
+                    Math.min(model.maximum[j], value[j]));
+            if (v != value[j]) {
+                setValue(j, v);
+            }
+        }
+        if (model.balls > 0 && projectBalls(value)) {
+            allChanged();
+        }
+        withinLimits = true;
+    }
+
+    /**
+     * Brings the frames of joints {@code 0..joint} up to date and leaves the rest as stale as they
+     * were: a sweep from the root that changes each joint in turn and reads the next one's frame
+     * recomputes each frame once, not once a joint above it changed. The effectors are not
+     * computed.
+     */
+    public void updateThrough(int joint) {
+        int end = Math.min(Math.min(staleTo, model.size), joint + 1);
+        if (staleFrom >= end) {
+            return;
+        }
+        int j = staleFrom;
+        while (j < end) {
+            if (model.type[j] >= BALL) {
+                // A ball's three joints at once, from its first, whichever of them changed.
+                int first = ballStart(j);
+                ForwardKinematics.ballFrame(this, first);
+                j = first + 3;
+            } else {
+                ForwardKinematics.frame(this, j);
+                j++;
+            }
+        }
+        staleFrom = j;
+        if (staleFrom >= staleTo) {
+            staleFrom = model.size;
+            staleTo = model.size;
+        }
+    }
+
+    /** Element {@code (row, column)} of effector {@code effector}'s tip rotation, in its joint's child frame. */
+    public double tipRotation(int effector, int row, int column) {
+        return model.tipRotation[9 * effector + 3 * row + column];
+    }
+
+    /**
+     * Brings the cached frames up to date: those of the subtrees that changed. A joint in the range
+     * whose parent lies before it was not changed, so that parent's frame is current already.
+     */
+    public void update() {
+        updateThrough(model.size - 1);
+        if (!effectorValid) {
+            computeEffectors();
+        }
+    }
+
+    private void computeEffectors() {
+        for (int k = 0; k < model.effectorCount; k++) {
+            ForwardKinematics.computeEffector(this, k);
+        }
+        effectorValid = true;
+    }
+
+    /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s origin. */
+    public double position(int joint, int component) {
+        if (framesPending) {
+            ChainFrameHandover.copyWrittenFrames(this);
+        }
+        return position[3 * joint + component];
+    }
+
+    /** After {@link #update()}: coordinate {@code component} of joint {@code joint}'s unit axis in the world. */
+    public double worldAxis(int joint, int component) {
+        if (framesPending || ballAxesStale) {
+            settle();
+        }
+        return worldAxis[3 * joint + component];
+    }
+
+    /** The first child joint of joint {@code joint}, or -1 for none. */
+    public int firstChild(int joint) {
+        return model.firstChild[joint];
+    }
+
+    /** The next child of joint {@code joint}'s parent after it, or -1 after the last. */
+    public int nextSibling(int joint) {
+        return model.nextSibling[joint];
+    }
+
+    /** The end of joint {@code joint}'s subtree: its descendants are the joints {@code (joint, subtreeEnd(joint))}. */
+    public int subtreeEnd(int joint) {
+        if (model.subtreesStale) {
+            settleSubtrees();
+        }
+        return model.subtreeEnd[joint];
+    }
+
+    /** Each joint's subtree ends where its last descendant's does: one pass from the last joint back. */
+    private void settleSubtrees() {
+        for (int j = 0; j < model.size; j++) {
+            model.subtreeEnd[j] = j + 1;
+        }
+        for (int j = model.size - 1; j >= 0; j--) {
+            int p = model.parent[j];
+            if (p >= 0 && model.subtreeEnd[j] > model.subtreeEnd[p]) {
+                model.subtreeEnd[p] = model.subtreeEnd[j];
+            }
+        }
+        model.subtreesStale = false;
+    }
+
+    /** After {@link #update()}: element {@code (row, column)} of the frame of joint {@code joint}'s child link. */
+    public double rotation(int joint, int row, int column) {
+        if (framesPending) {
+            ChainFrameHandover.copyWrittenFrames(this);
+        }
+        return rotation[9 * joint + 3 * row + column];
+    }
+
+    /** After {@link #update()}: coordinate {@code component} of the (first) end effector's position. */
+    public double effector(int component) {
+        return effectorPosition[component];
+    }
+
+    /** After {@link #update()}: coordinate {@code component} of effector {@code effector}'s position. */
+    public double effector(int effector, int component) {
+        return effectorPosition[3 * effector + component];
+    }
+
+    /**
+     * After {@link #update()}: the squared distance of effector {@code effector} from the point at {@code
+     * point[offset..offset + 2]}.
+     */
+    public double effectorDistanceSquared(int effector, double[] point, int offset) {
+        double dx = effectorPosition[3 * effector] - point[offset];
+        double dy = effectorPosition[3 * effector + 1] - point[offset + 1];
+        double dz = effectorPosition[3 * effector + 2] - point[offset + 2];
+        return dx * dx + dy * dy + dz * dz;
+    }
+
+    /** After {@link #update()}: element {@code (row, column)} of effector {@code effector}'s orientation. */
+    public double effectorRotation(int effector, int row, int column) {
+        return effectorRotation[9 * effector + 3 * row + column];
+    }
+
+    /**
+     * After {@link #update()}: writes the Jacobian of the (first) end-effector position (per radian,
+     * or per length unit for a prismatic joint) into {@code columns}, {@code stride} values per joint
+     * from {@code offset}: {@code worldAxis_j × (effector − p_j)}, or {@code worldAxis_j} for a
+     * prismatic joint; zero for a joint that does not move the effector.
+     */
+    public void positionJacobian(double[] columns, int stride, int offset) {
+        TreeJacobians.positionJacobian(this, 0, columns, stride, offset);
+    }
+
+    /** The same for effector {@code effector}. */
+    public void positionJacobian(int effector, double[] columns, int stride, int offset) {
+        TreeJacobians.positionJacobian(this, effector, columns, stride, offset);
+    }
+
+    /**
+     * After {@link #update()}: effector {@code effector}'s angular-velocity Jacobian, scaled:
+     * {@code scale · worldAxis_j} for the joints that turn it, 0 for the rest and for prismatic joints.
+     */
+    public void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
+        TreeJacobians.orientationJacobian(this, effector, columns, stride, offset, scale);
+    }
+}

@@ -1,0 +1,98 @@
+package io.github.iksolver.engine.kinematics;
+
+import static io.github.iksolver.engine.kinematics.KinematicTree.PRISMATIC;
+
+/**
+ * A tree's Jacobians from its current frames: a position column {@code worldAxis_j × (E − p_j)}
+ * (the axis itself for a prismatic joint), an orientation column {@code worldAxis_j} (0 for a
+ * prismatic joint), zero for the joints that do not move the effector. Per radian (per metre),
+ * world frame; columns laid out at {@code stride · j + offset}.
+ */
+final class TreeJacobians {
+    private TreeJacobians() {
+    }
+
+    /** {@link KinematicTree#positionJacobian(int, double[], int, int)}. */
+    static void positionJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset) {
+        int size = tree.model.size;
+        int[] parent = tree.model.parent;
+        double[] effectorPosition = tree.effectorPosition;
+        if (tree.framesPending || tree.ballAxesStale) {
+            tree.settle();
+        }
+        double ex = effectorPosition[3 * effector];
+        double ey = effectorPosition[3 * effector + 1];
+        double ez = effectorPosition[3 * effector + 2];
+        if (tree.dependsOnAll(effector)) {
+            for (int j = 0; j < size; j++) {
+                positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
+            }
+            return;
+        }
+        clearColumns(tree, columns, stride, offset);
+        for (int j = tree.effectorJoint(effector); j >= 0; j = parent[j]) {
+            positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
+        }
+    }
+
+    private static void positionColumn(KinematicTree tree, int j, double ex, double ey, double ez, double[] columns,
+            int o) {
+        byte[] type = tree.model.type;
+        double[] worldAxis = tree.worldAxis;
+        double[] position = tree.position;
+        double wx = worldAxis[3 * j];
+        double wy = worldAxis[3 * j + 1];
+        double wz = worldAxis[3 * j + 2];
+        if (type[j] == PRISMATIC) {
+            columns[o] = wx;
+            columns[o + 1] = wy;
+            columns[o + 2] = wz;
+            return;
+        }
+        double dx = ex - position[3 * j];
+        double dy = ey - position[3 * j + 1];
+        double dz = ez - position[3 * j + 2];
+        columns[o] = wy * dz - wz * dy;
+        columns[o + 1] = wz * dx - wx * dz;
+        columns[o + 2] = wx * dy - wy * dx;
+    }
+
+    private static void clearColumns(KinematicTree tree, double[] columns, int stride, int offset) {
+        int size = tree.model.size;
+        for (int j = 0; j < size; j++) {
+            int o = stride * j + offset;
+            columns[o] = 0;
+            columns[o + 1] = 0;
+            columns[o + 2] = 0;
+        }
+    }
+
+    /** {@link KinematicTree#orientationJacobian(int, double[], int, int, double)}. */
+    static void orientationJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset,
+            double scale) {
+        int size = tree.model.size;
+        int[] parent = tree.model.parent;
+        if (tree.framesPending || tree.ballAxesStale) {
+            tree.settle();
+        }
+        if (tree.dependsOnAll(effector)) {
+            for (int j = 0; j < size; j++) {
+                orientationColumn(tree, j, columns, stride * j + offset, scale);
+            }
+            return;
+        }
+        clearColumns(tree, columns, stride, offset);
+        for (int j = tree.effectorJoint(effector); j >= 0; j = parent[j]) {
+            orientationColumn(tree, j, columns, stride * j + offset, scale);
+        }
+    }
+
+    private static void orientationColumn(KinematicTree tree, int j, double[] columns, int o, double scale) {
+        byte[] type = tree.model.type;
+        double[] worldAxis = tree.worldAxis;
+        boolean prismatic = type[j] == PRISMATIC;
+        columns[o] = prismatic ? 0 : scale * worldAxis[3 * j];
+        columns[o + 1] = prismatic ? 0 : scale * worldAxis[3 * j + 1];
+        columns[o + 2] = prismatic ? 0 : scale * worldAxis[3 * j + 2];
+    }
+}
