@@ -41,6 +41,9 @@ import java.util.List;
  * bone changes the tree at once. Bad input throws {@link IllegalArgumentException} naming the
  * parameter and value, and changes nothing.
  * Confined to one thread at a time, with its {@link JointSystem}.
+ *
+ * <p>Long because it is the manual's face: every call of the manual's {@code Bone} (in degrees),
+ * the ball-joint calls and the tree calls, each a few lines of checks handed to the engine's tree.
  */
 public final class Bone {
     /** The manual's default limits, in degrees. */

@@ -62,6 +62,9 @@ import java.util.Optional;
  * graph: confine each to one thread at a time (in the viewer, the Swing event thread). Even the
  * getters write caches (forward kinematics, the last evaluation), so a read from another thread
  * while one thread steps is a data race. For many threads, give each its own {@link #newSolver()}.
+ *
+ * <p>Long because it is the manual's face: every call of the manual's {@code JointSystem}, and the
+ * URDF, pose, tree and settings calls beside them, each a few lines of checks handed to the engine.
  */
 public final class JointSystem {
     /** Default damping λ, as a fraction of the maximum reach. */

@@ -27,6 +27,10 @@ import io.github.iksolver.viewer.projection.Matrices;
  * target, and each pixel of the target is the mean of its samples.
  *
  * <p>Confined to one thread at a time (the viewer's: the Swing event thread).
+ *
+ * <p>Somewhat long because it is the manual's {@code Camera} and the drawing calls every scene
+ * makes, each checked; the eye's movement is {@link OrbitController}'s, the rasterising the
+ * {@code Renderer}'s.
  */
 public final class Camera implements ChainView {
     /** The default width of the render target, in pixels. */

@@ -25,6 +25,11 @@ import java.util.Map;
  * {@code inf} coordinates (and numbers beyond the float range) are kept, to be left out of the
  * drawing; a face of fewer than three corners is skipped. Anything else malformed throws
  * {@link ObjFormatException} with the line.
+ *
+ * <p>Long because it reads the file's bytes in one pass with its own number reader, for speed
+ * (the fast paths and their exact fallback stay together, so that one can be checked against the
+ * other); the materials and the assembly into drawing arrays stand apart ({@link MaterialLibrary},
+ * {@link MeshAssembler}).
  */
 final class ObjParser {
     private static final byte NEWLINE = '\n';

@@ -26,6 +26,12 @@ import java.util.Arrays;
  * <p>Forward kinematics is recomputed only for the subtrees of the joints that changed (joints
  * {@code [j, subtreeEnd(j))} hold joint {@code j}'s subtree, since descendants come later), in
  * O(N), and nothing here allocates once the arrays have grown to the tree's size. Not thread-safe.
+ *
+ * <p>Longer than most classes here because it is the one owner of a tree's state: its values,
+ * their caches and the change tracking that keeps a step O(N) (which joints are stale, the reach,
+ * the revisions, the FABRIK hand-over's pending copies), with one small accessor per fact the
+ * solvers read. What can stand apart does: the structure in {@link TreeModel}, the kernels in
+ * {@link ForwardKinematics}, {@link TreeJacobians} and {@link ChainFrameHandover}.
  */
 public final class KinematicTree {
     public static final byte REVOLUTE = 0;

@@ -1,8 +1,10 @@
 /**
- * The kinematic tree the engine solves on: joints with their parents, origins, axes and limits,
- * end effectors, the joint values and every frame and end-effector pose they give (forward
- * kinematics, recomputed only from the first changed joint), Jacobians, ball-joint rotations,
- * orientation errors, and the argument checks every public entry makes.
+ * The kinematic tree the engine solves on: what it is ({@code TreeModel}: joints with their
+ * parents, origins, axes and limits, end effectors; shared by a tree's copies, never changed once
+ * shared), and what one solver does with it ({@code KinematicTree}: the joint values and every
+ * frame and end-effector pose they give, recomputed only from the first changed joint), with
+ * forward kinematics, Jacobians and the FABRIK hand-over in classes of their own; ball-joint
+ * rotations, orientation errors, and the argument checks every public entry makes.
  *
  * <h2>Conventions</h2>
  * Joints are numbered depth first from the base, so a parent always comes before its children

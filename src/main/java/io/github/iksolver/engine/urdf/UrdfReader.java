@@ -30,6 +30,11 @@ import java.util.Set;
  * name, and the whole-robot form leaves them and what hangs from them out. Everything else is
  * accepted and ignored here; {@link UrdfShapeReader} reads the links' shapes when asked. Every
  * link of the base's tree is placed on the joints' frames ({@link LinkPlacements}).
+ *
+ * <p>Long because a URDF's checks are many and each names its element: the forest, the spanned
+ * tree, the folding of fixed joints, the limits, the whole-robot form; the XML, the numbers, the
+ * origins and the placements of the rest stand apart ({@link XmlElement}, {@link DecimalNumbers},
+ * {@link UrdfOrigin}, {@link RestPlacements}).
  */
 public final class UrdfReader {
     /**
