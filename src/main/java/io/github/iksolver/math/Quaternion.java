@@ -149,8 +149,8 @@ public final class Quaternion {
         if (norms == 0) {
             throw new IllegalStateException("the angle to or from a zero quaternion is undefined");
         }
-        double dot = Math.abs((double) w * other.w + (double) x * other.x + (double) y * other.y + (double) z
-                * other.z);
+        double dot = Math.abs((double) w * other.w + (double) x * other.x + (double) y * other.y
+                + (double) z * other.z);
         return 2 * Math.acos(Math.min(1.0, dot / norms));
     }
 

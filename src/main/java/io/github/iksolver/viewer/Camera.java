@@ -289,8 +289,8 @@ public final class Camera implements ChainView {
             throw new IllegalArgumentException("points must hold at least one point");
         }
         double[] m = Matrices.of(projection);
-        double[] view = Framing.view(own, controller.eye(), controller.target(), (1 - margin) / m[0], (1
-                - margin) / m[5],
+        double[] view = Framing.view(own, controller.eye(), controller.target(), (1 - margin) / m[0],
+                (1 - margin) / m[5],
                 kind == Kind.GIVEN ? 0 : 2 * near, 2 * near);
         double ex = view[0];
         double ey = view[1];

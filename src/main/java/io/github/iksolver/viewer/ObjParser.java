@@ -113,8 +113,8 @@ final class ObjParser {
                 }
                 if (i + 1 < to && data[i] == 'v' && (data[i + 1] == ' ' || data[i + 1] == '\t')) {
                     vertices++;
-                } else if (i + 2 < to && data[i] == 'v' && data[i + 1] == 'n' && (data[i + 2] == ' ' || data[i
-                        + 2] == '\t')) {
+                } else if (i + 2 < to && data[i] == 'v' && data[i + 1] == 'n'
+                        && (data[i + 2] == ' ' || data[i + 2] == '\t')) {
                     normals++;
                 } else if (i + 1 < to && data[i] == 'f' && (data[i + 1] == ' ' || data[i + 1] == '\t')) {
                     faces++;
@@ -303,8 +303,8 @@ final class ObjParser {
             return;
         }
         int runs = runStarts.size();
-        if (runs == 0 || runMaterials.get(runs - 1) != currentMaterial || runSmoothing.get(runs
-                - 1) != currentSmoothing) {
+        if (runs == 0 || runMaterials.get(runs - 1) != currentMaterial
+                || runSmoothing.get(runs - 1) != currentSmoothing) {
             runStarts.add(faceStarts.size());
             runMaterials.add(currentMaterial);
             runSmoothing.add(currentSmoothing);

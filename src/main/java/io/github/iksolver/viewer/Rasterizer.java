@@ -138,8 +138,8 @@ public final class Rasterizer {
         float z = v[o + 2];
         float w = v[o + 3];
         // x - x is 0 for a finite x and NaN otherwise: one test for all seven values.
-        if (x - x + (y - y) + (z - z) + (w - w) + (v[o + 4] - v[o + 4]) + (v[o + 5] - v[o + 5]) + (v[o + 6] - v[o
-                + 6]) != 0) {
+        if (x - x + (y - y) + (z - z) + (w - w) + (v[o + 4] - v[o + 4]) + (v[o + 5] - v[o + 5])
+                + (v[o + 6] - v[o + 6]) != 0) {
             return INVALID;
         }
         int code = 0;

@@ -63,8 +63,8 @@ final class UpFrame {
     /** A point of this frame in the world. */
     Point3Df toWorld(double x, double y, double z) {
         double[] u = rotation;
-        return Point3Df.of(u[0] * x + u[3] * y + u[6] * z, u[1] * x + u[4] * y + u[7] * z, u[2] * x + u[5] * y + u[8]
-                * z);
+        return Point3Df.of(u[0] * x + u[3] * y + u[6] * z, u[1] * x + u[4] * y + u[7] * z, u[2] * x + u[5] * y
+                + u[8] * z);
     }
 
     /** A world ray in this frame. */

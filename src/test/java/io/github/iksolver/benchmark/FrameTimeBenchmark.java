@@ -115,8 +115,8 @@ public final class FrameTimeBenchmark {
             System.out.printf(Locale.ROOT,
                     "| %s | %d | %d of %d | %d | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %s | %.1f |%n",
                     scenario.name(), scenario.targets().size(), warm.met, reachable, warm.frames,
-                    sum / 1e6 / times.length, times[(int) Math.min(times.length - 1, Math.ceil(0.99 * times.length)
-                            - 1)] / 1e6,
+                    sum / 1e6 / times.length,
+                            times[(int) Math.min(times.length - 1, Math.ceil(0.99 * times.length) - 1)] / 1e6,
                     times[times.length - 1] / 1e6, leastWorst / 1e6, cold.worst / 1e6, same,
                     (double) warm.allocated / warm.frames);
         }

@@ -211,8 +211,8 @@ class UrdfTest {
             UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(file, "a", tip), c[0]);
             assertTrue(e.getMessage().contains(c[1]), e.getMessage());
         }
-        Path fine = write("fine.urdf", links + joint("j1", "continuous", "a", "b", "<origin xyz=\"1e11 0 0\"/>"
-                + spin));
+        Path fine = write("fine.urdf", links
+                + joint("j1", "continuous", "a", "b", "<origin xyz=\"1e11 0 0\"/>" + spin));
         assertEquals(1e11, JointSystem.fromUrdf(fine, "a", "b").getJointPos(0).getX(), 1e5);
     }
 

@@ -200,8 +200,8 @@ public final class FollowingScenarios {
                 maxDisplacement = Math.max(maxDisplacement, system.getEndEffectorPos().distance(before) / reach);
                 double[] valuesAfter = system.getJointValues();
                 for (int j = 0; j < valuesAfter.length; j++) {
-                    maxTurn = Math.max(maxTurn, Math.abs(Math.IEEEremainder(valuesAfter[j] - valuesBefore[j], 2
-                            * Math.PI)));
+                    maxTurn = Math.max(maxTurn,
+                            Math.abs(Math.IEEEremainder(valuesAfter[j] - valuesBefore[j], 2 * Math.PI)));
                 }
                 if (system.getError() <= REACHED_FRACTION * reach) {
                     frames[i] = f;

@@ -62,8 +62,8 @@ class CameraTest {
         Camera camera = originalView();
         Random random = new Random(3);
         for (int i = 0; i < 500; i++) {
-            Point3Df p = new Point3Df((float) (random.nextDouble() * 10 - 5), 0, (float) (random.nextDouble() * 10
-                    - 5));
+            Point3Df p = new Point3Df((float) (random.nextDouble() * 10 - 5), 0,
+                    (float) (random.nextDouble() * 10 - 5));
             ScreenPoint screen = camera.project(p);
             assertNotNull(screen);
             Point3Df back = camera.unproject(screen.x(), screen.y());

@@ -226,8 +226,8 @@ public final class CoordinateDescent {
             double[] back = turn;
             for (int row = 0; row < 3; row++) {
                 for (int column = 0; column < 3; column++) {
-                    back[3 * row + column] = step[3 * row] * local[3 * column] + step[3 * row + 1] * local[3 * column
-                            + 1]
+                    back[3 * row + column] = step[3 * row] * local[3 * column]
+                            + step[3 * row + 1] * local[3 * column + 1]
                             + step[3 * row + 2] * local[3 * column + 2];
                 }
             }

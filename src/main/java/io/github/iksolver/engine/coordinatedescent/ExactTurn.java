@@ -43,8 +43,8 @@ public final class ExactTurn {
     public void frame(double[] e, int eo, double[] t, double w) {
         for (int r = 0; r < 3; r++) {
             for (int c = 0; c < 3; c++) {
-                m[3 * r + c] = e[eo + 3 * r] * t[3 * c] + e[eo + 3 * r + 1] * t[3 * c + 1] + e[eo + 3 * r + 2] * t[3
-                        * c + 2];
+                m[3 * r + c] = e[eo + 3 * r] * t[3 * c] + e[eo + 3 * r + 1] * t[3 * c + 1]
+                        + e[eo + 3 * r + 2] * t[3 * c + 2];
             }
         }
         double trace = m[0] + m[4] + m[8];

@@ -15,73 +15,55 @@ final class ChainFrameHandover {
     private ChainFrameHandover() {
     }
 
-    /**
-     * Copies the frames {@link KinematicTree#writeChainFrames} was given into the frame caches, a revolute joint's
-     * world axis with
-     * them.
-     */
+    /** Copies the frames handed over into the frame caches, a revolute joint's world axis with them. */
     static void copyWrittenFrames(KinematicTree tree) {
-        int size = tree.model.size;
-        byte[] type = tree.model.type;
-        double[] axis = tree.model.axis;
-        double[] rotation = tree.rotation;
-        double[] worldAxis = tree.worldAxis;
-        double[] position = tree.position;
+        TreeModel model = tree.model;
         double[] frames = tree.writtenFrames;
         tree.framesPending = false;
         int fo = 0;
-        for (int j = 0; j < size; fo += FRAME_STRIDE) {
-            int links = type[j] == BALL ? 3 : 1;
+        for (int j = 0; j < model.size; fo += FRAME_STRIDE) {
+            int links = model.type[j] == BALL ? 3 : 1;
             for (int k = 0; k < links; k++) {
                 int slot = j + k;
-                position[3 * slot] = frames[fo + 9];
-                position[3 * slot + 1] = frames[fo + 10];
-                position[3 * slot + 2] = frames[fo + 11];
+                tree.position[3 * slot] = frames[fo + 9];
+                tree.position[3 * slot + 1] = frames[fo + 10];
+                tree.position[3 * slot + 2] = frames[fo + 11];
                 if (k == links - 1) {
-                    System.arraycopy(frames, fo, rotation, 9 * slot, 9);
+                    System.arraycopy(frames, fo, tree.rotation, 9 * slot, 9);
                 } else if (fo == 0) {
-                    System.arraycopy(KinematicTree.IDENTITY, 0, rotation, 9 * slot, 9);
+                    System.arraycopy(KinematicTree.IDENTITY, 0, tree.rotation, 9 * slot, 9);
                 } else {
-                    System.arraycopy(frames, fo - FRAME_STRIDE, rotation, 9 * slot, 9);
+                    System.arraycopy(frames, fo - FRAME_STRIDE, tree.rotation, 9 * slot, 9);
                 }
             }
             if (links == 1) {
                 // The rotation about the axis leaves it: the world axis is the rotated frame's.
+                double[] axis = model.axis;
                 for (int row = 0; row < 3; row++) {
-                    worldAxis[3 * j + row] = frames[fo + 3 * row] * axis[3 * j] + frames[fo + 3 * row + 1]
-                            * axis[3 * j
-                            + 1]
-                            + frames[fo + 3 * row + 2] * axis[3 * j + 2];
+                    tree.worldAxis[3 * j + row] = frames[fo + 3 * row] * axis[3 * j]
+                            + frames[fo + 3 * row + 1] * axis[3 * j + 1] + frames[fo + 3 * row + 2] * axis[3 * j + 2];
                 }
             }
             j += links;
         }
     }
 
-    /**
-     * Copies the values {@link KinematicTree#writeChainFrames} was given: a revolute joint's angle, a ball's rotation
-     * vector from
-     * its quaternion.
-     */
+    /** Copies the values handed over: a revolute joint's angle, a ball's rotation vector from its quaternion. */
     static void copyWrittenValues(KinematicTree tree) {
-        int size = tree.model.size;
-        byte[] type = tree.model.type;
-        double[] minimum = tree.model.minimum;
-        double[] maximum = tree.model.maximum;
-        double[] value = tree.value;
+        TreeModel model = tree.model;
         double[] frames = tree.writtenFrames;
         tree.valuesPending = false;
         int fo = 0;
-        for (int j = 0; j < size; fo += FRAME_STRIDE) {
-            if (type[j] == BALL) {
-                BallRotation.fromQuaternion(frames[fo + 12], frames[fo + 13], frames[fo + 14], frames[fo + 15], value,
-                        j);
+        for (int j = 0; j < model.size; fo += FRAME_STRIDE) {
+            if (model.type[j] == BALL) {
+                BallRotation.fromQuaternion(frames[fo + 12], frames[fo + 13], frames[fo + 14], frames[fo + 15],
+                        tree.value, j);
                 j += 3;
             } else {
                 // Clamped as well: the arctangent of a limit's cosine and sine is the limit to an ulp.
                 double angle = Arctangent.atan2(frames[fo + 13], frames[fo + 12]);
-                value[j] = type[j] == CONTINUOUS ? KinematicTree.wrap(angle) : Math.max(minimum[j],
-                        Math.min(maximum[j], angle));
+                tree.value[j] = model.type[j] == CONTINUOUS ? KinematicTree.wrap(angle)
+                        : Math.max(model.minimum[j], Math.min(model.maximum[j], angle));
                 j++;
             }
         }

@@ -15,57 +15,47 @@ final class ForwardKinematics {
 
     /** Joint {@code j}'s frame, position and world axis, from its parent's (computed first). */
     static void frame(KinematicTree tree, int j) {
-        byte[] type = tree.model.type;
-        double[] originRotation = tree.model.originRotation;
-        double[] originTranslation = tree.model.originTranslation;
-        boolean[] translationOnly = tree.model.translationOnly;
-        byte[] axisKind = tree.model.axisKind;
-        double[] axis = tree.model.axis;
-        int[] parent = tree.model.parent;
-        double[] value = tree.value;
-        double[] rotation = tree.rotation;
-        double[] worldAxis = tree.worldAxis;
-        double[] position = tree.position;
-        SineCosine trigonometry = tree.trigonometry;
+        TreeModel model = tree.model;
         int r = 9 * j;
-        int up = parent[j];
+        int up = model.parent[j];
         int p = 9 * up;
         int o = 3 * j;
         // A = F_(j-1) · O_j: the joint's frame. Rows of the parent rotation times the origin.
         double a00, a01, a02, a10, a11, a12, a20, a21, a22;
-        double tx = originTranslation[o];
-        double ty = originTranslation[o + 1];
-        double tz = originTranslation[o + 2];
+        double tx = model.originTranslation[o];
+        double ty = model.originTranslation[o + 1];
+        double tz = model.originTranslation[o + 2];
         if (up < 0) {
-            if (translationOnly[j]) {
+            if (model.translationOnly[j]) {
                 a00 = 1; a01 = 0; a02 = 0; a10 = 0; a11 = 1; a12 = 0; a20 = 0; a21 = 0; a22 = 1;
             } else {
                 int q = 9 * j;
-                a00 = originRotation[q]; a01 = originRotation[q + 1]; a02 = originRotation[q + 2];
-                a10 = originRotation[q + 3]; a11 = originRotation[q + 4]; a12 = originRotation[q + 5];
-                a20 = originRotation[q + 6]; a21 = originRotation[q + 7]; a22 = originRotation[q + 8];
+                a00 = model.originRotation[q]; a01 = model.originRotation[q + 1]; a02 = model.originRotation[q + 2];
+                a10 = model.originRotation[q + 3]; a11 = model.originRotation[q + 4]; a12 = model.originRotation[q + 5];
+                a20 = model.originRotation[q + 6]; a21 = model.originRotation[q + 7]; a22 = model.originRotation[q + 8];
             }
-            position[o] = tx;
-            position[o + 1] = ty;
-            position[o + 2] = tz;
+            tree.position[o] = tx;
+            tree.position[o + 1] = ty;
+            tree.position[o + 2] = tz;
         } else {
-            double f00 = rotation[p], f01 = rotation[p + 1], f02 = rotation[p + 2];
-            double f10 = rotation[p + 3], f11 = rotation[p + 4], f12 = rotation[p + 5];
-            double f20 = rotation[p + 6], f21 = rotation[p + 7], f22 = rotation[p + 8];
+            double f00 = tree.rotation[p], f01 = tree.rotation[p + 1], f02 = tree.rotation[p + 2];
+            double f10 = tree.rotation[p + 3], f11 = tree.rotation[p + 4], f12 = tree.rotation[p + 5];
+            double f20 = tree.rotation[p + 6], f21 = tree.rotation[p + 7], f22 = tree.rotation[p + 8];
             int u = 3 * up;
-            double px = position[u];
-            double py = position[u + 1];
-            double pz = position[u + 2];
-            position[o] = px + f00 * tx + f01 * ty + f02 * tz;
-            position[o + 1] = py + f10 * tx + f11 * ty + f12 * tz;
-            position[o + 2] = pz + f20 * tx + f21 * ty + f22 * tz;
-            if (translationOnly[j]) {
+            double px = tree.position[u];
+            double py = tree.position[u + 1];
+            double pz = tree.position[u + 2];
+            tree.position[o] = px + f00 * tx + f01 * ty + f02 * tz;
+            tree.position[o + 1] = py + f10 * tx + f11 * ty + f12 * tz;
+            tree.position[o + 2] = pz + f20 * tx + f21 * ty + f22 * tz;
+            if (model.translationOnly[j]) {
                 a00 = f00; a01 = f01; a02 = f02; a10 = f10; a11 = f11; a12 = f12; a20 = f20; a21 = f21; a22 = f22;
             } else {
                 int q = 9 * j;
-                double o00 = originRotation[q], o01 = originRotation[q + 1], o02 = originRotation[q + 2];
-                double o10 = originRotation[q + 3], o11 = originRotation[q + 4], o12 = originRotation[q + 5];
-                double o20 = originRotation[q + 6], o21 = originRotation[q + 7], o22 = originRotation[q + 8];
+                double[] origin = model.originRotation;
+                double o00 = origin[q], o01 = origin[q + 1], o02 = origin[q + 2];
+                double o10 = origin[q + 3], o11 = origin[q + 4], o12 = origin[q + 5];
+                double o20 = origin[q + 6], o21 = origin[q + 7], o22 = origin[q + 8];
                 a00 = f00 * o00 + f01 * o10 + f02 * o20;
                 a01 = f00 * o01 + f01 * o11 + f02 * o21;
                 a02 = f00 * o02 + f01 * o12 + f02 * o22;
@@ -77,30 +67,30 @@ final class ForwardKinematics {
                 a22 = f20 * o02 + f21 * o12 + f22 * o22;
             }
         }
-        double ax = axis[o];
-        double ay = axis[o + 1];
-        double az = axis[o + 2];
+        double ax = model.axis[o];
+        double ay = model.axis[o + 1];
+        double az = model.axis[o + 2];
         // The axis in the world; a rotation about it leaves it where it is.
         double wx = a00 * ax + a01 * ay + a02 * az;
         double wy = a10 * ax + a11 * ay + a12 * az;
         double wz = a20 * ax + a21 * ay + a22 * az;
-        worldAxis[o] = wx;
-        worldAxis[o + 1] = wy;
-        worldAxis[o + 2] = wz;
-        if (type[j] == PRISMATIC) {
-            double q = value[j];
-            position[o] += wx * q;
-            position[o + 1] += wy * q;
-            position[o + 2] += wz * q;
-            rotation[r] = a00; rotation[r + 1] = a01; rotation[r + 2] = a02;
-            rotation[r + 3] = a10; rotation[r + 4] = a11; rotation[r + 5] = a12;
-            rotation[r + 6] = a20; rotation[r + 7] = a21; rotation[r + 8] = a22;
+        tree.worldAxis[o] = wx;
+        tree.worldAxis[o + 1] = wy;
+        tree.worldAxis[o + 2] = wz;
+        if (model.type[j] == PRISMATIC) {
+            double q = tree.value[j];
+            tree.position[o] += wx * q;
+            tree.position[o + 1] += wy * q;
+            tree.position[o + 2] += wz * q;
+            tree.rotation[r] = a00; tree.rotation[r + 1] = a01; tree.rotation[r + 2] = a02;
+            tree.rotation[r + 3] = a10; tree.rotation[r + 4] = a11; tree.rotation[r + 5] = a12;
+            tree.rotation[r + 6] = a20; tree.rotation[r + 7] = a21; tree.rotation[r + 8] = a22;
             return;
         }
-        trigonometry.compute(value[j]);
-        double c = trigonometry.cosine();
-        double s = trigonometry.sine();
-        int kind = axisKind[j];
+        tree.trigonometry.compute(tree.value[j]);
+        double c = tree.trigonometry.cosine();
+        double s = tree.trigonometry.sine();
+        int kind = model.axisKind[j];
         if (kind != 0) {
             // R = A · Rot(axis, q) about a coordinate axis: the axis's column stays, the other two turn.
             if (kind < 0) {
@@ -108,35 +98,35 @@ final class ForwardKinematics {
                 kind = -kind;
             }
             if (kind == 3) {
-                rotation[r] = c * a00 + s * a01;
-                rotation[r + 1] = c * a01 - s * a00;
-                rotation[r + 2] = a02;
-                rotation[r + 3] = c * a10 + s * a11;
-                rotation[r + 4] = c * a11 - s * a10;
-                rotation[r + 5] = a12;
-                rotation[r + 6] = c * a20 + s * a21;
-                rotation[r + 7] = c * a21 - s * a20;
-                rotation[r + 8] = a22;
+                tree.rotation[r] = c * a00 + s * a01;
+                tree.rotation[r + 1] = c * a01 - s * a00;
+                tree.rotation[r + 2] = a02;
+                tree.rotation[r + 3] = c * a10 + s * a11;
+                tree.rotation[r + 4] = c * a11 - s * a10;
+                tree.rotation[r + 5] = a12;
+                tree.rotation[r + 6] = c * a20 + s * a21;
+                tree.rotation[r + 7] = c * a21 - s * a20;
+                tree.rotation[r + 8] = a22;
             } else if (kind == 2) {
-                rotation[r] = c * a00 - s * a02;
-                rotation[r + 1] = a01;
-                rotation[r + 2] = c * a02 + s * a00;
-                rotation[r + 3] = c * a10 - s * a12;
-                rotation[r + 4] = a11;
-                rotation[r + 5] = c * a12 + s * a10;
-                rotation[r + 6] = c * a20 - s * a22;
-                rotation[r + 7] = a21;
-                rotation[r + 8] = c * a22 + s * a20;
+                tree.rotation[r] = c * a00 - s * a02;
+                tree.rotation[r + 1] = a01;
+                tree.rotation[r + 2] = c * a02 + s * a00;
+                tree.rotation[r + 3] = c * a10 - s * a12;
+                tree.rotation[r + 4] = a11;
+                tree.rotation[r + 5] = c * a12 + s * a10;
+                tree.rotation[r + 6] = c * a20 - s * a22;
+                tree.rotation[r + 7] = a21;
+                tree.rotation[r + 8] = c * a22 + s * a20;
             } else {
-                rotation[r] = a00;
-                rotation[r + 1] = c * a01 + s * a02;
-                rotation[r + 2] = c * a02 - s * a01;
-                rotation[r + 3] = a10;
-                rotation[r + 4] = c * a11 + s * a12;
-                rotation[r + 5] = c * a12 - s * a11;
-                rotation[r + 6] = a20;
-                rotation[r + 7] = c * a21 + s * a22;
-                rotation[r + 8] = c * a22 - s * a21;
+                tree.rotation[r] = a00;
+                tree.rotation[r + 1] = c * a01 + s * a02;
+                tree.rotation[r + 2] = c * a02 - s * a01;
+                tree.rotation[r + 3] = a10;
+                tree.rotation[r + 4] = c * a11 + s * a12;
+                tree.rotation[r + 5] = c * a12 - s * a11;
+                tree.rotation[r + 6] = a20;
+                tree.rotation[r + 7] = c * a21 + s * a22;
+                tree.rotation[r + 8] = c * a22 - s * a21;
             }
             return;
         }
@@ -151,106 +141,94 @@ final class ForwardKinematics {
         double l20 = t * ax * az - s * ay;
         double l21 = t * ay * az + s * ax;
         double l22 = t * az * az + c;
-        rotation[r] = a00 * l00 + a01 * l10 + a02 * l20;
-        rotation[r + 1] = a00 * l01 + a01 * l11 + a02 * l21;
-        rotation[r + 2] = a00 * l02 + a01 * l12 + a02 * l22;
-        rotation[r + 3] = a10 * l00 + a11 * l10 + a12 * l20;
-        rotation[r + 4] = a10 * l01 + a11 * l11 + a12 * l21;
-        rotation[r + 5] = a10 * l02 + a11 * l12 + a12 * l22;
-        rotation[r + 6] = a20 * l00 + a21 * l10 + a22 * l20;
-        rotation[r + 7] = a20 * l01 + a21 * l11 + a22 * l21;
-        rotation[r + 8] = a20 * l02 + a21 * l12 + a22 * l22;
+        tree.rotation[r] = a00 * l00 + a01 * l10 + a02 * l20;
+        tree.rotation[r + 1] = a00 * l01 + a01 * l11 + a02 * l21;
+        tree.rotation[r + 2] = a00 * l02 + a01 * l12 + a02 * l22;
+        tree.rotation[r + 3] = a10 * l00 + a11 * l10 + a12 * l20;
+        tree.rotation[r + 4] = a10 * l01 + a11 * l11 + a12 * l21;
+        tree.rotation[r + 5] = a10 * l02 + a11 * l12 + a12 * l22;
+        tree.rotation[r + 6] = a20 * l00 + a21 * l10 + a22 * l20;
+        tree.rotation[r + 7] = a20 * l01 + a21 * l11 + a22 * l21;
+        tree.rotation[r + 8] = a20 * l02 + a21 * l12 + a22 * l22;
     }
 
     /** The frames of ball {@code first}'s three joints (see {@link KinematicTree#BALL}). */
     static void ballFrame(KinematicTree tree, int first) {
-        double[] originRotation = tree.model.originRotation;
-        double[] originTranslation = tree.model.originTranslation;
-        int[] parent = tree.model.parent;
-        double[] value = tree.value;
-        double[] rotation = tree.rotation;
-        double[] worldAxis = tree.worldAxis;
-        double[] position = tree.position;
-        double[] ballRotation = tree.ballRotation;
-        double[] ballJacobian = tree.ballJacobian;
-        double[] ballFrameBefore = tree.ballFrameBefore;
-        int up = parent[first];
+        TreeModel model = tree.model;
+        int up = model.parent[first];
         int o = 3 * first;
-        double[] a = ballFrameBefore;
-        double tx = originTranslation[o];
-        double ty = originTranslation[o + 1];
-        double tz = originTranslation[o + 2];
+        double[] a = tree.ballFrameBefore;
+        double tx = model.originTranslation[o];
+        double ty = model.originTranslation[o + 1];
+        double tz = model.originTranslation[o + 2];
         int q = 9 * first;
         if (up < 0) {
-            System.arraycopy(originRotation, q, a, 0, 9);
-            position[o] = tx;
-            position[o + 1] = ty;
-            position[o + 2] = tz;
+            System.arraycopy(model.originRotation, q, a, 0, 9);
+            tree.position[o] = tx;
+            tree.position[o + 1] = ty;
+            tree.position[o + 2] = tz;
         } else {
             int p = 9 * up;
             int u = 3 * up;
             for (int row = 0; row < 3; row++) {
-                position[o + row] = position[u + row] + rotation[p + 3 * row] * tx + rotation[p + 3 * row + 1] * ty
-                        + rotation[p + 3 * row + 2] * tz;
+                tree.position[o + row] = tree.position[u + row] + tree.rotation[p + 3 * row] * tx
+                        + tree.rotation[p + 3 * row + 1] * ty
+                        + tree.rotation[p + 3 * row + 2] * tz;
                 for (int column = 0; column < 3; column++) {
-                    a[3 * row + column] = rotation[p + 3 * row] * originRotation[q + column]
-                            + rotation[p + 3 * row + 1] * originRotation[q + 3 + column]
-                            + rotation[p + 3 * row + 2] * originRotation[q + 6 + column];
+                    a[3 * row + column] = tree.rotation[p + 3 * row] * model.originRotation[q + column]
+                            + tree.rotation[p + 3 * row + 1] * model.originRotation[q + 3 + column]
+                            + tree.rotation[p + 3 * row + 2] * model.originRotation[q + 6 + column];
                 }
             }
         }
-        double rx = value[first];
-        double ry = value[first + 1];
-        double rz = value[first + 2];
-        BallRotation.matrixAndJacobian(rx, ry, rz, ballRotation, ballJacobian);
+        double rx = tree.value[first];
+        double ry = tree.value[first + 1];
+        double rz = tree.value[first + 2];
+        BallRotation.matrixAndJacobian(rx, ry, rz, tree.ballRotation, tree.ballJacobian);
         for (int k = 0; k < 3; k++) {
             int slot = first + k;
-            System.arraycopy(position, o, position, 3 * slot, 3);
-            System.arraycopy(a, 0, rotation, 9 * slot, 9);
+            System.arraycopy(tree.position, o, tree.position, 3 * slot, 3);
+            System.arraycopy(a, 0, tree.rotation, 9 * slot, 9);
             for (int row = 0; row < 3; row++) {
-                worldAxis[3 * slot + row] = a[3 * row] * ballJacobian[k] + a[3 * row + 1] * ballJacobian[3 + k]
-                        + a[3 * row + 2] * ballJacobian[6 + k];
+                tree.worldAxis[3 * slot + row] = a[3 * row] * tree.ballJacobian[k] + a[3 * row + 1]
+                        * tree.ballJacobian[3 + k]
+                        + a[3 * row + 2] * tree.ballJacobian[6 + k];
             }
         }
         int last = 9 * (first + 2);
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {
-                rotation[last + 3 * row + column] = a[3 * row] * ballRotation[column]
-                        + a[3 * row + 1] * ballRotation[3 + column] + a[3 * row + 2] * ballRotation[6 + column];
+                tree.rotation[last + 3 * row + column] = a[3 * row] * tree.ballRotation[column]
+                        + a[3 * row + 1] * tree.ballRotation[3 + column]
+                                + a[3 * row + 2] * tree.ballRotation[6 + column];
             }
         }
     }
 
     /** E_k = F_joint · T_k. */
     static void computeEffector(KinematicTree tree, int k) {
-        double[] tipRotation = tree.model.tipRotation;
-        double[] tipTranslation = tree.model.tipTranslation;
-        boolean[] tipTranslationOnly = tree.model.tipTranslationOnly;
-        double[] rotation = tree.rotation;
-        double[] position = tree.position;
-        double[] effectorPosition = tree.effectorPosition;
-        double[] effectorRotation = tree.effectorRotation;
+        TreeModel model = tree.model;
         int e = 3 * k;
         int j = tree.effectorJoint(k);
         int r = 9 * j;
         int p = 3 * j;
-        double[] f = rotation;
-        double tx = tipTranslation[e];
-        double ty = tipTranslation[e + 1];
-        double tz = tipTranslation[e + 2];
-        effectorPosition[e] = position[p] + f[r] * tx + f[r + 1] * ty + f[r + 2] * tz;
-        effectorPosition[e + 1] = position[p + 1] + f[r + 3] * tx + f[r + 4] * ty + f[r + 5] * tz;
-        effectorPosition[e + 2] = position[p + 2] + f[r + 6] * tx + f[r + 7] * ty + f[r + 8] * tz;
+        double[] f = tree.rotation;
+        double tx = model.tipTranslation[e];
+        double ty = model.tipTranslation[e + 1];
+        double tz = model.tipTranslation[e + 2];
+        tree.effectorPosition[e] = tree.position[p] + f[r] * tx + f[r + 1] * ty + f[r + 2] * tz;
+        tree.effectorPosition[e + 1] = tree.position[p + 1] + f[r + 3] * tx + f[r + 4] * ty + f[r + 5] * tz;
+        tree.effectorPosition[e + 2] = tree.position[p + 2] + f[r + 6] * tx + f[r + 7] * ty + f[r + 8] * tz;
         int out = 9 * k;
-        if (tipTranslationOnly[k]) {
-            System.arraycopy(f, r, effectorRotation, out, 9);
+        if (model.tipTranslationOnly[k]) {
+            System.arraycopy(f, r, tree.effectorRotation, out, 9);
             return;
         }
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {
-                effectorRotation[out + 3 * row + column] = f[r + 3 * row] * tipRotation[out + column]
-                        + f[r + 3 * row + 1] * tipRotation[out + 3 + column]
-                        + f[r + 3 * row + 2] * tipRotation[out + 6 + column];
+                tree.effectorRotation[out + 3 * row + column] = f[r + 3 * row] * model.tipRotation[out + column]
+                        + f[r + 3 * row + 1] * model.tipRotation[out + 3 + column]
+                        + f[r + 3 * row + 2] * model.tipRotation[out + 6 + column];
             }
         }
     }
@@ -261,25 +239,20 @@ final class ForwardKinematics {
      * values.
      */
     static void computeBallAxes(KinematicTree tree) {
-        int size = tree.model.size;
-        byte[] type = tree.model.type;
-        double[] value = tree.value;
-        double[] rotation = tree.rotation;
-        double[] worldAxis = tree.worldAxis;
-        double[] ballRotation = tree.ballRotation;
-        double[] ballJacobian = tree.ballJacobian;
+        TreeModel model = tree.model;
         tree.ballAxesStale = false;
-        for (int first = 0; first < size; first++) {
-            if (type[first] == BALL) {
-                BallRotation.matrixAndJacobian(value[first], value[first + 1], value[first + 2], ballRotation,
-                        ballJacobian);
+        for (int first = 0; first < model.size; first++) {
+            if (model.type[first] == BALL) {
+                BallRotation.matrixAndJacobian(tree.value[first], tree.value[first + 1], tree.value[first + 2],
+                        tree.ballRotation,
+                        tree.ballJacobian);
                 int b = 9 * first;
                 for (int k = 0; k < 3; k++) {
                     int slot = first + k;
                     for (int row = 0; row < 3; row++) {
-                        worldAxis[3 * slot + row] = rotation[b + 3 * row] * ballJacobian[k]
-                                + rotation[b + 3 * row + 1] * ballJacobian[3 + k]
-                                + rotation[b + 3 * row + 2] * ballJacobian[6 + k];
+                        tree.worldAxis[3 * slot + row] = tree.rotation[b + 3 * row] * tree.ballJacobian[k]
+                                + tree.rotation[b + 3 * row + 1] * tree.ballJacobian[3 + k]
+                                + tree.rotation[b + 3 * row + 2] * tree.ballJacobian[6 + k];
                     }
                 }
             }

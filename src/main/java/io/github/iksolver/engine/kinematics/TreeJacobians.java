@@ -14,52 +14,48 @@ final class TreeJacobians {
 
     /** {@link KinematicTree#positionJacobian(int, double[], int, int)}. */
     static void positionJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset) {
-        int size = tree.model.size;
-        int[] parent = tree.model.parent;
-        double[] effectorPosition = tree.effectorPosition;
+        TreeModel model = tree.model;
         if (tree.framesPending || tree.ballAxesStale) {
             tree.settle();
         }
-        double ex = effectorPosition[3 * effector];
-        double ey = effectorPosition[3 * effector + 1];
-        double ez = effectorPosition[3 * effector + 2];
+        double ex = tree.effectorPosition[3 * effector];
+        double ey = tree.effectorPosition[3 * effector + 1];
+        double ez = tree.effectorPosition[3 * effector + 2];
         if (tree.dependsOnAll(effector)) {
-            for (int j = 0; j < size; j++) {
+            for (int j = 0; j < model.size; j++) {
                 positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
             }
             return;
         }
         clearColumns(tree, columns, stride, offset);
-        for (int j = tree.effectorJoint(effector); j >= 0; j = parent[j]) {
+        for (int j = tree.effectorJoint(effector); j >= 0; j = model.parent[j]) {
             positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
         }
     }
 
     private static void positionColumn(KinematicTree tree, int j, double ex, double ey, double ez, double[] columns,
             int o) {
-        byte[] type = tree.model.type;
-        double[] worldAxis = tree.worldAxis;
-        double[] position = tree.position;
-        double wx = worldAxis[3 * j];
-        double wy = worldAxis[3 * j + 1];
-        double wz = worldAxis[3 * j + 2];
-        if (type[j] == PRISMATIC) {
+        TreeModel model = tree.model;
+        double wx = tree.worldAxis[3 * j];
+        double wy = tree.worldAxis[3 * j + 1];
+        double wz = tree.worldAxis[3 * j + 2];
+        if (model.type[j] == PRISMATIC) {
             columns[o] = wx;
             columns[o + 1] = wy;
             columns[o + 2] = wz;
             return;
         }
-        double dx = ex - position[3 * j];
-        double dy = ey - position[3 * j + 1];
-        double dz = ez - position[3 * j + 2];
+        double dx = ex - tree.position[3 * j];
+        double dy = ey - tree.position[3 * j + 1];
+        double dz = ez - tree.position[3 * j + 2];
         columns[o] = wy * dz - wz * dy;
         columns[o + 1] = wz * dx - wx * dz;
         columns[o + 2] = wx * dy - wy * dx;
     }
 
     private static void clearColumns(KinematicTree tree, double[] columns, int stride, int offset) {
-        int size = tree.model.size;
-        for (int j = 0; j < size; j++) {
+        TreeModel model = tree.model;
+        for (int j = 0; j < model.size; j++) {
             int o = stride * j + offset;
             columns[o] = 0;
             columns[o + 1] = 0;
@@ -70,29 +66,27 @@ final class TreeJacobians {
     /** {@link KinematicTree#orientationJacobian(int, double[], int, int, double)}. */
     static void orientationJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset,
             double scale) {
-        int size = tree.model.size;
-        int[] parent = tree.model.parent;
+        TreeModel model = tree.model;
         if (tree.framesPending || tree.ballAxesStale) {
             tree.settle();
         }
         if (tree.dependsOnAll(effector)) {
-            for (int j = 0; j < size; j++) {
+            for (int j = 0; j < model.size; j++) {
                 orientationColumn(tree, j, columns, stride * j + offset, scale);
             }
             return;
         }
         clearColumns(tree, columns, stride, offset);
-        for (int j = tree.effectorJoint(effector); j >= 0; j = parent[j]) {
+        for (int j = tree.effectorJoint(effector); j >= 0; j = model.parent[j]) {
             orientationColumn(tree, j, columns, stride * j + offset, scale);
         }
     }
 
     private static void orientationColumn(KinematicTree tree, int j, double[] columns, int o, double scale) {
-        byte[] type = tree.model.type;
-        double[] worldAxis = tree.worldAxis;
-        boolean prismatic = type[j] == PRISMATIC;
-        columns[o] = prismatic ? 0 : scale * worldAxis[3 * j];
-        columns[o + 1] = prismatic ? 0 : scale * worldAxis[3 * j + 1];
-        columns[o + 2] = prismatic ? 0 : scale * worldAxis[3 * j + 2];
+        TreeModel model = tree.model;
+        boolean prismatic = model.type[j] == PRISMATIC;
+        columns[o] = prismatic ? 0 : scale * tree.worldAxis[3 * j];
+        columns[o + 1] = prismatic ? 0 : scale * tree.worldAxis[3 * j + 1];
+        columns[o + 2] = prismatic ? 0 : scale * tree.worldAxis[3 * j + 2];
     }
 }

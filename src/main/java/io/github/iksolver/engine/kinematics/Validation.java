@@ -27,8 +27,7 @@ public final class Validation {
     /** A bone length: finite, not negative, and at most {@link #MAX_REACH}, so that positions stay floats. */
     public static double length(String name, double value) {
         if (!(value >= 0) || value > MAX_REACH) {
-            throw new IllegalArgumentException(name + " must be a length from 0 to " + MAX_REACH + ", was "
-                    + value);
+            throw new IllegalArgumentException(name + " must be a length from 0 to " + MAX_REACH + ", was " + value);
         }
         return value;
     }

@@ -44,8 +44,7 @@ public final class BranchEquations {
             // A joint that moves no goal has an empty range (and no column to share).
             if (equations.free[j] && equations.rowFrom[j] < equations.rowTo[j] && equations.rowFrom[j] >= first
                     && equations.rowFrom[j] < end
-                            && equations.goalOf(equations.rowFrom[j]) != equations.goalOf(equations.rowTo[j]
-                            - 1)) {
+                            && equations.goalOf(equations.rowFrom[j]) != equations.goalOf(equations.rowTo[j] - 1)) {
                 shared[k++] = j;
             }
         }

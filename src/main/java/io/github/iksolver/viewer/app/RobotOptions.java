@@ -130,8 +130,7 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
         for (int i = 0; i < 3; i++) {
             if (!(Math.abs(pose[i]) <= ViewerCommand.MAX_TARGET)) {
                 throw new IllegalArgumentException("--pose takes a position within ±" + ViewerCommand.MAX_TARGET
-                        + ", was "
-                        + value);
+                        + ", was " + value);
             }
         }
         return pose;

@@ -430,8 +430,8 @@ public final class RobotScene implements SimulatedScene {
         String state = reached(k) ? "reached" : status == StepStatus.UNREACHABLE ? "unreachable: closest pose"
                 : "moving";
         if (!posed[k]) {
-            return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm (position)", effectorName(k), state, 1000
-                    * distance);
+            return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm (position)", effectorName(k), state,
+                    1000 * distance);
         }
         double angle = Math.toDegrees(effectorOrientation(k).angleTo(targetOrientations[k]));
         return String.format(Locale.ROOT, "%-14s %-26s %8.2f mm %6.2f°", effectorName(k), state, 1000 * distance,

@@ -98,8 +98,8 @@ public final class ModelFiles {
                     if (length > cap) {
                         throw new TooLargeException(file, cap);
                     }
-                    buffer = Arrays.copyOf(buffer, (int) Math.min(Math.min(cap + 1, Integer.MAX_VALUE - 8), 2L
-                            * length));
+                    buffer = Arrays.copyOf(buffer,
+                            (int) Math.min(Math.min(cap + 1, Integer.MAX_VALUE - 8), 2L * length));
                 }
                 int read = in.read(buffer, length, buffer.length - length);
                 if (read < 0) {

@@ -31,8 +31,8 @@ class HingeChainFabrikTest {
             double tz = j == 0 ? random.nextGaussian() : 0.3 * random.nextGaussian();
             double low = -Math.PI * (0.2 + 0.7 * random.nextDouble());
             double high = Math.PI * (0.2 + 0.7 * random.nextDouble());
-            double initial = limited ? low + (high - low) * random.nextDouble() : Math.PI * (2 * random.nextDouble()
-                    - 1);
+            double initial = limited ? low
+                    + (high - low) * random.nextDouble() : Math.PI * (2 * random.nextDouble() - 1);
             chain.add(j - 1, limited ? KinematicTree.REVOLUTE : KinematicTree.CONTINUOUS, null, tx, ty, tz, axis[0],
                     axis[1], axis[2], initial, limited ? low : Double.NEGATIVE_INFINITY,
                     limited ? high : Double.POSITIVE_INFINITY);
