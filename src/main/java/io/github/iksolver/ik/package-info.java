@@ -61,5 +61,7 @@
  *       path reaches) spoil no other goal: goals on joints they do not share are met as if alone;
  *       goals sharing joints with them end at the weighted least-squares optimum.</li>
  * </ul>
+ * The API's face over the engine: it may use {@code math} and every {@code engine} package (which
+ * never use it back), and never the viewer, AWT or Swing; it never prints.
  */
 package io.github.iksolver.ik;

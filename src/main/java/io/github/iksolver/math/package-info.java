@@ -19,5 +19,6 @@
  *       {@link java.lang.IllegalArgumentException} naming the parameter and its value. No value type
  *       can hold a NaN or an infinity.</li>
  * </ul>
+ * It uses the JDK alone; every other package may use it.
  */
 package io.github.iksolver.math;

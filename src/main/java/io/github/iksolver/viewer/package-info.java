@@ -21,6 +21,8 @@
  * </ul>
  * The library packages never depend on this one: a {@link io.github.iksolver.viewer.Mesh} is a
  * {@link io.github.iksolver.ik.BoneShape} and a {@link io.github.iksolver.viewer.Camera} a
- * {@link io.github.iksolver.ik.ChainView}.
+ * {@link io.github.iksolver.ik.ChainView}. It may use the library's API ({@code math}, {@code ik}),
+ * {@code viewer.arrays}, {@code viewer.files}, {@code viewer.projection} and AWT; the windows and
+ * scenes above it live in {@code viewer.app}, reached only by the entry point {@code Main}.
  */
 package io.github.iksolver.viewer;

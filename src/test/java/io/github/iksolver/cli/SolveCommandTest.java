@@ -222,10 +222,7 @@ class SolveCommandTest {
 
     @Test
     void theJarsEntryPointRunsTheSolverInAFreshJvm() throws Exception {
-        String[] solve = with(UR5, "--position", "0.4,0.2,0.3");
-        String[] arguments = new String[solve.length + 1];
-        arguments[0] = "solve";
-        System.arraycopy(solve, 0, arguments, 1, solve.length);
+        String[] arguments = with(new String[] {"solve"}, with(UR5, "--position", "0.4,0.2,0.3"));
         ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(),
                 arguments));
         assertEquals(0, onClassPath.status(), onClassPath.output());
@@ -237,10 +234,7 @@ class SolveCommandTest {
 
     @Test
     void theLibraryRunsFromTheModulePathAsFromTheClassPath() throws Exception {
-        String[] solve = with(UR5, "--pose", "0.3,-0.2,0.5,0,0.7071068,0.7071068,0");
-        String[] arguments = new String[solve.length + 1];
-        arguments[0] = "solve";
-        System.arraycopy(solve, 0, arguments, 1, solve.length);
+        String[] arguments = with(new String[] {"solve"}, with(UR5, "--pose", "0.3,-0.2,0.5,0,0.7071068,0.7071068,0"));
         ChildJvm.Result onClassPath = ChildJvm.run(ChildJvm.onClassPath(List.of(), Launcher.class.getName(),
                 arguments));
         ChildJvm.Result onModulePath = ChildJvm.run(ChildJvm.onModulePath(Launcher.class.getName(), arguments));

@@ -17,12 +17,11 @@ final class ChainFrameHandover {
 
     /** Copies the frames handed over into the frame caches, a revolute joint's world axis with them. */
     static void copyWrittenFrames(KinematicTree tree) {
-        TreeModel model = tree.model;
         double[] frames = tree.writtenFrames;
         tree.framesPending = false;
         int fo = 0;
-        for (int j = 0; j < model.size; fo += FRAME_STRIDE) {
-            int links = model.type[j] == BALL ? 3 : 1;
+        for (int j = 0; j < tree.size; fo += FRAME_STRIDE) {
+            int links = tree.type[j] == BALL ? 3 : 1;
             for (int k = 0; k < links; k++) {
                 int slot = j + k;
                 tree.position[3 * slot] = frames[fo + 9];
@@ -38,7 +37,7 @@ final class ChainFrameHandover {
             }
             if (links == 1) {
                 // The rotation about the axis leaves it: the world axis is the rotated frame's.
-                double[] axis = model.axis;
+                double[] axis = tree.axis;
                 for (int row = 0; row < 3; row++) {
                     tree.worldAxis[3 * j + row] = frames[fo + 3 * row] * axis[3 * j]
                             + frames[fo + 3 * row + 1] * axis[3 * j + 1] + frames[fo + 3 * row + 2] * axis[3 * j + 2];
@@ -50,20 +49,19 @@ final class ChainFrameHandover {
 
     /** Copies the values handed over: a revolute joint's angle, a ball's rotation vector from its quaternion. */
     static void copyWrittenValues(KinematicTree tree) {
-        TreeModel model = tree.model;
         double[] frames = tree.writtenFrames;
         tree.valuesPending = false;
         int fo = 0;
-        for (int j = 0; j < model.size; fo += FRAME_STRIDE) {
-            if (model.type[j] == BALL) {
+        for (int j = 0; j < tree.size; fo += FRAME_STRIDE) {
+            if (tree.type[j] == BALL) {
                 BallRotation.fromQuaternion(frames[fo + 12], frames[fo + 13], frames[fo + 14], frames[fo + 15],
                         tree.value, j);
                 j += 3;
             } else {
                 // Clamped as well: the arctangent of a limit's cosine and sine is the limit to an ulp.
                 double angle = Arctangent.atan2(frames[fo + 13], frames[fo + 12]);
-                tree.value[j] = model.type[j] == CONTINUOUS ? KinematicTree.wrap(angle)
-                        : Math.max(model.minimum[j], Math.min(model.maximum[j], angle));
+                tree.value[j] = tree.type[j] == CONTINUOUS ? KinematicTree.wrap(angle)
+                        : Math.max(tree.minimum[j], Math.min(tree.maximum[j], angle));
                 j++;
             }
         }

@@ -15,24 +15,23 @@ final class ForwardKinematics {
 
     /** Joint {@code j}'s frame, position and world axis, from its parent's (computed first). */
     static void frame(KinematicTree tree, int j) {
-        TreeModel model = tree.model;
         int r = 9 * j;
-        int up = model.parent[j];
+        int up = tree.parent[j];
         int p = 9 * up;
         int o = 3 * j;
         // A = F_(j-1) · O_j: the joint's frame. Rows of the parent rotation times the origin.
         double a00, a01, a02, a10, a11, a12, a20, a21, a22;
-        double tx = model.originTranslation[o];
-        double ty = model.originTranslation[o + 1];
-        double tz = model.originTranslation[o + 2];
+        double tx = tree.originTranslation[o];
+        double ty = tree.originTranslation[o + 1];
+        double tz = tree.originTranslation[o + 2];
         if (up < 0) {
-            if (model.translationOnly[j]) {
+            if (tree.translationOnly[j]) {
                 a00 = 1; a01 = 0; a02 = 0; a10 = 0; a11 = 1; a12 = 0; a20 = 0; a21 = 0; a22 = 1;
             } else {
                 int q = 9 * j;
-                a00 = model.originRotation[q]; a01 = model.originRotation[q + 1]; a02 = model.originRotation[q + 2];
-                a10 = model.originRotation[q + 3]; a11 = model.originRotation[q + 4]; a12 = model.originRotation[q + 5];
-                a20 = model.originRotation[q + 6]; a21 = model.originRotation[q + 7]; a22 = model.originRotation[q + 8];
+                a00 = tree.originRotation[q]; a01 = tree.originRotation[q + 1]; a02 = tree.originRotation[q + 2];
+                a10 = tree.originRotation[q + 3]; a11 = tree.originRotation[q + 4]; a12 = tree.originRotation[q + 5];
+                a20 = tree.originRotation[q + 6]; a21 = tree.originRotation[q + 7]; a22 = tree.originRotation[q + 8];
             }
             tree.position[o] = tx;
             tree.position[o + 1] = ty;
@@ -48,11 +47,11 @@ final class ForwardKinematics {
             tree.position[o] = px + f00 * tx + f01 * ty + f02 * tz;
             tree.position[o + 1] = py + f10 * tx + f11 * ty + f12 * tz;
             tree.position[o + 2] = pz + f20 * tx + f21 * ty + f22 * tz;
-            if (model.translationOnly[j]) {
+            if (tree.translationOnly[j]) {
                 a00 = f00; a01 = f01; a02 = f02; a10 = f10; a11 = f11; a12 = f12; a20 = f20; a21 = f21; a22 = f22;
             } else {
                 int q = 9 * j;
-                double[] origin = model.originRotation;
+                double[] origin = tree.originRotation;
                 double o00 = origin[q], o01 = origin[q + 1], o02 = origin[q + 2];
                 double o10 = origin[q + 3], o11 = origin[q + 4], o12 = origin[q + 5];
                 double o20 = origin[q + 6], o21 = origin[q + 7], o22 = origin[q + 8];
@@ -67,9 +66,9 @@ final class ForwardKinematics {
                 a22 = f20 * o02 + f21 * o12 + f22 * o22;
             }
         }
-        double ax = model.axis[o];
-        double ay = model.axis[o + 1];
-        double az = model.axis[o + 2];
+        double ax = tree.axis[o];
+        double ay = tree.axis[o + 1];
+        double az = tree.axis[o + 2];
         // The axis in the world; a rotation about it leaves it where it is.
         double wx = a00 * ax + a01 * ay + a02 * az;
         double wy = a10 * ax + a11 * ay + a12 * az;
@@ -77,7 +76,7 @@ final class ForwardKinematics {
         tree.worldAxis[o] = wx;
         tree.worldAxis[o + 1] = wy;
         tree.worldAxis[o + 2] = wz;
-        if (model.type[j] == PRISMATIC) {
+        if (tree.type[j] == PRISMATIC) {
             double q = tree.value[j];
             tree.position[o] += wx * q;
             tree.position[o + 1] += wy * q;
@@ -90,7 +89,7 @@ final class ForwardKinematics {
         tree.trigonometry.compute(tree.value[j]);
         double c = tree.trigonometry.cosine();
         double s = tree.trigonometry.sine();
-        int kind = model.axisKind[j];
+        int kind = tree.axisKind[j];
         if (kind != 0) {
             // R = A · Rot(axis, q) about a coordinate axis: the axis's column stays, the other two turn.
             if (kind < 0) {
@@ -154,16 +153,15 @@ final class ForwardKinematics {
 
     /** The frames of ball {@code first}'s three joints (see {@link KinematicTree#BALL}). */
     static void ballFrame(KinematicTree tree, int first) {
-        TreeModel model = tree.model;
-        int up = model.parent[first];
+        int up = tree.parent[first];
         int o = 3 * first;
         double[] a = tree.ballFrameBefore;
-        double tx = model.originTranslation[o];
-        double ty = model.originTranslation[o + 1];
-        double tz = model.originTranslation[o + 2];
+        double tx = tree.originTranslation[o];
+        double ty = tree.originTranslation[o + 1];
+        double tz = tree.originTranslation[o + 2];
         int q = 9 * first;
         if (up < 0) {
-            System.arraycopy(model.originRotation, q, a, 0, 9);
+            System.arraycopy(tree.originRotation, q, a, 0, 9);
             tree.position[o] = tx;
             tree.position[o + 1] = ty;
             tree.position[o + 2] = tz;
@@ -175,9 +173,9 @@ final class ForwardKinematics {
                         + tree.rotation[p + 3 * row + 1] * ty
                         + tree.rotation[p + 3 * row + 2] * tz;
                 for (int column = 0; column < 3; column++) {
-                    a[3 * row + column] = tree.rotation[p + 3 * row] * model.originRotation[q + column]
-                            + tree.rotation[p + 3 * row + 1] * model.originRotation[q + 3 + column]
-                            + tree.rotation[p + 3 * row + 2] * model.originRotation[q + 6 + column];
+                    a[3 * row + column] = tree.rotation[p + 3 * row] * tree.originRotation[q + column]
+                            + tree.rotation[p + 3 * row + 1] * tree.originRotation[q + 3 + column]
+                            + tree.rotation[p + 3 * row + 2] * tree.originRotation[q + 6 + column];
                 }
             }
         }
@@ -207,28 +205,27 @@ final class ForwardKinematics {
 
     /** E_k = F_joint · T_k. */
     static void computeEffector(KinematicTree tree, int k) {
-        TreeModel model = tree.model;
         int e = 3 * k;
         int j = tree.effectorJoint(k);
         int r = 9 * j;
         int p = 3 * j;
         double[] f = tree.rotation;
-        double tx = model.tipTranslation[e];
-        double ty = model.tipTranslation[e + 1];
-        double tz = model.tipTranslation[e + 2];
+        double tx = tree.tipTranslation[e];
+        double ty = tree.tipTranslation[e + 1];
+        double tz = tree.tipTranslation[e + 2];
         tree.effectorPosition[e] = tree.position[p] + f[r] * tx + f[r + 1] * ty + f[r + 2] * tz;
         tree.effectorPosition[e + 1] = tree.position[p + 1] + f[r + 3] * tx + f[r + 4] * ty + f[r + 5] * tz;
         tree.effectorPosition[e + 2] = tree.position[p + 2] + f[r + 6] * tx + f[r + 7] * ty + f[r + 8] * tz;
         int out = 9 * k;
-        if (model.tipTranslationOnly[k]) {
+        if (tree.tipTranslationOnly[k]) {
             System.arraycopy(f, r, tree.effectorRotation, out, 9);
             return;
         }
         for (int row = 0; row < 3; row++) {
             for (int column = 0; column < 3; column++) {
-                tree.effectorRotation[out + 3 * row + column] = f[r + 3 * row] * model.tipRotation[out + column]
-                        + f[r + 3 * row + 1] * model.tipRotation[out + 3 + column]
-                        + f[r + 3 * row + 2] * model.tipRotation[out + 6 + column];
+                tree.effectorRotation[out + 3 * row + column] = f[r + 3 * row] * tree.tipRotation[out + column]
+                        + f[r + 3 * row + 1] * tree.tipRotation[out + 3 + column]
+                        + f[r + 3 * row + 2] * tree.tipRotation[out + 6 + column];
             }
         }
     }
@@ -239,10 +236,9 @@ final class ForwardKinematics {
      * values.
      */
     static void computeBallAxes(KinematicTree tree) {
-        TreeModel model = tree.model;
         tree.ballAxesStale = false;
-        for (int first = 0; first < model.size; first++) {
-            if (model.type[first] == BALL) {
+        for (int first = 0; first < tree.size; first++) {
+            if (tree.type[first] == BALL) {
                 BallRotation.matrixAndJacobian(tree.value[first], tree.value[first + 1], tree.value[first + 2],
                         tree.ballRotation,
                         tree.ballJacobian);

@@ -89,11 +89,38 @@ public final class KinematicTree {
     final SineCosine trigonometry = new SineCosine();
 
     TreeModel model = new TreeModel();
+    /**
+     * The model's joint count and arrays, mirrored here so that the hot paths read them with one
+     * load, as fields of their own: rebound ({@link #bind}) whenever the model or an array of it is
+     * replaced. Written through only after {@link #ownModel}, so never into a shared model.
+     */
+    int size;
+    byte[] type;
+    double[] ballLimits;
+    double[] originRotation;
+    double[] originTranslation;
+    boolean[] translationOnly;
+    byte[] axisKind;
+    double[] axis;
+    double[] minimum;
+    double[] maximum;
+    int[] parent;
+    int[] subtreeEnd;
+    int[] firstChild;
+    int[] nextSibling;
+    int[] effectorJoint;
+    double[] tipRotation;
+    double[] tipTranslation;
+    boolean[] tipTranslationOnly;
+
+    {
+        bind();
+    }
     /** Whether {@link #model} is also a copy's: then the next change to the structure copies it first. */
     private boolean modelShared;
 
     public int size() {
-        return model.size;
+        return size;
     }
 
     /** An independent copy with the same joints, values and limits. */
@@ -109,6 +136,7 @@ public final class KinematicTree {
         // copies it before its first change to the structure.
         copy.model = model;
         copy.modelShared = true;
+        copy.bind();
         modelShared = true;
         copy.value = value.clone();
         copy.reach = reach;
@@ -117,7 +145,7 @@ public final class KinematicTree {
         copy.position = new double[position.length];
         copy.effectorPosition = new double[effectorPosition.length];
         copy.effectorRotation = new double[effectorRotation.length];
-        copy.staleTo = model.size;
+        copy.staleTo = size;
         return copy;
     }
 
@@ -126,8 +154,31 @@ public final class KinematicTree {
         if (modelShared) {
             model = model.copy();
             modelShared = false;
+            bind();
         }
         return model;
+    }
+
+    /** Points the mirrored fields at the model's count and arrays. */
+    private void bind() {
+        size = model.size;
+        type = model.type;
+        ballLimits = model.ballLimits;
+        originRotation = model.originRotation;
+        originTranslation = model.originTranslation;
+        translationOnly = model.translationOnly;
+        axisKind = model.axisKind;
+        axis = model.axis;
+        minimum = model.minimum;
+        maximum = model.maximum;
+        parent = model.parent;
+        subtreeEnd = model.subtreeEnd;
+        firstChild = model.firstChild;
+        nextSibling = model.nextSibling;
+        effectorJoint = model.effectorJoint;
+        tipRotation = model.tipRotation;
+        tipTranslation = model.tipTranslation;
+        tipTranslationOnly = model.tipTranslationOnly;
     }
 
     /**
@@ -148,20 +199,20 @@ public final class KinematicTree {
      */
     private double reaches(double[] beyond) {
         if (beyond != null) {
-            Arrays.fill(beyond, 0, model.size, 0);
+            Arrays.fill(beyond, 0, size, 0);
         }
         double largest = 0;
         for (int k = 0; k < model.effectorCount; k++) {
-            double sum = norm(model.tipTranslation, 3 * k);
-            for (int j = effectorJoint(k); j >= 0; j = model.parent[j]) {
+            double sum = norm(tipTranslation, 3 * k);
+            for (int j = effectorJoint(k); j >= 0; j = parent[j]) {
                 if (beyond != null) {
                     beyond[j] = Math.max(beyond[j], sum);
                 }
-                if (model.parent[j] >= 0) {
-                    sum += norm(model.originTranslation, 3 * j);
+                if (parent[j] >= 0) {
+                    sum += norm(originTranslation, 3 * j);
                 }
-                if (model.type[j] == PRISMATIC) {
-                    sum += Math.max(Math.abs(model.minimum[j]), Math.abs(model.maximum[j]));
+                if (type[j] == PRISMATIC) {
+                    sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
                 }
             }
             largest = Math.max(largest, sum);
@@ -175,7 +226,7 @@ public final class KinematicTree {
      */
     public int pathRoot(int k) {
         int root = -1;
-        for (int j = effectorJoint(k); j >= 0; j = model.parent[j]) {
+        for (int j = effectorJoint(k); j >= 0; j = parent[j]) {
             root = j;
         }
         return root;
@@ -187,13 +238,13 @@ public final class KinematicTree {
      * joint's longest travel.
      */
     public double pathReach(int k) {
-        double sum = norm(model.tipTranslation, 3 * k);
-        for (int j = effectorJoint(k); j >= 0; j = model.parent[j]) {
-            if (model.parent[j] >= 0) {
-                sum += norm(model.originTranslation, 3 * j);
+        double sum = norm(tipTranslation, 3 * k);
+        for (int j = effectorJoint(k); j >= 0; j = parent[j]) {
+            if (parent[j] >= 0) {
+                sum += norm(originTranslation, 3 * j);
             }
-            if (model.type[j] == PRISMATIC) {
-                sum += Math.max(Math.abs(model.minimum[j]), Math.abs(model.maximum[j]));
+            if (type[j] == PRISMATIC) {
+                sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
             }
         }
         return sum;
@@ -209,7 +260,7 @@ public final class KinematicTree {
      */
     public int add(byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
             double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
-        return add(model.size - 1, jointType, originRotationRowMajor, tx, ty, tz, axisX, axisY, axisZ, initial, lower,
+        return add(size - 1, jointType, originRotationRowMajor, tx, ty, tz, axisX, axisY, axisZ, initial, lower,
                 upper);
     }
 
@@ -217,7 +268,7 @@ public final class KinematicTree {
     public int add(int parentJoint, byte jointType, double[] originRotationRowMajor, double tx, double ty, double tz,
             double axisX, double axisY, double axisZ, double initial, double lower, double upper) {
         ownModel();
-        if (parentJoint < -1 || parentJoint >= model.size) {
+        if (parentJoint < -1 || parentJoint >= size) {
             throw new IllegalArgumentException("parentJoint must be -1 or a joint before this one, was " + parentJoint);
         }
         if (valuesPending || framesPending) {
@@ -225,45 +276,46 @@ public final class KinematicTree {
             copyWritten();
         }
         writtenFrames = null;
-        if (model.size == model.type.length) {
-            grow(model.size * 2);
+        if (size == type.length) {
+            grow(size * 2);
         }
         int j = model.size++;
-        model.parent[j] = parentJoint;
-        model.firstChild[j] = -1;
-        model.nextSibling[j] = -1;
+        size = model.size;
+        parent[j] = parentJoint;
+        firstChild[j] = -1;
+        nextSibling[j] = -1;
         if (parentJoint >= 0) {
             // Appended last, so that children are listed in the order they were added.
-            if (model.firstChild[parentJoint] < 0) {
-                model.firstChild[parentJoint] = j;
+            if (firstChild[parentJoint] < 0) {
+                firstChild[parentJoint] = j;
             } else {
-                int c = model.firstChild[parentJoint];
-                while (model.nextSibling[c] >= 0) {
-                    c = model.nextSibling[c];
+                int c = firstChild[parentJoint];
+                while (nextSibling[c] >= 0) {
+                    c = nextSibling[c];
                 }
-                model.nextSibling[c] = j;
+                nextSibling[c] = j;
             }
         }
         model.serial &= parentJoint == j - 1;
-        model.subtreeEnd[j] = j + 1;
+        subtreeEnd[j] = j + 1;
         // The ancestors' ends, once something asks for them: raising them here, up the whole path
         // on every append, made reading a 10,000-link chain quadratic.
         model.subtreesStale |= parentJoint >= 0;
-        model.type[j] = jointType;
+        type[j] = jointType;
         double[] r = originRotationRowMajor == null ? IDENTITY : originRotationRowMajor;
-        System.arraycopy(r, 0, model.originRotation, 9 * j, 9);
-        model.translationOnly[j] = Arrays.equals(r, IDENTITY);
-        model.originTranslation[3 * j] = tx;
-        model.originTranslation[3 * j + 1] = ty;
-        model.originTranslation[3 * j + 2] = tz;
-        model.axis[3 * j] = axisX;
-        model.axis[3 * j + 1] = axisY;
-        model.axis[3 * j + 2] = axisZ;
-        model.axisKind[j] = axisKind(axisX, axisY, axisZ);
+        System.arraycopy(r, 0, originRotation, 9 * j, 9);
+        translationOnly[j] = Arrays.equals(r, IDENTITY);
+        originTranslation[3 * j] = tx;
+        originTranslation[3 * j + 1] = ty;
+        originTranslation[3 * j + 2] = tz;
+        axis[3 * j] = axisX;
+        axis[3 * j + 1] = axisY;
+        axis[3 * j + 2] = axisZ;
+        axisKind[j] = axisKind(axisX, axisY, axisZ);
         value[j] = initial;
         withinLimits = false;
-        model.minimum[j] = lower;
-        model.maximum[j] = upper;
+        minimum[j] = lower;
+        maximum[j] = upper;
         geometryChangedFrom(j);
         return j;
     }
@@ -285,39 +337,39 @@ public final class KinematicTree {
 
     /** Whether joint {@code joint} is one of a ball's three. */
     public boolean isBall(int joint) {
-        return model.type[joint] == BALL || model.type[joint] == BALL_PART;
+        return type[joint] == BALL || type[joint] == BALL_PART;
     }
 
     /** The first joint of the ball that joint {@code joint} belongs to. */
     public int ballStart(int joint) {
-        return model.type[joint] == BALL ? joint : model.type[joint - 1] == BALL ? joint - 1 : joint - 2;
+        return type[joint] == BALL ? joint : type[joint - 1] == BALL ? joint - 1 : joint - 2;
     }
 
     /** Sets ball {@code first}'s limits, radians (see {@link BallRotation}). */
     public void setBallLimits(int first, double swingY, double swingZ, double twistMin, double twistMax) {
         ownModel();
-        model.ballLimits[4 * first] = swingY;
-        model.ballLimits[4 * first + 1] = swingZ;
-        model.ballLimits[4 * first + 2] = twistMin;
-        model.ballLimits[4 * first + 3] = twistMax;
+        ballLimits[4 * first] = swingY;
+        ballLimits[4 * first + 1] = swingZ;
+        ballLimits[4 * first + 2] = twistMin;
+        ballLimits[4 * first + 3] = twistMax;
         withinLimits = false;
         structureRevision++;
     }
 
     /** Limit {@code which} (0 swing toward Y, 1 toward Z, 2 twist minimum, 3 twist maximum) of ball {@code first}. */
     public double ballLimit(int first, int which) {
-        return model.ballLimits[4 * first + which];
+        return ballLimits[4 * first + which];
     }
 
     /** Moves every ball's rotation onto its limits in {@code values}; returns whether any moved. */
     private boolean projectBalls(double[] values) {
         boolean changed = false;
-        for (int j = 0; j < model.size; j++) {
-            if (model.type[j] == BALL) {
+        for (int j = 0; j < size; j++) {
+            if (type[j] == BALL) {
                 int l = 4 * j;
-                changed |= BallRotation.project(values, j, model.ballLimits[l], model.ballLimits[l + 1],
-                        model.ballLimits[l + 2],
-                        model.ballLimits[l + 3]);
+                changed |= BallRotation.project(values, j, ballLimits[l], ballLimits[l + 1],
+                        ballLimits[l + 2],
+                        ballLimits[l + 3]);
             }
         }
         return changed;
@@ -325,6 +377,7 @@ public final class KinematicTree {
 
     private void grow(int capacity) {
         ownModel().grow(capacity);
+        bind();
         value = Arrays.copyOf(value, capacity);
         rotation = Arrays.copyOf(rotation, 9 * capacity);
         worldAxis = Arrays.copyOf(worldAxis, 3 * capacity);
@@ -333,7 +386,7 @@ public final class KinematicTree {
 
     /** The joint whose child link joint {@code joint} is on, or -1 for the base. */
     public int parent(int joint) {
-        return model.parent[joint];
+        return parent[joint];
     }
 
     /** Whether the joints form one chain, each on the one before it. */
@@ -348,7 +401,7 @@ public final class KinematicTree {
      */
     public int addEffector(int joint, double[] rotationRowMajor, double tx, double ty, double tz) {
         ownModel();
-        if (joint < 0 || joint >= model.size) {
+        if (joint < 0 || joint >= size) {
             throw new IllegalArgumentException("joint must be a joint of the tree, was " + joint);
         }
         if (model.chainTip) {
@@ -356,16 +409,17 @@ public final class KinematicTree {
             model.effectorCount = 0;
         }
         int k = model.effectorCount++;
-        if (model.effectorJoint.length < model.effectorCount) {
+        if (effectorJoint.length < model.effectorCount) {
             int capacity = 2 * model.effectorCount;
-            model.effectorJoint = Arrays.copyOf(model.effectorJoint, capacity);
-            model.tipRotation = Arrays.copyOf(model.tipRotation, 9 * capacity);
-            model.tipTranslation = Arrays.copyOf(model.tipTranslation, 3 * capacity);
-            model.tipTranslationOnly = Arrays.copyOf(model.tipTranslationOnly, capacity);
+            model.effectorJoint = Arrays.copyOf(effectorJoint, capacity);
+            model.tipRotation = Arrays.copyOf(tipRotation, 9 * capacity);
+            model.tipTranslation = Arrays.copyOf(tipTranslation, 3 * capacity);
+            model.tipTranslationOnly = Arrays.copyOf(tipTranslationOnly, capacity);
+            bind();
             effectorPosition = Arrays.copyOf(effectorPosition, 3 * capacity);
             effectorRotation = Arrays.copyOf(effectorRotation, 9 * capacity);
         }
-        model.effectorJoint[k] = joint;
+        effectorJoint[k] = joint;
         setTip(k, rotationRowMajor, tx, ty, tz);
         return k;
     }
@@ -382,12 +436,12 @@ public final class KinematicTree {
         ownModel();
         model.chainTip = false;
         model.effectorCount = 0;
-        geometryChangedFrom(model.size);
+        geometryChangedFrom(size);
     }
 
     /** The joint whose child link effector {@code effector} is on. */
     public int effectorJoint(int effector) {
-        return model.chainTip ? model.size - 1 : model.effectorJoint[effector];
+        return model.chainTip ? size - 1 : effectorJoint[effector];
     }
 
     /**
@@ -395,7 +449,7 @@ public final class KinematicTree {
      * column.
      */
     boolean dependsOnAll(int effector) {
-        return model.serial && effectorJoint(effector) == model.size - 1;
+        return model.serial && effectorJoint(effector) == size - 1;
     }
 
     /**
@@ -413,9 +467,9 @@ public final class KinematicTree {
         }
         // And the values are no longer the ones handed over.
         writtenFrames = null;
-        if (joint < model.size) {
+        if (joint < size) {
             // The joint appended last has no descendants: no need to settle the others' ends for it.
-            markStale(joint, joint == model.size - 1 ? model.size : subtreeEnd(joint));
+            markStale(joint, joint == size - 1 ? size : subtreeEnd(joint));
         }
         effectorValid = false;
         revision++;
@@ -458,25 +512,25 @@ public final class KinematicTree {
     public void setTip(int effector, double[] rotationRowMajor, double tx, double ty, double tz) {
         ownModel();
         double[] r = rotationRowMajor == null ? IDENTITY : rotationRowMajor;
-        System.arraycopy(r, 0, model.tipRotation, 9 * effector, 9);
-        model.tipTranslationOnly[effector] = Arrays.equals(r, IDENTITY);
-        model.tipTranslation[3 * effector] = tx;
-        model.tipTranslation[3 * effector + 1] = ty;
-        model.tipTranslation[3 * effector + 2] = tz;
-        geometryChangedFrom(model.size);
+        System.arraycopy(r, 0, tipRotation, 9 * effector, 9);
+        tipTranslationOnly[effector] = Arrays.equals(r, IDENTITY);
+        tipTranslation[3 * effector] = tx;
+        tipTranslation[3 * effector + 1] = ty;
+        tipTranslation[3 * effector + 2] = tz;
+        geometryChangedFrom(size);
     }
 
     /** Whether joint {@code joint}'s origin is a translation alone (its rotation the identity). */
     public boolean originIsTranslationOnly(int joint) {
-        return model.translationOnly[joint];
+        return translationOnly[joint];
     }
 
     public boolean tipIsTranslationOnly(int effector) {
-        return model.tipTranslationOnly[effector];
+        return tipTranslationOnly[effector];
     }
 
     public byte type(int joint) {
-        return model.type[joint];
+        return type[joint];
     }
 
     /**
@@ -485,7 +539,7 @@ public final class KinematicTree {
      */
     public void setType(int joint, byte jointType) {
         ownModel();
-        model.type[joint] = jointType;
+        type[joint] = jointType;
         withinLimits = false;
         geometryChangedFrom(joint);
     }
@@ -502,38 +556,38 @@ public final class KinematicTree {
 
     /** Coordinate {@code component} of joint {@code joint}'s origin translation. */
     public double originTranslation(int joint, int component) {
-        return model.originTranslation[3 * joint + component];
+        return originTranslation[3 * joint + component];
     }
 
     public void setOriginTranslation(int joint, double x, double y, double z) {
         ownModel();
-        model.originTranslation[3 * joint] = x;
-        model.originTranslation[3 * joint + 1] = y;
-        model.originTranslation[3 * joint + 2] = z;
+        originTranslation[3 * joint] = x;
+        originTranslation[3 * joint + 1] = y;
+        originTranslation[3 * joint + 2] = z;
         geometryChangedFrom(joint);
     }
 
     public double tipTranslation(int component) {
-        return model.tipTranslation[component];
+        return tipTranslation[component];
     }
 
     /** Coordinate {@code component} of effector {@code effector}'s tip translation. */
     public double tipTranslation(int effector, int component) {
-        return model.tipTranslation[3 * effector + component];
+        return tipTranslation[3 * effector + component];
     }
 
     public void setTipTranslation(int effector, double x, double y, double z) {
         ownModel();
         int r = 9 * effector;
-        model.tipTranslation[3 * effector] = x;
-        model.tipTranslation[3 * effector + 1] = y;
-        model.tipTranslation[3 * effector + 2] = z;
-        model.tipTranslationOnly[effector] = Arrays.equals(model.tipRotation, r, r + 9, IDENTITY, 0, 9);
-        geometryChangedFrom(model.size);
+        tipTranslation[3 * effector] = x;
+        tipTranslation[3 * effector + 1] = y;
+        tipTranslation[3 * effector + 2] = z;
+        tipTranslationOnly[effector] = Arrays.equals(tipRotation, r, r + 9, IDENTITY, 0, 9);
+        geometryChangedFrom(size);
     }
 
     public double axis(int joint, int component) {
-        return model.axis[3 * joint + component];
+        return axis[3 * joint + component];
     }
 
     private static byte axisKind(double x, double y, double z) {
@@ -551,10 +605,10 @@ public final class KinematicTree {
 
     public void setAxis(int joint, double x, double y, double z) {
         ownModel();
-        model.axis[3 * joint] = x;
-        model.axis[3 * joint + 1] = y;
-        model.axis[3 * joint + 2] = z;
-        model.axisKind[joint] = axisKind(x, y, z);
+        axis[3 * joint] = x;
+        axis[3 * joint + 1] = y;
+        axis[3 * joint + 2] = z;
+        axisKind[joint] = axisKind(x, y, z);
         changedFrom(joint);
         structureRevision++;
     }
@@ -576,27 +630,27 @@ public final class KinematicTree {
     }
 
     public double minimum(int joint) {
-        return model.minimum[joint];
+        return minimum[joint];
     }
 
     public double maximum(int joint) {
-        return model.maximum[joint];
+        return maximum[joint];
     }
 
     /** The joint's lower limit as users see it: -∞ for a continuous joint, whose stored limits do not bind. */
     public double lowerLimit(int joint) {
-        return model.type[joint] == CONTINUOUS ? Double.NEGATIVE_INFINITY : model.minimum[joint];
+        return type[joint] == CONTINUOUS ? Double.NEGATIVE_INFINITY : minimum[joint];
     }
 
     /** The joint's upper limit as users see it: +∞ for a continuous joint. */
     public double upperLimit(int joint) {
-        return model.type[joint] == CONTINUOUS ? Double.POSITIVE_INFINITY : model.maximum[joint];
+        return type[joint] == CONTINUOUS ? Double.POSITIVE_INFINITY : maximum[joint];
     }
 
     public void setLimits(int joint, double lower, double upper) {
         ownModel();
-        model.minimum[joint] = lower;
-        model.maximum[joint] = upper;
+        minimum[joint] = lower;
+        maximum[joint] = upper;
         withinLimits = false;
         reach = Double.NaN;
         structureRevision++;
@@ -606,11 +660,11 @@ public final class KinematicTree {
         if (valuesPending) {
             ChainFrameHandover.copyWrittenValues(this);
         }
-        System.arraycopy(value, 0, destination, 0, model.size);
+        System.arraycopy(value, 0, destination, 0, size);
     }
 
     public void setValues(double[] source) {
-        System.arraycopy(source, 0, value, 0, model.size);
+        System.arraycopy(source, 0, value, 0, size);
         withinLimits = false;
         allChanged();
     }
@@ -636,8 +690,8 @@ public final class KinematicTree {
         valuesPending = true;
         framesPending = true;
         withinLimits = true;
-        staleFrom = model.size;
-        staleTo = model.size;
+        staleFrom = size;
+        staleTo = size;
         ballAxesStale = model.balls > 0;
         effectorPosition[0] = ex;
         effectorPosition[1] = ey;
@@ -689,10 +743,10 @@ public final class KinematicTree {
             return;
         }
         saved.frames = null;
-        if (saved.values.length < model.size) {
-            saved.values = new double[model.size];
+        if (saved.values.length < size) {
+            saved.values = new double[size];
         }
-        System.arraycopy(value, 0, saved.values, 0, model.size);
+        System.arraycopy(value, 0, saved.values, 0, size);
     }
 
     /** Puts back the values {@link #save} saved (the chain's joints unchanged since). */
@@ -707,7 +761,7 @@ public final class KinematicTree {
     /** Links of a chain of balls and single joints: a ball counts once. */
     private int linkCount() {
         int links = 0;
-        for (int j = 0; j < model.size; j += model.type[j] == BALL ? 3 : 1) {
+        for (int j = 0; j < size; j += type[j] == BALL ? 3 : 1) {
             links++;
         }
         return links;
@@ -726,7 +780,7 @@ public final class KinematicTree {
      * next clamp is skipped.
      */
     void setValuesWithinLimits(double[] source) {
-        System.arraycopy(source, 0, value, 0, model.size);
+        System.arraycopy(source, 0, value, 0, size);
         withinLimits = true;
         allChanged();
     }
@@ -737,7 +791,7 @@ public final class KinematicTree {
         valuesPending = false;
         framesPending = false;
         staleFrom = 0;
-        staleTo = model.size;
+        staleTo = size;
         effectorValid = false;
         revision++;
     }
@@ -748,9 +802,9 @@ public final class KinematicTree {
      */
     public void setValues(double[] base, double[] step, double fraction) {
         if (model.balls > 0 || valuesPending || framesPending) {
-            for (int j = 0; j < model.size; j++) {
+            for (int j = 0; j < size; j++) {
                 double v = base[j] + fraction * step[j];
-                value[j] = model.type[j] == CONTINUOUS ? wrap(v) : Math.max(model.minimum[j], Math.min(model.maximum[j],
+                value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j],
                         v));
             }
             if (model.balls > 0) {
@@ -762,14 +816,14 @@ public final class KinematicTree {
         }
         // Only the joints whose values change make frames stale: a line search that halves one
         // component's share of a step and keeps another's recomputes the first alone.
-        int first = model.size;
+        int first = size;
         int end = 0;
-        for (int j = 0; j < model.size; j++) {
+        for (int j = 0; j < size; j++) {
             double v = base[j] + fraction * step[j];
-            v = model.type[j] == CONTINUOUS ? wrap(v) : Math.max(model.minimum[j], Math.min(model.maximum[j], v));
+            v = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j], v));
             if (Double.doubleToRawLongBits(v) != Double.doubleToRawLongBits(value[j])) {
                 value[j] = v;
-                if (first == model.size) {
+                if (first == size) {
                     first = j;
                 }
                 // A chain's subtree is the rest of it.
@@ -779,11 +833,11 @@ public final class KinematicTree {
             }
         }
         withinLimits = true;
-        if (first == model.size) {
+        if (first == size) {
             return;
         }
         if (model.serial) {
-            end = model.size;
+            end = size;
         }
         writtenFrames = null;
         markStale(first, end);
@@ -808,9 +862,9 @@ public final class KinematicTree {
         if (valuesPending) {
             ChainFrameHandover.copyWrittenValues(this);
         }
-        for (int j = 0; j < model.size; j++) {
-            double v = model.type[j] == CONTINUOUS ? wrap(value[j]) : Math.max(model.minimum[j],
-                    Math.min(model.maximum[j], value[j]));
+        for (int j = 0; j < size; j++) {
+            double v = type[j] == CONTINUOUS ? wrap(value[j]) : Math.max(minimum[j],
+                    Math.min(maximum[j], value[j]));
             if (v != value[j]) {
                 setValue(j, v);
             }
@@ -828,13 +882,13 @@ public final class KinematicTree {
      * computed.
      */
     public void updateThrough(int joint) {
-        int end = Math.min(Math.min(staleTo, model.size), joint + 1);
+        int end = Math.min(Math.min(staleTo, size), joint + 1);
         if (staleFrom >= end) {
             return;
         }
         int j = staleFrom;
         while (j < end) {
-            if (model.type[j] >= BALL) {
+            if (type[j] >= BALL) {
                 // A ball's three joints at once, from its first, whichever of them changed.
                 int first = ballStart(j);
                 ForwardKinematics.ballFrame(this, first);
@@ -846,14 +900,14 @@ public final class KinematicTree {
         }
         staleFrom = j;
         if (staleFrom >= staleTo) {
-            staleFrom = model.size;
-            staleTo = model.size;
+            staleFrom = size;
+            staleTo = size;
         }
     }
 
     /** Element {@code (row, column)} of effector {@code effector}'s tip rotation, in its joint's child frame. */
     public double tipRotation(int effector, int row, int column) {
-        return model.tipRotation[9 * effector + 3 * row + column];
+        return tipRotation[9 * effector + 3 * row + column];
     }
 
     /**
@@ -861,7 +915,7 @@ public final class KinematicTree {
      * whose parent lies before it was not changed, so that parent's frame is current already.
      */
     public void update() {
-        updateThrough(model.size - 1);
+        updateThrough(size - 1);
         if (!effectorValid) {
             computeEffectors();
         }
@@ -892,12 +946,12 @@ public final class KinematicTree {
 
     /** The first child joint of joint {@code joint}, or -1 for none. */
     public int firstChild(int joint) {
-        return model.firstChild[joint];
+        return firstChild[joint];
     }
 
     /** The next child of joint {@code joint}'s parent after it, or -1 after the last. */
     public int nextSibling(int joint) {
-        return model.nextSibling[joint];
+        return nextSibling[joint];
     }
 
     /** The end of joint {@code joint}'s subtree: its descendants are the joints {@code (joint, subtreeEnd(joint))}. */
@@ -905,18 +959,18 @@ public final class KinematicTree {
         if (model.subtreesStale) {
             settleSubtrees();
         }
-        return model.subtreeEnd[joint];
+        return subtreeEnd[joint];
     }
 
     /** Each joint's subtree ends where its last descendant's does: one pass from the last joint back. */
     private void settleSubtrees() {
-        for (int j = 0; j < model.size; j++) {
-            model.subtreeEnd[j] = j + 1;
+        for (int j = 0; j < size; j++) {
+            subtreeEnd[j] = j + 1;
         }
-        for (int j = model.size - 1; j >= 0; j--) {
-            int p = model.parent[j];
-            if (p >= 0 && model.subtreeEnd[j] > model.subtreeEnd[p]) {
-                model.subtreeEnd[p] = model.subtreeEnd[j];
+        for (int j = size - 1; j >= 0; j--) {
+            int p = parent[j];
+            if (p >= 0 && subtreeEnd[j] > subtreeEnd[p]) {
+                subtreeEnd[p] = subtreeEnd[j];
             }
         }
         model.subtreesStale = false;

@@ -14,7 +14,6 @@ final class TreeJacobians {
 
     /** {@link KinematicTree#positionJacobian(int, double[], int, int)}. */
     static void positionJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset) {
-        TreeModel model = tree.model;
         if (tree.framesPending || tree.ballAxesStale) {
             tree.settle();
         }
@@ -22,24 +21,23 @@ final class TreeJacobians {
         double ey = tree.effectorPosition[3 * effector + 1];
         double ez = tree.effectorPosition[3 * effector + 2];
         if (tree.dependsOnAll(effector)) {
-            for (int j = 0; j < model.size; j++) {
+            for (int j = 0; j < tree.size; j++) {
                 positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
             }
             return;
         }
         clearColumns(tree, columns, stride, offset);
-        for (int j = tree.effectorJoint(effector); j >= 0; j = model.parent[j]) {
+        for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
             positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
         }
     }
 
     private static void positionColumn(KinematicTree tree, int j, double ex, double ey, double ez, double[] columns,
             int o) {
-        TreeModel model = tree.model;
         double wx = tree.worldAxis[3 * j];
         double wy = tree.worldAxis[3 * j + 1];
         double wz = tree.worldAxis[3 * j + 2];
-        if (model.type[j] == PRISMATIC) {
+        if (tree.type[j] == PRISMATIC) {
             columns[o] = wx;
             columns[o + 1] = wy;
             columns[o + 2] = wz;
@@ -54,8 +52,7 @@ final class TreeJacobians {
     }
 
     private static void clearColumns(KinematicTree tree, double[] columns, int stride, int offset) {
-        TreeModel model = tree.model;
-        for (int j = 0; j < model.size; j++) {
+        for (int j = 0; j < tree.size; j++) {
             int o = stride * j + offset;
             columns[o] = 0;
             columns[o + 1] = 0;
@@ -66,25 +63,23 @@ final class TreeJacobians {
     /** {@link KinematicTree#orientationJacobian(int, double[], int, int, double)}. */
     static void orientationJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset,
             double scale) {
-        TreeModel model = tree.model;
         if (tree.framesPending || tree.ballAxesStale) {
             tree.settle();
         }
         if (tree.dependsOnAll(effector)) {
-            for (int j = 0; j < model.size; j++) {
+            for (int j = 0; j < tree.size; j++) {
                 orientationColumn(tree, j, columns, stride * j + offset, scale);
             }
             return;
         }
         clearColumns(tree, columns, stride, offset);
-        for (int j = tree.effectorJoint(effector); j >= 0; j = model.parent[j]) {
+        for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
             orientationColumn(tree, j, columns, stride * j + offset, scale);
         }
     }
 
     private static void orientationColumn(KinematicTree tree, int j, double[] columns, int o, double scale) {
-        TreeModel model = tree.model;
-        boolean prismatic = model.type[j] == PRISMATIC;
+        boolean prismatic = tree.type[j] == PRISMATIC;
         columns[o] = prismatic ? 0 : scale * tree.worldAxis[3 * j];
         columns[o + 1] = prismatic ? 0 : scale * tree.worldAxis[3 * j + 1];
         columns[o + 2] = prismatic ? 0 : scale * tree.worldAxis[3 * j + 2];
