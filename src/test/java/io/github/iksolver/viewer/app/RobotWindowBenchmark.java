@@ -18,7 +18,7 @@ import javax.swing.Timer;
  * The robot window's frame rate on this machine's display (Xvfb here): the window open for five
  * seconds while a target circles (moved every frame, as a drag moves it), the meshed test arm and
  * a 200,000-triangle robot, frames painted per second counted. A benchmark main, not a test:
- * {@code mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.viewer.RobotWindowBenchmark}
+ * {@code mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.viewer.app.RobotWindowBenchmark}
  * with a display.
  */
 public final class RobotWindowBenchmark {
