@@ -4,7 +4,7 @@ import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * FABRIK's fast pass for the manual's own case: a serial chain of revolute joints on
- * translation-only origins (the {@link Bone}s, the snake; any axes), one position goal at its
+ * translation-only origins (the {@code Bone}s, the snake; any axes), one position goal at its
  * end. Backward ({@link BackwardSweep}), each joint at its link's length from where the next one
  * was put; forward, from the base, each joint's angle set outright to the one that best points
  * its link at where the backward sweep put the next joint, within its limits (outside them, the

@@ -1,7 +1,7 @@
 package io.github.iksolver.engine.goals;
 
 /**
- * The engine's mutable copy of a {@link Goal}: what {@link TaskStepper} aims at. A solver owns one
+ * The engine's mutable copy of a {@code Goal}: what {@link TaskStepper} aims at. A solver owns one
  * and refills it for every goal, so that changing targets allocates nothing.
  */
 public final class EffectorGoal {

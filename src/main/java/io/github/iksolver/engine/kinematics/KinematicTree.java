@@ -3,7 +3,7 @@ package io.github.iksolver.engine.kinematics;
 import java.util.Arrays;
 
 /**
- * The engine behind {@link Bone}, {@link JointSystem} and {@link IkSolver}: a tree of joints
+ * The engine behind {@code Bone}, {@code JointSystem} and {@code IkSolver}: a tree of joints
  * held in flat {@code double} arrays, in radians and length units, with cached forward
  * kinematics. A serial chain is the tree in which each joint's parent is the joint before it.
  *
@@ -20,7 +20,7 @@ import java.util.Arrays;
  * Until {@link #addEffector} is called the chain has one effector, on the last joint, whose tip
  * {@link #setTip} sets: the manual's chains never name one.
  *
- * <p>A chain of {@link Bone}s is the case where every origin is a pure translation
+ * <p>A chain of {@code Bone}s is the case where every origin is a pure translation
  * {@code (L_parent, 0, 0)} (the root's: its world position) and every joint is revolute.
  *
  * <p>Forward kinematics is recomputed only for the subtrees of the joints that changed (joints

@@ -5,7 +5,7 @@ import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
- * The manual's main loop made reliable: {@link JointSystem#moveToTarget()} one bounded frame at a
+ * The manual's main loop made reliable: {@code JointSystem.moveToTarget()} one bounded frame at a
  * time, which never rests short of a target the chain can reach.
  *
  * <p>Each frame is a Jacobian step ({@link TaskStepper}, by the facade's method) while that makes

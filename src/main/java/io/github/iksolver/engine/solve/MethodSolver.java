@@ -6,8 +6,8 @@ import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
- * {@link JointSystem#solve()} for a method that solves by its own passes
- * ({@link SolverMethod#solvesByItsOwnPasses()}: SDLS, CCD, FABRIK), whose answer is a pose of its
+ * {@code JointSystem.solve()} for a method that solves by its own passes
+ * ({@code SolverMethod.solvesByItsOwnPasses()}: SDLS, CCD, FABRIK), whose answer is a pose of its
  * own kind, not Levenberg-Marquardt's: the method's frames, unclamped (each aims at the goals
  * themselves), from the current pose until the goals are within tolerance. Where the passes stop
  * making progress (a pass that helps nothing, or {@value GoalFollower#PROGRESS_WINDOW} passes

@@ -5,10 +5,10 @@ import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
- * How one frame of the main loop ({@link JointSystem#moveToTarget()}) moves the joints toward
+ * How one frame of the main loop ({@code JointSystem.moveToTarget()}) moves the joints toward
  * the goals: a Jacobian step ({@link JacobianMove}, one per {@link StepRule}) or a pass of
  * another kind ({@link CoordinateDescentMove}). A method that is not a Jacobian rule is a new
- * class here and a constant of {@link SolverMethod}. The main loop's plans, which keep it from
+ * class here and a constant of {@code SolverMethod}. The main loop's plans, which keep it from
  * resting short of a reachable target, work the same over every kind.
  *
  * <p>Rules hold no state: what a move needs between frames lives in the {@link MoveWorkspace}.

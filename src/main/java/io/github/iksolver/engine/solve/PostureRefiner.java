@@ -6,7 +6,7 @@ import io.github.iksolver.engine.step.LevenbergMarquardtRule;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
- * The posture objective of {@link IkSolver#setPosture}: once a solve has met its goals, steps in
+ * The posture objective of {@code IkSolver.setPosture}: once a solve has met its goals, steps in
  * the goals' null space move the joints toward a rest pose; the null space is flat only to first
  * order, so after each such step a few Levenberg-Marquardt steps bring the goals back within
  * tolerance (a projected gradient). A step is kept only if every goal is then reached and the

@@ -7,7 +7,7 @@ import java.time.Duration;
 
 /**
  * Everything that shapes a solve or a frame, and the one set of defaults: what
- * {@link JointSystem}, {@link IkSolver} and the main loop's plans each hold one of, and what the
+ * {@code JointSystem}, {@code IkSolver} and the main loop's plans each hold one of, and what the
  * engine reads. Values that scale with the tree (damping, tolerance, step, the length per radian
  * of orientation errors) are stored as set, NaN meaning "the default fraction of the reach", and
  * resolved against the tree when used, so that a tree whose bones change keeps its defaults.
@@ -27,7 +27,7 @@ public final class SolverSettings {
     /** The work bound of the manual's {@code solve()}: generous, for chains of any length. */
     public static final int SYSTEM_MAX_ITERATIONS = 10_000;
     /**
-     * The work bound of an {@link IkSolver} solve: almost nine times the most that any of 33,000
+     * The work bound of an {@code IkSolver} solve: almost nine times the most that any of 33,000
      * reachable targets on the shipped robots and the 100-joint snake needed (226).
      */
     public static final int ENGINE_MAX_ITERATIONS = 2_000;
@@ -47,12 +47,12 @@ public final class SolverSettings {
         this.maxIterations = maxIterations;
     }
 
-    /** The defaults of the manual's {@link JointSystem}. */
+    /** The defaults of the manual's {@code JointSystem}. */
     public static SolverSettings forJointSystem() {
         return new SolverSettings(SYSTEM_MAX_ITERATIONS);
     }
 
-    /** The defaults of an {@link IkSolver}. */
+    /** The defaults of an {@code IkSolver}. */
     public static SolverSettings forEngine() {
         return new SolverSettings(ENGINE_MAX_ITERATIONS);
     }

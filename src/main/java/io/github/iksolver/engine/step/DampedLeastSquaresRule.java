@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.step;
 
-/** DLS: {@code Δθ = Jᵀ (JJᵀ + λ²I)⁻¹ e} with a fixed λ ({@link SolverMethod#DAMPED_LEAST_SQUARES}). */
+/** DLS: {@code Δθ = Jᵀ (JJᵀ + λ²I)⁻¹ e} with a fixed λ ({@code SolverMethod.DAMPED_LEAST_SQUARES}). */
 public final class DampedLeastSquaresRule implements StepRule {
     public static final DampedLeastSquaresRule INSTANCE = new DampedLeastSquaresRule();
 

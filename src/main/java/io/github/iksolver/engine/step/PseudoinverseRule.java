@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.step;
 
-/** J+: {@code Δθ = J⁺ e}, the least-squares change of smallest norm ({@link SolverMethod#JACOBIAN_PSEUDOINVERSE}). */
+/** J+: {@code Δθ = J⁺ e}, the least-squares change of smallest norm ({@code SolverMethod.JACOBIAN_PSEUDOINVERSE}). */
 public final class PseudoinverseRule implements StepRule {
     public static final PseudoinverseRule INSTANCE = new PseudoinverseRule();
 

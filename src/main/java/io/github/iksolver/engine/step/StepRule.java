@@ -5,7 +5,7 @@ package io.github.iksolver.engine.step;
  * plugs in. {@link TaskStepper} fills a {@link StepEquations} (the Jacobian of the goals' rows over
  * the joints still free, and the part of the error this step aims to remove) and asks the rule for
  * the change; it then keeps the joints within their limits and searches along the change. A new
- * method is a new class here and a constant of {@link SolverMethod}.
+ * method is a new class here and a constant of {@code SolverMethod}.
  *
  * <p>Rules hold no state: one instance serves every solver, on any thread.
  */

@@ -8,8 +8,8 @@ import io.github.iksolver.engine.kinematics.KinematicTree;
 
 /**
  * One bounded Jacobian step of a tree toward its goals (a {@link GoalSet}, one {@link EffectorGoal}
- * per end effector with a goal): the heart of {@link JointSystem#moveToTarget()},
- * {@link JointSystem#solve()} and {@link IkSolver}.
+ * per end effector with a goal): the heart of {@code JointSystem.moveToTarget()},
+ * {@code JointSystem.solve()} and {@code IkSolver}.
  *
  * <p>Each goal has three rows for a position or an orientation and six for a pose; orientation
  * rows are weighted by a length per radian so that both kinds of error compare, and each goal's

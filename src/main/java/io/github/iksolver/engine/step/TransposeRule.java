@@ -2,7 +2,7 @@ package io.github.iksolver.engine.step;
 
 /**
  * JT: {@code Δθ = α Jᵀ e}, with Buss's step length {@code α = ⟨e, JJᵀe⟩ / |JJᵀe|²}
- * ({@link SolverMethod#JACOBIAN_TRANSPOSE}). Also the fallback of every other rule: the gradient is
+ * ({@code SolverMethod.JACOBIAN_TRANSPOSE}). Also the fallback of every other rule: the gradient is
  * a descent direction wherever the error can fall at all.
  */
 public final class TransposeRule implements StepRule {

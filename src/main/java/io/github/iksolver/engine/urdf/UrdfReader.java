@@ -612,7 +612,7 @@ public final class UrdfReader {
         return words.toArray(new String[0]);
     }
 
-    /** A length (an offset, a travel) within what the float API can represent: see {@link JointSystem#MAX_REACH}. */
+    /** A length (an offset, a travel) within what the float API can represent: see {@code JointSystem.MAX_REACH}. */
     private static void withinReach(double value, String where, String part) throws UrdfReadException {
         if (Math.abs(value) > Validation.MAX_REACH) {
             throw new UrdfReadException(where + part + " is " + value + ", beyond the largest length iksolver takes ("
