@@ -26,10 +26,10 @@ public final class UrdfLoadBenchmark {
                 "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n");
         for (int j = 1; j <= links; j++) {
             text.append("<link name=\"l").append(j).append("\"/>\n<joint name=\"j").append(j)
-                    .append("\" type=\"revolute\"><parent link=\"l").append(j
-                            - 1).append("\"/><child link=\"l").append(j)
-                    .append("\"/><origin xyz=\"0.01 0 0\" rpy=\"0 0 0\"/><axis xyz=\"").append(j % 2 == 0 ? "0 0 1"
-                            : "0 1 0")
+                    .append("\" type=\"revolute\"><parent link=\"l").append(j - 1)
+                    .append("\"/><child link=\"l").append(j)
+                    .append("\"/><origin xyz=\"0.01 0 0\" rpy=\"0 0 0\"/><axis xyz=\"")
+                    .append(j % 2 == 0 ? "0 0 1" : "0 1 0")
                     .append("\"/><limit lower=\"-1.5708\" upper=\"1.5708\" effort=\"1\" velocity=\"1\"/></joint>\n");
         }
         Files.writeString(file, text.append("</robot>\n"));
