@@ -49,8 +49,8 @@ final class OrbitController {
 
     private void place(double azimuth, double elevation, double distance) {
         double horizontal = distance * Math.cos(elevation);
-        lookAt(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth), target.getY() + distance
-                * Math.sin(elevation),
+        lookAt(Point3Df.of(target.getX() + horizontal * Math.sin(azimuth),
+                target.getY() + distance * Math.sin(elevation),
                 target.getZ() + horizontal * Math.cos(azimuth)), target);
     }
 

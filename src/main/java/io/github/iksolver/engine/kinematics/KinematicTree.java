@@ -116,6 +116,7 @@ public final class KinematicTree {
     {
         bind();
     }
+
     /** Whether {@link #model} is also a copy's: then the next change to the structure copies it first. */
     private boolean modelShared;
 

@@ -625,8 +625,7 @@ public final class UrdfReader {
             double value = DecimalNumbers.parse(text);
             if (!Double.isFinite(value)) {
                 throw new UrdfReadException(where + part + attribute + " has a value that is not a finite number: '"
-                        + text
-                        + "'");
+                        + text + "'");
             }
             return value;
         } catch (NumberFormatException e) {
