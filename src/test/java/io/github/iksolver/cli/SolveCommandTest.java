@@ -241,5 +241,14 @@ class SolveCommandTest {
         assertEquals(0, onModulePath.status(), onModulePath.output());
         assertTrue(onModulePath.output().startsWith("SOLVED "), onModulePath.output());
         assertEquals(onClassPath.output(), onModulePath.output(), "the same answer to the bit either way");
+        // The jar itself, as mvn package makes it: on the module path, and by java -jar.
+        Path jar = ChildJvm.libraryJar(folder);
+        List<String> fromJar = new ArrayList<>(List.of(ChildJvm.java(), "-p", jar.toString(), "-m",
+                "io.github.iksolver/" + Launcher.class.getName()));
+        fromJar.addAll(List.of(arguments));
+        assertEquals(onClassPath.output(), ChildJvm.run(fromJar).output(), "the jar on the module path");
+        List<String> byJar = new ArrayList<>(List.of(ChildJvm.java(), "-jar", jar.toString()));
+        byJar.addAll(List.of(arguments));
+        assertEquals(onClassPath.output(), ChildJvm.run(byJar).output(), "java -jar");
     }
 }

@@ -8,6 +8,11 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import java.util.jar.Attributes;
+import java.util.jar.JarEntry;
+import java.util.jar.JarOutputStream;
+import java.util.jar.Manifest;
+import java.util.stream.Stream;
 
 /**
  * A fresh JVM for the tests that must start one (the jar's entry points, a cold first solve),
@@ -48,6 +53,27 @@ public final class ChildJvm {
     /** @return the folder of the library's compiled classes, an exploded module: {@code target/classes} */
     public static Path libraryClasses() {
         return Path.of("target", "classes").toAbsolutePath();
+    }
+
+    /**
+     * A jar of the library's compiled classes and resources, as {@code mvn package} makes it: the
+     * module descriptor at its root and the command line as its main class.
+     */
+    public static Path libraryJar(Path folder) throws IOException {
+        Path jar = folder.resolve("iksolver.jar");
+        Manifest manifest = new Manifest();
+        manifest.getMainAttributes().put(Attributes.Name.MANIFEST_VERSION, "1.0");
+        manifest.getMainAttributes().put(Attributes.Name.MAIN_CLASS, "io.github.iksolver.cli.Launcher");
+        Path classes = libraryClasses();
+        try (JarOutputStream out = new JarOutputStream(Files.newOutputStream(jar), manifest);
+             Stream<Path> files = Files.walk(classes)) {
+            for (Path file : (Iterable<Path>) files.filter(Files::isRegularFile).sorted()::iterator) {
+                out.putNextEntry(new JarEntry(classes.relativize(file).toString().replace(File.separatorChar, '/')));
+                Files.copy(file, out);
+                out.closeEntry();
+            }
+        }
+        return jar;
     }
 
     /** A command that runs {@code mainClass} with {@code arguments} on this run's class path, after {@code options}. */
