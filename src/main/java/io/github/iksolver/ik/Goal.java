@@ -47,13 +47,21 @@ public final class Goal {
     private final double weight;
     private final int priority;
 
-    private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double distanceTolerance,
-                 double angleTolerance, double[] axisTolerances) {
-        this(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, axisTolerances, 1, 0);
+    /**
+     * A new goal of the default tolerances, weight and priority; {@code rotation} is {@code orientation}'s, row-major.
+     */
+    private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double[] rotation) {
+        this(hasPosition, x, y, z, orientation, rotation, DEFAULT_DISTANCE_TOLERANCE, DEFAULT_ANGLE_TOLERANCE, free(),
+                1, 0);
     }
 
-    private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double distanceTolerance,
-                 double angleTolerance, double[] axisTolerances, double weight, int priority) {
+    /**
+     * @param orientation the orientation as a float quaternion, for {@link #getOrientation()}
+     * @param rotation the same orientation in double, row-major: what the solver aims at
+     */
+    private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double[] rotation,
+                 double distanceTolerance, double angleTolerance, double[] axisTolerances, double weight,
+                         int priority) {
         this.weight = weight;
         this.priority = priority;
         this.hasPosition = hasPosition;
@@ -62,7 +70,7 @@ public final class Goal {
         this.y = y;
         this.z = z;
         this.orientation = orientation;
-        this.rotation = orientation == null ? null : orientation.toRotationMatrix();
+        this.rotation = rotation;
         this.distanceTolerance = distanceTolerance;
         this.angleTolerance = angleTolerance;
         this.axisTolerances = axisTolerances;
@@ -81,8 +89,7 @@ public final class Goal {
      */
     public static Goal position(Point3Df position) {
         Validation.notNull("position", position);
-        return new Goal(true, position.getX(), position.getY(), position.getZ(), null, DEFAULT_DISTANCE_TOLERANCE,
-                DEFAULT_ANGLE_TOLERANCE, free());
+        return new Goal(true, position.getX(), position.getY(), position.getZ(), null, null);
     }
 
     /**
@@ -91,8 +98,8 @@ public final class Goal {
      * @throws IllegalArgumentException if {@code orientation} is null or the zero quaternion
      */
     public static Goal orientation(Quaternion orientation) {
-        return new Goal(false, 0, 0, 0, Orientations.checked("orientation", orientation), DEFAULT_DISTANCE_TOLERANCE,
-                DEFAULT_ANGLE_TOLERANCE, free());
+        Quaternion checked = Orientations.checked("orientation", orientation);
+        return new Goal(false, 0, 0, 0, checked, checked.toRotationMatrix());
     }
 
     /**
@@ -103,9 +110,86 @@ public final class Goal {
      */
     public static Goal pose(Point3Df position, Quaternion orientation) {
         Validation.notNull("position", position);
-        return new Goal(true, position.getX(), position.getY(), position.getZ(),
-                Orientations.checked("orientation", orientation), DEFAULT_DISTANCE_TOLERANCE, DEFAULT_ANGLE_TOLERANCE,
-                free());
+        Quaternion checked = Orientations.checked("orientation", orientation);
+        return new Goal(true, position.getX(), position.getY(), position.getZ(), checked, checked.toRotationMatrix());
+    }
+
+    /**
+     * A position goal in double precision, for targets a float would round (about 6e-8 at 1 m).
+     *
+     * @param x the target's x, world frame
+     * @param y the target's y
+     * @param z the target's z
+     * @return the goal of reaching {@code (x, y, z)}, in any orientation
+     * @throws IllegalArgumentException if a coordinate is not finite or lies beyond the float range
+     *     (so that {@link #getPosition()} can show it)
+     */
+    public static Goal position(double x, double y, double z) {
+        return new Goal(true, coordinate("x", x), coordinate("y", y), coordinate("z", z), null, null);
+    }
+
+    /**
+     * An orientation goal in double precision.
+     *
+     * @param w the quaternion's real part, world frame
+     * @param x its i component
+     * @param y its j component
+     * @param z its k component
+     * @return the goal of turning the end effector to the quaternion (of any non-zero length, normalised), anywhere
+     * @throws IllegalArgumentException if a component is not finite, or all are zero
+     */
+    public static Goal orientation(double w, double x, double y, double z) {
+        double[] rotation = Quaternion.rotationMatrix(w, x, y, z);
+        return new Goal(false, 0, 0, 0, rounded(w, x, y, z), rotation);
+    }
+
+    /**
+     * A pose goal in double precision: position and quaternion {@code (qw, qx, qy, qz)}.
+     *
+     * @param x the target's x, world frame
+     * @param y the target's y
+     * @param z the target's z
+     * @param qw the orientation's real part, world frame
+     * @param qx its i component
+     * @param qy its j component
+     * @param qz its k component
+     * @return the goal of reaching {@code (x, y, z)} in that orientation (normalised)
+     * @throws IllegalArgumentException if a value is not finite, a coordinate lies beyond the float
+     *     range, or the quaternion is zero
+     */
+    public static Goal pose(double x, double y, double z, double qw, double qx, double qy, double qz) {
+        double[] rotation = Quaternion.rotationMatrix(qw, qx, qy, qz);
+        return new Goal(true, coordinate("x", x), coordinate("y", y), coordinate("z", z), rounded(qw, qx, qy, qz),
+                rotation);
+    }
+
+    /**
+     * A pose goal in double precision: position and a rotation matrix.
+     *
+     * @param x the target's x, world frame
+     * @param y the target's y
+     * @param z the target's z
+     * @param rotationRowMajor nine values, row by row: a rotation (orthonormal, determinant +1) to within 1e-6
+     * @return the goal of reaching {@code (x, y, z)} in that orientation
+     * @throws IllegalArgumentException if a value is not finite, a coordinate lies beyond the float
+     *     range, or the nine values are not a rotation
+     */
+    public static Goal pose(double x, double y, double z, double[] rotationRowMajor) {
+        double[] q = Quaternion.componentsOf(rotationRowMajor);
+        return pose(x, y, z, q[0], q[1], q[2], q[3]);
+    }
+
+    private static double coordinate(String name, double value) {
+        if (!(Math.abs(value) <= Float.MAX_VALUE)) {
+            throw new IllegalArgumentException(name + " must be finite and within the float range, was " + value);
+        }
+        return value;
+    }
+
+    /** The unit float quaternion nearest {@code (w, x, y, z)}, for {@link #getOrientation()}. */
+    private static Quaternion rounded(double w, double x, double y, double z) {
+        double length = Math.sqrt(w * w + x * x + y * y + z * z);
+        return new Quaternion((float) (w / length), (float) (x / length), (float) (y / length), (float) (z / length));
     }
 
     /**
@@ -117,7 +201,7 @@ public final class Goal {
     public Goal withTolerances(double distance, double angle) {
         positiveOrInfinite("distance", distance);
         positiveOrInfinite("angle", angle);
-        return new Goal(hasPosition, x, y, z, orientation, distance, angle, axisTolerances, weight, priority);
+        return new Goal(hasPosition, x, y, z, orientation, rotation, distance, angle, axisTolerances, weight, priority);
     }
 
     /**
@@ -140,7 +224,8 @@ public final class Goal {
         for (int i = 0; i < 6; i++) {
             positiveOrInfinite(names[i], tolerances[i]);
         }
-        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, tolerances, weight,
+        return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, tolerances,
+                weight,
                 priority);
     }
 
@@ -154,7 +239,8 @@ public final class Goal {
         if (!(weight > 0) || weight == Double.POSITIVE_INFINITY) {
             throw new IllegalArgumentException("weight must be positive and finite, was " + weight);
         }
-        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, axisTolerances, weight,
+        return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, axisTolerances,
+                weight,
                 priority);
     }
 
@@ -169,7 +255,8 @@ public final class Goal {
         if (priority < 0 || priority > MAX_PRIORITY) {
             throw new IllegalArgumentException("priority must be from 0 to " + MAX_PRIORITY + ", was " + priority);
         }
-        return new Goal(hasPosition, x, y, z, orientation, distanceTolerance, angleTolerance, axisTolerances, weight,
+        return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, axisTolerances,
+                weight,
                 priority);
     }
 

@@ -426,6 +426,55 @@ public final class IkSolver {
     }
 
     /**
+     * Forward kinematics of one end effector's position in double precision (the point form,
+     * {@link #getEndEffectorPos(double[], int)}, rounds to float).
+     *
+     * @param values one value per joint (radians, metres for a prismatic joint)
+     * @param effector the effector's index in {@link #getEffectorNames()}
+     * @param position receives {@code x, y, z} in world coordinates, metres, from index 0
+     * @throws IllegalArgumentException on a null, a wrong length or a non-finite value, or a
+     *     {@code position} shorter than 3
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public void getEndEffectorPosition(double[] values, int effector, double[] position) {
+        Validation.index("effector", effector, chain.effectorCount());
+        output("position", position, 3);
+        pose(values);
+        for (int c = 0; c < 3; c++) {
+            position[c] = chain.effector(effector, c);
+        }
+    }
+
+    /**
+     * Forward kinematics of one end effector's orientation in double precision (the
+     * {@link Quaternion} form rounds to float).
+     *
+     * @param values one value per joint (radians, metres for a prismatic joint)
+     * @param effector the effector's index in {@link #getEffectorNames()}
+     * @param quaternion receives the unit quaternion {@code w, x, y, z} in world coordinates, from index 0
+     * @throws IllegalArgumentException on a null, a wrong length or a non-finite value, or a
+     *     {@code quaternion} shorter than 4
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public void getEndEffectorOrientation(double[] values, int effector, double[] quaternion) {
+        Validation.index("effector", effector, chain.effectorCount());
+        output("quaternion", quaternion, 4);
+        pose(values);
+        double[] rotation = new double[9];
+        for (int i = 0; i < 9; i++) {
+            rotation[i] = chain.effectorRotation(effector, i / 3, i % 3);
+        }
+        System.arraycopy(Quaternion.componentsOf(rotation), 0, quaternion, 0, 4);
+    }
+
+    private static void output(String name, double[] out, int length) {
+        Validation.notNull(name, out);
+        if (out.length < length) {
+            throw new IllegalArgumentException(name + " must hold at least " + length + " values, had " + out.length);
+        }
+    }
+
+    /**
      * Forward kinematics of one end effector's orientation.
      *
      * @param values one value per joint

@@ -1,5 +1,7 @@
 package io.github.iksolver.math;
 
+import java.util.Arrays;
+
 /**
  * An immutable quaternion {@code w + xi + yj + zk}, stored as {@code float}s in the order
  * {@code (w, x, y, z)}.
@@ -160,30 +162,162 @@ public final class Quaternion {
      * @throws IllegalStateException if this is the zero quaternion
      */
     public double[] toRotationMatrix() {
-        double n = normSquared();
-        if (n == 0) {
+        if (normSquared() == 0) {
             throw new IllegalStateException("the zero quaternion is not a rotation");
         }
+        // Widened first: float products would round to float before meeting the scale.
+        return rotationMatrix(w, x, y, z);
+    }
+
+    /**
+     * The rotation matrix of the quaternion {@code w + xi + yj + zk} of any non-zero length, in
+     * double precision throughout: for robot poses given in doubles, which the float components of
+     * a {@code Quaternion} would round.
+     *
+     * @param w the real part
+     * @param x the i component
+     * @param y the j component
+     * @param z the k component
+     * @return the 3×3 rotation matrix after normalisation, row-major, for column vectors
+     * @throws IllegalArgumentException if a component is not finite, or all are zero
+     */
+    public static double[] rotationMatrix(double w, double x, double y, double z) {
+        double n = w * w + x * x + y * y + z * z;
+        if (!(n > 0) || !(n < Double.POSITIVE_INFINITY)) {
+            throw new IllegalArgumentException("the quaternion must be finite and non-zero, was (" + w + ", " + x
+                    + ", " + y + ", " + z + ")");
+        }
         double s = 2 / n;
-        // Widen first: float products would round to float before meeting s.
-        double qw = w;
-        double qx = x;
-        double qy = y;
-        double qz = z;
-        double xx = qx * qx * s;
-        double yy = qy * qy * s;
-        double zz = qz * qz * s;
-        double xy = qx * qy * s;
-        double xz = qx * qz * s;
-        double yz = qy * qz * s;
-        double wx = qw * qx * s;
-        double wy = qw * qy * s;
-        double wz = qw * qz * s;
+        double xx = x * x * s;
+        double yy = y * y * s;
+        double zz = z * z * s;
+        double xy = x * y * s;
+        double xz = x * z * s;
+        double yz = y * z * s;
+        double wx = w * x * s;
+        double wy = w * y * s;
+        double wz = w * z * s;
         return new double[] {
             1 - yy - zz, xy - wz, xz + wy,
             xy + wz, 1 - xx - zz, yz - wx,
             xz - wy, yz + wx, 1 - xx - yy,
         };
+    }
+
+    /**
+     * The orientation of roll, pitch and yaw as URDF and ROS give them: a turn by {@code roll}
+     * about x, then by {@code pitch} about y, then by {@code yaw} about z, all about the fixed
+     * axes ({@code R = Rz(yaw) · Ry(pitch) · Rx(roll)}). Computed in double, rounded once.
+     *
+     * @param roll radians about x, applied first
+     * @param pitch radians about y
+     * @param yaw radians about z, applied last
+     * @return the unit quaternion
+     * @throws IllegalArgumentException if an angle is not finite
+     */
+    public static Quaternion fromRollPitchYaw(double roll, double pitch, double yaw) {
+        Arguments.finite("roll", roll);
+        Arguments.finite("pitch", pitch);
+        Arguments.finite("yaw", yaw);
+        double cr = Math.cos(roll / 2);
+        double sr = Math.sin(roll / 2);
+        double cp = Math.cos(pitch / 2);
+        double sp = Math.sin(pitch / 2);
+        double cy = Math.cos(yaw / 2);
+        double sy = Math.sin(yaw / 2);
+        return new Quaternion((float) (cr * cp * cy + sr * sp * sy), (float) (sr * cp * cy - cr * sp * sy),
+                (float) (cr * sp * cy + sr * cp * sy), (float) (cr * cp * sy - sr * sp * cy));
+    }
+
+    /** How far from a rotation a matrix may be ({@code |RᵀR − I|} per element, and the determinant from 1). */
+    private static final double ROTATION_SLACK = 1e-6;
+
+    /**
+     * The orientation of a rotation matrix, computed in double and rounded once.
+     *
+     * @param rotation a 3×3 rotation: orthonormal and of determinant +1, to within 1e-6
+     * @return the unit quaternion, its real part not negative
+     * @throws IllegalArgumentException if {@code rotation} is null, not 3×3, or not a rotation
+     */
+    public static Quaternion fromRotationMatrix(Matrix rotation) {
+        Arguments.notNull("rotation", rotation);
+        if (rotation.getRowCount() != 3 || rotation.getColumnCount() != 3) {
+            throw new IllegalArgumentException("rotation must be 3×3, was " + rotation.getRowCount() + "×"
+                    + rotation.getColumnCount());
+        }
+        double[] m = new double[9];
+        for (int i = 0; i < 9; i++) {
+            m[i] = rotation.get(i / 3, i % 3);
+        }
+        double[] q = componentsOf(m);
+        return new Quaternion((float) q[0], (float) q[1], (float) q[2], (float) q[3]);
+    }
+
+    /**
+     * The unit quaternion of a rotation matrix in double precision (Shepperd's method, stable at
+     * every angle): for robot poses given as matrices, which float components would round.
+     *
+     * @param rotationRowMajor nine finite values, row by row: a rotation (orthonormal, determinant
+     *     +1) to within 1e-6
+     * @return {@code (w, x, y, z)}, of length 1, {@code w} not negative
+     * @throws IllegalArgumentException if the array is null, not nine finite values, or not a rotation
+     */
+    public static double[] componentsOf(double[] rotationRowMajor) {
+        Arguments.notNull("rotationRowMajor", rotationRowMajor);
+        double[] m = rotationRowMajor;
+        if (m.length != 9) {
+            throw new IllegalArgumentException("rotationRowMajor must hold 9 values, had " + m.length);
+        }
+        for (int i = 0; i < 9; i++) {
+            Arguments.finite("rotationRowMajor[" + i + "]", m[i]);
+        }
+        for (int a = 0; a < 3; a++) {
+            for (int b = 0; b < 3; b++) {
+                double dot = m[a] * m[b] + m[3 + a] * m[3 + b] + m[6 + a] * m[6 + b];
+                if (!(Math.abs(dot - (a == b ? 1 : 0)) <= ROTATION_SLACK)) {
+                    throw new IllegalArgumentException("rotationRowMajor must be orthonormal, was "
+                            + Arrays.toString(m));
+                }
+            }
+        }
+        double determinant = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
+                + m[2] * (m[3] * m[7] - m[4] * m[6]);
+        if (!(Math.abs(determinant - 1) <= ROTATION_SLACK)) {
+            throw new IllegalArgumentException("rotationRowMajor must have determinant +1 (not a reflection), was "
+                    + determinant);
+        }
+        double[] q = new double[4];
+        double trace = m[0] + m[4] + m[8];
+        if (trace > 0) {
+            double s = 2 * Math.sqrt(trace + 1);
+            q[0] = s / 4;
+            q[1] = (m[7] - m[5]) / s;
+            q[2] = (m[2] - m[6]) / s;
+            q[3] = (m[3] - m[1]) / s;
+        } else if (m[0] > m[4] && m[0] > m[8]) {
+            double s = 2 * Math.sqrt(1 + m[0] - m[4] - m[8]);
+            q[0] = (m[7] - m[5]) / s;
+            q[1] = s / 4;
+            q[2] = (m[1] + m[3]) / s;
+            q[3] = (m[2] + m[6]) / s;
+        } else if (m[4] > m[8]) {
+            double s = 2 * Math.sqrt(1 + m[4] - m[0] - m[8]);
+            q[0] = (m[2] - m[6]) / s;
+            q[1] = (m[1] + m[3]) / s;
+            q[2] = s / 4;
+            q[3] = (m[5] + m[7]) / s;
+        } else {
+            double s = 2 * Math.sqrt(1 + m[8] - m[0] - m[4]);
+            q[0] = (m[3] - m[1]) / s;
+            q[1] = (m[2] + m[6]) / s;
+            q[2] = (m[5] + m[7]) / s;
+            q[3] = s / 4;
+        }
+        double scale = (q[0] < 0 ? -1 : 1) / Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        for (int i = 0; i < 4; i++) {
+            q[i] *= scale;
+        }
+        return q;
     }
 
     @Override
