@@ -1,8 +1,6 @@
 package io.github.iksolver.cli;
 
 import io.github.iksolver.ik.Goal;
-import io.github.iksolver.math.Point3Df;
-import io.github.iksolver.math.Quaternion;
 
 import java.util.List;
 
@@ -42,7 +40,7 @@ record GoalLine(Goal goal, double[] start) {
                 case "--position" -> {
                     requireOneGoal(goal, option);
                     double[] p = numbers(option, value, 3, MAX_COORDINATE);
-                    goal = Goal.position(Point3Df.of(p[0], p[1], p[2]));
+                    goal = Goal.position(p[0], p[1], p[2]);
                 }
                 case "--pose" -> {
                     requireOneGoal(goal, option);
@@ -50,8 +48,8 @@ record GoalLine(Goal goal, double[] start) {
                     if (p[3] == 0 && p[4] == 0 && p[5] == 0 && p[6] == 0) {
                         throw new UsageException("--pose needs a non-zero quaternion qw,qx,qy,qz, was " + value);
                     }
-                    goal = Goal.pose(Point3Df.of(p[0], p[1], p[2]),
-                            new Quaternion((float) p[3], (float) p[4], (float) p[5], (float) p[6]).normalize());
+                    // In double, as given: a float would round a target by up to ~6e-8 m at 1 m.
+                    goal = Goal.pose(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
                 }
                 case "--start" -> {
                     UsageException.once(start != null, option);

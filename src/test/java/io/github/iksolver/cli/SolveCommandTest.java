@@ -68,6 +68,26 @@ class SolveCommandTest {
     }
 
     @Test
+    void aPoseGivenInDoubleIsMetInDoubleNotRoundedToFloat() {
+        JointSystem robot = Robots.ur5();
+        IkSolver solver = robot.newSolver();
+        double[] truth = Robots.randomValues(new Random(9), solver);
+        double[] p = new double[3];
+        double[] q = new double[4];
+        solver.getEndEffectorPosition(truth, 0, p);
+        solver.getEndEffectorOrientation(truth, 0, q);
+        String pose = String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%s", p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+        String[] result = run("", with(UR5, "--pose", pose, "--tolerance", "1e-11,1e-10"));
+        assertEquals("0", result[0], result[2]);
+        double[] reached = new double[3];
+        solver.getEndEffectorPosition(values(result[1], robot), 0, reached);
+        double off = Math.sqrt(Math.pow(reached[0] - p[0], 2) + Math.pow(reached[1] - p[1], 2)
+                + Math.pow(reached[2] - p[2], 2));
+        // A float target would lie ~1e-8 away from the pose given; the answer is within the tolerance asked.
+        assertTrue(off <= 1e-11, "the answer lies " + off + " m from the pose given");
+    }
+
+    @Test
     void aPoseIsSolvedAndTheAnswerReachesItByForwardKinematics() {
         JointSystem robot = Robots.ur5();
         IkSolver solver = robot.newSolver();
