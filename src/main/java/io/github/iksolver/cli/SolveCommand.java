@@ -160,14 +160,7 @@ public final class SolveCommand {
     }
 
     private static JointSystem load(Options options) throws UsageException {
-        try {
-            return JointSystem.fromUrdf(options.urdf, options.base, options.tip);
-        } catch (IOException e) {
-            String reason = e instanceof java.nio.file.NoSuchFileException ? "no such file" : e.getMessage();
-            throw new UsageException("--urdf " + options.urdf + ": " + reason);
-        } catch (IllegalArgumentException e) {
-            throw new UsageException("--base " + options.base + " --tip " + options.tip + ": " + e.getMessage());
-        }
+        return RobotFile.load(options.urdf, options.base, List.of(options.tip));
     }
 
     /** Answers a batch; returns how many lines got an error line. */

@@ -1,7 +1,8 @@
 /**
- * The command line: the jar's entry point ({@link io.github.iksolver.cli.Launcher}) and the
+ * The command line: the jar's entry point ({@link io.github.iksolver.cli.Launcher}), the
  * {@code solve} command, which answers inverse kinematics for a URDF robot without any Java code,
- * one goal or a batch on every core. It depends on the library; the viewer is reached only
+ * one goal or a batch on every core, and {@code fk}, each tip's pose at given joint values. It
+ * depends on the library; the viewer is reached only
  * when no command is named.
  *
  * <h2>Conventions</h2>
