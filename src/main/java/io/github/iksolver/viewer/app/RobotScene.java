@@ -70,6 +70,8 @@ public final class RobotScene implements SimulatedScene {
     private final boolean[] posed;
     /** The robot's size at rest (see {@link RobotModel#size()}). */
     private final double size;
+    /** The floor's height: the base's z = 0, or the robot's lowest point at start if it hangs below its base. */
+    private final double floor;
     private StepStatus status;
     private int selected = -1;
 
@@ -79,6 +81,7 @@ public final class RobotScene implements SimulatedScene {
         this.system = model.system();
         this.shapes = model.shapes();
         this.size = model.size();
+        this.floor = floorUnder(model);
         this.tips = system.getEndEffectors();
         this.targetPositions = new Point3Df[tips.size()];
         this.targetOrientations = new Quaternion[tips.size()];
@@ -382,7 +385,36 @@ public final class RobotScene implements SimulatedScene {
         }
     }
 
-    /** A floor grid at z = 0 about the base, ten cells a side, each a round length near a fifth of the robot's size. */
+    /**
+     * How far below its base a robot's lowest point at start may lie and the robot still stand on
+     * its base, as a fraction of its size: an arm's base mesh may dip a little below the base frame.
+     */
+    private static final double STANDS_ON_BASE = 0.05;
+
+    /**
+     * Where the floor lies: at the base's z = 0 for a robot that stands on its base (an arm), at its
+     * lowest point in the start pose for one that hangs below its base (a humanoid or a quadruped
+     * whose base is the pelvis or the body), so that it stands on the floor rather than sinking in.
+     */
+    private static double floorUnder(RobotModel model) {
+        List<Point3Df> shown = new ArrayList<>();
+        model.addShown(shown);
+        double lowest = 0;
+        for (Point3Df point : shown) {
+            lowest = Math.min(lowest, point.getZ());
+        }
+        return lowest < -STANDS_ON_BASE * model.size() ? lowest : 0;
+    }
+
+    /** @return the floor's height, metres (see {@link #floorUnder}) */
+    double floor() {
+        return floor;
+    }
+
+    /**
+     * A floor grid at the floor's height about the base, ten cells a side, each a round length near a fifth of the
+     * robot's size.
+     */
     private void drawGrid() {
         double cell = Math.pow(10, Math.floor(Math.log10(size / 5)));
         if (size / 5 / cell > 5) {
@@ -393,8 +425,8 @@ public final class RobotScene implements SimulatedScene {
         double half = 5 * cell;
         for (int i = -5; i <= 5; i++) {
             double c = i * cell;
-            camera.drawLine(Point3Df.of(c, -half, 0), Point3Df.of(c, half, 0), GRID);
-            camera.drawLine(Point3Df.of(-half, c, 0), Point3Df.of(half, c, 0), GRID);
+            camera.drawLine(Point3Df.of(c, -half, floor), Point3Df.of(c, half, floor), GRID);
+            camera.drawLine(Point3Df.of(-half, c, floor), Point3Df.of(half, c, floor), GRID);
         }
     }
 

@@ -6,10 +6,13 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.Robots;
+import io.github.iksolver.testing.UrdfText;
 import io.github.iksolver.viewer.FrameBuffer;
 import io.github.iksolver.viewer.ScreenPoint;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
+import java.nio.file.Path;
 import java.util.List;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -41,6 +44,30 @@ class RobotSceneTest {
     private static int[] rgb(FrameBuffer image, ScreenPoint p) {
         int c = image.getPixel(p.pixelX(), p.pixelY());
         return new int[] {c >> 16 & 255, c >> 8 & 255, c & 255};
+    }
+
+    @TempDir
+    Path folder;
+
+    @Test
+    void aRobotHangingBelowItsBaseStandsOnTheFloorAndAnArmOnItsBase() throws Exception {
+        // A pelvis with one leg: a 0.8 m thigh box hung 0.1 m below the base, its foot 0.9 m down.
+        String body = "<link name=\"pelvis\"><visual><geometry><box size=\"0.2 0.2 0.1\"/></geometry></visual></link>\n"
+                + "<link name=\"thigh\"><visual><origin xyz=\"0 0 -0.4\"/><geometry><box size=\"0.1 0.1 0.8\"/>"
+                + "</geometry></visual></link>\n" + UrdfText.links("foot")
+                + UrdfText.joint("hip", "revolute", "pelvis", "thigh", UrdfText.origin(0, 0, -0.1)
+                        + UrdfText.axis(0, 1, 0) + UrdfText.limit(-1, 1))
+                + UrdfText.joint("ankle", "fixed", "thigh", "foot", UrdfText.origin(0, 0, -0.8));
+        RobotScene hanging = RobotScene.load(UrdfText.write(folder, "hanging.urdf", body), null, List.of(), List.of(),
+                false);
+        assertEquals(-0.9, hanging.floor(), 1e-6, "the floor under the thigh's lowest face");
+        FrameBuffer image = hanging.render();
+        // A grid line runs along x = 0 at the floor's height, in front of the leg and behind it.
+        for (double y : new double[] {-0.15, 0.15}) {
+            ScreenPoint onFloor = hanging.camera().project(Point3Df.of(0, y, hanging.floor()));
+            assertTrue(closeTo(image, onFloor, RobotScene.GRID), "the grid at the floor, y = " + y);
+        }
+        assertEquals(0, meshedArm().floor(), "an arm stands on its base");
     }
 
     @Test
