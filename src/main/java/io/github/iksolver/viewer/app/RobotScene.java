@@ -70,6 +70,8 @@ public final class RobotScene implements SimulatedScene {
     private final boolean[] posed;
     /** The robot's size at rest (see {@link RobotModel#size()}). */
     private final double size;
+    /** The most goal lines the HUD shows; more goals share one line that counts them. */
+    static final int MOST_HUD_GOALS = 4;
     /** The floor's height: the base's z = 0, or the robot's lowest point at start if it hangs below its base. */
     private final double floor;
     private StepStatus status;
@@ -444,8 +446,13 @@ public final class RobotScene implements SimulatedScene {
         lines.add("robot   " + robot.getFile().getFileName() + " (" + system.getNumJoints() + " joints, "
                 + shapes.triangleCount() + " triangles)");
         lines.add("method  " + system.getMethod() + " (M)");
-        for (int k = 0; k < tips.size(); k++) {
+        // A line a goal up to a few: beyond, the HUD would hide the robot's base, its feet and low targets.
+        int shown = tips.size() <= MOST_HUD_GOALS ? tips.size() : MOST_HUD_GOALS - 1;
+        for (int k = 0; k < shown; k++) {
             lines.add(goalLine(k));
+        }
+        if (shown < tips.size()) {
+            lines.add("... and " + (tips.size() - shown) + " more goals (each in the side panel, or printed)");
         }
         if (!Double.isNaN(framesPerSecond)) {
             lines.add(String.format(Locale.ROOT, "fps     %.0f", framesPerSecond));

@@ -8,6 +8,7 @@ import java.awt.Dimension;
 import java.awt.Font;
 import java.awt.Graphics2D;
 import java.awt.Graphics;
+import java.awt.Rectangle;
 import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
@@ -25,6 +26,8 @@ import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JTextField;
+import javax.swing.Scrollable;
+import javax.swing.SwingConstants;
 import javax.swing.SwingUtilities;
 
 /**
@@ -55,12 +58,6 @@ public final class RobotWindow extends JComponent {
     private static final double RADIANS_PER_PIXEL = 0.01;
     private static final double ZOOM_PER_NOTCH = 1.1;
     private static final int SIDE_WIDTH = 330;
-    /**
-     * Above this drawing time (a running mean, ms), anti-aliasing is turned off to keep the frame rate; below {@link
-     * #SHARPEN_MILLIS} without it, on again.
-     */
-    static final double COARSEN_MILLIS = 11;
-    static final double SHARPEN_MILLIS = 2.5;
     /** The side panel follows the robot every this many frames. */
     private static final int PANEL_EVERY = 3;
 
@@ -80,7 +77,7 @@ public final class RobotWindow extends JComponent {
     private long frames;
     private long ticks;
     /** The running mean of the time to draw a frame, in milliseconds, at the present anti-aliasing. */
-    private double drawMillis;
+    private final AntiAliasingSwitch antiAliasing = new AntiAliasingSwitch();
 
     private RobotWindow(RobotScene scene, JFrame frame) {
         this.scene = scene;
@@ -104,8 +101,41 @@ public final class RobotWindow extends JComponent {
         return view;
     }
 
+    /**
+     * The side panel's content: as wide as the scroll pane's view, never wider, so that the
+     * sliders, their range labels and the pose field fit in the column and only scroll down.
+     */
+    private static final class ViewWidePanel extends JPanel implements Scrollable {
+        private static final long serialVersionUID = 1L;
+
+        @Override
+        public Dimension getPreferredScrollableViewportSize() {
+            return getPreferredSize();
+        }
+
+        @Override
+        public int getScrollableUnitIncrement(Rectangle visible, int orientation, int direction) {
+            return 16;
+        }
+
+        @Override
+        public int getScrollableBlockIncrement(Rectangle visible, int orientation, int direction) {
+            return orientation == SwingConstants.VERTICAL ? visible.height : visible.width;
+        }
+
+        @Override
+        public boolean getScrollableTracksViewportWidth() {
+            return true;
+        }
+
+        @Override
+        public boolean getScrollableTracksViewportHeight() {
+            return false;
+        }
+    }
+
     private JComponent sidePanel() {
-        JPanel side = new JPanel();
+        JPanel side = new ViewWidePanel();
         side.setLayout(new BoxLayout(side, BoxLayout.Y_AXIS));
         side.setBorder(BorderFactory.createEmptyBorder(6, 6, 6, 6));
         side.add(heading("Goals"));
@@ -238,26 +268,20 @@ public final class RobotWindow extends JComponent {
         List<String> lines = scene.hudLines(frameRate.perSecond());
         lines.add("motion  " + (moving ? "on" : "off") + " (space)");
         int samples = scene.camera().getSupersampling();
-        lines.add(String.format(Locale.ROOT, "drawing %.1f ms a frame, anti-aliasing %s", drawMillis,
+        lines.add(String.format(Locale.ROOT, "drawing %.1f ms a frame, anti-aliasing %s", antiAliasing.meanMillis(),
                 samples == 1 ? "off (a heavy robot)" : samples + " × " + samples));
         Hud.draw((Graphics2D) g, lines, getHeight());
         frames++;
     }
 
     /**
-     * Keeps a heavy robot at the frame rate: 2 × 2 anti-aliasing costs about a third more per
-     * frame, so it is dropped while a frame takes longer than {@link #COARSEN_MILLIS} to draw,
-     * and restored once frames without it take less than {@link #SHARPEN_MILLIS}.
+     * Keeps a heavy robot at the frame rate: anti-aliasing as {@link AntiAliasingSwitch} decides from the frame's time.
      */
     private void adaptAntiAliasing(double millis) {
-        drawMillis = drawMillis == 0 ? millis : 0.8 * drawMillis + 0.2 * millis;
         Camera camera = scene.camera();
-        if (camera.getSupersampling() > 1 && drawMillis > COARSEN_MILLIS) {
-            camera.setSupersampling(1);
-            drawMillis = 0;
-        } else if (camera.getSupersampling() == 1 && drawMillis > 0 && drawMillis < SHARPEN_MILLIS) {
-            camera.setSupersampling(RobotScene.SUPERSAMPLING);
-            drawMillis = 0;
+        int samples = antiAliasing.next(millis, camera.getSupersampling() > 1) ? RobotScene.SUPERSAMPLING : 1;
+        if (samples != camera.getSupersampling()) {
+            camera.setSupersampling(samples);
         }
     }
 

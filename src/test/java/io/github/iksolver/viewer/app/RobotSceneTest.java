@@ -71,6 +71,17 @@ class RobotSceneTest {
     }
 
     @Test
+    void theHudShowsAFewGoalsAndCountsTheRest() throws Exception {
+        RobotScene hand = RobotScene.load(Robots.urdf("hand"), "forearm", List.of("ff_tip", "mf_tip", "rf_tip",
+                "lf_tip", "th_tip"), List.of(), false);
+        List<String> lines = hand.hudLines(Double.NaN);
+        assertEquals(2 + RobotScene.MOST_HUD_GOALS, lines.size(), String.join("\n", lines));
+        assertTrue(lines.get(lines.size() - 1).startsWith("... and 2 more goals"), lines.get(lines.size() - 1));
+        assertTrue(lines.get(2).startsWith("ff_tip"), lines.get(2));
+        assertEquals(2 + 1, meshedArm().hudLines(Double.NaN).size(), "one goal, one line");
+    }
+
+    @Test
     void theTipsMarkersSitWhereItsForwardKinematicsProjects() throws Exception {
         RobotScene scene = meshedArm();
         double[] q = {0.5, 0.6, -0.9, 0.3, 0.8, 0};

@@ -8,12 +8,17 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
+import java.awt.Rectangle;
 import java.awt.Robot;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.JComponent;
 import javax.swing.JSlider;
+import javax.swing.JViewport;
 import javax.swing.SwingUtilities;
 
 import static io.github.iksolver.viewer.app.ScreenDriver.onEventThread;
@@ -77,6 +82,25 @@ class RobotWindowTest {
         robot.keyRelease(KeyEvent.VK_SHIFT);
         driver.await("the target turned", () -> scene.targetOrientation(0).angleTo(before) > 0.2);
         assertEquals(placed, onEventThread(() -> scene.targetPosition(0)), "turned, not moved");
+    }
+
+    @Test
+    void theSidePanelFitsItsColumnSoEverySliderIsWhole() throws Exception {
+        String clipped = onEventThread(() -> {
+            JViewport viewport = (JViewport) SwingUtilities.getAncestorOfClass(JViewport.class, window.joints());
+            StringBuilder outside = new StringBuilder();
+            List<JComponent> parts = new ArrayList<>(window.joints().sliders());
+            parts.add(window.poseField());
+            for (JComponent part : parts) {
+                Rectangle in = SwingUtilities.convertRectangle(part.getParent(), part.getBounds(), viewport);
+                if (in.x < 0 || in.x + in.width > viewport.getWidth()) {
+                    outside.append(part.getClass().getSimpleName()).append(' ').append(in).append("; ");
+                }
+            }
+            return outside.toString();
+        });
+        assertEquals("", clipped, "within the column's " + onEventThread(() -> SwingUtilities.getAncestorOfClass(
+                JViewport.class, window.joints()).getWidth()) + " px");
     }
 
     @Test
