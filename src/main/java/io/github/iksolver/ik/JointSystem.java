@@ -180,10 +180,15 @@ public final class JointSystem {
     }
 
     /**
-     * Builds the whole robot of a URDF file: from its root link (the one link that is no joint's
-     * child) to every leaf link, each leaf an end effector in the file's order; a leaf with no
-     * movable joint above it, or behind the same joint as an earlier leaf (a sensor frame on a
-     * flange, say), is left out.
+     * Builds the whole robot of a URDF file, from its root link (the one link that is no joint's
+     * child), with an end effector at the end of each limb, in the file's order. Of the leaf links
+     * with a movable joint above them: a sensor or visual-only frame (a name with camera, IMU,
+     * laser, display, visual, ... as a word) and a wheel are left out; a gripper's finger (below a
+     * prismatic joint, or one that mimics or is mimicked) gives way to its hand, so that a
+     * gripper is solved at its hand or at the tool frame on it; of several tips behind one
+     * movable joint (a flange, a hand, its tool frame) the first named as a tool (tcp, tool,
+     * flange, ee, end effector, grasp, gripper) is kept, else the first. The fingertips of a hand
+     * whose fingers turn are kept. {@link #getEndEffectorNames()} says which were chosen.
      *
      * @param file the URDF file
      * @return the whole robot

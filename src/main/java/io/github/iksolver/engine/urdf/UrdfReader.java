@@ -167,7 +167,8 @@ public final class UrdfReader {
                 reachable.add(leaf);
             }
         }
-        return build(model, all, file, base, reachable.toArray(new String[0]), true);
+        List<String> chosen = DefaultTips.choose(model, base, reachable);
+        return build(model, all, file, base, chosen.toArray(new String[0]), true);
     }
 
     /** Whether a joint is one iksolver does not solve through: floating (six variables) or planar (three). */
@@ -409,11 +410,9 @@ public final class UrdfReader {
             throw new UrdfReadException(file + ": no movable joint between link '" + base + "' and the tips "
                     + List.of(tips));
         }
-        if (effectors.size() == 1) {
+        if (effectors.size() == 1 && effectors.get(0).joint() == chain.size() - 1) {
+            // A chain: its one effector at the end, the manual's form.
             Step tip = effectors.get(0);
-            if (tip.joint() != chain.size() - 1) {
-                throw new IllegalStateException("a single tip ends the chain");
-            }
             chain.setTip(tip.rotation(), tip.translation()[0], tip.translation()[1], tip.translation()[2]);
         } else {
             for (Step tip : effectors) {

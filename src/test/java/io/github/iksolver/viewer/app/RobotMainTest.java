@@ -114,12 +114,13 @@ class RobotMainTest {
     }
 
     @Test
-    void theWholeRobotByDefaultAndCollisionGeometryOnRequest() throws Exception {
+    void theWholeRobotByDefaultAtItsLimbsEndsAndCollisionGeometryOnRequest() throws Exception {
         Path png = folder.resolve("whole.png");
         Run whole = run("--urdf", arm(), "--png", png.toString(), "--collision");
         assertEquals(0, whole.status(), whole.err());
-        assertTrue(whole.out().contains("sensor_link") && whole.out().contains("tool0"), "every leaf a tip: "
-                + whole.out());
+        // The limbs' ends are the tips: the tool frame, not the sensor frame on the upper arm.
+        assertTrue(whole.out().lines().anyMatch(line -> line.startsWith("tool0 ")), whole.out());
+        assertTrue(whole.out().lines().noneMatch(line -> line.startsWith("sensor_link")), whole.out());
         assertEquals("", whole.err(), "every collision mesh read");
     }
 }

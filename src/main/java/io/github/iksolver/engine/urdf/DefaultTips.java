@@ -1,0 +1,133 @@
+package io.github.iksolver.engine.urdf;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * The tips a whole robot is solved for when none are named: the ends of its limbs. Of the leaf
+ * links with a movable joint above them, in the file's order:
+ * <ol>
+ *   <li>a sensor or visual-only frame, and a wheel, is left out: a link whose name holds one of
+ *       the words of {@link #SENSOR_WORDS} (a camera, an IMU, a laser, a display,
+ *       {@code ..._visual}) or {@link #WHEEL_WORDS};</li>
+ *   <li>a gripper's finger is left out for its hand: a leaf whose nearest movable joint is
+ *       prismatic, mimics another joint or is mimicked stands for the link that joint hangs from
+ *       (the hand), so that a gripper's tip is its hand (or the tool frame on it), not a finger;</li>
+ *   <li>of the tips behind one movable joint (a flange, a hand and its tool frame, all fixed to the
+ *       last joint), one is kept: the first whose name says tool ({@link #TOOL_WORDS}), else the
+ *       first.</li>
+ * </ol>
+ * A finger of a hand whose fingers turn (revolute joints) is the end of a limb, and stays.
+ */
+final class DefaultTips {
+    /** Words (between underscores, hyphens, digits and case changes) that name a sensor or a visual-only frame. */
+    static final Set<String> SENSOR_WORDS = Set.of("camera", "cam", "imu", "laser", "lidar", "sonar", "sensor",
+            "kinect", "realsense", "optical", "depth", "rgb", "infrared", "display", "screen", "gps", "microphone",
+            "speaker", "visual", "accelerometer", "gyro");
+    /** Words that name what carries a robot rather than ends a limb. */
+    static final Set<String> WHEEL_WORDS = Set.of("wheel", "caster", "castor", "track");
+    /** Words that name a tool frame. */
+    static final Set<String> TOOL_WORDS = Set.of("tcp", "tool", "tool0", "flange", "ee", "eef", "effector",
+            "grasp", "grasping", "gripper", "end");
+
+    private DefaultTips() {
+    }
+
+    /**
+     * @param model the robot
+     * @param base the link the tips are solved from
+     * @param leaves its leaf links below the base, in the file's order
+     * @return the tips, in the file's order of the links kept
+     */
+    static List<String> choose(UrdfReader.Model model, String base, List<String> leaves) {
+        // The joints of a gripper driven as one: those that mimic another, and those mimicked.
+        Set<String> mimics = new HashSet<>();
+        for (XmlElement element : model.robot().children()) {
+            XmlElement mimic = element.tag().equals("joint") ? element.child("mimic") : null;
+            if (mimic != null) {
+                mimics.add(element.attribute("name"));
+                mimics.add(mimic.attribute("joint"));
+            }
+        }
+        List<String> candidates = new ArrayList<>();
+        for (String leaf : leaves) {
+            if (hasWord(leaf, SENSOR_WORDS) || hasWord(leaf, WHEEL_WORDS)) {
+                continue;
+            }
+            String tip = leaf;
+            UrdfReader.JointElement joint = movableAbove(model, base, leaf);
+            while (joint != null && (joint.type().equals("prismatic") || mimics.contains(joint.name()))) {
+                // A finger: the hand it hangs from is the tip.
+                tip = joint.parent();
+                joint = movableAbove(model, base, tip);
+            }
+            if (joint != null && !candidates.contains(tip)) {
+                candidates.add(tip);
+            }
+        }
+        // One tip a movable joint: a tool frame if one is named so.
+        Map<UrdfReader.JointElement, String> chosen = new IdentityHashMap<>();
+        for (String tip : candidates) {
+            UrdfReader.JointElement joint = movableAbove(model, base, tip);
+            String earlier = chosen.get(joint);
+            if (earlier == null) {
+                chosen.put(joint, tip);
+            } else if (!hasWord(earlier, TOOL_WORDS) && hasWord(tip, TOOL_WORDS)) {
+                chosen.put(joint, tip);
+            }
+        }
+        List<String> tips = new ArrayList<>();
+        for (String tip : candidates) {
+            if (tip.equals(chosen.get(movableAbove(model, base, tip)))) {
+                tips.add(tip);
+            }
+        }
+        return tips;
+    }
+
+    /** The nearest joint between {@code base} and {@code link} that moves it (not fixed), or null if none does. */
+    private static UrdfReader.JointElement movableAbove(UrdfReader.Model model, String base, String link) {
+        for (String at = link; !at.equals(base); ) {
+            UrdfReader.JointElement joint = model.parentJointOf().get(at);
+            if (joint == null) {
+                return null;
+            }
+            if (!joint.type().equals("fixed")) {
+                return joint;
+            }
+            at = joint.parent();
+        }
+        return null;
+    }
+
+    /**
+     * Whether the name holds one of {@code words} as a word of its own: words run between
+     * underscores, hyphens and other marks, and break where a lower-case letter meets an upper-case
+     * one or a letter meets a digit ({@code tool0} is {@code tool}, {@code headCamera} holds
+     * {@code camera}). No regular expression: a robot's first load in a JVM would pay for one.
+     */
+    static boolean hasWord(String name, Set<String> words) {
+        StringBuilder word = new StringBuilder();
+        for (int i = 0; i <= name.length(); i++) {
+            char c = i < name.length() ? name.charAt(i) : '_';
+            boolean letter = Character.isLetter(c);
+            boolean breaks = !letter || i > 0 && (Character.isUpperCase(c) && Character.isLowerCase(name.charAt(i - 1))
+                    || Character.isDigit(name.charAt(i - 1)));
+            if (breaks && word.length() > 0) {
+                if (words.contains(word.toString().toLowerCase(Locale.ROOT))) {
+                    return true;
+                }
+                word.setLength(0);
+            }
+            if (letter) {
+                word.append(c);
+            }
+        }
+        return false;
+    }
+}
