@@ -34,6 +34,8 @@ final class BatchRun {
     private final boolean json;
     private final String[] names;
     private final double[] zeros;
+    /** The robot's tips, whose goals a line names with {@code --tip} when there are several. */
+    private final List<String> tips;
     /** The chunks read and not yet taken by a thread; a chunk of no lines says the input ended. */
     private final BlockingQueue<Chunk> waiting = new LinkedBlockingQueue<>();
     /** The lines that got an error, counted by the threads (atomic). */
@@ -58,6 +60,7 @@ final class BatchRun {
         this.robot = robot;
         this.source = source;
         this.json = json;
+        this.tips = robot.getEndEffectorNames();
         int n = solver.getNumJoints();
         names = new String[n];
         zeros = new double[n];
@@ -168,7 +171,7 @@ final class BatchRun {
         private void answer(String line, int number) {
             GoalLine goal;
             try {
-                goal = GoalLine.parse(Arrays.asList(GoalLine.words(line)));
+                goal = GoalLine.parse(Arrays.asList(GoalLine.words(line)), tips);
                 if (goal.start() != null && goal.start().length != zeros.length) {
                     throw new UsageException("--start takes " + zeros.length + " values (one per joint), had "
                             + goal.start().length);
@@ -178,7 +181,9 @@ final class BatchRun {
                 Answers.error(text, json, number, "--batch " + source + " line " + number + ": " + e.getMessage());
                 return;
             }
-            IkSolver.Status status = solver.solve(goal.start() == null ? zeros : goal.start(), goal.goal(), values);
+            double[] start = goal.start() == null ? zeros : goal.start();
+            IkSolver.Status status = goal.goals().length == 1 ? solver.solve(start, goal.goal(), values)
+                    : solver.solve(start, goal.goals(), values);
             Answers.write(text, json, status, names, values, solver.getPositionError(), solver.getOrientationError());
         }
     }

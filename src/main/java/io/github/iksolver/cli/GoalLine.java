@@ -5,72 +5,103 @@ import io.github.iksolver.ik.Goal;
 import java.util.List;
 
 /**
- * One goal as the command line states it: {@code --position x,y,z} or
- * {@code --pose x,y,z,qw,qx,qy,qz}, with optional {@code --start v1,...} and
- * {@code --tolerance METRES,RADIANS}; on the command line itself, or as one line of a batch.
+ * The goals of one solve as the command line states them: for each tip, {@code --position x,y,z}
+ * or {@code --pose x,y,z,qw,qx,qy,qz} with an optional {@code --tolerance METRES,RADIANS} after it,
+ * and an optional {@code --start v1,...}; on the command line itself, or as one line of a batch.
+ * A robot of one tip takes its goal as it comes; with several, {@code --tip NAME} says whose goal
+ * follows, and a tip without one is left free.
  *
- * @param goal the goal, with its tolerances
+ * @param goals one per tip, in the tips' order, null for a free tip; at least one is not null
  * @param start the starting values, or null for all zeros clamped into the limits
  */
-record GoalLine(Goal goal, double[] start) {
+record GoalLine(Goal[] goals, double[] start) {
     /** The largest coordinate a goal may have, in metres: far beyond any robot, well within a float. */
     static final double MAX_COORDINATE = 1e6;
 
     /** Options that belong to a goal, each taking one value. */
     static final List<String> OPTIONS = List.of("--position", "--pose", "--start", "--tolerance");
+    /** The option that says whose goal follows, on a robot of several tips. */
+    static final String TIP = "--tip";
+
+    /** The goal of the only goal, for a robot of one tip. */
+    Goal goal() {
+        return goals[0];
+    }
 
     /**
-     * @param words the goal's options and their values
+     * @param words the goals' options and their values, with {@code --tip NAME} before each tip's goal
+     * @param tips the robot's tips, in order
      * @throws UsageException naming the option and value that are wrong
      */
-    static GoalLine parse(List<String> words) throws UsageException {
-        Goal goal = null;
+    static GoalLine parse(List<String> words, List<String> tips) throws UsageException {
+        Goal[] goals = new Goal[tips.size()];
+        double[][] tolerances = new double[tips.size()][];
         double[] start = null;
-        double[] tolerance = null;
+        int tip = tips.size() == 1 ? 0 : -1;
         for (int i = 0; i < words.size(); i++) {
             String option = words.get(i);
-            if (!OPTIONS.contains(option)) {
+            if (!OPTIONS.contains(option) && !option.equals(TIP)) {
                 throw new UsageException("unknown option " + option);
             }
             if (i + 1 >= words.size()) {
                 throw new UsageException(option + " needs a value");
             }
             String value = words.get(++i);
+            if (option.equals(TIP)) {
+                tip = tips.indexOf(value);
+                if (tip < 0) {
+                    throw new UsageException("--tip " + value + " is not one of the robot's tips " + tips);
+                }
+                continue;
+            }
+            if (tip < 0 && !option.equals("--start")) {
+                throw new UsageException(option + ": say whose goal it is first, --tip NAME (one of " + tips + ")");
+            }
             switch (option) {
                 case "--position" -> {
-                    requireOneGoal(goal, option);
+                    requireOneGoal(goals[tip], option, tips.get(tip));
                     double[] p = numbers(option, value, 3, MAX_COORDINATE);
-                    goal = Goal.position(p[0], p[1], p[2]);
+                    goals[tip] = Goal.position(p[0], p[1], p[2]);
                 }
                 case "--pose" -> {
-                    requireOneGoal(goal, option);
+                    requireOneGoal(goals[tip], option, tips.get(tip));
                     double[] p = numbers(option, value, 7, MAX_COORDINATE);
                     if (p[3] == 0 && p[4] == 0 && p[5] == 0 && p[6] == 0) {
                         throw new UsageException("--pose needs a non-zero quaternion qw,qx,qy,qz, was " + value);
                     }
                     // In double, as given: a float would round a target by up to ~6e-8 m at 1 m.
-                    goal = Goal.pose(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
+                    goals[tip] = Goal.pose(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
                 }
                 case "--start" -> {
                     UsageException.once(start != null, option);
                     start = numbers(option, value, -1, Double.MAX_VALUE);
                 }
                 default -> {
-                    UsageException.once(tolerance != null, option);
-                    tolerance = numbers(option, value, 2, Double.MAX_VALUE);
+                    UsageException.once(tolerances[tip] != null, option);
+                    double[] tolerance = numbers(option, value, 2, Double.MAX_VALUE);
                     if (!(tolerance[0] > 0 && tolerance[1] > 0)) {
                         throw new UsageException("--tolerance takes two positive numbers METRES,RADIANS, was " + value);
                     }
+                    tolerances[tip] = tolerance;
                 }
             }
         }
-        if (goal == null) {
+        boolean any = false;
+        for (int k = 0; k < goals.length; k++) {
+            if (goals[k] == null && tolerances[k] != null) {
+                throw new UsageException("--tolerance for tip " + tips.get(k) + ", which has no goal");
+            }
+            if (goals[k] != null) {
+                any = true;
+                if (tolerances[k] != null) {
+                    goals[k] = goals[k].withTolerances(tolerances[k][0], tolerances[k][1]);
+                }
+            }
+        }
+        if (!any) {
             throw new UsageException("a goal needs --position x,y,z or --pose x,y,z,qw,qx,qy,qz");
         }
-        if (tolerance != null) {
-            goal = goal.withTolerances(tolerance[0], tolerance[1]);
-        }
-        return new GoalLine(goal, start);
+        return new GoalLine(goals, start);
     }
 
     /** The white-space separated words of a line, split by hand (no regular expression a line). */
@@ -93,9 +124,10 @@ record GoalLine(Goal goal, double[] start) {
         return words.toArray(new String[0]);
     }
 
-    private static void requireOneGoal(Goal goal, String option) throws UsageException {
+    private static void requireOneGoal(Goal goal, String option, String tip) throws UsageException {
         if (goal != null) {
-            throw new UsageException(option + ": one goal only (--position or --pose, once)");
+            throw new UsageException(option + ": one goal a tip (--position or --pose, once), and tip " + tip
+                    + " has one");
         }
     }
 

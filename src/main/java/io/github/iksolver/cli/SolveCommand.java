@@ -35,18 +35,21 @@ public final class SolveCommand {
     static final String HINT = "Run java -jar iksolver.jar solve --help for the usage.";
     static final String USAGE = String.join("\n",
             "usage: java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK GOAL [--json]",
-            "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK --batch FILE|- [--threads N] "
+            "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK GOAL --tip LINK GOAL ... [--json]",
+            "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK ... --batch FILE|- [--threads N] "
                     + "[--json]",
-            "  GOAL is --position x,y,z | --pose x,y,z,qw,qx,qy,qz (metres; a quaternion w first),",
-            "          with optional --start v1,... (radians or metres, one per joint; default zeros within the "
-                    + "limits)",
-            "          and --tolerance METRES,RADIANS (default 1e-5,1e-4)",
-            "  --batch FILE|-  one GOAL a line (# starts a comment), one answer a line, in order, on every core",
+            "  GOAL is --position x,y,z | --pose x,y,z,qw,qx,qy,qz (metres; a quaternion w first; read in double),",
+            "          with optional --tolerance METRES,RADIANS after it (default 1e-5,1e-4)",
+            "          and --start v1,... (radians or metres, one per joint; default zeros within the limits)",
+            "  --tip LINK      a tip; with several, each one's GOAL follows it, and a tip without one is free",
+            "  --batch FILE|-  one solve a line (# starts a comment), one answer a line, in order, on every core;",
+            "                  with several tips a line names each goal's tip: --tip LINK GOAL --tip LINK GOAL",
             "  --threads N     how many threads a batch solves on (default: every core)",
             "  --json          one JSON object an answer instead of a line of name=value words",
             "An answer: the status (SOLVED, or BEST_EFFORT: the closest configuration found), each joint's value",
-            "in the URDF's joint order, and the final position and orientation errors. A batch line that cannot",
-            "be read is answered ERROR line=N and why ({\"status\":\"ERROR\",\"line\":N,\"error\":...} with --json).",
+            "in the URDF's joint order, and the final position and orientation errors (the largest over the goals).",
+            "A batch line that cannot be read is answered ERROR line=N and why "
+                    + "({\"status\":\"ERROR\",\"line\":N,\"error\":...} with --json).",
             "Exit status: 0 when every goal was answered, 1 when some batch line was refused, 2 for a usage error.");
     private static final List<String> COMMAND_OPTIONS = List.of("--urdf", "--base", "--tip", "--batch", "--threads");
 
@@ -54,7 +57,7 @@ public final class SolveCommand {
     }
 
     /** What the command line said. */
-    private record Options(Path urdf, String base, String tip, String batch, int threads, boolean json,
+    private record Options(Path urdf, String base, List<String> tips, String batch, int threads, boolean json,
                            List<String> goalWords) {
     }
 
@@ -73,7 +76,7 @@ public final class SolveCommand {
             JointSystem robot = load(options);
             IkSolver solver = robot.newSolver();
             if (options.batch == null) {
-                solveOne(robot, solver, GoalLine.parse(options.goalWords), options, out);
+                solveOne(robot, solver, GoalLine.parse(options.goalWords, options.tips), options, out);
                 return 0;
             }
             return batch(robot, solver, options, in, out) == 0 ? 0 : 1;
@@ -87,7 +90,7 @@ public final class SolveCommand {
     private static Options parse(String[] args) throws UsageException {
         Path urdf = null;
         String base = null;
-        String tip = null;
+        List<String> tips = new ArrayList<>();
         String batch = null;
         int threads = Runtime.getRuntime().availableProcessors();
         boolean json = false;
@@ -123,8 +126,13 @@ public final class SolveCommand {
                     base = value;
                 }
                 case "--tip" -> {
-                    UsageException.once(tip != null, option);
-                    tip = value;
+                    // Each tip once; on the command line itself, its goal follows it.
+                    if (tips.contains(value)) {
+                        throw new UsageException("--tip " + value + " is given twice; give each tip once");
+                    }
+                    tips.add(value);
+                    goalWords.add(option);
+                    goalWords.add(value);
                 }
                 case "--batch" -> {
                     UsageException.once(batch != null, option);
@@ -137,14 +145,20 @@ public final class SolveCommand {
                 }
             }
         }
-        if (urdf == null || base == null || tip == null) {
+        if (urdf == null || base == null || tips.isEmpty()) {
             throw new UsageException("--urdf FILE, --base LINK and --tip LINK are all needed");
         }
-        if (batch != null && !goalWords.isEmpty()) {
-            throw new UsageException("--batch " + batch + ": the goals come from the batch, not from "
-                    + goalWords.get(0));
+        List<String> goalOptions = new ArrayList<>();
+        for (int i = 0; i < goalWords.size(); i += 2) {
+            if (!goalWords.get(i).equals(GoalLine.TIP)) {
+                goalOptions.add(goalWords.get(i));
+            }
         }
-        return new Options(urdf, base, tip, batch, threads, json, goalWords);
+        if (batch != null && !goalOptions.isEmpty()) {
+            throw new UsageException("--batch " + batch + ": the goals come from the batch, not from "
+                    + goalOptions.get(0));
+        }
+        return new Options(urdf, base, List.copyOf(tips), batch, threads, json, goalWords);
     }
 
     private static int threads(String value) throws UsageException {
@@ -160,7 +174,7 @@ public final class SolveCommand {
     }
 
     private static JointSystem load(Options options) throws UsageException {
-        return RobotFile.load(options.urdf, options.base, List.of(options.tip));
+        return RobotFile.load(options.urdf, options.base, options.tips);
     }
 
     /** Answers a batch; returns how many lines got an error line. */
@@ -195,7 +209,8 @@ public final class SolveCommand {
             names[j] = Answers.name(robot.get(j).getName(), options.json);
         }
         double[] answer = new double[n];
-        IkSolver.Status status = solver.solve(start, line.goal(), answer);
+        IkSolver.Status status = line.goals().length == 1 ? solver.solve(start, line.goal(), answer)
+                : solver.solve(start, line.goals(), answer);
         StringBuilder text = new StringBuilder();
         Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
                 solver.getOrientationError());

@@ -68,6 +68,45 @@ class SolveCommandTest {
     }
 
     @Test
+    void severalTipsTakeAGoalEachOnTheCommandLineAndInABatch() {
+        JointSystem robot = Robots.twoArms();
+        IkSolver solver = robot.newSolver();
+        double[] truth = Robots.randomValues(new Random(12), solver);
+        double[] left = new double[3];
+        double[] right = new double[3];
+        double[] rightTurn = new double[4];
+        solver.getEndEffectorPosition(truth, 0, left);
+        solver.getEndEffectorPosition(truth, 1, right);
+        solver.getEndEffectorOrientation(truth, 1, rightTurn);
+        String leftGoal = String.format(Locale.ROOT, "%s,%s,%s", left[0], left[1], left[2]);
+        String rightGoal = String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%s", right[0], right[1], right[2],
+                rightTurn[0], rightTurn[1], rightTurn[2], rightTurn[3]);
+        String[] arms = {"--urdf", Robots.urdf("two_arms").toString(), "--base", "base"};
+        String[] both = with(arms, "--tip", "left_hand", "--position", leftGoal, "--tip", "right_hand", "--pose",
+                rightGoal);
+        String[] result = run("", both);
+        assertEquals("0", result[0], result[2]);
+        assertTrue(result[1].startsWith("SOLVED "), result[1]);
+        double[] answer = values(result[1], robot);
+        double[] reached = new double[3];
+        solver.getEndEffectorPosition(answer, 0, reached);
+        assertEquals(left[0], reached[0], 2e-5);
+        solver.getEndEffectorPosition(answer, 1, reached);
+        assertEquals(right[2], reached[2], 2e-5);
+        // A batch: each line names its tips' goals; a tip without one is free.
+        String batch = "--tip left_hand --position " + leftGoal + " --tip right_hand --pose " + rightGoal + "\n"
+                + "--tip right_hand --pose " + rightGoal + "\n"
+                + "--position " + leftGoal + "\n"
+                + "--tip elbow --position " + leftGoal + "\n";
+        String[] lines = run(batch, with(arms, "--tip", "left_hand", "--tip", "right_hand", "--batch", "-"))[1]
+                .split("\n");
+        assertEquals(4, lines.length, String.join("\n", lines));
+        assertTrue(lines[0].startsWith("SOLVED ") && lines[1].startsWith("SOLVED "), lines[0] + "\n" + lines[1]);
+        assertTrue(lines[2].startsWith("ERROR line=3") && lines[2].contains("--tip NAME"), lines[2]);
+        assertTrue(lines[3].startsWith("ERROR line=4") && lines[3].contains("not one of the robot's tips"), lines[3]);
+    }
+
+    @Test
     void aPoseGivenInDoubleIsMetInDoubleNotRoundedToFloat() {
         JointSystem robot = Robots.ur5();
         IkSolver solver = robot.newSolver();
@@ -148,13 +187,13 @@ class SolveCommandTest {
             {"--position 0.3,0,0.3 --start 1,2", "--start takes 6 values"},
             {"--position 0.3,0,0.3 --colour red", "unknown option --colour"},
             {"--base base_link --position 0.3,0,0.3", "--base is given twice"},
-            {"--position 0.3,0,0.3 --tip ee_link", "--tip is given twice"},
+            {"--position 0.3,0,0.3 --tip ee_link", "--tip ee_link is given twice"},
             {"--json --json --position 0.3,0,0.3", "--json is given twice"},
             {"--threads 1 --threads 2 --position 0.3,0,0.3", "--threads is given twice"},
             {"--batch " + bad + " --batch " + bad, "--batch is given twice"},
             {"--position 0.3,0,0.3 --start 0,0,0,0,0,0 --start 0,0,0,0,0,0", "--start is given twice"},
             {"--position 0.3,0,0.3 --tolerance 1,1 --tolerance 1,1", "--tolerance is given twice"},
-            {"--position 0.3,0,0.3 --pose 0,0,0,1,0,0,0", "one goal only"},
+            {"--position 0.3,0,0.3 --pose 0,0,0,1,0,0,0", "one goal a tip"},
             {"--batch " + bad + " --position 1,2,3", "the goals come from the batch"},
             {"--threads 0 --position 1,2,3", "--threads"},
             {"", "a goal needs"},
