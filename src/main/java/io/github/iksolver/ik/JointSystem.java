@@ -182,13 +182,15 @@ public final class JointSystem {
     /**
      * Builds the whole robot of a URDF file, from its root link (the one link that is no joint's
      * child), with an end effector at the end of each limb, in the file's order. Of the leaf links
-     * with a movable joint above them: a sensor or visual-only frame (a name with camera, IMU,
-     * laser, display, visual, ... as a word) and a wheel are left out; a gripper's finger (below a
-     * prismatic joint, or one that mimics or is mimicked) gives way to its hand, so that a
-     * gripper is solved at its hand or at the tool frame on it; of several tips behind one
-     * movable joint (a flange, a hand, its tool frame) the first named as a tool (tcp, tool,
-     * flange, ee, end effector, grasp, gripper) is kept, else the first. The fingertips of a hand
-     * whose fingers turn are kept. {@link #getEndEffectorNames()} says which were chosen.
+     * with a movable joint above them: a sensor, marker or bare frame (a name with camera, IMU,
+     * laser, display, LED, logo, visual, frame, ... as a word, unless it also names a tool) and a
+     * wheel are left out; a gripper's finger (below a joint that mimics or is mimicked, or a
+     * prismatic joint beside another on the same link) gives way to its hand, so that a gripper
+     * is solved at its hand or at the tool frame on it; of several tips behind one movable joint
+     * (a flange, a hand, its tool frame) the first named as a tool (tcp, tool, flange, ee, end
+     * effector, grasp, gripper) is kept, else the first. The fingertips of a hand whose fingers
+     * turn are kept; a robot the rules would leave without tips keeps its leaves.
+     * {@link #getEndEffectorNames()} says which were chosen.
      *
      * @param file the URDF file
      * @return the whole robot

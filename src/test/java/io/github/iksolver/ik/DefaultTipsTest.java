@@ -75,4 +75,34 @@ class DefaultTipsTest {
         assertEquals(List.of("tool0"),
                 JointSystem.fromUrdf(UrdfText.write(folder, "mobile.urdf", body)).getEndEffectorNames());
     }
+
+    @Test
+    void aGantryOfPrismaticJointsKeepsItsTip() throws Exception {
+        String body = links("base", "x", "y", "z")
+                + joint("jx", "prismatic", "base", "x", origin(0, 0, 0.5) + axis(1, 0, 0) + limit(0, 1))
+                + joint("jy", "prismatic", "x", "y", origin(0, 0, 0) + axis(0, 1, 0) + limit(0, 1))
+                + joint("jz", "prismatic", "y", "z", origin(0, 0, 0) + axis(0, 0, 1) + limit(-0.3, 0));
+        assertEquals(List.of("z"), JointSystem.fromUrdf(UrdfText.write(folder, "gantry.urdf", body))
+                .getEndEffectorNames());
+    }
+
+    @Test
+    void aToolFrameIsPreferredToAnIndicatorsFrameOnTheSameHand() throws Exception {
+        String onHand = links("gripper_led_frame", "gripper_tool_frame") + fixed("led", "hand", "gripper_led_frame",
+                0.01)
+                + fixed("tool", "hand", "gripper_tool_frame", 0.1);
+        assertEquals(List.of("gripper_tool_frame"), tips("indicator", onHand));
+    }
+
+    @Test
+    void sensorWordsAreFoundInCamelCaseAndARobotOfSensorsAloneKeepsThem() throws Exception {
+        String body = links("base", "TorsoIMULink", "headCamera", "armEnd")
+                + revolute("torso", "base", "TorsoIMULink", 0.3) + revolute("neck", "base", "headCamera", 0.5)
+                + revolute("shoulder", "base", "armEnd", 0.2);
+        assertEquals(List.of("armEnd"), JointSystem.fromUrdf(UrdfText.write(folder, "camel.urdf", body))
+                .getEndEffectorNames());
+        String onlyCamera = links("base", "camera_link") + revolute("pan", "base", "camera_link", 0.3);
+        assertEquals(List.of("camera_link"), JointSystem.fromUrdf(UrdfText.write(folder, "camera.urdf", onlyCamera))
+                .getEndEffectorNames(), "better the leaves than no tip at all");
+    }
 }

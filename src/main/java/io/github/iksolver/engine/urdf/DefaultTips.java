@@ -12,23 +12,26 @@ import java.util.Set;
  * The tips a whole robot is solved for when none are named: the ends of its limbs. Of the leaf
  * links with a movable joint above them, in the file's order:
  * <ol>
- *   <li>a sensor or visual-only frame, and a wheel, is left out: a link whose name holds one of
- *       the words of {@link #SENSOR_WORDS} (a camera, an IMU, a laser, a display,
- *       {@code ..._visual}) or {@link #WHEEL_WORDS};</li>
- *   <li>a gripper's finger is left out for its hand: a leaf whose nearest movable joint is
- *       prismatic, mimics another joint or is mimicked stands for the link that joint hangs from
- *       (the hand), so that a gripper's tip is its hand (or the tool frame on it), not a finger;</li>
+ *   <li>a sensor, a marker or a bare frame, and a wheel, is left out: a link whose name holds one
+ *       of the words of {@link #SENSOR_WORDS} (a camera, an IMU, a laser, a display, a LED, a
+ *       logo, {@code ..._visual}, {@code ..._frame}) or {@link #WHEEL_WORDS}, unless it also names
+ *       a tool ({@code tool_frame});</li>
+ *   <li>a gripper's finger is left out for its hand: a leaf whose nearest movable joint mimics
+ *       another joint, is mimicked, or is prismatic beside another prismatic joint on the same
+ *       link stands for the link that joint hangs from (the hand), so that a gripper's tip is its
+ *       hand (or the tool frame on it), not a finger;</li>
  *   <li>of the tips behind one movable joint (a flange, a hand and its tool frame, all fixed to the
- *       last joint), one is kept: the first whose name says tool ({@link #TOOL_WORDS}), else the
- *       first.</li>
+ *       last joint), one is kept: the first whose name says tool ({@link #TOOL_WORDS}) and names no
+ *       sensor, else the first that says tool, else the first.</li>
  * </ol>
- * A finger of a hand whose fingers turn (revolute joints) is the end of a limb, and stays.
+ * A finger of a hand whose fingers turn (revolute joints) is the end of a limb, and stays. If the
+ * rules leave nothing (a rotorcraft's propellers), the leaves are the tips.
  */
 final class DefaultTips {
     /** Words (between underscores, hyphens, digits and case changes) that name a sensor or a visual-only frame. */
     static final Set<String> SENSOR_WORDS = Set.of("camera", "cam", "imu", "laser", "lidar", "sonar", "sensor",
-            "kinect", "realsense", "optical", "depth", "rgb", "infrared", "display", "screen", "gps", "microphone",
-            "speaker", "visual", "accelerometer", "gyro");
+            "kinect", "realsense", "velodyne", "optical", "depth", "rgb", "infrared", "display", "screen", "gps",
+            "microphone", "speaker", "visual", "accelerometer", "gyro", "led", "logo", "skin", "world", "frame");
     /** Words that name what carries a robot rather than ends a limb. */
     static final Set<String> WHEEL_WORDS = Set.of("wheel", "caster", "castor", "track");
     /** Words that name a tool frame. */
@@ -56,13 +59,14 @@ final class DefaultTips {
         }
         List<String> candidates = new ArrayList<>();
         for (String leaf : leaves) {
-            if (hasWord(leaf, SENSOR_WORDS) || hasWord(leaf, WHEEL_WORDS)) {
+            if (!hasWord(leaf, TOOL_WORDS) && (hasWord(leaf, SENSOR_WORDS) || hasWord(leaf, WHEEL_WORDS))) {
                 continue;
             }
             String tip = leaf;
             UrdfReader.JointElement joint = movableAbove(model, base, leaf);
-            while (joint != null && (joint.type().equals("prismatic") || mimics.contains(joint.name()))) {
-                // A finger: the hand it hangs from is the tip.
+            // A finger, of one link or several: the hand it hangs from is the tip, if a joint moves the hand.
+            while (joint != null && isFinger(model, joint, mimics) && movableAbove(model, base,
+                    joint.parent()) != null) {
                 tip = joint.parent();
                 joint = movableAbove(model, base, tip);
             }
@@ -70,14 +74,16 @@ final class DefaultTips {
                 candidates.add(tip);
             }
         }
-        // One tip a movable joint: a tool frame if one is named so.
+        if (candidates.isEmpty()) {
+            // Nothing but what the rules leave out (a rotorcraft's propellers): better the leaves than nothing.
+            candidates.addAll(leaves);
+        }
+        // One tip a movable joint: the one that names a tool best, the first of equals.
         Map<UrdfReader.JointElement, String> chosen = new IdentityHashMap<>();
         for (String tip : candidates) {
             UrdfReader.JointElement joint = movableAbove(model, base, tip);
             String earlier = chosen.get(joint);
-            if (earlier == null) {
-                chosen.put(joint, tip);
-            } else if (!hasWord(earlier, TOOL_WORDS) && hasWord(tip, TOOL_WORDS)) {
+            if (earlier == null || toolness(tip) > toolness(earlier)) {
                 chosen.put(joint, tip);
             }
         }
@@ -88,6 +94,35 @@ final class DefaultTips {
             }
         }
         return tips;
+    }
+
+    /**
+     * 2 for a tool's name ({@code tool_frame}), 1 for one that names a sensor too ({@code gripper_led_frame}), else 0.
+     */
+    private static int toolness(String link) {
+        if (!hasWord(link, TOOL_WORDS)) {
+            return 0;
+        }
+        return hasWord(link, SENSOR_WORDS) && !hasWord(link, Set.of("tool", "tcp", "flange")) ? 1 : 2;
+    }
+
+    /**
+     * Whether {@code joint} drives a gripper's finger: it mimics another joint or is mimicked, or
+     * it is prismatic beside another prismatic joint on the same link (two fingers on a hand). A
+     * prismatic joint alone (a lift, a slide, a gantry's axis) moves a limb, not a finger.
+     */
+    private static boolean isFinger(UrdfReader.Model model, UrdfReader.JointElement joint, Set<String> mimics) {
+        if (mimics.contains(joint.name())) {
+            return true;
+        }
+        if (!joint.type().equals("prismatic")) {
+            return false;
+        }
+        int prismatic = 0;
+        for (UrdfReader.JointElement sibling : model.childJointsOf().get(joint.parent())) {
+            prismatic += sibling.type().equals("prismatic") ? 1 : 0;
+        }
+        return prismatic >= 2;
     }
 
     /** The nearest joint between {@code base} and {@code link} that moves it (not fixed), or null if none does. */
@@ -116,8 +151,12 @@ final class DefaultTips {
         for (int i = 0; i <= name.length(); i++) {
             char c = i < name.length() ? name.charAt(i) : '_';
             boolean letter = Character.isLetter(c);
-            boolean breaks = !letter || i > 0 && (Character.isUpperCase(c) && Character.isLowerCase(name.charAt(i - 1))
-                    || Character.isDigit(name.charAt(i - 1)));
+            // A word ends where a lower-case letter meets an upper-case one (headCamera), where the last
+            // capital of a run begins a word (IMULink: IMU, Link), and at a digit or any other mark.
+            boolean capitalStartsWord = i > 0 && i + 1 < name.length() && Character.isUpperCase(c)
+                    && Character.isUpperCase(name.charAt(i - 1)) && Character.isLowerCase(name.charAt(i + 1));
+            boolean breaks = !letter || capitalStartsWord || i > 0 && (Character.isUpperCase(c)
+                    && Character.isLowerCase(name.charAt(i - 1)) || Character.isDigit(name.charAt(i - 1)));
             if (breaks && word.length() > 0) {
                 if (words.contains(word.toString().toLowerCase(Locale.ROOT))) {
                     return true;
