@@ -32,8 +32,10 @@ final class DefaultTips {
     static final Set<String> SENSOR_WORDS = Set.of("camera", "cam", "imu", "laser", "lidar", "sonar", "sensor",
             "kinect", "realsense", "velodyne", "optical", "depth", "rgb", "infrared", "display", "screen", "gps",
             "microphone", "speaker", "visual", "accelerometer", "gyro", "led", "logo", "skin", "world", "frame");
-    /** Words that name what carries a robot rather than ends a limb. */
-    static final Set<String> WHEEL_WORDS = Set.of("wheel", "caster", "castor", "track");
+    /**
+     * Words that name what carries or drives a robot (wheels, a motor's rotor, a propeller) rather than ends a limb.
+     */
+    static final Set<String> WHEEL_WORDS = Set.of("wheel", "caster", "castor", "track", "rotor", "propeller");
     /** Words that name a tool frame. */
     static final Set<String> TOOL_WORDS = Set.of("tcp", "tool", "tool0", "flange", "ee", "eef", "effector",
             "grasp", "grasping", "gripper", "end");
