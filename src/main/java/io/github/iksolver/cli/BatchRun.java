@@ -182,8 +182,7 @@ final class BatchRun {
                 return;
             }
             double[] start = goal.start() == null ? zeros : goal.start();
-            IkSolver.Status status = goal.goals().length == 1 ? solver.solve(start, goal.goal(), values)
-                    : solver.solve(start, goal.goals(), values);
+            IkSolver.Status status = goal.solve(solver, start, values);
             Answers.write(text, json, status, names, values, solver.getPositionError(), solver.getOrientationError());
         }
     }

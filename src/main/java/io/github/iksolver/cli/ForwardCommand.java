@@ -4,8 +4,6 @@ import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 
 import java.io.PrintStream;
-import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
@@ -34,7 +32,7 @@ final class ForwardCommand {
     }
 
     /** What the command line said. */
-    private record Options(Path urdf, String base, List<String> tips, double[] joints, boolean json) {
+    private record Options(RobotFile robot, double[] joints, boolean json) {
     }
 
     /**
@@ -49,7 +47,8 @@ final class ForwardCommand {
         }
         try {
             Options options = parse(args);
-            JointSystem robot = RobotFile.load(options.urdf, options.base, options.tips);
+            JointSystem robot = options.robot.load();
+            List<String> tips = options.robot.tips();
             IkSolver solver = robot.newSolver();
             if (options.joints.length != solver.getNumJoints()) {
                 throw new UsageException("--joints takes " + solver.getNumJoints() + " values (one per joint), had "
@@ -58,10 +57,10 @@ final class ForwardCommand {
             double[] position = new double[3];
             double[] quaternion = new double[4];
             StringBuilder text = new StringBuilder();
-            for (int k = 0; k < options.tips.size(); k++) {
+            for (int k = 0; k < tips.size(); k++) {
                 solver.getEndEffectorPosition(options.joints, k, position);
                 solver.getEndEffectorOrientation(options.joints, k, quaternion);
-                write(text, options.json, options.tips.get(k), position, quaternion);
+                write(text, options.json, tips.get(k), position, quaternion);
                 text.append('\n');
             }
             out.print(text);
@@ -88,9 +87,7 @@ final class ForwardCommand {
     }
 
     private static Options parse(String[] args) throws UsageException {
-        Path urdf = null;
-        String base = null;
-        List<String> tips = new ArrayList<>();
+        RobotFile robot = new RobotFile();
         double[] joints = null;
         boolean json = false;
         for (int i = 0; i < args.length; i++) {
@@ -100,37 +97,24 @@ final class ForwardCommand {
                 json = true;
                 continue;
             }
-            if (!List.of("--urdf", "--base", "--tip", "--joints").contains(option)) {
+            boolean robotOption = RobotFile.OPTIONS.contains(option);
+            if (!robotOption && !option.equals("--joints")) {
                 throw new UsageException("unknown option " + option);
             }
             if (i + 1 >= args.length) {
                 throw new UsageException(option + " needs a value");
             }
             String value = args[++i];
-            switch (option) {
-                case "--urdf" -> {
-                    UsageException.once(urdf != null, option);
-                    urdf = Path.of(value);
-                }
-                case "--base" -> {
-                    UsageException.once(base != null, option);
-                    base = value;
-                }
-                case "--tip" -> {
-                    if (tips.contains(value)) {
-                        throw new UsageException("--tip " + value + " is given twice; name each tip once");
-                    }
-                    tips.add(value);
-                }
-                default -> {
-                    UsageException.once(joints != null, option);
-                    joints = GoalLine.numbers(option, value, -1, Double.MAX_VALUE);
-                }
+            if (robotOption) {
+                robot.take(option, value);
+            } else {
+                UsageException.once(joints != null, option);
+                joints = GoalLine.numbers(option, value, -1, Double.MAX_VALUE);
             }
         }
-        if (urdf == null || base == null || tips.isEmpty() || joints == null) {
+        if (!robot.complete() || joints == null) {
             throw new UsageException("--urdf FILE, --base LINK, --tip LINK and --joints v1,... are all needed");
         }
-        return new Options(urdf, base, List.copyOf(tips), joints, json);
+        return new Options(robot, joints, json);
     }
 }

@@ -1,6 +1,7 @@
 package io.github.iksolver.cli;
 
 import io.github.iksolver.ik.Goal;
+import io.github.iksolver.ik.IkSolver;
 
 import java.util.List;
 
@@ -23,9 +24,12 @@ record GoalLine(Goal[] goals, double[] start) {
     /** The option that says whose goal follows, on a robot of several tips. */
     static final String TIP = "--tip";
 
-    /** The goal of the only goal, for a robot of one tip. */
-    Goal goal() {
-        return goals[0];
+    /**
+     * Solves these goals from {@code start} into {@code out}: a robot of one tip by the one-goal
+     * solve (as the command has always answered it), several by the solve of all effectors.
+     */
+    IkSolver.Status solve(IkSolver solver, double[] start, double[] out) {
+        return goals.length == 1 ? solver.solve(start, goals[0], out) : solver.solve(start, goals, out);
     }
 
     /**

@@ -5,11 +5,66 @@ import io.github.iksolver.ik.JointSystem;
 import java.io.IOException;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 
-/** A robot as the commands name it: a URDF file, a base link and one or more tip links. */
+/**
+ * A robot as the commands name it: {@code --urdf FILE}, {@code --base LINK} and one or more
+ * {@code --tip LINK}, each tip once, read the same way by every command.
+ */
 final class RobotFile {
-    private RobotFile() {
+    /** The options that name the robot, each taking one value. */
+    static final List<String> OPTIONS = List.of("--urdf", "--base", "--tip");
+
+    private Path urdf;
+    private String base;
+    private final List<String> tips = new ArrayList<>();
+
+    /**
+     * Takes one of {@link #OPTIONS} and its value.
+     *
+     * @throws UsageException for {@code --urdf} or {@code --base} given twice, or a tip named twice
+     */
+    void take(String option, String value) throws UsageException {
+        switch (option) {
+            case "--urdf" -> {
+                UsageException.once(urdf != null, option);
+                urdf = Path.of(value);
+            }
+            case "--base" -> {
+                UsageException.once(base != null, option);
+                base = value;
+            }
+            default -> {
+                if (tips.contains(value)) {
+                    throw new UsageException("--tip " + value + " is given twice; give each tip once");
+                }
+                tips.add(value);
+            }
+        }
+    }
+
+    /** @return whether the file, the base and at least one tip were named */
+    boolean complete() {
+        return urdf != null && base != null && !tips.isEmpty();
+    }
+
+    Path urdf() {
+        return urdf;
+    }
+
+    String base() {
+        return base;
+    }
+
+    /** @return the tips in the order named */
+    List<String> tips() {
+        return List.copyOf(tips);
+    }
+
+    /** {@link #load(Path, String, List)} of the robot named. */
+    JointSystem load() throws UsageException {
+        return load(urdf, base, tips);
     }
 
     /**

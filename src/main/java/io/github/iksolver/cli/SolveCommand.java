@@ -51,14 +51,13 @@ public final class SolveCommand {
             "A batch line that cannot be read is answered ERROR line=N and why "
                     + "({\"status\":\"ERROR\",\"line\":N,\"error\":...} with --json).",
             "Exit status: 0 when every goal was answered, 1 when some batch line was refused, 2 for a usage error.");
-    private static final List<String> COMMAND_OPTIONS = List.of("--urdf", "--base", "--tip", "--batch", "--threads");
+    private static final List<String> COMMAND_OPTIONS = List.of("--batch", "--threads");
 
     private SolveCommand() {
     }
 
     /** What the command line said. */
-    private record Options(Path urdf, String base, List<String> tips, String batch, int threads, boolean json,
-                           List<String> goalWords) {
+    private record Options(RobotFile robot, String batch, int threads, boolean json, List<String> goalWords) {
     }
 
     /**
@@ -73,10 +72,10 @@ public final class SolveCommand {
         }
         try {
             Options options = parse(args);
-            JointSystem robot = load(options);
+            JointSystem robot = options.robot.load();
             IkSolver solver = robot.newSolver();
             if (options.batch == null) {
-                solveOne(robot, solver, GoalLine.parse(options.goalWords, options.tips), options, out);
+                solveOne(robot, solver, GoalLine.parse(options.goalWords, options.robot.tips()), options, out);
                 return 0;
             }
             return batch(robot, solver, options, in, out) == 0 ? 0 : 1;
@@ -88,13 +87,12 @@ public final class SolveCommand {
     }
 
     private static Options parse(String[] args) throws UsageException {
-        Path urdf = null;
-        String base = null;
-        List<String> tips = new ArrayList<>();
+        RobotFile robot = new RobotFile();
         String batch = null;
         int threads = Runtime.getRuntime().availableProcessors();
         boolean json = false;
         List<String> goalWords = new ArrayList<>();
+        String firstGoalOption = null;
         boolean threadsGiven = false;
         for (int i = 0; i < args.length; i++) {
             String option = args[i];
@@ -104,61 +102,41 @@ public final class SolveCommand {
                 continue;
             }
             boolean goalOption = GoalLine.OPTIONS.contains(option);
-            if (!goalOption && !COMMAND_OPTIONS.contains(option)) {
+            boolean robotOption = RobotFile.OPTIONS.contains(option);
+            if (!goalOption && !robotOption && !COMMAND_OPTIONS.contains(option)) {
                 throw new UsageException("unknown option " + option);
             }
             if (i + 1 >= args.length) {
                 throw new UsageException(option + " needs a value");
             }
             String value = args[++i];
-            if (goalOption) {
+            if (robotOption) {
+                robot.take(option, value);
+            }
+            if (goalOption || option.equals(GoalLine.TIP)) {
+                // On the command line itself, a tip's goal follows its --tip.
                 goalWords.add(option);
                 goalWords.add(value);
+                firstGoalOption = goalOption && firstGoalOption == null ? option : firstGoalOption;
                 continue;
             }
-            switch (option) {
-                case "--urdf" -> {
-                    UsageException.once(urdf != null, option);
-                    urdf = Path.of(value);
-                }
-                case "--base" -> {
-                    UsageException.once(base != null, option);
-                    base = value;
-                }
-                case "--tip" -> {
-                    // Each tip once; on the command line itself, its goal follows it.
-                    if (tips.contains(value)) {
-                        throw new UsageException("--tip " + value + " is given twice; give each tip once");
-                    }
-                    tips.add(value);
-                    goalWords.add(option);
-                    goalWords.add(value);
-                }
-                case "--batch" -> {
-                    UsageException.once(batch != null, option);
-                    batch = value;
-                }
-                default -> {
-                    UsageException.once(threadsGiven, option);
-                    threadsGiven = true;
-                    threads = threads(value);
-                }
+            if (option.equals("--batch")) {
+                UsageException.once(batch != null, option);
+                batch = value;
+            } else if (option.equals("--threads")) {
+                UsageException.once(threadsGiven, option);
+                threadsGiven = true;
+                threads = threads(value);
             }
         }
-        if (urdf == null || base == null || tips.isEmpty()) {
+        if (!robot.complete()) {
             throw new UsageException("--urdf FILE, --base LINK and --tip LINK are all needed");
         }
-        List<String> goalOptions = new ArrayList<>();
-        for (int i = 0; i < goalWords.size(); i += 2) {
-            if (!goalWords.get(i).equals(GoalLine.TIP)) {
-                goalOptions.add(goalWords.get(i));
-            }
-        }
-        if (batch != null && !goalOptions.isEmpty()) {
+        if (batch != null && firstGoalOption != null) {
             throw new UsageException("--batch " + batch + ": the goals come from the batch, not from "
-                    + goalOptions.get(0));
+                    + firstGoalOption);
         }
-        return new Options(urdf, base, List.copyOf(tips), batch, threads, json, goalWords);
+        return new Options(robot, batch, threads, json, goalWords);
     }
 
     private static int threads(String value) throws UsageException {
@@ -171,10 +149,6 @@ public final class SolveCommand {
             // Said below.
         }
         throw new UsageException("--threads takes a whole number from 1 to 1024, was " + value);
-    }
-
-    private static JointSystem load(Options options) throws UsageException {
-        return RobotFile.load(options.urdf, options.base, options.tips);
     }
 
     /** Answers a batch; returns how many lines got an error line. */
@@ -209,8 +183,7 @@ public final class SolveCommand {
             names[j] = Answers.name(robot.get(j).getName(), options.json);
         }
         double[] answer = new double[n];
-        IkSolver.Status status = line.goals().length == 1 ? solver.solve(start, line.goal(), answer)
-                : solver.solve(start, line.goals(), answer);
+        IkSolver.Status status = line.solve(solver, start, answer);
         StringBuilder text = new StringBuilder();
         Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
                 solver.getOrientationError());

@@ -46,6 +46,10 @@ import java.util.Optional;
  * {@link #setPosture} prefers, among the configurations that meet every goal, the one nearest a
  * rest pose. The one-goal methods ({@link #solve(double[], Goal, double[])},
  * {@link #getEndEffectorPos(double[])}) mean effector 0, the first of {@link #getEffectorNames()}.
+ *
+ * <p>Longer than most classes here because it is the whole engine API in one face: the solve forms
+ * (one goal, every effector, batches), forward kinematics in float and double, measuring, and the
+ * settings, each a few lines of checks handed to the engine.
  */
 public final class IkSolver {
     /** What a solve achieved. */
@@ -460,11 +464,7 @@ public final class IkSolver {
         Validation.index("effector", effector, chain.effectorCount());
         output("quaternion", quaternion, 4);
         pose(values);
-        double[] rotation = new double[9];
-        for (int i = 0; i < 9; i++) {
-            rotation[i] = chain.effectorRotation(effector, i / 3, i % 3);
-        }
-        System.arraycopy(Quaternion.componentsOf(rotation), 0, quaternion, 0, 4);
+        Orientations.effector(chain, effector, quaternion);
     }
 
     private static void output(String name, double[] out, int length) {

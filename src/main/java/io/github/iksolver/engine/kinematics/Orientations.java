@@ -22,6 +22,22 @@ public final class Orientations {
         return unit(q);
     }
 
+    /**
+     * The orientation of end effector {@code effector}, after an update, in double: the unit
+     * quaternion {@code (w, x, y, z)}, {@code w} not negative, into {@code out}. Allocates nothing.
+     */
+    public static void effector(KinematicTree chain, int effector, double[] out) {
+        int e = effector;
+        quaternion(chain.effectorRotation(e, 0, 0), chain.effectorRotation(e, 0, 1), chain.effectorRotation(e, 0, 2),
+                chain.effectorRotation(e, 1, 0), chain.effectorRotation(e, 1, 1), chain.effectorRotation(e, 1, 2),
+                chain.effectorRotation(e, 2, 0), chain.effectorRotation(e, 2, 1), chain.effectorRotation(e, 2, 2), out);
+        double scale = (out[0] < 0 ? -1 : 1) / Math.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]
+                + out[3] * out[3]);
+        for (int i = 0; i < 4; i++) {
+            out[i] *= scale;
+        }
+    }
+
     /** The unit quaternion of the world orientation of joint {@code joint}'s child link. */
     public static Quaternion link(KinematicTree chain, int joint) {
         double[] q = new double[4];

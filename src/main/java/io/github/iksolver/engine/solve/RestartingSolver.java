@@ -34,6 +34,10 @@ import java.util.Random;
  *
  * <p>Deterministic: the restarts come from a generator reseeded at every solve, so the same chain,
  * start and goal give the same answer, unless an optional time budget cuts the search short.
+ *
+ * <p>A little over the usual length because it is one state machine (stepping, the priorities'
+ * polish, finishing, components solved apart), resumable a slice at a time; its phases share the
+ * state that lets a slice stop anywhere, so they stay in one class.
  */
 public final class RestartingSolver {
     /**

@@ -36,6 +36,8 @@ final class DefaultTips {
      * Words that name what carries or drives a robot (wheels, a motor's rotor, a propeller) rather than ends a limb.
      */
     static final Set<String> WHEEL_WORDS = Set.of("wheel", "caster", "castor", "track", "rotor", "propeller");
+    /** Words that name nothing but a tool: a name with one of them is a tool's, whatever else it says. */
+    private static final Set<String> PURE_TOOL_WORDS = Set.of("tool", "tcp", "flange");
     /** Words that name a tool frame. */
     static final Set<String> TOOL_WORDS = Set.of("tcp", "tool", "tool0", "flange", "ee", "eef", "effector",
             "grasp", "grasping", "gripper", "end");
@@ -105,7 +107,7 @@ final class DefaultTips {
         if (!hasWord(link, TOOL_WORDS)) {
             return 0;
         }
-        return hasWord(link, SENSOR_WORDS) && !hasWord(link, Set.of("tool", "tcp", "flange")) ? 1 : 2;
+        return hasWord(link, SENSOR_WORDS) && !hasWord(link, PURE_TOOL_WORDS) ? 1 : 2;
     }
 
     /**
