@@ -2,7 +2,8 @@
 """Writes the test robot src/test/resources/robots/meshed_arm: a six-joint Z-up arm in metres
 whose links use every kind of URDF geometry the viewer reads and the fallbacks it makes:
 primitives, an OBJ with its material library, a binary STL whose header starts with 'solid',
-an ASCII STL in millimetres, a COLLADA visual (not read) with an STL collision, a missing mesh,
+an ASCII STL in millimetres, a COLLADA visual in centimetres (a polylist of quads and 24-gons
+with a normal per corner and a material) beside an STL collision, a missing mesh,
 a fixed sensor link, package:// and relative names. Our own geometry: boxes and cylinders.
 
 Run from the repository root: python3 src/test/scripts/meshed-arm.py
@@ -192,6 +193,101 @@ PACKAGE = """<?xml version="1.0"?>
 """
 
 
+def write_collada_cylinder(path, radius, length, segments=24):
+    """A cylinder from z = 0 to length, in centimetres, as a modelling tool exports it: shared
+    vertices, a normal per corner, quads and two capping polygons in one polylist, a material."""
+    cm = 100.0
+    positions, normals, vcount, p = [], [], [], []
+    for z in (0.0, length):
+        for i in range(segments):
+            a = 2 * math.pi * i / segments
+            positions += [radius * cm * math.cos(a), radius * cm * math.sin(a), z * cm]
+    for i in range(segments):
+        a = 2 * math.pi * i / segments
+        normals += [math.cos(a), math.sin(a), 0.0]
+    normals += [0, 0, -1, 0, 0, 1]
+    for i in range(segments):
+        j = (i + 1) % segments
+        vcount.append(4)
+        for vertex, normal in ((i, i), (j, j), (segments + j, j), (segments + i, i)):
+            p += [vertex, normal]
+    vcount.append(segments)
+    for i in reversed(range(segments)):
+        p += [i, segments]
+    vcount.append(segments)
+    for i in range(segments):
+        p += [segments + i, segments + 1]
+
+    def numbers(values):
+        return " ".join("%.6g" % v for v in values)
+
+    def source(name, values):
+        return f"""        <source id="wrist-{name}">
+          <float_array id="wrist-{name}-array" count="{len(values)}">{numbers(values)}</float_array>
+          <technique_common>
+            <accessor source="#wrist-{name}-array" count="{len(values) // 3}" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+"""
+    with open(path, "w", newline="\n") as f:
+        f.write(f"""<?xml version="1.0" encoding="utf-8"?>
+<!-- The meshed arm's wrist: a cylinder of {segments} sides, in centimetres, as a modelling tool exports it
+     (shared vertices, a normal per corner, quads and two {segments}-sided caps in one polylist). -->
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset>
+    <contributor><authoring_tool>iksolver test data</authoring_tool></contributor>
+    <unit name="centimeter" meter="0.01"/>
+    <up_axis>Z_UP</up_axis>
+  </asset>
+  <library_effects>
+    <effect id="steel-effect">
+      <profile_COMMON>
+        <technique sid="common">
+          <phong>
+            <diffuse><color sid="diffuse">0.2 0.4 0.8 1</color></diffuse>
+          </phong>
+        </technique>
+      </profile_COMMON>
+    </effect>
+  </library_effects>
+  <library_materials>
+    <material id="steel-material" name="steel"><instance_effect url="#steel-effect"/></material>
+  </library_materials>
+  <library_geometries>
+    <geometry id="wrist-mesh" name="wrist">
+      <mesh>
+{source("positions", positions)}{source("normals", normals)}        <vertices id="wrist-vertices">
+          <input semantic="POSITION" source="#wrist-positions"/>
+        </vertices>
+        <polylist material="steel-symbol" count="{len(vcount)}">
+          <input semantic="VERTEX" source="#wrist-vertices" offset="0"/>
+          <input semantic="NORMAL" source="#wrist-normals" offset="1"/>
+          <vcount>{" ".join(map(str, vcount))}</vcount>
+          <p>{" ".join(map(str, p))}</p>
+        </polylist>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene">
+      <node id="wrist" name="wrist">
+        <instance_geometry url="#wrist-mesh">
+          <bind_material>
+            <technique_common>
+              <instance_material symbol="steel-symbol" target="#steel-material"/>
+            </technique_common>
+          </bind_material>
+        </instance_geometry>
+      </node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+""")
+
+
 def main():
     for folder in ("urdf", "meshes/visual", "meshes/collision"):
         os.makedirs(os.path.join(ROOT, folder), exist_ok=True)
@@ -207,6 +303,7 @@ def main():
     write_binary_stl(os.path.join(ROOT, "meshes", "visual", "upper_arm.stl"), box(0.08, 0.08, 0.4, 0.2))
     write_ascii_stl(os.path.join(ROOT, "meshes", "visual", "forearm_mm.stl"), box(0.06, 0.06, 0.35, 0.175), 1000)
     write_binary_stl(os.path.join(ROOT, "meshes", "collision", "wrist.stl"), cylinder(0.04, 0.08, 0.04))
+    write_collada_cylinder(os.path.join(ROOT, "meshes", "visual", "wrist.dae"), 0.04, 0.08)
 
 
 if __name__ == "__main__":

@@ -37,8 +37,9 @@ class ArchitectureTest {
      * helpers below its API package, its applications above.
      */
     static final List<String> LAYERS = List.of("math", "engine.linalg", "engine.kinematics", "engine.goals",
-            "engine.step", "engine.coordinatedescent", "engine.fabrik", "engine.solve", "engine.urdf", "ik",
-            "viewer.arrays", "viewer.files", "viewer.projection", "viewer", "viewer.app", "cli");
+            "engine.step", "engine.coordinatedescent", "engine.fabrik", "engine.solve", "engine.xml", "engine.urdf",
+            "ik", "viewer.arrays", "viewer.files", "viewer.text", "viewer.projection", "viewer.collada", "viewer",
+            "viewer.app", "cli");
     /**
      * A class whose public name keeps it in a package below its layer: the viewer's entry point
      * stays {@code viewer.Main} for its users, and hands its arguments to the application above.

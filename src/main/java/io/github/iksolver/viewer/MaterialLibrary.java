@@ -28,6 +28,11 @@ final class MaterialLibrary {
         }
     }
 
+    /** Gives a material its diffuse colour (red, green, blue), as a format other than MTL read it. */
+    void put(String material, float[] colour) {
+        diffuse.put(material, colour.clone());
+    }
+
     private static float[] colour(String[] parts) {
         try {
             float r = Float.parseFloat(parts[0]);

@@ -17,7 +17,8 @@ import java.util.List;
 import java.util.Set;
 
 /**
- * A triangle mesh read from a Wavefront OBJ file, to draw for a bone or on its own.
+ * A triangle mesh read from a Wavefront OBJ file (or, by {@link #read(Path, Path)}, an STL or
+ * COLLADA file), to draw for a bone or on its own.
  *
  * <p>Every vertex has a position, a unit normal and a diffuse colour (from the {@code Kd} of its
  * face's material, or a bone-like default). Faces of any size are fan-triangulated. A mesh is
@@ -170,13 +171,16 @@ public final class Mesh implements BoneShape {
     /**
      * Reads a mesh file in any format the viewer reads, chosen by the file name's ending (any
      * case): OBJ as {@link #load(Path, Path)} reads it, files it names read only from inside
-     * {@code folder}; binary or ASCII STL, its facets as flat-shaded triangles.
+     * {@code folder}; binary or ASCII STL, its facets as flat-shaded triangles; COLLADA
+     * ({@code .dae}), its visual scene placed in metres with each face in its material's colour
+     * (it names no file that is read).
      *
      * @param file the mesh file
      * @param folder the folder the files it names may lie in
      * @return the mesh
-     * @throws IOException if the file is malformed (naming where), not a regular file, too large
-     *     or unreadable
+     * @throws IOException if the file is malformed (naming where: an {@link ObjFormatException},
+     *     {@link StlFormatException} or {@link ColladaFormatException}), not a regular file, too
+     *     large or unreadable
      * @throws IllegalArgumentException if an argument is null, or no format reads the file's
      *     ending (see {@link #canRead(Path)})
      */
@@ -199,7 +203,7 @@ public final class Mesh implements BoneShape {
         return MeshFormats.forFile(file) != null;
     }
 
-    /** @return every file name ending {@link #read(Path, Path)} reads, for a message: {@code "obj, stl"} */
+    /** @return every file name ending {@link #read(Path, Path)} reads, for a message: {@code "obj, stl, dae"} */
     public static String readableEndings() {
         return MeshFormats.endings();
     }
@@ -332,6 +336,14 @@ public final class Mesh implements BoneShape {
         return new Mesh(new MeshData(name, raw, new MaterialLibrary(), warnings.list()));
     }
 
+    /**
+     * A mesh from indexed faces another format read (its lists adopted, runs and material names set): every position
+     * finite, every index in range.
+     */
+    static Mesh ofIndexedFaces(String name, ObjParser faces, MaterialLibrary materials, MeshWarnings warnings) {
+        return new Mesh(new MeshData(name, faces, materials, warnings.list()));
+    }
+
     /** The box of the finite positions; at the origin where there are none. */
     private static Bounds bounds(FloatList positions, int count) {
         float[] min = {Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY};
@@ -360,7 +372,10 @@ public final class Mesh implements BoneShape {
         return name;
     }
 
-    /** @return the number of {@code v} lines of the file, non-finite ones included */
+    /**
+     * @return the number of positions: an OBJ's {@code v} lines (non-finite ones included), three a triangle of an
+     *     STL, the positions of every instance a COLLADA scene places
+     */
     public int positionCount() {
         return positionCount;
     }

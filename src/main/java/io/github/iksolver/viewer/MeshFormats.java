@@ -7,7 +7,7 @@ import java.util.Locale;
 /** The mesh formats the viewer reads, found by a file's name ending. */
 final class MeshFormats {
     /** Every format; a new one is a new class added here. */
-    private static final List<MeshFormat> FORMATS = List.of(new ObjFormat(), new StlFormat());
+    private static final List<MeshFormat> FORMATS = List.of(new ObjFormat(), new StlFormat(), new ColladaFormat());
 
     private MeshFormats() {
     }
@@ -26,7 +26,7 @@ final class MeshFormats {
         return null;
     }
 
-    /** @return every ending read, for a message: "obj, stl" */
+    /** @return every ending read, for a message: "obj, stl, dae" */
     static String endings() {
         StringBuilder all = new StringBuilder();
         for (MeshFormat format : FORMATS) {

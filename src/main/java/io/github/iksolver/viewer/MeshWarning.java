@@ -33,6 +33,13 @@ public record MeshWarning(Kind kind, String file, int line, String detail) {
         LIBRARY_UNREADABLE,
         /** Bytes after the end of what a binary file declares (an STL file's triangles): not read. */
         TRAILING_DATA,
+        /** A material coloured by a texture (a COLLADA effect's image): drawn in a neutral grey, said once a file. */
+        TEXTURE_NOT_DRAWN,
+        /**
+         * Something a file declares that is not drawn: lines, a controller other than a skin, an element of another
+         * file, a polygon's holes, a skew.
+         */
+        ELEMENT_NOT_DRAWN,
         /** More warnings than {@link Mesh#MAX_WARNINGS} were found; the rest are counted here. */
         MORE
     }

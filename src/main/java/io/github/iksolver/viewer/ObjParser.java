@@ -2,6 +2,7 @@ package io.github.iksolver.viewer;
 
 import io.github.iksolver.viewer.arrays.FloatList;
 import io.github.iksolver.viewer.arrays.IntList;
+import io.github.iksolver.viewer.text.DecimalFloat;
 
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
@@ -45,6 +46,7 @@ final class ObjParser {
     private final String fileName;
     private final MeshWarnings warnings;
     private int position;
+    private final DecimalFloat decimals = new DecimalFloat();
     private int lineNumber = 1;
     private int lineStartOffset;
     private int lineStartNumber;
@@ -94,6 +96,23 @@ final class ObjParser {
         cornerPositions = new IntList(counts.corners);
         cornerNormals = new IntList(counts.corners);
         faceStarts = new IntList(counts.faces);
+    }
+
+    /**
+     * Indexed faces another format read, adopted as they are: the same form the renderer's arrays are assembled
+     * from, with no text behind them.
+     */
+    ObjParser(String fileName, FloatList positions, FloatList normals, IntList cornerPositions, IntList cornerNormals,
+            IntList faceStarts, MeshWarnings warnings) {
+        this.data = new byte[0];
+        this.limit = 0;
+        this.fileName = fileName;
+        this.warnings = warnings;
+        this.positions = positions;
+        this.normals = normals;
+        this.cornerPositions = cornerPositions;
+        this.cornerNormals = cornerNormals;
+        this.faceStarts = faceStarts;
     }
 
     /**
@@ -368,137 +387,26 @@ final class ObjParser {
         return (int) resolved;
     }
 
-    /**
-     * A decimal number, exactly as {@link Float#parseFloat} reads its text: Clinger's fast paths
-     * where both factors are exact (in float for up to 7 digits and a power of ten up to 10, in
-     * double for up to 15 digits and a power up to 22, with a check that the double is not a
-     * float's halfway point, where a second rounding could go the other way), the JDK's parser
-     * elsewhere. {@code nan} and {@code inf} (any case, {@code nan(...)} and {@code infinity}
-     * too) are read as such; so is a number beyond the float range, as an infinity.
-     */
+    /** A decimal number, as {@link DecimalFloat} reads it: exactly as {@link Float#parseFloat} reads its text. */
     private float number(String expectation) throws ObjFormatException {
         skipSpace();
-        boolean negative = false;
-        if (position < limit && (data[position] == '-' || data[position] == '+')) {
-            negative = data[position++] == '-';
+        float value;
+        try {
+            value = decimals.read(data, position, limit);
+        } catch (NumberFormatException e) {
+            throw error(DecimalFloat.EXPONENT_WITHOUT_DIGITS.equals(e.getMessage()) ? e.getMessage() : expectation);
         }
-        int unsigned = position;
-        if (position < limit && ((data[position] | 0x20) == 'n' || (data[position] | 0x20) == 'i')) {
-            float special = special(expectation);
-            return negative ? -special : special;
-        }
-        long mantissa = 0;
-        int digits = 0;
-        int scale = 0;
-        boolean any = false;
-        boolean fraction = false;
-        for (; position < limit; position++) {
-            byte b = data[position];
-            if (b == '.' && !fraction) {
-                fraction = true;
-                continue;
-            }
-            if (b < '0' || b > '9') {
-                break;
-            }
-            any = true;
-            // Past 18 significant digits a long would overflow: integer digits then only scale the
-            // value and fraction digits are dropped (such a number takes the JDK's parser anyway).
-            if (digits < 18) {
-                mantissa = mantissa * 10 + (b - '0');
-                if (mantissa != 0) {
-                    digits++;
-                }
-                if (fraction) {
-                    scale--;
-                }
-            } else if (!fraction) {
-                scale++;
-            }
-        }
-        if (!any) {
-            throw error(expectation);
-        }
-        if (position < limit && (data[position] == 'e' || data[position] == 'E')) {
-            position++;
-            boolean negativeExponent = false;
-            if (position < limit && (data[position] == '-' || data[position] == '+')) {
-                negativeExponent = data[position++] == '-';
-            }
-            int exponent = 0;
-            int exponentStart = position;
-            while (position < limit && data[position] >= '0' && data[position] <= '9') {
-                exponent = Math.min(100_000, exponent * 10 + (data[position++] - '0'));
-            }
-            if (position == exponentStart) {
-                throw error("an exponent needs digits");
-            }
-            scale += negativeExponent ? -exponent : exponent;
-        }
+        position = decimals.end();
         if (!atTokenEnd()) {
             throw error(expectation);
         }
-        float value;
-        if (digits <= 7 && scale >= -10 && scale <= 10) {
-            value = scale < 0 ? (float) mantissa / FLOAT_POWERS[-scale] : (float) mantissa * FLOAT_POWERS[scale];
-        } else if (digits <= 15 && scale >= -22 && scale <= 22) {
-            double exact = scale < 0 ? mantissa / POWERS[-scale] : mantissa * POWERS[scale];
-            value = roundsOnce(exact) ? (float) exact : Float.parseFloat(text(unsigned));
-        } else {
-            value = Float.parseFloat(text(unsigned));
-        }
-        return negative ? -value : value;
-    }
-
-    /**
-     * Whether rounding the correctly rounded double {@code value} to float gives the float nearest
-     * the decimal itself: always, unless the double is exactly halfway between two floats (or in
-     * the subnormal or overflowing ranges, which the JDK's parser takes).
-     */
-    private static boolean roundsOnce(double value) {
-        double magnitude = Math.abs(value);
-        if (magnitude != 0 && (magnitude < 2.0 * Float.MIN_NORMAL || magnitude > Float.MAX_VALUE / 2)) {
-            return false;
-        }
-        return (Double.doubleToRawLongBits(value) & 0x1FFF_FFFFL) != 0x1000_0000L;
-    }
-
-    private String text(int from) {
-        return new String(data, from, position - from, StandardCharsets.US_ASCII);
-    }
-
-    /** {@code nan}, {@code nan(...)}, {@code inf} or {@code infinity}, in any case. */
-    private float special(String expectation) throws ObjFormatException {
-        int start = position;
-        while (position < limit && !isSpace(data[position]) && !isLineEnd(data[position])
-                && data[position] != '#' && !continuationAt(position)) {
-            position++;
-        }
-        String word = text(start).toLowerCase(java.util.Locale.ROOT);
-        if (word.equals("inf") || word.equals("infinity")) {
-            return Float.POSITIVE_INFINITY;
-        }
-        if (word.equals("nan") || word.startsWith("nan(") && word.endsWith(")")) {
-            return Float.NaN;
-        }
-        throw error(expectation);
+        return value;
     }
 
     /** Whether the token read so far ends here: at white space, a line end, a comment or a continuation. */
     private boolean atTokenEnd() {
         return position >= limit || isSpace(data[position]) || isLineEnd(data[position]) || data[position] == '#'
                 || continuationAt(position);
-    }
-
-    private static final float[] FLOAT_POWERS = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
-
-    private static final double[] POWERS = new double[23];
-
-    static {
-        POWERS[0] = 1;
-        for (int i = 1; i < POWERS.length; i++) {
-            POWERS[i] = POWERS[i - 1] * 10;
-        }
     }
 
     private String restOfLine() {

@@ -1,5 +1,6 @@
 package io.github.iksolver.viewer;
 
+import io.github.iksolver.testing.Mutations;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
@@ -12,7 +13,6 @@ import java.nio.file.Path;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assertions.fail;
 
 /**
  * Mutated OBJ text, as a fuzzer makes it: whatever the bytes, loading either refuses them with an
@@ -28,33 +28,6 @@ class ObjFuzzTest {
             "f 4 3 7 8", "f 1 4 8 5 \\", "  ", "v 1e-3 -2.5E+2 .5", "f 2 6 7 3", "");
     private static final byte[] ALPHABET = " \t\n\r/\\#-+.eE0123456789vnftsuo".getBytes(StandardCharsets.US_ASCII);
 
-    private static byte[] mutate(byte[] seed, Random random, int edits) {
-        byte[] bytes = seed.clone();
-        for (int e = 0; e < edits; e++) {
-            int at = random.nextInt(bytes.length);
-            switch (random.nextInt(4)) {
-                case 0 -> bytes[at] = ALPHABET[random.nextInt(ALPHABET.length)];
-                case 1 -> bytes[at] = (byte) random.nextInt(256);
-                case 2 -> {
-                    byte[] longer = new byte[bytes.length + 1];
-                    System.arraycopy(bytes, 0, longer, 0, at);
-                    longer[at] = ALPHABET[random.nextInt(ALPHABET.length)];
-                    System.arraycopy(bytes, at, longer, at + 1, bytes.length - at);
-                    bytes = longer;
-                }
-                default -> {
-                    if (bytes.length > 1) {
-                        byte[] shorter = new byte[bytes.length - 1];
-                        System.arraycopy(bytes, 0, shorter, 0, at);
-                        System.arraycopy(bytes, at + 1, shorter, at, bytes.length - at - 1);
-                        bytes = shorter;
-                    }
-                }
-            }
-        }
-        return bytes;
-    }
-
     @Property(tries = 3000, seed = "20261214")
     void mutatedFilesAreRefusedOrSafeToDraw(@ForAll long mutation, @ForAll @IntRange(min = 1, max = 12) int edits)
             throws IOException {
@@ -62,7 +35,8 @@ class ObjFuzzTest {
         try {
             Files.writeString(folder.resolve("cube.mtl"), "newmtl red\nKd 1 0 0\n");
             Path file = folder.resolve("fuzz.obj");
-            Files.write(file, mutate(SEED.getBytes(StandardCharsets.US_ASCII), new Random(mutation), edits));
+            Files.write(file, Mutations.mutate(SEED.getBytes(StandardCharsets.US_ASCII), ALPHABET, new Random(mutation),
+                    edits));
             Mesh mesh;
             try {
                 mesh = Mesh.load(file);
@@ -73,24 +47,7 @@ class ObjFuzzTest {
                 return;
             }
             countAccepted(true);
-            float[] positions = mesh.positions();
-            float[] normals = mesh.normals();
-            float[] colours = mesh.colours();
-            for (int i = 0; i < positions.length; i++) {
-                assertTrue(Float.isFinite(positions[i]) && Float.isFinite(normals[i]) && Float.isFinite(colours[i]),
-                        "finite at " + i);
-            }
-            for (int v = 0; v < mesh.vertexCount(); v++) {
-                double length = Math.sqrt(normals[3 * v] * normals[3 * v] + normals[3 * v + 1] * normals[3 * v + 1]
-                        + normals[3 * v + 2] * normals[3 * v + 2]);
-                assertTrue(Math.abs(length - 1) < 1e-5, "unit normal at " + v + ": " + length);
-            }
-            for (int index : mesh.triangles()) {
-                if (index < 0 || index >= mesh.vertexCount()) {
-                    fail("triangle index " + index + " of " + mesh.vertexCount());
-                }
-            }
-            assertTrue(mesh.triangles().length == 3 * mesh.triangleCount());
+            MeshAccess.assertSafeToDraw(mesh);
             Bounds bounds = mesh.bounds();
             assertTrue(Float.isFinite(bounds.min().getX()) && Float.isFinite(bounds.max().getZ()));
         } finally {

@@ -265,7 +265,7 @@ public final class UrdfReader {
         XmlElement root;
         try {
             root = XmlElement.parse(bytes);
-        } catch (XmlElement.XmlFormatException e) {
+        } catch (io.github.iksolver.engine.xml.XmlFormatException e) {
             throw new UrdfReadException(file + " is not well-formed XML: " + e.getMessage(), e);
         }
         if (!root.tag().equals("robot")) {

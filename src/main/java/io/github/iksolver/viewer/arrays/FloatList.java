@@ -22,6 +22,17 @@ public final class FloatList {
         return values[index];
     }
 
+    /**
+     * Makes room for {@code more} values beyond the size: a list whose final size is known grows once, to that
+     * size; one grown by many small steps still grows by a quarter at least.
+     */
+    public void reserve(int more) {
+        long needed = (long) size + more;
+        if (needed > values.length) {
+            values = Arrays.copyOf(values, (int) Math.min(Integer.MAX_VALUE - 8, Math.max(needed, size + (size >> 2))));
+        }
+    }
+
     public int size() {
         return size;
     }

@@ -1,5 +1,6 @@
 package io.github.iksolver.engine.urdf;
 
+import io.github.iksolver.engine.xml.XmlFormatException;
 import org.junit.jupiter.api.Test;
 
 import java.nio.charset.StandardCharsets;
@@ -11,7 +12,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** Our small XML reader: what robot descriptions use is read, anything not well-formed is refused with its place. */
 class XmlElementTest {
-    private static XmlElement parse(String text) throws XmlElement.XmlFormatException {
+    private static XmlElement parse(String text) throws XmlFormatException {
         return XmlElement.parse(text.getBytes(StandardCharsets.UTF_8));
     }
 
@@ -43,11 +44,11 @@ class XmlElementTest {
             "<a x='&bogus;'/>", "<a>&bogus;</a>", "<a x='1/>", "<a><!-- never closed</a>", "", "<1a/>", "</a>",
             "<!DOCTYPE a><a/>", "<a x='<'/>", "<?xml version='1.0' encoding='EBCDIC'?><a/>"};
         for (String text : bad) {
-            XmlElement.XmlFormatException e = assertThrows(XmlElement.XmlFormatException.class, () -> parse(text),
+            XmlFormatException e = assertThrows(XmlFormatException.class, () -> parse(text),
                     text);
             assertTrue(e.getMessage().startsWith("line "), e.getMessage());
         }
-        XmlElement.XmlFormatException e = assertThrows(XmlElement.XmlFormatException.class,
+        XmlFormatException e = assertThrows(XmlFormatException.class,
                 () -> parse("<a>\n  <b>\n</a>"));
         assertTrue(e.getMessage().startsWith("line 3"), e.getMessage());
     }

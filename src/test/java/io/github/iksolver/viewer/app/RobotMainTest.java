@@ -47,7 +47,7 @@ class RobotMainTest {
         assertEquals(0, run.status(), run.err());
         assertTrue(run.out().startsWith("Rendered the robot to " + file.toAbsolutePath()), run.out());
         assertTrue(run.out().contains("tool0") && run.out().contains("reached"), run.out());
-        assertEquals(2, run.err().lines().count(), "one warning a fallback: " + run.err());
+        assertEquals(1, run.err().lines().count(), "one warning a fallback (the hand's missing mesh): " + run.err());
         assertTrue(run.err().lines().allMatch(line -> line.startsWith("iksolver: warning: link '")), run.err());
 
         BufferedImage image = ImageIO.read(file.toFile());

@@ -34,21 +34,50 @@ class RobotShapesTest {
     void theMeshedArmDrawsEveryLinkWithOneWarningPerFallback() throws Exception {
         RobotShapes shapes = load(Robots.meshedArm(), List.of(), false);
         List<String> warnings = shapes.warnings();
-        assertEquals(2, warnings.size(), warnings.toString());
-        assertTrue(warnings.get(0).startsWith("link 'wrist_link'") && warnings.get(0).contains("wrist.dae")
-                && warnings.get(0).endsWith("drawn with its collision geometry"), warnings.get(0));
-        assertTrue(warnings.get(1).startsWith("link 'hand_link'") && warnings.get(1).contains("no such file")
-                && warnings.get(1).endsWith("drawn as a box about its frame"), warnings.get(1));
+        assertEquals(1, warnings.size(), warnings.toString());
+        assertTrue(warnings.get(0).startsWith("link 'hand_link'") && warnings.get(0).contains("no such file")
+                && warnings.get(0).endsWith("drawn as a box about its frame"), warnings.get(0));
         assertSame(Primitives.CUBE, shapes.of("hand_link").get(0).mesh());
         assertEquals(RobotShapes.FALLBACK_RGB, shapes.of("hand_link").get(0).rgb());
         assertEquals(0.05f, shapes.of("hand_link").get(0).placement().get(0, 0), 1e-7, "the frame-sized box");
-        // wrist: its collision STL (cylinder of 24 segments: 96 triangles).
-        assertEquals(96, shapes.of("wrist_link").get(0).mesh().triangleCount());
+        // wrist: its COLLADA visual, 24 quads and two 24-gons (24 * 2 + 2 * 22 triangles), in its material's colour.
+        assertEquals(92, shapes.of("wrist_link").get(0).mesh().triangleCount());
+        assertEquals(LinkShape.OWN_COLOURS, shapes.of("wrist_link").get(0).rgb(), "the COLLADA material's colour");
+        assertEquals(0.08f, shapes.of("wrist_link").get(0).mesh().bounds().max().getZ(), 1e-7, "centimetres read");
         assertEquals(LinkShape.OWN_COLOURS, shapes.of("shoulder_link").get(0).rgb(), "the OBJ's material colour");
         assertEquals(0xF2801A, shapes.of("upper_arm_link").get(0).rgb(), "the URDF's rgba 0.95 0.5 0.1, rounded");
         assertEquals(0.001f, shapes.of("forearm_link").get(0).placement().get(2, 2), 1e-9, "scale applied");
         assertTrue(shapes.of("tool0").isEmpty(), "no visual, nothing drawn, no warning");
-        assertEquals(4, shapes.meshFileCount(), "shoulder.obj, upper_arm.stl, forearm_mm.stl, wrist.stl");
+        assertEquals(4, shapes.meshFileCount(), "shoulder.obj, upper_arm.stl, forearm_mm.stl, wrist.dae");
+    }
+
+    @Test
+    void aVisualThatCannotBeReadGivesWayToTheCollisionGeometryAndTheRestIsDrawn() throws Exception {
+        Path source = Robots.meshedArm().getParent().getParent();
+        Path copy = folder.resolve("meshed_arm");
+        try (var files = Files.walk(source)) {
+            for (Path file : (Iterable<Path>) files::iterator) {
+                Path target = copy.resolve(source.relativize(file).toString());
+                if (Files.isDirectory(file)) {
+                    Files.createDirectories(target);
+                } else {
+                    Files.copy(file, target);
+                }
+            }
+        }
+        Path wrist = copy.resolve("meshes/visual/wrist.dae");
+        String text = Files.readString(wrist);
+        Files.writeString(wrist, text.replace("<p>0 0 1 1", "<p>0 0 999 1"));
+        RobotShapes shapes = load(copy.resolve("urdf/meshed_arm.urdf"), List.of(), false);
+        List<String> warnings = shapes.warnings();
+        assertEquals(2, warnings.size(), warnings.toString());
+        assertTrue(warnings.get(0).startsWith("link 'wrist_link'") && warnings.get(0).contains("wrist.dae")
+                && warnings.get(0).contains("mesh/polylist") && warnings.get(0).contains("index 999")
+                && warnings.get(0).endsWith("drawn with its collision geometry"), warnings.get(0));
+        // wrist: its collision STL (cylinder of 24 segments: 96 triangles); the other links as before.
+        assertEquals(96, shapes.of("wrist_link").get(0).mesh().triangleCount());
+        assertEquals(LinkShape.OWN_COLOURS, shapes.of("shoulder_link").get(0).rgb());
+        assertEquals(0xF2801A, shapes.of("upper_arm_link").get(0).rgb());
     }
 
     @Test
@@ -108,7 +137,7 @@ class RobotShapesTest {
         assertTrue(warnings.get(2).contains("leads outside package folder"), warnings.get(2));
         assertEquals(0, shapes.of("l3").get(0).mesh().triangleCount(), "a file:// URI is read: an empty solid");
         assertTrue(warnings.get(3).contains("no such file"), warnings.get(3));
-        assertTrue(warnings.get(4).contains("a format the viewer does not read"), warnings.get(4));
+        assertTrue(warnings.get(4).contains("no such file"), "a COLLADA file is read where it is: " + warnings.get(4));
 
         // The other robot's package, found through the package path.
         Path other = folder.resolve("elsewhere/other_robot/meshes");
@@ -151,19 +180,7 @@ class RobotShapesTest {
     @Test
     void primitivesFaceOutward() {
         for (Mesh mesh : new Mesh[] {Primitives.CUBE, Primitives.CYLINDER, Primitives.SPHERE}) {
-            float[] p = MeshAccess.positions(mesh);
-            int[] t = MeshAccess.triangles(mesh);
-            for (int i = 0; i < t.length; i += 3) {
-                double[] a = {p[3 * t[i]], p[3 * t[i] + 1], p[3 * t[i] + 2]};
-                double[] b = {p[3 * t[i + 1]], p[3 * t[i + 1] + 1], p[3 * t[i + 1] + 2]};
-                double[] c = {p[3 * t[i + 2]], p[3 * t[i + 2] + 1], p[3 * t[i + 2] + 2]};
-                double[] u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-                double[] v = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-                double[] n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-                double outward = n[0] * (a[0] + b[0] + c[0]) + n[1] * (a[1] + b[1] + c[1]) + n[2] * (a[2] + b[2]
-                        + c[2]);
-                assertTrue(outward > 0, mesh + " triangle " + i / 3 + " faces inward");
-            }
+            MeshAccess.assertTurnedOutwards(mesh, 0, 0, 0);
         }
         // The documented shapes: a unit cube, a cylinder of radius 1 and length 1 about z, a sphere of radius 1.
         assertBounds(Primitives.CUBE, 0.5, 0.5, 0.5);

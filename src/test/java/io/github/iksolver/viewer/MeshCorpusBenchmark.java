@@ -11,8 +11,9 @@ import java.util.Locale;
 import java.util.stream.Stream;
 
 /**
- * The OBJ loader as users meet it: every {@code .obj} file under a folder (a corpus of real
- * files, or one file), loaded with {@link Mesh#load(Path)} one after another. Prints MB/s and the
+ * The mesh readers as users meet them: every file of one format under a folder (a corpus of real
+ * files, or one file), read one after another: {@code .obj} with {@link Mesh#load(Path)}, the
+ * other endings ({@code dae}, {@code stl}) with {@link Mesh#read(Path, Path)}. Prints MB/s and the
  * bytes allocated per input byte (the JVM's per-thread allocation counter), for the first pass in
  * this JVM (cold: run it in a fresh JVM for that) and for the median of the warm passes after it.
  * With {@code drawn}, each mesh also builds the vertex arrays a first draw builds; with
@@ -20,12 +21,12 @@ import java.util.stream.Stream;
  * counted, not triangles), the best-known Java OBJ library, for comparison.
  *
  * <pre>
- * mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.viewer.ObjCorpusBenchmark \
- *     -Dbenchmark.include="FOLDER_OR_FILE PASSES [load|drawn|javagl]"
+ * mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.viewer.MeshCorpusBenchmark \
+ *     -Dbenchmark.include="FOLDER_OR_FILE PASSES [load|drawn|javagl] [obj|dae|stl]"
  * </pre>
  */
-public final class ObjCorpusBenchmark {
-    private ObjCorpusBenchmark() {
+public final class MeshCorpusBenchmark {
+    private MeshCorpusBenchmark() {
     }
 
     public static void main(String[] args) throws IOException {
@@ -35,9 +36,10 @@ public final class ObjCorpusBenchmark {
         String mode = words.length > 2 ? words[2] : "load";
         boolean drawn = mode.equals("drawn");
         boolean javagl = mode.equals("javagl");
+        String ending = "." + (words.length > 3 ? words[3] : "obj");
         List<Path> files = new ArrayList<>();
         try (Stream<Path> walk = Files.walk(root)) {
-            walk.filter(p -> p.toString().toLowerCase(Locale.ROOT).endsWith(".obj") && Files.isRegularFile(p))
+            walk.filter(p -> p.toString().toLowerCase(Locale.ROOT).endsWith(ending) && Files.isRegularFile(p))
                     .sorted().forEach(files::add);
         }
         long bytes = 0;
@@ -64,7 +66,7 @@ public final class ObjCorpusBenchmark {
                     }
                     continue;
                 }
-                Mesh mesh = Mesh.load(file);
+                Mesh mesh = ending.equals(".obj") ? Mesh.load(file) : Mesh.read(file, file.getParent());
                 triangles += mesh.triangleCount();
                 if (drawn) {
                     // What a first draw adds: the vertex arrays.
