@@ -111,7 +111,8 @@ public final class IkSolver {
     }
 
     /**
-     * @return the name of each joint, in the order of every values array: the URDF's joint names,
+     * @return the name of each joint, in the order of every values array: the URDF's joint names
+     *     (a mimic joint left out: its value is its multiplier times its leader's plus its offset),
      *     or the bones' names
      */
     public List<String> getJointNames() {
@@ -133,7 +134,7 @@ public final class IkSolver {
 
     /** @return the number of joints: the length of every values array */
     public int getNumJoints() {
-        return chain.size();
+        return chain.independentCount();
     }
 
     /**
@@ -141,8 +142,8 @@ public final class IkSolver {
      * @return its lower limit in radians (metres for a prismatic joint); -∞ for a continuous joint
      */
     public double getMinValue(int joint) {
-        Validation.index("joint", joint, chain.size());
-        return chain.lowerLimit(joint);
+        Validation.index("joint", joint, chain.independentCount());
+        return chain.lowerLimit(chain.independentJoint(joint));
     }
 
     /**
@@ -150,8 +151,8 @@ public final class IkSolver {
      * @return its upper limit in radians (metres for a prismatic joint); +∞ for a continuous joint
      */
     public double getMaxValue(int joint) {
-        Validation.index("joint", joint, chain.size());
-        return chain.upperLimit(joint);
+        Validation.index("joint", joint, chain.independentCount());
+        return chain.upperLimit(chain.independentJoint(joint));
     }
 
     /**
@@ -170,11 +171,12 @@ public final class IkSolver {
     }
 
     private void check(String startName, double[] start, String goalName, Goal goal, String outName, double[] out) {
-        Validation.values(startName, start, chain.size());
+        Validation.values(startName, start, chain.independentCount());
         Validation.notNull(goalName, goal);
         Validation.notNull(outName, out);
-        if (out.length != chain.size()) {
-            throw new IllegalArgumentException(outName + " must have one entry per joint (" + chain.size() + "), had "
+        if (out.length != chain.independentCount()) {
+            throw new IllegalArgumentException(outName + " must have one entry per joint (" + chain.independentCount()
+                    + "), had "
                     + out.length);
         }
     }
@@ -260,15 +262,16 @@ public final class IkSolver {
     }
 
     private void checkGoals(double[] start, Goal[] goals, double[] out) {
-        Validation.values("start", start, chain.size());
+        Validation.values("start", start, chain.independentCount());
         Validation.notNull("goals", goals);
         Validation.notNull("out", out);
         if (goals.length != chain.effectorCount()) {
             throw new IllegalArgumentException("goals must have one entry per end effector (" + chain.effectorCount()
                     + ", " + effectorNames + "), had " + goals.length);
         }
-        if (out.length != chain.size()) {
-            throw new IllegalArgumentException("out must have one entry per joint (" + chain.size() + "), had "
+        if (out.length != chain.independentCount()) {
+            throw new IllegalArgumentException("out must have one entry per joint (" + chain.independentCount()
+                    + "), had "
                     + out.length);
         }
         for (Goal goal : goals) {
@@ -280,13 +283,13 @@ public final class IkSolver {
     }
 
     private Status solveTargets(double[] start, double[] out) {
-        chain.setValues(start);
+        chain.setIndependentValues(start);
         solver.solve(chain, targets, settings);
         boolean reached = solver.reached();
         if (reached && posture.isSet()) {
             posture.refine(chain, targets, stepper, settings);
         }
-        chain.copyValuesTo(out);
+        chain.copyIndependentValuesTo(out);
         // Measured again: the posture may have moved the joints since the solver's last evaluation.
         stepper.errors().evaluate(chain, targets, settings.rotationScale(chain));
         positionError = stepper.errors().positionError();
@@ -324,11 +327,13 @@ public final class IkSolver {
      * @throws IllegalArgumentException on a null, a wrong length, a non-finite value or a weight out of range
      */
     public void setPosture(double[] values, double weight) {
-        Validation.values("values", values, chain.size());
+        Validation.values("values", values, chain.independentCount());
         if (!(weight > 0 && weight <= 1)) {
             throw new IllegalArgumentException("weight must be in (0, 1], was " + weight);
         }
-        posture.set(values, weight);
+        double[] all = new double[chain.size()];
+        chain.expandIndependent(values, all);
+        posture.set(all, weight);
     }
 
     /** Removes the posture objective: a solve stops as soon as its goals are met (the default). */
@@ -385,9 +390,9 @@ public final class IkSolver {
      * ({@link #isReached}, the errors) stays as the solve left it.
      */
     private void measure(double[] values, Goal goal) {
-        Validation.values("values", values, chain.size());
+        Validation.values("values", values, chain.independentCount());
         Validation.notNull("goal", goal);
-        chain.setValues(values);
+        chain.setIndependentValues(values);
         goal.writeTo(measuredTarget);
         measuredTargets.setOnly(measuredTarget);
         measured.evaluate(chain, measuredTargets, settings.rotationScale(chain));
@@ -502,8 +507,8 @@ public final class IkSolver {
     }
 
     private void pose(double[] values) {
-        Validation.values("values", values, chain.size());
-        chain.setValues(values);
+        Validation.values("values", values, chain.independentCount());
+        chain.setIndependentValues(values);
         chain.update();
     }
 

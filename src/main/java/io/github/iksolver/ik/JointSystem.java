@@ -211,8 +211,8 @@ public final class JointSystem {
      * @throws IndexOutOfBoundsException if {@code i} is out of range
      */
     public double getMinValue(int i) {
-        Validation.index("i", i, chain.size());
-        return chain.lowerLimit(i);
+        Validation.index("i", i, chain.independentCount());
+        return chain.lowerLimit(chain.independentJoint(i));
     }
 
     /**
@@ -221,8 +221,8 @@ public final class JointSystem {
      * @throws IndexOutOfBoundsException if {@code i} is out of range
      */
     public double getMaxValue(int i) {
-        Validation.index("i", i, chain.size());
-        return chain.upperLimit(i);
+        Validation.index("i", i, chain.independentCount());
+        return chain.upperLimit(chain.independentJoint(i));
     }
 
     /**
@@ -332,11 +332,12 @@ public final class JointSystem {
 
     /**
      * @return the number of joint values: the number of bones, where every joint is a revolute or
-     *     prismatic one; a ball joint counts three (its rotation vector), so that this is always the
-     *     length of {@link #getJointValues()} and the number of the Jacobian's columns
+     *     prismatic one; a ball joint counts three (its rotation vector), and a URDF mimic joint
+     *     none (it follows its leader), so that this is always the length of
+     *     {@link #getJointValues()} and the number of the Jacobian's columns
      */
     public int getNumJoints() {
-        return chain.size();
+        return chain.independentCount();
     }
 
     /**
@@ -352,7 +353,7 @@ public final class JointSystem {
      * @throws IndexOutOfBoundsException if {@code i} is out of that range
      */
     public Bone get(int i) {
-        return bones.get(Validation.index("i", i, chain.size()));
+        return bones.get(chain.independentJoint(Validation.index("i", i, chain.independentCount())));
     }
 
     /**
@@ -418,8 +419,8 @@ public final class JointSystem {
 
     /** @return every joint value in <b>radians</b> (length units for prismatic joints), root first */
     public double[] getJointValues() {
-        double[] values = new double[chain.size()];
-        chain.copyValuesTo(values);
+        double[] values = new double[chain.independentCount()];
+        chain.copyIndependentValuesTo(values);
         return values;
     }
 
@@ -430,8 +431,8 @@ public final class JointSystem {
      * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a non-finite value
      */
     public void setJointValues(double[] values) {
-        Validation.values("values", values, chain.size());
-        chain.setValues(values);
+        Validation.values("values", values, chain.independentCount());
+        chain.setIndependentValues(values);
     }
 
     /**
@@ -443,14 +444,15 @@ public final class JointSystem {
      * @return the 3 × N Jacobian
      */
     public Matrix getJacobian() {
-        int n = chain.size();
-        double[] columns = new double[3 * n];
+        int n = chain.independentCount();
+        double[] columns = new double[3 * chain.size()];
         chain.update();
         chain.positionJacobian(columns, 3, 0);
         double[] rows = new double[3 * n];
-        for (int j = 0; j < n; j++) {
+        for (int i = 0; i < n; i++) {
+            int j = chain.independentJoint(i);
             for (int r = 0; r < 3; r++) {
-                rows[r * n + j] = columns[3 * j + r];
+                rows[r * n + i] = columns[3 * j + r];
             }
         }
         return Matrix.ofRowMajor(3, n, rows);
@@ -673,7 +675,8 @@ public final class JointSystem {
     public IkSolver newSolver() {
         // One name a value: a ball joint's three are its bone's name with .x, .y and .z.
         List<String> jointNames = new ArrayList<>(bones.size());
-        for (int j = 0; j < bones.size(); j++) {
+        for (int i = 0; i < chain.independentCount(); i++) {
+            int j = chain.independentJoint(i);
             Bone bone = bones.get(j);
             jointNames.add(bone.isBallJoint() ? bone.getName() + "." + "xyz".charAt(j - bone.getIndex())
                     : bone.getName());

@@ -32,7 +32,8 @@ public abstract class ChainPass {
         if (chain != fittedChain || chain.structureRevision() != fitted) {
             fittedChain = chain;
             fitted = chain.structureRevision();
-            fits = chain.size() > 0 && chain.isSerial() && chain.effectorCount() == 1 && chain.tipIsTranslationOnly(0)
+            fits = chain.size() > 0 && chain.isSerial() && !chain.hasFollowers() && chain.effectorCount() == 1
+                    && chain.tipIsTranslationOnly(0)
                     && structureFits(chain);
             passRevision = -1;
             if (fits) {

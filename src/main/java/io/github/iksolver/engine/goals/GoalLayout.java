@@ -157,6 +157,15 @@ public final class GoalLayout {
                     break;
                 }
                 owner[j] = k;
+                // A follower's leader moves this effector too, wherever the leader sits.
+                int leader = chain.leaderOf(j);
+                if (leader >= 0) {
+                    if (owner[leader] >= 0) {
+                        union(k, owner[leader]);
+                    } else {
+                        owner[leader] = k;
+                    }
+                }
             }
         }
         for (int k = 0; k < count; k++) {
@@ -217,6 +226,11 @@ public final class GoalLayout {
             for (int j = chain.effectorJoint(target(k).effector); j >= 0; j = chain.parent(j)) {
                 from[j] = Math.min(from[j], first);
                 to[j] = Math.max(to[j], end);
+                int leader = chain.leaderOf(j);
+                if (leader >= 0) {
+                    from[leader] = Math.min(from[leader], first);
+                    to[leader] = Math.max(to[leader], end);
+                }
             }
         }
         for (int j = 0; j < n; j++) {

@@ -55,6 +55,8 @@ public final class KinematicTree {
     final double[] ballJacobian = new double[9];
     final double[] ballFrameBefore = new double[9];
     double[] value = new double[4];
+    /** See {@link #expanded()}. */
+    private double[] expanded;
 
     /** Frame of each joint's child link, nine per joint, row-major. */
     double[] rotation = new double[36];
@@ -282,6 +284,7 @@ public final class KinematicTree {
         }
         int j = model.size++;
         size = model.size;
+        model.independent = null;
         parent[j] = parentJoint;
         firstChild[j] = -1;
         nextSibling[j] = -1;
@@ -628,6 +631,12 @@ public final class KinematicTree {
         value[joint] = newValue;
         withinLimits = false;
         changedFrom(joint);
+        if (model.followers.length > 0) {
+            FollowerJoints.apply(model, value);
+            for (int follower : model.followers) {
+                changedFrom(follower);
+            }
+        }
     }
 
     public double minimum(int joint) {
@@ -666,8 +675,118 @@ public final class KinematicTree {
 
     public void setValues(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
+        FollowerJoints.apply(model, value);
         withinLimits = false;
         allChanged();
+    }
+
+    /**
+     * Makes joint {@code follower} follow joint {@code leader} (a URDF mimic joint): its value is
+     * {@code multiplier · value(leader) + offset} from now on, it is no variable of a solve, and the
+     * leader's limits are narrowed so that the follower stays within its own (where some value of
+     * the leader does). A leader of -1 (one outside the tree, at rest) holds the follower at
+     * {@code offset}.
+     *
+     * @throws IllegalArgumentException if a joint is out of range or a ball's, the leader follows
+     *     another or is the follower, or a number is not finite
+     */
+    public void follow(int follower, int leader, double multiplier, double offset) {
+        Validation.index("follower", follower, size);
+        if (leader < -1 || leader >= size || leader == follower) {
+            throw new IllegalArgumentException("leader must be -1 or a joint other than " + follower + ", was "
+                    + leader);
+        }
+        if (!Double.isFinite(multiplier) || !Double.isFinite(offset)) {
+            throw new IllegalArgumentException("multiplier and offset must be finite, were " + multiplier + " and "
+                    + offset);
+        }
+        if (type[follower] >= BALL || leader >= 0 && type[leader] >= BALL) {
+            throw new IllegalArgumentException("a ball's joints cannot follow or lead, were " + follower + " and "
+                    + leader);
+        }
+        if (leader >= 0 && FollowerJoints.find(model, leader) >= 0) {
+            throw new IllegalArgumentException("leader " + leader + " follows another joint itself");
+        }
+        if (valuesPending || framesPending) {
+            copyWritten();
+        }
+        ownModel();
+        FollowerJoints.follow(this, model, follower, leader < 0 ? FollowerJoints.HELD : leader, multiplier, offset);
+        withinLimits = false;
+        reach = Double.NaN;
+        structureRevision++;
+        FollowerJoints.apply(model, value);
+        allChanged();
+    }
+
+    /** @return the joint that {@code joint} follows; -1 where it follows none, or its leader lies outside the tree */
+    public int leaderOf(int joint) {
+        int at = FollowerJoints.find(model, joint);
+        return at < 0 ? -1 : Math.max(-1, model.followedLeaders[at]);
+    }
+
+    /** @return whether {@code joint} follows another (or holds its offset): no variable of a solve */
+    public boolean isFollower(int joint) {
+        return FollowerJoints.find(model, joint) >= 0;
+    }
+
+    /** @return whether some joint follows another */
+    public boolean hasFollowers() {
+        return model.followers.length > 0;
+    }
+
+    /** @return the number of joints that follow no other: the length of users' value arrays */
+    public int independentCount() {
+        return size - model.followers.length;
+    }
+
+    /** @return the joint of users' value {@code i}: the {@code i}-th joint that follows no other */
+    public int independentJoint(int i) {
+        return model.followers.length == 0 ? i : FollowerJoints.independent(model)[i];
+    }
+
+    /** Sets the independent joints' values, one each in order ({@link #independentJoint}); the followers follow. */
+    public void setIndependentValues(double[] independentValues) {
+        if (model.followers.length == 0) {
+            setValues(independentValues);
+            return;
+        }
+        expandIndependent(independentValues, expanded());
+        setValues(expanded);
+    }
+
+    /** Copies the independent joints' values into {@code destination}, one each in order. */
+    public void copyIndependentValuesTo(double[] destination) {
+        if (model.followers.length == 0) {
+            copyValuesTo(destination);
+            return;
+        }
+        copyValuesTo(expanded());
+        int[] joints = FollowerJoints.independent(model);
+        for (int i = 0; i < joints.length; i++) {
+            destination[i] = expanded[joints[i]];
+        }
+    }
+
+    /** Writes every joint's value into {@code all}: the independent ones given, then the followers'. */
+    public void expandIndependent(double[] independentValues, double[] all) {
+        if (model.followers.length == 0) {
+            System.arraycopy(independentValues, 0, all, 0, size);
+            return;
+        }
+        int[] joints = FollowerJoints.independent(model);
+        for (int i = 0; i < joints.length; i++) {
+            all[joints[i]] = independentValues[i];
+        }
+        FollowerJoints.apply(model, all);
+    }
+
+    /** Scratch of every joint's value, for the independent values' forms; made on first use. */
+    private double[] expanded() {
+        if (expanded == null || expanded.length < size) {
+            expanded = new double[size];
+        }
+        return expanded;
     }
 
     /**
@@ -782,6 +901,7 @@ public final class KinematicTree {
      */
     void setValuesWithinLimits(double[] source) {
         System.arraycopy(source, 0, value, 0, size);
+        FollowerJoints.apply(model, value);
         withinLimits = true;
         allChanged();
     }
@@ -802,7 +922,7 @@ public final class KinematicTree {
      * steps aim inside them; this also absorbs the last ulp of rounding), wrapping continuous joints.
      */
     public void setValues(double[] base, double[] step, double fraction) {
-        if (model.balls > 0 || valuesPending || framesPending) {
+        if (model.balls > 0 || valuesPending || framesPending || model.followers.length > 0) {
             for (int j = 0; j < size; j++) {
                 double v = base[j] + fraction * step[j];
                 value[j] = type[j] == CONTINUOUS ? wrap(v) : Math.max(minimum[j], Math.min(maximum[j],
@@ -811,6 +931,7 @@ public final class KinematicTree {
             if (model.balls > 0) {
                 projectBalls(value);
             }
+            FollowerJoints.apply(model, value);
             withinLimits = true;
             allChanged();
             return;

@@ -6,7 +6,8 @@ import static io.github.iksolver.engine.kinematics.KinematicTree.PRISMATIC;
  * A tree's Jacobians from its current frames: a position column {@code worldAxis_j × (E − p_j)}
  * (the axis itself for a prismatic joint), an orientation column {@code worldAxis_j} (0 for a
  * prismatic joint), zero for the joints that do not move the effector. Per radian (per metre),
- * world frame; columns laid out at {@code stride · j + offset}.
+ * world frame; columns laid out at {@code stride · j + offset}. A follower's column is folded into
+ * its leader's ({@link FollowerJoints}).
  */
 final class TreeJacobians {
     private TreeJacobians() {
@@ -24,11 +25,14 @@ final class TreeJacobians {
             for (int j = 0; j < tree.size; j++) {
                 positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
             }
-            return;
+        } else {
+            clearColumns(tree, columns, stride, offset);
+            for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
+                positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
+            }
         }
-        clearColumns(tree, columns, stride, offset);
-        for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
-            positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
+        if (tree.model.followers.length > 0) {
+            FollowerJoints.fold(tree.model, columns, stride, offset);
         }
     }
 
@@ -70,11 +74,14 @@ final class TreeJacobians {
             for (int j = 0; j < tree.size; j++) {
                 orientationColumn(tree, j, columns, stride * j + offset, scale);
             }
-            return;
+        } else {
+            clearColumns(tree, columns, stride, offset);
+            for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
+                orientationColumn(tree, j, columns, stride * j + offset, scale);
+            }
         }
-        clearColumns(tree, columns, stride, offset);
-        for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
-            orientationColumn(tree, j, columns, stride * j + offset, scale);
+        if (tree.model.followers.length > 0) {
+            FollowerJoints.fold(tree.model, columns, stride, offset);
         }
     }
 

@@ -54,6 +54,15 @@ final class TreeModel {
     double[] tipTranslation = new double[3];
     boolean[] tipTranslationOnly = {true};
 
+    /** The joints that follow another ({@link FollowerJoints}), in joint order; empty for most trees. */
+    int[] followers = new int[0];
+    /** Per follower: its leader ({@link FollowerJoints#HELD} for one outside the tree), multiplier and offset. */
+    int[] followedLeaders = new int[0];
+    double[] followMultipliers = new double[0];
+    double[] followOffsets = new double[0];
+    /** The joints that follow no other, in order; null until asked for after a change. */
+    int[] independent;
+
     /** An independent copy, to change while others keep reading this one. */
     TreeModel copy() {
         TreeModel copy = new TreeModel();
@@ -80,6 +89,10 @@ final class TreeModel {
         copy.tipRotation = tipRotation.clone();
         copy.tipTranslation = tipTranslation.clone();
         copy.tipTranslationOnly = tipTranslationOnly.clone();
+        copy.followers = followers.clone();
+        copy.followedLeaders = followedLeaders.clone();
+        copy.followMultipliers = followMultipliers.clone();
+        copy.followOffsets = followOffsets.clone();
         return copy;
     }
 

@@ -516,6 +516,10 @@ public final class RestartingSolver {
                 for (int j = chain.effectorJoint(stepper.errors().goal(i).effector); j >= 0
                         && !kept[j]; j = chain.parent(j)) {
                     kept[j] = true;
+                    int leader = chain.leaderOf(j);
+                    if (leader >= 0) {
+                        kept[leader] = true;
+                    }
                 }
             }
         }

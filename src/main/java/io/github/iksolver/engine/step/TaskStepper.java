@@ -380,13 +380,18 @@ public final class TaskStepper {
                     if (equations.free[j]) {
                         equations.fix(j, 0);
                     }
+                    int leader = chain.leaderOf(j);
+                    if (leader >= 0 && equations.free[leader]) {
+                        equations.fix(leader, 0);
+                    }
                 }
             }
         }
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] == level) {
                 for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
-                    if (equations.free[j]) {
+                    int leader = chain.leaderOf(j);
+                    if (equations.free[j] || leader >= 0 && equations.free[leader]) {
                         return true;
                     }
                 }

@@ -46,9 +46,13 @@ public final class UrdfReader {
     private UrdfReader() {
     }
 
-    /** One joint as the file gives it. */
+    /**
+     * One joint as the file gives it; {@code mimic} names the joint it mimics ("" for none), whose value times
+     * {@code multiplier} plus {@code offset} is its own.
+     */
     public record JointElement(String name, String type, String parent, String child, double[] rotation,
-                                double[] translation, double[] axis, double lower, double upper) {
+                                double[] translation, double[] axis, double lower, double upper, String mimic,
+                                double multiplier, double offset) {
     }
 
     /** The links and joints of a file, checked to form a forest. */
@@ -334,7 +338,20 @@ public final class UrdfReader {
         }
         double[] unit = length == 0 || length == 1 ? axis
                 : new double[] {axis[0] / length, axis[1] / length, axis[2] / length};
-        return new JointElement(name, type, parent, child, rotation, xyz, unit, lower, upper);
+        XmlElement mimic = element.child("mimic");
+        String leader = "";
+        double multiplier = 1;
+        double offset = 0;
+        if (mimic != null && !type.equals("fixed") && !type.equals("floating") && !type.equals("planar")) {
+            leader = required(mimic, "joint", where, " <mimic>");
+            multiplier = number(mimic, "multiplier", 1, where, " <mimic>");
+            offset = number(mimic, "offset", 0, where, " <mimic>");
+            if (leader.equals(name)) {
+                throw new UrdfReadException(where + " <mimic> names the joint itself");
+            }
+        }
+        return new JointElement(name, type, parent, child, rotation, xyz, unit, lower, upper, leader, multiplier,
+                offset);
     }
 
     /** The joints from the base to the tip, in order. */
@@ -424,6 +441,7 @@ public final class UrdfReader {
             throw new UrdfReadException(file + ": the robot from link '" + base + "' reaches " + chain.reach()
                     + ", beyond the largest reach iksolver takes (" + Validation.MAX_REACH + ")");
         }
+        followMimics(model, chain, names);
         RestPlacements.placeTheRest(model, base, placements);
         return new UrdfChain(chain, names, effectorNames, placements);
     }
@@ -492,6 +510,47 @@ public final class UrdfReader {
                     stack.push(new Step(child, child.child(), joint, rotation, translation));
                 }
             }
+        }
+    }
+
+    /**
+     * Makes each mimic joint of the tree follow the joint it mimics, through any chain of mimics (composed); one whose
+     * leader lies outside the tree holds its value at the leader's rest (0). A mimic that names no joint of the file,
+     * or that leads round in a loop, is read as none, its joint free: published files have both (a hand's fingers
+     * mimicking a joint named without its side's prefix), and the rest of such a robot is worth loading.
+     */
+    private static void followMimics(Model model, KinematicTree chain, List<String> names) {
+        boolean any = false;
+        for (JointElement joint : model.joints()) {
+            any |= !joint.mimic().isEmpty();
+        }
+        if (!any) {
+            return;
+        }
+        Map<String, JointElement> byName = new HashMap<>();
+        for (JointElement joint : model.joints()) {
+            byName.put(joint.name(), joint);
+        }
+        for (int j = 0; j < names.size(); j++) {
+            JointElement joint = byName.get(names.get(j));
+            if (joint == null || joint.mimic().isEmpty()) {
+                continue;
+            }
+            double multiplier = 1;
+            double offset = 0;
+            Set<String> seen = new HashSet<>();
+            JointElement at = joint;
+            while (at != null && !at.mimic().isEmpty() && seen.add(at.name())) {
+                // value(at) = m · value(leader) + o, so value(joint) = multiplier · (m · leader + o) + offset.
+                offset += multiplier * at.offset();
+                multiplier *= at.multiplier();
+                at = byName.get(at.mimic());
+            }
+            if (at == null || !at.mimic().isEmpty()) {
+                continue;
+            }
+            int leader = at.type().equals("fixed") ? -1 : names.indexOf(at.name());
+            chain.follow(j, leader, multiplier, offset);
         }
     }
 

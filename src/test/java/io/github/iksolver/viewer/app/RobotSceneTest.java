@@ -264,4 +264,17 @@ class RobotSceneTest {
         }
         assertTrue(scene.hudLines(Double.NaN).get(1).contains("DAMPED_LEAST_SQUARES"));
     }
+
+    @Test
+    void aMimicJointHasNoSliderAndItsLinkFollowsItsLeader() throws Exception {
+        RobotScene gripper = RobotScene.load(UrdfText.write(folder, "gripper.urdf", UrdfText.mimicGripper(1, 0)),
+                "base", List.of("left_tip", "right_tip"), List.of(), false);
+        JointPanel panel = new JointPanel(gripper);
+        long sliders = java.util.Arrays.stream(panel.getComponents()).filter(c -> c instanceof javax.swing.JSlider)
+                .count();
+        assertEquals(2, sliders, "the wrist and the left finger; the right one follows");
+        gripper.setJointValues(new double[] {0, 0.02});
+        Matrix4f right = gripper.system().getLinkTransform("right_tip");
+        assertEquals(-0.02f, right.get(1, 3), 1e-7f, "the right finger slid as far the other way");
+    }
 }
