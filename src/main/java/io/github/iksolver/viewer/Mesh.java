@@ -4,6 +4,7 @@ import io.github.iksolver.ik.BoneShape;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.arrays.FloatList;
+import io.github.iksolver.viewer.arrays.IntList;
 import io.github.iksolver.viewer.files.ModelFiles;
 
 import java.io.IOException;
@@ -319,20 +320,23 @@ public final class Mesh implements BoneShape {
      * triangle; every coordinate finite), shaded flat, in the default colour.
      */
     static Mesh ofTriangleSoup(String name, FloatList soup, MeshWarnings warnings) {
-        ObjParser raw = new ObjParser(new byte[0], 0, name, warnings);
-        for (int i = 0; i < soup.size(); i++) {
-            raw.positions.add(soup.get(i));
+        // The soup is the positions as it stands (adopted, not copied); each corner its own position.
+        int corners = soup.size() / 3;
+        IntList cornerPositions = new IntList(corners);
+        IntList cornerNormals = new IntList(corners);
+        IntList faceStarts = new IntList(corners / 3);
+        for (int corner = 0; corner < corners; corner++) {
+            if (corner % 3 == 0) {
+                faceStarts.add(corner);
+            }
+            cornerPositions.add(corner);
+            cornerNormals.add(-1);
         }
+        ObjParser raw = new ObjParser(name, soup, new FloatList(0), cornerPositions, cornerNormals, faceStarts,
+                warnings);
         raw.runStarts.add(0);
         raw.runMaterials.add(-1);
         raw.runSmoothing.add(0);
-        for (int corner = 0; corner < soup.size() / 3; corner++) {
-            if (corner % 3 == 0) {
-                raw.faceStarts.add(corner);
-            }
-            raw.cornerPositions.add(corner);
-            raw.cornerNormals.add(-1);
-        }
         return new Mesh(new MeshData(name, raw, new MaterialLibrary(), warnings.list()));
     }
 
