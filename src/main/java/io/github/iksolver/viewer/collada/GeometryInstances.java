@@ -3,6 +3,7 @@ package io.github.iksolver.viewer.collada;
 import io.github.iksolver.engine.xml.XmlTree;
 import io.github.iksolver.viewer.arrays.IntList;
 
+import java.lang.ref.SoftReference;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -25,7 +26,12 @@ final class GeometryInstances {
     private final Materials materials;
     private final ColladaMesh mesh;
     private final Map<Integer, Source> sources = new HashMap<>();
-    private final IntList indices = new IntList(1024);
+    /**
+     * The indices of one primitive, kept for the thread's next file as the read buffer is (softly: memory that is
+     * short lets it go), so that a robot's hundred meshes do not each grow a list of their own.
+     */
+    private static final ThreadLocal<SoftReference<IntList>> INDICES = new ThreadLocal<>();
+    private final IntList indices;
     private final IntList sizes = new IntList(64);
     private int[] cornerPositions = new int[16];
     private int[] cornerNormals = new int[16];
@@ -35,6 +41,13 @@ final class GeometryInstances {
         this.tree = document.tree;
         this.materials = materials;
         this.mesh = mesh;
+        SoftReference<IntList> kept = INDICES.get();
+        IntList reused = kept == null ? null : kept.get();
+        if (reused == null) {
+            reused = new IntList(1024);
+            INDICES.set(new SoftReference<>(reused));
+        }
+        this.indices = reused;
     }
 
     /** One instance being placed: its transform, and where each of its sources' vectors went in the output. */
