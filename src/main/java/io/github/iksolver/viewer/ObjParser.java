@@ -34,6 +34,16 @@ import java.util.Map;
  */
 final class ObjParser {
     private static final byte NEWLINE = '\n';
+    /** The largest file whose lists are sized by counting the whole of it (see the constructor). */
+    private static final int EXACT_BYTES = 2 << 20;
+    /** How many windows, and how long, the sizing pass counts along a larger file. */
+    private static final int WINDOWS = 16;
+    private static final int WINDOW_BYTES = 32 << 10;
+    /**
+     * How much more than the windows' counts, scaled, the lists are made for: a list that falls short doubles, and
+     * on the simulator corpus's largest file a twentieth fell short where three twentieths did not.
+     */
+    private static final double MARGIN = 1.15;
     private static final byte RETURN = '\r';
 
     /**
@@ -89,8 +99,12 @@ final class ObjParser {
         if (length >= 3 && (data[0] & 0xFF) == 0xEF && (data[1] & 0xFF) == 0xBB && (data[2] & 0xFF) == 0xBF) {
             position = 3;
         }
-        // One quick pass sizes every list exactly, so that none grows (and copies) while parsing.
-        Counts counts = Counts.of(data, position, length);
+        // A quick pass sizes every list, so that none grows (and copies) while parsing: over the whole of a file of
+        // up to EXACT_BYTES, exactly; over windows spread along a larger one (vertices come first in most files,
+        // faces last), scaled to its length with a margin: counting the whole of a large file cost its first, cold
+        // read a tenth of its time.
+        Counts counts = length - position <= EXACT_BYTES ? Counts.of(data, position, length)
+                : Counts.sampled(data, position, length);
         positions = new FloatList(3 * counts.vertices);
         normals = new FloatList(3 * counts.normals);
         cornerPositions = new IntList(counts.corners);
@@ -120,6 +134,35 @@ final class ObjParser {
      * continued.
      */
     private record Counts(int vertices, int normals, int faces, int corners) {
+        /** The counts of {@link #WINDOWS} windows spread evenly along the text, scaled to its length, with a margin. */
+        static Counts sampled(byte[] data, int from, int to) {
+            long vertices = 0;
+            long normals = 0;
+            long faces = 0;
+            long corners = 0;
+            long sampled = 0;
+            for (int w = 0; w < WINDOWS; w++) {
+                int start = (int) (from + (long) (to - from) * w / WINDOWS);
+                while (start > from && start < to && data[start - 1] != '\n' && data[start - 1] != '\r') {
+                    start++;
+                }
+                int end = Math.min(to, start + WINDOW_BYTES);
+                Counts window = of(data, start, end);
+                vertices += window.vertices;
+                normals += window.normals;
+                faces += window.faces;
+                corners += window.corners;
+                sampled += end - start;
+            }
+            double scale = MARGIN * (to - from) / Math.max(1, sampled);
+            return new Counts(bounded(vertices * scale), bounded(normals * scale), bounded(faces * scale),
+                    bounded(corners * scale));
+        }
+
+        private static int bounded(double count) {
+            return (int) Math.min(Integer.MAX_VALUE / 4, count);
+        }
+
         static Counts of(byte[] data, int from, int to) {
             int vertices = 0;
             int normals = 0;
