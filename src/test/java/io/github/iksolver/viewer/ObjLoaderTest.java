@@ -182,4 +182,17 @@ class ObjLoaderTest {
         assertEquals(0, empty.positionCount());
         assertEquals(0, empty.triangleCount());
     }
+
+    @Test
+    void aFileSizedBySamplingReadsEveryVertexAndFace() throws Exception {
+        // Over 2 MiB, vertices first and faces last: its lists are sized from windows spread along it.
+        Path file = folder.resolve("grid.obj");
+        io.github.iksolver.testing.LargeObj.write(file, 3_000_000);
+        int side = (int) Math.sqrt(3_000_000 / 160.0);
+        Mesh mesh = Mesh.load(file);
+        assertEquals(side * side, mesh.positionCount());
+        assertEquals(2 * (side - 1) * (side - 1), mesh.triangleCount(), "every quad, two triangles");
+        assertTrue(mesh.warnings().isEmpty());
+        assertEquals(-5, mesh.bounds().min().getX(), 1e-6);
+    }
 }
