@@ -183,9 +183,11 @@ public final class JointSystem {
      * Builds the whole robot of a URDF file, from its root link (the one link that is no joint's
      * child), with an end effector at the end of each limb, in the file's order. Of the leaf links
      * with a movable joint above them: a sensor, marker or bare frame (a name with camera, IMU,
-     * laser, display, LED, logo, visual, frame, ... as a word, unless it also names a tool) and a
-     * wheel are left out; a gripper's finger (below a joint that mimics or is mimicked, or a
-     * prismatic joint beside another on the same link) gives way to its hand, so that a gripper
+     * laser, display, LED, logo, visual, frame, ... as a word, unless it also names a tool), a
+     * wheel, and a side branch (a link fixed beside a joint the limb goes on through, such as a
+     * quadruped's collision-only shoulder link, unless it names a tool) are left out; a gripper's
+     * finger (below a joint that mimics or is mimicked, or a prismatic joint beside another on the
+     * same link) gives way to its hand, so that a gripper
      * is solved at its hand or at the tool frame on it; of several tips behind one movable joint
      * (a flange, a hand, its tool frame) the first named as a tool (tcp, tool, flange, ee, end
      * effector, grasp, gripper) is kept, else the first. The fingertips of a hand whose fingers

@@ -105,4 +105,17 @@ class DefaultTipsTest {
         assertEquals(List.of("camera_link"), JointSystem.fromUrdf(UrdfText.write(folder, "camera.urdf", onlyCamera))
                 .getEndEffectorNames(), "better the leaves than no tip at all");
     }
+
+    @Test
+    void aLinkFixedBesideAJointThatGoesOnIsNoTipButAWheeledLegsContactIs() throws Exception {
+        // A quadruped's leg as published: a collision-only shoulder link fixed to the hip beside the thigh joint,
+        // and the foot at the end; a wheeled leg's contact frame fixed beside its wheel's joint.
+        String body = links("body", "hip", "shoulder", "thigh", "foot", "ankle", "contact", "wheel")
+                + revolute("hip_joint", "body", "hip", 0) + fixed("shoulder_fixed", "hip", "shoulder", 0.05)
+                + revolute("thigh_joint", "hip", "thigh", 0.08) + fixed("foot_fixed", "thigh", "foot", -0.2)
+                + revolute("ankle_joint", "body", "ankle", -0.3) + fixed("contact_fixed", "ankle", "contact", -0.1)
+                + joint("wheel_joint", "continuous", "ankle", "wheel", origin(0, 0, -0.1) + axis(0, 1, 0));
+        assertEquals(List.of("foot", "contact"),
+                JointSystem.fromUrdf(UrdfText.write(folder, "legs.urdf", body)).getEndEffectorNames());
+    }
 }

@@ -1,6 +1,7 @@
 package io.github.iksolver.engine.urdf;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.HashSet;
 import java.util.IdentityHashMap;
 import java.util.List;
@@ -16,6 +17,10 @@ import java.util.Set;
  *       of the words of {@link #SENSOR_WORDS} (a camera, an IMU, a laser, a display, a LED, a
  *       logo, {@code ..._visual}, {@code ..._frame}) or {@link #WHEEL_WORDS}, unless it also names
  *       a tool ({@code tool_frame});</li>
+ *   <li>a side branch is left out: a leaf fixed to a link that the limb goes on past (another
+ *       branch of that link, or of a link between them, holds a movable joint), such as a
+ *       quadruped's collision-only shoulder link beside its thigh joint, unless it names a tool
+ *       (a hand's tool frame beside its fingers);</li>
  *   <li>a gripper's finger is left out for its hand: a leaf whose nearest movable joint mimics
  *       another joint, is mimicked, or is prismatic beside another prismatic joint on the same
  *       link stands for the link that joint hangs from (the hand), so that a gripper's tip is its
@@ -54,16 +59,19 @@ final class DefaultTips {
     static List<String> choose(UrdfReader.Model model, String base, List<String> leaves) {
         // The joints of a gripper driven as one: those that mimic another, and those mimicked.
         Set<String> mimics = new HashSet<>();
-        for (XmlElement element : model.robot().children()) {
-            XmlElement mimic = element.tag().equals("joint") ? element.child("mimic") : null;
-            if (mimic != null) {
-                mimics.add(element.attribute("name"));
-                mimics.add(mimic.attribute("joint"));
+        for (UrdfReader.JointElement joint : model.joints()) {
+            if (!joint.mimic().isEmpty()) {
+                mimics.add(joint.name());
+                mimics.add(joint.mimic());
             }
         }
+        Map<String, Boolean> moving = new HashMap<>();
         List<String> candidates = new ArrayList<>();
         for (String leaf : leaves) {
             if (!hasWord(leaf, TOOL_WORDS) && (hasWord(leaf, SENSOR_WORDS) || hasWord(leaf, WHEEL_WORDS))) {
+                continue;
+            }
+            if (!hasWord(leaf, TOOL_WORDS) && isSideBranch(model, base, leaf, moving)) {
                 continue;
             }
             String tip = leaf;
@@ -127,6 +135,49 @@ final class DefaultTips {
             prismatic += sibling.type().equals("prismatic") ? 1 : 0;
         }
         return prismatic >= 2;
+    }
+
+    /**
+     * Whether {@code leaf} hangs by fixed joints off the side of a limb: some link between it and its nearest movable
+     * joint carries another branch with a movable joint in it (a quadruped's collision-only shoulder link beside its
+     * thigh, a frame on a forearm beside the wrist), so that the limb goes on past it and it ends nothing.
+     */
+    private static boolean isSideBranch(UrdfReader.Model model, String base, String leaf, Map<String, Boolean> moving) {
+        String from = leaf;
+        while (!from.equals(base)) {
+            UrdfReader.JointElement joint = model.parentJointOf().get(from);
+            if (joint == null || !joint.type().equals("fixed")) {
+                return false;
+            }
+            for (UrdfReader.JointElement sibling : model.childJointsOf().getOrDefault(joint.parent(), List.of())) {
+                if (sibling != joint && movesBelow(model, sibling, moving)) {
+                    return true;
+                }
+            }
+            from = joint.parent();
+        }
+        return false;
+    }
+
+    /**
+     * Whether {@code joint} or a joint below it moves a limb on (a wheel's joint does not: a wheeled leg ends at its
+     * contact frame); known answers kept by the child link.
+     */
+    private static boolean movesBelow(UrdfReader.Model model, UrdfReader.JointElement joint,
+            Map<String, Boolean> moving) {
+        if (!joint.type().equals("fixed") && !hasWord(joint.child(), WHEEL_WORDS)) {
+            return true;
+        }
+        Boolean known = moving.get(joint.child());
+        if (known != null) {
+            return known;
+        }
+        boolean moves = false;
+        for (UrdfReader.JointElement child : model.childJointsOf().getOrDefault(joint.child(), List.of())) {
+            moves |= movesBelow(model, child, moving);
+        }
+        moving.put(joint.child(), moves);
+        return moves;
     }
 
     /** The nearest joint between {@code base} and {@code link} that moves it (not fixed), or null if none does. */

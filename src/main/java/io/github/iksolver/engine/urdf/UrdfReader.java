@@ -342,7 +342,7 @@ public final class UrdfReader {
         String leader = "";
         double multiplier = 1;
         double offset = 0;
-        if (mimic != null && !type.equals("fixed") && !type.equals("floating") && !type.equals("planar")) {
+        if (mimic != null) {
             leader = required(mimic, "joint", where, " <mimic>");
             multiplier = number(mimic, "multiplier", 1, where, " <mimic>");
             offset = number(mimic, "offset", 0, where, " <mimic>");
