@@ -7,54 +7,48 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * A robot description's XML as objects: tag, attributes, child elements (text is skipped), made
- * from the engine's {@link XmlTree} (its bytes read once by our own reader: no DTD, no entities,
- * nothing fetched). The URDF reader walks these; the JDK's XML parsers are slow to start in a
- * fresh JVM, which was most of what a user waited for a robot to load.
+ * A robot description's XML element as the URDF reader walks it: tag, attributes, child elements
+ * (text is skipped), a view of one element of the engine's {@link XmlTree} (its bytes read once by
+ * our own reader: no DTD, no entities, nothing fetched). Nothing is made until it is asked for:
+ * an attribute's text when it is read, a child's view when it is reached, so that the links,
+ * visuals and collisions of a robot loaded for its kinematics cost the reader nothing but their
+ * place in the tree. The JDK's XML parsers are slow to start in a fresh JVM, which was most of
+ * what a user waited for a robot to load.
  */
 public final class XmlElement {
-    private static final String[] NONE = new String[0];
+    private final XmlTree tree;
+    private final int element;
 
-    private final String tag;
-    /**
-     * Names and values side by side ({@code name, value, name, value, …}): an element has a few,
-     * and a map for each of a large file's hundred thousand elements cost more than reading them.
-     */
-    private final String[] attributes;
-    private final List<XmlElement> children;
-
-    private XmlElement(String tag, String[] attributes, int childCount) {
-        this.tag = tag;
-        this.attributes = attributes;
-        this.children = new ArrayList<>(childCount);
+    private XmlElement(XmlTree tree, int element) {
+        this.tree = tree;
+        this.element = element;
     }
 
     public String tag() {
-        return tag;
+        return tree.name(element);
     }
 
     /** @return the attribute's value, or "" if there is none */
     public String attribute(String name) {
-        for (int i = 0; i < attributes.length; i += 2) {
-            if (attributes[i].equals(name)) {
-                return attributes[i + 1];
-            }
-        }
-        return "";
+        return tree.attribute(element, name);
     }
 
+    /**
+     * @return the child elements, in order: views made afresh at each call (nothing is cached, so that an element is
+     *     as safe to share between threads as the tree it views, which nothing changes after it is read)
+     */
     public List<XmlElement> children() {
-        return children;
+        List<XmlElement> made = new ArrayList<>();
+        for (int child = tree.firstChild(element); child != XmlTree.NONE; child = tree.nextSibling(child)) {
+            made.add(new XmlElement(tree, child));
+        }
+        return made;
     }
 
     /** @return the first child element with this tag, or null */
     public XmlElement child(String childTag) {
-        for (XmlElement child : children) {
-            if (child.tag.equals(childTag)) {
-                return child;
-            }
-        }
-        return null;
+        int child = tree.child(element, childTag);
+        return child == XmlTree.NONE ? null : new XmlElement(tree, child);
     }
 
     /**
@@ -65,25 +59,6 @@ public final class XmlElement {
      */
     static XmlElement parse(byte[] bytes) throws XmlFormatException {
         XmlTree tree = XmlTree.parse(bytes, bytes.length);
-        int count = tree.elementCount();
-        XmlElement[] elements = new XmlElement[count];
-        // Elements are numbered in document order, so that a parent always comes before its children.
-        for (int e = 0; e < count; e++) {
-            int attributeCount = tree.attributeCount(e);
-            String[] attributes = attributeCount == 0 ? NONE : new String[2 * attributeCount];
-            for (int a = 0; a < attributeCount; a++) {
-                attributes[2 * a] = tree.attributeName(e, a);
-                attributes[2 * a + 1] = tree.attributeValue(e, a);
-            }
-            int childCount = 0;
-            for (int child = tree.firstChild(e); child != XmlTree.NONE; child = tree.nextSibling(child)) {
-                childCount++;
-            }
-            elements[e] = new XmlElement(tree.name(e), attributes, childCount);
-            if (tree.parent(e) != XmlTree.NONE) {
-                elements[tree.parent(e)].children.add(elements[e]);
-            }
-        }
-        return elements[tree.root()];
+        return new XmlElement(tree, tree.root());
     }
 }
