@@ -27,7 +27,10 @@ import java.util.List;
  * as one line of {@code name=value} words, or as one JSON object with {@code --json}. Every
  * solve is bounded by work, not time, so the same command gives the same answer, cold or warm,
  * on any number of threads. In a batch every line stands alone ({@link BatchRun}): a line that
- * cannot be read gets an {@code ERROR} line in its place and the exit status is 1.
+ * cannot be read gets an {@code ERROR} line in its place and the exit status is 1. With
+ * {@code --all}, one goal's every solution the search finds, one answer a line, nearest the start
+ * first; with {@code --near v1,...}, the solution nearest those values
+ * ({@code IkSolver.findSolutions} and {@code solveNearest}).
  */
 public final class SolveCommand {
     /** The command's name, the first argument. */
@@ -46,18 +49,24 @@ public final class SolveCommand {
             "                  with several tips a line names each goal's tip: --tip LINK GOAL --tip LINK GOAL",
             "  --threads N     how many threads a batch solves on (default: every core)",
             "  --json          one JSON object an answer instead of a line of name=value words",
+            "  --all           one goal's every solution found, one answer a line, nearest the start first",
+            "                  (a search: see IkSolver.findSolutions; none found: the closest configuration)",
+            "  --near v1,...   the solution nearest these values (radians or metres, one per joint), searched for",
             "An answer: the status (SOLVED, or BEST_EFFORT: the closest configuration found), each joint's value",
             "in the URDF's joint order, and the final position and orientation errors (the largest over the goals).",
             "A batch line that cannot be read is answered ERROR line=N and why "
                     + "({\"status\":\"ERROR\",\"line\":N,\"error\":...} with --json).",
             "Exit status: 0 when every goal was answered, 1 when some batch line was refused, 2 for a usage error.");
-    private static final List<String> COMMAND_OPTIONS = List.of("--batch", "--threads");
+    private static final List<String> COMMAND_OPTIONS = List.of("--batch", "--threads", "--near");
+    /** The most solutions {@code --all} answers. */
+    static final int MOST_SOLUTIONS = 64;
 
     private SolveCommand() {
     }
 
     /** What the command line said. */
-    private record Options(RobotFile robot, String batch, int threads, boolean json, List<String> goalWords) {
+    private record Options(RobotFile robot, String batch, int threads, boolean json, boolean all, String near,
+                           List<String> goalWords) {
     }
 
     /**
@@ -91,6 +100,8 @@ public final class SolveCommand {
         String batch = null;
         int threads = Runtime.getRuntime().availableProcessors();
         boolean json = false;
+        boolean all = false;
+        String near = null;
         List<String> goalWords = new ArrayList<>();
         String firstGoalOption = null;
         boolean threadsGiven = false;
@@ -99,6 +110,11 @@ public final class SolveCommand {
             if (option.equals("--json")) {
                 UsageException.once(json, option);
                 json = true;
+                continue;
+            }
+            if (option.equals("--all")) {
+                UsageException.once(all, option);
+                all = true;
                 continue;
             }
             boolean goalOption = GoalLine.OPTIONS.contains(option);
@@ -127,6 +143,9 @@ public final class SolveCommand {
                 UsageException.once(threadsGiven, option);
                 threadsGiven = true;
                 threads = threads(value);
+            } else if (option.equals("--near")) {
+                UsageException.once(near != null, option);
+                near = value;
             }
         }
         if (!robot.complete()) {
@@ -136,7 +155,13 @@ public final class SolveCommand {
             throw new UsageException("--batch " + batch + ": the goals come from the batch, not from "
                     + firstGoalOption);
         }
-        return new Options(robot, batch, threads, json, goalWords);
+        if (batch != null && (all || near != null)) {
+            throw new UsageException("--batch " + batch + ": " + (all ? "--all" : "--near") + " answers one goal");
+        }
+        if (all && near != null) {
+            throw new UsageException("--all and --near: the solutions come nearest the start first; give one");
+        }
+        return new Options(robot, batch, threads, json, all, near, goalWords);
     }
 
     private static int threads(String value) throws UsageException {
@@ -183,10 +208,36 @@ public final class SolveCommand {
             names[j] = Answers.name(robot.get(j).getName(), options.json);
         }
         double[] answer = new double[n];
-        IkSolver.Status status = line.solve(solver, start, answer);
+        if ((options.all || options.near != null) && line.goals().length != 1) {
+            throw new UsageException((options.all ? "--all" : "--near") + " answers a robot of one tip");
+        }
         StringBuilder text = new StringBuilder();
-        Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
-                solver.getOrientationError());
+        if (options.near != null) {
+            if (line.start() != null) {
+                throw new UsageException("--near and --start: the search starts at --near; give one");
+            }
+            double[] near = GoalLine.numbers("--near", options.near, n, GoalLine.MAX_COORDINATE);
+            IkSolver.Status status = solver.solveNearest(near, line.goals()[0], answer);
+            Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
+                    solver.getOrientationError());
+        } else if (options.all) {
+            double[][] solutions = solver.findSolutions(start, line.goals()[0], MOST_SOLUTIONS);
+            for (double[] solution : solutions) {
+                text.append(text.length() == 0 ? "" : System.lineSeparator());
+                Answers.write(text, options.json, IkSolver.Status.SOLVED, names, solution,
+                        solver.getPositionError(solution, line.goals()[0]),
+                        solver.getOrientationError(solution, line.goals()[0]));
+            }
+            if (solutions.length == 0) {
+                IkSolver.Status status = line.solve(solver, start, answer);
+                Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
+                        solver.getOrientationError());
+            }
+        } else {
+            IkSolver.Status status = line.solve(solver, start, answer);
+            Answers.write(text, options.json, status, names, answer, solver.getPositionError(),
+                    solver.getOrientationError());
+        }
         out.println(text);
         out.flush();
     }

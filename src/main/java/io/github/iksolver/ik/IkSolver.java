@@ -97,6 +97,8 @@ public final class IkSolver {
     private double orientationError;
     /** Made on the first {@link #solveAll}. */
     private BatchSolver<IkSolver> batch;
+    /** Made on the first solution search. */
+    private SolutionFinder finder;
 
     IkSolver(KinematicTree chain, long seed, List<String> jointNames, List<String> effectorNames) {
         this.chain = chain;
@@ -228,7 +230,140 @@ public final class IkSolver {
     void copySettingsTo(IkSolver other) {
         other.settings.copyFrom(settings);
         posture.copyTo(other.posture);
+        if (finder != null) {
+            finder.copyTo(other.finder());
+        }
     }
+
+    private SolutionFinder finder() {
+        if (finder == null) {
+            finder = new SolutionFinder(solver, stepper);
+        }
+        return finder;
+    }
+
+    /**
+     * Finds distinct solutions of a goal within the joint limits, nearest {@code near} first: one
+     * solve from {@code near}, then up to {@link #getSearchAttempts()} − 1 more from starts drawn
+     * evenly over the joints' ranges (reproducibly: from {@link #getSeed()}), each bounded by the
+     * work bound. Two solutions are one where every joint differs by at most 10⁻³ (radians, or
+     * metres), modulo a turn on a joint whose range is more than a turn; such a joint reports the
+     * value nearest {@code near}'s. The distance is Euclidean in joint space, weighted by
+     * {@link #setDistanceWeights}. The set is what the starts find: a solution whose basin no start
+     * fell in is missed, and more attempts find more. A search that finds none in its first four
+     * solves stops there (a goal out of reach). Afterwards the last solve's report
+     * ({@link #isReached}, the errors) is that of the nearest solution, or of the last solve where
+     * none was found.
+     *
+     * @param near the configuration the solutions are measured from, one value per joint
+     * @param goal what the end effector (effector 0) should reach
+     * @param maxSolutions how many solutions to return at most, at least 1: the nearest found
+     * @return the solutions, nearest first, each one value per joint; empty where none was found
+     * @throws IllegalArgumentException if {@code near} is null, of the wrong length or not finite, the goal is null,
+     *     or {@code maxSolutions < 1}
+     */
+    public double[][] findSolutions(double[] near, Goal goal, int maxSolutions) {
+        Validation.values("near", near, chain.independentCount());
+        Validation.notNull("goal", goal);
+        Validation.positiveCount("maxSolutions", maxSolutions);
+        goal.writeTo(target);
+        targets.setOnly(target);
+        return found(near, maxSolutions);
+    }
+
+    /**
+     * {@link #findSolutions(double[], Goal, int)} for several end effectors at once: {@code goals[k]}
+     * for effector {@code k}, null for one left free, as {@link #solve(double[], Goal[], double[])}
+     * takes them; a solution meets every goal.
+     *
+     * @param near the configuration the solutions are measured from, one value per joint
+     * @param goals one entry per end effector, at least one of them not null
+     * @param maxSolutions how many solutions to return at most, at least 1
+     * @return the solutions, nearest first; empty where none was found
+     * @throws IllegalArgumentException on a null, a wrong length, a non-finite value, no goal at all, or
+     *     {@code maxSolutions < 1}
+     */
+    public double[][] findSolutions(double[] near, Goal[] goals, int maxSolutions) {
+        checkGoals(near, goals, new double[chain.independentCount()]);
+        Validation.positiveCount("maxSolutions", maxSolutions);
+        targets.clear();
+        for (int k = 0; k < goals.length; k++) {
+            if (goals[k] != null) {
+                goals[k].writeTo(effectorTargets[k]);
+                targets.add(effectorTargets[k]);
+            }
+        }
+        return found(near, maxSolutions);
+    }
+
+    private double[][] found(double[] near, int most) {
+        SolutionFinder search = finder();
+        int count = search.find(chain, targets, settings, near, most);
+        double[][] solutions = new double[count][chain.independentCount()];
+        for (int i = 0; i < count; i++) {
+            search.solution(chain, i, solutions[i]);
+        }
+        if (count > 0) {
+            search.apply(chain, 0);
+        }
+        report();
+        return solutions;
+    }
+
+    /**
+     * Solves for the answer nearest {@code near} (TRAC-IK's "distance" mode) rather than the first
+     * found: the nearest of {@link #findSolutions(double[], Goal, int) the solutions a search finds};
+     * where it finds none, the closest configuration a solve from {@code near} reaches.
+     *
+     * @param near the configuration to stay near, one value per joint; the first solve starts there
+     * @param goal what the end effector should reach
+     * @param out receives the answer, within the limits; may be {@code near} itself
+     * @return {@link Status#SOLVED}, or {@link Status#BEST_EFFORT} where no solution was found
+     * @throws IllegalArgumentException if an array is null, of the wrong length or not finite, or the goal is null
+     */
+    public Status solveNearest(double[] near, Goal goal, double[] out) {
+        check("near", near, "goal", goal, "out", out);
+        goal.writeTo(target);
+        targets.setOnly(target);
+        SolutionFinder search = finder();
+        if (search.find(chain, targets, settings, near, 1) == 0) {
+            return solveTargets(near, out);
+        }
+        search.solution(chain, 0, out);
+        search.apply(chain, 0);
+        return report();
+    }
+
+    /**
+     * Sets each joint's weight in the distance of {@link #findSolutions} and {@link #solveNearest}:
+     * {@code sqrt(Σ weight_j · (q_j − near_j)²)}; 1 each by default.
+     *
+     * @param weights one weight per joint, each 0 or more (0: the joint's distance does not count); null for 1 each
+     * @throws IllegalArgumentException on a wrong length, or a weight negative or not finite
+     */
+    public void setDistanceWeights(double[] weights) {
+        finder().setWeights(chain, weights);
+    }
+
+    /** @return a copy of the distance weights, or null for the default of 1 each */
+    public double[] getDistanceWeights() {
+        return finder == null ? null : finder.weights();
+    }
+
+    /** @return how many solves a solution search makes at most; 128 by default */
+    public int getSearchAttempts() {
+        return finder == null ? SolutionFinder.DEFAULT_ATTEMPTS : finder.attempts();
+    }
+
+    /**
+     * @param attempts how many solves a solution search makes at most, at least 1 (the first from the configuration
+     *     it searches near)
+     * @throws IllegalArgumentException if {@code attempts < 1}
+     */
+    public void setSearchAttempts(int attempts) {
+        finder().setAttempts(attempts);
+    }
+
 
     /** {@link #solve} once its arguments are known to be good. */
     Status solveChecked(double[] start, Goal goal, double[] out) {
@@ -291,6 +426,11 @@ public final class IkSolver {
         }
         chain.copyIndependentValuesTo(out);
         // Measured again: the posture may have moved the joints since the solver's last evaluation.
+        return report();
+    }
+
+    /** Measures the chain's present values against the targets, for the report of the last solve. */
+    private Status report() {
         stepper.errors().evaluate(chain, targets, settings.rotationScale(chain));
         positionError = stepper.errors().positionError();
         orientationError = stepper.errors().orientationError();

@@ -1,5 +1,6 @@
 package io.github.iksolver.cli;
 
+import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.math.Point3Df;
@@ -20,6 +21,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Random;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -309,5 +311,44 @@ class SolveCommandTest {
         List<String> byJar = new ArrayList<>(List.of(ChildJvm.java(), "-jar", jar.toString()));
         byJar.addAll(List.of(arguments));
         assertEquals(onClassPath.output(), ChildJvm.run(byJar).output(), "java -jar");
+    }
+
+    @Test
+    void allAnswersEverySolutionFoundNearestTheStartFirstAndNearAnswersTheNearest() {
+        JointSystem robot = Robots.ur5();
+        IkSolver solver = robot.newSolver();
+        double[] truth = Robots.randomValues(new Random(21), solver);
+        double[] p = new double[3];
+        double[] q = new double[4];
+        solver.getEndEffectorPosition(truth, 0, p);
+        solver.getEndEffectorOrientation(truth, 0, q);
+        String pose = String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%s", p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+        String[] all = run("", with(UR5, "--pose", pose, "--all"));
+        assertEquals("0", all[0], all[2]);
+        String[] lines = all[1].trim().split("\\R");
+        assertEquals(solver.findSolutions(new double[6], Goal.pose(p[0], p[1], p[2], q[0], q[1], q[2], q[3]),
+                SolveCommand.MOST_SOLUTIONS).length, lines.length, "the library's set, one line each");
+        double previous = -1;
+        for (String line : lines) {
+            assertTrue(line.startsWith("SOLVED "), line);
+            double[] values = values(line, robot);
+            double[] reached = new double[3];
+            solver.getEndEffectorPosition(values, 0, reached);
+            assertTrue(Math.abs(reached[0] - p[0]) + Math.abs(reached[1] - p[1]) + Math.abs(reached[2] - p[2]) < 3e-5);
+            double distance = 0;
+            for (double v : values) {
+                distance += v * v;
+            }
+            assertTrue(distance >= previous, "nearest the start (zeros) first");
+            previous = distance;
+        }
+        String near = String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s", truth[0], truth[1], truth[2], truth[3],
+                truth[4], truth[5]);
+        String[] nearest = run("", with(UR5, "--pose", pose, "--near", near));
+        assertEquals("0", nearest[0], nearest[2]);
+        assertArrayEquals(truth, values(nearest[1], robot), 1e-6, "near the configuration that made it: itself");
+        String[] refused = run("", with(UR5, "--pose", pose, "--near", near, "--start", near));
+        assertEquals("2", refused[0]);
+        assertTrue(refused[2].contains("--near and --start"), refused[2]);
     }
 }

@@ -65,6 +65,21 @@ public final class EffectorGoal {
         priority = level;
     }
 
+    /**
+     * Becomes {@code source} with every tolerance divided by {@code factor}: the same goal, met more
+     * closely (a solution polished before it is compared with others).
+     */
+    public void setTightened(EffectorGoal source, double factor) {
+        double[] axes = new double[6];
+        for (int i = 0; i < 6; i++) {
+            axes[i] = source.axisTolerances[i] / factor;
+        }
+        set(source.hasPosition, source.hasOrientation, source.x, source.y, source.z, source.rotation,
+                source.distanceTolerance / factor, source.angleTolerance / factor, axes, source.weight,
+                source.priority);
+        effector = source.effector;
+    }
+
     /** A position, in any orientation, within {@code tolerance}. */
     public void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
         revision++;

@@ -485,21 +485,26 @@ public final class RestartingSolver {
             if (partial && kept[j] || !stepper.errors().movesGoal(j)) {
                 continue;
             }
-            double low;
-            double span;
-            if (chain.type(j) == KinematicTree.CONTINUOUS || chain.isBall(j)) {
-                // A ball's rotation vector drawn in a cube of ±π is any rotation; the step after
-                // it brings it within the ball's limits.
-                low = -Math.PI;
-                span = 2 * Math.PI;
-            } else {
-                // Limits wider than a turn repeat themselves; one turn of them is enough to sample.
-                low = chain.minimum(j);
-                double width = chain.maximum(j) - low;
-                span = chain.type(j) == KinematicTree.PRISMATIC ? width : Math.min(width, 2 * Math.PI);
-            }
-            chain.setValue(j, low + span * random.nextDouble());
+            chain.setValue(j, randomValue(chain, j, random));
         }
+    }
+
+    /** A value of joint {@code j} drawn evenly from its range: the restarts' draw, and a solution search's starts. */
+    static double randomValue(KinematicTree chain, int j, Random random) {
+        double low;
+        double span;
+        if (chain.type(j) == KinematicTree.CONTINUOUS || chain.isBall(j)) {
+            // A ball's rotation vector drawn in a cube of ±π is any rotation; the step after
+            // it brings it within the ball's limits.
+            low = -Math.PI;
+            span = 2 * Math.PI;
+        } else {
+            // Limits wider than a turn repeat themselves; one turn of them is enough to sample.
+            low = chain.minimum(j);
+            double width = chain.maximum(j) - low;
+            span = chain.type(j) == KinematicTree.PRISMATIC ? width : Math.min(width, 2 * Math.PI);
+        }
+        return low + span * random.nextDouble();
     }
 
     /** Marks the joints that move a reached goal's effector; returns whether some joint is left to redraw. */

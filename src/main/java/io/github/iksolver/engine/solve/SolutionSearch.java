@@ -1,0 +1,222 @@
+package io.github.iksolver.engine.solve;
+
+import io.github.iksolver.engine.goals.EffectorGoal;
+import io.github.iksolver.engine.goals.GoalSet;
+import io.github.iksolver.engine.kinematics.KinematicTree;
+import io.github.iksolver.engine.step.TaskStepper;
+
+import java.util.Arrays;
+import java.util.Random;
+
+/**
+ * The distinct solutions of one set of goals that a search finds, nearest a given configuration
+ * first: one solve from that configuration, then solves from starts drawn evenly over the joints'
+ * ranges (a joint that moves no goal keeps the given value), each solve the engine's own, with its
+ * work bound. Two solutions are one where every joint is within {@link #SAME} of the other's value,
+ * modulo a turn on a joint whose range is more than a turn; of such a joint, a solution reports
+ * the value nearest the given one within the limits. The distance is the weighted Euclidean one
+ * in joint space. A search that finds nothing in its first {@link #HOPELESS} solves stops there (a
+ * goal out of reach would spend every solve's whole work bound). Numerical: the set is what the
+ * starts find, and may miss a solution whose basin no start fell in.
+ */
+public final class SolutionSearch {
+    /** How close two solutions' joints must all be to count as one solution, in radians (metres for a slide). */
+    public static final double SAME = 1e-3;
+    /** How many solves in a row without a solution end a search that has found none. */
+    static final int HOPELESS = 4;
+    private static final double TURN = 2 * Math.PI;
+
+    private final RestartingSolver solver;
+    private final TaskStepper stepper;
+    private final Random random = new Random();
+    private double[][] solutions = new double[0][];
+    private double[] distances = new double[0];
+    private int count;
+    private double[] start = new double[0];
+    private double[] candidate = new double[0];
+    private double[] reference = new double[0];
+    /** The goals tightened for a polish, and the polish's settings. */
+    private EffectorGoal[] tight = new EffectorGoal[0];
+    private final GoalSet tightGoals = new GoalSet();
+    private final SolverSettings polishing = SolverSettings.forEngine();
+    /** How much more closely a polish meets the goals, and in how many steps at most. */
+    private static final double POLISH = 1e3;
+    private static final int POLISH_ITERATIONS = 30;
+
+    public SolutionSearch(RestartingSolver solver, TaskStepper stepper) {
+        this.solver = solver;
+        this.stepper = stepper;
+    }
+
+    /**
+     * Searches.
+     *
+     * @param near the configuration the solutions are measured from (every joint's value)
+     * @param weights each joint's weight in the distance (0 for a joint that is not counted, such as a follower)
+     * @param most how many solutions to keep, at least 1: the nearest ones found
+     * @param attempts how many solves, at least 1 (the first from {@code near})
+     * @return how many solutions were found, at most {@code most}
+     */
+    public int search(KinematicTree chain, GoalSet goals, SolverSettings settings, double[] near, double[] weights,
+            int most, int attempts) {
+        int n = chain.size();
+        if (start.length < n) {
+            start = new double[n];
+            candidate = new double[n];
+            reference = new double[n];
+        }
+        System.arraycopy(near, 0, reference, 0, n);
+        count = 0;
+        random.setSeed(settings.seed);
+        for (int attempt = 0; attempt < attempts; attempt++) {
+            if (attempt == 0) {
+                chain.setValues(reference);
+                chain.clampIntoLimits();
+            } else {
+                if (count > 0 && attempt % 2 == 0) {
+                    turned(chain, attempt / 2);
+                } else {
+                    for (int j = 0; j < n; j++) {
+                        start[j] = stepper.errors().movesGoal(j) ? RestartingSolver.randomValue(chain, j, random)
+                                : reference[j];
+                    }
+                }
+                chain.setValues(start);
+                chain.clampIntoLimits();
+            }
+            solver.solve(chain, goals, settings);
+            if (solver.reached()) {
+                polish(chain, goals, settings);
+                chain.copyValuesTo(candidate);
+                nearestTurns(chain, candidate);
+                keep(chain, candidate, weights, most);
+            } else if (count == 0 && attempt + 1 >= HOPELESS) {
+                break;
+            }
+        }
+        return count;
+    }
+
+    /**
+     * Into {@link #start}, variation {@code k} of the solutions found: one of them with one joint turned half a turn
+     * (a solution's neighbour in another branch lies across such a turn: an elbow or a wrist flipped), the solutions
+     * and joints taken in turn.
+     */
+    private void turned(KinematicTree chain, int k) {
+        double[] solution = solutions[k % count];
+        System.arraycopy(solution, 0, start, 0, chain.size());
+        int joint = (k / count) % chain.size();
+        if (chain.type(joint) != KinematicTree.PRISMATIC && !chain.isBall(joint)) {
+            start[joint] = KinematicTree.wrap(solution[joint] + Math.PI);
+        }
+    }
+
+    /**
+     * Meets the goals a thousand times more closely, from the solution found: solutions are compared joint by joint,
+     * and two met only to the tolerance can lie far apart in joints where the arm is near a singular pose. A polish
+     * that fails to get closer leaves the solution as it was found.
+     */
+    private void polish(KinematicTree chain, GoalSet goals, SolverSettings settings) {
+        if (tight.length < goals.count()) {
+            tight = Arrays.copyOf(tight, goals.count());
+        }
+        tightGoals.clear();
+        for (int i = 0; i < goals.count(); i++) {
+            if (tight[i] == null) {
+                tight[i] = new EffectorGoal();
+            }
+            tight[i].setTightened(goals.get(i), POLISH);
+            tightGoals.add(tight[i]);
+        }
+        chain.copyValuesTo(start);
+        polishing.copyFrom(settings);
+        polishing.maxIterations = POLISH_ITERATIONS;
+        solver.solve(chain, tightGoals, polishing);
+        if (!solver.reached()) {
+            chain.setValues(start);
+        }
+    }
+
+    /** Moves each joint whose range is more than a turn by whole turns to the value nearest the reference. */
+    private void nearestTurns(KinematicTree chain, double[] values) {
+        for (int j = 0; j < chain.size(); j++) {
+            if (!turnsFreely(chain, j)) {
+                continue;
+            }
+            double shifted = values[j] + TURN * Math.rint((reference[j] - values[j]) / TURN);
+            // Within the limits: one turn back toward the solution where the nearest lies beyond them.
+            if (shifted > chain.upperLimit(j)) {
+                shifted -= TURN;
+            } else if (shifted < chain.lowerLimit(j)) {
+                shifted += TURN;
+            }
+            if (shifted >= chain.lowerLimit(j) && shifted <= chain.upperLimit(j)) {
+                values[j] = shifted;
+            }
+        }
+    }
+
+    /** Whether joint {@code j}'s range is more than a turn: its values repeat, a turn apart. */
+    private static boolean turnsFreely(KinematicTree chain, int j) {
+        return chain.type(j) != KinematicTree.PRISMATIC && !chain.isBall(j)
+                && chain.upperLimit(j) - chain.lowerLimit(j) > TURN;
+    }
+
+    private void keep(KinematicTree chain, double[] values, double[] weights, int most) {
+        for (int s = 0; s < count; s++) {
+            if (same(chain, solutions[s], values)) {
+                return;
+            }
+        }
+        double distance = 0;
+        for (int j = 0; j < chain.size(); j++) {
+            double d = values[j] - reference[j];
+            distance += weights[j] * d * d;
+        }
+        distance = Math.sqrt(distance);
+        if (count == most && distance >= distances[count - 1]) {
+            return;
+        }
+        if (solutions.length < most) {
+            solutions = Arrays.copyOf(solutions, most);
+            distances = Arrays.copyOf(distances, most);
+        }
+        int at = count == most ? most - 1 : count++;
+        if (solutions[at] == null || solutions[at].length < values.length) {
+            solutions[at] = new double[values.length];
+        }
+        double[] kept = solutions[at];
+        System.arraycopy(values, 0, kept, 0, chain.size());
+        // Insertion into the sorted list: nearest first, the first found first among equals.
+        while (at > 0 && distances[at - 1] > distance) {
+            solutions[at] = solutions[at - 1];
+            distances[at] = distances[at - 1];
+            at--;
+        }
+        solutions[at] = kept;
+        distances[at] = distance;
+    }
+
+    private static boolean same(KinematicTree chain, double[] a, double[] b) {
+        for (int j = 0; j < chain.size(); j++) {
+            double d = a[j] - b[j];
+            if (turnsFreely(chain, j)) {
+                d = Math.IEEEremainder(d, TURN);
+            }
+            if (Math.abs(d) > SAME) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** @return solution {@code i} of the last search, nearest first: every joint's value */
+    public double[] solution(int i) {
+        return solutions[i];
+    }
+
+    /** @return the weighted distance of solution {@code i} from the configuration searched near */
+    public double distance(int i) {
+        return distances[i];
+    }
+}
