@@ -418,6 +418,12 @@ public final class IkSolver {
     }
 
     private Status solveTargets(double[] start, double[] out) {
+        if (settings.closedForm && targets.count() == 1 && finder().nearestClosedForm(chain, targets, settings, start)
+                > 0) {
+            finder.solution(chain, 0, out);
+            finder.apply(chain, 0);
+            return report();
+        }
         chain.setIndependentValues(start);
         solver.solve(chain, targets, settings);
         boolean reached = solver.reached();
@@ -650,6 +656,27 @@ public final class IkSolver {
         Validation.values("values", values, chain.independentCount());
         chain.setIndependentValues(values);
         chain.update();
+    }
+
+    /**
+     * @return whether an arm with a closed form is solved by it: a chain of six revolute joints whose second, third
+     *     and fourth axes are parallel and whose last two meet (the Universal Robots family), given a full pose;
+     *     true by default
+     */
+    public boolean isClosedForm() {
+        return settings.closedForm;
+    }
+
+    /**
+     * Turns the closed form on or off. On, {@link #solve(double[], Goal, double[])} answers a full pose on such an
+     * arm with its solution nearest the start (every solution within the limits considered), and
+     * {@link #findSolutions} returns every one; where none lies within the limits, or the arm is not of the family,
+     * the numerical engine answers as it does when the closed form is off.
+     *
+     * @param closedForm whether to use the closed form where the arm has one
+     */
+    public void setClosedForm(boolean closedForm) {
+        settings.closedForm = closedForm;
     }
 
     /** @return the seed of the restart generator */

@@ -63,6 +63,17 @@ final class SolutionFinder {
 
     /** Searches near {@code nearValues} (users' values); returns how many solutions it found. */
     int find(KinematicTree chain, GoalSet targets, SolverSettings settings, double[] nearValues, int most) {
+        prepare(chain, nearValues);
+        return search.search(chain, targets, settings, near, engineWeights, most, attempts);
+    }
+
+    /** The closed form's solution nearest {@code nearValues}, where the arm has one: 1, or 0 (see SolutionSearch). */
+    int nearestClosedForm(KinematicTree chain, GoalSet targets, SolverSettings settings, double[] nearValues) {
+        prepare(chain, nearValues);
+        return search.searchClosedForm(chain, targets, settings, near, engineWeights, 1);
+    }
+
+    private void prepare(KinematicTree chain, double[] nearValues) {
         int n = chain.size();
         if (near.length < n) {
             near = new double[n];
@@ -73,7 +84,6 @@ final class SolutionFinder {
         for (int i = 0; i < chain.independentCount(); i++) {
             engineWeights[chain.independentJoint(i)] = weights == null ? 1 : weights[i];
         }
-        return search.search(chain, targets, settings, near, engineWeights, most, attempts);
     }
 
     /** Copies solution {@code i} of the last search into {@code out}, one value per independent joint. */

@@ -60,6 +60,8 @@ class TreeSolveTest {
         JointSystem chain = Robots.ur5();
         JointSystem pair = twoUr5s();
         IkSolver single = Robots.workBounded(chain.newSolver());
+        // The numerical engine on both: the chain alone would otherwise be answered by its closed form.
+        single.setClosedForm(false);
         IkSolver tree = Robots.workBounded(pair.newSolver());
         assertEquals(12, tree.getNumJoints());
         Random random = new Random(42);

@@ -1,5 +1,6 @@
 package io.github.iksolver.engine.solve;
 
+import io.github.iksolver.engine.closedform.ThreeParallelArm;
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
@@ -10,14 +11,17 @@ import java.util.Random;
 
 /**
  * The distinct solutions of one set of goals that a search finds, nearest a given configuration
- * first: one solve from that configuration, then solves from starts drawn evenly over the joints'
- * ranges (a joint that moves no goal keeps the given value), each solve the engine's own, with its
- * work bound. Two solutions are one where every joint is within {@link #SAME} of the other's value,
- * modulo a turn on a joint whose range is more than a turn; of such a joint, a solution reports
- * the value nearest the given one within the limits. The distance is the weighted Euclidean one
- * in joint space. A search that finds nothing in its first {@link #HOPELESS} solves stops there (a
- * goal out of reach would spend every solve's whole work bound). Numerical: the set is what the
- * starts find, and may miss a solution whose basin no start fell in.
+ * first. On an arm with a closed form ({@link ThreeParallelArm}) and a full pose: every solution
+ * within the limits, at once. Elsewhere, numerically: one solve from that configuration, then
+ * solves from starts drawn evenly over the joints' ranges (a joint that moves no goal keeps the
+ * given value) or from a found solution with one joint turned half a turn, each solve the
+ * engine's own, with its work bound, each solution polished before it is compared. Two solutions
+ * are one where every joint is within {@link #SAME} of the other's value, modulo a turn on a joint
+ * whose range is more than a turn; of such a joint, a solution reports the value nearest the given
+ * one within the limits. The distance is the weighted Euclidean one in joint space. A numerical
+ * search that finds nothing in its first {@link #HOPELESS} solves stops there (a goal out of reach
+ * would spend every solve's whole work bound); its set is what the starts find, and may miss a
+ * solution whose basin no start fell in.
  */
 public final class SolutionSearch {
     /** How close two solutions' joints must all be to count as one solution, in radians (metres for a slide). */
@@ -35,6 +39,12 @@ public final class SolutionSearch {
     private double[] start = new double[0];
     private double[] candidate = new double[0];
     private double[] reference = new double[0];
+    /** The closed form of the chain last searched (null where it has none), and what it was fitted to. */
+    private ThreeParallelArm arm;
+    private KinematicTree fittedChain;
+    private long fittedRevision = -1;
+    private final double[][] closed = new double[8][6];
+    private final double[] position = new double[3];
     /** The goals tightened for a polish, and the polish's settings. */
     private EffectorGoal[] tight = new EffectorGoal[0];
     private final GoalSet tightGoals = new GoalSet();
@@ -60,13 +70,9 @@ public final class SolutionSearch {
     public int search(KinematicTree chain, GoalSet goals, SolverSettings settings, double[] near, double[] weights,
             int most, int attempts) {
         int n = chain.size();
-        if (start.length < n) {
-            start = new double[n];
-            candidate = new double[n];
-            reference = new double[n];
+        if (searchClosedForm(chain, goals, settings, near, weights, most) > 0) {
+            return count;
         }
-        System.arraycopy(near, 0, reference, 0, n);
-        count = 0;
         random.setSeed(settings.seed);
         for (int attempt = 0; attempt < attempts; attempt++) {
             if (attempt == 0) {
@@ -95,6 +101,78 @@ public final class SolutionSearch {
             }
         }
         return count;
+    }
+
+    /**
+     * The closed form's part of {@link #search} alone: every solution within the limits of a full pose on an arm
+     * with a closed form, nearest {@code near} first; 0 where the arm has none, the goals are not one full pose,
+     * {@code settings.closedForm} is off, or no solution lies within the limits.
+     */
+    public int searchClosedForm(KinematicTree chain, GoalSet goals, SolverSettings settings, double[] near,
+            double[] weights, int most) {
+        int n = chain.size();
+        if (start.length < n) {
+            start = new double[n];
+            candidate = new double[n];
+            reference = new double[n];
+        }
+        System.arraycopy(near, 0, reference, 0, n);
+        count = 0;
+        return settings.closedForm ? closedForm(chain, goals, settings, weights, most) : 0;
+    }
+
+    /**
+     * Every solution of a full pose on an arm with a closed form ({@link ThreeParallelArm}), those within the limits
+     * kept; none where the arm has none, the goals are not one full pose, or no solution lies within the limits (the
+     * numerical search then tries).
+     */
+    private int closedForm(KinematicTree chain, GoalSet goals, SolverSettings settings, double[] weights, int most) {
+        if (chain.structureRevision() != fittedRevision || fittedChain != chain) {
+            fittedChain = chain;
+            fittedRevision = chain.structureRevision();
+            arm = ThreeParallelArm.fit(chain);
+        }
+        if (arm == null || goals.count() != 1 || !goals.get(0).hasPosition || !goals.get(0).hasOrientation) {
+            return 0;
+        }
+        EffectorGoal goal = goals.get(0);
+        position[0] = goal.x;
+        position[1] = goal.y;
+        position[2] = goal.z;
+        int found = arm.solve(goal.rotation, position, closed);
+        for (int i = 0; i < found; i++) {
+            System.arraycopy(closed[i], 0, candidate, 0, 6);
+            nearestTurns(chain, candidate);
+            if (!withinLimits(chain, candidate)) {
+                continue;
+            }
+            if (arm.isExact()) {
+                keep(chain, candidate, weights, most);
+                continue;
+            }
+            chain.setValues(candidate);
+            stepper.errors().evaluate(chain, goals, settings.rotationScale(chain));
+            if (!stepper.errors().allReached()) {
+                // A chain only nearly of the family (axes parallel within the tolerance): polished numerically.
+                polish(chain, goals, settings);
+                stepper.errors().evaluate(chain, goals, settings.rotationScale(chain));
+                if (!stepper.errors().allReached()) {
+                    continue;
+                }
+                chain.copyValuesTo(candidate);
+            }
+            keep(chain, candidate, weights, most);
+        }
+        return count;
+    }
+
+    private static boolean withinLimits(KinematicTree chain, double[] values) {
+        for (int j = 0; j < chain.size(); j++) {
+            if (values[j] < chain.lowerLimit(j) || values[j] > chain.upperLimit(j)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**
@@ -140,7 +218,7 @@ public final class SolutionSearch {
     /** Moves each joint whose range is more than a turn by whole turns to the value nearest the reference. */
     private void nearestTurns(KinematicTree chain, double[] values) {
         for (int j = 0; j < chain.size(); j++) {
-            if (!turnsFreely(chain, j)) {
+            if (Math.abs(values[j] - reference[j]) <= Math.PI || !turnsFreely(chain, j)) {
                 continue;
             }
             double shifted = values[j] + TURN * Math.rint((reference[j] - values[j]) / TURN);

@@ -42,6 +42,8 @@ public final class SolverSettings {
     public Duration timeBudget;
     long budgetNanos = Long.MAX_VALUE;
     public long seed = SEED;
+    /** Whether an arm with a closed form is solved by it (see {@code SolutionSearch}); on by default. */
+    public boolean closedForm = true;
 
     private SolverSettings(int maxIterations) {
         this.maxIterations = maxIterations;
@@ -66,6 +68,7 @@ public final class SolverSettings {
         timeBudget = other.timeBudget;
         budgetNanos = other.budgetNanos;
         seed = other.seed;
+        closedForm = other.closedForm;
     }
 
     public void setTimeBudget(Duration budget) {

@@ -1,0 +1,110 @@
+package io.github.iksolver.engine.closedform;
+
+/**
+ * The geometric subproblems of closed-form inverse kinematics (after Paden and Kahan, as IK-Geo
+ * states them), on unit axes {@code k}: each reduced to {@code A cos θ + B sin θ = C}, whose
+ * solutions {@link #angles} writes. Allocation-free.
+ */
+final class Subproblems {
+    /** Below this, a length or a trigonometric amplitude counts as zero: the subproblem is degenerate. */
+    static final double DEGENERATE = 1e-12;
+
+    private Subproblems() {
+    }
+
+    /**
+     * Subproblem 1: the θ that turns {@code p} about {@code k} onto {@code q}'s direction in the
+     * plane across {@code k}. NaN where {@code p} lies along {@code k} (any θ would do: a singular pose).
+     */
+    static double turn(double[] k, double[] p, double[] q) {
+        double kp = dot(k, p);
+        double kq = dot(k, q);
+        double px = p[0] - kp * k[0];
+        double py = p[1] - kp * k[1];
+        double pz = p[2] - kp * k[2];
+        double qx = q[0] - kq * k[0];
+        double qy = q[1] - kq * k[1];
+        double qz = q[2] - kq * k[2];
+        if (px * px + py * py + pz * pz < DEGENERATE * DEGENERATE) {
+            return Double.NaN;
+        }
+        double cross = k[0] * (py * qz - pz * qy) + k[1] * (pz * qx - px * qz) + k[2] * (px * qy - py * qx);
+        return Math.atan2(cross, px * qx + py * qy + pz * qz);
+    }
+
+    /**
+     * Subproblem 4: the θ with {@code h · rot(k, θ) p = delta}; writes up to two into
+     * {@code out} and returns how many (0 where none exists).
+     */
+    static int projected(double[] h, double[] k, double[] p, double delta, double[] out) {
+        double hk = dot(h, k);
+        double kp = dot(k, p);
+        double a = dot(h, p) - hk * kp;
+        return angles(a, triple(h, k, p), delta - hk * kp, out);
+    }
+
+    /**
+     * Subproblem 3: the θ with {@code |a + rot(k, θ) b| = distance}; writes up to two into
+     * {@code out} and returns how many.
+     */
+    static int distance(double[] k, double[] a, double[] b, double distance, double[] out) {
+        double ka = dot(k, a);
+        double kb = dot(k, b);
+        double cosine = dot(a, b) - ka * kb;
+        double sine = triple(a, k, b);
+        double c = (distance * distance - dot(a, a) - dot(b, b)) / 2 - ka * kb;
+        return angles(cosine, sine, c, out);
+    }
+
+    /**
+     * The θ in {@code (-π, π]} with {@code a cos θ + b sin θ = c}: two, one where they meet (within rounding), or
+     * none.
+     */
+    static int angles(double a, double b, double c, double[] out) {
+        // Not Math.hypot: its care for overflow costs several times a square root, and these are lengths of a metre.
+        double amplitude = Math.sqrt(a * a + b * b);
+        if (amplitude < DEGENERATE) {
+            return 0;
+        }
+        double ratio = c / amplitude;
+        if (Math.abs(ratio) > 1 + 1e-12) {
+            return 0;
+        }
+        double phase = Math.atan2(b, a);
+        double spread = Math.acos(Math.max(-1, Math.min(1, ratio)));
+        out[0] = wrap(phase + spread);
+        if (spread < 1e-12) {
+            return 1;
+        }
+        out[1] = wrap(phase - spread);
+        return 2;
+    }
+
+    /** {@code a · (k × b)}. */
+    static double triple(double[] a, double[] k, double[] b) {
+        return a[0] * (k[1] * b[2] - k[2] * b[1]) + a[1] * (k[2] * b[0] - k[0] * b[2])
+                + a[2] * (k[0] * b[1] - k[1] * b[0]);
+    }
+
+    static double dot(double[] a, double[] b) {
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    }
+
+    /** {@code out = rot(k, θ) v} (Rodrigues); {@code out} may not be {@code v}. */
+    static void rotate(double[] k, double theta, double[] v, double[] out) {
+        rotate(k, Math.cos(theta), Math.sin(theta), v, out);
+    }
+
+    /** {@link #rotate(double[], double, double[], double[])} by an angle's cosine and sine, known already. */
+    static void rotate(double[] k, double c, double s, double[] v, double[] out) {
+        double kv = dot(k, v);
+        out[0] = c * v[0] + s * (k[1] * v[2] - k[2] * v[1]) + (1 - c) * kv * k[0];
+        out[1] = c * v[1] + s * (k[2] * v[0] - k[0] * v[2]) + (1 - c) * kv * k[1];
+        out[2] = c * v[2] + s * (k[0] * v[1] - k[1] * v[0]) + (1 - c) * kv * k[2];
+    }
+
+    static double wrap(double angle) {
+        double wrapped = Math.IEEEremainder(angle, 2 * Math.PI);
+        return wrapped <= -Math.PI ? wrapped + 2 * Math.PI : wrapped;
+    }
+}
