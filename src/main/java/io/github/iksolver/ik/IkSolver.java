@@ -659,9 +659,9 @@ public final class IkSolver {
     }
 
     /**
-     * @return whether an arm with a closed form is solved by it: a chain of six revolute joints whose second, third
-     *     and fourth axes are parallel and whose last two meet (the Universal Robots family), given a full pose;
-     *     true by default
+     * @return whether an arm with a closed form is solved by it, given a full pose: a chain of six revolute joints
+     *     whose second, third and fourth axes are parallel and whose last two meet (the Universal Robots family),
+     *     or whose second and third are parallel and last three meet (a spherical wrist); true by default
      */
     public boolean isClosedForm() {
         return settings.closedForm;

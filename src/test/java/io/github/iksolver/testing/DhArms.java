@@ -18,9 +18,12 @@ public final class DhArms {
         {0, -0.24365, -0.21325, 0, 0, 0}, {Math.PI / 2, 0, 0, Math.PI / 2, -Math.PI / 2, 0}};
     public static final double[][] UR5E = {{0.1625, 0, 0, 0.1333, 0.0997, 0.0996},
         {0, -0.425, -0.3922, 0, 0, 0}, {Math.PI / 2, 0, 0, Math.PI / 2, -Math.PI / 2, 0}};
-    /** The Puma 560's table (after Craig, in the standard convention): a spherical wrist, not of the UR family. */
+    /** The Puma 560's table (in the standard convention, as Corke's toolbox gives it): a spherical wrist. */
     public static final double[][] PUMA560 = {{0, 0, 0.15005, 0.4318, 0, 0}, {0, 0.4318, 0.0203, 0, 0, 0},
         {Math.PI / 2, 0, -Math.PI / 2, Math.PI / 2, -Math.PI / 2, 0}};
+    /** ABB's IRB 140 (its published table): a spherical wrist with a shoulder offset and a tool flange. */
+    public static final double[][] IRB140 = {{0.352, 0, 0, 0.380, 0, 0.065}, {0.070, 0.360, 0, 0, 0, 0},
+        {-Math.PI / 2, 0, -Math.PI / 2, Math.PI / 2, -Math.PI / 2, 0}};
 
     private DhArms() {
     }

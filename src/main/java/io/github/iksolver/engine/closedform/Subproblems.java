@@ -107,4 +107,62 @@ final class Subproblems {
         double wrapped = Math.IEEEremainder(angle, 2 * Math.PI);
         return wrapped <= -Math.PI ? wrapped + 2 * Math.PI : wrapped;
     }
+
+    /** {@code out = rot(k, θ)}, row-major. */
+    static void rotationAbout(double[] k, double theta, double[] out) {
+        double c = Math.cos(theta);
+        double s = Math.sin(theta);
+        double t = 1 - c;
+        out[0] = t * k[0] * k[0] + c;
+        out[1] = t * k[0] * k[1] - s * k[2];
+        out[2] = t * k[0] * k[2] + s * k[1];
+        out[3] = t * k[0] * k[1] + s * k[2];
+        out[4] = t * k[1] * k[1] + c;
+        out[5] = t * k[1] * k[2] - s * k[0];
+        out[6] = t * k[0] * k[2] - s * k[1];
+        out[7] = t * k[1] * k[2] + s * k[0];
+        out[8] = t * k[2] * k[2] + c;
+    }
+
+    /** {@code out = a · b} (3 × 3, row-major); {@code out} may not be {@code a} or {@code b}. */
+    static void multiply(double[] a, double[] b, double[] out) {
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                out[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
+            }
+        }
+    }
+
+    /** {@code out = R · R0ᵀ}: a pose's rotation with the effector's rotation at zero taken off (the turns alone). */
+    static void withoutRest(double[] rotation, double[] rest, double[] out) {
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                out[3 * r + c] = rotation[3 * r] * rest[3 * c] + rotation[3 * r + 1] * rest[3 * c + 1]
+                        + rotation[3 * r + 2] * rest[3 * c + 2];
+            }
+        }
+    }
+
+    /** @return a unit vector across the unit axis {@code k}: what an angle about {@code k} is read by */
+    static double[] across(double[] k) {
+        double[] seed = Math.abs(k[0]) < 0.9 ? new double[] {1, 0, 0} : new double[] {0, 1, 0};
+        double along = dot(seed, k);
+        double[] across = {seed[0] - along * k[0], seed[1] - along * k[1], seed[2] - along * k[2]};
+        double length = Math.sqrt(dot(across, across));
+        for (int i = 0; i < 3; i++) {
+            across[i] /= length;
+        }
+        return across;
+    }
+
+    /**
+     * {@code out = position − turn · offset − origin}: where a point fixed to the last link (the wrist's) must be,
+     * measured from the first joint's place, for the effector to be at {@code position} turned by {@code turn}.
+     */
+    static void pointBefore(double[] position, double[] turn, double[] offset, double[] origin, double[] out) {
+        for (int r = 0; r < 3; r++) {
+            out[r] = position[r] - turn[3 * r] * offset[0] - turn[3 * r + 1] * offset[1] - turn[3 * r + 2] * offset[2]
+                    - origin[r];
+        }
+    }
 }

@@ -1,7 +1,5 @@
 package io.github.iksolver.engine.closedform;
 
-import io.github.iksolver.engine.kinematics.KinematicTree;
-
 import static io.github.iksolver.engine.closedform.Subproblems.dot;
 import static io.github.iksolver.engine.closedform.Subproblems.rotate;
 import static io.github.iksolver.engine.closedform.Subproblems.wrap;
@@ -16,15 +14,11 @@ import static io.github.iksolver.engine.closedform.Subproblems.wrap;
  * a singularity (the wrist straight, the elbow stretched) gives fewer; the numerical engine
  * covers those.
  *
- * <p>Found from the chain's geometry at zero, within {@link #PARALLEL} for "parallel" and
- * {@link #MEET} (times the reach) for "meet". One per solver: the scratch arrays are its own.
+ * <p>Found from the chain's geometry at zero, within {@link ArmGeometry#PARALLEL} for "parallel"
+ * and {@link ArmGeometry#MEET} (times the reach) for "meet". One per solver: the scratch arrays
+ * are its own.
  */
-public final class ThreeParallelArm {
-    /** How far from parallel (the sine of the angle) two axes may be and count as parallel. */
-    public static final double PARALLEL = 1e-9;
-    /** How far apart, as a share of the reach, two axes may pass and count as meeting. */
-    public static final double MEET = 1e-9;
-
+public final class ThreeParallelArm implements ClosedForm {
     private final double[] h1;
     private final double[] h2;
     private final double[] h5;
@@ -69,138 +63,48 @@ public final class ThreeParallelArm {
         this.s3 = s3;
         this.s4 = s4;
         o1 = points[0];
-        p12 = minus(points[1], points[0]);
-        p23 = minus(points[2], points[1]);
-        p34 = minus(points[3], points[2]);
-        p45 = minus(wrist, points[3]);
-        p6t = minus(effector, wrist);
+        p12 = ArmGeometry.minus(points[1], points[0]);
+        p23 = ArmGeometry.minus(points[2], points[1]);
+        p34 = ArmGeometry.minus(points[3], points[2]);
+        p45 = ArmGeometry.minus(wrist, points[3]);
+        p6t = ArmGeometry.minus(effector, wrist);
         this.rest = rest;
         height = dot(h2, p12) + dot(h2, p23) + dot(h2, p34) + dot(h2, p45);
-        double[] seed = Math.abs(h2[0]) < 0.9 ? new double[] {1, 0, 0} : new double[] {0, 1, 0};
-        double along = dot(seed, h2);
-        across = new double[] {seed[0] - along * h2[0], seed[1] - along * h2[1], seed[2] - along * h2[2]};
-        double length = Math.sqrt(dot(across, across));
-        for (int i = 0; i < 3; i++) {
-            across[i] /= length;
-        }
+        across = Subproblems.across(h2);
     }
 
     /** @return the arm's closed form, or null where the chain is not of this family */
-    public static ThreeParallelArm fit(KinematicTree chain) {
-        if (chain.size() != 6 || !chain.isSerial() || chain.effectorCount() != 1 || chain.hasFollowers()) {
+    static ThreeParallelArm fit(ArmGeometry arm) {
+        if (!arm.parallel(1, 2) || !arm.parallel(1, 3) || arm.parallel(0, 1) || arm.parallel(4, 5)
+                || arm.parallel(1, 4) || arm.gap(4, 5) > ArmGeometry.MEET) {
             return null;
         }
-        for (int j = 0; j < 6; j++) {
-            if (chain.type(j) != KinematicTree.REVOLUTE && chain.type(j) != KinematicTree.CONTINUOUS) {
-                return null;
-            }
-        }
-        KinematicTree zero = chain.copy();
-        zero.setValues(new double[6]);
-        zero.update();
-        double[][] axes = new double[6][3];
-        double[][] points = new double[6][3];
-        for (int j = 0; j < 6; j++) {
-            for (int c = 0; c < 3; c++) {
-                axes[j][c] = zero.worldAxis(j, c);
-                points[j][c] = zero.position(j, c);
-            }
-        }
-        double[] effector = {zero.effector(0, 0), zero.effector(0, 1), zero.effector(0, 2)};
-        double[] rest = new double[9];
-        for (int r = 0; r < 3; r++) {
-            for (int c = 0; c < 3; c++) {
-                rest[3 * r + c] = zero.effectorRotation(0, r, c);
-            }
-        }
-        if (!parallel(axes[1], axes[2]) || !parallel(axes[1], axes[3]) || parallel(axes[0], axes[1])
-                || parallel(axes[4], axes[5]) || parallel(axes[1], axes[4])) {
-            return null;
-        }
-        double scale = Math.max(1, chain.reach());
-        double[] wrist = meeting(points[4], axes[4], points[5], axes[5], MEET * scale);
-        if (wrist == null) {
-            return null;
-        }
-        double deviation = Math.max(Math.max(sine(axes[1], axes[2]), sine(axes[1], axes[3])),
-                gap(points[4], axes[4], points[5], axes[5]) / scale);
-        return new ThreeParallelArm(axes, points, wrist, effector, rest, Math.signum(dot(axes[2], axes[1])),
-                Math.signum(dot(axes[3], axes[1])), deviation);
+        double[] wrist = arm.nearest(4, 5);
+        double deviation = Math.max(Math.max(arm.sine(1, 2), arm.sine(1, 3)), arm.gap(4, 5));
+        return new ThreeParallelArm(arm.axes, arm.points, wrist, arm.effector, arm.rest,
+                Math.signum(dot(arm.axes[2], arm.axes[1])), Math.signum(dot(arm.axes[3], arm.axes[1])), deviation);
     }
 
-    private static boolean parallel(double[] a, double[] b) {
-        return sine(a, b) <= PARALLEL;
-    }
-
-    private static double sine(double[] a, double[] b) {
-        double x = a[1] * b[2] - a[2] * b[1];
-        double y = a[2] * b[0] - a[0] * b[2];
-        double z = a[0] * b[1] - a[1] * b[0];
-        return Math.sqrt(x * x + y * y + z * z);
-    }
-
-    /** How far apart two lines pass (a point and a unit direction each; not parallel). */
-    private static double gap(double[] pa, double[] da, double[] pb, double[] db) {
-        double[] normal = {da[1] * db[2] - da[2] * db[1], da[2] * db[0] - da[0] * db[2], da[0] * db[1] - da[1] * db[0]};
-        double[] r = minus(pa, pb);
-        return Math.abs(dot(r, normal)) / Math.sqrt(dot(normal, normal));
-    }
-
-    /**
-     * @return whether the chain is of the family to rounding (its "parallel" axes and the meeting within 10⁻¹³): its
-     *     solutions then meet a pose to rounding, and need no check or polish
-     */
+    /** Of the family to rounding: its "parallel" axes and its meeting within 10⁻¹³. */
+    @Override
     public boolean isExact() {
         return deviation <= 1e-13;
     }
 
-    /** The point where two lines (a point and a unit direction each) meet, or null where they pass farther apart. */
-    private static double[] meeting(double[] pa, double[] da, double[] pb, double[] db, double tolerance) {
-        double[] r = minus(pa, pb);
-        double b = dot(da, db);
-        double denominator = 1 - b * b;
-        double ra = dot(da, r);
-        double rb = dot(db, r);
-        double t = (b * rb - ra) / denominator;
-        double s = (rb - b * ra) / denominator;
-        double[] onA = {pa[0] + t * da[0], pa[1] + t * da[1], pa[2] + t * da[2]};
-        double[] onB = {pb[0] + s * db[0], pb[1] + s * db[1], pb[2] + s * db[2]};
-        double[] gap = minus(onA, onB);
-        return Math.sqrt(dot(gap, gap)) <= tolerance ? onA : null;
-    }
-
-    private static double[] minus(double[] a, double[] b) {
-        return new double[] {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-    }
-
-    /**
-     * Every solution of a full pose.
-     *
-     * @param rotation the effector's rotation, row-major
-     * @param position the effector's position
-     * @param out receives the solutions, six angles each in {@code (-π, π]}: at least eight rows of six
-     * @return how many solutions were written, 0 to 8
-     */
+    @Override
     public int solve(double[] rotation, double[] position, double[][] out) {
         // R06 = R · R0ᵀ: the turns alone.
-        for (int r = 0; r < 3; r++) {
-            for (int c = 0; c < 3; c++) {
-                turn[3 * r + c] = rotation[3 * r] * rest[3 * c] + rotation[3 * r + 1] * rest[3 * c + 1]
-                        + rotation[3 * r + 2] * rest[3 * c + 2];
-            }
-        }
+        Subproblems.withoutRest(rotation, rest, turn);
         // d = p − R06 p6t − o1 = R01 (p12 + R12 p23 + R13 p34 + R14 p45).
-        for (int r = 0; r < 3; r++) {
-            d[r] = position[r] - turn[3 * r] * p6t[0] - turn[3 * r + 1] * p6t[1] - turn[3 * r + 2] * p6t[2] - o1[r];
-        }
+        Subproblems.pointBefore(position, turn, p6t, o1, d);
         int count = 0;
         int firsts = Subproblems.projected(h2, h1, d, height, first);
         for (int a = 0; a < firsts; a++) {
             // h2 · rot(h1, −q1) d = height.
             double q1 = wrap(-first[a]);
             // M = R01ᵀ R06 = rot(h2, θ) rot(h5, q5) rot(h6, q6).
-            rotationAbout(h1, -q1, firstTurnBack);
-            multiply(firstTurnBack, turn, m);
+            Subproblems.rotationAbout(h1, -q1, firstTurnBack);
+            Subproblems.multiply(firstTurnBack, turn, m);
             // h2 · M h6 = h2 · rot(h5, q5) h6.
             double delta = h2[0] * (m[0] * h6[0] + m[1] * h6[1] + m[2] * h6[2])
                     + h2[1] * (m[3] * h6[0] + m[4] * h6[1] + m[5] * h6[2])
@@ -262,33 +166,4 @@ public final class ThreeParallelArm {
         }
         return count;
     }
-
-    /** {@code out = rot(k, θ)}, row-major. */
-    private static void rotationAbout(double[] k, double theta, double[] out) {
-        double c = Math.cos(theta);
-        double s = Math.sin(theta);
-        double t = 1 - c;
-        out[0] = t * k[0] * k[0] + c;
-        out[1] = t * k[0] * k[1] - s * k[2];
-        out[2] = t * k[0] * k[2] + s * k[1];
-        out[3] = t * k[0] * k[1] + s * k[2];
-        out[4] = t * k[1] * k[1] + c;
-        out[5] = t * k[1] * k[2] - s * k[0];
-        out[6] = t * k[0] * k[2] - s * k[1];
-        out[7] = t * k[1] * k[2] + s * k[0];
-        out[8] = t * k[2] * k[2] + c;
-    }
-
-    /** {@code out = a · b} (3 × 3, row-major); {@code out} may be {@code a}. */
-    private void multiply(double[] a, double[] b, double[] out) {
-        double[] product = scratch;
-        for (int r = 0; r < 3; r++) {
-            for (int c = 0; c < 3; c++) {
-                product[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
-            }
-        }
-        System.arraycopy(product, 0, out, 0, 9);
-    }
-
-    private final double[] scratch = new double[9];
 }

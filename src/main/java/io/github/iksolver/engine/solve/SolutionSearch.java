@@ -1,6 +1,6 @@
 package io.github.iksolver.engine.solve;
 
-import io.github.iksolver.engine.closedform.ThreeParallelArm;
+import io.github.iksolver.engine.closedform.ClosedForm;
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
@@ -11,7 +11,7 @@ import java.util.Random;
 
 /**
  * The distinct solutions of one set of goals that a search finds, nearest a given configuration
- * first. On an arm with a closed form ({@link ThreeParallelArm}) and a full pose: every solution
+ * first. On an arm with a closed form ({@link ClosedForm}) and a full pose: every solution
  * within the limits, at once. Elsewhere, numerically: one solve from that configuration, then
  * solves from starts drawn evenly over the joints' ranges (a joint that moves no goal keeps the
  * given value) or from a found solution with one joint turned half a turn, each solve the
@@ -40,10 +40,10 @@ public final class SolutionSearch {
     private double[] candidate = new double[0];
     private double[] reference = new double[0];
     /** The closed form of the chain last searched (null where it has none), and what it was fitted to. */
-    private ThreeParallelArm arm;
+    private ClosedForm arm;
     private KinematicTree fittedChain;
     private long fittedRevision = -1;
-    private final double[][] closed = new double[8][6];
+    private final double[][] closed = new double[ClosedForm.MOST][6];
     private final double[] position = new double[3];
     /** The goals tightened for a polish, and the polish's settings. */
     private EffectorGoal[] tight = new EffectorGoal[0];
@@ -122,7 +122,7 @@ public final class SolutionSearch {
     }
 
     /**
-     * Every solution of a full pose on an arm with a closed form ({@link ThreeParallelArm}), those within the limits
+     * Every solution of a full pose on an arm with a closed form ({@link ClosedForm}), those within the limits
      * kept; none where the arm has none, the goals are not one full pose, or no solution lies within the limits (the
      * numerical search then tries).
      */
@@ -130,7 +130,7 @@ public final class SolutionSearch {
         if (chain.structureRevision() != fittedRevision || fittedChain != chain) {
             fittedChain = chain;
             fittedRevision = chain.structureRevision();
-            arm = ThreeParallelArm.fit(chain);
+            arm = ClosedForm.fit(chain);
         }
         if (arm == null || goals.count() != 1 || !goals.get(0).hasPosition || !goals.get(0).hasOrientation) {
             return 0;
@@ -141,7 +141,7 @@ public final class SolutionSearch {
         position[2] = goal.z;
         int found = arm.solve(goal.rotation, position, closed);
         for (int i = 0; i < found; i++) {
-            System.arraycopy(closed[i], 0, candidate, 0, 6);
+            System.arraycopy(closed[i], 0, candidate, 0, chain.size());
             nearestTurns(chain, candidate);
             if (!withinLimits(chain, candidate)) {
                 continue;

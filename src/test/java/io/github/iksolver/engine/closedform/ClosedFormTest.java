@@ -14,17 +14,17 @@ import java.nio.file.Path;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
- * The UR family's closed form, on arms written from Universal Robots' published DH tables and on
- * the shipped UR5 (whose URDF places its frames otherwise): every solution reaches the pose by the
- * tree's own forward kinematics to rounding, the configuration that made the pose is among them,
- * and arms of other families are not taken for it.
+ * The closed forms, on arms written from their published DH tables (Universal Robots' UR3, UR5,
+ * UR10 and UR5e; the Puma 560 and ABB's IRB 140 for the spherical wrist) and on the shipped UR5
+ * (whose URDF places its frames otherwise): every solution reaches the pose by the tree's own
+ * forward kinematics to rounding, the configuration that made the pose is among them, and arms
+ * of no family are not taken for one.
  */
-class ThreeParallelArmTest {
+class ClosedFormTest {
     @TempDir
     Path folder;
 
@@ -54,9 +54,9 @@ class ThreeParallelArmTest {
         return Math.sqrt(distance) + Math.sqrt(turn);
     }
 
-    private static void assertSolvesItsOwnPoses(KinematicTree chain, long seed) {
-        ThreeParallelArm arm = ThreeParallelArm.fit(chain);
-        assertNotNull(arm, "of the family");
+    private static void assertSolvesItsOwnPoses(KinematicTree chain, long seed, Class<?> family) {
+        ClosedForm arm = ClosedForm.fit(chain);
+        assertTrue(family.isInstance(arm), "of the family");
         assertTrue(arm.isExact());
         Random random = new Random(seed);
         double[][] out = new double[8][6];
@@ -92,24 +92,30 @@ class ThreeParallelArmTest {
 
     @Test
     void thePublishedUrTablesSolveTheirOwnPoses() throws Exception {
-        assertSolvesItsOwnPoses(arm("ur5", DhArms.UR5), 1);
-        assertSolvesItsOwnPoses(arm("ur10", DhArms.UR10), 2);
-        assertSolvesItsOwnPoses(arm("ur3", DhArms.UR3), 3);
-        assertSolvesItsOwnPoses(arm("ur5e", DhArms.UR5E), 4);
+        assertSolvesItsOwnPoses(arm("ur5", DhArms.UR5), 1, ThreeParallelArm.class);
+        assertSolvesItsOwnPoses(arm("ur10", DhArms.UR10), 2, ThreeParallelArm.class);
+        assertSolvesItsOwnPoses(arm("ur3", DhArms.UR3), 3, ThreeParallelArm.class);
+        assertSolvesItsOwnPoses(arm("ur5e", DhArms.UR5E), 4, ThreeParallelArm.class);
+    }
+
+    @Test
+    void sphericalWristArmsSolveTheirOwnPoses() throws Exception {
+        assertSolvesItsOwnPoses(arm("puma", DhArms.PUMA560), 6, SphericalWristArm.class);
+        assertSolvesItsOwnPoses(arm("irb140", DhArms.IRB140), 7, SphericalWristArm.class);
     }
 
     @Test
     void theShippedUr5WithItsOwnFramesIsOfTheFamilyToo() throws Exception {
-        assertSolvesItsOwnPoses(UrdfReader.read(Robots.urdf("ur5"), "base_link", "ee_link").chain(), 5);
+        assertSolvesItsOwnPoses(UrdfReader.read(Robots.urdf("ur5"), "base_link", "ee_link").chain(), 5,
+                ThreeParallelArm.class);
     }
 
     @Test
     void armsOfOtherFamiliesAreNotTakenForIt() throws Exception {
-        assertNull(ThreeParallelArm.fit(arm("puma", DhArms.PUMA560)), "a spherical wrist");
         double[][] tilted = {DhArms.UR5[0].clone(), DhArms.UR5[1].clone(), DhArms.UR5[2].clone()};
         tilted[2][1] = 1e-6;
-        assertNull(ThreeParallelArm.fit(arm("tilted", tilted)), "the elbow's axis a micro-radian off parallel");
-        assertNull(ThreeParallelArm.fit(UrdfReader.read(Robots.urdf("panda"), "panda_link0", "panda_link8")
+        assertNull(ClosedForm.fit(arm("tilted", tilted)), "the elbow's axis a micro-radian off parallel");
+        assertNull(ClosedForm.fit(UrdfReader.read(Robots.urdf("panda"), "panda_link0", "panda_link8")
                 .chain()), "seven joints");
     }
 
