@@ -52,12 +52,18 @@ public final class SolveCommand {
             "  --all           one goal's every solution found, one answer a line, nearest the start first",
             "                  (a search: see IkSolver.findSolutions; none found: the closest configuration)",
             "  --near v1,...   the solution nearest these values (radians or metres, one per joint), searched for",
+            "  --path FILE|-   a Cartesian path: one waypoint GOAL a line, poses interpolated between them, one answer",
+            "                  a pose reached, each solved from the one before; where it must stop, a last line",
+            "                  STOPPED pose=N reason=UNREACHABLE|JOINT_JUMP and exit status 1",
+            "  --step M,R      the path's longest step, metres and radians, between two poses (default 0.01,0.05)",
+            "  --joint-step R  the most a joint may move between two poses of a path (default 0.1)",
             "An answer: the status (SOLVED, or BEST_EFFORT: the closest configuration found), each joint's value",
             "in the URDF's joint order, and the final position and orientation errors (the largest over the goals).",
             "A batch line that cannot be read is answered ERROR line=N and why "
                     + "({\"status\":\"ERROR\",\"line\":N,\"error\":...} with --json).",
             "Exit status: 0 when every goal was answered, 1 when some batch line was refused, 2 for a usage error.");
-    private static final List<String> COMMAND_OPTIONS = List.of("--batch", "--threads", "--near");
+    private static final List<String> COMMAND_OPTIONS = List.of("--batch", "--threads", "--near", "--path", "--step",
+            "--joint-step");
     /** The most solutions {@code --all} answers. */
     static final int MOST_SOLUTIONS = 64;
 
@@ -66,7 +72,7 @@ public final class SolveCommand {
 
     /** What the command line said. */
     private record Options(RobotFile robot, String batch, int threads, boolean json, boolean all, String near,
-                           List<String> goalWords) {
+                           String path, String step, String jointStep, List<String> goalWords) {
     }
 
     /**
@@ -83,6 +89,9 @@ public final class SolveCommand {
             Options options = parse(args);
             JointSystem robot = options.robot.load();
             IkSolver solver = robot.newSolver();
+            if (options.path != null) {
+                return path(robot, solver, options, in, out) ? 0 : 1;
+            }
             if (options.batch == null) {
                 solveOne(robot, solver, GoalLine.parse(options.goalWords, options.robot.tips()), options, out);
                 return 0;
@@ -102,6 +111,9 @@ public final class SolveCommand {
         boolean json = false;
         boolean all = false;
         String near = null;
+        String path = null;
+        String step = null;
+        String jointStep = null;
         List<String> goalWords = new ArrayList<>();
         String firstGoalOption = null;
         boolean threadsGiven = false;
@@ -146,6 +158,15 @@ public final class SolveCommand {
             } else if (option.equals("--near")) {
                 UsageException.once(near != null, option);
                 near = value;
+            } else if (option.equals("--path")) {
+                UsageException.once(path != null, option);
+                path = value;
+            } else if (option.equals("--step")) {
+                UsageException.once(step != null, option);
+                step = value;
+            } else if (option.equals("--joint-step")) {
+                UsageException.once(jointStep != null, option);
+                jointStep = value;
             }
         }
         if (!robot.complete()) {
@@ -161,7 +182,15 @@ public final class SolveCommand {
         if (all && near != null) {
             throw new UsageException("--all and --near: the solutions come nearest the start first; give one");
         }
-        return new Options(robot, batch, threads, json, all, near, goalWords);
+        if (path != null && (batch != null || all || near != null || firstGoalOption != null
+                && !firstGoalOption.equals("--start"))) {
+            throw new UsageException("--path " + path + ": the waypoints come from the path, and only --start with "
+                    + "them");
+        }
+        if (path == null && (step != null || jointStep != null)) {
+            throw new UsageException((step != null ? "--step" : "--joint-step") + " goes with --path");
+        }
+        return new Options(robot, batch, threads, json, all, near, path, step, jointStep, goalWords);
     }
 
     private static int threads(String value) throws UsageException {
@@ -188,6 +217,48 @@ public final class SolveCommand {
             throw new UsageException("--batch " + source + ": " + (e instanceof java.nio.file.NoSuchFileException
                     ? "no such file" : e.getMessage()));
         }
+    }
+
+    /** Follows a path; returns whether it was complete. */
+    private static boolean path(JointSystem robot, IkSolver solver, Options options, InputStream in,
+            PrintStream out) throws UsageException {
+        if (options.robot.tips().size() != 1) {
+            throw new UsageException("--path answers a robot of one tip");
+        }
+        int n = solver.getNumJoints();
+        double[] start = startOf(solver, options.goalWords);
+        double[] steps = options.step == null ? new double[] {0.01, 0.05}
+                : GoalLine.numbers("--step", options.step, 2, GoalLine.MAX_COORDINATE);
+        double jointStep = options.jointStep == null ? 0.1
+                : GoalLine.numbers("--joint-step", options.jointStep, 1, GoalLine.MAX_COORDINATE)[0];
+        String[] names = new String[n];
+        for (int j = 0; j < n; j++) {
+            names[j] = Answers.name(robot.get(j).getName(), options.json);
+        }
+        String source = options.path;
+        try (BufferedReader reader = source.equals("-")
+                ? new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8), 1 << 16)
+                : Files.newBufferedReader(Path.of(source), StandardCharsets.UTF_8)) {
+            return PathRun.run(solver, names, reader, start, steps, jointStep, options.json, out);
+        } catch (IOException e) {
+            throw new UsageException("--path " + source + ": " + (e instanceof java.nio.file.NoSuchFileException
+                    ? "no such file" : e.getMessage()));
+        }
+    }
+
+    /** The --start values among the goal words, or zeros within the limits. */
+    private static double[] startOf(IkSolver solver, List<String> words) throws UsageException {
+        int n = solver.getNumJoints();
+        for (int i = 0; i + 1 < words.size(); i += 2) {
+            if (words.get(i).equals("--start")) {
+                return GoalLine.numbers("--start", words.get(i + 1), n, GoalLine.MAX_COORDINATE);
+            }
+        }
+        double[] start = new double[n];
+        for (int j = 0; j < n; j++) {
+            start[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
+        }
+        return start;
     }
 
     private static void solveOne(JointSystem robot, IkSolver solver, GoalLine line, Options options, PrintStream out)

@@ -318,4 +318,57 @@ public final class Goal {
                 + (hasOrientation ? "orientation " + orientation : "")
                 + (weight != 1 ? ", weight " + weight : "") + (priority != 0 ? ", priority " + priority : "") + ")";
     }
+
+    /**
+     * The goal a fraction {@code t} of the way from {@code from} to this one: the position on the
+     * straight line, the orientation by spherical interpolation (the shorter way round), this
+     * goal's tolerances, weight and priority. Both goals of one kind (position, orientation or both).
+     */
+    Goal interpolatedFrom(Goal from, double t) {
+        double px = from.x + t * (x - from.x);
+        double py = from.y + t * (y - from.y);
+        double pz = from.z + t * (z - from.z);
+        Quaternion turned = null;
+        double[] turnedRotation = null;
+        if (hasOrientation) {
+            double[] a = Quaternion.componentsOf(from.rotation);
+            double[] b = Quaternion.componentsOf(rotation);
+            double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+            double sign = dot < 0 ? -1 : 1;
+            dot = Math.min(1, Math.abs(dot));
+            double angle = Math.acos(dot);
+            double wa = angle < 1e-9 ? 1 - t : Math.sin((1 - t) * angle) / Math.sin(angle);
+            double wb = sign * (angle < 1e-9 ? t : Math.sin(t * angle) / Math.sin(angle));
+            double[] q = new double[4];
+            for (int i = 0; i < 4; i++) {
+                q[i] = wa * a[i] + wb * b[i];
+            }
+            turnedRotation = Quaternion.rotationMatrix(q[0], q[1], q[2], q[3]);
+            turned = rounded(q[0], q[1], q[2], q[3]);
+        }
+        return new Goal(hasPosition, px, py, pz, turned, turnedRotation, distanceTolerance, angleTolerance,
+                axisTolerances, weight, priority);
+    }
+
+    /** @return how far this goal lies from {@code other}: metres between positions, and radians between rotations */
+    double[] distanceFrom(Goal other) {
+        double metres = Math.sqrt((x - other.x) * (x - other.x) + (y - other.y) * (y - other.y)
+                + (z - other.z) * (z - other.z));
+        double radians = 0;
+        if (hasOrientation && other.hasOrientation) {
+            double trace = 0;
+            for (int r = 0; r < 3; r++) {
+                for (int c = 0; c < 3; c++) {
+                    trace += rotation[3 * r + c] * other.rotation[3 * r + c];
+                }
+            }
+            radians = Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2)));
+        }
+        return new double[] {metres, radians};
+    }
+
+    /** @return whether this goal aims at what {@code other} aims at: a position, an orientation, or both */
+    boolean sameKindAs(Goal other) {
+        return hasPosition == other.hasPosition && hasOrientation == other.hasOrientation;
+    }
 }

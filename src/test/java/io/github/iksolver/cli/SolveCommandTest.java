@@ -351,4 +351,35 @@ class SolveCommandTest {
         assertEquals("2", refused[0]);
         assertTrue(refused[2].contains("--near and --start"), refused[2]);
     }
+
+    @Test
+    void aPathIsAnsweredPoseByPoseAndAStopIsItsLastLineAndExitStatusOne() {
+        JointSystem robot = Robots.ur5();
+        IkSolver solver = robot.newSolver();
+        String waypoints = "--pose 0.4,0.2,0.5,0,1,0,0\n# the second\n--pose 0.4,-0.1,0.45,0,1,0,0\n";
+        String[] result = run(waypoints, with(UR5, "--path", "-", "--step", "0.005,0.05"));
+        assertEquals("0", result[0], result[2]);
+        String[] lines = result[1].trim().split("\\R");
+        assertTrue(lines.length > 50, "interpolated every 5 mm: " + lines.length);
+        double[] previous = null;
+        for (String line : lines) {
+            assertTrue(line.startsWith("SOLVED "), line);
+            double[] values = values(line, robot);
+            if (previous != null) {
+                for (int j = 0; j < values.length; j++) {
+                    assertTrue(Math.abs(values[j] - previous[j]) <= 0.1, "no joint moves more than the bound");
+                }
+            }
+            previous = values;
+        }
+        double[] end = new double[3];
+        solver.getEndEffectorPosition(previous, 0, end);
+        assertEquals(-0.1, end[1], 1e-4, "the path ends at the last waypoint");
+        String[] coarse = run(waypoints, with(UR5, "--path", "-", "--step", "0.05,0.1"));
+        assertEquals("1", coarse[0], "a path that had to stop");
+        assertTrue(coarse[1].trim().endsWith("STOPPED pose=1 reason=JOINT_JUMP"), coarse[1]);
+        String[] refused = run(waypoints, with(UR5, "--path", "-", "--pose", "0.4,0.2,0.5,0,1,0,0"));
+        assertEquals("2", refused[0]);
+        assertTrue(refused[2].contains("the waypoints come from the path"), refused[2]);
+    }
 }

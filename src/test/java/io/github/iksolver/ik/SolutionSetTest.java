@@ -17,15 +17,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 class SolutionSetTest {
     private static final double SAME = 1e-3;
 
-    /** A pose made by forward kinematics of a configuration drawn within the limits. */
-    private static Goal poseOf(IkSolver solver, double[] values) {
-        double[] position = new double[3];
-        double[] quaternion = new double[4];
-        solver.getEndEffectorPosition(values, 0, position);
-        solver.getEndEffectorOrientation(values, 0, quaternion);
-        return Goal.pose(position[0], position[1], position[2], quaternion[0], quaternion[1], quaternion[2],
-                quaternion[3]);
-    }
 
     private static double[] drawn(IkSolver solver, Random random) {
         double[] values = new double[solver.getNumJoints()];
@@ -70,7 +61,7 @@ class SolutionSetTest {
         Random random = new Random(7);
         for (int trial = 0; trial < 5; trial++) {
             double[] made = drawn(solver, random);
-            Goal goal = poseOf(solver, made);
+            Goal goal = Robots.poseAt(solver, made);
             double[] near = drawn(solver, random);
             double[][] solutions = solver.findSolutions(near, goal, 16);
             // IK-Geo's closed form for this arm (three parallel axes, the last two meeting), given the shipped
@@ -101,7 +92,7 @@ class SolutionSetTest {
         for (int trial = 0; trial < 5; trial++) {
             double[] made = drawn(solver, random);
             double[] out = new double[made.length];
-            assertEquals(IkSolver.Status.SOLVED, solver.solveNearest(made, poseOf(solver, made), out));
+            assertEquals(IkSolver.Status.SOLVED, solver.solveNearest(made, Robots.poseAt(solver, made), out));
             assertArrayEquals(made, out, 1e-6, "trial " + trial);
             assertTrue(solver.isReached(0));
         }
@@ -112,7 +103,7 @@ class SolutionSetTest {
         IkSolver solver = Robots.ur5().newSolver();
         Random random = new Random(3);
         double[] made = drawn(solver, random);
-        Goal goal = poseOf(solver, made);
+        Goal goal = Robots.poseAt(solver, made);
         double[] near = drawn(solver, random);
         double[] weights = {0, 0, 0, 0, 0, 1};
         solver.setDistanceWeights(weights);
@@ -143,7 +134,7 @@ class SolutionSetTest {
         IkSolver solver = Robots.panda().newSolver();
         Random random = new Random(5);
         double[] made = drawn(solver, random);
-        Goal goal = poseOf(solver, made);
+        Goal goal = Robots.poseAt(solver, made);
         double[][] solutions = solver.findSolutions(made, goal, 10);
         assertEquals(10, solutions.length, "a seven-joint arm's solutions are a continuum");
         for (int i = 0; i < solutions.length; i++) {

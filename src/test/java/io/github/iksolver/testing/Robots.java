@@ -241,4 +241,13 @@ public final class Robots {
         }
         return true;
     }
+
+    /** @return the full pose of effector 0 at {@code values}, by the solver's forward kinematics, in double */
+    public static io.github.iksolver.ik.Goal poseAt(IkSolver solver, double[] values) {
+        double[] p = new double[3];
+        double[] q = new double[4];
+        solver.getEndEffectorPosition(values, 0, p);
+        solver.getEndEffectorOrientation(values, 0, q);
+        return io.github.iksolver.ik.Goal.pose(p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+    }
 }
