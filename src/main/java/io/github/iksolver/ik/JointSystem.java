@@ -1,6 +1,7 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.goals.DesiredGoals;
+import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Orientations;
@@ -9,6 +10,7 @@ import io.github.iksolver.engine.solve.GoalFollower;
 import io.github.iksolver.engine.solve.MethodSolver;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.RestartingSolver;
+import io.github.iksolver.engine.solve.SolutionSearch;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.engine.urdf.LinkPlacements;
@@ -643,7 +645,9 @@ public final class JointSystem {
      * the best pose found; for SDLS, CCD and FABRIK ({@link SolverMethod#solvesByItsOwnPasses()}),
      * the method's own passes, each aimed at the target itself, so that the answer is a pose of
      * that method's kind (a FABRIK-posed rig, not a least-squares one), and where they stop making
-     * progress, Levenberg-Marquardt from there with what is left of the work bound.
+     * progress, Levenberg-Marquardt from there with what is left of the work bound. For J+, JT and
+     * DLS, a full pose on an arm with a closed form ({@link #isClosedForm()}) is answered with its
+     * solution nearest the current pose, in no steps.
      * {@link #getDamping()} and {@link #getMaxStepFraction()} shape {@link #moveToTarget()}'s
      * frames only. Restarts are drawn from a generator reseeded with {@link #getSeed()} at every
      * call, so the answer depends only on the chain, its pose, the target, the method and the
@@ -661,7 +665,21 @@ public final class JointSystem {
             return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
                     solver.positionError(), solver.orientationError(), solver.iterations());
         }
-        RestartingSolver solver = engine().solver;
+        Engine engine = engine();
+        if (settings.closedForm && current.count() == 1) {
+            double[] here = new double[chain.size()];
+            chain.copyValuesTo(here);
+            double[] weights = new double[chain.size()];
+            java.util.Arrays.fill(weights, 1);
+            if (engine.search.searchClosedForm(chain, current, settings, here, weights, 1) > 0) {
+                chain.setValues(engine.search.solution(0));
+                GoalErrors errors = engine.stepper.errors();
+                errors.evaluate(chain, current, rotationScale());
+                return new SolveResult(errors.allReached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
+                        errors.positionError(), errors.orientationError(), 0);
+            }
+        }
+        RestartingSolver solver = engine.solver;
         solver.solve(chain, current, settings);
         return new SolveResult(solver.reached() ? IkSolver.Status.SOLVED : IkSolver.Status.BEST_EFFORT,
                 solver.positionError(), solver.orientationError(), solver.iterations());
@@ -715,10 +733,24 @@ public final class JointSystem {
         final GoalFollower follower = new GoalFollower(moves);
         final RestartingSolver solver = new RestartingSolver(stepper);
         final MethodSolver methodSolver = new MethodSolver(moves, solver);
+        final SolutionSearch search = new SolutionSearch(solver, stepper);
     }
 
     private double rotationScale() {
         return settings.rotationScale(chain);
+    }
+
+    /**
+     * @return whether {@link #solve()} answers a full pose on an arm with a closed form by it (the solution nearest
+     *     the present pose; see {@link IkSolver#isClosedForm()}); true by default
+     */
+    public boolean isClosedForm() {
+        return settings.closedForm;
+    }
+
+    /** @param closedForm whether {@link #solve()} uses an arm's closed form where it has one */
+    public void setClosedForm(boolean closedForm) {
+        settings.closedForm = closedForm;
     }
 
     /** @return the step rule of {@link #moveToTarget()}; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */

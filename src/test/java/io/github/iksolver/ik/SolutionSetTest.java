@@ -1,5 +1,6 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.math.Quaternion;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
 
@@ -165,6 +166,31 @@ class SolutionSetTest {
                 solver.getEndEffectorPosition(solution, k, position);
                 assertTrue(distance(position, targets[k], null) <= 1e-5, "effector " + k);
             }
+        }
+    }
+
+    @Test
+    void theManualsSolveAnswersAClosedFormArmWithTheSolutionNearestItsPose() {
+        JointSystem arm = Robots.ur5();
+        IkSolver solver = arm.newSolver();
+        Random random = new Random(13);
+        for (int trial = 0; trial < 10; trial++) {
+            double[] made = drawn(solver, random);
+            double[] here = drawn(solver, random);
+            arm.setJointValues(here);
+            double[] p = new double[3];
+            double[] q = new double[4];
+            solver.getEndEffectorPosition(made, 0, p);
+            solver.getEndEffectorOrientation(made, 0, q);
+            arm.setDesiredEndEffectorPose(new io.github.iksolver.math.Point3Df((float) p[0], (float) p[1],
+                    (float) p[2]), new Quaternion((float) q[0], (float) q[1], (float) q[2], (float) q[3]));
+            SolveResult result = arm.solve();
+            assertTrue(result.converged(), "trial " + trial);
+            assertEquals(0, result.iterations(), "answered by the closed form, in no steps");
+            Goal goal = Goal.pose(arm.getDesiredEndEffectorPos(), arm.getDesiredEndEffectorOrientation());
+            double[][] solutions = solver.findSolutions(here, goal, 16);
+            assertEquals(distance(solutions[0], here, null), distance(arm.getJointValues(), here, null), 1e-6,
+                    "the nearest of all");
         }
     }
 }
