@@ -27,7 +27,12 @@ import java.util.Optional;
  * general, the chain's length unit). A solve allocates nothing. The solver owns a copy of its
  * chain, so one instance per thread runs independently of every other.
  *
- * <p>The method is Levenberg-Marquardt: damped least squares whose damping grows with the error
+ * <p>An arm with a closed form (six revolute joints of the UR family or with a spherical wrist,
+ * found from its geometry) is answered by it for a full pose: the solution nearest the start of
+ * all of them ({@link #setClosedForm}). {@link #findSolutions} gives every solution,
+ * {@link #solveNearest} the nearest, {@link #solvePath} a Cartesian path without flips.
+ *
+ * <p>Otherwise the method is Levenberg-Marquardt: damped least squares whose damping grows with the error
  * (after Sugihara, λ² = λ₀² + 0.15 ‖e‖²), with joint limits kept inside the step (a joint that would
  * cross is fixed at its limit and the others solved again), a step taken only if it reduces the
  * error, and, when progress stalls in a local minimum or at a limit, a restart from a
