@@ -182,8 +182,11 @@ public final class SolveCommand {
         if (all && near != null) {
             throw new UsageException("--all and --near: the solutions come nearest the start first; give one");
         }
-        if (path != null && (batch != null || all || near != null || firstGoalOption != null
-                && !firstGoalOption.equals("--start"))) {
+        boolean goalBesidesStart = false;
+        for (int i = 0; i < goalWords.size(); i += 2) {
+            goalBesidesStart |= GoalLine.OPTIONS.contains(goalWords.get(i)) && !goalWords.get(i).equals("--start");
+        }
+        if (path != null && (batch != null || all || near != null || goalBesidesStart)) {
             throw new UsageException("--path " + path + ": the waypoints come from the path, and only --start with "
                     + "them");
         }
