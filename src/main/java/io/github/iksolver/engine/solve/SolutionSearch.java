@@ -278,8 +278,8 @@ public final class SolutionSearch {
     private static boolean same(KinematicTree chain, double[] a, double[] b) {
         for (int j = 0; j < chain.size(); j++) {
             double d = a[j] - b[j];
-            if (turnsFreely(chain, j)) {
-                d = Math.IEEEremainder(d, TURN);
+            if (Math.abs(d) > Math.PI && turnsFreely(chain, j)) {
+                d -= TURN * Math.rint(d / TURN);
             }
             if (Math.abs(d) > SAME) {
                 return false;
