@@ -627,6 +627,7 @@ public final class JointSystem {
      */
     public StepStatus moveToTarget() {
         GoalSet current = targets();
+        engine().follower.setClosedForm(settings.closedForm);
         GoalFollower.Status status = engine().follower.step(chain, current, getMethod().move(), getDamping(),
                 settings.maxStep(chain), rotationScale(), settings.seed);
         return switch (status) {
@@ -742,13 +743,14 @@ public final class JointSystem {
 
     /**
      * @return whether {@link #solve()} answers a full pose on an arm with a closed form by it (the solution nearest
-     *     the present pose; see {@link IkSolver#isClosedForm()}); true by default
+     *     the present pose; see {@link IkSolver#isClosedForm()}), and {@link #moveToTarget()}, when its steps stall,
+     *     heads for that solution; true by default
      */
     public boolean isClosedForm() {
         return settings.closedForm;
     }
 
-    /** @param closedForm whether {@link #solve()} uses an arm's closed form where it has one */
+    /** @param closedForm whether {@link #solve()} and the plans of {@link #moveToTarget()} use an arm's closed form */
     public void setClosedForm(boolean closedForm) {
         settings.closedForm = closedForm;
     }

@@ -7,8 +7,10 @@ import io.github.iksolver.engine.solve.GoalFollower;
 import io.github.iksolver.engine.solve.MoveWorkspace;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
+import io.github.iksolver.engine.urdf.UrdfReader;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.DhArms;
 import io.github.iksolver.testing.RandomChains;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.Test;
@@ -146,5 +148,59 @@ class BoundedFramesTest {
                 }
             }
         }
+    }
+
+    /**
+     * The main loop on a UR5 over a sequence of full poses, each from where the last left the arm: how many targets
+     * were reached within 600 frames, and the plan-search steps all the frames took.
+     */
+    private long[] follow(boolean closedForm) throws Exception {
+        KinematicTree chain = UrdfReader.read(DhArms.write(folder, "ur5-loop.urdf", DhArms.UR5, 2 * Math.PI), "base",
+                "tool0").chain();
+        GoalFollower follower = new GoalFollower(new MoveWorkspace(new TaskStepper()));
+        follower.setClosedForm(closedForm);
+        SolverSettings settings = SolverSettings.forJointSystem();
+        Random random = new Random(17);
+        long reached = 0;
+        double[] made = new double[6];
+        for (int t = 0; t < 20; t++) {
+            for (int j = 0; j < 6; j++) {
+                made[j] = Math.PI * (2 * random.nextDouble() - 1);
+            }
+            KinematicTree probe = chain.copy();
+            probe.setValues(made);
+            probe.update();
+            double[] rotation = new double[9];
+            for (int r = 0; r < 3; r++) {
+                for (int c = 0; c < 3; c++) {
+                    rotation[3 * r + c] = probe.effectorRotation(0, r, c);
+                }
+            }
+            EffectorGoal target = new EffectorGoal();
+            target.set(true, true, probe.effector(0, 0), probe.effector(0, 1), probe.effector(0, 2), rotation,
+                    settings.tolerance(chain), EffectorGoal.DEFAULT_ANGLE_TOLERANCE, new double[] {
+                        Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+                        Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY}, 1, 0);
+            GoalSet goals = new GoalSet();
+            goals.setOnly(target);
+            GoalFollower.Status status = GoalFollower.Status.MOVING;
+            for (int f = 0; f < 600 && status == GoalFollower.Status.MOVING; f++) {
+                status = follower.step(chain, goals, SolverMethod.DAMPED_LEAST_SQUARES.move(),
+                        settings.frameDamping(chain), settings.maxStep(chain), settings.rotationScale(chain),
+                        settings.seed);
+            }
+            reached += status == GoalFollower.Status.REACHED ? 1 : 0;
+        }
+        return new long[] {reached, follower.planStepsTaken()};
+    }
+
+    @Test
+    void theMainLoopsPlansOnAClosedFormArmAreItsNearestSolutionsFoundAtOnce() throws Exception {
+        long[] closed = follow(true);
+        long[] numerical = follow(false);
+        assertEquals(20, closed[0], "every full pose reached within 600 frames");
+        assertEquals(0, closed[1], "no plan needed a step of the numerical search");
+        assertEquals(20, numerical[0]);
+        assertTrue(numerical[1] > 0, "without the closed form, the stalls were planned by search");
     }
 }

@@ -20,7 +20,8 @@ import io.github.iksolver.engine.step.TaskStepper;
  * for the closest configuration found (if it is closer than where it is) and then rests there, or
  * else rests where it stands.
  *
- * <p>A frame's work is bounded: the plan is sought a slice of solver steps a frame
+ * <p>On an arm with a closed form and a full pose, the plan is its solution nearest the current
+ * configuration, found at once. A frame's work is bounded: the plan is sought a slice of solver steps a frame
  * ({@link #planStepsPerFrame}), the arm going on by its own frames meanwhile where they still
  * helped and holding still where they had stalled outright. Deterministic (the plans use a work
  * bound and a fixed seed, never the clock) and allocation-free per frame once its arrays fit the
@@ -87,6 +88,10 @@ public final class GoalFollower {
     private double bestDistance;
     private boolean solved;
     private boolean found;
+    /** Whether plans come from an arm's closed form where it has one; the search for them, and its weights. */
+    private boolean closedForm = true;
+    private SolutionSearch closedForms;
+    private double[] ones = new double[0];
     private GoalSet lastTargets;
     private long lastTargetsRevision;
     private int windowFrames;
@@ -263,6 +268,9 @@ public final class GoalFollower {
      * ended, with {@link #found} telling whether {@link #plan} holds a configuration to head for.
      */
     private boolean advancePlan(KinematicTree chain, GoalSet target, double rotationScale) {
+        if (attempt < 0 && closedFormPlan(target)) {
+            return true;
+        }
         int steps = planStepsPerFrame(chain.size());
         while (true) {
             if (attempt >= 0) {
@@ -281,6 +289,39 @@ public final class GoalFollower {
             planSettings.seed = planSeed + attempt;
             planner.begin(planChain, target, planSettings, true);
         }
+    }
+
+    /**
+     * On an arm with a closed form and a full pose: the plan is its solution nearest the current configuration, at
+     * once (a few microseconds, whatever the pose); false where there is none, and the search goes on as ever.
+     */
+    private boolean closedFormPlan(GoalSet target) {
+        if (!closedForm) {
+            return false;
+        }
+        int n = planChain.size();
+        if (closedForms == null) {
+            closedForms = new SolutionSearch(planner, planStepper);
+        }
+        if (ones.length < n) {
+            ones = new double[n];
+            java.util.Arrays.fill(ones, 1);
+        }
+        if (closedForms.searchClosedForm(planChain, target, planSettings, start, ones, 1) == 0) {
+            return false;
+        }
+        System.arraycopy(closedForms.solution(0), 0, plan, 0, n);
+        solved = true;
+        found = true;
+        return true;
+    }
+
+    /**
+     * @param closedForm whether a plan for an arm with a closed form is its nearest solution (on by default); off,
+     *     plans are sought by the numerical engine alone
+     */
+    public void setClosedForm(boolean closedForm) {
+        this.closedForm = closedForm;
     }
 
     /** The plan steps a frame of a chain of {@code joints} joints takes at most. */
