@@ -628,6 +628,7 @@ public final class JointSystem {
     public StepStatus moveToTarget() {
         GoalSet current = targets();
         engine().follower.setClosedForm(settings.closedForm);
+        engine().follower.setFrameTime(settings.frameTime);
         GoalFollower.Status status = engine().follower.step(chain, current, getMethod().move(), getDamping(),
                 settings.maxStep(chain), rotationScale(), settings.seed);
         return switch (status) {
@@ -753,6 +754,51 @@ public final class JointSystem {
     /** @param closedForm whether {@link #solve()} and the plans of {@link #moveToTarget()} use an arm's closed form */
     public void setClosedForm(boolean closedForm) {
         settings.closedForm = closedForm;
+    }
+
+    /** @return the time a frame of {@link #moveToTarget()} stands for, in seconds; 0 (the default) for none */
+    public double getFrameTime() {
+        return settings.frameTime;
+    }
+
+    /**
+     * Sets the time a frame of {@link #moveToTarget()} stands for: the robot's control period, when it is driven by
+     * the main loop. Then no frame moves a joint by more than its velocity limit times this time (a frame's motion
+     * scaled down as a whole, so that its direction is kept); with 0, frames are bounded only as ever (45° and the
+     * step fraction).
+     *
+     * @param seconds the frame time, 0 or more
+     * @throws IllegalArgumentException if {@code seconds} is negative or not finite
+     */
+    public void setFrameTime(double seconds) {
+        if (!(seconds >= 0) || Double.isInfinite(seconds)) {
+            throw new IllegalArgumentException("seconds must be 0 or more and finite, was " + seconds);
+        }
+        settings.frameTime = seconds;
+    }
+
+    /**
+     * @param i the joint's index
+     * @return its velocity limit in radians (metres) a second: the URDF's {@code <limit velocity>} or what
+     *     {@link #setJointVelocityLimit} set; +∞ where there is none
+     * @throws IndexOutOfBoundsException if {@code i} is out of range
+     */
+    public double getJointVelocityLimit(int i) {
+        Validation.index("i", i, chain.independentCount());
+        return chain.speedLimit(chain.independentJoint(i));
+    }
+
+    /**
+     * Sets a joint's velocity limit, which with {@link #setFrameTime} bounds each frame of {@link #moveToTarget()}.
+     *
+     * @param i the joint's index
+     * @param velocity radians (metres) a second, more than 0; {@code Double.POSITIVE_INFINITY} for none
+     * @throws IndexOutOfBoundsException if {@code i} is out of range
+     * @throws IllegalArgumentException if {@code velocity} is not more than 0
+     */
+    public void setJointVelocityLimit(int i, double velocity) {
+        Validation.index("i", i, chain.independentCount());
+        chain.setSpeedLimit(chain.independentJoint(i), velocity);
     }
 
     /** @return the step rule of {@link #moveToTarget()}; {@link SolverMethod#DAMPED_LEAST_SQUARES} by default */

@@ -320,6 +320,7 @@ public final class KinematicTree {
         withinLimits = false;
         minimum[j] = lower;
         maximum[j] = upper;
+        model.speed[j] = Double.POSITIVE_INFINITY;
         geometryChangedFrom(j);
         return j;
     }
@@ -655,6 +656,35 @@ public final class KinematicTree {
     /** The joint's upper limit as users see it: +∞ for a continuous joint. */
     public double upperLimit(int joint) {
         return type[joint] == CONTINUOUS ? Double.POSITIVE_INFINITY : maximum[joint];
+    }
+
+    /** @return the joint's speed limit, radians (metres) a second; +∞ where none is set */
+    public double speedLimit(int joint) {
+        return model.speed[joint];
+    }
+
+    /** @return whether some joint has a finite speed limit */
+    public boolean hasSpeedLimits() {
+        for (int j = 0; j < size; j++) {
+            if (model.speed[j] < Double.POSITIVE_INFINITY) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Sets a joint's speed limit: what a frame of the main loop may move it, times the frame's time.
+     *
+     * @throws IllegalArgumentException if {@code speed} is not more than 0 (+∞ for none)
+     */
+    public void setSpeedLimit(int joint, double speed) {
+        Validation.index("joint", joint, size);
+        if (!(speed > 0)) {
+            throw new IllegalArgumentException("speed must be more than 0 (infinity for none), was " + speed);
+        }
+        ownModel();
+        model.speed[joint] = speed;
     }
 
     public void setLimits(int joint, double lower, double upper) {

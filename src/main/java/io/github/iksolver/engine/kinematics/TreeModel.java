@@ -34,6 +34,9 @@ final class TreeModel {
     double[] axis = new double[12];
     double[] minimum = new double[4];
     double[] maximum = new double[4];
+    /** Each joint's speed limit, radians (metres) a second; +∞ where none is given. */
+    double[] speed = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+        Double.POSITIVE_INFINITY};
     /** The joint whose child link each joint is on; -1 for the base. */
     int[] parent = new int[4];
     /** One past the last joint of each joint's subtree. */
@@ -77,6 +80,7 @@ final class TreeModel {
         copy.axis = axis.clone();
         copy.minimum = minimum.clone();
         copy.maximum = maximum.clone();
+        copy.speed = speed.clone();
         copy.parent = parent.clone();
         copy.subtreeEnd = subtreeEnd.clone();
         copy.subtreesStale = subtreesStale;
@@ -107,6 +111,9 @@ final class TreeModel {
         axis = Arrays.copyOf(axis, 3 * capacity);
         minimum = Arrays.copyOf(minimum, capacity);
         maximum = Arrays.copyOf(maximum, capacity);
+        int had = speed.length;
+        speed = Arrays.copyOf(speed, capacity);
+        Arrays.fill(speed, Math.min(had, capacity), capacity, Double.POSITIVE_INFINITY);
         parent = Arrays.copyOf(parent, capacity);
         subtreeEnd = Arrays.copyOf(subtreeEnd, capacity);
         firstChild = Arrays.copyOf(firstChild, capacity);

@@ -88,6 +88,10 @@ public final class GoalFollower {
     private double bestDistance;
     private boolean solved;
     private boolean found;
+    /** The time a frame stands for (0: none), and the values before a frame and its motion, to limit its speed. */
+    private double frameTime;
+    private double[] before = new double[0];
+    private double[] motion = new double[0];
     /** Whether plans come from an arm's closed form where it has one; the search for them, and its weights. */
     private boolean closedForm = true;
     private SolutionSearch closedForms;
@@ -122,7 +126,53 @@ public final class GoalFollower {
         windowError = Double.POSITIVE_INFINITY;
     }
 
+    /**
+     * One frame of the main loop. With a frame time ({@link #setFrameTime}) and joints of limited speed, the frame's
+     * motion is scaled down, as a whole, until no joint moves more than its speed times the frame time: the
+     * direction of each frame is kept, and the frames that follow carry on from where it stopped.
+     */
     public Status step(KinematicTree chain, GoalSet target, MoveRule move, double damping, double maxStep,
+                    double rotationScale, long seed) {
+        if (!(frameTime > 0) || !chain.hasSpeedLimits()) {
+            return frame(chain, target, move, damping, maxStep, rotationScale, seed);
+        }
+        int n = chain.size();
+        if (before.length < n) {
+            before = new double[n];
+            motion = new double[n];
+        }
+        chain.clampIntoLimits();
+        chain.copyValuesTo(before);
+        Status status = frame(chain, target, move, damping, maxStep, rotationScale, seed);
+        double factor = 1;
+        for (int j = 0; j < n; j++) {
+            double d = chain.value(j) - before[j];
+            if (chain.type(j) == KinematicTree.CONTINUOUS) {
+                d = KinematicTree.wrap(d);
+            }
+            motion[j] = d;
+            double allowed = chain.speedLimit(j) * frameTime;
+            if (Math.abs(d) > allowed) {
+                factor = Math.min(factor, allowed / Math.abs(d));
+            }
+        }
+        if (factor >= 1) {
+            return status;
+        }
+        chain.setValues(before, motion, factor);
+        stepper.errors().evaluate(chain, target, rotationScale);
+        return stepper.errors().allReached() ? Status.REACHED : Status.MOVING;
+    }
+
+    /**
+     * @param seconds the time a frame stands for, which with the joints' speed limits bounds a frame's motion; 0
+     *     (the default) for none
+     */
+    public void setFrameTime(double seconds) {
+        frameTime = seconds;
+    }
+
+    private Status frame(KinematicTree chain, GoalSet target, MoveRule move, double damping, double maxStep,
                     double rotationScale, long seed) {
         int n = chain.size();
         if (plan.length < n) {

@@ -44,6 +44,8 @@ public final class SolverSettings {
     public long seed = SEED;
     /** Whether an arm with a closed form is solved by it (see {@code SolutionSearch}); on by default. */
     public boolean closedForm = true;
+    /** The time a frame of the main loop stands for, in seconds, which bounds it by the joints' speeds; 0: none. */
+    public double frameTime;
 
     private SolverSettings(int maxIterations) {
         this.maxIterations = maxIterations;
@@ -69,6 +71,7 @@ public final class SolverSettings {
         budgetNanos = other.budgetNanos;
         seed = other.seed;
         closedForm = other.closedForm;
+        frameTime = other.frameTime;
     }
 
     public void setTimeBudget(Duration budget) {

@@ -48,11 +48,12 @@ public final class UrdfReader {
 
     /**
      * One joint as the file gives it; {@code mimic} names the joint it mimics ("" for none), whose value times
-     * {@code multiplier} plus {@code offset} is its own.
+     * {@code multiplier} plus {@code offset} is its own; {@code velocity} is its {@code <limit velocity>} (+∞ where
+     * none is given, or 0).
      */
     public record JointElement(String name, String type, String parent, String child, double[] rotation,
                                 double[] translation, double[] axis, double lower, double upper, String mimic,
-                                double multiplier, double offset) {
+                                double multiplier, double offset, double velocity) {
     }
 
     /** The links and joints of a file, checked to form a forest. */
@@ -321,6 +322,16 @@ public final class UrdfReader {
         }
         double lower = Double.NEGATIVE_INFINITY;
         double upper = Double.POSITIVE_INFINITY;
+        double velocity = Double.POSITIVE_INFINITY;
+        XmlElement limits = element.child("limit");
+        if (limits != null && !type.equals("fixed")) {
+            // URDF's reference parser reads a missing or zero velocity as no limit; so does this.
+            double given = number(limits, "velocity", 0, where, " <limit>");
+            if (given < 0) {
+                throw new UrdfReadException(where + " <limit> has velocity " + given + ", below 0");
+            }
+            velocity = given > 0 ? given : Double.POSITIVE_INFINITY;
+        }
         if (type.equals("revolute") || type.equals("prismatic")) {
             XmlElement limit = element.child("limit");
             if (limit == null) {
@@ -351,7 +362,7 @@ public final class UrdfReader {
             }
         }
         return new JointElement(name, type, parent, child, rotation, xyz, unit, lower, upper, leader, multiplier,
-                offset);
+                offset, velocity);
     }
 
     /** The joints from the base to the tip, in order. */
@@ -562,8 +573,12 @@ public final class UrdfReader {
             default -> KinematicTree.PRISMATIC;
         };
         double initial = type == KinematicTree.CONTINUOUS ? 0 : Math.max(joint.lower(), Math.min(joint.upper(), 0));
-        return chain.add(parent, type, rotation, translation[0], translation[1], translation[2], joint.axis()[0],
-                joint.axis()[1], joint.axis()[2], initial, joint.lower(), joint.upper());
+        int added = chain.add(parent, type, rotation, translation[0], translation[1], translation[2],
+                joint.axis()[0], joint.axis()[1], joint.axis()[2], initial, joint.lower(), joint.upper());
+        if (joint.velocity() < Double.POSITIVE_INFINITY) {
+            chain.setSpeedLimit(added, joint.velocity());
+        }
+        return added;
     }
 
     static double[] identity() {
