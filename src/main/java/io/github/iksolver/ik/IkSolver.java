@@ -15,7 +15,6 @@ import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
 
 import java.time.Duration;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 
@@ -364,84 +363,12 @@ public final class IkSolver {
     public CartesianPath solvePath(double[] start, Goal[] waypoints, double positionStep, double angleStep,
             double maxJointStep) {
         Validation.values("start", start, chain.independentCount());
-        Validation.notNull("waypoints", waypoints);
-        if (waypoints.length == 0) {
-            throw new IllegalArgumentException("waypoints must hold at least one goal, was empty");
-        }
-        for (int i = 0; i < waypoints.length; i++) {
-            Validation.notNull("waypoints[" + i + "]", waypoints[i]);
-            if (!waypoints[i].sameKindAs(waypoints[0])) {
-                throw new IllegalArgumentException("waypoints must all be of one kind: waypoints[" + i + "] is "
-                        + waypoints[i] + ", waypoints[0] " + waypoints[0]);
-            }
-        }
-        positive("positionStep", positionStep);
-        positive("angleStep", angleStep);
-        positive("maxJointStep", maxJointStep);
-        List<Goal> poses = new ArrayList<>();
-        poses.add(waypoints[0]);
-        for (int i = 1; i < waypoints.length; i++) {
-            double[] apart = waypoints[i].distanceFrom(waypoints[i - 1]);
-            int steps = (int) Math.min(1_000_000, Math.max(1, Math.max(Math.ceil(apart[0] / positionStep),
-                    Math.ceil(apart[1] / angleStep))));
-            for (int k = 1; k <= steps; k++) {
-                poses.add(waypoints[i].interpolatedFrom(waypoints[i - 1], (double) k / steps));
-            }
-        }
-        List<double[]> reached = new ArrayList<>();
-        double[] errors = new double[2 * poses.size()];
-        double[] previous = start.clone();
-        double[] out = new double[start.length];
-        for (int i = 0; i < poses.size(); i++) {
-            Goal pose = poses.get(i);
-            Status status = solveChecked(previous, pose, out);
-            continueTurns(previous, out);
-            if (status == Status.SOLVED && i > 0 && largestMove(previous, out) > maxJointStep) {
-                // A local solve may have slid into another basin: a nearer solution may still exist.
-                status = solveNearest(previous, pose, out);
-                continueTurns(previous, out);
-            }
-            if (status != Status.SOLVED) {
-                return new CartesianPath(reached, errors, poses.size(), i, CartesianPath.Stop.UNREACHABLE);
-            }
-            if (i > 0 && largestMove(previous, out) > maxJointStep) {
-                return new CartesianPath(reached, errors, poses.size(), i, CartesianPath.Stop.JOINT_JUMP);
-            }
-            errors[2 * reached.size()] = positionError;
-            errors[2 * reached.size() + 1] = orientationError;
-            reached.add(out.clone());
-            System.arraycopy(out, 0, previous, 0, out.length);
-        }
-        return new CartesianPath(reached, errors, poses.size(), -1, CartesianPath.Stop.NONE);
+        return PathSolver.solve(this, chain, start, waypoints, positionStep, angleStep, maxJointStep);
     }
 
-    private static void positive(String name, double value) {
-        if (!(value > 0) || Double.isInfinite(value)) {
-            throw new IllegalArgumentException(name + " must be more than 0 and finite, was " + value);
-        }
-    }
-
-    /** Moves each joint whose range is more than a turn by whole turns to the value nearest the one before. */
-    private void continueTurns(double[] previous, double[] values) {
-        for (int i = 0; i < values.length; i++) {
-            int j = chain.independentJoint(i);
-            double turn = 2 * Math.PI;
-            if (chain.type(j) == KinematicTree.PRISMATIC || !(chain.upperLimit(j) - chain.lowerLimit(j) > turn)) {
-                continue;
-            }
-            double shifted = values[i] + turn * Math.rint((previous[i] - values[i]) / turn);
-            if (shifted >= chain.lowerLimit(j) && shifted <= chain.upperLimit(j)) {
-                values[i] = shifted;
-            }
-        }
-    }
-
-    private static double largestMove(double[] a, double[] b) {
-        double largest = 0;
-        for (int i = 0; i < a.length; i++) {
-            largest = Math.max(largest, Math.abs(a[i] - b[i]));
-        }
-        return largest;
+    /** The errors of the last solve, for a path's record of each pose. */
+    double[] lastErrors() {
+        return new double[] {positionError, orientationError};
     }
 
     /**
