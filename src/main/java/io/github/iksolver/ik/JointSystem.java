@@ -440,6 +440,37 @@ public final class JointSystem {
     }
 
     /**
+     * @return the robot's mass: the URDF links' {@code <inertial>} masses, every link of the file's tree that holds
+     *     the base (0 for a system of bones, or a file without masses)
+     */
+    public double getMass() {
+        return chain.mass();
+    }
+
+    /**
+     * @return the centre of mass in the present pose, world coordinates {@code {x, y, z}} (length units): the
+     *     mass-weighted mean of the links' inertial centres, the links outside the joints this system spans at
+     *     rest; the origin for a system without mass
+     */
+    public double[] getCenterOfMass() {
+        double[] center = new double[3];
+        chain.centerOfMass(center);
+        return center;
+    }
+
+    /**
+     * The centre of mass's Jacobian at the present pose: 3 rows (x, y, z) by one column per joint, per radian (per
+     * length unit for a prismatic joint): how the centre moves as each joint turns.
+     *
+     * @return the 3 × N Jacobian; all zeros for a system without mass
+     */
+    public Matrix getCenterOfMassJacobian() {
+        double[] columns = new double[3 * chain.size()];
+        chain.centerOfMassJacobian(columns, 3, 0);
+        return independentRows(columns);
+    }
+
+    /**
      * The position Jacobian at the current pose: 3 rows (x, y, z of the (first) end effector) by one
      * column per joint, per <b>radian</b> (per length unit for a prismatic joint). Column {@code j}
      * is {@code a_j × (p_e − p_j)}, with {@code a_j} joint {@code j}'s axis in world coordinates
@@ -448,10 +479,15 @@ public final class JointSystem {
      * @return the 3 × N Jacobian
      */
     public Matrix getJacobian() {
-        int n = chain.independentCount();
         double[] columns = new double[3 * chain.size()];
         chain.update();
         chain.positionJacobian(columns, 3, 0);
+        return independentRows(columns);
+    }
+
+    /** The 3 × N matrix of the independent joints' columns of three rows each ({@code 3 j + r}). */
+    private Matrix independentRows(double[] columns) {
+        int n = chain.independentCount();
         double[] rows = new double[3 * n];
         for (int i = 0; i < n; i++) {
             int j = chain.independentJoint(i);

@@ -658,6 +658,60 @@ public final class KinematicTree {
         return type[joint] == CONTINUOUS ? Double.POSITIVE_INFINITY : maximum[joint];
     }
 
+    /**
+     * Adds a body of mass {@code mass} whose centre sits at {@code (x, y, z)} in joint {@code joint}'s child frame
+     * (-1: the base's, the world): a link's inertial mass, for the centre of mass.
+     *
+     * @throws IllegalArgumentException if the joint is out of range, the mass not more than 0, or a value not finite
+     */
+    public void addBody(int joint, double mass, double x, double y, double z) {
+        if (joint < -1 || joint >= size) {
+            throw new IllegalArgumentException("joint must be -1 or a joint of the tree, was " + joint);
+        }
+        if (!(mass > 0) || Double.isInfinite(mass) || !Double.isFinite(x) || !Double.isFinite(y)
+                || !Double.isFinite(z)) {
+            throw new IllegalArgumentException("mass must be more than 0 and the centre finite, were " + mass + " at ("
+                    + x + ", " + y + ", " + z + ")");
+        }
+        TreeModel owned = ownModel();
+        int b = owned.bodies++;
+        if (b == owned.bodyJoint.length) {
+            int grown = Math.max(4, 2 * b);
+            owned.bodyJoint = Arrays.copyOf(owned.bodyJoint, grown);
+            owned.bodyMass = Arrays.copyOf(owned.bodyMass, grown);
+            owned.bodyCenter = Arrays.copyOf(owned.bodyCenter, 3 * grown);
+        }
+        owned.bodyJoint[b] = joint;
+        owned.bodyMass[b] = mass;
+        owned.bodyCenter[3 * b] = x;
+        owned.bodyCenter[3 * b + 1] = y;
+        owned.bodyCenter[3 * b + 2] = z;
+    }
+
+    /** @return the mass of every body added ({@link #addBody}); 0 where none was */
+    public double mass() {
+        double total = 0;
+        for (int b = 0; b < model.bodies; b++) {
+            total += model.bodyMass[b];
+        }
+        return total;
+    }
+
+    /** Writes the centre of mass with the values as they are into {@code out}; the origin where there is no mass. */
+    public void centerOfMass(double[] out) {
+        update();
+        CenterOfMass.center(this, out);
+    }
+
+    /** The centre of mass's Jacobian: three rows a joint, at {@code stride · j + offset}; per radian (metre). */
+    public void centerOfMassJacobian(double[] columns, int stride, int offset) {
+        update();
+        if (framesPending || ballAxesStale) {
+            settle();
+        }
+        CenterOfMass.jacobian(this, columns, stride, offset);
+    }
+
     /** @return the joint's speed limit, radians (metres) a second; +∞ where none is set */
     public double speedLimit(int joint) {
         return model.speed[joint];

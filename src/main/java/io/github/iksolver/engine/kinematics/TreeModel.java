@@ -57,6 +57,12 @@ final class TreeModel {
     double[] tipTranslation = new double[3];
     boolean[] tipTranslationOnly = {true};
 
+    /** The bodies with mass ({@link CenterOfMass}): how many, each one's joint (-1: the base), mass and centre. */
+    int bodies;
+    int[] bodyJoint = new int[0];
+    double[] bodyMass = new double[0];
+    /** Each body's centre in its joint's child frame (the base's: the world). */
+    double[] bodyCenter = new double[0];
     /** The joints that follow another ({@link FollowerJoints}), in joint order; empty for most trees. */
     int[] followers = new int[0];
     /** Per follower: its leader ({@link FollowerJoints#HELD} for one outside the tree), multiplier and offset. */
@@ -93,6 +99,10 @@ final class TreeModel {
         copy.tipRotation = tipRotation.clone();
         copy.tipTranslation = tipTranslation.clone();
         copy.tipTranslationOnly = tipTranslationOnly.clone();
+        copy.bodies = bodies;
+        copy.bodyJoint = bodyJoint.clone();
+        copy.bodyMass = bodyMass.clone();
+        copy.bodyCenter = bodyCenter.clone();
         copy.followers = followers.clone();
         copy.followedLeaders = followedLeaders.clone();
         copy.followMultipliers = followMultipliers.clone();

@@ -454,6 +454,7 @@ public final class UrdfReader {
         }
         followMimics(model, chain, names);
         RestPlacements.placeTheRest(model, base, placements);
+        addBodies(model, chain, placements);
         return new UrdfChain(chain, names, effectorNames, placements);
     }
 
@@ -562,6 +563,40 @@ public final class UrdfReader {
             }
             int leader = at.type().equals("fixed") ? -1 : names.indexOf(at.name());
             chain.follow(j, leader, multiplier, offset);
+        }
+    }
+
+    /**
+     * Each placed link's {@code <inertial>} mass, at its {@code <origin>} in the link's frame, as a body of the tree
+     * (on the joint the link rides on): what the centre of mass is made of. A mass of 0 (a frame's dummy link) adds
+     * nothing; a negative one is refused.
+     */
+    private static void addBodies(Model model, KinematicTree chain, LinkPlacements placements)
+            throws UrdfReadException {
+        for (String link : placements.names()) {
+            XmlElement element = model.linkElements().get(link);
+            XmlElement inertial = element == null ? null : element.child("inertial");
+            XmlElement massElement = inertial == null ? null : inertial.child("mass");
+            if (massElement == null) {
+                continue;
+            }
+            String where = "link '" + link + "'";
+            double mass = number(massElement, "value", 0, where, " <inertial> <mass>");
+            if (mass < 0) {
+                throw new UrdfReadException(where + " <inertial> <mass> is " + mass + ", below 0");
+            }
+            if (mass == 0) {
+                continue;
+            }
+            XmlElement origin = inertial.child("origin");
+            double[] c = origin == null ? null : triple(origin, "xyz", null, where, " <inertial> <origin>");
+            if (c == null) {
+                c = new double[3];
+            }
+            double[] offset = placements.offset(link);
+            double[] local = transform(java.util.Arrays.copyOfRange(offset, 0, 9),
+                    java.util.Arrays.copyOfRange(offset, 9, 12), c);
+            chain.addBody(placements.joint(link), mass, local[0], local[1], local[2]);
         }
     }
 

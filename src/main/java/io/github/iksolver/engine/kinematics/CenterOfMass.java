@@ -1,0 +1,111 @@
+package io.github.iksolver.engine.kinematics;
+
+import static io.github.iksolver.engine.kinematics.KinematicTree.PRISMATIC;
+
+/**
+ * A tree's centre of mass and its Jacobian from its current frames: each body (a link's mass, at
+ * its centre) rides on a joint's child frame, so its world centre is {@code p_j + R_j c}, and a
+ * joint moves the bodies of its subtree. The centre is the mass-weighted mean of the bodies'; its
+ * Jacobian column for joint {@code j} is the mass-weighted mean, over the bodies {@code j} moves,
+ * of {@code worldAxis_j × (c_b − p_j)} (the axis itself for a slide), a follower's column folded
+ * into its leader's.
+ */
+final class CenterOfMass {
+    private CenterOfMass() {
+    }
+
+    /** Writes the centre of mass into {@code out}; the origin where the tree has no mass. */
+    static void center(KinematicTree tree, double[] out) {
+        TreeModel model = tree.model;
+        out[0] = 0;
+        out[1] = 0;
+        out[2] = 0;
+        double total = 0;
+        double[] world = new double[3];
+        for (int b = 0; b < model.bodies; b++) {
+            bodyCenter(tree, b, world);
+            double m = model.bodyMass[b];
+            out[0] += m * world[0];
+            out[1] += m * world[1];
+            out[2] += m * world[2];
+            total += m;
+        }
+        if (total > 0) {
+            out[0] /= total;
+            out[1] /= total;
+            out[2] /= total;
+        }
+    }
+
+    /** Body {@code b}'s centre in the world. */
+    static void bodyCenter(KinematicTree tree, int b, double[] out) {
+        TreeModel model = tree.model;
+        int j = model.bodyJoint[b];
+        double x = model.bodyCenter[3 * b];
+        double y = model.bodyCenter[3 * b + 1];
+        double z = model.bodyCenter[3 * b + 2];
+        if (j < 0) {
+            out[0] = x;
+            out[1] = y;
+            out[2] = z;
+            return;
+        }
+        for (int r = 0; r < 3; r++) {
+            out[r] = tree.position(j, r) + tree.rotation(j, r, 0) * x + tree.rotation(j, r, 1) * y
+                    + tree.rotation(j, r, 2) * z;
+        }
+    }
+
+    /** The Jacobian of the centre of mass, three rows laid out at {@code stride · j + offset} for joint j. */
+    static void jacobian(KinematicTree tree, double[] columns, int stride, int offset) {
+        TreeModel model = tree.model;
+        int n = tree.size();
+        for (int j = 0; j < n; j++) {
+            int o = stride * j + offset;
+            columns[o] = 0;
+            columns[o + 1] = 0;
+            columns[o + 2] = 0;
+        }
+        double total = 0;
+        double[] world = new double[3];
+        for (int b = 0; b < model.bodies; b++) {
+            double m = model.bodyMass[b];
+            total += m;
+            int body = model.bodyJoint[b];
+            if (body < 0) {
+                continue;
+            }
+            bodyCenter(tree, b, world);
+            // Every joint from the body's up to the base moves it.
+            for (int j = body; j >= 0; j = tree.parent(j)) {
+                int o = stride * j + offset;
+                double ax = tree.worldAxis(j, 0);
+                double ay = tree.worldAxis(j, 1);
+                double az = tree.worldAxis(j, 2);
+                if (tree.type(j) == PRISMATIC) {
+                    columns[o] += m * ax;
+                    columns[o + 1] += m * ay;
+                    columns[o + 2] += m * az;
+                    continue;
+                }
+                double dx = world[0] - tree.position(j, 0);
+                double dy = world[1] - tree.position(j, 1);
+                double dz = world[2] - tree.position(j, 2);
+                columns[o] += m * (ay * dz - az * dy);
+                columns[o + 1] += m * (az * dx - ax * dz);
+                columns[o + 2] += m * (ax * dy - ay * dx);
+            }
+        }
+        if (total > 0) {
+            for (int j = 0; j < n; j++) {
+                int o = stride * j + offset;
+                columns[o] /= total;
+                columns[o + 1] /= total;
+                columns[o + 2] /= total;
+            }
+        }
+        if (model.followers.length > 0) {
+            FollowerJoints.fold(model, columns, stride, offset);
+        }
+    }
+}

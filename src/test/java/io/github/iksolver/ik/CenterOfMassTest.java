@@ -1,0 +1,102 @@
+package io.github.iksolver.ik;
+
+import io.github.iksolver.math.Matrix;
+import io.github.iksolver.testing.UrdfText;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import java.nio.file.Path;
+
+import static io.github.iksolver.testing.UrdfText.axis;
+import static io.github.iksolver.testing.UrdfText.joint;
+import static io.github.iksolver.testing.UrdfText.limit;
+import static io.github.iksolver.testing.UrdfText.origin;
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/**
+ * The centre of mass from the links' {@code <inertial>} masses: a few boxes' centre computed by
+ * hand, its Jacobian against finite differences, and masses of links outside the joints spanned.
+ */
+class CenterOfMassTest {
+    @TempDir
+    Path folder;
+
+    private static String link(String name, double mass, double x, double y, double z) {
+        return "<link name=\"" + name + "\"><inertial><origin xyz=\"" + x + " " + y + " " + z + "\"/><mass value=\""
+                + mass + "\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>";
+    }
+
+    /**
+     * A base of 4 kg at (0, 0, 0.1), a column turning about z carrying 2 kg at (0, 0, 0.5), an arm turning about y
+     * from 1 m up carrying 1 kg at 0.5 m along x, and a 3 kg weight fixed on the arm's end (at 1 m along x).
+     */
+    private Path boxes() {
+        return UrdfText.write(folder, "boxes.urdf", link("base", 4, 0, 0, 0.1) + link("column", 2, 0, 0, 0.5)
+                + link("arm", 1, 0.5, 0, 0) + link("weight", 3, 0, 0, 0) + "<link name=\"tip\"/>"
+                + joint("turn", "revolute", "base", "column", axis(0, 0, 1) + limit(-3, 3))
+                + joint("lift", "revolute", "column", "arm", origin(0, 0, 1) + axis(0, 1, 0) + limit(-3, 3))
+                + joint("hold", "fixed", "arm", "weight", origin(1, 0, 0))
+                + joint("end", "fixed", "weight", "tip", origin(0.1, 0, 0)));
+    }
+
+    @Test
+    void theCentreOfBoxesIsTheirMassWeightedMean() throws Exception {
+        JointSystem robot = JointSystem.fromUrdf(boxes(), "base", "tip");
+        assertEquals(10, robot.getMass(), 1e-12);
+        // At rest: (4·0 + 2·0 + 1·0.5 + 3·1, 0, 4·0.1 + 2·0.5 + 1·1 + 3·1) / 10.
+        assertArrayEquals(new double[] {0.35, 0, 0.54}, robot.getCenterOfMass(), 1e-12);
+        // The arm lifted a quarter about y turns its x to -z: its masses hang below its joint, on the column's axis,
+        // whatever the column's turn.
+        robot.setJointValues(new double[] {Math.PI / 2, Math.PI / 2});
+        double z = (4 * 0.1 + 2 * 0.5 + 1 * (1 - 0.5) + 3 * (1 - 1)) / 10;
+        assertArrayEquals(new double[] {0, 0, z}, robot.getCenterOfMass(), 1e-12);
+    }
+
+    @Test
+    void theJacobianIsTheCentresDerivative() throws Exception {
+        JointSystem robot = JointSystem.fromUrdf(boxes(), "base", "tip");
+        double[] at = {0.4, -0.7};
+        robot.setJointValues(at);
+        Matrix jacobian = robot.getCenterOfMassJacobian();
+        double h = 1e-6;
+        for (int j = 0; j < 2; j++) {
+            double[] plus = at.clone();
+            double[] minus = at.clone();
+            plus[j] += h;
+            minus[j] -= h;
+            robot.setJointValues(plus);
+            double[] a = robot.getCenterOfMass();
+            robot.setJointValues(minus);
+            double[] b = robot.getCenterOfMass();
+            for (int r = 0; r < 3; r++) {
+                assertEquals((a[r] - b[r]) / (2 * h), jacobian.get(r, j), 1e-8, "row " + r + ", joint " + j);
+            }
+        }
+    }
+
+    @Test
+    void linksOutsideTheJointsSpannedCountAtRest() throws Exception {
+        // Solving only the column: the arm and the weight ride on it, at rest (the lift joint at 0).
+        JointSystem column = JointSystem.fromUrdf(boxes(), "base", "column");
+        assertEquals(10, column.getMass(), 1e-12);
+        assertArrayEquals(new double[] {0.35, 0, 0.54}, column.getCenterOfMass(), 1e-12);
+        column.setJointValues(new double[] {Math.PI});
+        assertArrayEquals(new double[] {-0.35, 0, 0.54}, column.getCenterOfMass(), 1e-12);
+    }
+
+    @Test
+    void aMasslessRobotHasItsCentreAtTheOriginAndANegativeMassIsRefused() throws Exception {
+        JointSystem bones = io.github.iksolver.testing.Robots.alternatingHinges(3, 1,
+                io.github.iksolver.math.Vector3f.UNIT_Y, io.github.iksolver.math.Vector3f.UNIT_Z);
+        assertEquals(0, bones.getMass());
+        assertArrayEquals(new double[3], bones.getCenterOfMass());
+        String negative = link("base", -1, 0, 0, 0) + "<link name=\"a\"/>" + joint("j", "revolute", "base", "a",
+                axis(0, 0, 1) + limit(-1, 1));
+        UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(UrdfText.write(folder,
+                "negative.urdf", negative), "base", "a"));
+        assertTrue(e.getMessage().contains("below 0"), e.getMessage());
+    }
+}
