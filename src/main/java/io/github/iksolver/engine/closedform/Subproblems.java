@@ -17,6 +17,11 @@ final class Subproblems {
      * plane across {@code k}. NaN where {@code p} lies along {@code k} (any θ would do: a singular pose).
      */
     static double turn(double[] k, double[] p, double[] q) {
+        return turn(k, p, q, null);
+    }
+
+    /** {@link #turn(double[], double[], double[])}, writing the angle's cosine and sine into {@code trig} (2). */
+    static double turn(double[] k, double[] p, double[] q, double[] trig) {
         double kp = dot(k, p);
         double kq = dot(k, q);
         double px = p[0] - kp * k[0];
@@ -29,7 +34,13 @@ final class Subproblems {
             return Double.NaN;
         }
         double cross = k[0] * (py * qz - pz * qy) + k[1] * (pz * qx - px * qz) + k[2] * (px * qy - py * qx);
-        return Math.atan2(cross, px * qx + py * qy + pz * qz);
+        double along = px * qx + py * qy + pz * qz;
+        if (trig != null) {
+            double length = Math.sqrt(cross * cross + along * along);
+            trig[0] = length > 0 ? along / length : 1;
+            trig[1] = length > 0 ? cross / length : 0;
+        }
+        return Math.atan2(cross, along);
     }
 
     /**
@@ -37,10 +48,15 @@ final class Subproblems {
      * {@code out} and returns how many (0 where none exists).
      */
     static int projected(double[] h, double[] k, double[] p, double delta, double[] out) {
+        return projected(h, k, p, delta, out, null);
+    }
+
+    /** {@link #projected(double[], double[], double[], double, double[])} with the angles' cosines and sines. */
+    static int projected(double[] h, double[] k, double[] p, double delta, double[] out, double[] trig) {
         double hk = dot(h, k);
         double kp = dot(k, p);
         double a = dot(h, p) - hk * kp;
-        return angles(a, triple(h, k, p), delta - hk * kp, out);
+        return angles(a, triple(h, k, p), delta - hk * kp, out, trig);
     }
 
     /**
@@ -48,12 +64,17 @@ final class Subproblems {
      * {@code out} and returns how many.
      */
     static int distance(double[] k, double[] a, double[] b, double distance, double[] out) {
+        return distance(k, a, b, distance, out, null);
+    }
+
+    /** {@link #distance(double[], double[], double[], double, double[])} with the angles' cosines and sines. */
+    static int distance(double[] k, double[] a, double[] b, double distance, double[] out, double[] trig) {
         double ka = dot(k, a);
         double kb = dot(k, b);
         double cosine = dot(a, b) - ka * kb;
         double sine = triple(a, k, b);
         double c = (distance * distance - dot(a, a) - dot(b, b)) / 2 - ka * kb;
-        return angles(cosine, sine, c, out);
+        return angles(cosine, sine, c, out, trig);
     }
 
     /**
@@ -61,6 +82,14 @@ final class Subproblems {
      * none.
      */
     static int angles(double a, double b, double c, double[] out) {
+        return angles(a, b, c, out, null);
+    }
+
+    /**
+     * {@link #angles(double, double, double, double[])}, writing each angle's cosine and sine into {@code trig}
+     * ({@code cos θ0, sin θ0, cos θ1, sin θ1}) where it is not null: no trigonometric call for them.
+     */
+    static int angles(double a, double b, double c, double[] out, double[] trig) {
         // Not Math.hypot: its care for overflow costs several times a square root, and these are lengths of a metre.
         double amplitude = Math.sqrt(a * a + b * b);
         if (amplitude < DEGENERATE) {
@@ -71,8 +100,19 @@ final class Subproblems {
             return 0;
         }
         double phase = Math.atan2(b, a);
-        double spread = Math.acos(Math.max(-1, Math.min(1, ratio)));
+        double clamped = Math.max(-1, Math.min(1, ratio));
+        double spread = Math.acos(clamped);
         out[0] = wrap(phase + spread);
+        if (trig != null) {
+            // cos(φ ± α) and sin(φ ± α) from cos φ = a / R, sin φ = b / R and cos α = c / R.
+            double cp = a / amplitude;
+            double sp = b / amplitude;
+            double sa = Math.sqrt(Math.max(0, 1 - clamped * clamped));
+            trig[0] = cp * clamped - sp * sa;
+            trig[1] = sp * clamped + cp * sa;
+            trig[2] = cp * clamped + sp * sa;
+            trig[3] = sp * clamped - cp * sa;
+        }
         if (spread < 1e-12) {
             return 1;
         }
@@ -110,8 +150,11 @@ final class Subproblems {
 
     /** {@code out = rot(k, θ)}, row-major. */
     static void rotationAbout(double[] k, double theta, double[] out) {
-        double c = Math.cos(theta);
-        double s = Math.sin(theta);
+        rotationAbout(k, Math.cos(theta), Math.sin(theta), out);
+    }
+
+    /** {@link #rotationAbout(double[], double, double[])} by an angle's cosine and sine, known already. */
+    static void rotationAbout(double[] k, double c, double s, double[] out) {
         double t = 1 - c;
         out[0] = t * k[0] * k[0] + c;
         out[1] = t * k[0] * k[1] - s * k[2];

@@ -52,6 +52,11 @@ public final class ThreeParallelArm implements ClosedForm {
     private final double[] first = new double[2];
     private final double[] fifth = new double[2];
     private final double[] third = new double[2];
+    /** The cosines and sines of the angles found, so that no rotation by them calls a trigonometric function. */
+    private final double[] firstTrig = new double[4];
+    private final double[] fifthTrig = new double[4];
+    private final double[] thirdTrig = new double[4];
+    private final double[] trig = new double[2];
 
     private ThreeParallelArm(double[][] axes, double[][] points, double[] wrist, double[] effector, double[] rest,
             double s3, double s4, double deviation) {
@@ -98,57 +103,55 @@ public final class ThreeParallelArm implements ClosedForm {
         // d = p − R06 p6t − o1 = R01 (p12 + R12 p23 + R13 p34 + R14 p45).
         Subproblems.pointBefore(position, turn, p6t, o1, d);
         int count = 0;
-        int firsts = Subproblems.projected(h2, h1, d, height, first);
+        int firsts = Subproblems.projected(h2, h1, d, height, first, firstTrig);
         for (int a = 0; a < firsts; a++) {
             // h2 · rot(h1, −q1) d = height.
             double q1 = wrap(-first[a]);
             // M = R01ᵀ R06 = rot(h2, θ) rot(h5, q5) rot(h6, q6).
-            Subproblems.rotationAbout(h1, -q1, firstTurnBack);
+            Subproblems.rotationAbout(h1, firstTrig[2 * a], firstTrig[2 * a + 1], firstTurnBack);
             Subproblems.multiply(firstTurnBack, turn, m);
             // h2 · M h6 = h2 · rot(h5, q5) h6.
             double delta = h2[0] * (m[0] * h6[0] + m[1] * h6[1] + m[2] * h6[2])
                     + h2[1] * (m[3] * h6[0] + m[4] * h6[1] + m[5] * h6[2])
                     + h2[2] * (m[6] * h6[0] + m[7] * h6[1] + m[8] * h6[2]);
-            int fifths = Subproblems.projected(h2, h5, h6, delta, fifth);
+            int fifths = Subproblems.projected(h2, h5, h6, delta, fifth, fifthTrig);
             for (int b = 0; b < fifths; b++) {
-                count = wrist(q1, fifth[b], out, count);
+                count = wrist(q1, fifth[b], fifthTrig[2 * b], fifthTrig[2 * b + 1], out, count);
             }
         }
         return count;
     }
 
     /** The solutions for the first and fifth angles found: the sixth, the parallel three. */
-    private int wrist(double q1, double q5, double[][] out, int count) {
+    private int wrist(double q1, double q5, double cos5, double sin5, double[][] out, int count) {
         // rot(h6, q6) (Mᵀ h2) = rot(h5, −q5) h2.
         for (int r = 0; r < 3; r++) {
             v[r] = m[r] * h2[0] + m[3 + r] * h2[1] + m[6 + r] * h2[2];
         }
-        double c5 = Math.cos(q5);
-        double s5 = -Math.sin(q5);
-        rotate(h5, c5, s5, h2, w);
-        double q6 = Subproblems.turn(h6, v, w);
+        rotate(h5, cos5, -sin5, h2, w);
+        double q6 = Subproblems.turn(h6, v, w, trig);
         if (Double.isNaN(q6)) {
             return count;
         }
         // rot(h2, θ) = M rot(h6, −q6) rot(h5, −q5): θ by what it does to a vector across h2.
-        rotate(h5, c5, s5, across, v);
-        rotate(h6, -q6, v, w);
+        rotate(h5, cos5, -sin5, across, v);
+        rotate(h6, trig[0], -trig[1], v, w);
         for (int r = 0; r < 3; r++) {
             v[r] = m[3 * r] * w[0] + m[3 * r + 1] * w[1] + m[3 * r + 2] * w[2];
         }
-        double theta = Subproblems.turn(h2, across, v);
+        double theta = Subproblems.turn(h2, across, v, trig);
         // e = R01ᵀ d − p12 − rot(h2, θ) p45 = rot(h2, q2) (p23 + rot(h2, ψ) p34), ψ = s3 q3.
         for (int r = 0; r < 3; r++) {
             e[r] = firstTurnBack[3 * r] * d[0] + firstTurnBack[3 * r + 1] * d[1] + firstTurnBack[3 * r + 2] * d[2];
         }
-        rotate(h2, theta, p45, w);
+        rotate(h2, trig[0], trig[1], p45, w);
         for (int r = 0; r < 3; r++) {
             e[r] -= p12[r] + w[r];
         }
-        int thirds = Subproblems.distance(h2, p23, p34, Math.sqrt(dot(e, e)), third);
+        int thirds = Subproblems.distance(h2, p23, p34, Math.sqrt(dot(e, e)), third, thirdTrig);
         for (int c = 0; c < thirds; c++) {
             double psi = third[c];
-            rotate(h2, psi, p34, w);
+            rotate(h2, thirdTrig[2 * c], thirdTrig[2 * c + 1], p34, w);
             for (int r = 0; r < 3; r++) {
                 w[r] += p23[r];
             }
