@@ -9,6 +9,12 @@ import io.github.iksolver.engine.kinematics.KinematicTree;
 public interface ClosedForm {
     /** The most solutions a family of six revolute joints has. */
     int MOST = 8;
+    /**
+     * How far from its family's geometry a chain may be (sines of "parallel" axes, the gaps of "meeting" ones, as a
+     * share of the reach) and count as exact: its solutions then miss a pose by about that times the reach, far
+     * within any tolerance (published URDFs' rounded angles leave 10⁻¹³ or so).
+     */
+    double EXACT = 1e-11;
 
     /**
      * Every solution of a full pose.
@@ -21,8 +27,8 @@ public interface ClosedForm {
     int solve(double[] rotation, double[] position, double[][] out);
 
     /**
-     * @return whether the chain is of the family to rounding: its solutions then meet a pose to rounding, and need
-     *     no check or polish
+     * @return whether the chain is of the family within {@link #EXACT}: its solutions then meet a pose to rounding,
+     *     and need no check or polish
      */
     boolean isExact();
 

@@ -83,7 +83,7 @@ public final class SphericalWristArm implements ClosedForm {
 
     @Override
     public boolean isExact() {
-        return deviation <= 1e-13;
+        return deviation <= EXACT;
     }
 
     @Override

@@ -90,10 +90,10 @@ public final class ThreeParallelArm implements ClosedForm {
                 Math.signum(dot(arm.axes[2], arm.axes[1])), Math.signum(dot(arm.axes[3], arm.axes[1])), deviation);
     }
 
-    /** Of the family to rounding: its "parallel" axes and its meeting within 10⁻¹³. */
+    /** Of the family within {@link ClosedForm#EXACT}: its "parallel" axes and its meeting. */
     @Override
     public boolean isExact() {
-        return deviation <= 1e-13;
+        return deviation <= EXACT;
     }
 
     @Override

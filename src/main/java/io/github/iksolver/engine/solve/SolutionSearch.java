@@ -143,7 +143,7 @@ public final class SolutionSearch {
         for (int i = 0; i < found; i++) {
             System.arraycopy(closed[i], 0, candidate, 0, chain.size());
             nearestTurns(chain, candidate);
-            if (!withinLimits(chain, candidate)) {
+            if (!intoLimits(chain, candidate)) {
                 continue;
             }
             if (arm.isExact()) {
@@ -166,9 +166,23 @@ public final class SolutionSearch {
         return count;
     }
 
-    private static boolean withinLimits(KinematicTree chain, double[] values) {
+    /**
+     * Brings each angle within its joint's limits by whole turns where it lies outside them (a closed form's angles
+     * lie in (-π, π], a joint's limits anywhere: a Kinova's second joint turns from 0.8 to 5.5 rad); returns whether
+     * every joint then lies within its limits.
+     */
+    private static boolean intoLimits(KinematicTree chain, double[] values) {
         for (int j = 0; j < chain.size(); j++) {
-            if (values[j] < chain.lowerLimit(j) || values[j] > chain.upperLimit(j)) {
+            double lower = chain.lowerLimit(j);
+            double upper = chain.upperLimit(j);
+            if (chain.type(j) != KinematicTree.PRISMATIC) {
+                if (values[j] < lower) {
+                    values[j] += TURN * Math.ceil((lower - values[j]) / TURN);
+                } else if (values[j] > upper) {
+                    values[j] -= TURN * Math.ceil((values[j] - upper) / TURN);
+                }
+            }
+            if (values[j] < lower || values[j] > upper) {
                 return false;
             }
         }

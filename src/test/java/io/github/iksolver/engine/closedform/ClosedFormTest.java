@@ -165,4 +165,38 @@ class ClosedFormTest {
             assertEquals(nearest, Math.sqrt(d), 1e-9, "trial " + trial + ": the nearest, by brute force over the set");
         }
     }
+
+    @Test
+    void aJointWhoseLimitsAreNotCentredOnZeroGetsItsAnglesByWholeTurns() throws Exception {
+        // As a Kinova's second joint turns from 0.8 to 5.5 rad: the closed form's angles lie in (-π, π].
+        Path free = DhArms.write(folder, "puma-free.urdf", DhArms.PUMA560, 2 * Math.PI);
+        Path shifted = folder.resolve("puma-shifted.urdf");
+        java.nio.file.Files.writeString(shifted, java.nio.file.Files.readString(free).replaceFirst(
+                "(<joint name=\"joint2\"[^>]*>(?:(?!</joint>).)*?)lower=\"[^\"]+\" upper=\"[^\"]+\"",
+                "$1lower=\"0.8\" upper=\"5.5\""));
+        IkSolver wide = JointSystem.fromUrdf(free, "base", "tool0").newSolver();
+        IkSolver narrow = JointSystem.fromUrdf(shifted, "base", "tool0").newSolver();
+        assertEquals(0.8, narrow.getMinValue(1), 0);
+        Random random = new Random(19);
+        for (int trial = 0; trial < 50; trial++) {
+            double[] made = new double[6];
+            for (int j = 0; j < 6; j++) {
+                made[j] = Math.PI * (2 * random.nextDouble() - 1);
+            }
+            made[1] = 0.8 + 4.7 * random.nextDouble();
+            Goal goal = Robots.poseAt(wide, made);
+            int expected = 0;
+            for (double[] solution : wide.findSolutions(new double[6], goal, 16)) {
+                double turned = solution[1] - 2 * Math.PI * Math.floor((solution[1] - 0.8) / (2 * Math.PI));
+                expected += turned <= 5.5 ? 1 : 0;
+            }
+            double[] near = made.clone();
+            double[][] solutions = narrow.findSolutions(near, goal, 16);
+            assertEquals(expected, solutions.length, "trial " + trial + ": the wide arm's solutions within the limit");
+            for (double[] solution : solutions) {
+                assertTrue(solution[1] >= 0.8 && solution[1] <= 5.5, "trial " + trial);
+                assertTrue(narrow.getPositionError(solution, goal) < 1e-9);
+            }
+        }
+    }
 }
