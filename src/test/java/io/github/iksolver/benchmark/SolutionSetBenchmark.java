@@ -14,7 +14,8 @@ import java.util.Random;
  * configurations drawn in ±π (seed 1), each call timed one by one after {@code -Dpasses=N} passes
  * (30 by default), medians and p99 of the last: {@code solve} by the closed form and with it off,
  * {@code solveNearest}, {@code findSolutions} (every solution, and solutions a second), and 200
- * Cartesian paths of 10 cm at 5 mm steps (paths a second).
+ * Cartesian paths of 10 cm at 5 mm steps (paths a second); then a Puma 560 written from its DH
+ * table, for the spherical wrist's closed form.
  *
  * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.SolutionSetBenchmark</pre>
  */
@@ -73,6 +74,45 @@ public final class SolutionSetBenchmark {
         System.out.printf(Locale.ROOT, "%d solutions for %d poses: %.0f solutions a second%n", solutions, count,
                 solutions / (allTotal / 1e9));
         paths(solver, random);
+        sphericalWrist(passes);
+    }
+
+    /** The spherical wrist's closed form, the same way, on a Puma 560 written from its DH table. */
+    private static void sphericalWrist(int passes) {
+        IkSolver puma;
+        try {
+            java.nio.file.Path folder = java.nio.file.Files.createTempDirectory("puma");
+            puma = io.github.iksolver.ik.JointSystem.fromUrdf(io.github.iksolver.testing.DhArms.write(folder,
+                    "puma.urdf", io.github.iksolver.testing.DhArms.PUMA560, 2 * Math.PI), "base", "tool0").newSolver();
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+        Random random = new Random(3);
+        int count = 1000;
+        Goal[] goals = new Goal[count];
+        for (int t = 0; t < count; t++) {
+            double[] values = new double[6];
+            for (int j = 0; j < 6; j++) {
+                values[j] = Math.PI * (2 * random.nextDouble() - 1);
+            }
+            goals[t] = Robots.poseAt(puma, values);
+        }
+        double[] near = new double[6];
+        double[] out = new double[6];
+        long[] closed = new long[count];
+        long[] all = new long[count];
+        for (int pass = 0; pass < passes; pass++) {
+            for (int t = 0; t < count; t++) {
+                long t0 = System.nanoTime();
+                puma.solve(near, goals[t], out);
+                long t1 = System.nanoTime();
+                puma.findSolutions(near, goals[t], 16);
+                closed[t] = t1 - t0;
+                all[t] = System.nanoTime() - t1;
+            }
+        }
+        report("Puma 560: solve, closed form", closed);
+        report("Puma 560: findSolutions", all);
     }
 
     private static void paths(IkSolver solver, Random random) {

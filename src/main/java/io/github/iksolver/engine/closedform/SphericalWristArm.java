@@ -48,6 +48,14 @@ public final class SphericalWristArm implements ClosedForm {
     private final double[] first = new double[2];
     private final double[] third = new double[2];
     private final double[] fourth = new double[2];
+    /** The cosines and sines of the angles found, so that no rotation by them calls a trigonometric function. */
+    private final double[] firstTrig = new double[4];
+    private final double[] thirdTrig = new double[4];
+    private final double[] fourthTrig = new double[4];
+    private final double[] trig = new double[2];
+    /** The cosine and sine of the parallel two's turn, q2 + ψ, for {@link #wrist}. */
+    private double sumCos;
+    private double sumSin;
 
     private SphericalWristArm(ArmGeometry arm, double[] centre, double deviation) {
         h1 = arm.axes[0];
@@ -92,24 +100,29 @@ public final class SphericalWristArm implements ClosedForm {
         // The wrist centre less the first joint's place: d = R01 (p12 + R12 p23 + R13 p3w).
         Subproblems.pointBefore(position, turn, pwt, o1, d);
         int count = 0;
-        int firsts = Subproblems.projected(h2, h1, d, height, first);
+        int firsts = Subproblems.projected(h2, h1, d, height, first, firstTrig);
         for (int a = 0; a < firsts; a++) {
             double q1 = wrap(-first[a]);
-            Subproblems.rotationAbout(h1, -q1, firstTurnBack);
+            Subproblems.rotationAbout(h1, firstTrig[2 * a], firstTrig[2 * a + 1], firstTurnBack);
             // e = R01ᵀ d − p12 = rot(h2, q2) (p23 + rot(h2, ψ) p3w), ψ = s3 q3.
             for (int r = 0; r < 3; r++) {
                 e[r] = firstTurnBack[3 * r] * d[0] + firstTurnBack[3 * r + 1] * d[1]
                         + firstTurnBack[3 * r + 2] * d[2] - p12[r];
             }
-            int thirds = Subproblems.distance(h2, p23, p3w, Math.sqrt(dot(e, e)), third);
+            int thirds = Subproblems.distance(h2, p23, p3w, Math.sqrt(dot(e, e)), third, thirdTrig);
             for (int c = 0; c < thirds; c++) {
                 double psi = third[c];
-                rotate(h2, psi, p3w, w);
+                double cosPsi = thirdTrig[2 * c];
+                double sinPsi = thirdTrig[2 * c + 1];
+                rotate(h2, cosPsi, sinPsi, p3w, w);
                 for (int r = 0; r < 3; r++) {
                     w[r] += p23[r];
                 }
-                double q2 = Subproblems.turn(h2, w, e);
+                double q2 = Subproblems.turn(h2, w, e, trig);
                 if (!Double.isNaN(q2)) {
+                    // The turn of the parallel two, q2 + ψ, by its cosine and sine.
+                    sumCos = trig[0] * cosPsi - trig[1] * sinPsi;
+                    sumSin = trig[1] * cosPsi + trig[0] * sinPsi;
                     count = wrist(q1, q2, psi, out, count);
                 }
             }
@@ -120,7 +133,7 @@ public final class SphericalWristArm implements ClosedForm {
     /** The wrist's angles for the arm's three found: rot(h4, q4) rot(h5, q5) rot(h6, q6) = R03ᵀ R06. */
     private int wrist(double q1, double q2, double psi, double[][] out, int count) {
         // R03ᵀ = rot(h2, −(q2 + ψ)) R01ᵀ; left = R03ᵀ R06.
-        Subproblems.rotationAbout(h2, -(q2 + psi), upper);
+        Subproblems.rotationAbout(h2, sumCos, -sumSin, upper);
         Subproblems.multiply(upper, firstTurnBack, left);
         System.arraycopy(left, 0, upper, 0, 9);
         Subproblems.multiply(upper, turn, left);
@@ -128,17 +141,19 @@ public final class SphericalWristArm implements ClosedForm {
         for (int r = 0; r < 3; r++) {
             v[r] = left[3 * r] * h6[0] + left[3 * r + 1] * h6[1] + left[3 * r + 2] * h6[2];
         }
-        int fourths = Subproblems.projected(h5, h4, v, dot(h5, h6), fourth);
+        int fourths = Subproblems.projected(h5, h4, v, dot(h5, h6), fourth, fourthTrig);
         for (int f = 0; f < fourths; f++) {
             double q4 = wrap(-fourth[f]);
-            rotate(h4, -q4, v, w);
-            double q5 = Subproblems.turn(h5, h6, w);
+            double cos4 = fourthTrig[2 * f];
+            double sin4 = fourthTrig[2 * f + 1];
+            rotate(h4, cos4, sin4, v, w);
+            double q5 = Subproblems.turn(h5, h6, w, trig);
             // rot(h6, q6) a = rot(h5, −q5) rot(h4, −q4) left a, for a across h6.
             for (int r = 0; r < 3; r++) {
                 a6[r] = left[3 * r] * across[0] + left[3 * r + 1] * across[1] + left[3 * r + 2] * across[2];
             }
-            rotate(h4, -q4, a6, w);
-            rotate(h5, -q5, w, a6);
+            rotate(h4, cos4, sin4, a6, w);
+            rotate(h5, trig[0], -trig[1], w, a6);
             double q6 = Subproblems.turn(h6, across, a6);
             if (Double.isNaN(q5) || Double.isNaN(q6)) {
                 continue;
