@@ -36,7 +36,7 @@ final class FollowerJoints {
             model.followMultipliers[at] = multiplier;
             model.followOffsets[at] = offset;
         }
-        model.independent = null;
+        settleIndependent(model);
         if (leader >= 0 && tree.type[follower] != KinematicTree.CONTINUOUS && multiplier != 0) {
             double a = (tree.minimum[follower] - offset) / multiplier;
             double b = (tree.maximum[follower] - offset) / multiplier;
@@ -106,16 +106,25 @@ final class FollowerJoints {
 
     /** @return the joints that are no follower, in order: what users' value arrays list */
     static int[] independent(TreeModel model) {
-        if (model.independent == null) {
-            int[] joints = new int[model.size - model.followers.length];
-            int i = 0;
-            for (int j = 0; j < model.size; j++) {
-                if (find(model, j) < 0) {
-                    joints[i++] = j;
-                }
-            }
-            model.independent = joints;
-        }
         return model.independent;
+    }
+
+    /**
+     * Lists the joints that are no follower, whenever the joints or the followers change: at once, never on first
+     * use, since copies of a tree on other threads read the model they share.
+     */
+    static void settleIndependent(TreeModel model) {
+        if (model.followers.length == 0) {
+            model.independent = null;
+            return;
+        }
+        int[] joints = new int[model.size - model.followers.length];
+        int i = 0;
+        for (int j = 0; j < model.size; j++) {
+            if (find(model, j) < 0) {
+                joints[i++] = j;
+            }
+        }
+        model.independent = joints;
     }
 }

@@ -284,7 +284,7 @@ public final class KinematicTree {
         }
         int j = model.size++;
         size = model.size;
-        model.independent = null;
+        FollowerJoints.settleIndependent(model);
         parent[j] = parentJoint;
         firstChild[j] = -1;
         nextSibling[j] = -1;

@@ -69,7 +69,7 @@ final class TreeModel {
     int[] followedLeaders = new int[0];
     double[] followMultipliers = new double[0];
     double[] followOffsets = new double[0];
-    /** The joints that follow no other, in order; null until asked for after a change. */
+    /** The joints that follow no other, in order, listed at each change; null while no joint follows another. */
     int[] independent;
 
     /** An independent copy, to change while others keep reading this one. */
@@ -107,6 +107,7 @@ final class TreeModel {
         copy.followedLeaders = followedLeaders.clone();
         copy.followMultipliers = followMultipliers.clone();
         copy.followOffsets = followOffsets.clone();
+        copy.independent = independent == null ? null : independent.clone();
         return copy;
     }
 
