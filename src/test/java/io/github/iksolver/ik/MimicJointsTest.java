@@ -167,4 +167,27 @@ class MimicJointsTest {
                 + "<mimic joint=\"nothing\"/>"));
         assertEquals(List.of("j1", "j2"), JointSystem.fromUrdf(missing, "base", "b").newSolver().getJointNames());
     }
+
+    @Test
+    void batchesOnSeveralThreadsAnswerAsOneByOne() throws Exception {
+        IkSolver solver = JointSystem.fromUrdf(gripper(1, 0), "base", "left_tip", "right_tip").newSolver();
+        java.util.Random random = new java.util.Random(6);
+        int count = 64;
+        double[][] starts = new double[count][2];
+        Goal[] goals = new Goal[count];
+        double[] position = new double[3];
+        for (int i = 0; i < count; i++) {
+            solver.getEndEffectorPosition(new double[] {3 * (2 * random.nextDouble() - 1), 0.03 * random.nextDouble()},
+                    1, position);
+            goals[i] = Goal.position(position[0], position[1], position[2]);
+        }
+        double[][] batch = new double[count][2];
+        solver.solveAll(starts, goals, batch, 2);
+        double[] one = new double[2];
+        for (int i = 0; i < count; i++) {
+            solver.solve(starts[i], goals[i], one);
+            assertEquals(one[0], batch[i][0], 0, "goal " + i);
+            assertEquals(one[1], batch[i][1], 0, "goal " + i);
+        }
+    }
 }
