@@ -328,6 +328,22 @@ public final class Bone {
         return -1;
     }
 
+    /** @return the bone's mass, in the chain's mass unit (kilograms for SI); 0 by default */
+    public double getMass() {
+        return chain.boneMass(frame);
+    }
+
+    /**
+     * Gives the bone a mass, at its middle (halfway from its joint to its end, wherever the end is), for
+     * {@link JointSystem#getCenterOfMass()}.
+     *
+     * @param mass the mass, 0 or more (0 for none)
+     * @throws IllegalArgumentException if {@code mass} is negative or not finite
+     */
+    public void setMass(double mass) {
+        chain.setBoneMass(frame, mass);
+    }
+
     /**
      * Sets the length, keeping the direction to the next joint (+X in this bone's frame for a bone
      * chain); the bones after this one move with its end.

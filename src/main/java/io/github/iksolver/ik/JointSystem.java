@@ -441,7 +441,7 @@ public final class JointSystem {
 
     /**
      * @return the robot's mass: the URDF links' {@code <inertial>} masses, every link of the file's tree that holds
-     *     the base (0 for a system of bones, or a file without masses)
+     *     the base, or the bones' ({@link Bone#setMass}); 0 where none is given
      */
     public double getMass() {
         return chain.mass();
@@ -449,8 +449,8 @@ public final class JointSystem {
 
     /**
      * @return the centre of mass in the present pose, world coordinates {@code {x, y, z}} (length units): the
-     *     mass-weighted mean of the links' inertial centres, the links outside the joints this system spans at
-     *     rest; the origin for a system without mass
+     *     mass-weighted mean of the links' inertial centres (the links outside the joints this system spans at
+     *     rest) and of the bones' middles; the origin for a system without mass
      */
     public double[] getCenterOfMass() {
         double[] center = new double[3];

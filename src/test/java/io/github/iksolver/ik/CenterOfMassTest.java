@@ -58,11 +58,15 @@ class CenterOfMassTest {
     @Test
     void theJacobianIsTheCentresDerivative() throws Exception {
         JointSystem robot = JointSystem.fromUrdf(boxes(), "base", "tip");
-        double[] at = {0.4, -0.7};
+        assertJacobianIsTheDerivative(robot, new double[] {0.4, -0.7}, 1e-8);
+    }
+
+    /** Asserts that the centre of mass's Jacobian at {@code at} is its central finite difference, column by column. */
+    private static void assertJacobianIsTheDerivative(JointSystem robot, double[] at, double tolerance) {
         robot.setJointValues(at);
         Matrix jacobian = robot.getCenterOfMassJacobian();
         double h = 1e-6;
-        for (int j = 0; j < 2; j++) {
+        for (int j = 0; j < at.length; j++) {
             double[] plus = at.clone();
             double[] minus = at.clone();
             plus[j] += h;
@@ -72,7 +76,7 @@ class CenterOfMassTest {
             robot.setJointValues(minus);
             double[] b = robot.getCenterOfMass();
             for (int r = 0; r < 3; r++) {
-                assertEquals((a[r] - b[r]) / (2 * h), jacobian.get(r, j), 1e-8, "row " + r + ", joint " + j);
+                assertEquals((a[r] - b[r]) / (2 * h), jacobian.get(r, j), tolerance, "row " + r + ", joint " + j);
             }
         }
     }
@@ -98,5 +102,30 @@ class CenterOfMassTest {
         UrdfException e = assertThrows(UrdfException.class, () -> JointSystem.fromUrdf(UrdfText.write(folder,
                 "negative.urdf", negative), "base", "a"));
         assertTrue(e.getMessage().contains("below 0"), e.getMessage());
+    }
+
+    @Test
+    void bonesWithMassesHaveTheirCentreAtTheirMiddles() {
+        // The manual's arm: bones of 2, 3 and 2 along +x, turning about +y.
+        Bone root = new Bone(new io.github.iksolver.math.Point3Df(0, 0, 0), 2, 0,
+                new io.github.iksolver.math.Vector3f(0, 1, 0));
+        Bone b1 = new Bone(root, 3, 0, new io.github.iksolver.math.Vector3f(0, 1, 0));
+        Bone b2 = new Bone(b1, 2, 0, new io.github.iksolver.math.Vector3f(0, 1, 0));
+        JointSystem arm = new JointSystem(root);
+        root.setMass(1);
+        b1.setMass(2);
+        b2.setMass(3);
+        assertEquals(6, arm.getMass(), 0);
+        assertEquals(3, b2.getMass(), 0);
+        // Middles at x = 1, 3.5 and 6: (1 + 7 + 18) / 6.
+        assertArrayEquals(new double[] {26.0 / 6, 0, 0}, arm.getCenterOfMass(), 1e-12);
+        b1.setLength(5);
+        // Middles at 1, 4.5 and 8.
+        assertArrayEquals(new double[] {(1 + 9 + 24) / 6.0, 0, 0}, arm.getCenterOfMass(), 1e-12);
+        // The Jacobian against finite differences, at a bent pose.
+        assertJacobianIsTheDerivative(arm, new double[] {0.3, -0.8, 0.5}, 1e-7);
+        b2.setMass(0);
+        assertEquals(3, arm.getMass(), 0);
+        assertThrows(IllegalArgumentException.class, () -> b1.setMass(-1));
     }
 }

@@ -30,6 +30,16 @@ final class CenterOfMass {
             out[2] += m * world[2];
             total += m;
         }
+        for (int j = 0; j < tree.size(); j++) {
+            double m = tree.boneMass(j);
+            if (m > 0) {
+                boneCenter(tree, j, world);
+                out[0] += m * world[0];
+                out[1] += m * world[1];
+                out[2] += m * world[2];
+                total += m;
+            }
+        }
         if (total > 0) {
             out[0] /= total;
             out[1] /= total;
@@ -56,6 +66,32 @@ final class CenterOfMass {
         }
     }
 
+    /** The middle of the bone on joint {@code j}'s child frame, in the world: halfway to its end. */
+    static void boneCenter(KinematicTree tree, int j, double[] out) {
+        double x = 0;
+        double y = 0;
+        double z = 0;
+        int child = tree.firstChild(j);
+        if (child >= 0) {
+            x = tree.originTranslation(child, 0);
+            y = tree.originTranslation(child, 1);
+            z = tree.originTranslation(child, 2);
+        } else {
+            for (int k = 0; k < tree.effectorCount(); k++) {
+                if (tree.effectorJoint(k) == j) {
+                    x = tree.tipTranslation(k, 0);
+                    y = tree.tipTranslation(k, 1);
+                    z = tree.tipTranslation(k, 2);
+                    break;
+                }
+            }
+        }
+        for (int r = 0; r < 3; r++) {
+            out[r] = tree.position(j, r) + (tree.rotation(j, r, 0) * x + tree.rotation(j, r, 1) * y
+                    + tree.rotation(j, r, 2) * z) / 2;
+        }
+    }
+
     /** The Jacobian of the centre of mass, three rows laid out at {@code stride · j + offset} for joint j. */
     static void jacobian(KinematicTree tree, double[] columns, int stride, int offset) {
         TreeModel model = tree.model;
@@ -68,6 +104,14 @@ final class CenterOfMass {
         }
         double total = 0;
         double[] world = new double[3];
+        for (int j = 0; j < n; j++) {
+            double m = tree.boneMass(j);
+            if (m > 0) {
+                total += m;
+                boneCenter(tree, j, world);
+                moves(tree, j, m, world, columns, stride, offset);
+            }
+        }
         for (int b = 0; b < model.bodies; b++) {
             double m = model.bodyMass[b];
             total += m;
@@ -76,25 +120,7 @@ final class CenterOfMass {
                 continue;
             }
             bodyCenter(tree, b, world);
-            // Every joint from the body's up to the base moves it.
-            for (int j = body; j >= 0; j = tree.parent(j)) {
-                int o = stride * j + offset;
-                double ax = tree.worldAxis(j, 0);
-                double ay = tree.worldAxis(j, 1);
-                double az = tree.worldAxis(j, 2);
-                if (tree.type(j) == PRISMATIC) {
-                    columns[o] += m * ax;
-                    columns[o + 1] += m * ay;
-                    columns[o + 2] += m * az;
-                    continue;
-                }
-                double dx = world[0] - tree.position(j, 0);
-                double dy = world[1] - tree.position(j, 1);
-                double dz = world[2] - tree.position(j, 2);
-                columns[o] += m * (ay * dz - az * dy);
-                columns[o + 1] += m * (az * dx - ax * dz);
-                columns[o + 2] += m * (ax * dy - ay * dx);
-            }
+            moves(tree, body, m, world, columns, stride, offset);
         }
         if (total > 0) {
             for (int j = 0; j < n; j++) {
@@ -106,6 +132,30 @@ final class CenterOfMass {
         }
         if (model.followers.length > 0) {
             FollowerJoints.fold(model, columns, stride, offset);
+        }
+    }
+
+    /** Adds a body of mass {@code m} at {@code world}, on joint {@code body}, to the columns of the joints it rides. */
+    private static void moves(KinematicTree tree, int body, double m, double[] world, double[] columns, int stride,
+            int offset) {
+        // Every joint from the body's up to the base moves it.
+        for (int j = body; j >= 0; j = tree.parent(j)) {
+            int o = stride * j + offset;
+            double ax = tree.worldAxis(j, 0);
+            double ay = tree.worldAxis(j, 1);
+            double az = tree.worldAxis(j, 2);
+            if (tree.type(j) == PRISMATIC) {
+                columns[o] += m * ax;
+                columns[o + 1] += m * ay;
+                columns[o + 2] += m * az;
+                continue;
+            }
+            double dx = world[0] - tree.position(j, 0);
+            double dy = world[1] - tree.position(j, 1);
+            double dz = world[2] - tree.position(j, 2);
+            columns[o] += m * (ay * dz - az * dy);
+            columns[o + 1] += m * (az * dx - ax * dz);
+            columns[o + 2] += m * (ax * dy - ay * dx);
         }
     }
 }

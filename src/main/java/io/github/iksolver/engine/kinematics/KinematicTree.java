@@ -688,11 +688,38 @@ public final class KinematicTree {
         owned.bodyCenter[3 * b + 2] = z;
     }
 
-    /** @return the mass of every body added ({@link #addBody}); 0 where none was */
+    /**
+     * Gives the bone on joint {@code joint}'s child frame a mass (0: none) at its middle: halfway to where its first
+     * child joint or its effector sits, wherever that is when the centre of mass is asked for.
+     *
+     * @throws IllegalArgumentException if the joint is out of range or the mass negative or not finite
+     */
+    public void setBoneMass(int joint, double mass) {
+        Validation.index("joint", joint, size);
+        if (!(mass >= 0) || Double.isInfinite(mass)) {
+            throw new IllegalArgumentException("mass must be 0 or more and finite, was " + mass);
+        }
+        TreeModel owned = ownModel();
+        if (owned.boneMass == null || owned.boneMass.length < type.length) {
+            owned.boneMass = owned.boneMass == null ? new double[type.length]
+                    : Arrays.copyOf(owned.boneMass, type.length);
+        }
+        owned.boneMass[joint] = mass;
+    }
+
+    /** @return the mass of the bone on joint {@code joint}'s child frame; 0 for none */
+    public double boneMass(int joint) {
+        return model.boneMass == null || joint >= model.boneMass.length ? 0 : model.boneMass[joint];
+    }
+
+    /** @return the mass of every body added ({@link #addBody}) and every bone's ({@link #setBoneMass}); 0 for none */
     public double mass() {
         double total = 0;
         for (int b = 0; b < model.bodies; b++) {
             total += model.bodyMass[b];
+        }
+        for (int j = 0; j < size; j++) {
+            total += boneMass(j);
         }
         return total;
     }

@@ -63,6 +63,11 @@ final class TreeModel {
     double[] bodyMass = new double[0];
     /** Each body's centre in its joint's child frame (the base's: the world). */
     double[] bodyCenter = new double[0];
+    /**
+     * Per joint: the mass of the bone on its child frame (a chain of bones' masses), 0 for none; its centre is the
+     * bone's middle, wherever the bone's end is when the centre is asked for. Null while no bone has a mass.
+     */
+    double[] boneMass;
     /** The joints that follow another ({@link FollowerJoints}), in joint order; empty for most trees. */
     int[] followers = new int[0];
     /** Per follower: its leader ({@link FollowerJoints#HELD} for one outside the tree), multiplier and offset. */
@@ -103,6 +108,7 @@ final class TreeModel {
         copy.bodyJoint = bodyJoint.clone();
         copy.bodyMass = bodyMass.clone();
         copy.bodyCenter = bodyCenter.clone();
+        copy.boneMass = boneMass == null ? null : boneMass.clone();
         copy.followers = followers.clone();
         copy.followedLeaders = followedLeaders.clone();
         copy.followMultipliers = followMultipliers.clone();
@@ -122,6 +128,9 @@ final class TreeModel {
         axis = Arrays.copyOf(axis, 3 * capacity);
         minimum = Arrays.copyOf(minimum, capacity);
         maximum = Arrays.copyOf(maximum, capacity);
+        if (boneMass != null) {
+            boneMass = Arrays.copyOf(boneMass, capacity);
+        }
         int had = speed.length;
         speed = Arrays.copyOf(speed, capacity);
         Arrays.fill(speed, Math.min(had, capacity), capacity, Double.POSITIVE_INFINITY);
