@@ -63,10 +63,9 @@ final class BatchRun {
         this.tips = robot.getEndEffectorNames();
         int n = solver.getNumJoints();
         names = new String[n];
-        zeros = new double[n];
+        zeros = GoalLine.zerosWithinLimits(solver);
         for (int j = 0; j < n; j++) {
             names[j] = Answers.name(robot.get(j).getName(), json);
-            zeros[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
         }
     }
 

@@ -135,6 +135,15 @@ record GoalLine(Goal[] goals, double[] start) {
         }
     }
 
+    /** The start used when a line gives no --start: zero for each joint, moved into its limits. */
+    static double[] zerosWithinLimits(IkSolver solver) {
+        double[] start = new double[solver.getNumJoints()];
+        for (int j = 0; j < start.length; j++) {
+            start[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
+        }
+        return start;
+    }
+
     /** Comma-separated finite numbers, {@code count} of them (any number for -1), each within ±{@code limit}. */
     static double[] numbers(String option, String value, int count, double limit) throws UsageException {
         String[] parts = value.split(",", -1);

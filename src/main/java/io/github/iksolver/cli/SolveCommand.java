@@ -257,11 +257,7 @@ public final class SolveCommand {
                 return GoalLine.numbers("--start", words.get(i + 1), n, GoalLine.MAX_COORDINATE);
             }
         }
-        double[] start = new double[n];
-        for (int j = 0; j < n; j++) {
-            start[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
-        }
-        return start;
+        return GoalLine.zerosWithinLimits(solver);
     }
 
     private static void solveOne(JointSystem robot, IkSolver solver, GoalLine line, Options options, PrintStream out)
@@ -272,10 +268,7 @@ public final class SolveCommand {
             throw new UsageException("--start takes " + n + " values (one per joint), had " + start.length);
         }
         if (start == null) {
-            start = new double[n];
-            for (int j = 0; j < n; j++) {
-                start[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), 0));
-            }
+            start = GoalLine.zerosWithinLimits(solver);
         }
         String[] names = new String[n];
         for (int j = 0; j < n; j++) {

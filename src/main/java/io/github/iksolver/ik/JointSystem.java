@@ -704,12 +704,10 @@ public final class JointSystem {
                     solver.positionError(), solver.orientationError(), solver.iterations());
         }
         Engine engine = engine();
-        if (settings.closedForm && current.count() == 1) {
-            double[] here = new double[chain.size()];
+        if (engine.search.answersByClosedForm(chain, current, settings)) {
+            double[] here = engine.here(chain.size());
             chain.copyValuesTo(here);
-            double[] weights = new double[chain.size()];
-            java.util.Arrays.fill(weights, 1);
-            if (engine.search.searchClosedForm(chain, current, settings, here, weights, 1) > 0) {
+            if (engine.search.searchClosedForm(chain, current, settings, here, engine.ones, 1) > 0) {
                 chain.setValues(engine.search.solution(0));
                 GoalErrors errors = engine.stepper.errors();
                 errors.evaluate(chain, current, rotationScale());
@@ -772,6 +770,18 @@ public final class JointSystem {
         final RestartingSolver solver = new RestartingSolver(stepper);
         final MethodSolver methodSolver = new MethodSolver(moves, solver);
         final SolutionSearch search = new SolutionSearch(solver, stepper);
+        /** The pose a closed-form solve is measured from, and its weights (1 each); grown with the chain. */
+        private double[] here = new double[0];
+        double[] ones = new double[0];
+
+        double[] here(int joints) {
+            if (here.length < joints) {
+                here = new double[joints];
+                ones = new double[joints];
+                java.util.Arrays.fill(ones, 1);
+            }
+            return here;
+        }
     }
 
     private double rotationScale() {

@@ -2,6 +2,7 @@ package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.kinematics.WholeTurns;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -78,15 +79,7 @@ final class PathSolver {
     /** Moves each joint whose range is more than a turn by whole turns to the value nearest the one before. */
     private static void continueTurns(KinematicTree chain, double[] previous, double[] values) {
         for (int i = 0; i < values.length; i++) {
-            int j = chain.independentJoint(i);
-            double turn = 2 * Math.PI;
-            if (chain.type(j) == KinematicTree.PRISMATIC || !(chain.upperLimit(j) - chain.lowerLimit(j) > turn)) {
-                continue;
-            }
-            double shifted = values[i] + turn * Math.rint((previous[i] - values[i]) / turn);
-            if (shifted >= chain.lowerLimit(j) && shifted <= chain.upperLimit(j)) {
-                values[i] = shifted;
-            }
+            values[i] = WholeTurns.nearest(chain, chain.independentJoint(i), values[i], previous[i]);
         }
     }
 

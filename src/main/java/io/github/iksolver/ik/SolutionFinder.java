@@ -69,6 +69,9 @@ final class SolutionFinder {
 
     /** The closed form's solution nearest {@code nearValues}, where the arm has one: 1, or 0 (see SolutionSearch). */
     int nearestClosedForm(KinematicTree chain, GoalSet targets, SolverSettings settings, double[] nearValues) {
+        if (!search.answersByClosedForm(chain, targets, settings)) {
+            return 0;
+        }
         prepare(chain, nearValues);
         return search.searchClosedForm(chain, targets, settings, near, engineWeights, 1);
     }

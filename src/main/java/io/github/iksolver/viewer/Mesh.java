@@ -189,7 +189,7 @@ public final class Mesh implements BoneShape {
         if (file == null || folder == null) {
             throw new IllegalArgumentException((file == null ? "file" : "folder") + " must not be null");
         }
-        MeshFormat format = MeshFormats.forFile(file);
+        MeshFormat format = MeshFormat.forFile(file);
         if (format == null) {
             throw new IllegalArgumentException("file must end in one of " + readableEndings() + ", was " + file);
         }
@@ -201,12 +201,12 @@ public final class Mesh implements BoneShape {
      * @return whether {@link #read(Path, Path)} reads {@code file}, by its name's ending (any case)
      */
     public static boolean canRead(Path file) {
-        return MeshFormats.forFile(file) != null;
+        return MeshFormat.forFile(file) != null;
     }
 
     /** @return every file name ending {@link #read(Path, Path)} reads, for a message: {@code "obj, stl, dae"} */
     public static String readableEndings() {
-        return MeshFormats.endings();
+        return MeshFormat.endings();
     }
 
     private static MeshData readFile(Path file, Path root) throws IOException {

@@ -353,6 +353,9 @@ public final class GoalFollower {
         if (closedForms == null) {
             closedForms = new SolutionSearch(planner, planStepper);
         }
+        if (!closedForms.answersByClosedForm(planChain, target, planSettings)) {
+            return false;
+        }
         if (ones.length < n) {
             ones = new double[n];
             java.util.Arrays.fill(ones, 1);

@@ -4,6 +4,7 @@ import io.github.iksolver.engine.closedform.ClosedForm;
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
+import io.github.iksolver.engine.kinematics.WholeTurns;
 import io.github.iksolver.engine.step.TaskStepper;
 
 import java.util.Arrays;
@@ -28,7 +29,6 @@ public final class SolutionSearch {
     public static final double SAME = 1e-3;
     /** How many solves in a row without a solution end a search that has found none. */
     static final int HOPELESS = 4;
-    private static final double TURN = 2 * Math.PI;
 
     private final RestartingSolver solver;
     private final TaskStepper stepper;
@@ -104,6 +104,22 @@ public final class SolutionSearch {
     }
 
     /**
+     * @return whether the chain's closed form answers these goals: the setting on, the chain of a family (fitted once
+     *     a geometry), one full pose. Cheap: what the callers ask before they prepare anything for it.
+     */
+    public boolean answersByClosedForm(KinematicTree chain, GoalSet goals, SolverSettings settings) {
+        if (!settings.closedForm || goals.count() != 1 || !goals.get(0).hasPosition || !goals.get(0).hasOrientation) {
+            return false;
+        }
+        if (chain.structureRevision() != fittedRevision || fittedChain != chain) {
+            fittedChain = chain;
+            fittedRevision = chain.structureRevision();
+            arm = ClosedForm.fit(chain);
+        }
+        return arm != null;
+    }
+
+    /**
      * The closed form's part of {@link #search} alone: every solution within the limits of a full pose on an arm
      * with a closed form, nearest {@code near} first; 0 where the arm has none, the goals are not one full pose,
      * {@code settings.closedForm} is off, or no solution lies within the limits.
@@ -118,7 +134,7 @@ public final class SolutionSearch {
         }
         System.arraycopy(near, 0, reference, 0, n);
         count = 0;
-        return settings.closedForm ? closedForm(chain, goals, settings, weights, most) : 0;
+        return closedForm(chain, goals, settings, weights, most);
     }
 
     /**
@@ -127,12 +143,7 @@ public final class SolutionSearch {
      * numerical search then tries).
      */
     private int closedForm(KinematicTree chain, GoalSet goals, SolverSettings settings, double[] weights, int most) {
-        if (chain.structureRevision() != fittedRevision || fittedChain != chain) {
-            fittedChain = chain;
-            fittedRevision = chain.structureRevision();
-            arm = ClosedForm.fit(chain);
-        }
-        if (arm == null || goals.count() != 1 || !goals.get(0).hasPosition || !goals.get(0).hasOrientation) {
+        if (!answersByClosedForm(chain, goals, settings)) {
             return 0;
         }
         EffectorGoal goal = goals.get(0);
@@ -173,16 +184,8 @@ public final class SolutionSearch {
      */
     private static boolean intoLimits(KinematicTree chain, double[] values) {
         for (int j = 0; j < chain.size(); j++) {
-            double lower = chain.lowerLimit(j);
-            double upper = chain.upperLimit(j);
-            if (chain.type(j) != KinematicTree.PRISMATIC) {
-                if (values[j] < lower) {
-                    values[j] += TURN * Math.ceil((lower - values[j]) / TURN);
-                } else if (values[j] > upper) {
-                    values[j] -= TURN * Math.ceil((values[j] - upper) / TURN);
-                }
-            }
-            if (values[j] < lower || values[j] > upper) {
+            values[j] = WholeTurns.intoLimits(chain, j, values[j]);
+            if (values[j] < chain.lowerLimit(j) || values[j] > chain.upperLimit(j)) {
                 return false;
             }
         }
@@ -232,26 +235,8 @@ public final class SolutionSearch {
     /** Moves each joint whose range is more than a turn by whole turns to the value nearest the reference. */
     private void nearestTurns(KinematicTree chain, double[] values) {
         for (int j = 0; j < chain.size(); j++) {
-            if (Math.abs(values[j] - reference[j]) <= Math.PI || !turnsFreely(chain, j)) {
-                continue;
-            }
-            double shifted = values[j] + TURN * Math.rint((reference[j] - values[j]) / TURN);
-            // Within the limits: one turn back toward the solution where the nearest lies beyond them.
-            if (shifted > chain.upperLimit(j)) {
-                shifted -= TURN;
-            } else if (shifted < chain.lowerLimit(j)) {
-                shifted += TURN;
-            }
-            if (shifted >= chain.lowerLimit(j) && shifted <= chain.upperLimit(j)) {
-                values[j] = shifted;
-            }
+            values[j] = WholeTurns.nearest(chain, j, values[j], reference[j]);
         }
-    }
-
-    /** Whether joint {@code j}'s range is more than a turn: its values repeat, a turn apart. */
-    private static boolean turnsFreely(KinematicTree chain, int j) {
-        return chain.type(j) != KinematicTree.PRISMATIC && !chain.isBall(j)
-                && chain.upperLimit(j) - chain.lowerLimit(j) > TURN;
     }
 
     private void keep(KinematicTree chain, double[] values, double[] weights, int most) {
@@ -291,11 +276,7 @@ public final class SolutionSearch {
 
     private static boolean same(KinematicTree chain, double[] a, double[] b) {
         for (int j = 0; j < chain.size(); j++) {
-            double d = a[j] - b[j];
-            if (Math.abs(d) > Math.PI && turnsFreely(chain, j)) {
-                d -= TURN * Math.rint(d / TURN);
-            }
-            if (Math.abs(d) > SAME) {
+            if (Math.abs(WholeTurns.difference(chain, j, a[j], b[j])) > SAME) {
                 return false;
             }
         }
