@@ -78,13 +78,45 @@ public final class Bone {
      * @throws IllegalArgumentException on a null, a zero axis, a non-finite angle, or a length out of range
      */
     public Bone(Point3Df position, double length, double angle, Vector3f axis) {
+        this(position, length, angle, axis, RobotBase.FIXED);
+    }
+
+    /**
+     * Creates the root bone of a new chain, on a fixed or a floating base. On
+     * {@link RobotBase#FLOATING} the whole tree moves and turns freely: six values come before the
+     * root's joint, the root joint's position in the world ({@code x}, {@code y}, {@code z}, starting
+     * at {@code position}) and the base's rotation vector about it in the world's axes (radians,
+     * starting at 0), solved with the joints (see {@link RobotBase}); the root bone is the bone of
+     * those six values, and its own joint's index is 6.
+     *
+     * @param position where the chain starts, in world coordinates
+     * @param length the bone's length, from 0 to {@link JointSystem#MAX_REACH}
+     * @param angle the joint angle in <b>degrees</b>
+     * @param axis the axis of rotation in world coordinates, of any non-zero length
+     * @param base fixed (as {@link #Bone(Point3Df, double, double, Vector3f)}) or floating
+     * @throws IllegalArgumentException on a null, a zero axis, a non-finite angle, or a length out of range
+     */
+    public Bone(Point3Df position, double length, double angle, Vector3f axis, RobotBase base) {
         Validation.notNull("position", position);
+        Validation.notNull("base", base);
         double[] unit = checked(length, angle, axis);
         this.chain = new KinematicTree();
         this.bones = new ArrayList<>();
         this.parent = null;
         this.fromUrdf = false;
-        this.index = chain.add(KinematicTree.REVOLUTE, null, position.getX(), position.getY(), position.getZ(),
+        int on = -1;
+        double[] origin = {position.getX(), position.getY(), position.getZ()};
+        if (base == RobotBase.FLOATING) {
+            on = chain.addFloatingBase();
+            for (int j = 0; j < 3; j++) {
+                chain.setValue(j, origin[j]);
+            }
+            origin = new double[3];
+            for (int j = 0; j < KinematicTree.FLOATING_BASE_JOINTS; j++) {
+                bones.add(this);
+            }
+        }
+        this.index = chain.add(on, KinematicTree.REVOLUTE, null, origin[0], origin[1], origin[2],
                 unit[0], unit[1], unit[2], Math.toRadians(angle), Math.toRadians(DEFAULT_MIN_ANGLE),
                 Math.toRadians(DEFAULT_MAX_ANGLE));
         this.frame = index;
@@ -266,8 +298,8 @@ public final class Bone {
     }
 
     /**
-     * @return this bone's place in its tree, the index of its joint: 0 for the root, a parent always before its
-     *     children
+     * @return this bone's place in its tree, the index of its joint: 0 for the root (6 on a floating base, whose
+     *     six values come first), a parent always before its children
      */
     public int getIndex() {
         return index;

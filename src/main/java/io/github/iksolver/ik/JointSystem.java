@@ -126,7 +126,12 @@ public final class JointSystem {
         this.chain = read.chain();
         List<Bone> made = new ArrayList<>();
         for (int j = 0; j < read.jointNames().size(); j++) {
-            new Bone(chain, made, j, read.jointNames().get(j));
+            if (chain.isBall(j) && chain.ballStart(j) != j) {
+                // A ball's three values are one bone's, as for bones made by hand.
+                made.add(made.get(j - 1));
+            } else {
+                new Bone(chain, made, j, read.jointNames().get(j));
+            }
         }
         this.bones = made;
         this.effectorNames = List.copyOf(read.effectorNames());
@@ -182,6 +187,35 @@ public final class JointSystem {
     }
 
     /**
+     * {@link #fromUrdf(Path, String, String...)} on a fixed or a floating base: with
+     * {@link RobotBase#FLOATING}, {@code baseLink} floats, and its position and rotation vector
+     * in the world are the first six values, before the joints (see {@link RobotBase}). A tip may
+     * then be {@code baseLink} itself (a goal on the body).
+     *
+     * @param file the URDF file
+     * @param base fixed or floating
+     * @param baseLink the link the tree stands on, or floats as
+     * @param tipLinks one or more distinct links, each with a movable joint (or the floating base) above it that no
+     *     other tip shares
+     * @return the tree
+     * @throws UrdfException if the file is not a usable URDF, or two tips are behind the same joint
+     * @throws IllegalArgumentException if {@code base} is null, a link is unknown or not below the base, or the tips
+     *     are empty or repeat
+     * @throws IOException if the file cannot be read
+     */
+    public static JointSystem fromUrdf(Path file, RobotBase base, String baseLink, String... tipLinks)
+            throws IOException {
+        Validation.notNull("file", file);
+        Validation.notNull("base", base);
+        try {
+            return new JointSystem(UrdfReader.read(UrdfReader.model(file), file, base == RobotBase.FLOATING, baseLink,
+                    tipLinks));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
+    }
+
+    /**
      * Builds the whole robot of a URDF file, from its root link (the one link that is no joint's
      * child), with an end effector at the end of each limb, in the file's order. Of the leaf links
      * with a movable joint above them: a sensor, marker or bare frame (a name with camera, IMU,
@@ -207,6 +241,34 @@ public final class JointSystem {
         } catch (UrdfReadException e) {
             throw UrdfException.of(e);
         }
+    }
+
+    /**
+     * {@link #fromUrdf(Path)} on a fixed or a floating base: with {@link RobotBase#FLOATING}, the
+     * root link (below a world link's floating or planar joint, as {@link #fromUrdf(Path)} stands
+     * it) floats, its position and rotation vector in the world the first six values (see
+     * {@link RobotBase}); the end effectors are the ones the fixed robot has.
+     *
+     * @param file the URDF file
+     * @param base fixed or floating
+     * @return the whole robot
+     * @throws UrdfException if the file is not a usable URDF or has more than one root link
+     * @throws IllegalArgumentException if {@code base} is null
+     * @throws IOException if the file cannot be read
+     */
+    public static JointSystem fromUrdf(Path file, RobotBase base) throws IOException {
+        Validation.notNull("file", file);
+        Validation.notNull("base", base);
+        try {
+            return new JointSystem(UrdfReader.readWhole(UrdfReader.model(file), file, base == RobotBase.FLOATING));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
+    }
+
+    /** @return whether the first six values are a floating base's (see {@link RobotBase}) */
+    public boolean hasFloatingBase() {
+        return chain.hasFloatingBase();
     }
 
     /**

@@ -135,8 +135,42 @@ public final class UrdfRobot {
      * @throws UrdfException if the robot has more than one root link or no movable joint
      */
     public JointSystem newJointSystem() throws UrdfException {
+        return newJointSystem(RobotBase.FIXED);
+    }
+
+    /**
+     * The whole robot, as {@link JointSystem#fromUrdf(Path, RobotBase)} makes it.
+     *
+     * @param base fixed or floating
+     * @return a new joint system, every value at 0 clamped into its limits
+     * @throws UrdfException if the robot has more than one root link or no movable joint
+     * @throws IllegalArgumentException if {@code base} is null
+     */
+    public JointSystem newJointSystem(RobotBase base) throws UrdfException {
+        Validation.notNull("base", base);
         try {
-            return new JointSystem(UrdfReader.readWhole(model, file));
+            return new JointSystem(UrdfReader.readWhole(model, file, base == RobotBase.FLOATING));
+        } catch (UrdfReadException e) {
+            throw UrdfException.of(e);
+        }
+    }
+
+    /**
+     * The tree spanned by {@code baseLink} and the tips, as
+     * {@link JointSystem#fromUrdf(Path, RobotBase, String, String...)} makes it.
+     *
+     * @param base fixed or floating
+     * @param baseLink the link the tree stands on, or floats as
+     * @param tipLinks one or more links, each an end effector
+     * @return a new joint system, every value at 0 clamped into its limits
+     * @throws UrdfException if two tips are behind the same joint, or no movable joint leads to a tip
+     * @throws IllegalArgumentException if {@code base} is null, a link is unknown or not below the base, or the tips
+     *     are empty or repeat
+     */
+    public JointSystem newJointSystem(RobotBase base, String baseLink, String... tipLinks) throws UrdfException {
+        Validation.notNull("base", base);
+        try {
+            return new JointSystem(UrdfReader.read(model, file, base == RobotBase.FLOATING, baseLink, tipLinks));
         } catch (UrdfReadException e) {
             throw UrdfException.of(e);
         }

@@ -186,8 +186,10 @@ public final class KinematicTree {
 
     /**
      * An upper bound on the distance from the base's first joint to any end effector: the lengths
-     * of the links between the joints and to the tip, plus each prismatic joint's longest travel,
-     * the largest over the effectors.
+     * of the links between the joints and to the tip, plus each limited prismatic joint's longest
+     * travel, the largest over the effectors. A floating base's unlimited slides count nothing:
+     * this is then the robot's own size, from its base (one length unit for a body whose tips lie
+     * at its origin).
      */
     public double reach() {
         if (!(reach >= 0)) {
@@ -215,12 +217,14 @@ public final class KinematicTree {
                     sum += norm(originTranslation, 3 * j);
                 }
                 if (type[j] == PRISMATIC) {
-                    sum += Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
+                    sum += travel(j);
                 }
             }
             largest = Math.max(largest, sum);
         }
-        return largest;
+        // A floating body whose tips lie at its origin has no size of its own, but its steps,
+        // damping and tolerances need a scale: one length unit.
+        return largest == 0 && model.floatingBase ? 1 : largest;
     }
 
     /**
@@ -251,6 +255,15 @@ public final class KinematicTree {
             }
         }
         return sum;
+    }
+
+    /**
+     * A prismatic joint's longest travel from 0; none for an unlimited one (a floating base's),
+     * so that the reach, and every scale drawn from it, is the robot's own size.
+     */
+    private double travel(int j) {
+        double longest = Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
+        return longest == Double.POSITIVE_INFINITY ? 0 : longest;
     }
 
     private static double norm(double[] v, int o) {
@@ -338,6 +351,45 @@ public final class KinematicTree {
         setBallLimits(first, Math.PI, Math.PI, -Math.PI, Math.PI);
         model.balls++;
         return first;
+    }
+
+    /** The joints of a floating base: three slides along the world's axes, then a ball. */
+    public static final int FLOATING_BASE_JOINTS = 6;
+
+    /**
+     * Makes joints 0 to 5 of an empty tree a floating base: slides along the world's x, y and z
+     * (unlimited, their travel counted in no reach) and a ball on them (unlimited): values 0 to 2
+     * are the base's position in the world, 3 to 5 its rotation vector in the world's axes. The
+     * robot's own joints hang on joint 5 ({@link #floatingBaseFrame()}), as they would on the base.
+     * Restarts and searches keep the base where it is and redraw the joints.
+     */
+    public int addFloatingBase() {
+        if (size != 0) {
+            throw new IllegalStateException("a floating base must be the tree's first joints; the tree has " + size);
+        }
+        double inf = Double.POSITIVE_INFINITY;
+        add(-1, PRISMATIC, null, 0, 0, 0, 1, 0, 0, 0, -inf, inf);
+        add(0, PRISMATIC, null, 0, 0, 0, 0, 1, 0, 0, -inf, inf);
+        add(1, PRISMATIC, null, 0, 0, 0, 0, 0, 1, 0, -inf, inf);
+        addBall(2, 0, 0, 0);
+        model.floatingBase = true;
+        structureRevision++;
+        return floatingBaseFrame();
+    }
+
+    /** The joint whose child frame is a floating base's: {@value #FLOATING_BASE_JOINTS} − 1. */
+    public static int floatingBaseFrame() {
+        return FLOATING_BASE_JOINTS - 1;
+    }
+
+    /** Whether joints 0 to 5 are a floating base. */
+    public boolean hasFloatingBase() {
+        return model.floatingBase;
+    }
+
+    /** Whether joint {@code joint} is one of a floating base's six. */
+    public boolean isFloatingBase(int joint) {
+        return model.floatingBase && joint < FLOATING_BASE_JOINTS;
     }
 
     /** Whether joint {@code joint} is one of a ball's three. */

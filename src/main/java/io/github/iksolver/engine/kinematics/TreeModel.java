@@ -68,6 +68,11 @@ final class TreeModel {
      * bone's middle, wherever the bone's end is when the centre is asked for. Null while no bone has a mass.
      */
     double[] boneMass;
+    /**
+     * Whether joints 0 to 5 are a floating base ({@link KinematicTree#addFloatingBase}): free translation along the
+     * world's x, y and z, then a free ball.
+     */
+    boolean floatingBase;
     /** The joints that follow another ({@link FollowerJoints}), in joint order; empty for most trees. */
     int[] followers = new int[0];
     /** Per follower: its leader ({@link FollowerJoints#HELD} for one outside the tree), multiplier and offset. */
@@ -109,6 +114,7 @@ final class TreeModel {
         copy.bodyMass = bodyMass.clone();
         copy.bodyCenter = bodyCenter.clone();
         copy.boneMass = boneMass == null ? null : boneMass.clone();
+        copy.floatingBase = floatingBase;
         copy.followers = followers.clone();
         copy.followedLeaders = followedLeaders.clone();
         copy.followMultipliers = followMultipliers.clone();

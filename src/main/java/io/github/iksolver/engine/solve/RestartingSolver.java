@@ -482,7 +482,9 @@ public final class RestartingSolver {
         boolean partial = severalGoals && restarts % FULL_RESTART_EVERY != FULL_RESTART_EVERY - 1 && markKept(chain);
         for (int j = 0; j < chain.size(); j++) {
             // A joint that moves no goal's effector (a branch left free) has no reason to move.
-            if (partial && kept[j] || !stepper.errors().movesGoal(j)) {
+            // A floating base keeps its place: a body flung to a random pose would make every
+            // contact's way back longer than the restart saves.
+            if (partial && kept[j] || !stepper.errors().movesGoal(j) || chain.isFloatingBase(j)) {
                 continue;
             }
             chain.setValue(j, randomValue(chain, j, random));

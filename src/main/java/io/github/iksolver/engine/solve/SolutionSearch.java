@@ -83,8 +83,8 @@ public final class SolutionSearch {
                     turned(chain, attempt / 2);
                 } else {
                     for (int j = 0; j < n; j++) {
-                        start[j] = stepper.errors().movesGoal(j) ? RestartingSolver.randomValue(chain, j, random)
-                                : reference[j];
+                        start[j] = stepper.errors().movesGoal(j) && !chain.isFloatingBase(j)
+                                ? RestartingSolver.randomValue(chain, j, random) : reference[j];
                     }
                 }
                 chain.setValues(start);

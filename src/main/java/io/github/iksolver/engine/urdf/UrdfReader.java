@@ -85,6 +85,15 @@ public final class UrdfReader {
 
     /** {@link #read(Path, String, String...)} from a model already read. */
     public static UrdfChain read(Model model, Path file, String baseLink, String... tipLinks) throws UrdfReadException {
+        return read(model, file, false, baseLink, tipLinks);
+    }
+
+    /**
+     * {@link #read(Path, String, String...)} from a model already read, standing on a floating base
+     * ({@link KinematicTree#addFloatingBase}) where {@code floating} is true.
+     */
+    public static UrdfChain read(Model model, Path file, boolean floating, String baseLink, String... tipLinks)
+            throws UrdfReadException {
         Validation.notNull("baseLink", baseLink);
         Validation.notNull("tipLinks", tipLinks);
         if (tipLinks.length == 0) {
@@ -113,7 +122,7 @@ public final class UrdfReader {
                 spanned.add(joint);
             }
         }
-        return build(model, spanned, file, baseLink, tipLinks, false);
+        return build(model, spanned, file, baseLink, tipLinks, false, floating);
     }
 
     /** The whole robot: from its root link (the one link no joint has as child) to every leaf link. */
@@ -124,6 +133,11 @@ public final class UrdfReader {
 
     /** {@link #readWhole(Path)} from a model already read. */
     public static UrdfChain readWhole(Model model, Path file) throws UrdfReadException {
+        return readWhole(model, file, false);
+    }
+
+    /** {@link #readWhole(Path)} from a model already read, on a floating base where {@code floating} is true. */
+    public static UrdfChain readWhole(Model model, Path file, boolean floating) throws UrdfReadException {
         List<String> roots = new ArrayList<>();
         List<String> leaves = new ArrayList<>();
         for (String link : model.linkOrder()) {
@@ -173,7 +187,7 @@ public final class UrdfReader {
             }
         }
         List<String> chosen = DefaultTips.choose(model, base, reachable);
-        return build(model, all, file, base, chosen.toArray(new String[0]), true);
+        return build(model, all, file, base, chosen.toArray(new String[0]), true, floating);
     }
 
     /** Whether a joint is one iksolver does not solve through: floating (six variables) or planar (three). */
@@ -400,12 +414,18 @@ public final class UrdfReader {
      * indices), through the spanned joints only, folding fixed joints into the next joint's origin
      * or into a tip. One tip gives a chain; several give one end effector each, in the order given.
      * {@code skipStatic}: leave out tips with no movable joint above them, or behind the same joint
-     * as an earlier tip (the whole-robot form, whose leaves include sensor frames).
+     * as an earlier tip (the whole-robot form, whose leaves include sensor frames). {@code floating}: the base stands
+     * on a floating base, whose six joints come first; a tip with no joint of the robot's own above it rides on it.
      */
     private static UrdfChain build(Model model, Set<JointElement> spanned, Path file, String base, String[] tips,
-                                     boolean skipStatic) throws UrdfReadException {
+                                     boolean skipStatic, boolean floating) throws UrdfReadException {
         Walk walk = new Walk(model, spanned, file, base, tips);
-        walk.stack.push(new Step(null, base, -1, identity(), new double[3]));
+        int baseJoint = -1;
+        if (floating) {
+            baseJoint = walk.chain.addFloatingBase();
+            walk.names.addAll(floatingBaseNames(model));
+        }
+        walk.stack.push(new Step(null, base, baseJoint, identity(), new double[3]));
         while (!walk.stack.isEmpty()) {
             walk.visit(walk.stack.pop());
         }
@@ -418,7 +438,7 @@ public final class UrdfReader {
         Set<Integer> effectorJoints = new HashSet<>();
         for (int i = 0; i < tips.length; i++) {
             Step tip = tipSteps[i];
-            boolean noJoint = tip.joint() < 0;
+            boolean noJoint = tip.joint() < 0 || skipStatic && tip.joint() == baseJoint;
             boolean shared = !noJoint && !effectorJoints.add(tip.joint());
             if (skipStatic && (noJoint || shared)) {
                 continue;
@@ -598,6 +618,24 @@ public final class UrdfReader {
                     java.util.Arrays.copyOfRange(offset, 9, 12), c);
             chain.addBody(placements.joint(link), mass, local[0], local[1], local[2]);
         }
+    }
+
+    /**
+     * The floating base's joint names, one per engine joint (the ball's three share one): {@code floating_base_x},
+     * {@code _y}, {@code _z} and {@code floating_base}, with underscores in front while the file has a joint of one
+     * of those names.
+     */
+    private static List<String> floatingBaseNames(Model model) {
+        Set<String> taken = new HashSet<>();
+        for (JointElement joint : model.joints()) {
+            taken.add(joint.name());
+        }
+        String prefix = "floating_base";
+        while (taken.contains(prefix) || taken.contains(prefix + "_x") || taken.contains(prefix + "_y")
+                || taken.contains(prefix + "_z")) {
+            prefix = "_" + prefix;
+        }
+        return List.of(prefix + "_x", prefix + "_y", prefix + "_z", prefix, prefix, prefix);
     }
 
     private static int addJoint(KinematicTree chain, int parent, JointElement joint, double[] rotation,
