@@ -97,6 +97,9 @@ public final class IkSolver {
     private final EffectorGoal[] effectorTargets;
     private final GoalSet targets = new GoalSet();
     private final PostureRefiner posture = new PostureRefiner();
+    /** The goal on the centre of mass every solve adds, or null; and its engine copy. */
+    private CenterOfMassGoal bodyGoal;
+    private final EffectorGoal bodyTarget = new EffectorGoal();
     /** The errors of the last solve's answer. */
     private double positionError;
     private double orientationError;
@@ -235,6 +238,10 @@ public final class IkSolver {
     void copySettingsTo(IkSolver other) {
         other.settings.copyFrom(settings);
         posture.copyTo(other.posture);
+        other.bodyGoal = bodyGoal;
+        if (bodyGoal != null) {
+            bodyGoal.writeTo(other.bodyTarget);
+        }
         if (finder != null) {
             finder.copyTo(other.finder());
         }
@@ -273,6 +280,7 @@ public final class IkSolver {
         Validation.positiveCount("maxSolutions", maxSolutions);
         goal.writeTo(target);
         targets.setOnly(target);
+        addBodyGoal();
         return found(near, maxSolutions);
     }
 
@@ -298,6 +306,7 @@ public final class IkSolver {
                 targets.add(effectorTargets[k]);
             }
         }
+        addBodyGoal();
         return found(near, maxSolutions);
     }
 
@@ -330,6 +339,7 @@ public final class IkSolver {
         check("near", near, "goal", goal, "out", out);
         goal.writeTo(target);
         targets.setOnly(target);
+        addBodyGoal();
         SolutionFinder search = finder();
         if (search.find(chain, targets, settings, near, 1) == 0) {
             return solveTargets(near, out);
@@ -406,6 +416,7 @@ public final class IkSolver {
     Status solveChecked(double[] start, Goal goal, double[] out) {
         goal.writeTo(target);
         targets.setOnly(target);
+        addBodyGoal();
         return solveTargets(start, out);
     }
 
@@ -430,6 +441,7 @@ public final class IkSolver {
                 targets.add(effectorTargets[k]);
             }
         }
+        addBodyGoal();
         return solveTargets(start, out);
     }
 
@@ -517,6 +529,77 @@ public final class IkSolver {
         double[] all = new double[chain.size()];
         chain.expandIndependent(values, all);
         posture.set(all, weight);
+    }
+
+    /**
+     * Sets a goal on the centre of mass that every solve ({@link #solve}, {@link #solveAll},
+     * {@link #findSolutions}, {@link #solveNearest}) pursues beside its end effectors' goals, at the
+     * goal's own priority and weight: a point, its ground projection, or balance (its projection
+     * kept inside a support polygon; see {@link CenterOfMassGoal}). A solve is {@link Status#SOLVED}
+     * only where it is met too; {@link #isCenterOfMassReached()} says whether it was, and
+     * {@link #getPositionError()} counts its distance. Not part of Cartesian paths
+     * ({@link #solvePath}).
+     *
+     * @param goal the goal on the centre of mass
+     * @throws IllegalArgumentException if {@code goal} is null
+     * @throws IllegalStateException if the robot has no mass ({@link JointSystem#getMass()} is 0)
+     */
+    public void setCenterOfMassGoal(CenterOfMassGoal goal) {
+        Validation.notNull("goal", goal);
+        if (!(chain.mass() > 0)) {
+            throw new IllegalStateException("the robot has no mass, so no centre of mass to aim: give its links "
+                    + "<inertial> masses, or its bones Bone.setMass");
+        }
+        goal.writeTo(bodyTarget);
+        bodyGoal = goal;
+    }
+
+    /** Removes the goal on the centre of mass (the default: none). */
+    public void clearCenterOfMassGoal() {
+        bodyGoal = null;
+    }
+
+    /** @return the goal on the centre of mass every solve pursues, if one is set */
+    public Optional<CenterOfMassGoal> getCenterOfMassGoal() {
+        return Optional.ofNullable(bodyGoal);
+    }
+
+    /**
+     * After a solve: whether its goal on the centre of mass was met (false where none is set).
+     *
+     * @return whether the centre of mass met its goal within its tolerance
+     */
+    public boolean isCenterOfMassReached() {
+        for (int i = 0; i < stepper.errors().goalCount(); i++) {
+            if (stepper.errors().goal(i).centerOfMass) {
+                return stepper.errors().reached(i);
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Measures the centre of mass of a configuration, without changing the last solve's report.
+     *
+     * @param values one value per joint (radians, metres)
+     * @param xyz receives the centre of mass in the world frame, three values
+     * @throws IllegalArgumentException if an array is null, of the wrong length, or {@code values} not finite
+     */
+    public void getCenterOfMass(double[] values, double[] xyz) {
+        Validation.values("values", values, chain.independentCount());
+        Validation.notNull("xyz", xyz);
+        if (xyz.length != 3) {
+            throw new IllegalArgumentException("xyz must have 3 entries, had " + xyz.length);
+        }
+        chain.setIndependentValues(values);
+        chain.centerOfMass(xyz);
+    }
+
+    /** Adds the goal on the centre of mass, if one is set, to this solve's goals. */
+    private void addBodyGoal() {
+        if (bodyGoal != null) {
+            targets.add(bodyTarget);
+        }
     }
 
     /** Removes the posture objective: a solve stops as soon as its goals are met (the default). */

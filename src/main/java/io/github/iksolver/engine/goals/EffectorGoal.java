@@ -3,6 +3,11 @@ package io.github.iksolver.engine.goals;
 /**
  * The engine's mutable copy of a {@code Goal}: what {@link TaskStepper} aims at. A solver owns one
  * and refills it for every goal, so that changing targets allocates nothing.
+ *
+ * <p>A goal is on an end effector ({@link #effector}), or on the tree's centre of mass
+ * ({@link #centerOfMass}): a point, its ground projection alone ({@link #onGround}: the z row's
+ * error and Jacobian are zero), or, for balance, the projection kept inside a support polygon
+ * ({@link #support}: aimed at the polygon's nearest point, so the error is zero inside).
  */
 public final class EffectorGoal {
     /** The default angle tolerance, in radians (the public {@code Goal.DEFAULT_ANGLE_TOLERANCE}). */
@@ -22,8 +27,16 @@ public final class EffectorGoal {
     final double[] axisTolerances = new double[6];
     /** Whether every axis tolerance is infinite, so that a refill of a plain position need not write them. */
     boolean axesFree;
-    /** The end effector this goal is for. */
+    /** The end effector this goal is for; {@link #CENTER_OF_MASS} for a goal on the centre of mass. */
     public int effector;
+    /** The {@link #effector} of a goal on the centre of mass: no end effector's. */
+    public static final int CENTER_OF_MASS = -1;
+    /** Whether this goal is on the centre of mass, not an end effector: three position rows. */
+    public boolean centerOfMass;
+    /** For a goal on the centre of mass: whether only its ground projection (x, y) counts. */
+    public boolean onGround;
+    /** For balance: the support polygon, x, y pairs counter-clockwise ({@link SupportPolygon}); else null. */
+    public double[] support;
     public double weight = 1;
     int priority;
     /** Counts changes, so that an evaluation against this target can be reused. */
@@ -42,9 +55,12 @@ public final class EffectorGoal {
     public void set(boolean position, boolean orientation, double targetX, double targetY, double targetZ,
              double[] targetRotation, double distance, double angle, double[] axes, double goalWeight, int level) {
         revision++;
-        if (hasPosition != position || hasOrientation != orientation || priority != level) {
+        if (hasPosition != position || hasOrientation != orientation || priority != level || centerOfMass) {
             shape++;
         }
+        centerOfMass = false;
+        onGround = false;
+        support = null;
         hasPosition = position;
         hasOrientation = orientation;
         x = targetX;
@@ -78,14 +94,49 @@ public final class EffectorGoal {
                 source.distanceTolerance / factor, source.angleTolerance / factor, axes, source.weight,
                 source.priority);
         effector = source.effector;
+        centerOfMass = source.centerOfMass;
+        onGround = source.onGround;
+        support = source.support;
+    }
+
+    /**
+     * Becomes a goal on the centre of mass: at {@code (targetX, targetY, targetZ)}; with
+     * {@code ground}, its ground projection at {@code (targetX, targetY)}; with a
+     * {@code supportPolygon} (vertices counter-clockwise, as {@link SupportPolygon#hull} gives), its
+     * projection anywhere inside that polygon. Within {@code tolerance} (length units).
+     */
+    public void setCenterOfMass(double targetX, double targetY, double targetZ, boolean ground,
+            double[] supportPolygon, double tolerance, double goalWeight, int level) {
+        revision++;
+        if (!centerOfMass || !hasPosition || hasOrientation || priority != level) {
+            shape++;
+        }
+        hasPosition = true;
+        hasOrientation = false;
+        centerOfMass = true;
+        onGround = ground || supportPolygon != null;
+        support = supportPolygon;
+        effector = CENTER_OF_MASS;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+        distanceTolerance = tolerance;
+        angleTolerance = DEFAULT_ANGLE_TOLERANCE;
+        java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+        axesFree = true;
+        weight = goalWeight;
+        priority = level;
     }
 
     /** A position, in any orientation, within {@code tolerance}. */
     public void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
         revision++;
-        if (!hasPosition || hasOrientation || priority != 0) {
+        if (!hasPosition || hasOrientation || priority != 0 || centerOfMass) {
             shape++;
         }
+        centerOfMass = false;
+        onGround = false;
+        support = null;
         hasPosition = true;
         hasOrientation = false;
         x = targetX;
@@ -115,9 +166,13 @@ public final class EffectorGoal {
     /** Makes this target the same goal as {@code other}. */
     public void copyFrom(EffectorGoal other) {
         revision++;
-        if (hasPosition != other.hasPosition || hasOrientation != other.hasOrientation || priority != other.priority) {
+        if (hasPosition != other.hasPosition || hasOrientation != other.hasOrientation || priority != other.priority
+                || centerOfMass != other.centerOfMass) {
             shape++;
         }
+        centerOfMass = other.centerOfMass;
+        onGround = other.onGround;
+        support = other.support;
         hasPosition = other.hasPosition;
         hasOrientation = other.hasOrientation;
         x = other.x;

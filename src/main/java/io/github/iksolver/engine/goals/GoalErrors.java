@@ -224,6 +224,9 @@ public final class GoalErrors {
         double own = 0;
         lastDistance = 0;
         lastAngle = 0;
+        if (goal.centerOfMass) {
+            return centerOfMassError(chain, goal, row);
+        }
         if (goal.hasPosition) {
             double ex = goal.x - chain.effector(e, 0);
             double ey = goal.y - chain.effector(e, 1);
@@ -239,6 +242,35 @@ public final class GoalErrors {
             lastAngle = Orientations.error(goal.rotation, chain, e, error, row, rotationScale, quaternion);
             own += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
         }
+        return own;
+    }
+
+    /** Scratch of {@link #centerOfMassError}: the centre, and the support polygon's point nearest its projection. */
+    private final double[] center = new double[3];
+    private final double[] aim = new double[2];
+
+    /**
+     * A goal on the centre of mass: the rows {@code target − centre}, z's 0 for a goal on its
+     * ground projection; for balance the target is the support polygon's point nearest the
+     * projection, so the error is 0 inside the polygon and pulls back to its edge outside.
+     */
+    private double centerOfMassError(KinematicTree chain, EffectorGoal goal, int row) {
+        chain.centerOfMass(center);
+        double tx = goal.x;
+        double ty = goal.y;
+        if (goal.support != null) {
+            SupportPolygon.nearest(goal.support, center[0], center[1], aim);
+            tx = aim[0];
+            ty = aim[1];
+        }
+        double ex = tx - center[0];
+        double ey = ty - center[1];
+        double ez = goal.onGround ? 0 : goal.z - center[2];
+        error[row] = ex;
+        error[row + 1] = ey;
+        error[row + 2] = ez;
+        double own = ex * ex + ey * ey + ez * ez;
+        lastDistance = Math.sqrt(own);
         return own;
     }
 

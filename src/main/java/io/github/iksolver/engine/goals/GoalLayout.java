@@ -150,6 +150,17 @@ public final class GoalLayout {
             component[k] = k;
         }
         for (int k = 0; k < count; k++) {
+            if (set.get(k).centerOfMass) {
+                // Every joint moves the centre of mass: it joins every goal into one component.
+                for (int j = 0; j < n; j++) {
+                    if (owner[j] >= 0) {
+                        union(k, owner[j]);
+                    } else {
+                        owner[j] = k;
+                    }
+                }
+                continue;
+            }
             for (int j = chain.effectorJoint(set.get(k).effector); j >= 0; j = chain.parent(j)) {
                 if (owner[j] >= 0) {
                     // Shared from here up: the rest of the path already joins owner[j]'s component.
@@ -172,7 +183,7 @@ public final class GoalLayout {
             component[k] = find(k);
         }
         for (int k = 0; k < count; k++) {
-            int joint = chain.effectorJoint(set.get(k).effector);
+            int joint = sortJoint(chain, set.get(k));
             int at = k;
             while (at > 0 && after(chain, set, order[at - 1], component[k], joint)) {
                 order[at] = order[at - 1];
@@ -184,7 +195,25 @@ public final class GoalLayout {
 
     private boolean after(KinematicTree chain, GoalSet set, int goal, int otherComponent, int otherJoint) {
         return component[goal] != otherComponent ? component[goal] > otherComponent
-                : chain.effectorJoint(set.get(goal).effector) > otherJoint;
+                : sortJoint(chain, set.get(goal)) > otherJoint;
+    }
+
+    /** The joint a goal is sorted by: its effector's, or past the last joint for the centre of mass (its rows last). */
+    private static int sortJoint(KinematicTree chain, EffectorGoal goal) {
+        return goal.centerOfMass ? chain.size() : chain.effectorJoint(goal.effector);
+    }
+
+    /**
+     * The first of the joints that move a goal, walked with {@link #up}: its effector's joint, then
+     * each parent to the base; for a goal on the centre of mass, every joint, the last first. -1 for none.
+     */
+    public static int pathStart(KinematicTree chain, EffectorGoal goal) {
+        return goal.centerOfMass ? chain.size() - 1 : chain.effectorJoint(goal.effector);
+    }
+
+    /** The joint after {@code joint} on the walk of {@link #pathStart}; -1 past the base. */
+    public static int up(KinematicTree chain, EffectorGoal goal, int joint) {
+        return goal.centerOfMass ? joint - 1 : chain.parent(joint);
     }
 
     private int find(int k) {
@@ -223,7 +252,7 @@ public final class GoalLayout {
         for (int k = 0; k < count; k++) {
             int first = rowStart[k];
             int end = first + target(k).rows();
-            for (int j = chain.effectorJoint(target(k).effector); j >= 0; j = chain.parent(j)) {
+            for (int j = pathStart(chain, target(k)); j >= 0; j = up(chain, target(k), j)) {
                 from[j] = Math.min(from[j], first);
                 to[j] = Math.max(to[j], end);
                 int leader = chain.leaderOf(j);

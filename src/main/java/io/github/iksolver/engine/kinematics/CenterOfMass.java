@@ -21,7 +21,7 @@ final class CenterOfMass {
         out[1] = 0;
         out[2] = 0;
         double total = 0;
-        double[] world = new double[3];
+        double[] world = tree.bodyScratch;
         for (int b = 0; b < model.bodies; b++) {
             bodyCenter(tree, b, world);
             double m = model.bodyMass[b];
@@ -103,7 +103,7 @@ final class CenterOfMass {
             columns[o + 2] = 0;
         }
         double total = 0;
-        double[] world = new double[3];
+        double[] world = tree.bodyScratch;
         for (int j = 0; j < n; j++) {
             double m = tree.boneMass(j);
             if (m > 0) {

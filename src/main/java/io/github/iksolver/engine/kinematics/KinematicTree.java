@@ -54,6 +54,8 @@ public final class KinematicTree {
     final double[] ballRotation = new double[9];
     final double[] ballJacobian = new double[9];
     final double[] ballFrameBefore = new double[9];
+    /** Scratch for a body's world centre ({@link CenterOfMass}): the centre of mass allocates nothing. */
+    final double[] bodyScratch = new double[3];
     double[] value = new double[4];
     /** See {@link #expanded()}. */
     private double[] expanded;

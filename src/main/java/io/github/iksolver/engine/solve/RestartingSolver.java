@@ -518,7 +518,7 @@ public final class RestartingSolver {
         java.util.Arrays.fill(kept, 0, n, false);
         boolean anyReached = false;
         for (int i = 0; i < stepper.errors().goalCount(); i++) {
-            if (stepper.errors().reached(i)) {
+            if (stepper.errors().reached(i) && !stepper.errors().goal(i).centerOfMass) {
                 anyReached = true;
                 for (int j = chain.effectorJoint(stepper.errors().goal(i).effector); j >= 0
                         && !kept[j]; j = chain.parent(j)) {

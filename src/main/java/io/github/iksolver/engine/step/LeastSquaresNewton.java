@@ -60,12 +60,19 @@ public final class LeastSquaresNewton {
 
     /**
      * Polishes the chain's configuration for {@code goals}; returns the steps taken (each a
-     * lowered error), -1 where the tree is not of the kind it takes or more than {@code mostJoints}
+     * lowered error), -1 where the tree or a goal is not of the kind it takes (a goal on the centre of
+     * mass) or more than {@code mostJoints}
      * (at most {@link #MOST_JOINTS}) joints move the goals.
      */
     int polish(KinematicTree chain, GoalSet goals, double rotationScale, double tolerance, int mostJoints) {
         int n = chain.size();
         double error = errors.evaluate(chain, goals, rotationScale);
+        for (int k = 0; k < errors.goalCount(); k++) {
+            if (errors.goal(k).centerOfMass) {
+                // Its second derivatives are not the effectors' this method builds.
+                return -1;
+            }
+        }
         int count = selectJoints(chain, n);
         if (count == 0 || count > mostJoints) {
             return -1;

@@ -41,7 +41,7 @@ public final class OutOfReachGoals {
      * joint moves, less the path's reach.
      */
     static double beyondReach(KinematicTree chain, EffectorGoal goal) {
-        if (!goal.hasPosition) {
+        if (!goal.hasPosition || goal.centerOfMass) {
             return 0;
         }
         int root = chain.pathRoot(goal.effector);
@@ -72,7 +72,8 @@ public final class OutOfReachGoals {
             EffectorGoal goal = solveGoals.get(i);
             beyond[i] = floor(chain, goal);
             any |= beyond[i] > 0;
-            aimLength[i] = AIM_FRACTION * Math.max(chain.pathReach(goal.effector), goal.distanceTolerance);
+            double reach = goal.centerOfMass ? chain.reach() : chain.pathReach(goal.effector);
+            aimLength[i] = AIM_FRACTION * Math.max(reach, goal.distanceTolerance);
         }
         if (!any) {
             return false;

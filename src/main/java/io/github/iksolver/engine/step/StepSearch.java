@@ -63,7 +63,7 @@ public final class StepSearch {
             saved = new double[chain.size()];
         }
         maxDisplacement = maxStep;
-        if (layout.count == 1 && chain.effectorCount() == 1) {
+        if (layout.count == 1 && chain.effectorCount() == 1 && !layout.target(0).centerOfMass) {
             startLevelError[0] = errors.levelError[0];
             startLevelReached[0] = errors.levelReached[0];
             if (maxStep != Double.POSITIVE_INFINITY) {
@@ -147,7 +147,7 @@ public final class StepSearch {
         if (maxDisplacement == Double.POSITIVE_INFINITY) {
             return true;
         }
-        if (layout.count == 1 && chain.effectorCount() == 1) {
+        if (layout.count == 1 && chain.effectorCount() == 1 && !layout.target(0).centerOfMass) {
             return chain.effectorDistanceSquared(singleEffector, startPosition, 0) <= maxDisplacement * maxDisplacement;
         }
         return withinDisplacement(chain, -1);

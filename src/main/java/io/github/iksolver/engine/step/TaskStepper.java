@@ -198,7 +198,10 @@ public final class TaskStepper {
             EffectorGoal goal = layout.target(k);
             int row = layout.rowStart[k];
             int first = row;
-            if (goal.hasPosition) {
+            if (goal.centerOfMass) {
+                centerOfMassRows(chain, goal, columns, rows, row, errors.error);
+                row += 3;
+            } else if (goal.hasPosition) {
                 chain.positionJacobian(goal.effector, columns, rows, row);
                 row += 3;
             }
@@ -234,6 +237,48 @@ public final class TaskStepper {
         equations.componentRow = layout.componentRow;
         equations.rowFrom = layout.rowFrom;
         equations.rowTo = layout.rowTo;
+    }
+
+    /**
+     * The rows of a goal on the centre of mass: its Jacobian, z's row zero for a goal on its ground
+     * projection. Balance is an inequality: inside the polygon (no error) its rows are zero, so it
+     * holds nothing; outside, only the direction back to the polygon's nearest point is held
+     * ({@code n nᵀ J}, n that direction), so the centre may still slide along the edge.
+     */
+    private static void centerOfMassRows(KinematicTree chain, EffectorGoal goal, double[] columns, int rows, int row,
+            double[] error) {
+        int n = chain.size();
+        if (goal.support != null) {
+            double ex = error[row];
+            double ey = error[row + 1];
+            double length = Math.sqrt(ex * ex + ey * ey);
+            if (length == 0) {
+                for (int j = 0; j < n; j++) {
+                    int o = rows * j + row;
+                    columns[o] = 0;
+                    columns[o + 1] = 0;
+                    columns[o + 2] = 0;
+                }
+                return;
+            }
+            chain.centerOfMassJacobian(columns, rows, row);
+            double nx = ex / length;
+            double ny = ey / length;
+            for (int j = 0; j < n; j++) {
+                int o = rows * j + row;
+                double along = nx * columns[o] + ny * columns[o + 1];
+                columns[o] = along * nx;
+                columns[o + 1] = along * ny;
+                columns[o + 2] = 0;
+            }
+            return;
+        }
+        chain.centerOfMassJacobian(columns, rows, row);
+        if (goal.onGround) {
+            for (int j = 0; j < n; j++) {
+                columns[rows * j + row + 2] = 0;
+            }
+        }
     }
 
     /**
@@ -376,7 +421,8 @@ public final class TaskStepper {
     private boolean holdAbove(KinematicTree chain, int level) {
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] < level) {
-                for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
+                for (int j = GoalLayout.pathStart(chain, layout.target(k)); j >= 0; j = GoalLayout.up(chain,
+                        layout.target(k), j)) {
                     if (equations.free[j]) {
                         equations.fix(j, 0);
                     }
@@ -389,7 +435,8 @@ public final class TaskStepper {
         }
         for (int k = 0; k < layout.count; k++) {
             if (layout.level[k] == level) {
-                for (int j = chain.effectorJoint(layout.target(k).effector); j >= 0; j = chain.parent(j)) {
+                for (int j = GoalLayout.pathStart(chain, layout.target(k)); j >= 0; j = GoalLayout.up(chain,
+                        layout.target(k), j)) {
                     int leader = chain.leaderOf(j);
                     if (equations.free[j] || leader >= 0 && equations.free[leader]) {
                         return true;
