@@ -1,0 +1,260 @@
+package io.github.iksolver.benchmark;
+
+import io.github.iksolver.ik.CenterOfMassGoal;
+import io.github.iksolver.ik.Goal;
+import io.github.iksolver.ik.IkSolver;
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.RobotBase;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Random;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+/**
+ * Whole-body solves on a floating base, as legged robots and humanoids are driven: from the
+ * robot's standing pose (its SRDF's group state), the contacts held where they stand (pose goals
+ * at priority 0), the other effectors posed (priority 1), and balance (the centre of mass's ground
+ * projection inside the support polygon: the held contacts' rectangles, or their points, at
+ * priority 0). Targets are made by forward kinematics of configurations that hold the contacts
+ * (made by solving for the contacts with the base moved up to ±5 cm and ±0.1 rad and the other
+ * limbs drawn within ±1 rad of standing), kept only where the centre of mass lies at least 1 cm
+ * inside the polygon. Success: every goal within 1e-4 m and 1e-3 rad by an independent
+ * evaluation, the centre of mass inside the polygon, the joints within their limits, at most 5 ms.
+ * Then the same from farther starts: joints ±1 rad and the base ±10 cm / ±0.2 rad from standing.
+ *
+ * <pre>mvn -q -P benchmark -DskipTests test -Dbenchmark.main=io.github.iksolver.benchmark.WholeBodyBenchmark \
+ *     -Dbenchmark.include="FILE SRDF STATE HELD,HELD PLACED,PLACED LENGTH WIDTH; ..."</pre>
+ *
+ * {@code LENGTH WIDTH}: each held contact's rectangle on the ground in metres (0 0 for point feet).
+ */
+public final class WholeBodyBenchmark {
+    private static final int TARGETS = Integer.getInteger("targets", 1_000);
+    private static final long BUDGET_NANOS = 5_000_000;
+    private static final int WARM_UP_PASSES = Integer.getInteger("warmup", 10);
+    private static final double MARGIN = 0.01;
+
+    private WholeBodyBenchmark() {
+    }
+
+    public static void main(String[] args) throws IOException {
+        System.out.println("| robot | values | held, placed | start | success | median µs | p95 µs | p99 µs "
+                + "| max µs |");
+        System.out.println("|---|---:|---|---|---:|---:|---:|---:|---:|");
+        for (String spec : String.join(" ", args).split(";")) {
+            String[] words = spec.trim().split("\\s+");
+            if (words.length < 7) {
+                continue;
+            }
+            run(Path.of(words[0]), Path.of(words[1]), words[2], words[3].split(","), words[4].split(","),
+                    Double.parseDouble(words[5]), Double.parseDouble(words[6]));
+        }
+    }
+
+    private static void run(Path file, Path srdf, String state, String[] held, String[] placed, double length,
+            double width) throws IOException {
+        JointSystem robot = JointSystem.fromUrdf(file, RobotBase.FLOATING);
+        IkSolver solver = robot.newSolver();
+        List<String> tips = solver.getEffectorNames();
+        double[] standing = standing(solver, Files.readString(srdf), state);
+        int[] heldTips = indices(tips, held);
+        int[] placedTips = indices(tips, placed);
+        Goal[] contacts = new Goal[tips.size()];
+        boolean points = length == 0 && width == 0;
+        for (int k : heldTips) {
+            contacts[k] = goalOf(solver, standing, k, points);
+        }
+        double[] polygon = supportPolygon(solver, standing, heldTips, length, width);
+        CenterOfMassGoal balance = CenterOfMassGoal.inside(polygon).withTolerance(1e-6);
+
+        Random random = new Random(42);
+        List<Goal[]> targets = new ArrayList<>();
+        IkSolver maker = robot.newSolver();
+        double[] made = new double[standing.length];
+        int tries = 0;
+        while (targets.size() < TARGETS && tries++ < 50 * TARGETS) {
+            if (!holdingConfiguration(maker, standing, contacts, placedTips, random, made)
+                    || inset(maker, made, polygon) < MARGIN) {
+                continue;
+            }
+            Goal[] goals = contacts.clone();
+            for (int k : placedTips) {
+                goals[k] = goalOf(maker, made, k, points).withPriority(1);
+            }
+            targets.add(goals);
+        }
+        solver.setCenterOfMassGoal(balance);
+        String label = file.getFileName().toString();
+        String kinds = held.length + " held, " + placed.length + " placed";
+        measure(label, kinds, "standing", solver, targets, i -> standing, polygon);
+        Random far = new Random(43);
+        double[][] starts = new double[targets.size()][];
+        for (int i = 0; i < starts.length; i++) {
+            starts[i] = perturbed(solver, standing, far, 1, 0.1, 0.2);
+        }
+        measure(label, kinds, "farther", solver, targets, i -> starts[i], polygon);
+    }
+
+    private interface Starts {
+        double[] start(int i);
+    }
+
+    private static void measure(String label, String kinds, String startKind, IkSolver solver, List<Goal[]> targets,
+            Starts starts, double[] polygon) {
+        int count = targets.size();
+        double[] out = new double[solver.getNumJoints()];
+        for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
+            for (int i = 0; i < count; i++) {
+                solver.solve(starts.start(i), targets.get(i), out);
+            }
+        }
+        long[] times = new long[count];
+        int successes = 0;
+        int late = 0;
+        int missed = 0;
+        int unbalanced = 0;
+        for (int i = 0; i < count; i++) {
+            double[] start = starts.start(i);
+            long begin = System.nanoTime();
+            solver.solve(start, targets.get(i), out);
+            times[i] = System.nanoTime() - begin;
+            boolean met = TreeBenchmark.succeeded(solver, targets.get(i), out);
+            boolean balanced = inset(solver, out, polygon) >= -1e-6;
+            late += times[i] > BUDGET_NANOS ? 1 : 0;
+            missed += met ? 0 : 1;
+            unbalanced += balanced ? 0 : 1;
+            if (times[i] <= BUDGET_NANOS && met && balanced) {
+                successes++;
+            }
+        }
+        if (Boolean.getBoolean("failures")) {
+            System.out.println("late " + late + ", goals missed " + missed + ", centre outside " + unbalanced);
+        }
+        Arrays.sort(times);
+        System.out.printf(Locale.ROOT, "| %s | %d | %s | %s | %d of %d (%.2f%%) | %.1f | %.1f | %.1f | %.0f |%n", label,
+                out.length, kinds, startKind, successes, count, 100.0 * successes / count, times[count / 2] / 1e3,
+                times[count * 95 / 100] / 1e3, times[count * 99 / 100] / 1e3, times[count - 1] / 1e3);
+    }
+
+    /** A configuration that holds the contacts: the base and the placed limbs drawn, the held limbs solved. */
+    private static boolean holdingConfiguration(IkSolver maker, double[] standing, Goal[] contacts, int[] placedTips,
+            Random random, double[] out) {
+        double[] start = perturbed(maker, standing, random, 1, 0.05, 0.1);
+        return maker.solve(start, contacts, out) == IkSolver.Status.SOLVED;
+    }
+
+    /** Standing, each joint moved up to {@code joints} rad (within its limits), the base up to the given amounts. */
+    private static double[] perturbed(IkSolver solver, double[] standing, Random random, double joints,
+            double metres, double radians) {
+        double[] values = standing.clone();
+        for (int j = 0; j < values.length; j++) {
+            double range = j < 3 ? metres : j < 6 ? radians : joints;
+            double v = values[j] + range * (2 * random.nextDouble() - 1);
+            values[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), v));
+        }
+        return values;
+    }
+
+    /** How far the centre of mass's projection lies inside the polygon (negative outside). */
+    private static double inset(IkSolver solver, double[] values, double[] polygon) {
+        double[] centre = new double[3];
+        solver.getCenterOfMass(values, centre);
+        double[] hull = CenterOfMassGoal.inside(polygon).getSupportPolygon();
+        int n = hull.length / 2;
+        double inside = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            double ax = hull[2 * i];
+            double ay = hull[2 * i + 1];
+            double ex = hull[2 * ((i + 1) % n)] - ax;
+            double ey = hull[2 * ((i + 1) % n) + 1] - ay;
+            double edge = Math.hypot(ex, ey);
+            inside = Math.min(inside, (ex * (centre[1] - ay) - ey * (centre[0] - ax)) / edge);
+        }
+        return inside;
+    }
+
+    private static double[] supportPolygon(IkSolver solver, double[] values, int[] held, double length,
+            double width) {
+        double[] corners = new double[8 * held.length];
+        double[] position = new double[3];
+        int c = 0;
+        for (int k : held) {
+            solver.getEndEffectorPosition(values, k, position);
+            for (int sx = -1; sx <= 1; sx += 2) {
+                for (int sy = -1; sy <= 1; sy += 2) {
+                    corners[c++] = position[0] + sx * length / 2;
+                    corners[c++] = position[1] + sy * width / 2;
+                }
+            }
+        }
+        return corners;
+    }
+
+    /** Effector {@code k}'s pose at {@code values}, or its position alone for a point foot. */
+    private static Goal goalOf(IkSolver solver, double[] values, int k, boolean point) {
+        double[] p = new double[3];
+        double[] q = new double[4];
+        solver.getEndEffectorPosition(values, k, p);
+        if (point) {
+            return Goal.position(p[0], p[1], p[2]);
+        }
+        solver.getEndEffectorOrientation(values, k, q);
+        return Goal.pose(p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+    }
+
+    private static int[] indices(List<String> tips, String[] names) {
+        int[] indices = new int[names.length];
+        for (int i = 0; i < names.length; i++) {
+            indices[i] = tips.indexOf(names[i]);
+            if (indices[i] < 0) {
+                throw new IllegalArgumentException("no tip " + names[i] + " among " + tips);
+            }
+        }
+        return indices;
+    }
+
+    /**
+     * The SRDF group state's values: its {@code root_joint} ({@code x y z qx qy qz qw}) as the
+     * floating base's position and rotation vector, each named joint's value; 0 for the rest.
+     */
+    private static double[] standing(IkSolver solver, String srdf, String state) {
+        Matcher group = Pattern.compile("<group_state\\s+name=\"" + Pattern.quote(state)
+                + "\"[^>]*>(.*?)</group_state>", Pattern.DOTALL).matcher(srdf);
+        if (!group.find()) {
+            throw new IllegalArgumentException("no group_state " + state);
+        }
+        double[] values = new double[solver.getNumJoints()];
+        List<String> names = solver.getJointNames();
+        Matcher joint = Pattern.compile("<joint\\s+name=\"([^\"]+)\"\\s+value=\"([^\"]+)\"").matcher(group.group(1));
+        while (joint.find()) {
+            String[] numbers = joint.group(2).trim().split("\\s+");
+            if (numbers.length == 7) {
+                double qx = Double.parseDouble(numbers[3]);
+                double qy = Double.parseDouble(numbers[4]);
+                double qz = Double.parseDouble(numbers[5]);
+                double qw = Double.parseDouble(numbers[6]);
+                double sine = Math.sqrt(qx * qx + qy * qy + qz * qz);
+                double angle = 2 * Math.atan2(sine, qw);
+                double scale = sine > 0 ? angle / sine : 0;
+                values[0] = Double.parseDouble(numbers[0]);
+                values[1] = Double.parseDouble(numbers[1]);
+                values[2] = Double.parseDouble(numbers[2]);
+                values[3] = qx * scale;
+                values[4] = qy * scale;
+                values[5] = qz * scale;
+            } else if (names.contains(joint.group(1))) {
+                values[names.indexOf(joint.group(1))] = Double.parseDouble(numbers[0]);
+            }
+        }
+        for (int j = 6; j < values.length; j++) {
+            values[j] = Math.max(solver.getMinValue(j), Math.min(solver.getMaxValue(j), values[j]));
+        }
+        return values;
+    }
+}
