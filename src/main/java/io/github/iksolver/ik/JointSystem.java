@@ -1,6 +1,7 @@
 package io.github.iksolver.ik;
 
 import io.github.iksolver.engine.goals.DesiredGoals;
+import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
@@ -99,6 +100,8 @@ public final class JointSystem {
     private final List<String> effectorNames;
     /** Made on the first goal: loading a robot loads none of the goal machinery. */
     private DesiredGoals<Bone> goals;
+    /** The goal on the centre of mass, or null. */
+    private CenterOfMassGoal desiredCenterOfMass;
     /** Where each link of a URDF robot sits on the joints' frames; none for bones. */
     private final LinkPlacements links;
 
@@ -615,6 +618,75 @@ public final class JointSystem {
     }
 
     /**
+     * Makes an end effector a contact, held where it is now: its present pose as a goal at the
+     * highest priority, above every other goal of this system (the desired positions and poses
+     * are pursued in its null space), in {@link #moveToTarget()} and {@link #solve()}. A foot on
+     * the ground, a hand on a rail: on a floating base ({@link RobotBase#FLOATING}) the body
+     * then moves around the contacts. A new desired position or pose for the tip, or
+     * {@link #clearDesiredEndEffector}, ends the contact.
+     *
+     * @param tip an end effector's bone ({@link #getEndEffectors()})
+     * @throws IllegalArgumentException if {@code tip} is null or not an end effector of this system
+     */
+    public void holdEndEffector(Bone tip) {
+        int k = effector("tip", tip).effectorIndex();
+        chain.update();
+        double[] rotation = new double[9];
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                rotation[3 * r + c] = chain.effectorRotation(k, r, c);
+            }
+        }
+        goals().hold(tip, chain.effector(k, 0), chain.effector(k, 1), chain.effector(k, 2), rotation,
+                firstEffector());
+    }
+
+    /**
+     * Sets a goal on the centre of mass for {@link #moveToTarget()} and {@link #solve()}, beside
+     * the end effectors' (see {@link CenterOfMassGoal}; balance: its ground projection inside a
+     * support polygon). Here the ranks are fixed, whatever the goal's own priority: the held
+     * contacts ({@link #holdEndEffector}) first, then the centre of mass, then the desired
+     * positions and poses, so that no frame slides a foot to keep balance, nor leans out of
+     * balance for a hand. The Jacobian methods pursue it (J+, JT, DLS, SDLS); CCD and FABRIK refuse it.
+     *
+     * @param goal the goal on the centre of mass
+     * @throws IllegalArgumentException if {@code goal} is null
+     * @throws IllegalStateException if the system has no mass ({@link #getMass()} is 0)
+     */
+    public void setDesiredCenterOfMass(CenterOfMassGoal goal) {
+        Validation.notNull("goal", goal);
+        if (!(chain.mass() > 0)) {
+            throw new IllegalStateException("the joint system has no mass, so no centre of mass to aim: give its "
+                    + "links <inertial> masses, or its bones Bone.setMass");
+        }
+        EffectorGoal target = new EffectorGoal();
+        goal.withPriority(DesiredGoals.BODY_LEVEL).writeTo(target);
+        goals().setBody(target);
+        desiredCenterOfMass = goal;
+    }
+
+    /** Refuses a goal on the centre of mass to a method that moves toward effectors alone. */
+    private void takesCenterOfMass() {
+        SolverMethod method = getMethod();
+        if (desiredCenterOfMass != null && (method == SolverMethod.CYCLIC_COORDINATE_DESCENT
+                || method == SolverMethod.FABRIK)) {
+            throw new IllegalStateException(method + " moves toward end effectors alone and cannot pursue the goal "
+                    + "on the centre of mass: use a Jacobian method, or clearDesiredCenterOfMass()");
+        }
+    }
+
+    /** Removes the goal on the centre of mass (the default: none). */
+    public void clearDesiredCenterOfMass() {
+        goals().setBody(null);
+        desiredCenterOfMass = null;
+    }
+
+    /** @return the goal on the centre of mass {@link #moveToTarget()} and {@link #solve()} pursue, if one is set */
+    public Optional<CenterOfMassGoal> getDesiredCenterOfMass() {
+        return Optional.ofNullable(desiredCenterOfMass);
+    }
+
+    /**
      * Removes the goal of one end effector, which then moves freely with the others' goals.
      *
      * @param tip an end effector's bone
@@ -725,6 +797,7 @@ public final class JointSystem {
      */
     public StepStatus moveToTarget() {
         GoalSet current = targets();
+        takesCenterOfMass();
         engine().follower.setClosedForm(settings.closedForm);
         engine().follower.setFrameTime(settings.frameTime);
         GoalFollower.Status status = engine().follower.step(chain, current, getMethod().move(), getDamping(),
@@ -759,6 +832,7 @@ public final class JointSystem {
      */
     public SolveResult solve() {
         GoalSet current = targets();
+        takesCenterOfMass();
         if (getMethod().solvesByItsOwnPasses()) {
             MethodSolver solver = engine().methodSolver;
             solver.solve(chain, current, getMethod().move(), settings);

@@ -93,12 +93,18 @@ public final class TreeBenchmark {
                 times[TARGETS * 95 / 100] / 1e3, times[TARGETS * 99 / 100] / 1e3, times[TARGETS - 1] / 1e3);
     }
 
-    /** Every effector within 1e-4 m (1e-3 rad where posed) by an independent evaluation, every joint within limits. */
+    /**
+     * Every effector with a goal within 1e-4 m (1e-3 rad where posed) by an independent evaluation, every joint within
+     * limits.
+     */
     static boolean succeeded(IkSolver solver, Goal[] goals, double[] out) {
         if (!Robots.withinLimits(solver, out)) {
             return false;
         }
         for (int k = 0; k < goals.length; k++) {
+            if (goals[k] == null) {
+                continue;
+            }
             if (solver.getEndEffectorPos(out, k).distance(goals[k].getPosition()) >= 1e-4) {
                 return false;
             }

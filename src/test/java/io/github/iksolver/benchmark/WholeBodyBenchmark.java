@@ -71,7 +71,8 @@ public final class WholeBodyBenchmark {
             contacts[k] = goalOf(solver, standing, k, points);
         }
         double[] polygon = supportPolygon(solver, standing, heldTips, length, width);
-        CenterOfMassGoal balance = CenterOfMassGoal.inside(polygon).withTolerance(1e-6);
+        CenterOfMassGoal balance = CenterOfMassGoal.inside(polygon).withTolerance(1e-6)
+                .withPriority(Integer.getInteger("balancePriority", 1));
 
         Random random = new Random(42);
         List<Goal[]> targets = new ArrayList<>();
@@ -85,11 +86,13 @@ public final class WholeBodyBenchmark {
             }
             Goal[] goals = contacts.clone();
             for (int k : placedTips) {
-                goals[k] = goalOf(maker, made, k, points).withPriority(1);
+                goals[k] = goalOf(maker, made, k, points).withPriority(Integer.getInteger("placedPriority", 2));
             }
             targets.add(goals);
         }
-        solver.setCenterOfMassGoal(balance);
+        if (!Boolean.getBoolean("unbalanced")) {
+            solver.setCenterOfMassGoal(balance);
+        }
         String label = file.getFileName().toString();
         String kinds = held.length + " held, " + placed.length + " placed";
         measure(label, kinds, "standing", solver, targets, i -> standing, polygon);

@@ -292,6 +292,52 @@ class CenterOfMassGoalTest {
     }
 
     @Test
+    void theMainLoopKeepsTheFeetAndTheBalanceWhileTheHandFollowsItsTarget() {
+        biped.setJointValues(start);
+        Bone leftFoot = biped.getEndEffector("left_foot");
+        Bone rightFoot = biped.getEndEffector("right_foot");
+        Bone hand = biped.getEndEffector("hand");
+        biped.holdEndEffector(leftFoot);
+        biped.holdEndEffector(rightFoot);
+        double[] corners = feetCorners();
+        biped.setDesiredCenterOfMass(CenterOfMassGoal.inside(corners).withTolerance(1e-6));
+        io.github.iksolver.math.Point3Df handAt = biped.getEndEffectorPos(hand);
+        double[][] feet = {footAt(leftFoot), footAt(rightFoot)};
+        // Targets one after another, the last far in front: the body leans, the centre stays over the feet.
+        double[][] targets = {{0.2, 0, 0.1}, {0.45, -0.1, -0.2}, {0.75, 0, -0.35}};
+        for (double[] offset : targets) {
+            biped.setDesiredEndEffectorPos(hand, new io.github.iksolver.math.Point3Df(
+                    handAt.getX() + (float) offset[0], handAt.getY() + (float) offset[1],
+                    handAt.getZ() + (float) offset[2]));
+            int frames = 0;
+            while (biped.moveToTarget() != StepStatus.REACHED && frames < 600) {
+                frames++;
+                // A held goal stays reached: within the system's tolerance, every frame.
+                for (int k = 0; k < 2; k++) {
+                    double[] now = footAt(k == 0 ? leftFoot : rightFoot);
+                    double drift = Math.sqrt(Math.pow(now[0] - feet[k][0], 2) + Math.pow(now[1] - feet[k][1], 2)
+                            + Math.pow(now[2] - feet[k][2], 2));
+                    assertTrue(drift <= biped.getTolerance() + 1e-6, "a held foot moved " + drift + ", frame "
+                            + frames + ", tolerance " + biped.getTolerance());
+                }
+            }
+            assertTrue(frames < 600, "reached in " + frames + " frames");
+            assertTrue(biped.getError(hand) <= biped.getTolerance());
+            double[] centre = centreByHand(biped.getJointValues());
+            assertTrue(outside(corners, centre[0], centre[1]) <= 2e-6, "balanced: " + centre[0] + ", " + centre[1]);
+        }
+        biped.setMethod(SolverMethod.FABRIK);
+        assertThrows(IllegalStateException.class, biped::moveToTarget);
+        biped.clearDesiredCenterOfMass();
+        assertFalse(biped.getDesiredCenterOfMass().isPresent());
+    }
+
+    private double[] footAt(Bone foot) {
+        io.github.iksolver.math.Point3Df p = biped.getEndEffectorPos(foot);
+        return new double[] {p.getX(), p.getY(), p.getZ()};
+    }
+
+    @Test
     void badGoalsOnTheCentreAreRefusedNamingWhat() throws Exception {
         assertThrows(IllegalArgumentException.class, () -> solver.setCenterOfMassGoal(null));
         IllegalArgumentException odd = assertThrows(IllegalArgumentException.class,

@@ -34,10 +34,24 @@ public final class DesiredGoals<K> {
         this.name = name;
     }
 
-    /** One effector's goal, and its engine target, refilled when the goal or the tolerance changes. */
+    /** The priority of a held contact: the highest, so that no frame trades a contact for anything. */
+    public static final int CONTACT_LEVEL = 0;
+    /** The priority of the goal on the centre of mass: below the contacts, above the desired positions. */
+    public static final int BODY_LEVEL = 1;
+    /** The priority of every desired position and pose. */
+    public static final int EFFECTOR_LEVEL = 2;
+
+    /**
+     * One effector's goal, and its engine target, refilled when the goal or the tolerance changes.
+     * A held contact ({@link #held}) is at {@link #CONTACT_LEVEL}; every other goal at
+     * {@link #EFFECTOR_LEVEL} (levels count densely, so without contacts or a goal on the centre
+     * of mass that is the one level it always was).
+     */
     public static final class Desired {
         public Point3Df position;
         public Quaternion orientation;
+        /** Whether this is a contact held where it was: a pose at the highest priority. */
+        public boolean held;
         private double[] matrix;
         public final EffectorGoal target = new EffectorGoal();
         private boolean stale = true;
@@ -47,12 +61,34 @@ public final class DesiredGoals<K> {
             position = newPosition;
             orientation = newOrientation;
             matrix = newOrientation == null ? null : newOrientation.toRotationMatrix();
+            held = false;
             stale = true;
         }
 
+        /** Holds the effector at a pose given in double, {@code rowMajor} its rotation. */
+        public void hold(double x, double y, double z, double[] rowMajor) {
+            position = Point3Df.of(x, y, z);
+            orientation = null;
+            matrix = rowMajor;
+            heldX = x;
+            heldY = y;
+            heldZ = z;
+            held = true;
+            stale = true;
+        }
+
+        private double heldX;
+        private double heldY;
+        private double heldZ;
+
         public EffectorGoal target(double currentTolerance) {
             if (stale || tolerance != currentTolerance) {
-                target.setPosition(position.getX(), position.getY(), position.getZ(), currentTolerance);
+                int level = held ? CONTACT_LEVEL : EFFECTOR_LEVEL;
+                if (held) {
+                    target.setPosition(heldX, heldY, heldZ, currentTolerance, level);
+                } else {
+                    target.setPosition(position.getX(), position.getY(), position.getZ(), currentTolerance, level);
+                }
                 if (matrix != null) {
                     target.setOrientation(matrix, EffectorGoal.DEFAULT_ANGLE_TOLERANCE);
                 }
@@ -61,6 +97,15 @@ public final class DesiredGoals<K> {
             }
             return target;
         }
+    }
+
+    /** The goal on the centre of mass, or null: set as a whole by the caller, added after the effectors'. */
+    private EffectorGoal body;
+
+    /** Sets (or, with null, removes) the goal on the centre of mass. */
+    public void setBody(EffectorGoal goal) {
+        membershipStale |= goal != body;
+        body = goal;
     }
 
     /** The one-argument goal, for the first end effector; position null while unset. */
@@ -95,6 +140,12 @@ public final class DesiredGoals<K> {
         desired.set(position, orientation);
     }
 
+    /** Holds {@code tip} at a pose, as a contact: {@link Desired#hold}. */
+    public void hold(K tip, double x, double y, double z, double[] rowMajor, K firstEffector) {
+        set(tip, Point3Df.of(x, y, z), null, firstEffector);
+        byKey.get(tip).hold(x, y, z, rowMajor);
+    }
+
     public void clear(K tip, K firstEffector) {
         if (byKey.remove(tip) != null || tip == firstEffector && first.position != null) {
             if (tip == firstEffector) {
@@ -117,7 +168,7 @@ public final class DesiredGoals<K> {
     }
 
     boolean isEmpty() {
-        return first.position == null && byKey.isEmpty();
+        return first.position == null && byKey.isEmpty() && body == null;
     }
 
     /**
@@ -129,7 +180,8 @@ public final class DesiredGoals<K> {
         if (membershipStale || chain != arrangedChain || chain.structureRevision() != arrangedStructure) {
             arrange(chain);
         }
-        for (int i = 0; i < set.count(); i++) {
+        int effectors = body != null ? set.count() - 1 : set.count();
+        for (int i = 0; i < effectors; i++) {
             // Refills a target whose goal or tolerance changed; its revision tells the engine.
             members[i].target(tolerance);
         }
@@ -162,6 +214,10 @@ public final class DesiredGoals<K> {
             entry.getValue().target.effector = effector;
             members[set.count()] = entry.getValue();
             set.add(entry.getValue().target);
+        }
+        if (body != null) {
+            // Last, after the members: targets() refreshes those alone.
+            set.add(body);
         }
         membershipStale = false;
         arrangedChain = chain;

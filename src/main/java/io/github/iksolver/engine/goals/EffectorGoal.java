@@ -130,8 +130,13 @@ public final class EffectorGoal {
 
     /** A position, in any orientation, within {@code tolerance}. */
     public void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
+        setPosition(targetX, targetY, targetZ, tolerance, 0);
+    }
+
+    /** A position, in any orientation, within {@code tolerance}, at priority {@code level}. */
+    public void setPosition(double targetX, double targetY, double targetZ, double tolerance, int level) {
         revision++;
-        if (!hasPosition || hasOrientation || priority != 0 || centerOfMass) {
+        if (!hasPosition || hasOrientation || priority != level || centerOfMass) {
             shape++;
         }
         centerOfMass = false;
@@ -149,7 +154,7 @@ public final class EffectorGoal {
             axesFree = true;
         }
         weight = 1;
-        priority = 0;
+        priority = level;
     }
 
     /** Adds an orientation, a row-major rotation, within {@code tolerance} radians. */

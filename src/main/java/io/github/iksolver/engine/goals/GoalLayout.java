@@ -132,6 +132,15 @@ public final class GoalLayout {
      */
     public int[] rowFrom = new int[0];
     public int[] rowTo = new int[0];
+    /**
+     * The same ranges without a balance goal's rows, for a step where it is inactive (the centre of
+     * mass inside its polygon: its rows are zero), so that the step's equations keep the structure
+     * of the other goals (a tree's branches solved apart) instead of one dense block.
+     */
+    public int[] rowFromApart = new int[0];
+    public int[] rowToApart = new int[0];
+    /** The place of the balance goal (a goal on the centre of mass with a support polygon), -1 for none. */
+    public int balancePlace = -1;
     public int[] jointComponent = new int[0];
     /** Per end effector: the component whose joints can move it (goal or not), -1 if none can. */
     public int[] effectorComponent = new int[0];
@@ -232,24 +241,17 @@ public final class GoalLayout {
         }
     }
 
-    /**
-     * For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero),
-     * and its component.
-     */
-    private void rowRanges(KinematicTree chain) {
+    /** Each joint's range of rows over the goals but the one in place {@code left} (-1: every goal); empty: 0, 0. */
+    private void ranges(KinematicTree chain, int[] from, int[] to, int left) {
         int n = chain.size();
-        if (rowFrom.length < n) {
-            rowFrom = new int[n];
-            rowTo = new int[n];
-            jointComponent = new int[n];
-        }
-        int[] from = rowFrom;
-        int[] to = rowTo;
         for (int j = 0; j < n; j++) {
             from[j] = rows;
             to[j] = 0;
         }
         for (int k = 0; k < count; k++) {
+            if (k == left) {
+                continue;
+            }
             int first = rowStart[k];
             int end = first + target(k).rows();
             for (int j = pathStart(chain, target(k)); j >= 0; j = up(chain, target(k), j)) {
@@ -262,6 +264,41 @@ public final class GoalLayout {
                 }
             }
         }
+        if (left >= 0) {
+            for (int j = 0; j < n; j++) {
+                if (from[j] > to[j]) {
+                    from[j] = 0;
+                    to[j] = 0;
+                }
+            }
+        }
+    }
+
+    /**
+     * For each joint, the range of rows of the goals whose effectors it moves (outside it the joint's column is zero),
+     * and its component.
+     */
+    private void rowRanges(KinematicTree chain) {
+        int n = chain.size();
+        if (rowFrom.length < n) {
+            rowFrom = new int[n];
+            rowTo = new int[n];
+            rowFromApart = new int[n];
+            rowToApart = new int[n];
+            jointComponent = new int[n];
+        }
+        balancePlace = -1;
+        for (int k = 0; k < count; k++) {
+            if (target(k).support != null) {
+                balancePlace = k;
+            }
+        }
+        ranges(chain, rowFrom, rowTo, -1);
+        if (balancePlace >= 0) {
+            ranges(chain, rowFromApart, rowToApart, balancePlace);
+        }
+        int[] from = rowFrom;
+        int[] to = rowTo;
         for (int j = 0; j < n; j++) {
             jointComponent[j] = -1;
             if (from[j] > to[j]) {

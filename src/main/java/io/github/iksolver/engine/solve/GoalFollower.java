@@ -1,7 +1,9 @@
 package io.github.iksolver.engine.solve;
 
+import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
+import io.github.iksolver.engine.step.LevenbergMarquardtRule;
 import io.github.iksolver.engine.step.TaskStepper;
 
 /**
@@ -164,6 +166,40 @@ public final class GoalFollower {
         return stepper.errors().allReached() ? Status.REACHED : Status.MOVING;
     }
 
+    /** The goals of the highest of several priority levels (held contacts), refilled each plan frame. */
+    private final GoalSet topLevel = new GoalSet();
+    /** Its own stepper, so that the main goals' evaluation and layout stay as they are. */
+    private final TaskStepper holder = new TaskStepper();
+    /** Steps a plan frame may take to put the highest level's goals back. */
+    static final int HOLD_STEPS = 3;
+
+    /**
+     * Along a plan's straight line in joint space the goals of the highest level drift, though the
+     * plan itself meets them (a held foot would slide under a leaning body): a few Jacobian steps
+     * for those goals alone put them back each frame, and the next frame heads for the plan from
+     * there. Nothing to do with one level.
+     */
+    private void holdTopLevel(KinematicTree chain, GoalSet target, double damping, double maxStep,
+            double rotationScale) {
+        GoalErrors errors = stepper.errors();
+        errors.evaluate(chain, target, rotationScale);
+        if (errors.levels() < 2) {
+            return;
+        }
+        topLevel.clear();
+        for (int k = 0; k < errors.goalCount(); k++) {
+            if (errors.layout.level[k] == 0) {
+                topLevel.add(errors.goal(k));
+            }
+        }
+        for (int i = 0; i < HOLD_STEPS; i++) {
+            if (holder.step(chain, topLevel, LevenbergMarquardtRule.INSTANCE, damping, maxStep, rotationScale)
+                    != TaskStepper.Outcome.MOVED) {
+                return;
+            }
+        }
+    }
+
     /**
      * @param seconds the time a frame stands for, which with the joints' speed limits bounds a frame's motion; 0
      *     (the default) for none
@@ -206,6 +242,7 @@ public final class GoalFollower {
         }
         if (following) {
             boolean arrived = headForPlan(chain, maxStep);
+            holdTopLevel(chain, target, damping, maxStep, rotationScale);
             stepper.errors().evaluate(chain, target, rotationScale);
             if (!arrived) {
                 return stepper.errors().allReached() ? Status.REACHED : Status.MOVING;

@@ -235,8 +235,17 @@ public final class TaskStepper {
         equations.levels = layout.levels;
         equations.components = layout.components;
         equations.componentRow = layout.componentRow;
-        equations.rowFrom = layout.rowFrom;
-        equations.rowTo = layout.rowTo;
+        // An inactive balance goal (the centre inside its polygon) has zero rows: leave them out of
+        // every joint's range, so the other goals keep their structure.
+        boolean apart = layout.balancePlace >= 0 && inactive(layout.rowStart[layout.balancePlace]);
+        equations.rowFrom = apart ? layout.rowFromApart : layout.rowFrom;
+        equations.rowTo = apart ? layout.rowToApart : layout.rowTo;
+    }
+
+    /** Whether the three error rows from {@code row} are all zero. */
+    private boolean inactive(int row) {
+        double[] error = errors.error;
+        return error[row] == 0 && error[row + 1] == 0 && error[row + 2] == 0;
     }
 
     /**
