@@ -92,16 +92,23 @@ final class CenterOfMass {
         }
     }
 
-    /** The Jacobian of the centre of mass, three rows laid out at {@code stride · j + offset} for joint j. */
+    /**
+     * The Jacobian of the centre of mass, three rows laid out at {@code stride · j + offset} for
+     * joint j. In O(joints + bodies): each joint's subtree mass {@code M_j} and first moment
+     * {@code S_j = Σ m_b c_b} summed leaves first (a parent always comes before its children), so
+     * that its column is {@code a_j × (S_j − M_j p_j) / M} ({@code a_j M_j / M} for a slide).
+     */
     static void jacobian(KinematicTree tree, double[] columns, int stride, int offset) {
         TreeModel model = tree.model;
         int n = tree.size();
-        for (int j = 0; j < n; j++) {
-            int o = stride * j + offset;
-            columns[o] = 0;
-            columns[o + 1] = 0;
-            columns[o + 2] = 0;
+        if (tree.subtreeMass.length < n) {
+            tree.subtreeMass = new double[n];
+            tree.subtreeMoment = new double[3 * n];
         }
+        double[] mass = tree.subtreeMass;
+        double[] moment = tree.subtreeMoment;
+        java.util.Arrays.fill(mass, 0, n, 0);
+        java.util.Arrays.fill(moment, 0, 3 * n, 0);
         double total = 0;
         double[] world = tree.bodyScratch;
         for (int j = 0; j < n; j++) {
@@ -109,53 +116,56 @@ final class CenterOfMass {
             if (m > 0) {
                 total += m;
                 boneCenter(tree, j, world);
-                moves(tree, j, m, world, columns, stride, offset);
+                add(mass, moment, j, m, world);
             }
         }
         for (int b = 0; b < model.bodies; b++) {
             double m = model.bodyMass[b];
             total += m;
             int body = model.bodyJoint[b];
-            if (body < 0) {
+            if (body >= 0) {
+                bodyCenter(tree, b, world);
+                add(mass, moment, body, m, world);
+            }
+        }
+        for (int j = n - 1; j >= 0; j--) {
+            int parent = tree.parent(j);
+            if (parent >= 0) {
+                mass[parent] += mass[j];
+                moment[3 * parent] += moment[3 * j];
+                moment[3 * parent + 1] += moment[3 * j + 1];
+                moment[3 * parent + 2] += moment[3 * j + 2];
+            }
+        }
+        double scale = total > 0 ? 1 / total : 0;
+        for (int j = 0; j < n; j++) {
+            int o = stride * j + offset;
+            double ax = tree.worldAxis(j, 0);
+            double ay = tree.worldAxis(j, 1);
+            double az = tree.worldAxis(j, 2);
+            double m = mass[j];
+            if (tree.type(j) == PRISMATIC) {
+                columns[o] = ax * m * scale;
+                columns[o + 1] = ay * m * scale;
+                columns[o + 2] = az * m * scale;
                 continue;
             }
-            bodyCenter(tree, b, world);
-            moves(tree, body, m, world, columns, stride, offset);
-        }
-        if (total > 0) {
-            for (int j = 0; j < n; j++) {
-                int o = stride * j + offset;
-                columns[o] /= total;
-                columns[o + 1] /= total;
-                columns[o + 2] /= total;
-            }
+            double dx = moment[3 * j] - m * tree.position(j, 0);
+            double dy = moment[3 * j + 1] - m * tree.position(j, 1);
+            double dz = moment[3 * j + 2] - m * tree.position(j, 2);
+            columns[o] = (ay * dz - az * dy) * scale;
+            columns[o + 1] = (az * dx - ax * dz) * scale;
+            columns[o + 2] = (ax * dy - ay * dx) * scale;
         }
         if (model.followers.length > 0) {
             FollowerJoints.fold(model, columns, stride, offset);
         }
     }
 
-    /** Adds a body of mass {@code m} at {@code world}, on joint {@code body}, to the columns of the joints it rides. */
-    private static void moves(KinematicTree tree, int body, double m, double[] world, double[] columns, int stride,
-            int offset) {
-        // Every joint from the body's up to the base moves it.
-        for (int j = body; j >= 0; j = tree.parent(j)) {
-            int o = stride * j + offset;
-            double ax = tree.worldAxis(j, 0);
-            double ay = tree.worldAxis(j, 1);
-            double az = tree.worldAxis(j, 2);
-            if (tree.type(j) == PRISMATIC) {
-                columns[o] += m * ax;
-                columns[o + 1] += m * ay;
-                columns[o + 2] += m * az;
-                continue;
-            }
-            double dx = world[0] - tree.position(j, 0);
-            double dy = world[1] - tree.position(j, 1);
-            double dz = world[2] - tree.position(j, 2);
-            columns[o] += m * (ay * dz - az * dy);
-            columns[o + 1] += m * (az * dx - ax * dz);
-            columns[o + 2] += m * (ax * dy - ay * dx);
-        }
+    private static void add(double[] mass, double[] moment, int j, double m, double[] world) {
+        mass[j] += m;
+        moment[3 * j] += m * world[0];
+        moment[3 * j + 1] += m * world[1];
+        moment[3 * j + 2] += m * world[2];
     }
 }

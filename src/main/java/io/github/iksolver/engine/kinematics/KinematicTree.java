@@ -56,6 +56,9 @@ public final class KinematicTree {
     final double[] ballFrameBefore = new double[9];
     /** Scratch for a body's world centre ({@link CenterOfMass}): the centre of mass allocates nothing. */
     final double[] bodyScratch = new double[3];
+    /** Scratch of the centre of mass's Jacobian: each joint's subtree mass and first moment. */
+    double[] subtreeMass = new double[0];
+    double[] subtreeMoment = new double[0];
     double[] value = new double[4];
     /** See {@link #expanded()}. */
     private double[] expanded;

@@ -171,7 +171,7 @@ public final class GoalFollower {
     /** Its own stepper, so that the main goals' evaluation and layout stay as they are. */
     private final TaskStepper holder = new TaskStepper();
     /** Steps a plan frame may take to put the highest level's goals back. */
-    static final int HOLD_STEPS = 3;
+    static final int HOLD_STEPS = 8;
 
     /**
      * Along a plan's straight line in joint space the goals of the highest level drift, though the

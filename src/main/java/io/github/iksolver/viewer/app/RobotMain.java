@@ -2,6 +2,7 @@ package io.github.iksolver.viewer.app;
 
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.RobotBase;
 
 import java.awt.GraphicsEnvironment;
 import java.io.IOException;
@@ -31,7 +32,7 @@ public final class RobotMain {
         RobotScene scene;
         try {
             scene = RobotScene.load(options.urdf(), options.base(), options.tips(), options.packagePath(),
-                    options.collision());
+                    options.collision(), options.floating() ? RobotBase.FLOATING : RobotBase.FIXED);
         } catch (IOException e) {
             throw new IOException("--urdf " + options.urdf() + ": " + ViewerCommand.describe(e), e);
         }
@@ -40,6 +41,9 @@ public final class RobotMain {
         }
         if (options.joints() != null) {
             scene.setJointValues(checkedJoints(scene.system(), options.joints()));
+        }
+        if (!options.hold().isEmpty()) {
+            scene.stand(options.hold(), options.balance(), options.foot()[0], options.foot()[1]);
         }
         if (options.poses().size() > scene.effectorCount()) {
             throw new IllegalArgumentException("--pose is given " + options.poses().size()

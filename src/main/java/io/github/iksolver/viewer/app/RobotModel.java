@@ -2,6 +2,7 @@ package io.github.iksolver.viewer.app;
 
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.RobotBase;
 import io.github.iksolver.ik.UrdfRobot;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
@@ -36,16 +37,16 @@ public record RobotModel(UrdfRobot robot, JointSystem system, RobotShapes shapes
      *     RobotShapes#warnings()})
      * @throws IllegalArgumentException if a link is unknown or no chain leads from the base to a tip
      */
-    static RobotModel load(Path urdf, String base, List<String> tipLinks, List<Path> packagePath, boolean collision)
-            throws IOException {
+    static RobotModel load(Path urdf, String base, List<String> tipLinks, List<Path> packagePath, boolean collision,
+            RobotBase robotBase) throws IOException {
         UrdfRobot robot = UrdfRobot.read(urdf);
         JointSystem system;
         if (base == null && tipLinks.isEmpty()) {
-            system = robot.newJointSystem();
+            system = robot.newJointSystem(robotBase);
         } else {
             String from = base != null ? base : onlyRoot(robot);
             List<String> tips = tipLinks.isEmpty() ? leavesBelow(robot, from) : tipLinks;
-            system = robot.newJointSystem(from, tips.toArray(new String[0]));
+            system = robot.newJointSystem(robotBase, from, tips.toArray(new String[0]));
         }
         double frameSize = restSize(system) * 0.04;
         RobotShapes shapes = RobotShapes.load(robot, system.getLinkNames(), packagePath, collision, frameSize);

@@ -21,10 +21,14 @@ import java.util.List;
  * @param poses target poses of the first effectors, in order, each {x, y, z, qw, qx, qy, qz}
  * @param joints joint values to show (radians, metres), or null
  * @param hud whether to draw the heads-up display into an image
+ * @param floating whether the base floats ({@code RobotBase.FLOATING}) and moves with the joints
+ * @param hold the tips held as contacts where they stand
+ * @param balance whether to keep the centre of mass over the held tips
+ * @param foot each held tip's rectangle on the ground, length (x) and width (y) in metres; 0, 0 for a point
  */
 public record RobotOptions(Path urdf, String base, List<String> tips, List<Path> packagePath, boolean collision,
-        Path png,
-                    Path gif, int frames, List<double[]> poses, double[] joints, boolean hud) {
+        Path png, Path gif, int frames, List<double[]> poses, double[] joints, boolean hud, boolean floating,
+        List<String> hold, boolean balance, double[] foot) {
     static final String USAGE = String.join("\n",
             "usage: java -jar iksolver.jar --urdf FILE [--base LINK] [--tip LINK]... [--package-path DIR]... "
                     + "[--collision]",
@@ -43,11 +47,15 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
             "  --joints v1,v2,...   the joint values to show, in radians (metres for prismatic joints), in the URDF's "
                     + "order",
             "  --hud                draw the heads-up display into the image",
+            "  --floating           the base floats and moves with the joints (a humanoid, a legged robot)",
+            "  --hold LINK          a tip held as a contact where it stands (a sole, a foot); repeat for several",
+            "  --balance            keep the centre of mass over the held tips (drawn, with the support polygon)",
+            "  --foot L,W           each held tip's rectangle on the ground for --balance, metres (default: a point)",
             "Without --png or --gif: the window (drag a red handle to move a target, Shift-drag to turn it); without a",
             "display, the robot is rendered to " + RobotMain.HEADLESS_FILE + ".");
 
     private static final List<String> VALUED = List.of("--urdf", "--base", "--tip", "--package-path", "--png", "--gif",
-            "--frames", "--pose", "--joints");
+            "--frames", "--pose", "--joints", "--hold", "--foot");
 
     /** @return whether a command line is the robot viewer's: it names a URDF */
     static boolean isRobot(String[] args) {
@@ -61,6 +69,10 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
         List<Path> packagePath = new ArrayList<>();
         boolean collision = false;
         boolean hud = false;
+        boolean floating = false;
+        boolean balance = false;
+        List<String> hold = new ArrayList<>();
+        double[] foot = new double[2];
         Path png = null;
         Path gif = null;
         Integer frames = null;
@@ -74,6 +86,14 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
             }
             if (option.equals("--hud")) {
                 hud = true;
+                continue;
+            }
+            if (option.equals("--floating")) {
+                floating = true;
+                continue;
+            }
+            if (option.equals("--balance")) {
+                balance = true;
                 continue;
             }
             if (!VALUED.contains(option)) {
@@ -98,6 +118,8 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
                 case "--gif" -> gif = Path.of(value);
                 case "--frames" -> frames = ViewerCommand.Options.frames(value);
                 case "--pose" -> poses.add(pose(value));
+                case "--hold" -> hold.add(value);
+                case "--foot" -> foot = footSize(value);
                 default -> joints = numbers(option, value, -1, "v1,v2,...");
             }
         }
@@ -110,8 +132,23 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
         if (frames != null && gif == null) {
             throw new IllegalArgumentException("--frames goes with --gif");
         }
+        if (balance && hold.isEmpty()) {
+            throw new IllegalArgumentException("--balance needs the contacts to stand on: give --hold LINK");
+        }
         return new RobotOptions(urdf, base, List.copyOf(tips), List.copyOf(packagePath), collision, png, gif,
-                frames == null ? ViewerCommand.DEFAULT_FRAMES : frames, List.copyOf(poses), joints, hud);
+                frames == null ? ViewerCommand.DEFAULT_FRAMES : frames, List.copyOf(poses), joints, hud, floating,
+                List.copyOf(hold), balance, foot);
+    }
+
+    /** A foot's length and width, two numbers from 0 to a kilometre. */
+    private static double[] footSize(String value) {
+        double[] size = numbers("--foot", value, 2, "L,W");
+        for (double side : size) {
+            if (side < 0 || side > 1000) {
+                throw new IllegalArgumentException("--foot takes a length and a width from 0 to 1000 m, was " + value);
+            }
+        }
+        return size;
     }
 
     /**

@@ -2,6 +2,7 @@ package io.github.iksolver.viewer.app;
 
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.RobotBase;
 import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.ik.StepStatus;
 import io.github.iksolver.ik.UrdfRobot;
@@ -76,6 +77,8 @@ public final class RobotScene implements SimulatedScene {
     private final double floor;
     private StepStatus status;
     private int selected = -1;
+    /** The contacts held and the balance kept; none unless {@link #stand} is called. */
+    private Stance stance = Stance.NONE;
 
     private RobotScene(RobotModel model) {
         this.model = model;
@@ -113,15 +116,43 @@ public final class RobotScene implements SimulatedScene {
      */
     static RobotScene load(Path urdf, String base, List<String> tipLinks, List<Path> packagePath, boolean collision)
             throws IOException {
-        return new RobotScene(RobotModel.load(urdf, base, tipLinks, packagePath, collision));
+        return load(urdf, base, tipLinks, packagePath, collision, RobotBase.FIXED);
     }
 
-    /** Every target where its effector is now: the robot holds still. */
+    /** {@link #load(Path, String, List, List, boolean)} on a fixed or a floating base. */
+    static RobotScene load(Path urdf, String base, List<String> tipLinks, List<Path> packagePath, boolean collision,
+            RobotBase robotBase) throws IOException {
+        return new RobotScene(RobotModel.load(urdf, base, tipLinks, packagePath, collision, robotBase));
+    }
+
+    /** Every target where its effector is now: the robot holds still, its contacts held where they stand. */
     void holdHere() {
         for (int k = 0; k < tips.size(); k++) {
-            setTarget(k, system.getEndEffectorPos(tips.get(k)), effectorOrientation(k));
+            if (!stance.isHeld(k)) {
+                setTarget(k, system.getEndEffectorPos(tips.get(k)), effectorOrientation(k));
+            } else {
+                targetPositions[k] = system.getEndEffectorPos(tips.get(k));
+                targetOrientations[k] = effectorOrientation(k);
+            }
         }
+        stance.apply(system);
         status = null;
+    }
+
+    /**
+     * Holds the tips {@code links} as contacts where they stand, with {@code balance} keeping the
+     * centre of mass over them (each a rectangle of {@code footLength} × {@code footWidth} on the
+     * ground; 0 × 0 for point feet): see {@link Stance}.
+     *
+     * @throws IllegalArgumentException if a link is not a tip, or balance cannot be kept
+     */
+    void stand(List<String> links, boolean balance, double footLength, double footWidth) {
+        stance = Stance.of(system, links, balance, footLength, footWidth);
+        holdHere();
+    }
+
+    Stance stance() {
+        return stance;
     }
 
     /** The view at start: from {@link #VIEW_DIRECTION}, framing the robot and its targets. */
@@ -267,6 +298,9 @@ public final class RobotScene implements SimulatedScene {
     /** Switches to the next solving method (see {@link SimulatedScene#nextMethod}). */
     SolverMethod nextMethod() {
         SolverMethod next = SimulatedScene.nextMethod(system.getMethod());
+        while (!stance.takes(next)) {
+            next = SimulatedScene.nextMethod(next);
+        }
         system.setMethod(next);
         status = null;
         return next;
@@ -281,7 +315,7 @@ public final class RobotScene implements SimulatedScene {
         int best = -1;
         double bestDistance = HANDLE_RADIUS;
         for (int k = 0; k < tips.size(); k++) {
-            ScreenPoint p = camera.project(targetPositions[k]);
+            ScreenPoint p = stance.isHeld(k) ? null : camera.project(targetPositions[k]);
             if (p != null) {
                 double distance = Math.hypot(p.x() - x, p.y() - y);
                 if (distance <= bestDistance) {
@@ -361,8 +395,12 @@ public final class RobotScene implements SimulatedScene {
             }
         }
         drawSkeleton();
+        stance.draw(camera, system, floor);
         float axis = (float) (0.08 * size);
         for (int k = 0; k < tips.size(); k++) {
+            if (stance.isHeld(k)) {
+                continue;
+            }
             Point3Df p = targetPositions[k];
             Matrix4f rotation = Matrix4f.rotation(targetOrientations[k]);
             for (int a = 0; a < 3 && posed[k]; a++) {
@@ -454,6 +492,10 @@ public final class RobotScene implements SimulatedScene {
         if (shown < tips.size()) {
             lines.add("... and " + (tips.size() - shown) + " more goals (each in the side panel, or printed)");
         }
+        String balance = stance.hudLine(system);
+        if (balance != null) {
+            lines.add(balance);
+        }
         if (!Double.isNaN(framesPerSecond)) {
             lines.add(String.format(Locale.ROOT, "fps     %.0f", framesPerSecond));
         }
@@ -462,6 +504,9 @@ public final class RobotScene implements SimulatedScene {
 
     /** One goal's line: its effector, its status, its position error (mm) and orientation error (degrees). */
     String goalLine(int k) {
+        if (stance.isHeld(k)) {
+            return String.format(Locale.ROOT, "%-14s %-26s", effectorName(k), "held: a contact");
+        }
         Point3Df e = system.getEndEffectorPos(tips.get(k));
         Point3Df t = targetPositions[k];
         double distance = Math.sqrt(square(e.getX() - t.getX()) + square(e.getY() - t.getY())

@@ -94,13 +94,18 @@ class RobotMainTest {
             {"--urdf", arm(), "--frames", "10", "--png", png.toString()},
             {"--urdf", arm(), "--tip", "tool0", "--pose", "0,0,1,1,0,0,0", "--pose", "0,0,1,1,0,0,0", "--png",
                     png.toString()},
+            {"--urdf", arm(), "--balance", "--png", png.toString()},
+            {"--urdf", arm(), "--hold", "tool0", "--balance", "--png", png.toString()},
+            {"--urdf", arm(), "--hold", "elbow", "--png", png.toString()},
+            {"--urdf", arm(), "--hold", "tool0", "--foot", "0.2", "--png", png.toString()},
             {"--urdf"},
         };
         String[] said = {"--urdf " + folder.resolve("none.urdf") + ": no such file", "no_such_link",
             "--joints takes 6 values", "--joints value 1 (joint1) is 9.0, outside its limits",
                     "--pose takes x,y,z,qw,qx,qy,qz",
             "non-zero quaternion", "--png and --gif", "--frames goes with --gif", "--pose is given 2 times",
-            "--urdf needs a value"};
+            "--balance needs the contacts to stand on", "--balance needs the links' masses",
+            "--hold elbow is not one of the tips", "--foot takes L,W", "--urdf needs a value"};
         for (int i = 0; i < cases.length; i++) {
             Run run = run(cases[i]);
             assertEquals(2, run.status(), String.join(" ", cases[i]));

@@ -230,7 +230,7 @@ class RobotSceneTest {
      * Whether some pixel within one of {@code p} has about colour {@code rgb} (a thin line's pixels blend with the
      * background).
      */
-    private static boolean closeTo(FrameBuffer image, ScreenPoint p, int rgb) {
+    static boolean closeTo(FrameBuffer image, ScreenPoint p, int rgb) {
         for (int dy = -1; dy <= 1; dy++) {
             for (int dx = -1; dx <= 1; dx++) {
                 int c = image.getPixel(p.pixelX() + dx, p.pixelY() + dy);

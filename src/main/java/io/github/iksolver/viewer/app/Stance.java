@@ -1,0 +1,168 @@
+package io.github.iksolver.viewer.app;
+
+import io.github.iksolver.ik.Bone;
+import io.github.iksolver.ik.CenterOfMassGoal;
+import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.viewer.Camera;
+
+import java.util.List;
+
+/**
+ * How a robot stands in the robot window: the tips held as contacts where they stand (a humanoid's
+ * soles, a quadruped's feet), and optionally balance, the centre of mass's ground projection kept
+ * inside the support polygon (each held tip's rectangle of the given length and width on the
+ * ground, or its point). Draws the contacts, the polygon on the floor, the centre of mass and its
+ * projection. A robot with no held tips has no stance, and draws nothing of it.
+ */
+final class Stance {
+    static final int CONTACT = 0x20c040;
+    static final int POLYGON = 0x30a0ff;
+    static final int CENTER = 0xffc020;
+    private static final int CONTACT_SIZE = 9;
+    private static final int CENTER_SIZE = 11;
+    /** Within this of an edge (metres), the centre of mass is said to be held at it. */
+    private static final double EDGE = 1e-3;
+    /** How far outside the polygon still counts as inside: the goal's tolerance. */
+    private double goalTolerance;
+
+    /** The held tips' indices among the system's end effectors. */
+    private final int[] held;
+    private final boolean balance;
+    /** The support polygon's corners, counter-clockwise x, y pairs; empty without balance. */
+    private double[] polygon = new double[0];
+    private final double footLength;
+    private final double footWidth;
+
+    static final Stance NONE = new Stance(new int[0], false, 0, 0);
+
+    private Stance(int[] held, boolean balance, double footLength, double footWidth) {
+        this.held = held;
+        this.balance = balance;
+        this.footLength = footLength;
+        this.footWidth = footWidth;
+    }
+
+    /**
+     * @param links the tip links to hold, each one of the system's end effectors
+     * @param balance whether to keep the centre of mass over the held tips
+     * @throws IllegalArgumentException if a link is not an end effector, or balance is asked of a robot without mass
+     *     or without held tips
+     */
+    static Stance of(JointSystem system, List<String> links, boolean balance, double footLength, double footWidth) {
+        List<String> names = system.getEndEffectorNames();
+        int[] held = new int[links.size()];
+        for (int i = 0; i < held.length; i++) {
+            held[i] = names.indexOf(links.get(i));
+            if (held[i] < 0) {
+                throw new IllegalArgumentException("--hold " + links.get(i) + " is not one of the tips " + names);
+            }
+        }
+        if (balance && held.length == 0) {
+            throw new IllegalArgumentException("--balance needs the contacts to stand on: give --hold LINK");
+        }
+        if (balance && !(system.getMass() > 0)) {
+            throw new IllegalArgumentException("--balance needs the links' masses, and " + names
+                    + " belong to a robot whose URDF gives none (<inertial> <mass>)");
+        }
+        return new Stance(held, balance, footLength, footWidth);
+    }
+
+    /** Whether {@code method} can keep this stance: CCD and FABRIK pursue no goal on the centre of mass. */
+    boolean takes(io.github.iksolver.ik.SolverMethod method) {
+        return !balance || method != io.github.iksolver.ik.SolverMethod.CYCLIC_COORDINATE_DESCENT
+                && method != io.github.iksolver.ik.SolverMethod.FABRIK;
+    }
+
+    boolean isHeld(int k) {
+        for (int h : held) {
+            if (h == k) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Holds the contacts where they are now and, with balance, sets the support polygon under them. */
+    void apply(JointSystem system) {
+        if (held.length == 0) {
+            return;
+        }
+        List<Bone> tips = system.getEndEffectors();
+        double[] corners = new double[8 * held.length];
+        int c = 0;
+        for (int k : held) {
+            system.holdEndEffector(tips.get(k));
+            Point3Df p = system.getEndEffectorPos(tips.get(k));
+            for (int sx = -1; sx <= 1; sx += 2) {
+                for (int sy = -1; sy <= 1; sy += 2) {
+                    corners[c++] = p.getX() + sx * footLength / 2;
+                    corners[c++] = p.getY() + sy * footWidth / 2;
+                }
+            }
+        }
+        if (balance) {
+            CenterOfMassGoal goal = CenterOfMassGoal.inside(corners);
+            system.setDesiredCenterOfMass(goal);
+            polygon = goal.getSupportPolygon();
+            goalTolerance = goal.getTolerance();
+        }
+    }
+
+    /** Draws the contacts, and with balance the polygon on the floor and the centre of mass over it. */
+    void draw(Camera camera, JointSystem system, double floor) {
+        List<Bone> tips = system.getEndEffectors();
+        for (int k : held) {
+            camera.drawPointOverMarkers(system.getEndEffectorPos(tips.get(k)), CONTACT, CONTACT_SIZE);
+        }
+        if (!balance) {
+            return;
+        }
+        int n = polygon.length / 2;
+        for (int i = 0; i < n; i++) {
+            int next = (i + 1) % n;
+            camera.drawLine(Point3Df.of(polygon[2 * i], polygon[2 * i + 1], floor),
+                    Point3Df.of(polygon[2 * next], polygon[2 * next + 1], floor), POLYGON);
+        }
+        double[] centre = system.getCenterOfMass();
+        Point3Df above = Point3Df.of(centre[0], centre[1], centre[2]);
+        Point3Df below = Point3Df.of(centre[0], centre[1], floor);
+        camera.drawLine(above, below, CENTER);
+        camera.drawPointOverMarkers(above, CENTER, CENTER_SIZE);
+        camera.drawPointOverMarkers(below, CENTER, CENTER_SIZE);
+    }
+
+    /** The heads-up display's line, or null without balance. */
+    String hudLine(JointSystem system) {
+        if (!balance) {
+            return null;
+        }
+        double[] centre = system.getCenterOfMass();
+        double by = insideBy(centre[0], centre[1]);
+        String state = by < -goalTolerance ? "outside the support polygon" : by < EDGE
+                ? "held at the support polygon's edge" : "over the support polygon";
+        return String.format(java.util.Locale.ROOT, "balance %s (centre of mass over %.3f, %.3f)", state, centre[0],
+                centre[1]);
+    }
+
+    /** How far (x, y) lies inside the polygon: the least distance to an edge's line, negative outside. */
+    double insideBy(double x, double y) {
+        int n = polygon.length / 2;
+        if (n < 3) {
+            return -Double.MAX_VALUE;
+        }
+        double least = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            double ax = polygon[2 * i];
+            double ay = polygon[2 * i + 1];
+            double ex = polygon[2 * ((i + 1) % n)] - ax;
+            double ey = polygon[2 * ((i + 1) % n) + 1] - ay;
+            least = Math.min(least, (ex * (y - ay) - ey * (x - ax)) / Math.hypot(ex, ey));
+        }
+        return least;
+    }
+
+    double[] polygon() {
+        return polygon.clone();
+    }
+}
