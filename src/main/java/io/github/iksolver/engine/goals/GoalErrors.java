@@ -250,9 +250,19 @@ public final class GoalErrors {
     private final double[] aim = new double[2];
 
     /**
+     * For balance, after an evaluation: the unit direction from the centre of mass's projection
+     * back to the support polygon (0, 0 inside it). A balance goal's rows are its distance outside
+     * along that direction, then two zeros: one row of rank one, which the step's equations solve
+     * beside the other goals' structure.
+     */
+    public double balanceDirectionX;
+    public double balanceDirectionY;
+
+    /**
      * A goal on the centre of mass: the rows {@code target − centre}, z's 0 for a goal on its
      * ground projection; for balance the target is the support polygon's point nearest the
-     * projection, so the error is 0 inside the polygon and pulls back to its edge outside.
+     * projection, so the error is 0 inside the polygon and pulls back to its edge outside, its
+     * rows {@code (distance, 0, 0)} along {@link #balanceDirectionX}.
      */
     private double centerOfMassError(KinematicTree chain, EffectorGoal goal, int row) {
         chain.centerOfMass(center);
@@ -260,8 +270,16 @@ public final class GoalErrors {
         double ty = goal.y;
         if (goal.support != null) {
             SupportPolygon.nearest(goal.support, center[0], center[1], aim);
-            tx = aim[0];
-            ty = aim[1];
+            double ex = aim[0] - center[0];
+            double ey = aim[1] - center[1];
+            double distance = Math.sqrt(ex * ex + ey * ey);
+            balanceDirectionX = distance > 0 ? ex / distance : 0;
+            balanceDirectionY = distance > 0 ? ey / distance : 0;
+            error[row] = distance;
+            error[row + 1] = 0;
+            error[row + 2] = 0;
+            lastDistance = distance;
+            return distance * distance;
         }
         double ex = tx - center[0];
         double ey = ty - center[1];

@@ -106,6 +106,11 @@ public final class BranchEquations {
             }
             blockSolve(equations, firstGoal, lastGoal, w, base);
         }
+        lastFirst = first;
+        lastEnd = end;
+        lastShared = k;
+        lastFirstGoal = firstGoal;
+        lastLastGoal = lastGoal;
         if (k == 0) {
             return true;
         }
@@ -119,6 +124,7 @@ public final class BranchEquations {
                 dot += c[o + i] * y[i];
                 sum += c[o + i] * w[i];
             }
+            oneShared = 1 + sum;
             double coefficient = dot / (1 + sum);
             for (int i = first; i < end; i++) {
                 y[i] -= w[i] * coefficient;
@@ -154,6 +160,60 @@ public final class BranchEquations {
             }
         }
         return true;
+    }
+
+    /** What the last successful {@link #solve} factored, for {@link #solveAgain}. */
+    private int lastFirst;
+    private int lastEnd;
+    private int lastShared;
+    private int lastFirstGoal;
+    private int lastLastGoal;
+    private double oneShared;
+
+    /**
+     * After a {@link #solve} that returned true, with nothing changed since: solves the same system
+     * for another right-hand side {@code rhs[first..end)} into {@code out[first..end)}, with the
+     * blocks, {@code W} and {@code S} already factored.
+     */
+    void solveAgain(StepEquations equations, double[] rhs, double[] out) {
+        int first = lastFirst;
+        int end = lastEnd;
+        int k = lastShared;
+        System.arraycopy(rhs, first, out, first, end - first);
+        blockSolve(equations, lastFirstGoal, lastLastGoal, out, 0);
+        if (k == 0) {
+            return;
+        }
+        double[] c = equations.columns;
+        int rows = equations.rows;
+        if (k == 1) {
+            int o = rows * shared[0];
+            double dot = 0;
+            for (int i = first; i < end; i++) {
+                dot += c[o + i] * out[i];
+            }
+            double coefficient = dot / oneShared;
+            for (int i = first; i < end; i++) {
+                out[i] -= w[i] * coefficient;
+            }
+            return;
+        }
+        for (int p = 0; p < k; p++) {
+            int o = rows * shared[p];
+            double dot = 0;
+            for (int i = first; i < end; i++) {
+                dot += c[o + i] * out[i];
+            }
+            t[p] = dot;
+        }
+        capacitance.solve(t, 0, s);
+        for (int p = 0; p < k; p++) {
+            int base = p * rows;
+            double coefficient = s[p];
+            for (int i = first; i < end; i++) {
+                out[i] -= w[base + i] * coefficient;
+            }
+        }
     }
 
     /** {@code v[base + i] ← D⁻¹ v} over the goals' blocks. */

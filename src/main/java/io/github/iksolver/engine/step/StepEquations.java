@@ -30,6 +30,18 @@ public final class StepEquations {
     int[] rowFrom = new int[0];
     int[] rowTo = new int[0];
     /**
+     * The first row of an active balance goal, -1 for none: one row of rank one (its two below are
+     * zero), last of its component, nonzero for every joint that moves a mass. Solved beside the
+     * other goals' structure by block elimination ({@link #solveWithBody}), over the ranges
+     * {@link #rowFromApart}/{@link #rowToApart} that leave it out.
+     */
+    int bodyRow = -1;
+    int[] rowFromApart = new int[0];
+    int[] rowToApart = new int[0];
+    /** Scratch of {@link #solveWithBody}: the cross column {@code J a} and {@code A⁻¹ J a}. */
+    private double[] cross = new double[0];
+    private double[] crossSolved = new double[0];
+    /**
      * Independent blocks of rows, {@code [componentRow[c], componentRow[c + 1])}: see {@link GoalLayout#components}.
      */
     int components = 1;
@@ -154,8 +166,12 @@ public final class StepEquations {
         for (int i = from; i < to; i++) {
             residual[i] -= columns[o + i] * change;
         }
-        if (ranged && from < to && goalIndex[from] == goalIndex[to - 1]) {
-            blockStale[goalIndex[from]] = true;
+        // A joint's own goal block, by the ranges that leave an active balance row out (that row
+        // spans every joint, and the blocks are of the other goals).
+        int ownFrom = bodyRow >= 0 ? rowFromApart[j] : from;
+        int ownTo = bodyRow >= 0 ? rowToApart[j] : to;
+        if (ranged && ownFrom < ownTo && goalIndex[ownFrom] == goalIndex[ownTo - 1]) {
+            blockStale[goalIndex[ownFrom]] = true;
         }
         if (ranged && from < to) {
             for (int c = 0; c < components; c++) {
@@ -323,6 +339,9 @@ public final class StepEquations {
             stale[c] = false;
             int first = componentRow[c];
             int size = componentRow[c + 1] - first;
+            if (bodyRow > first && bodyRow + 3 == first + size && solveWithBody(first, lambda)) {
+                continue;
+            }
             if (branches.solve(this, first, first + size, lambda, y)) {
                 continue;
             }
@@ -359,6 +378,67 @@ public final class StepEquations {
             }
         }
         transposeTimes(y);
+    }
+
+    /**
+     * Solves a component whose last rows are an active balance goal ({@link #bodyRow}: one row
+     * {@code a}, then two zeros) by block elimination over the other goals' solve:
+     * with {@code A = J₁J₁ᵀ + λ²I} (the other rows, solved by {@link BranchEquations} with their own
+     * structure), {@code g = J₁a} and {@code s = aᵀa + λ² − gᵀA⁻¹g}, the body row's
+     * {@code y_b = (r_b − gᵀA⁻¹r₁) / s} and {@code y₁ = A⁻¹r₁ − A⁻¹g y_b}: two solves with one
+     * factoring, instead of one dense factoring of every row. Returns false, touching nothing
+     * the caller keeps, where the structured solve does not apply.
+     */
+    private boolean solveWithBody(int first, double lambda) {
+        int body = bodyRow;
+        int[] fullFrom = rowFrom;
+        int[] fullTo = rowTo;
+        rowFrom = rowFromApart;
+        rowTo = rowToApart;
+        try {
+            if (!branches.solve(this, first, body, lambda, y)) {
+                return false;
+            }
+            if (cross.length < rows) {
+                cross = new double[rows];
+                crossSolved = new double[rows];
+            }
+            java.util.Arrays.fill(cross, first, body, 0);
+            double own = 0;
+            for (int j = 0; j < n; j++) {
+                if (!free[j]) {
+                    continue;
+                }
+                int o = rows * j;
+                double a = columns[o + body];
+                if (a == 0) {
+                    continue;
+                }
+                own += a * a;
+                for (int i = rowFromApart[j]; i < rowToApart[j]; i++) {
+                    cross[i] += columns[o + i] * a;
+                }
+            }
+            branches.solveAgain(this, cross, crossSolved);
+            double gu = 0;
+            double gw = 0;
+            for (int i = first; i < body; i++) {
+                gu += cross[i] * y[i];
+                gw += cross[i] * crossSolved[i];
+            }
+            double schur = own + lambda * lambda - gw;
+            double yb = schur > 0 ? (residual[body] - gu) / schur : 0;
+            for (int i = first; i < body; i++) {
+                y[i] -= crossSolved[i] * yb;
+            }
+            y[body] = yb;
+            y[body + 1] = 0;
+            y[body + 2] = 0;
+            return true;
+        } finally {
+            rowFrom = fullFrom;
+            rowTo = fullTo;
+        }
     }
 
     /** {@code delta = Jᵀ y} for the free joints, over each joint's nonzero rows. */

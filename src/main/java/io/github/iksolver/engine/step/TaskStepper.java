@@ -199,7 +199,7 @@ public final class TaskStepper {
             int row = layout.rowStart[k];
             int first = row;
             if (goal.centerOfMass) {
-                centerOfMassRows(chain, goal, columns, rows, row, errors.error);
+                centerOfMassRows(chain, goal, columns, rows, row, errors);
                 row += 3;
             } else if (goal.hasPosition) {
                 chain.positionJacobian(goal.effector, columns, rows, row);
@@ -240,6 +240,10 @@ public final class TaskStepper {
         boolean apart = layout.balancePlace >= 0 && inactive(layout.rowStart[layout.balancePlace]);
         equations.rowFrom = apart ? layout.rowFromApart : layout.rowFrom;
         equations.rowTo = apart ? layout.rowToApart : layout.rowTo;
+        // An active one is one row of rank one, solved beside the others' structure (see StepEquations).
+        equations.bodyRow = layout.balancePlace >= 0 && !apart ? layout.rowStart[layout.balancePlace] : -1;
+        equations.rowFromApart = layout.rowFromApart;
+        equations.rowToApart = layout.rowToApart;
     }
 
     /** Whether the three error rows from {@code row} are all zero. */
@@ -251,17 +255,17 @@ public final class TaskStepper {
     /**
      * The rows of a goal on the centre of mass: its Jacobian, z's row zero for a goal on its ground
      * projection. Balance is an inequality: inside the polygon (no error) its rows are zero, so it
-     * holds nothing; outside, only the direction back to the polygon's nearest point is held
-     * ({@code n nᵀ J}, n that direction), so the centre may still slide along the edge.
+     * holds nothing; outside, one row holds the direction n back to the polygon's nearest point
+     * ({@code nᵀ J}, then two zero rows, as its error is laid out), so the centre may still slide
+     * along the edge.
      */
     private static void centerOfMassRows(KinematicTree chain, EffectorGoal goal, double[] columns, int rows, int row,
-            double[] error) {
+            GoalErrors errors) {
         int n = chain.size();
         if (goal.support != null) {
-            double ex = error[row];
-            double ey = error[row + 1];
-            double length = Math.sqrt(ex * ex + ey * ey);
-            if (length == 0) {
+            double nx = errors.balanceDirectionX;
+            double ny = errors.balanceDirectionY;
+            if (errors.error[row] == 0) {
                 for (int j = 0; j < n; j++) {
                     int o = rows * j + row;
                     columns[o] = 0;
@@ -271,13 +275,10 @@ public final class TaskStepper {
                 return;
             }
             chain.centerOfMassJacobian(columns, rows, row);
-            double nx = ex / length;
-            double ny = ey / length;
             for (int j = 0; j < n; j++) {
                 int o = rows * j + row;
-                double along = nx * columns[o] + ny * columns[o + 1];
-                columns[o] = along * nx;
-                columns[o + 1] = along * ny;
+                columns[o] = nx * columns[o] + ny * columns[o + 1];
+                columns[o + 1] = 0;
                 columns[o + 2] = 0;
             }
             return;
