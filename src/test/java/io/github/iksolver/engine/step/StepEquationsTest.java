@@ -110,6 +110,61 @@ class StepEquationsTest {
         }
     }
 
+    /**
+     * Two arms' poses on a torso joint and, last, an active balance goal's rows: one row every joint
+     * moves, then two zeros. Its rows are left out of the ranges the structured solve sees.
+     */
+    private static StepEquations withBalance(Random random) {
+        int[][] arms = {{0, 1}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {1, 1}, {1, 1}, {1, 1}, {1, 1},
+            {1, 1}, {1, 1}, {1, 1}, {2, 2}};
+        StepEquations s = system(random, new int[] {6, 6, 3}, arms);
+        int body = 12;
+        s.rowFromApart = s.rowFrom.clone();
+        s.rowToApart = s.rowTo.clone();
+        for (int j = 0; j < s.n; j++) {
+            int o = s.rows * j;
+            s.columns[o + body] = random.nextGaussian();
+            s.columns[o + body + 1] = 0;
+            s.columns[o + body + 2] = 0;
+            if (s.rowFromApart[j] == body) {
+                // A joint that moves only the body: no range among the other goals.
+                s.rowFromApart[j] = 0;
+                s.rowToApart[j] = 0;
+            }
+            s.rowTo[j] = s.rows;
+        }
+        s.residual[body + 1] = 0;
+        s.residual[body + 2] = 0;
+        s.bodyRow = body;
+        return s;
+    }
+
+    @Test
+    void anActiveBalanceRowIsSolvedBesideTheOtherGoalsAsTheFormulaSolvesIt() {
+        Random random = new Random(7);
+        for (int trial = 0; trial < 50; trial++) {
+            double lambda = 0.05 + random.nextDouble();
+            check(withBalance(random), lambda, "balance beside two arms");
+            // A joint of each arm and the torso fixed at a limit: the blocks and the rows solved again.
+            StepEquations s = withBalance(random);
+            s.solveDamped(lambda);
+            for (int j : new int[] {0, 3, 9}) {
+                double change = 0.1 * random.nextGaussian();
+                s.fix(j, change);
+                for (int i = 0; i < s.rows; i++) {
+                    s.columns[s.rows * j + i] = 0;
+                }
+            }
+            double[] wanted = expected(s, lambda);
+            s.solveDamped(lambda);
+            for (int j = 0; j < s.n; j++) {
+                if (s.free[j]) {
+                    assertEquals(wanted[j], s.delta[j], 1e-9 * (1 + Math.abs(wanted[j])), "after fixing, joint " + j);
+                }
+            }
+        }
+    }
+
     @Test
     void aLowerLevelMovesOnlyInTheHigherLevelsNullSpace() {
         Random random = new Random(7);
