@@ -147,6 +147,20 @@ public final class CenterOfMassGoal {
     }
 
     /**
+     * How far a ground point lies inside this goal's support polygon: its least distance to an
+     * edge, in length units, negative outside (a balance check of any answer: pass the
+     * {@link IkSolver#getCenterOfMass centre of mass}'s x and y).
+     *
+     * @param x the point, world frame
+     * @param y likewise
+     * @return the distance inside (negative: outside); for a goal that is not balance, minus the
+     *     distance to its target's ground point
+     */
+    public double distanceInside(double x, double y) {
+        return SupportPolygon.insideBy(support != null ? support : new double[] {this.x, this.y}, x, y);
+    }
+
+    /**
      * @return the target: x, y, z for {@link #at}, x, y (z 0) for {@link #over}; the polygon's first corner for
      *     balance
      */

@@ -579,6 +579,25 @@ public final class IkSolver {
     }
 
     /**
+     * The pose goal that holds an end effector where it is in a configuration: a contact (a sole
+     * on the ground, held where it stands at the start), at the default tolerances and priority 0.
+     * Measured in double, without changing the last solve's report.
+     *
+     * @param values one value per joint (radians, metres)
+     * @param effector the end effector's index
+     * @return {@link Goal#pose(double, double, double, double, double, double, double)} of its pose there
+     * @throws IllegalArgumentException if {@code values} is null, of the wrong length or not finite
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public Goal poseGoal(double[] values, int effector) {
+        double[] p = new double[3];
+        double[] q = new double[4];
+        getEndEffectorPosition(values, effector, p);
+        getEndEffectorOrientation(values, effector, q);
+        return Goal.pose(p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+    }
+
+    /**
      * Measures the centre of mass of a configuration, without changing the last solve's report.
      *
      * @param values one value per joint (radians, metres)

@@ -168,18 +168,7 @@ public final class WholeBodyBenchmark {
     private static double inset(IkSolver solver, double[] values, double[] polygon) {
         double[] centre = new double[3];
         solver.getCenterOfMass(values, centre);
-        double[] hull = CenterOfMassGoal.inside(polygon).getSupportPolygon();
-        int n = hull.length / 2;
-        double inside = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < n; i++) {
-            double ax = hull[2 * i];
-            double ay = hull[2 * i + 1];
-            double ex = hull[2 * ((i + 1) % n)] - ax;
-            double ey = hull[2 * ((i + 1) % n) + 1] - ay;
-            double edge = Math.hypot(ex, ey);
-            inside = Math.min(inside, (ex * (centre[1] - ay) - ey * (centre[0] - ax)) / edge);
-        }
-        return inside;
+        return CenterOfMassGoal.inside(polygon).distanceInside(centre[0], centre[1]);
     }
 
     private static double[] supportPolygon(IkSolver solver, double[] values, int[] held, double length,
@@ -201,14 +190,12 @@ public final class WholeBodyBenchmark {
 
     /** Effector {@code k}'s pose at {@code values}, or its position alone for a point foot. */
     private static Goal goalOf(IkSolver solver, double[] values, int k, boolean point) {
-        double[] p = new double[3];
-        double[] q = new double[4];
-        solver.getEndEffectorPosition(values, k, p);
-        if (point) {
-            return Goal.position(p[0], p[1], p[2]);
+        if (!point) {
+            return solver.poseGoal(values, k);
         }
-        solver.getEndEffectorOrientation(values, k, q);
-        return Goal.pose(p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+        double[] p = new double[3];
+        solver.getEndEffectorPosition(values, k, p);
+        return Goal.position(p[0], p[1], p[2]);
     }
 
     private static int[] indices(List<String> tips, String[] names) {

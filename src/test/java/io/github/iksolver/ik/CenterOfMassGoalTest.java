@@ -1,7 +1,7 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.math.Matrix;
 import io.github.iksolver.testing.Biped;
+import io.github.iksolver.testing.FiniteDifferences;
 import io.github.iksolver.testing.Robots;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -32,7 +32,6 @@ class CenterOfMassGoalTest {
     private IkSolver solver;
     private double[] start;
     private final double[] position = new double[3];
-    private final double[] orientation = new double[4];
 
     @BeforeEach
     void standUp() throws Exception {
@@ -56,10 +55,7 @@ class CenterOfMassGoalTest {
     private Goal[] feetHeld() {
         Goal[] goals = new Goal[3];
         for (int k = 0; k < 2; k++) {
-            solver.getEndEffectorPosition(start, k, position);
-            solver.getEndEffectorOrientation(start, k, orientation);
-            goals[k] = Goal.pose(position[0], position[1], position[2], orientation[0], orientation[1],
-                    orientation[2], orientation[3]).withTolerances(1e-6, 1e-6);
+            goals[k] = solver.poseGoal(start, k).withTolerances(1e-6, 1e-6);
         }
         return goals;
     }
@@ -159,21 +155,7 @@ class CenterOfMassGoalTest {
         values[4] = -2.2;
         values[5] = 0.5;
         biped.setJointValues(values);
-        Matrix jacobian = biped.getCenterOfMassJacobian();
-        double h = 1e-6;
-        for (int j = 0; j < values.length; j++) {
-            double[] plus = values.clone();
-            double[] minus = values.clone();
-            plus[j] += h;
-            minus[j] -= h;
-            double[] ahead = new double[3];
-            double[] behind = new double[3];
-            solver.getCenterOfMass(plus, ahead);
-            solver.getCenterOfMass(minus, behind);
-            for (int r = 0; r < 3; r++) {
-                assertEquals((ahead[r] - behind[r]) / (2 * h), jacobian.get(r, j), 1e-7, "row " + r + ", value " + j);
-            }
-        }
+        FiniteDifferences.assertJacobian(biped.getCenterOfMassJacobian(), values, solver::getCenterOfMass, 1e-7);
     }
 
     @Test

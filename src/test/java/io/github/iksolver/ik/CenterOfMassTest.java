@@ -1,6 +1,6 @@
 package io.github.iksolver.ik;
 
-import io.github.iksolver.math.Matrix;
+import io.github.iksolver.testing.FiniteDifferences;
 import io.github.iksolver.testing.UrdfText;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -64,21 +64,10 @@ class CenterOfMassTest {
     /** Asserts that the centre of mass's Jacobian at {@code at} is its central finite difference, column by column. */
     private static void assertJacobianIsTheDerivative(JointSystem robot, double[] at, double tolerance) {
         robot.setJointValues(at);
-        Matrix jacobian = robot.getCenterOfMassJacobian();
-        double h = 1e-6;
-        for (int j = 0; j < at.length; j++) {
-            double[] plus = at.clone();
-            double[] minus = at.clone();
-            plus[j] += h;
-            minus[j] -= h;
-            robot.setJointValues(plus);
-            double[] a = robot.getCenterOfMass();
-            robot.setJointValues(minus);
-            double[] b = robot.getCenterOfMass();
-            for (int r = 0; r < 3; r++) {
-                assertEquals((a[r] - b[r]) / (2 * h), jacobian.get(r, j), tolerance, "row " + r + ", joint " + j);
-            }
-        }
+        FiniteDifferences.assertJacobian(robot.getCenterOfMassJacobian(), at, (values, xyz) -> {
+            robot.setJointValues(values);
+            System.arraycopy(robot.getCenterOfMass(), 0, xyz, 0, 3);
+        }, tolerance);
     }
 
     @Test

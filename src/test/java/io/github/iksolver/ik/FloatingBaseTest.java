@@ -3,6 +3,7 @@ package io.github.iksolver.ik;
 import io.github.iksolver.math.Matrix;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.FiniteDifferences;
 import io.github.iksolver.testing.Robots;
 import io.github.iksolver.testing.UrdfText;
 import org.junit.jupiter.api.Test;
@@ -107,20 +108,8 @@ class FloatingBaseTest {
         robot.setJointValues(values);
         Matrix jacobian = robot.getJacobian();
         IkSolver solver = robot.newSolver();
-        double h = 1e-6;
-        for (int j = 0; j < values.length; j++) {
-            double[] plus = values.clone();
-            double[] minus = values.clone();
-            plus[j] += h;
-            minus[j] -= h;
-            double[] ahead = new double[3];
-            double[] behind = new double[3];
-            solver.getEndEffectorPosition(plus, 0, ahead);
-            solver.getEndEffectorPosition(minus, 0, behind);
-            for (int i = 0; i < 3; i++) {
-                assertEquals((ahead[i] - behind[i]) / (2 * h), jacobian.get(i, j), 1e-7, "row " + i + ", value " + j);
-            }
-        }
+        FiniteDifferences.assertJacobian(jacobian, values, (at, xyz) -> solver.getEndEffectorPosition(at, 0, xyz),
+                1e-7);
         // The base's slides move the foot along the world's axes, one for one.
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
@@ -158,12 +147,8 @@ class FloatingBaseTest {
             double[] start = robot.getJointValues();
             Goal[] goals = new Goal[4];
             double[] position = new double[3];
-            double[] orientation = new double[4];
             for (int k = 2; k < 4; k++) {
-                solver.getEndEffectorPosition(start, k, position);
-                solver.getEndEffectorOrientation(start, k, orientation);
-                goals[k] = Goal.pose(position[0], position[1], position[2], orientation[0], orientation[1],
-                        orientation[2], orientation[3]).withTolerances(1e-6, 1e-6);
+                goals[k] = solver.poseGoal(start, k).withTolerances(1e-6, 1e-6);
             }
             // The left hand to a point a hand's breadth above the floor, in front of the feet: the
             // pelvis must come down for it, and the soles must not move.
@@ -243,6 +228,25 @@ class FloatingBaseTest {
         JointSystem fixed = new JointSystem(fixedRoot);
         assertEquals(2, fixed.getNumJoints());
         assertEquals(0, fixedRoot.getIndex());
+    }
+
+    @Test
+    void aPoseGoalHoldsAnEffectorWhereItIsAndMeasuringChangesNoReport() throws Exception {
+        JointSystem robot = JointSystem.fromUrdf(leg(), RobotBase.FLOATING, "body", "foot");
+        IkSolver solver = robot.newSolver();
+        double[] values = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
+        double[] out = new double[7];
+        assertEquals(IkSolver.Status.SOLVED, solver.solve(new double[7], solver.poseGoal(values, 0), out));
+        assertTrue(solver.isReached(0));
+        Goal held = solver.poseGoal(values, 0);
+        assertTrue(solver.isReached(0), "measuring changed nothing");
+        double[] there = new double[3];
+        solver.getEndEffectorPosition(values, 0, there);
+        assertEquals(there[0], held.getPosition().getX(), 1e-6);
+        assertEquals(0, solver.getPositionError(values, held), 1e-12, "in double");
+        assertEquals(0, solver.getOrientationError(values, held), 1e-7);
+        assertTrue(solver.getPositionError(out, held) <= held.getDistanceTolerance());
+        assertEquals(0, held.getPriority());
     }
 
     @Test

@@ -59,6 +59,29 @@ public final class SupportPolygon {
     }
 
     /**
+     * How far {@code (x, y)} lies inside the polygon ({@code vertices} as {@link #hull} gives): its
+     * least distance to an edge's line, negative outside (then, for a segment or a point, minus its
+     * distance to it).
+     */
+    public static double insideBy(double[] vertices, double x, double y) {
+        int n = vertices.length / 2;
+        if (n < 3) {
+            double[] nearest = new double[2];
+            nearest(vertices, x, y, nearest);
+            return -Math.hypot(x - nearest[0], y - nearest[1]);
+        }
+        double least = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            double ax = vertices[2 * i];
+            double ay = vertices[2 * i + 1];
+            double ex = vertices[2 * ((i + 1) % n)] - ax;
+            double ey = vertices[2 * ((i + 1) % n) + 1] - ay;
+            least = Math.min(least, (ex * (y - ay) - ey * (x - ax)) / Math.hypot(ex, ey));
+        }
+        return least;
+    }
+
+    /**
      * Writes into {@code out} the point of the polygon ({@code vertices}, counter-clockwise, as
      * {@link #hull} gives) nearest {@code (x, y)}: {@code (x, y)} itself where it lies inside or on
      * an edge, otherwise the nearest point of the nearest edge.

@@ -25,6 +25,8 @@ final class Stance {
     private static final double EDGE = 1e-3;
     /** How far outside the polygon still counts as inside: the goal's tolerance. */
     private double goalTolerance;
+    /** The balance goal set, or null. */
+    private CenterOfMassGoal goal;
 
     /** The held tips' indices among the system's end effectors. */
     private final int[] held;
@@ -106,6 +108,7 @@ final class Stance {
             system.setDesiredCenterOfMass(goal);
             polygon = goal.getSupportPolygon();
             goalTolerance = goal.getTolerance();
+            this.goal = goal;
         }
     }
 
@@ -145,21 +148,9 @@ final class Stance {
                 centre[1]);
     }
 
-    /** How far (x, y) lies inside the polygon: the least distance to an edge's line, negative outside. */
+    /** How far (x, y) lies inside the support polygon, negative outside; without balance, -∞. */
     double insideBy(double x, double y) {
-        int n = polygon.length / 2;
-        if (n < 3) {
-            return -Double.MAX_VALUE;
-        }
-        double least = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < n; i++) {
-            double ax = polygon[2 * i];
-            double ay = polygon[2 * i + 1];
-            double ex = polygon[2 * ((i + 1) % n)] - ax;
-            double ey = polygon[2 * ((i + 1) % n) + 1] - ay;
-            least = Math.min(least, (ex * (y - ay) - ey * (x - ax)) / Math.hypot(ex, ey));
-        }
-        return least;
+        return goal == null ? Double.NEGATIVE_INFINITY : goal.distanceInside(x, y);
     }
 
     double[] polygon() {

@@ -3,6 +3,7 @@ package io.github.iksolver.engine.goals;
 import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
 
 /** The support polygon: the convex hull of contact points, and the point of it nearest a point. */
 class SupportPolygonTest {
@@ -37,5 +38,15 @@ class SupportPolygonTest {
         assertArrayEquals(new double[] {1, 0}, out, 1e-15, "a segment has no inside");
         SupportPolygon.nearest(new double[] {1, 1}, 5, 5, out);
         assertArrayEquals(new double[] {1, 1}, out, 0);
+    }
+
+    @Test
+    void howFarInsideIsTheLeastDistanceToAnEdgeNegativeOutside() {
+        double[] square = {0, 0, 2, 0, 2, 2, 0, 2};
+        assertEquals(1, SupportPolygon.insideBy(square, 1, 1), 1e-15);
+        assertEquals(0.5, SupportPolygon.insideBy(square, 0.5, 1.2), 1e-15);
+        assertEquals(-1, SupportPolygon.insideBy(square, 3, 1), 1e-15);
+        assertEquals(-0.5, SupportPolygon.insideBy(new double[] {0, 0, 2, 0}, 1, 0.5), 1e-15);
+        assertEquals(-5, SupportPolygon.insideBy(new double[] {1, 1}, 4, 5), 1e-15);
     }
 }
