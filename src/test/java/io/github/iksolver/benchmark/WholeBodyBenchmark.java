@@ -76,6 +76,7 @@ public final class WholeBodyBenchmark {
 
         Random random = new Random(42);
         List<Goal[]> targets = new ArrayList<>();
+        List<double[]> makers = new ArrayList<>();
         IkSolver maker = robot.newSolver();
         double[] made = new double[standing.length];
         int tries = 0;
@@ -89,6 +90,7 @@ public final class WholeBodyBenchmark {
                 goals[k] = goalOf(maker, made, k, points).withPriority(Integer.getInteger("placedPriority", 2));
             }
             targets.add(goals);
+            makers.add(made.clone());
         }
         if (!Boolean.getBoolean("unbalanced")) {
             solver.setCenterOfMassGoal(balance);
@@ -102,6 +104,69 @@ public final class WholeBodyBenchmark {
             starts[i] = perturbed(solver, standing, far, 1, 0.1, 0.2);
         }
         measure(label, kinds, "farther", solver, targets, i -> starts[i], polygon);
+        String export = System.getProperty("export");
+        if (export != null) {
+            export(Path.of(export).resolve(label + ".txt"), solver, tips, held, placed, points, polygon, standing,
+                    starts, makers);
+        }
+    }
+
+    /**
+     * Writes the protocol for a peer's harness, in plain lines: the tips held and placed, the
+     * polygon, and per target the goals' poses (x y z qw qx qy qz) and both starts (the base's pose,
+     * then each joint by name).
+     */
+    private static void export(Path file, IkSolver solver, List<String> tips, String[] held, String[] placed,
+            boolean points, double[] polygon, double[] standing, double[][] farther, List<double[]> made)
+            throws IOException {
+        StringBuilder out = new StringBuilder();
+        out.append("held ").append(String.join(" ", held)).append('\n');
+        out.append("placed ").append(String.join(" ", placed)).append('\n');
+        out.append("points ").append(points).append('\n');
+        out.append("polygon");
+        for (double v : CenterOfMassGoal.inside(polygon).getSupportPolygon()) {
+            out.append(' ').append(v);
+        }
+        out.append('\n');
+        List<String> names = solver.getJointNames();
+        out.append("joints ").append(String.join(" ", names.subList(6, names.size()))).append('\n');
+        for (int i = 0; i < made.size(); i++) {
+            out.append("target ").append(i).append('\n');
+            for (String tip : held) {
+                pose(out, "goal " + tip, solver, standing, tips.indexOf(tip));
+            }
+            for (String tip : placed) {
+                pose(out, "goal " + tip, solver, made.get(i), tips.indexOf(tip));
+            }
+            start(out, "standing", standing);
+            start(out, "farther", farther[i]);
+        }
+        Files.writeString(file, out);
+    }
+
+    private static void pose(StringBuilder out, String label, IkSolver solver, double[] values, int k) {
+        double[] p = new double[3];
+        double[] q = new double[4];
+        solver.getEndEffectorPosition(values, k, p);
+        solver.getEndEffectorOrientation(values, k, q);
+        out.append(label).append(' ').append(p[0]).append(' ').append(p[1]).append(' ').append(p[2]);
+        for (double v : q) {
+            out.append(' ').append(v);
+        }
+        out.append('\n');
+    }
+
+    /** A start: the base's position and unit quaternion (from its rotation vector), then the joints. */
+    private static void start(StringBuilder out, String label, double[] values) {
+        double angle = Math.sqrt(values[3] * values[3] + values[4] * values[4] + values[5] * values[5]);
+        double scale = angle > 0 ? Math.sin(angle / 2) / angle : 0.5;
+        out.append(label).append(' ').append(values[0]).append(' ').append(values[1]).append(' ').append(values[2])
+                .append(' ').append(Math.cos(angle / 2)).append(' ').append(values[3] * scale).append(' ')
+                .append(values[4] * scale).append(' ').append(values[5] * scale);
+        for (int j = 6; j < values.length; j++) {
+            out.append(' ').append(values[j]);
+        }
+        out.append('\n');
     }
 
     private interface Starts {
