@@ -187,11 +187,15 @@ public final class WholeBodyBenchmark {
         int late = 0;
         int missed = 0;
         int unbalanced = 0;
+        long steps = 0;
+        long restarts = 0;
         for (int i = 0; i < count; i++) {
             double[] start = starts.start(i);
             long begin = System.nanoTime();
             solver.solve(start, targets.get(i), out);
             times[i] = System.nanoTime() - begin;
+            steps += solver.getIterations();
+            restarts += solver.getRestarts();
             boolean met = TreeBenchmark.succeeded(solver, targets.get(i), out);
             boolean balanced = inset(solver, out, polygon) >= -1e-6;
             late += times[i] > BUDGET_NANOS ? 1 : 0;
@@ -202,7 +206,8 @@ public final class WholeBodyBenchmark {
             }
         }
         if (Boolean.getBoolean("failures")) {
-            System.out.println("late " + late + ", goals missed " + missed + ", centre outside " + unbalanced);
+            System.out.println("late " + late + ", goals missed " + missed + ", centre outside " + unbalanced
+                    + ", steps a solve " + (double) steps / count + ", restarts " + restarts);
         }
         Arrays.sort(times);
         System.out.printf(Locale.ROOT, "| %s | %d | %s | %s | %d of %d (%.2f%%) | %.1f | %.1f | %.1f | %.0f |%n", label,
