@@ -3,8 +3,10 @@
  * parents, origins, axes and limits, end effectors; shared by a tree's copies, never changed once
  * shared), and what one solver does with it ({@code KinematicTree}: the joint values and every
  * frame and end-effector pose they give, recomputed only from the first changed joint), with
- * forward kinematics, Jacobians and the FABRIK hand-over in classes of their own; ball-joint
- * rotations, orientation errors, and the argument checks every public entry makes.
+ * forward kinematics, Jacobians, the centre of mass and the FABRIK hand-over in classes of their
+ * own; ball-joint rotations, orientation errors, and the argument checks every public entry makes.
+ * A floating base is the tree's first six joints: slides along the world's x, y and z, then a
+ * ball.
  *
  * <h2>Conventions</h2>
  * Joints are numbered depth first from the base, so a parent always comes before its children
