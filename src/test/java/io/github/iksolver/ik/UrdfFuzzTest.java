@@ -12,6 +12,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Random;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
@@ -76,6 +78,47 @@ class UrdfFuzzTest {
             Goal[] goals = new Goal[solver.getNumEffectors()];
             for (int k = 0; k < goals.length; k++) {
                 goals[k] = Goal.pose(solver.getEndEffectorPos(start, k), solver.getEndEffectorOrientation(start, k));
+            }
+            double[] out = new double[start.length];
+            solver.solve(start, goals, out);
+            for (double value : out) {
+                assertTrue(Double.isFinite(value));
+            }
+            assertTrue(Double.isFinite(solver.getPositionError()));
+        } finally {
+            Files.delete(file);
+        }
+    }
+
+    /**
+     * The same on a floating base: a mutant reads floating exactly when it reads fixed (six more
+     * values, the same tips), and a solve that moves every tip 5 cm answers with finite values.
+     */
+    @Property(tries = 500, seed = "20261218")
+    void mutatedTreesOnAFloatingBaseReadAsTheFixedOnesAndSolve(@ForAll long mutation,
+            @ForAll @IntRange(min = 1, max = 8) int edits) throws IOException {
+        Path file = mutated("humanoid", mutation, edits);
+        try {
+            JointSystem fixed;
+            try {
+                fixed = JointSystem.fromUrdf(file);
+            } catch (UrdfException | IllegalArgumentException refused) {
+                assertThrows(refused.getClass(), () -> JointSystem.fromUrdf(file, RobotBase.FLOATING));
+                countAccepted(false);
+                return;
+            }
+            countAccepted(true);
+            JointSystem robot = JointSystem.fromUrdf(file, RobotBase.FLOATING);
+            assertEquals(fixed.getNumJoints() + 6, robot.getNumJoints());
+            assertEquals(fixed.getEndEffectorNames(), robot.getEndEffectorNames());
+            IkSolver solver = robot.newSolver();
+            solver.setMaxIterations(200);
+            double[] start = new double[solver.getNumJoints()];
+            Goal[] goals = new Goal[solver.getNumEffectors()];
+            double[] p = new double[3];
+            for (int k = 0; k < goals.length; k++) {
+                solver.getEndEffectorPosition(start, k, p);
+                goals[k] = Goal.position(p[0] + 0.05, p[1], p[2] - 0.05);
             }
             double[] out = new double[start.length];
             solver.solve(start, goals, out);
