@@ -1,0 +1,125 @@
+"""pink on WholeBodyBenchmark's protocol: the same targets and starts, which it exports.
+
+    pip install pin-pink qpsolvers daqp                 # in a virtual environment
+    python pink-whole-body.py URDF DIR/<urdf name>.txt [WARMUP] [soft]
+
+The robot on pinocchio's free flyer; the other effectors frame tasks (cost 1); the contacts hard
+(pink's equality constraints) or, with "soft", frame tasks of cost 10 as pink is mostly used;
+configuration limits, no velocity limits (dt = 1), the daqp solver. pink has no centre-of-mass
+polygon: an answer is counted twice, with its goals met (1e-4 m, 1e-3 rad, within 5 ms), and
+with its centre of mass inside the polygon too. One QP step at a time, at most 200 or 5 ms.
+"""
+import sys, time
+import numpy as np
+import pinocchio as pin
+import pink
+from pink import solve_ik, Configuration
+from pink.tasks import FrameTask
+from pink.limits import ConfigurationLimit
+
+def quat_matrix(w, x, y, z):
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+urdf, exported = sys.argv[1], sys.argv[2]
+warmup = int(sys.argv[3]) if len(sys.argv) > 3 else 2
+lines = open(exported).read().split("\n")
+held = lines[0].split()[1:]
+placed = lines[1].split()[1:]
+points = lines[2].split()[1] == "true"
+poly = [float(v) for v in lines[3].split()[1:]]
+polygon = [np.array([poly[i], poly[i + 1]]) for i in range(0, len(poly), 2)]
+joints = lines[4].split()[1:]
+targets = []
+i = 5
+while i < len(lines) and lines[i].startswith("target"):
+    goals = {}
+    i += 1
+    while lines[i].startswith("goal"):
+        w = lines[i].split()
+        goals[w[1]] = [float(v) for v in w[2:]]
+        i += 1
+    starts = {}
+    for _ in range(2):
+        w = lines[i].split()
+        starts[w[0]] = [float(v) for v in w[1:]]
+        i += 1
+    targets.append((goals, starts))
+
+model = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
+data = model.createData()
+index = {name: model.joints[model.getJointId(name)].idx_q for name in joints if model.existJointName(name)}
+limits = [ConfigurationLimit(model)]
+soft = len(sys.argv) > 4 and sys.argv[4] == "soft"
+held_tasks = {f: FrameTask(f, 10.0 if soft else 1.0, 0.0 if points else (10.0 if soft else 1.0)) for f in held}
+placed_tasks = {f: FrameTask(f, 1.0, 0.0 if points else 1.0) for f in placed}
+
+def inside(x, y):
+    least = 1e9
+    n = len(polygon)
+    for k in range(n):
+        a, b = polygon[k], polygon[(k + 1) % n]
+        e = b - a
+        least = min(least, (e[0] * (y - a[1]) - e[1] * (x - a[0])) / np.hypot(*e))
+    return least
+
+def goals_met(configuration, goals):
+    for frame, g in goals.items():
+        T = configuration.get_transform_frame_to_world(frame)
+        if np.linalg.norm(T.translation - np.array(g[0:3])) >= 1e-4:
+            return False
+        if not points:
+            R = quat_matrix(*g[3:7]).T @ T.rotation
+            if np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)) >= 1e-3:
+                return False
+    return True
+
+FAILS = {}
+def solve(goals, start):
+    q = pin.neutral(model)
+    q[0:3] = start[0:3]
+    q[3:7] = [start[4], start[5], start[6], start[3]]
+    for name, v in zip(joints, start[7:]):
+        if name in index:
+            q[index[name]] = v
+    for frame, g in goals.items():
+        task = held_tasks.get(frame) or placed_tasks[frame]
+        task.set_target(pin.SE3(quat_matrix(*g[3:7]), np.array(g[0:3])))
+    begin = time.perf_counter()
+    configuration = Configuration(model, data, q)
+    for _ in range(200):
+        if goals_met(configuration, goals):
+            break
+        try:
+            if soft:
+                v = solve_ik(configuration, list(placed_tasks.values()) + list(held_tasks.values()), 1.0,
+                             solver="daqp", damping=1e-8, limits=limits, safety_break=False)
+            else:
+                v = solve_ik(configuration, list(placed_tasks.values()), 1.0, solver="daqp", damping=1e-8,
+                             limits=limits, constraints=list(held_tasks.values()), safety_break=False)
+        except Exception as e:
+            FAILS[type(e).__name__] = FAILS.get(type(e).__name__, 0) + 1
+            return time.perf_counter() - begin, False, False
+        configuration.integrate_inplace(v, 1.0)
+        if time.perf_counter() - begin > 0.005:
+            break
+    took = time.perf_counter() - begin
+    com = pin.centerOfMass(model, data, configuration.q)
+    return took, goals_met(configuration, goals), inside(com[0], com[1]) >= -1e-6
+
+for kind in ["standing", "farther"]:
+    for _ in range(warmup):
+        for goals, starts in targets[:100]:
+            solve(goals, starts[kind])
+    times, ok, balanced = [], 0, 0
+    for goals, starts in targets:
+        t, met, inside_polygon = solve(goals, starts[kind])
+        times.append(t)
+        ok += met and t <= 0.005
+        balanced += met and t <= 0.005 and inside_polygon
+    times.sort()
+    n = len(times)
+    print(kind, FAILS); FAILS.clear()
+    print(f"| {exported.split('/')[-1]} | pink {pink.__version__} | {kind} | goals met {ok} of {n} ({100 * ok / n:.1f}%), "
+          f"also balanced {balanced} ({100 * balanced / n:.1f}%) | {times[n // 2] * 1e6:.0f} | {times[n * 95 // 100] * 1e6:.0f} |")
