@@ -23,6 +23,7 @@ final class ForwardCommand {
                     + "[--json]",
             "  --joints v1,...  one value per joint, in the URDF's joint order (radians, metres for prismatic ones)",
             "  --tip LINK       a link whose pose to print; give it once per link",
+            "  --floating       " + RobotFile.FLOATING_MEANS,
             "  --json           one JSON object a tip: {\"tip\":...,\"position\":[x,y,z],\"orientation\":[w,x,y,z]}",
             "A line a tip: its name, then x= y= z= (metres) and qw= qx= qy= qz= (a unit quaternion), in the base's "
                     + "frame.",
@@ -95,6 +96,10 @@ final class ForwardCommand {
             if (option.equals("--json")) {
                 UsageException.once(json, option);
                 json = true;
+                continue;
+            }
+            if (option.equals(RobotFile.FLOATING)) {
+                robot.floating();
                 continue;
             }
             boolean robotOption = RobotFile.OPTIONS.contains(option);

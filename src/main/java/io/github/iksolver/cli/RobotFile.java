@@ -1,6 +1,7 @@
 package io.github.iksolver.cli;
 
 import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.RobotBase;
 
 import java.io.IOException;
 import java.nio.file.NoSuchFileException;
@@ -10,14 +11,22 @@ import java.util.List;
 
 /**
  * A robot as the commands name it: {@code --urdf FILE}, {@code --base LINK} and one or more
- * {@code --tip LINK}, each tip once, read the same way by every command.
+ * {@code --tip LINK}, each tip once, and {@code --floating} for a base that moves with the joints
+ * (six values first: the base's position, then its rotation vector), read the same way by every
+ * command.
  */
 final class RobotFile {
     /** The options that name the robot, each taking one value. */
     static final List<String> OPTIONS = List.of("--urdf", "--base", "--tip");
+    /** The option, without a value, for a floating base. */
+    static final String FLOATING = "--floating";
+    /** What it does, for each command's usage. */
+    static final String FLOATING_MEANS = "the base floats: six values come first, its position (metres) and its "
+            + "rotation vector (radians) in the world";
 
     private Path urdf;
     private String base;
+    private boolean floating;
     private final List<String> tips = new ArrayList<>();
 
     /**
@@ -44,6 +53,16 @@ final class RobotFile {
         }
     }
 
+    /**
+     * Takes {@link #FLOATING}.
+     *
+     * @throws UsageException if it was given already
+     */
+    void floating() throws UsageException {
+        UsageException.once(floating, FLOATING);
+        floating = true;
+    }
+
     /** @return whether the file, the base and at least one tip were named */
     boolean complete() {
         return urdf != null && base != null && !tips.isEmpty();
@@ -62,18 +81,18 @@ final class RobotFile {
         return List.copyOf(tips);
     }
 
-    /** {@link #load(Path, String, List)} of the robot named. */
+    /** {@link #load(Path, RobotBase, String, List)} of the robot named. */
     JointSystem load() throws UsageException {
-        return load(urdf, base, tips);
+        return load(urdf, floating ? RobotBase.FLOATING : RobotBase.FIXED, base, tips);
     }
 
     /**
      * @return the joint system from {@code base} to the tips, in the order given
      * @throws UsageException naming the file, or the base and tips, and why they cannot be used
      */
-    static JointSystem load(Path urdf, String base, List<String> tips) throws UsageException {
+    static JointSystem load(Path urdf, RobotBase robotBase, String base, List<String> tips) throws UsageException {
         try {
-            return JointSystem.fromUrdf(urdf, base, tips.toArray(new String[0]));
+            return JointSystem.fromUrdf(urdf, robotBase, base, tips.toArray(new String[0]));
         } catch (IOException e) {
             String reason = e instanceof NoSuchFileException ? "no such file" : e.getMessage();
             throw new UsageException("--urdf " + urdf + ": " + reason);

@@ -45,6 +45,7 @@ public final class SolveCommand {
             "          with optional --tolerance METRES,RADIANS after it (default 1e-5,1e-4)",
             "          and --start v1,... (radians or metres, one per joint; default zeros within the limits)",
             "  --tip LINK      a tip; with several, each one's GOAL follows it, and a tip without one is free",
+            "  --floating      " + RobotFile.FLOATING_MEANS,
             "  --batch FILE|-  one solve a line (# starts a comment), one answer a line, in order, on every core;",
             "                  with several tips a line names each goal's tip: --tip LINK GOAL --tip LINK GOAL",
             "  --threads N     how many threads a batch solves on (default: every core)",
@@ -122,6 +123,10 @@ public final class SolveCommand {
             if (option.equals("--json")) {
                 UsageException.once(json, option);
                 json = true;
+                continue;
+            }
+            if (option.equals(RobotFile.FLOATING)) {
+                robot.floating();
                 continue;
             }
             if (option.equals("--all")) {

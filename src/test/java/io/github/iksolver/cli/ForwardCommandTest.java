@@ -57,6 +57,26 @@ class ForwardCommandTest {
     }
 
     @Test
+    void onAFloatingBaseTheFirstSixValuesPlaceAndTurnTheWholeArm() {
+        // The base at (1, 2, 3), turned a quarter about z (its rotation vector (0, 0, π/2)): the tool
+        // at zero turned so, then moved there.
+        String[] moved = fk("--urdf", UR5, "--floating", "--base", "base_link", "--tip", "ee_link", "--joints",
+                "1,2,3,0,0," + Math.PI / 2 + ",0,0,0,0,0,0");
+        assertEquals("0", moved[0], moved[2]);
+        double[] p = numbers(moved[1].trim(), "x", "y", "z");
+        assertEquals(1 - 0.19145, p[0], 1e-12);
+        assertEquals(2 + 0.81725, p[1], 1e-12);
+        assertEquals(3 - 0.005491, p[2], 1e-12);
+        String[] twice = fk("--urdf", UR5, "--floating", "--floating", "--base", "base_link", "--tip", "ee_link",
+                "--joints", "0,0,0,0,0,0,0,0,0,0,0,0");
+        assertEquals("2", twice[0]);
+        assertTrue(twice[2].contains("--floating"), twice[2]);
+        String[] six = fk("--urdf", UR5, "--floating", "--base", "base_link", "--tip", "ee_link", "--joints",
+                "0,0,0,0,0,0");
+        assertEquals("2", six[0], "a floating UR5 has twelve values: " + six[2]);
+    }
+
+    @Test
     void everyTipNamedGetsALineInItsOrderAndJsonToo() {
         String[] json = fk("--urdf", UR5, "--base", "base_link", "--tip", "ee_link", "--tip", "forearm_link",
                 "--joints", "0.1,0.2,0.3,0.4,0.5,0.6", "--json");

@@ -129,6 +129,22 @@ class SolveCommandTest {
     }
 
     @Test
+    void onAFloatingBaseAPoseBeyondTheArmsReachIsReachedByMovingTheBase() throws Exception {
+        String[] far = {"--position", "3,-2,1.5"};
+        String[] fixed = run("", with(UR5, far));
+        assertTrue(fixed[1].startsWith("BEST_EFFORT "), fixed[1]);
+        String[] floating = run("", with(with(UR5, "--floating"), far));
+        assertEquals("0", floating[0], floating[2]);
+        String line = floating[1].trim();
+        assertTrue(line.startsWith("SOLVED floating_base_x="), line);
+        JointSystem robot = JointSystem.fromUrdf(Robots.urdf("ur5"), io.github.iksolver.ik.RobotBase.FLOATING,
+                "base_link", "ee_link");
+        double[] answer = values(line, robot);
+        robot.setJointValues(answer);
+        assertTrue(robot.getEndEffectorPos().distance(new io.github.iksolver.math.Point3Df(3, -2, 1.5f)) < 1e-4, line);
+    }
+
+    @Test
     void aPoseIsSolvedAndTheAnswerReachesItByForwardKinematics() {
         JointSystem robot = Robots.ur5();
         IkSolver solver = robot.newSolver();
