@@ -66,7 +66,19 @@ public final class SolutionSetBenchmark {
             }
         }
         solver.setClosedForm(true);
+        // The same solves one after another, as a program that solves a stream of poses calls it:
+        // above, each comes after a numerical solve and a change of setting, which costs it its
+        // caches' warmth.
+        long[] inRow = new long[count];
+        for (int pass = 0; pass < passes; pass++) {
+            for (int t = 0; t < count; t++) {
+                long t0 = System.nanoTime();
+                solver.solve(near, goals[t], out);
+                inRow[t] = System.nanoTime() - t0;
+            }
+        }
         long allTotal = Arrays.stream(all).sum();
+        report("solve, closed form, in a row", inRow);
         report("solve, closed form", closed);
         report("solve, closed form off", numerical);
         report("solveNearest", nearest);

@@ -1,5 +1,7 @@
 package io.github.iksolver.engine.closedform;
 
+import io.github.iksolver.engine.kinematics.Arctangent;
+
 /**
  * The geometric subproblems of closed-form inverse kinematics (after Paden and Kahan, as IK-Geo
  * states them), on unit axes {@code k}: each reduced to {@code A cos θ + B sin θ = C}, whose
@@ -40,7 +42,7 @@ final class Subproblems {
             trig[0] = length > 0 ? along / length : 1;
             trig[1] = length > 0 ? cross / length : 0;
         }
-        return Math.atan2(cross, along);
+        return Arctangent.atan2(cross, along);
     }
 
     /**
@@ -99,15 +101,17 @@ final class Subproblems {
         if (Math.abs(ratio) > 1 + 1e-12) {
             return 0;
         }
-        double phase = Math.atan2(b, a);
+        double phase = Arctangent.atan2(b, a);
         double clamped = Math.max(-1, Math.min(1, ratio));
-        double spread = Math.acos(clamped);
+        // acos by the arctangent of its sine and cosine: a third of the cost, and (1 − c)(1 + c)
+        // keeps the sine's digits near c = ±1.
+        double sa = Math.sqrt((1 - clamped) * (1 + clamped));
+        double spread = Arctangent.atan2(sa, clamped);
         out[0] = wrap(phase + spread);
         if (trig != null) {
             // cos(φ ± α) and sin(φ ± α) from cos φ = a / R, sin φ = b / R and cos α = c / R.
             double cp = a / amplitude;
             double sp = b / amplitude;
-            double sa = Math.sqrt(Math.max(0, 1 - clamped * clamped));
             trig[0] = cp * clamped - sp * sa;
             trig[1] = sp * clamped + cp * sa;
             trig[2] = cp * clamped + sp * sa;
@@ -144,6 +148,10 @@ final class Subproblems {
     }
 
     static double wrap(double angle) {
+        if (angle > -Math.PI && angle <= Math.PI) {
+            // Already in (−π, π], as most are: the remainder's exact division spared.
+            return angle;
+        }
         double wrapped = Math.IEEEremainder(angle, 2 * Math.PI);
         return wrapped <= -Math.PI ? wrapped + 2 * Math.PI : wrapped;
     }

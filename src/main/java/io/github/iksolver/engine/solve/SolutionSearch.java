@@ -240,19 +240,20 @@ public final class SolutionSearch {
     }
 
     private void keep(KinematicTree chain, double[] values, double[] weights, int most) {
-        for (int s = 0; s < count; s++) {
-            if (same(chain, solutions[s], values)) {
-                return;
-            }
-        }
         double distance = 0;
         for (int j = 0; j < chain.size(); j++) {
             double d = values[j] - reference[j];
             distance += weights[j] * d * d;
         }
         distance = Math.sqrt(distance);
+        // Farther than every kept one of a full list: out, before the comparisons with each.
         if (count == most && distance >= distances[count - 1]) {
             return;
+        }
+        for (int s = 0; s < count; s++) {
+            if (same(chain, solutions[s], values)) {
+                return;
+            }
         }
         if (solutions.length < most) {
             solutions = Arrays.copyOf(solutions, most);
