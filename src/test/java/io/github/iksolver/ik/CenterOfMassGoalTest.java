@@ -314,6 +314,26 @@ class CenterOfMassGoalTest {
         assertFalse(biped.getDesiredCenterOfMass().isPresent());
     }
 
+    @Test
+    void theManualsSolveKeepsTheFeetAndTheBalanceToo() {
+        biped.setJointValues(start);
+        Bone hand = biped.getEndEffector("hand");
+        double[] feet = {footAt(biped.getEndEffector("left_foot"))[1], footAt(biped.getEndEffector("right_foot"))[1]};
+        biped.holdEndEffector(biped.getEndEffector("left_foot"));
+        biped.holdEndEffector(biped.getEndEffector("right_foot"));
+        double[] corners = feetCorners();
+        biped.setDesiredCenterOfMass(CenterOfMassGoal.inside(corners).withTolerance(1e-6));
+        io.github.iksolver.math.Point3Df at = biped.getEndEffectorPos(hand);
+        biped.setDesiredEndEffectorPos(hand, new io.github.iksolver.math.Point3Df(at.getX() + 0.7f, at.getY(),
+                at.getZ() - 0.3f));
+        SolveResult result = biped.solve();
+        assertEquals(IkSolver.Status.SOLVED, result.status());
+        assertEquals(feet[0], footAt(biped.getEndEffector("left_foot"))[1], 1e-4);
+        assertEquals(feet[1], footAt(biped.getEndEffector("right_foot"))[1], 1e-4);
+        double[] centre = centreByHand(biped.getJointValues());
+        assertTrue(outside(corners, centre[0], centre[1]) <= 2e-6, "balanced: " + centre[0]);
+    }
+
     private double[] footAt(Bone foot) {
         io.github.iksolver.math.Point3Df p = biped.getEndEffectorPos(foot);
         return new double[] {p.getX(), p.getY(), p.getZ()};
