@@ -410,7 +410,9 @@ public final class JointSystem {
     }
 
     /**
-     * @return the sum of the link lengths (and prismatic travel): no farther point from the first joint can be reached
+     * @return the sum of the link lengths (and prismatic travel): no farther point from the first joint can be
+     *     reached; on a floating base, the robot's own size from its base (the base's travel, unlimited, is not
+     *     counted; one length unit for a body whose tips lie at its origin)
      */
     public float getMaxReach() {
         return (float) chain.reach();
