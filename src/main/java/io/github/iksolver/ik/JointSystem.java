@@ -285,6 +285,36 @@ public final class JointSystem {
     }
 
     /**
+     * Sets a revolute or prismatic joint's limits: a floating base's position, say, kept within a
+     * box (its slides are unlimited unless given). Values outside them are brought within at the
+     * next step. Solvers made before ({@link #newSolver()}) keep the limits they were made with.
+     * A base's limits count in no reach: the tolerances and steps drawn from it stay the robot's.
+     *
+     * @param i the joint's index
+     * @param lower the lowest value, radians (metres for a slide), or -∞
+     * @param upper the highest value, or +∞
+     * @throws IndexOutOfBoundsException if {@code i} is out of range
+     * @throws IllegalArgumentException if a limit is NaN or {@code lower > upper}, or the joint is one of a ball's
+     *     three values (a {@link BallJoint} limits those) or a continuous one
+     */
+    public void setJointLimits(int i, double lower, double upper) {
+        Validation.index("i", i, chain.independentCount());
+        int j = chain.independentJoint(i);
+        if (Double.isNaN(lower) || Double.isNaN(upper) || lower > upper) {
+            throw new IllegalArgumentException("lower must be at most upper, neither NaN, were " + lower + " and "
+                    + upper);
+        }
+        if (chain.isBall(j)) {
+            throw new IllegalArgumentException("joint " + i + " is one of a ball joint's three values: a BallJoint "
+                    + "limits those");
+        }
+        if (chain.type(j) == KinematicTree.CONTINUOUS) {
+            throw new IllegalArgumentException("joint " + i + " is continuous: it has no limits to set");
+        }
+        chain.setLimits(j, lower, upper);
+    }
+
+    /**
      * @param i the joint's index
      * @return its upper limit in radians (metres for a prismatic joint); +∞ for an unlimited joint
      * @throws IndexOutOfBoundsException if {@code i} is out of range

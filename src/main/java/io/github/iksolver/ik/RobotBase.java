@@ -14,7 +14,8 @@ package io.github.iksolver.ik;
  * {@code ry}, {@code rz}: axis times angle, in radians; the joint {@code floating_base}, one ball
  * joint, turning the robot about the base's origin). The rotation vector is kept within a half
  * turn and its Jacobian is exact for the solvers' steps, so the base turns as well at any
- * orientation as at rest. No limits and no velocity limits unless set by hand; restarts and
+ * orientation as at rest. No limits and no velocity limits unless set by hand
+ * ({@link JointSystem#setJointLimits}, {@link JointSystem#setJointVelocityLimit}); restarts and
  * solution searches redraw the joints and keep the base where it is; the reach ({@link
  * JointSystem#getMaxReach()}) and the tolerances drawn from it are the robot's own, without the
  * base's travel.

@@ -250,6 +250,29 @@ class FloatingBaseTest {
     }
 
     @Test
+    void aBaseKeptWithinLimitsGivenStopsAtThemAndItsReachStaysTheRobots() throws Exception {
+        JointSystem robot = JointSystem.fromUrdf(leg(), RobotBase.FLOATING, "body", "foot");
+        float reach = robot.getMaxReach();
+        // The foot 1.5 below the origin: the body must come down a metre, its leg being 0.5 long.
+        Goal low = Goal.position(0.1, 0, -1.5);
+        double[] out = new double[robot.getNumJoints()];
+        assertEquals(IkSolver.Status.SOLVED, robot.newSolver().solve(new double[out.length], low, out));
+        robot.setJointLimits(2, -0.1, 0.1);
+        assertEquals(-0.1, robot.getMinValue(2));
+        assertEquals(reach, robot.getMaxReach(), "a base's limits count in no reach");
+        IkSolver bounded = robot.newSolver();
+        assertEquals(IkSolver.Status.BEST_EFFORT, bounded.solve(new double[out.length], low, out));
+        assertEquals(-0.1, out[2], 1e-9, "the body down to its limit, no lower");
+        assertThrows(IllegalArgumentException.class, () -> robot.setJointLimits(2, 1, -1));
+        assertThrows(IllegalArgumentException.class, () -> robot.setJointLimits(2, Double.NaN, 1));
+        IllegalArgumentException ball = assertThrows(IllegalArgumentException.class,
+                () -> robot.setJointLimits(4, -1, 1));
+        assertTrue(ball.getMessage().contains("ball"), ball.getMessage());
+        assertThrows(IndexOutOfBoundsException.class, () -> robot.setJointLimits(7, -1, 1));
+        assertEquals(-0.1, robot.getMinValue(2), "a refused call changes nothing");
+    }
+
+    @Test
     void aMissingBaseIsRefusedNamingIt() throws Exception {
         Path file = leg();
         IllegalArgumentException whole = assertThrows(IllegalArgumentException.class,

@@ -263,12 +263,12 @@ public final class KinematicTree {
     }
 
     /**
-     * A prismatic joint's longest travel from 0; none for an unlimited one (a floating base's),
-     * so that the reach, and every scale drawn from it, is the robot's own size.
+     * A prismatic joint's longest travel from 0; none for an unlimited one or a floating base's
+     * (however limited), so that the reach, and every scale drawn from it, is the robot's own size.
      */
     private double travel(int j) {
         double longest = Math.max(Math.abs(minimum[j]), Math.abs(maximum[j]));
-        return longest == Double.POSITIVE_INFINITY ? 0 : longest;
+        return longest == Double.POSITIVE_INFINITY || isFloatingBase(j) ? 0 : longest;
     }
 
     private static double norm(double[] v, int o) {
