@@ -45,12 +45,12 @@ public final class CenterOfMassGoal {
      * @param y likewise
      * @param z likewise
      * @return the goal of the centre of mass at that point
-     * @throws IllegalArgumentException if a coordinate is not finite
+     * @throws IllegalArgumentException if a coordinate is not finite or beyond the float range
      */
     public static CenterOfMassGoal at(double x, double y, double z) {
-        Validation.finite("x", x);
-        Validation.finite("y", y);
-        Validation.finite("z", z);
+        coordinate("x", x);
+        coordinate("y", y);
+        coordinate("z", z);
         return new CenterOfMassGoal(x, y, z, false, null, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
     }
 
@@ -58,11 +58,11 @@ public final class CenterOfMassGoal {
      * @param x the ground point the centre of mass should stand over, world frame
      * @param y likewise
      * @return the goal of the centre of mass's ground projection (x, y) at that point, at any height
-     * @throws IllegalArgumentException if a coordinate is not finite
+     * @throws IllegalArgumentException if a coordinate is not finite or beyond the float range
      */
     public static CenterOfMassGoal over(double x, double y) {
-        Validation.finite("x", x);
-        Validation.finite("y", y);
+        coordinate("x", x);
+        coordinate("y", y);
         return new CenterOfMassGoal(x, y, 0, true, null, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
     }
 
@@ -74,7 +74,7 @@ public final class CenterOfMassGoal {
      * @param groundPoints x, y pairs, world frame: at least one point
      * @return the goal of the projection lying inside that hull (on its edge counts)
      * @throws IllegalArgumentException if the array is null, empty, of odd length, or holds a
-     *     non-finite value
+     *     non-finite value or one beyond the float range
      */
     public static CenterOfMassGoal inside(double... groundPoints) {
         Validation.notNull("groundPoints", groundPoints);
@@ -83,10 +83,17 @@ public final class CenterOfMassGoal {
                     + groundPoints.length + " values");
         }
         for (int i = 0; i < groundPoints.length; i++) {
-            Validation.finite("groundPoints[" + i + "]", groundPoints[i]);
+            coordinate("groundPoints[" + i + "]", groundPoints[i]);
         }
         double[] hull = SupportPolygon.hull(groundPoints.clone());
         return new CenterOfMassGoal(hull[0], hull[1], 0, true, hull, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
+    }
+
+    /** As a {@link Goal}'s coordinates: finite and within the float range, so that no square overflows. */
+    private static void coordinate(String name, double value) {
+        if (!(Math.abs(value) <= Float.MAX_VALUE)) {
+            throw new IllegalArgumentException(name + " must be finite and within the float range, was " + value);
+        }
     }
 
     /**

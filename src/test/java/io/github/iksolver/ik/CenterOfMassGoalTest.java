@@ -350,6 +350,19 @@ class CenterOfMassGoalTest {
                 () -> CenterOfMassGoal.inside(0, 0, Double.NaN, 1));
         assertTrue(nan.getMessage().contains("groundPoints[2]"), nan.getMessage());
         assertThrows(IllegalArgumentException.class, () -> CenterOfMassGoal.at(0, Double.POSITIVE_INFINITY, 0));
+        assertThrows(IllegalArgumentException.class, () -> CenterOfMassGoal.over(1e300, 0));
+        // Hostile but allowed: a polygon and a point at the float range's edge leave every answer finite.
+        double huge = Float.MAX_VALUE;
+        for (CenterOfMassGoal far : new CenterOfMassGoal[] {CenterOfMassGoal.inside(huge, huge, huge, -huge, huge, 0),
+            CenterOfMassGoal.at(-huge, huge, huge)}) {
+            solver.setCenterOfMassGoal(far);
+            double[] out = new double[start.length];
+            solver.solve(start, feetHeld(), out);
+            for (double value : out) {
+                assertTrue(Double.isFinite(value), far + ": " + java.util.Arrays.toString(out));
+            }
+            assertTrue(Double.isFinite(solver.getPositionError()));
+        }
         assertThrows(IllegalArgumentException.class, () -> CenterOfMassGoal.over(0, 0).withTolerance(0));
         IkSolver massless = Robots.ur5().newSolver();
         IllegalStateException none = assertThrows(IllegalStateException.class,
