@@ -10,42 +10,22 @@ polygon: an answer is counted twice, with its goals met (1e-4 m, 1e-3 rad, withi
 with its centre of mass inside the polygon too. One QP step at a time, at most 200 or 5 ms.
 """
 import sys, time
+import os
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from whole_body_export import Protocol, angle_between, quat_matrix  # noqa: E402
 import pinocchio as pin
 import pink
 from pink import solve_ik, Configuration
 from pink.tasks import FrameTask
 from pink.limits import ConfigurationLimit
 
-def quat_matrix(w, x, y, z):
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
 urdf, exported = sys.argv[1], sys.argv[2]
 warmup = int(sys.argv[3]) if len(sys.argv) > 3 else 2
-lines = open(exported).read().split("\n")
-held = lines[0].split()[1:]
-placed = lines[1].split()[1:]
-points = lines[2].split()[1] == "true"
-poly = [float(v) for v in lines[3].split()[1:]]
-polygon = [np.array([poly[i], poly[i + 1]]) for i in range(0, len(poly), 2)]
-joints = lines[4].split()[1:]
-targets = []
-i = 5
-while i < len(lines) and lines[i].startswith("target"):
-    goals = {}
-    i += 1
-    while lines[i].startswith("goal"):
-        w = lines[i].split()
-        goals[w[1]] = [float(v) for v in w[2:]]
-        i += 1
-    starts = {}
-    for _ in range(2):
-        w = lines[i].split()
-        starts[w[0]] = [float(v) for v in w[1:]]
-        i += 1
-    targets.append((goals, starts))
+protocol = Protocol(exported)
+held, placed, points, polygon, joints, targets = (protocol.held, protocol.placed, protocol.points,
+                                                  protocol.polygon, protocol.joints, protocol.targets)
 
 model = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
 data = model.createData()
@@ -55,23 +35,13 @@ soft = len(sys.argv) > 4 and sys.argv[4] == "soft"
 held_tasks = {f: FrameTask(f, 10.0 if soft else 1.0, 0.0 if points else (10.0 if soft else 1.0)) for f in held}
 placed_tasks = {f: FrameTask(f, 1.0, 0.0 if points else 1.0) for f in placed}
 
-def inside(x, y):
-    least = 1e9
-    n = len(polygon)
-    for k in range(n):
-        a, b = polygon[k], polygon[(k + 1) % n]
-        e = b - a
-        least = min(least, (e[0] * (y - a[1]) - e[1] * (x - a[0])) / np.hypot(*e))
-    return least
-
 def goals_met(configuration, goals):
     for frame, g in goals.items():
         T = configuration.get_transform_frame_to_world(frame)
         if np.linalg.norm(T.translation - np.array(g[0:3])) >= 1e-4:
             return False
         if not points:
-            R = quat_matrix(*g[3:7]).T @ T.rotation
-            if np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)) >= 1e-3:
+            if angle_between(g[3:7], T.rotation) >= 1e-3:
                 return False
     return True
 
@@ -106,7 +76,7 @@ def solve(goals, start):
             break
     took = time.perf_counter() - begin
     com = pin.centerOfMass(model, data, configuration.q)
-    return took, goals_met(configuration, goals), inside(com[0], com[1]) >= -1e-6
+    return took, goals_met(configuration, goals), protocol.inside(com[0], com[1]) >= -1e-6
 
 for kind in ["standing", "farther"]:
     for _ in range(warmup):

@@ -11,13 +11,12 @@ One QP step (solve(True)) at a time until every goal is met as WholeBodyBenchmar
 step is in the time, as a caller's would be.
 """
 import sys, time
+import os
 import numpy as np
-import placo
 
-def quat_matrix(w, x, y, z):
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from whole_body_export import Protocol, angle_between, quat_matrix  # noqa: E402
+import placo
 
 def transform(v):
     T = np.eye(4)
@@ -27,31 +26,12 @@ def transform(v):
 
 urdf, exported, base = sys.argv[1], sys.argv[2], sys.argv[3]
 warmup = int(sys.argv[4]) if len(sys.argv) > 4 else 3
-lines = open(exported).read().split("\n")
-held = lines[0].split()[1:]
-placed = lines[1].split()[1:]
-points = lines[2].split()[1] == "true"
-poly = [float(v) for v in lines[3].split()[1:]]
-polygon = [np.array([poly[i], poly[i + 1]]) for i in range(0, len(poly), 2)]
+protocol = Protocol(exported)
+held, placed, points, polygon, joints, targets = (protocol.held, protocol.placed, protocol.points,
+                                                  protocol.polygon, protocol.joints, protocol.targets)
 # PlaCo takes its polygon clockwise (counter-clockwise makes its QP infeasible at once); the check
 # below reads it counter-clockwise, as exported.
 clockwise = polygon[::-1]
-joints = lines[4].split()[1:]
-targets = []
-i = 5
-while i < len(lines) and lines[i].startswith("target"):
-    goals = {}
-    i += 1
-    while lines[i].startswith("goal"):
-        w = lines[i].split()
-        goals[w[1]] = [float(v) for v in w[2:]]
-        i += 1
-    starts = {}
-    for _ in range(2):
-        w = lines[i].split()
-        starts[w[0]] = [float(v) for v in w[1:]]
-        i += 1
-    targets.append((goals, starts))
 
 robot = placo.RobotWrapper(urdf, placo.Flags.ignore_collisions)
 solver = placo.KinematicsSolver(robot)
@@ -78,27 +58,16 @@ com = solver.add_com_polygon_constraint(clockwise, 0.0)
 com.configure("com", "hard", 1.0)
 solver.add_regularization_task(1e-6)
 
-def inside(x, y):
-    least = 1e9
-    n = len(polygon)
-    for k in range(n):
-        a, b = polygon[k], polygon[(k + 1) % n]
-        e = b - a
-        least = min(least, (e[0] * (y - a[1]) - e[1] * (x - a[0])) / np.hypot(*e))
-    return least
-
 def met(goals):
     for frame, g in goals.items():
         T = robot.get_T_world_frame(frame)
         if np.linalg.norm(T[:3, 3] - np.array(g[0:3])) >= 1e-4:
             return False
         if not points:
-            R = quat_matrix(*g[3:7]).T @ T[:3, :3]
-            angle = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
-            if angle >= 1e-3:
+            if angle_between(g[3:7], T[:3, :3]) >= 1e-3:
                 return False
     c = robot.com_world()
-    return inside(c[0], c[1]) >= -1e-6
+    return protocol.inside(c[0], c[1]) >= -1e-6
 
 def solve(goals, start):
     for frame, g in goals.items():
