@@ -556,6 +556,51 @@ public final class JointSystem {
     }
 
     /**
+     * The mass that one bone's joint carries: its subtree's (an arm's from its shoulder, a leg's
+     * from its hip), the links or bones its joint and the joints below it move.
+     *
+     * @param from the bone whose joint the subtree hangs from (for a URDF robot, the bone of that joint)
+     * @return the subtree's mass; 0 where none is given
+     * @throws IllegalArgumentException if {@code from} is null or not a bone of this system
+     */
+    public double getMass(Bone from) {
+        return chain.subtreeMass(subtreeJoint(from));
+    }
+
+    /**
+     * @param from the bone whose joint the subtree hangs from
+     * @return the subtree's centre of mass in world coordinates, at the present pose (see {@link #getMass(Bone)});
+     *     the origin where it has no mass
+     * @throws IllegalArgumentException if {@code from} is null or not a bone of this system
+     */
+    public double[] getCenterOfMass(Bone from) {
+        double[] center = new double[3];
+        chain.subtreeCenterOfMass(subtreeJoint(from), center);
+        return center;
+    }
+
+    /**
+     * @param from the bone whose joint the subtree hangs from
+     * @return the subtree's centre of mass's Jacobian, as {@link #getCenterOfMassJacobian()}: the joints above the
+     *     subtree move it too; the joints of other branches not at all
+     * @throws IllegalArgumentException if {@code from} is null or not a bone of this system
+     */
+    public Matrix getCenterOfMassJacobian(Bone from) {
+        double[] columns = new double[3 * chain.size()];
+        chain.subtreeCenterOfMassJacobian(subtreeJoint(from), columns, 3, 0);
+        return independentRows(columns);
+    }
+
+    /** The engine joint a bone's subtree starts at, checked to be this system's. */
+    private int subtreeJoint(Bone from) {
+        Validation.notNull("from", from);
+        if (from.chain() != chain) {
+            throw new IllegalArgumentException("from must be a bone of this joint system, was " + from);
+        }
+        return from.getIndex();
+    }
+
+    /**
      * The centre of mass's Jacobian at the present pose: 3 rows (x, y, z) by one column per joint, per radian (per
      * length unit for a prismatic joint): how the centre moves as each joint turns.
      *

@@ -56,6 +56,31 @@ class CenterOfMassTest {
     }
 
     @Test
+    void aSubtreesCentreIsTheMeanOfTheMassesItsJointCarries() throws Exception {
+        JointSystem robot = JointSystem.fromUrdf(boxes(), "base", "tip");
+        Bone turn = robot.get(0);
+        Bone lift = robot.get(1);
+        // From the lift: the arm's 1 kg at 0.5 m and the weight's 3 kg at 1 m, both 1 m up.
+        assertEquals(4, robot.getMass(lift), 1e-12);
+        assertArrayEquals(new double[] {(0.5 + 3) / 4, 0, 1}, robot.getCenterOfMass(lift), 1e-12);
+        // From the turn: the column's 2 kg at 0.5 m up too; the base's 4 kg is no joint's.
+        assertEquals(6, robot.getMass(turn), 1e-12);
+        assertArrayEquals(new double[] {(0.5 + 3) / 6, 0, (2 * 0.5 + 1 + 3) / 6}, robot.getCenterOfMass(turn), 1e-12);
+        robot.setJointValues(new double[] {Math.PI / 2, Math.PI / 2});
+        assertArrayEquals(new double[] {0, 0, (1 * 0.5 + 3 * 0) / 4.0}, robot.getCenterOfMass(lift), 1e-12);
+        double[] at = {0.4, -0.7};
+        robot.setJointValues(at);
+        FiniteDifferences.assertJacobian(robot.getCenterOfMassJacobian(lift), at, (values, xyz) -> {
+            robot.setJointValues(values);
+            System.arraycopy(robot.getCenterOfMass(lift), 0, xyz, 0, 3);
+        }, 1e-8);
+        JointSystem other = JointSystem.fromUrdf(boxes(), "base", "tip");
+        IllegalArgumentException foreign = assertThrows(IllegalArgumentException.class,
+                () -> robot.getCenterOfMass(other.get(1)));
+        assertTrue(foreign.getMessage().contains("from"), foreign.getMessage());
+    }
+
+    @Test
     void theJacobianIsTheCentresDerivative() throws Exception {
         JointSystem robot = JointSystem.fromUrdf(boxes(), "base", "tip");
         assertJacobianIsTheDerivative(robot, new double[] {0.4, -0.7}, 1e-8);

@@ -16,6 +16,19 @@ final class CenterOfMass {
 
     /** Writes the centre of mass into {@code out}; the origin where the tree has no mass. */
     static void center(KinematicTree tree, double[] out) {
+        center(tree, out, -1, tree.size());
+    }
+
+    /** Whether a body on joint {@code joint} counts among the joints {@code [from, to)} (-1 from: the base's too). */
+    private static boolean counts(int joint, int from, int to) {
+        return joint >= from && joint < to;
+    }
+
+    /**
+     * Writes the centre of mass of the bodies on joints {@code [from, to)} (a subtree's; {@code from} −1 and
+     * {@code to} the size for the whole tree, the base's bodies included) into {@code out}; the origin for no mass.
+     */
+    static void center(KinematicTree tree, double[] out, int from, int to) {
         TreeModel model = tree.model;
         out[0] = 0;
         out[1] = 0;
@@ -23,6 +36,9 @@ final class CenterOfMass {
         double total = 0;
         double[] world = tree.bodyScratch;
         for (int b = 0; b < model.bodies; b++) {
+            if (!counts(model.bodyJoint[b], from, to)) {
+                continue;
+            }
             bodyCenter(tree, b, world);
             double m = model.bodyMass[b];
             out[0] += m * world[0];
@@ -30,7 +46,7 @@ final class CenterOfMass {
             out[2] += m * world[2];
             total += m;
         }
-        for (int j = 0; j < tree.size(); j++) {
+        for (int j = Math.max(0, from); j < to; j++) {
             double m = tree.boneMass(j);
             if (m > 0) {
                 boneCenter(tree, j, world);
@@ -99,19 +115,24 @@ final class CenterOfMass {
      * that its column is {@code a_j × (S_j − M_j p_j) / M} ({@code a_j M_j / M} for a slide).
      */
     static void jacobian(KinematicTree tree, double[] columns, int stride, int offset) {
+        jacobian(tree, columns, stride, offset, -1, tree.size());
+    }
+
+    /** {@link #jacobian(KinematicTree, double[], int, int)} of the centre of the bodies on joints [from, to). */
+    static void jacobian(KinematicTree tree, double[] columns, int stride, int offset, int from, int to) {
         TreeModel model = tree.model;
         int n = tree.size();
-        if (tree.subtreeMass.length < n) {
-            tree.subtreeMass = new double[n];
-            tree.subtreeMoment = new double[3 * n];
+        if (tree.massBelow.length < n) {
+            tree.massBelow = new double[n];
+            tree.momentBelow = new double[3 * n];
         }
-        double[] mass = tree.subtreeMass;
-        double[] moment = tree.subtreeMoment;
+        double[] mass = tree.massBelow;
+        double[] moment = tree.momentBelow;
         java.util.Arrays.fill(mass, 0, n, 0);
         java.util.Arrays.fill(moment, 0, 3 * n, 0);
         double total = 0;
         double[] world = tree.bodyScratch;
-        for (int j = 0; j < n; j++) {
+        for (int j = Math.max(0, from); j < to; j++) {
             double m = tree.boneMass(j);
             if (m > 0) {
                 total += m;
@@ -120,6 +141,9 @@ final class CenterOfMass {
             }
         }
         for (int b = 0; b < model.bodies; b++) {
+            if (!counts(model.bodyJoint[b], from, to)) {
+                continue;
+            }
             double m = model.bodyMass[b];
             total += m;
             int body = model.bodyJoint[b];

@@ -57,8 +57,8 @@ public final class KinematicTree {
     /** Scratch for a body's world centre ({@link CenterOfMass}): the centre of mass allocates nothing. */
     final double[] bodyScratch = new double[3];
     /** Scratch of the centre of mass's Jacobian: each joint's subtree mass and first moment. */
-    double[] subtreeMass = new double[0];
-    double[] subtreeMoment = new double[0];
+    double[] massBelow = new double[0];
+    double[] momentBelow = new double[0];
     double[] value = new double[4];
     /** See {@link #expanded()}. */
     private double[] expanded;
@@ -785,6 +785,36 @@ public final class KinematicTree {
     public void centerOfMass(double[] out) {
         update();
         CenterOfMass.center(this, out);
+    }
+
+    /** The centre of mass of joint {@code joint}'s subtree: the bodies that it and the joints below it carry. */
+    public void subtreeCenterOfMass(int joint, double[] out) {
+        update();
+        CenterOfMass.center(this, out, joint, subtreeEnd(joint));
+    }
+
+    /** The mass joint {@code joint}'s subtree carries. */
+    public double subtreeMass(int joint) {
+        double total = 0;
+        int end = subtreeEnd(joint);
+        for (int b = 0; b < model.bodies; b++) {
+            if (model.bodyJoint[b] >= joint && model.bodyJoint[b] < end) {
+                total += model.bodyMass[b];
+            }
+        }
+        for (int j = joint; j < end; j++) {
+            total += boneMass(j);
+        }
+        return total;
+    }
+
+    /** {@link #centerOfMassJacobian} of joint {@code joint}'s subtree's centre of mass. */
+    public void subtreeCenterOfMassJacobian(int joint, double[] columns, int stride, int offset) {
+        update();
+        if (framesPending || ballAxesStale) {
+            settle();
+        }
+        CenterOfMass.jacobian(this, columns, stride, offset, joint, subtreeEnd(joint));
     }
 
     /** The centre of mass's Jacobian: three rows a joint, at {@code stride · j + offset}; per radian (metre). */
