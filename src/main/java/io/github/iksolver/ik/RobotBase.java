@@ -16,7 +16,7 @@ package io.github.iksolver.ik;
  * turn and its Jacobian is exact for the solvers' steps, so the base turns as well at any
  * orientation as at rest. No limits and no velocity limits unless set by hand
  * ({@link JointSystem#setJointLimits}, {@link JointSystem#setJointVelocityLimit}); restarts and
- * solution searches redraw the joints and keep the base where it is; the reach ({@link
+ * solution searches redraw the joints and put the base back where the solve began; the reach ({@link
  * JointSystem#getMaxReach()}) and the tolerances drawn from it are the robot's own, without the
  * base's travel.
  */

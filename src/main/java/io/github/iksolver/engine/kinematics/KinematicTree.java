@@ -366,7 +366,7 @@ public final class KinematicTree {
      * (unlimited, their travel counted in no reach) and a ball on them (unlimited): values 0 to 2
      * are the base's position in the world, 3 to 5 its rotation vector in the world's axes. The
      * robot's own joints hang on joint 5 ({@link #floatingBaseFrame()}), as they would on the base.
-     * Restarts and searches keep the base where it is and redraw the joints.
+     * Restarts and searches redraw the joints and put the base back where the solve began.
      */
     public int addFloatingBase() {
         if (size != 0) {

@@ -126,6 +126,15 @@ public final class RestartingSolver {
         started = settings.budgetNanos != Long.MAX_VALUE ? System.nanoTime() : 0;
         GoalErrors errors = stepper.errors();
         errors.evaluate(chain, goals, settings.rotationScale(chain));
+        if (chain.hasFloatingBase()) {
+            // Where the base stood when the solve began: each restart puts it back there.
+            if (baseStart.length < KinematicTree.FLOATING_BASE_JOINTS) {
+                baseStart = new double[KinematicTree.FLOATING_BASE_JOINTS];
+            }
+            for (int j = 0; j < KinematicTree.FLOATING_BASE_JOINTS; j++) {
+                baseStart[j] = chain.value(j);
+            }
+        }
         iterations = 0;
         restarts = 0;
         merged = false;
@@ -212,6 +221,8 @@ public final class RestartingSolver {
     /** The share of the work bound, one part in this many, that the goals get as one level first. */
     static final int MERGED_SHARE = 4;
     private double[] start = new double[0];
+    /** The floating base's six values at the solve's start, for the restarts. */
+    private double[] baseStart = new double[0];
 
     /** Where a solve under way stands. */
     private enum Phase { STEPPING, POLISHING, FINISHING, DONE }
@@ -482,9 +493,13 @@ public final class RestartingSolver {
         boolean partial = severalGoals && restarts % FULL_RESTART_EVERY != FULL_RESTART_EVERY - 1 && markKept(chain);
         for (int j = 0; j < chain.size(); j++) {
             // A joint that moves no goal's effector (a branch left free) has no reason to move.
-            // A floating base keeps its place: a body flung to a random pose would make every
-            // contact's way back longer than the restart saves.
-            if (partial && kept[j] || !stepper.errors().movesGoal(j) || chain.isFloatingBase(j)) {
+            // A floating base goes back to where the solve began, not to a random pose: a body
+            // flung anywhere would make every contact's way back longer than the restart saves.
+            if (chain.isFloatingBase(j)) {
+                chain.setValue(j, baseStart[j]);
+                continue;
+            }
+            if (partial && kept[j] || !stepper.errors().movesGoal(j)) {
                 continue;
             }
             chain.setValue(j, randomValue(chain, j, random));
