@@ -1,6 +1,7 @@
 /**
  * The viewer's applications: the manual's demo scene and its Swing window, the robot window
- * with its joint panel and handles, robots' link shapes and mesh files located as ROS tools
+ * with its joint panel and handles (and a robot's stance: contacts held, balance and the centre
+ * of mass drawn), robots' link shapes and mesh files located as ROS tools
  * locate them, the heads-up display, PNG and animated GIF writing of scenes, and the viewer's
  * command line ({@code ViewerCommand}, behind the public {@code viewer.Main}).
  *
