@@ -7,7 +7,7 @@
  *
  * <h2>Conventions</h2>
  * Values are SI: metres and radians; joint values in the URDF's joint order, named after the
- * joints (a floating base's six first); quaternions {@code (w, x, y, z)}. Every error is one line naming the option (or the
- * batch line) and the value, then a one-line hint, with exit status 2.
+ * joints (a floating base's six first); quaternions {@code (w, x, y, z)}. Every error is one line
+ * naming the option (or the batch line) and the value, then a one-line hint, with exit status 2.
  */
 package io.github.iksolver.cli;
