@@ -182,10 +182,11 @@ public final class GoalFollower {
     private void holdTopLevel(KinematicTree chain, GoalSet target, double damping, double maxStep,
             double rotationScale) {
         GoalErrors errors = stepper.errors();
-        errors.evaluate(chain, target, rotationScale);
+        // The frame began with an evaluation of these goals: their levels are known without another.
         if (errors.levels() < 2) {
             return;
         }
+        errors.evaluate(chain, target, rotationScale);
         topLevel.clear();
         for (int k = 0; k < errors.goalCount(); k++) {
             if (errors.layout.level[k] == 0) {
