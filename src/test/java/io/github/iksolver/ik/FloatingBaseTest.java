@@ -273,6 +273,29 @@ class FloatingBaseTest {
     }
 
     @Test
+    void floatingSolvesAreTheSameOnEveryThreadAndInEveryFreshSolver() throws Exception {
+        JointSystem robot = JointSystem.fromUrdf(Robots.urdf("humanoid"), RobotBase.FLOATING, "pelvis", "left_hand");
+        IkSolver solver = robot.newSolver();
+        java.util.Random random = new java.util.Random(11);
+        int count = 24;
+        double[][] starts = new double[count][robot.getNumJoints()];
+        Goal[] goals = new Goal[count];
+        for (int i = 0; i < count; i++) {
+            // Hand goals all round the body, some beyond the arm: the base walks, and restarts happen.
+            goals[i] = Goal.position(3 * random.nextDouble() - 1.5, 3 * random.nextDouble() - 1.5,
+                    2 * random.nextDouble() - 1);
+        }
+        double[][] batch = new double[count][robot.getNumJoints()];
+        solver.solveAll(starts, goals, batch, 2);
+        IkSolver fresh = robot.newSolver();
+        for (int i = 0; i < count; i++) {
+            double[] out = new double[robot.getNumJoints()];
+            assertEquals(IkSolver.Status.SOLVED, fresh.solve(starts[i], goals[i], out), "goal " + i);
+            assertArrayEquals(batch[i], out, 0, "goal " + i);
+        }
+    }
+
+    @Test
     void aMissingBaseIsRefusedNamingIt() throws Exception {
         Path file = leg();
         IllegalArgumentException whole = assertThrows(IllegalArgumentException.class,
