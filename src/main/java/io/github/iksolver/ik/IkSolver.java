@@ -278,9 +278,7 @@ public final class IkSolver {
         Validation.values("near", near, chain.independentCount());
         Validation.notNull("goal", goal);
         Validation.positiveCount("maxSolutions", maxSolutions);
-        goal.writeTo(target);
-        targets.setOnly(target);
-        addBodyGoal();
+        aimAt(goal);
         return found(near, maxSolutions);
     }
 
@@ -299,14 +297,7 @@ public final class IkSolver {
     public double[][] findSolutions(double[] near, Goal[] goals, int maxSolutions) {
         checkGoals(near, goals, new double[chain.independentCount()]);
         Validation.positiveCount("maxSolutions", maxSolutions);
-        targets.clear();
-        for (int k = 0; k < goals.length; k++) {
-            if (goals[k] != null) {
-                goals[k].writeTo(effectorTargets[k]);
-                targets.add(effectorTargets[k]);
-            }
-        }
-        addBodyGoal();
+        aimAt(goals);
         return found(near, maxSolutions);
     }
 
@@ -337,9 +328,7 @@ public final class IkSolver {
      */
     public Status solveNearest(double[] near, Goal goal, double[] out) {
         check("near", near, "goal", goal, "out", out);
-        goal.writeTo(target);
-        targets.setOnly(target);
-        addBodyGoal();
+        aimAt(goal);
         SolutionFinder search = finder();
         if (search.find(chain, targets, settings, near, 1) == 0) {
             return solveTargets(near, out);
@@ -414,9 +403,7 @@ public final class IkSolver {
 
     /** {@link #solve} once its arguments are known to be good. */
     Status solveChecked(double[] start, Goal goal, double[] out) {
-        goal.writeTo(target);
-        targets.setOnly(target);
-        addBodyGoal();
+        aimAt(goal);
         return solveTargets(start, out);
     }
 
@@ -434,14 +421,7 @@ public final class IkSolver {
      */
     public Status solve(double[] start, Goal[] goals, double[] out) {
         checkGoals(start, goals, out);
-        targets.clear();
-        for (int k = 0; k < goals.length; k++) {
-            if (goals[k] != null) {
-                goals[k].writeTo(effectorTargets[k]);
-                targets.add(effectorTargets[k]);
-            }
-        }
-        addBodyGoal();
+        aimAt(goals);
         return solveTargets(start, out);
     }
 
@@ -612,6 +592,25 @@ public final class IkSolver {
         }
         chain.setIndependentValues(values);
         chain.centerOfMass(xyz);
+    }
+
+    /** Makes {@code goal} (for effector 0) this solve's goal, with the goal on the centre of mass if one is set. */
+    private void aimAt(Goal goal) {
+        goal.writeTo(target);
+        targets.setOnly(target);
+        addBodyGoal();
+    }
+
+    /** Makes {@code goals} (one per effector, null for none) this solve's goals, with the centre of mass's. */
+    private void aimAt(Goal[] goals) {
+        targets.clear();
+        for (int k = 0; k < goals.length; k++) {
+            if (goals[k] != null) {
+                goals[k].writeTo(effectorTargets[k]);
+                targets.add(effectorTargets[k]);
+            }
+        }
+        addBodyGoal();
     }
 
     /** Adds the goal on the centre of mass, if one is set, to this solve's goals. */

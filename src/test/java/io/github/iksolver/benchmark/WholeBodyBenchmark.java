@@ -81,8 +81,8 @@ public final class WholeBodyBenchmark {
         double[] made = new double[standing.length];
         int tries = 0;
         while (targets.size() < TARGETS && tries++ < 50 * TARGETS) {
-            if (!holdingConfiguration(maker, standing, contacts, placedTips, random, made)
-                    || inset(maker, made, polygon) < MARGIN) {
+            if (!holdingConfiguration(maker, standing, contacts, random, made)
+                    || inset(maker, made, balance) < MARGIN) {
                 continue;
             }
             Goal[] goals = contacts.clone();
@@ -97,17 +97,17 @@ public final class WholeBodyBenchmark {
         }
         String label = file.getFileName().toString();
         String kinds = held.length + " held, " + placed.length + " placed";
-        measure(label, kinds, "standing", solver, targets, i -> standing, polygon);
+        measure(label, kinds, "standing", solver, targets, i -> standing, balance);
         Random far = new Random(43);
         double[][] starts = new double[targets.size()][];
         for (int i = 0; i < starts.length; i++) {
             starts[i] = perturbed(solver, standing, far, 1, 0.1, 0.2);
         }
-        measure(label, kinds, "farther", solver, targets, i -> starts[i], polygon);
+        measure(label, kinds, "farther", solver, targets, i -> starts[i], balance);
         String export = System.getProperty("export");
         if (export != null) {
-            export(Path.of(export).resolve(label + ".txt"), solver, tips, held, placed, points, polygon, standing,
-                    starts, makers);
+            export(Path.of(export).resolve(label + ".txt"), solver, tips, held, placed, points,
+                    balance.getSupportPolygon(), standing, starts, makers);
         }
     }
 
@@ -124,7 +124,7 @@ public final class WholeBodyBenchmark {
         out.append("placed ").append(String.join(" ", placed)).append('\n');
         out.append("points ").append(points).append('\n');
         out.append("polygon");
-        for (double v : CenterOfMassGoal.inside(polygon).getSupportPolygon()) {
+        for (double v : polygon) {
             out.append(' ').append(v);
         }
         out.append('\n');
@@ -174,7 +174,7 @@ public final class WholeBodyBenchmark {
     }
 
     private static void measure(String label, String kinds, String startKind, IkSolver solver, List<Goal[]> targets,
-            Starts starts, double[] polygon) {
+            Starts starts, CenterOfMassGoal balance) {
         int count = targets.size();
         double[] out = new double[solver.getNumJoints()];
         for (int pass = 0; pass < WARM_UP_PASSES; pass++) {
@@ -197,7 +197,7 @@ public final class WholeBodyBenchmark {
             steps += solver.getIterations();
             restarts += solver.getRestarts();
             boolean met = TreeBenchmark.succeeded(solver, targets.get(i), out);
-            boolean balanced = inset(solver, out, polygon) >= -1e-6;
+            boolean balanced = inset(solver, out, balance) >= -1e-6;
             late += times[i] > BUDGET_NANOS ? 1 : 0;
             missed += met ? 0 : 1;
             unbalanced += balanced ? 0 : 1;
@@ -216,8 +216,8 @@ public final class WholeBodyBenchmark {
     }
 
     /** A configuration that holds the contacts: the base and the placed limbs drawn, the held limbs solved. */
-    private static boolean holdingConfiguration(IkSolver maker, double[] standing, Goal[] contacts, int[] placedTips,
-            Random random, double[] out) {
+    private static boolean holdingConfiguration(IkSolver maker, double[] standing, Goal[] contacts, Random random,
+            double[] out) {
         double[] start = perturbed(maker, standing, random, 1, 0.05, 0.1);
         return maker.solve(start, contacts, out) == IkSolver.Status.SOLVED;
     }
@@ -234,11 +234,11 @@ public final class WholeBodyBenchmark {
         return values;
     }
 
-    /** How far the centre of mass's projection lies inside the polygon (negative outside). */
-    private static double inset(IkSolver solver, double[] values, double[] polygon) {
+    /** How far the centre of mass's projection lies inside the balance goal's polygon (negative outside). */
+    private static double inset(IkSolver solver, double[] values, CenterOfMassGoal balance) {
         double[] centre = new double[3];
         solver.getCenterOfMass(values, centre);
-        return CenterOfMassGoal.inside(polygon).distanceInside(centre[0], centre[1]);
+        return balance.distanceInside(centre[0], centre[1]);
     }
 
     private static double[] supportPolygon(IkSolver solver, double[] values, int[] held, double length,

@@ -44,10 +44,7 @@ class UrdfFuzzTest {
             solver.setMaxIterations(200);
             double[] out = new double[solver.getNumJoints()];
             solver.solve(new double[out.length], Goal.position(robot.getEndEffectorPos()), out);
-            for (double value : out) {
-                assertTrue(Double.isFinite(value));
-            }
-            assertTrue(Double.isFinite(solver.getPositionError()));
+            assertFinite(solver, out);
         } finally {
             Files.delete(file);
         }
@@ -81,10 +78,7 @@ class UrdfFuzzTest {
             }
             double[] out = new double[start.length];
             solver.solve(start, goals, out);
-            for (double value : out) {
-                assertTrue(Double.isFinite(value));
-            }
-            assertTrue(Double.isFinite(solver.getPositionError()));
+            assertFinite(solver, out);
         } finally {
             Files.delete(file);
         }
@@ -122,13 +116,18 @@ class UrdfFuzzTest {
             }
             double[] out = new double[start.length];
             solver.solve(start, goals, out);
-            for (double value : out) {
-                assertTrue(Double.isFinite(value));
-            }
-            assertTrue(Double.isFinite(solver.getPositionError()));
+            assertFinite(solver, out);
         } finally {
             Files.delete(file);
         }
+    }
+
+    /** Every value a solve answered, and its error, finite. */
+    private static void assertFinite(IkSolver solver, double[] out) {
+        for (double value : out) {
+            assertTrue(Double.isFinite(value));
+        }
+        assertTrue(Double.isFinite(solver.getPositionError()));
     }
 
     /**

@@ -47,13 +47,9 @@ final class Subproblems {
 
     /**
      * Subproblem 4: the θ with {@code h · rot(k, θ) p = delta}; writes up to two into
-     * {@code out} and returns how many (0 where none exists).
+     * {@code out}, their cosines and sines into {@code trig} (as {@link #angles}), and returns how
+     * many (0 where none exists).
      */
-    static int projected(double[] h, double[] k, double[] p, double delta, double[] out) {
-        return projected(h, k, p, delta, out, null);
-    }
-
-    /** {@link #projected(double[], double[], double[], double, double[])} with the angles' cosines and sines. */
     static int projected(double[] h, double[] k, double[] p, double delta, double[] out, double[] trig) {
         double hk = dot(h, k);
         double kp = dot(k, p);
@@ -63,13 +59,9 @@ final class Subproblems {
 
     /**
      * Subproblem 3: the θ with {@code |a + rot(k, θ) b| = distance}; writes up to two into
-     * {@code out} and returns how many.
+     * {@code out}, their cosines and sines into {@code trig} (as {@link #angles}), and returns how
+     * many.
      */
-    static int distance(double[] k, double[] a, double[] b, double distance, double[] out) {
-        return distance(k, a, b, distance, out, null);
-    }
-
-    /** {@link #distance(double[], double[], double[], double, double[])} with the angles' cosines and sines. */
     static int distance(double[] k, double[] a, double[] b, double distance, double[] out, double[] trig) {
         double ka = dot(k, a);
         double kb = dot(k, b);
@@ -81,15 +73,8 @@ final class Subproblems {
 
     /**
      * The θ in {@code (-π, π]} with {@code a cos θ + b sin θ = c}: two, one where they meet (within rounding), or
-     * none.
-     */
-    static int angles(double a, double b, double c, double[] out) {
-        return angles(a, b, c, out, null);
-    }
-
-    /**
-     * {@link #angles(double, double, double, double[])}, writing each angle's cosine and sine into {@code trig}
-     * ({@code cos θ0, sin θ0, cos θ1, sin θ1}) where it is not null: no trigonometric call for them.
+     * none; each angle's cosine and sine into {@code trig} ({@code cos θ0, sin θ0, cos θ1, sin θ1}), so that no
+     * rotation by them calls a trigonometric function.
      */
     static int angles(double a, double b, double c, double[] out, double[] trig) {
         // Not Math.hypot: its care for overflow costs several times a square root, and these are lengths of a metre.
@@ -108,15 +93,13 @@ final class Subproblems {
         double sa = Math.sqrt((1 - clamped) * (1 + clamped));
         double spread = Arctangent.atan2(sa, clamped);
         out[0] = wrap(phase + spread);
-        if (trig != null) {
-            // cos(φ ± α) and sin(φ ± α) from cos φ = a / R, sin φ = b / R and cos α = c / R.
-            double cp = a / amplitude;
-            double sp = b / amplitude;
-            trig[0] = cp * clamped - sp * sa;
-            trig[1] = sp * clamped + cp * sa;
-            trig[2] = cp * clamped + sp * sa;
-            trig[3] = sp * clamped - cp * sa;
-        }
+        // cos(φ ± α) and sin(φ ± α) from cos φ = a / R, sin φ = b / R and cos α = c / R.
+        double cp = a / amplitude;
+        double sp = b / amplitude;
+        trig[0] = cp * clamped - sp * sa;
+        trig[1] = sp * clamped + cp * sa;
+        trig[2] = cp * clamped + sp * sa;
+        trig[3] = sp * clamped - cp * sa;
         if (spread < 1e-12) {
             return 1;
         }

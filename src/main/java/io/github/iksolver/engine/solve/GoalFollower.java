@@ -168,6 +168,9 @@ public final class GoalFollower {
 
     /** The goals of the highest of several priority levels (held contacts), refilled each plan frame. */
     private final GoalSet topLevel = new GoalSet();
+    /** The goal set and its revision {@link #topLevel} was gathered from. */
+    private GoalSet topLevelOf;
+    private long topLevelRevision;
     /** Its own stepper, so that the main goals' evaluation and layout stay as they are. */
     private final TaskStepper holder = new TaskStepper();
     /** Steps a plan frame may take to put the highest level's goals back. */
@@ -182,15 +185,19 @@ public final class GoalFollower {
     private void holdTopLevel(KinematicTree chain, GoalSet target, double damping, double maxStep,
             double rotationScale) {
         GoalErrors errors = stepper.errors();
-        // The frame began with an evaluation of these goals: their levels are known without another.
+        // The frame began with an evaluation of these goals: their levels are known without another,
+        // and the goals of the highest are gathered again only when the goals changed.
         if (errors.levels() < 2) {
             return;
         }
-        errors.evaluate(chain, target, rotationScale);
-        topLevel.clear();
-        for (int k = 0; k < errors.goalCount(); k++) {
-            if (errors.layout.level[k] == 0) {
-                topLevel.add(errors.goal(k));
+        if (topLevelOf != target || topLevelRevision != target.revision()) {
+            topLevelOf = target;
+            topLevelRevision = target.revision();
+            topLevel.clear();
+            for (int k = 0; k < errors.goalCount(); k++) {
+                if (errors.layout.level[k] == 0) {
+                    topLevel.add(errors.goal(k));
+                }
             }
         }
         for (int i = 0; i < HOLD_STEPS; i++) {

@@ -23,15 +23,13 @@ final class Stance {
     private static final int CENTER_SIZE = 11;
     /** Within this of an edge (metres), the centre of mass is said to be held at it. */
     private static final double EDGE = 1e-3;
-    /** How far outside the polygon still counts as inside: the goal's tolerance. */
-    private double goalTolerance;
     /** The balance goal set, or null. */
     private CenterOfMassGoal goal;
 
     /** The held tips' indices among the system's end effectors. */
     private final int[] held;
     private final boolean balance;
-    /** The support polygon's corners, counter-clockwise x, y pairs; empty without balance. */
+    /** The balance goal's polygon, counter-clockwise x, y pairs, read once for the frames; empty without balance. */
     private double[] polygon = new double[0];
     private final double footLength;
     private final double footWidth;
@@ -107,7 +105,6 @@ final class Stance {
             CenterOfMassGoal goal = CenterOfMassGoal.inside(corners);
             system.setDesiredCenterOfMass(goal);
             polygon = goal.getSupportPolygon();
-            goalTolerance = goal.getTolerance();
             this.goal = goal;
         }
     }
@@ -142,7 +139,7 @@ final class Stance {
         }
         double[] centre = system.getCenterOfMass();
         double by = insideBy(centre[0], centre[1]);
-        String state = by < -goalTolerance ? "outside the support polygon" : by < EDGE
+        String state = by < -goal.getTolerance() ? "outside the support polygon" : by < EDGE
                 ? "held at the support polygon's edge" : "over the support polygon";
         return String.format(java.util.Locale.ROOT, "balance %s (centre of mass over %.3f, %.3f)", state, centre[0],
                 centre[1]);
