@@ -340,6 +340,25 @@ class CenterOfMassGoalTest {
     }
 
     @Test
+    void aGoalOnTheCentreSaysWhatItIs() {
+        CenterOfMassGoal point = CenterOfMassGoal.at(1, 2, 3).withTolerance(1e-3).withWeight(2).withPriority(1);
+        assertArrayEquals(new double[] {1, 2, 3}, point.getTarget(), 0);
+        assertFalse(point.isOnGround() || point.isBalance());
+        assertEquals(0, point.getSupportPolygon().length);
+        assertEquals(1e-3, point.getTolerance());
+        assertEquals(2, point.getWeight());
+        assertEquals(1, point.getPriority());
+        assertTrue(CenterOfMassGoal.over(1, 2).isOnGround());
+        assertFalse(CenterOfMassGoal.over(1, 2).isBalance());
+        CenterOfMassGoal balance = CenterOfMassGoal.inside(0, 0, 2, 0, 1, 1, 2, 2, 0, 2);
+        assertTrue(balance.isBalance() && balance.isOnGround());
+        // The hull, counter-clockwise: the inner point (1, 1) left out.
+        assertArrayEquals(new double[] {0, 0, 2, 0, 2, 2, 0, 2}, balance.getSupportPolygon(), 0);
+        assertEquals(0.5, balance.distanceInside(1, 0.5), 1e-15);
+        assertEquals(-1, balance.distanceInside(3, 1), 1e-15);
+    }
+
+    @Test
     void badGoalsOnTheCentreAreRefusedNamingWhat() throws Exception {
         assertThrows(IllegalArgumentException.class, () -> solver.setCenterOfMassGoal(null));
         IllegalArgumentException odd = assertThrows(IllegalArgumentException.class,
