@@ -54,6 +54,9 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
             "Without --png or --gif: the window (drag a red handle to move a target, Shift-drag to turn it); without a",
             "display, the robot is rendered to " + RobotMain.HEADLESS_FILE + ".");
 
+    /** The options that may be given more than once, each adding one more; every other is given once. */
+    private static final List<String> REPEATABLE = List.of("--tip", "--package-path", "--pose", "--hold");
+
     private static final List<String> VALUED = List.of("--urdf", "--base", "--tip", "--package-path", "--png", "--gif",
             "--frames", "--pose", "--joints", "--hold", "--foot");
 
@@ -78,8 +81,12 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
         Integer frames = null;
         List<double[]> poses = new ArrayList<>();
         double[] joints = null;
+        java.util.Set<String> given = new java.util.HashSet<>();
         for (int i = 0; i < args.length; i++) {
             String option = args[i];
+            if (!REPEATABLE.contains(option)) {
+                ViewerCommand.Options.once(given, option);
+            }
             if (option.equals("--collision")) {
                 collision = true;
                 continue;

@@ -160,11 +160,13 @@ public final class ViewerCommand {
             Integer frames = null;
             Point3Df target = null;
             boolean hud = false;
+            java.util.Set<String> given = new java.util.HashSet<>();
             for (int i = 0; i < args.length; i++) {
                 String option = args[i];
                 if (option.equals("--help") || option.equals("-h")) {
                     return new Options(null, null, DEFAULT_FRAMES, null, false, true);
                 }
+                once(given, option);
                 if (option.equals("--hud")) {
                     hud = true;
                     continue;
@@ -191,6 +193,17 @@ public final class ViewerCommand {
             }
             return new Options(png, gif, frames == null ? DEFAULT_FRAMES : frames, target, hud, false);
         }
+        /**
+         * Refuses an option given a second time, as the {@code solve} command does: none takes the last of several.
+         *
+         * @param given the options given so far, to which {@code option} is added
+         */
+        static void once(java.util.Set<String> given, String option) {
+            if (!given.add(option)) {
+                throw new IllegalArgumentException(option + " is given twice; give it once");
+            }
+        }
+
         static int frames(String value) {
             try {
                 int frames = Integer.parseInt(value);

@@ -265,6 +265,8 @@ class MainTest {
         assertTrue(assertError("stray").contains("unknown option stray"));
         assertTrue(assertError("--frames", "x", "--gif", "a.gif").contains("--frames"));
         assertTrue(assertError("--png").contains("--png needs a value"));
+        assertTrue(assertError("--target", "1,0,0", "--target", "2,0,0").contains("--target is given twice"));
+        assertTrue(assertError("--hud", "--hud").contains("--hud is given twice"));
         StringBuilder out = new StringBuilder();
         assertEquals(0, status(out, new StringBuilder(), "--help"));
         assertTrue(out.toString().startsWith("usage:"), out.toString());

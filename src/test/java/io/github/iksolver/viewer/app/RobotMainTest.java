@@ -98,6 +98,8 @@ class RobotMainTest {
             {"--urdf", arm(), "--hold", "tool0", "--balance", "--png", png.toString()},
             {"--urdf", arm(), "--hold", "elbow", "--png", png.toString()},
             {"--urdf", arm(), "--hold", "tool0", "--foot", "0.2", "--png", png.toString()},
+            {"--urdf", arm(), "--png", png.toString(), "--urdf", arm()},
+            {"--urdf", arm(), "--collision", "--collision", "--png", png.toString()},
             {"--urdf"},
         };
         String[] said = {"--urdf " + folder.resolve("none.urdf") + ": no such file", "no_such_link",
@@ -105,7 +107,8 @@ class RobotMainTest {
                     "--pose takes x,y,z,qw,qx,qy,qz",
             "non-zero quaternion", "--png and --gif", "--frames goes with --gif", "--pose is given 2 times",
             "--balance needs the contacts to stand on", "--balance needs the links' masses",
-            "--hold elbow is not one of the tips", "--foot takes L,W", "--urdf needs a value"};
+            "--hold elbow is not one of the tips", "--foot takes L,W", "--urdf is given twice",
+            "--collision is given twice", "--urdf needs a value"};
         for (int i = 0; i < cases.length; i++) {
             Run run = run(cases[i]);
             assertEquals(2, run.status(), String.join(" ", cases[i]));
