@@ -183,11 +183,15 @@ public final class IkSolver {
     private void check(String startName, double[] start, String goalName, Goal goal, String outName, double[] out) {
         Validation.values(startName, start, chain.independentCount());
         Validation.notNull(goalName, goal);
-        Validation.notNull(outName, out);
+        checkAnswer(outName, out);
+    }
+
+    /** Checks an array that receives an answer: one entry per joint. */
+    private void checkAnswer(String name, double[] out) {
+        Validation.notNull(name, out);
         if (out.length != chain.independentCount()) {
-            throw new IllegalArgumentException(outName + " must have one entry per joint (" + chain.independentCount()
-                    + "), had "
-                    + out.length);
+            throw new IllegalArgumentException(name + " must have one entry per joint (" + chain.independentCount()
+                    + "), had " + out.length);
         }
     }
 
@@ -295,7 +299,7 @@ public final class IkSolver {
      *     {@code maxSolutions < 1}
      */
     public double[][] findSolutions(double[] near, Goal[] goals, int maxSolutions) {
-        checkGoals(near, goals, new double[chain.independentCount()]);
+        checkGoals("near", near, goals);
         Validation.positiveCount("maxSolutions", maxSolutions);
         aimAt(goals);
         return found(near, maxSolutions);
@@ -420,23 +424,18 @@ public final class IkSolver {
      * @throws IllegalArgumentException on a null, a wrong length, a non-finite start, or no goal at all
      */
     public Status solve(double[] start, Goal[] goals, double[] out) {
-        checkGoals(start, goals, out);
+        checkGoals("start", start, goals);
+        checkAnswer("out", out);
         aimAt(goals);
         return solveTargets(start, out);
     }
 
-    private void checkGoals(double[] start, Goal[] goals, double[] out) {
-        Validation.values("start", start, chain.independentCount());
+    private void checkGoals(String startName, double[] start, Goal[] goals) {
+        Validation.values(startName, start, chain.independentCount());
         Validation.notNull("goals", goals);
-        Validation.notNull("out", out);
         if (goals.length != chain.effectorCount()) {
             throw new IllegalArgumentException("goals must have one entry per end effector (" + chain.effectorCount()
                     + ", " + effectorNames + "), had " + goals.length);
-        }
-        if (out.length != chain.independentCount()) {
-            throw new IllegalArgumentException("out must have one entry per joint (" + chain.independentCount()
-                    + "), had "
-                    + out.length);
         }
         for (Goal goal : goals) {
             if (goal != null) {
@@ -526,10 +525,7 @@ public final class IkSolver {
      */
     public void setCenterOfMassGoal(CenterOfMassGoal goal) {
         Validation.notNull("goal", goal);
-        if (!(chain.mass() > 0)) {
-            throw new IllegalStateException("the robot has no mass, so no centre of mass to aim: give its links "
-                    + "<inertial> masses, or its bones Bone.setMass");
-        }
+        Validation.hasMass("the robot", chain.mass());
         goal.writeTo(bodyTarget);
         bodyGoal = goal;
     }

@@ -15,7 +15,6 @@ import io.github.iksolver.engine.solve.SolutionSearch;
 import io.github.iksolver.engine.solve.SolverSettings;
 import io.github.iksolver.engine.step.TaskStepper;
 import io.github.iksolver.engine.urdf.LinkPlacements;
-import io.github.iksolver.engine.urdf.UrdfReadException;
 import io.github.iksolver.engine.urdf.UrdfReader;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Matrix;
@@ -159,11 +158,7 @@ public final class JointSystem {
      * @throws IOException if the file cannot be read
      */
     public static JointSystem fromUrdf(Path file, String baseLink, String tipLink) throws IOException {
-        try {
-            return new JointSystem(UrdfReader.read(file, baseLink, tipLink));
-        } catch (UrdfReadException e) {
-            throw UrdfException.of(e);
-        }
+        return fromUrdf(file, RobotBase.FIXED, baseLink, tipLink);
     }
 
     /**
@@ -182,11 +177,7 @@ public final class JointSystem {
      * @throws IOException if the file cannot be read
      */
     public static JointSystem fromUrdf(Path file, String baseLink, String... tipLinks) throws IOException {
-        try {
-            return new JointSystem(UrdfReader.read(file, baseLink, tipLinks));
-        } catch (UrdfReadException e) {
-            throw UrdfException.of(e);
-        }
+        return fromUrdf(file, RobotBase.FIXED, baseLink, tipLinks);
     }
 
     /**
@@ -210,12 +201,7 @@ public final class JointSystem {
             throws IOException {
         Validation.notNull("file", file);
         Validation.notNull("base", base);
-        try {
-            return new JointSystem(UrdfReader.read(UrdfReader.model(file), file, base == RobotBase.FLOATING, baseLink,
-                    tipLinks));
-        } catch (UrdfReadException e) {
-            throw UrdfException.of(e);
-        }
+        return UrdfRobot.read(file).newJointSystem(base, baseLink, tipLinks);
     }
 
     /**
@@ -239,11 +225,7 @@ public final class JointSystem {
      * @throws IOException if the file cannot be read
      */
     public static JointSystem fromUrdf(Path file) throws IOException {
-        try {
-            return new JointSystem(UrdfReader.readWhole(file));
-        } catch (UrdfReadException e) {
-            throw UrdfException.of(e);
-        }
+        return fromUrdf(file, RobotBase.FIXED);
     }
 
     /**
@@ -262,11 +244,7 @@ public final class JointSystem {
     public static JointSystem fromUrdf(Path file, RobotBase base) throws IOException {
         Validation.notNull("file", file);
         Validation.notNull("base", base);
-        try {
-            return new JointSystem(UrdfReader.readWhole(UrdfReader.model(file), file, base == RobotBase.FLOATING));
-        } catch (UrdfReadException e) {
-            throw UrdfException.of(e);
-        }
+        return UrdfRobot.read(file).newJointSystem(base);
     }
 
     /** @return whether the first six values are a floating base's (see {@link RobotBase}) */
@@ -709,11 +687,7 @@ public final class JointSystem {
         int k = effector("tip", tip).effectorIndex();
         chain.update();
         double[] rotation = new double[9];
-        for (int r = 0; r < 3; r++) {
-            for (int c = 0; c < 3; c++) {
-                rotation[3 * r + c] = chain.effectorRotation(k, r, c);
-            }
-        }
+        chain.copyEffectorRotation(k, rotation, 0);
         goals().hold(tip, chain.effector(k, 0), chain.effector(k, 1), chain.effector(k, 2), rotation,
                 firstEffector());
     }
@@ -732,10 +706,7 @@ public final class JointSystem {
      */
     public void setDesiredCenterOfMass(CenterOfMassGoal goal) {
         Validation.notNull("goal", goal);
-        if (!(chain.mass() > 0)) {
-            throw new IllegalStateException("the joint system has no mass, so no centre of mass to aim: give its "
-                    + "links <inertial> masses, or its bones Bone.setMass");
-        }
+        Validation.hasMass("the joint system", chain.mass());
         EffectorGoal target = new EffectorGoal();
         goal.withPriority(DesiredGoals.BODY_LEVEL).writeTo(target);
         goals().setBody(target);
@@ -745,8 +716,7 @@ public final class JointSystem {
     /** Refuses a goal on the centre of mass to a method that moves toward effectors alone. */
     private void takesCenterOfMass() {
         SolverMethod method = getMethod();
-        if (desiredCenterOfMass != null && (method == SolverMethod.CYCLIC_COORDINATE_DESCENT
-                || method == SolverMethod.FABRIK)) {
+        if (desiredCenterOfMass != null && !method.pursuesCenterOfMass()) {
             throw new IllegalStateException(method + " moves toward end effectors alone and cannot pursue the goal "
                     + "on the centre of mass: use a Jacobian method, or clearDesiredCenterOfMass()");
         }
@@ -920,7 +890,7 @@ public final class JointSystem {
         if (engine.search.answersByClosedForm(chain, current, settings)) {
             double[] here = engine.here(chain.size());
             chain.copyValuesTo(here);
-            if (engine.search.searchClosedForm(chain, current, settings, here, engine.ones, 1) > 0) {
+            if (engine.search.nearestClosedForm(chain, current, settings, here) > 0) {
                 chain.setValues(engine.search.solution(0));
                 GoalErrors errors = engine.stepper.errors();
                 errors.evaluate(chain, current, rotationScale());
@@ -985,13 +955,10 @@ public final class JointSystem {
         final SolutionSearch search = new SolutionSearch(solver, stepper);
         /** The pose a closed-form solve is measured from, and its weights (1 each); grown with the chain. */
         private double[] here = new double[0];
-        double[] ones = new double[0];
 
         double[] here(int joints) {
             if (here.length < joints) {
                 here = new double[joints];
-                ones = new double[joints];
-                java.util.Arrays.fill(ones, 1);
             }
             return here;
         }
@@ -1030,10 +997,7 @@ public final class JointSystem {
      * @throws IllegalArgumentException if {@code seconds} is negative or not finite
      */
     public void setFrameTime(double seconds) {
-        if (!(seconds >= 0) || Double.isInfinite(seconds)) {
-            throw new IllegalArgumentException("seconds must be 0 or more and finite, was " + seconds);
-        }
-        settings.frameTime = seconds;
+        settings.frameTime = Validation.notNegative("seconds", seconds);
     }
 
     /**

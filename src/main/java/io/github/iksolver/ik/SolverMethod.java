@@ -91,6 +91,17 @@ public enum SolverMethod {
     }
 
     /**
+     * Whether this method can pursue a goal on the centre of mass
+     * ({@link JointSystem#setDesiredCenterOfMass}): the Jacobian methods can; CCD and FABRIK move
+     * toward end effectors alone.
+     *
+     * @return false for {@link #CYCLIC_COORDINATE_DESCENT} and {@link #FABRIK}
+     */
+    public boolean pursuesCenterOfMass() {
+        return rule != null;
+    }
+
+    /**
      * The rule that takes this method's Jacobian steps, or null for a method that is not a
      * Jacobian rule: a new Jacobian method is a new {@link StepRule} class and a constant here.
      */

@@ -121,11 +121,7 @@ public final class UrdfRobot {
      * @throws IllegalArgumentException if a link is unknown or not below the base, or the tips are empty or repeat
      */
     public JointSystem newJointSystem(String baseLink, String... tipLinks) throws UrdfException {
-        try {
-            return new JointSystem(UrdfReader.read(model, file, baseLink, tipLinks));
-        } catch (UrdfReadException e) {
-            throw UrdfException.of(e);
-        }
+        return newJointSystem(RobotBase.FIXED, baseLink, tipLinks);
     }
 
     /**

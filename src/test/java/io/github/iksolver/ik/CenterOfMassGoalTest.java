@@ -1,5 +1,7 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.Biped;
 import io.github.iksolver.testing.FiniteDifferences;
 import io.github.iksolver.testing.Robots;
@@ -237,11 +239,11 @@ class CenterOfMassGoalTest {
 
     @Test
     void aBatchWithAGoalOnTheCentreAnswersAsOneByOne() {
-        Bone root = new Bone(new io.github.iksolver.math.Point3Df(0, 0, 0), 1, 0,
-                new io.github.iksolver.math.Vector3f(0, 0, 1));
-        Bone middle = new Bone(root, 1, 30, new io.github.iksolver.math.Vector3f(0, 1, 0));
-        Bone end = new Bone(middle, 1, 30, new io.github.iksolver.math.Vector3f(0, 1, 0));
-        new Bone(end, 0.5, 0, new io.github.iksolver.math.Vector3f(0, 1, 0));
+        Bone root = new Bone(new Point3Df(0, 0, 0), 1, 0,
+                new Vector3f(0, 0, 1));
+        Bone middle = new Bone(root, 1, 30, new Vector3f(0, 1, 0));
+        Bone end = new Bone(middle, 1, 30, new Vector3f(0, 1, 0));
+        new Bone(end, 0.5, 0, new Vector3f(0, 1, 0));
         root.setMass(4);
         middle.setMass(2);
         end.setMass(1);
@@ -283,12 +285,12 @@ class CenterOfMassGoalTest {
         biped.holdEndEffector(rightFoot);
         double[] corners = feetCorners();
         biped.setDesiredCenterOfMass(CenterOfMassGoal.inside(corners).withTolerance(1e-6));
-        io.github.iksolver.math.Point3Df handAt = biped.getEndEffectorPos(hand);
+        Point3Df handAt = biped.getEndEffectorPos(hand);
         double[][] feet = {footAt(leftFoot), footAt(rightFoot)};
         // Targets one after another, the last far in front: the body leans, the centre stays over the feet.
         double[][] targets = {{0.2, 0, 0.1}, {0.45, -0.1, -0.2}, {0.75, 0, -0.35}};
         for (double[] offset : targets) {
-            biped.setDesiredEndEffectorPos(hand, new io.github.iksolver.math.Point3Df(
+            biped.setDesiredEndEffectorPos(hand, new Point3Df(
                     handAt.getX() + (float) offset[0], handAt.getY() + (float) offset[1],
                     handAt.getZ() + (float) offset[2]));
             int frames = 0;
@@ -315,6 +317,21 @@ class CenterOfMassGoalTest {
     }
 
     @Test
+    void everyJacobianMethodPursuesTheCentreOfMassAndTheOthersRefuseIt() {
+        biped.setDesiredCenterOfMass(CenterOfMassGoal.inside(feetCorners()));
+        for (SolverMethod method : SolverMethod.values()) {
+            biped.setMethod(method);
+            boolean jacobian = method != SolverMethod.CYCLIC_COORDINATE_DESCENT && method != SolverMethod.FABRIK;
+            assertEquals(jacobian, method.pursuesCenterOfMass(), method.toString());
+            if (!jacobian) {
+                double[] before = biped.getJointValues();
+                assertThrows(IllegalStateException.class, biped::solve, method.toString());
+                assertArrayEquals(before, biped.getJointValues(), method.toString());
+            }
+        }
+    }
+
+    @Test
     void theManualsSolveKeepsTheFeetAndTheBalanceToo() {
         biped.setJointValues(start);
         Bone hand = biped.getEndEffector("hand");
@@ -323,8 +340,8 @@ class CenterOfMassGoalTest {
         biped.holdEndEffector(biped.getEndEffector("right_foot"));
         double[] corners = feetCorners();
         biped.setDesiredCenterOfMass(CenterOfMassGoal.inside(corners).withTolerance(1e-6));
-        io.github.iksolver.math.Point3Df at = biped.getEndEffectorPos(hand);
-        biped.setDesiredEndEffectorPos(hand, new io.github.iksolver.math.Point3Df(at.getX() + 0.7f, at.getY(),
+        Point3Df at = biped.getEndEffectorPos(hand);
+        biped.setDesiredEndEffectorPos(hand, new Point3Df(at.getX() + 0.7f, at.getY(),
                 at.getZ() - 0.3f));
         SolveResult result = biped.solve();
         assertEquals(IkSolver.Status.SOLVED, result.status());
@@ -335,7 +352,7 @@ class CenterOfMassGoalTest {
     }
 
     private double[] footAt(Bone foot) {
-        io.github.iksolver.math.Point3Df p = biped.getEndEffectorPos(foot);
+        Point3Df p = biped.getEndEffectorPos(foot);
         return new double[] {p.getX(), p.getY(), p.getZ()};
     }
 

@@ -1,6 +1,9 @@
 package io.github.iksolver.ik;
 
+import io.github.iksolver.math.Point3Df;
+import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.FiniteDifferences;
+import io.github.iksolver.testing.Robots;
 import io.github.iksolver.testing.UrdfText;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -107,8 +110,8 @@ class CenterOfMassTest {
 
     @Test
     void aMasslessRobotHasItsCentreAtTheOriginAndANegativeMassIsRefused() throws Exception {
-        JointSystem bones = io.github.iksolver.testing.Robots.alternatingHinges(3, 1,
-                io.github.iksolver.math.Vector3f.UNIT_Y, io.github.iksolver.math.Vector3f.UNIT_Z);
+        JointSystem bones = Robots.alternatingHinges(3, 1,
+                Vector3f.UNIT_Y, Vector3f.UNIT_Z);
         assertEquals(0, bones.getMass());
         assertArrayEquals(new double[3], bones.getCenterOfMass());
         String negative = link("base", -1, 0, 0, 0) + "<link name=\"a\"/>" + joint("j", "revolute", "base", "a",
@@ -121,10 +124,10 @@ class CenterOfMassTest {
     @Test
     void bonesWithMassesHaveTheirCentreAtTheirMiddles() {
         // The manual's arm: bones of 2, 3 and 2 along +x, turning about +y.
-        Bone root = new Bone(new io.github.iksolver.math.Point3Df(0, 0, 0), 2, 0,
-                new io.github.iksolver.math.Vector3f(0, 1, 0));
-        Bone b1 = new Bone(root, 3, 0, new io.github.iksolver.math.Vector3f(0, 1, 0));
-        Bone b2 = new Bone(b1, 2, 0, new io.github.iksolver.math.Vector3f(0, 1, 0));
+        Bone root = new Bone(new Point3Df(0, 0, 0), 2, 0,
+                new Vector3f(0, 1, 0));
+        Bone b1 = new Bone(root, 3, 0, new Vector3f(0, 1, 0));
+        Bone b2 = new Bone(b1, 2, 0, new Vector3f(0, 1, 0));
         JointSystem arm = new JointSystem(root);
         root.setMass(1);
         b1.setMass(2);

@@ -49,10 +49,8 @@ final class ArmGeometry {
         }
         for (int r = 0; r < 3; r++) {
             geometry.effector[r] = zero.effector(0, r);
-            for (int c = 0; c < 3; c++) {
-                geometry.rest[3 * r + c] = zero.effectorRotation(0, r, c);
-            }
         }
+        zero.copyEffectorRotation(0, geometry.rest, 0);
         return geometry;
     }
 

@@ -107,10 +107,8 @@ public final class CoordinateDescent {
         for (int k = 0; k < count; k++) {
             for (int c = 0; c < 3; c++) {
                 effectorPosition[3 * k + c] = chain.effector(k, c);
-                for (int r = 0; r < 3; r++) {
-                    effectorRotation[9 * k + 3 * r + c] = chain.effectorRotation(k, r, c);
-                }
             }
+            chain.copyEffectorRotation(k, effectorRotation, 9 * k);
         }
     }
 

@@ -86,17 +86,12 @@ public final class EffectorGoal {
      * closely (a solution polished before it is compared with others).
      */
     public void setTightened(EffectorGoal source, double factor) {
-        double[] axes = new double[6];
+        copyFrom(source);
+        distanceTolerance /= factor;
+        angleTolerance /= factor;
         for (int i = 0; i < 6; i++) {
-            axes[i] = source.axisTolerances[i] / factor;
+            axisTolerances[i] /= factor;
         }
-        set(source.hasPosition, source.hasOrientation, source.x, source.y, source.z, source.rotation,
-                source.distanceTolerance / factor, source.angleTolerance / factor, axes, source.weight,
-                source.priority);
-        effector = source.effector;
-        centerOfMass = source.centerOfMass;
-        onGround = source.onGround;
-        support = source.support;
     }
 
     /**

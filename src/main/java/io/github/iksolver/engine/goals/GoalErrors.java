@@ -266,8 +266,6 @@ public final class GoalErrors {
      */
     private double centerOfMassError(KinematicTree chain, EffectorGoal goal, int row) {
         chain.centerOfMass(center);
-        double tx = goal.x;
-        double ty = goal.y;
         if (goal.support != null) {
             SupportPolygon.nearest(goal.support, center[0], center[1], aim);
             double ex = aim[0] - center[0];
@@ -281,8 +279,8 @@ public final class GoalErrors {
             lastDistance = distance;
             return distance * distance;
         }
-        double ex = tx - center[0];
-        double ey = ty - center[1];
+        double ex = goal.x - center[0];
+        double ey = goal.y - center[1];
         double ez = goal.onGround ? 0 : goal.z - center[2];
         error[row] = ex;
         error[row + 1] = ey;

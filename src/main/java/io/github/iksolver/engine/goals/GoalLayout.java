@@ -162,11 +162,7 @@ public final class GoalLayout {
             if (set.get(k).centerOfMass) {
                 // Every joint moves the centre of mass: it joins every goal into one component.
                 for (int j = 0; j < n; j++) {
-                    if (owner[j] >= 0) {
-                        union(k, owner[j]);
-                    } else {
-                        owner[j] = k;
-                    }
+                    claim(k, j);
                 }
                 continue;
             }
@@ -180,11 +176,7 @@ public final class GoalLayout {
                 // A follower's leader moves this effector too, wherever the leader sits.
                 int leader = chain.leaderOf(j);
                 if (leader >= 0) {
-                    if (owner[leader] >= 0) {
-                        union(k, owner[leader]);
-                    } else {
-                        owner[leader] = k;
-                    }
+                    claim(k, leader);
                 }
             }
         }
@@ -208,6 +200,15 @@ public final class GoalLayout {
     }
 
     /** The joint a goal is sorted by: its effector's, or past the last joint for the centre of mass (its rows last). */
+    /** Goal {@code k} moves with joint {@code j}: the joint's first goal owns it, later ones join its component. */
+    private void claim(int k, int j) {
+        if (owner[j] >= 0) {
+            union(k, owner[j]);
+        } else {
+            owner[j] = k;
+        }
+    }
+
     private static int sortJoint(KinematicTree chain, EffectorGoal goal) {
         return goal.centerOfMass ? chain.size() : chain.effectorJoint(goal.effector);
     }
@@ -255,12 +256,10 @@ public final class GoalLayout {
             int first = rowStart[k];
             int end = first + target(k).rows();
             for (int j = pathStart(chain, target(k)); j >= 0; j = up(chain, target(k), j)) {
-                from[j] = Math.min(from[j], first);
-                to[j] = Math.max(to[j], end);
+                widen(from, to, j, first, end);
                 int leader = chain.leaderOf(j);
                 if (leader >= 0) {
-                    from[leader] = Math.min(from[leader], first);
-                    to[leader] = Math.max(to[leader], end);
+                    widen(from, to, leader, first, end);
                 }
             }
         }
@@ -272,6 +271,12 @@ public final class GoalLayout {
                 }
             }
         }
+    }
+
+    /** Joint {@code j}'s rows take in the rows {@code [first, end)}. */
+    private static void widen(int[] from, int[] to, int j, int first, int end) {
+        from[j] = Math.min(from[j], first);
+        to[j] = Math.max(to[j], end);
     }
 
     /**

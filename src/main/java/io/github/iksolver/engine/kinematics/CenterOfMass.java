@@ -2,6 +2,8 @@ package io.github.iksolver.engine.kinematics;
 
 import static io.github.iksolver.engine.kinematics.KinematicTree.PRISMATIC;
 
+import java.util.Arrays;
+
 /**
  * A tree's centre of mass and its Jacobian from its current frames: each body (a link's mass, at
  * its centre) rides on a joint's child frame, so its world centre is {@code p_j + R_j c}, and a
@@ -14,14 +16,24 @@ final class CenterOfMass {
     private CenterOfMass() {
     }
 
-    /** Writes the centre of mass into {@code out}; the origin where the tree has no mass. */
-    static void center(KinematicTree tree, double[] out) {
-        center(tree, out, -1, tree.size());
-    }
-
     /** Whether a body on joint {@code joint} counts among the joints {@code [from, to)} (-1 from: the base's too). */
     private static boolean counts(int joint, int from, int to) {
         return joint >= from && joint < to;
+    }
+
+    /** The mass of the bodies and bones on joints {@code [from, to)} ({@code from} −1: the base's bodies too). */
+    static double mass(KinematicTree tree, int from, int to) {
+        TreeModel model = tree.model;
+        double total = 0;
+        for (int b = 0; b < model.bodies; b++) {
+            if (counts(model.bodyJoint[b], from, to)) {
+                total += model.bodyMass[b];
+            }
+        }
+        for (int j = Math.max(0, from); j < to; j++) {
+            total += tree.boneMass(j);
+        }
+        return total;
     }
 
     /**
@@ -109,16 +121,12 @@ final class CenterOfMass {
     }
 
     /**
-     * The Jacobian of the centre of mass, three rows laid out at {@code stride · j + offset} for
-     * joint j. In O(joints + bodies): each joint's subtree mass {@code M_j} and first moment
-     * {@code S_j = Σ m_b c_b} summed leaves first (a parent always comes before its children), so
-     * that its column is {@code a_j × (S_j − M_j p_j) / M} ({@code a_j M_j / M} for a slide).
+     * The Jacobian of the centre of mass of the bodies on joints {@code [from, to)}, three rows laid
+     * out at {@code stride · j + offset} for joint j. In O(joints + bodies): each joint's subtree
+     * mass {@code M_j} and first moment {@code S_j = Σ m_b c_b} summed leaves first (a parent always
+     * comes before its children), so that its column is {@code a_j × (S_j − M_j p_j) / M}
+     * ({@code a_j M_j / M} for a slide).
      */
-    static void jacobian(KinematicTree tree, double[] columns, int stride, int offset) {
-        jacobian(tree, columns, stride, offset, -1, tree.size());
-    }
-
-    /** {@link #jacobian(KinematicTree, double[], int, int)} of the centre of the bodies on joints [from, to). */
     static void jacobian(KinematicTree tree, double[] columns, int stride, int offset, int from, int to) {
         TreeModel model = tree.model;
         int n = tree.size();
@@ -128,8 +136,8 @@ final class CenterOfMass {
         }
         double[] mass = tree.massBelow;
         double[] moment = tree.momentBelow;
-        java.util.Arrays.fill(mass, 0, n, 0);
-        java.util.Arrays.fill(moment, 0, 3 * n, 0);
+        Arrays.fill(mass, 0, n, 0);
+        Arrays.fill(moment, 0, 3 * n, 0);
         double total = 0;
         double[] world = tree.bodyScratch;
         for (int j = Math.max(0, from); j < to; j++) {

@@ -753,9 +753,7 @@ public final class KinematicTree {
      */
     public void setBoneMass(int joint, double mass) {
         Validation.index("joint", joint, size);
-        if (!(mass >= 0) || Double.isInfinite(mass)) {
-            throw new IllegalArgumentException("mass must be 0 or more and finite, was " + mass);
-        }
+        Validation.notNegative("mass", mass);
         TreeModel owned = ownModel();
         if (owned.boneMass == null || owned.boneMass.length < type.length) {
             owned.boneMass = owned.boneMass == null ? new double[type.length]
@@ -771,20 +769,13 @@ public final class KinematicTree {
 
     /** @return the mass of every body added ({@link #addBody}) and every bone's ({@link #setBoneMass}); 0 for none */
     public double mass() {
-        double total = 0;
-        for (int b = 0; b < model.bodies; b++) {
-            total += model.bodyMass[b];
-        }
-        for (int j = 0; j < size; j++) {
-            total += boneMass(j);
-        }
-        return total;
+        return CenterOfMass.mass(this, -1, size);
     }
 
     /** Writes the centre of mass with the values as they are into {@code out}; the origin where there is no mass. */
     public void centerOfMass(double[] out) {
         update();
-        CenterOfMass.center(this, out);
+        CenterOfMass.center(this, out, -1, size);
     }
 
     /** The centre of mass of joint {@code joint}'s subtree: the bodies that it and the joints below it carry. */
@@ -795,35 +786,25 @@ public final class KinematicTree {
 
     /** The mass joint {@code joint}'s subtree carries. */
     public double subtreeMass(int joint) {
-        double total = 0;
-        int end = subtreeEnd(joint);
-        for (int b = 0; b < model.bodies; b++) {
-            if (model.bodyJoint[b] >= joint && model.bodyJoint[b] < end) {
-                total += model.bodyMass[b];
-            }
-        }
-        for (int j = joint; j < end; j++) {
-            total += boneMass(j);
-        }
-        return total;
+        return CenterOfMass.mass(this, joint, subtreeEnd(joint));
     }
 
     /** {@link #centerOfMassJacobian} of joint {@code joint}'s subtree's centre of mass. */
     public void subtreeCenterOfMassJacobian(int joint, double[] columns, int stride, int offset) {
-        update();
-        if (framesPending || ballAxesStale) {
-            settle();
-        }
-        CenterOfMass.jacobian(this, columns, stride, offset, joint, subtreeEnd(joint));
+        centerOfMassJacobian(columns, stride, offset, joint, subtreeEnd(joint));
     }
 
     /** The centre of mass's Jacobian: three rows a joint, at {@code stride · j + offset}; per radian (metre). */
     public void centerOfMassJacobian(double[] columns, int stride, int offset) {
+        centerOfMassJacobian(columns, stride, offset, -1, size);
+    }
+
+    private void centerOfMassJacobian(double[] columns, int stride, int offset, int from, int to) {
         update();
         if (framesPending || ballAxesStale) {
             settle();
         }
-        CenterOfMass.jacobian(this, columns, stride, offset);
+        CenterOfMass.jacobian(this, columns, stride, offset, from, to);
     }
 
     /** @return the joint's speed limit, radians (metres) a second; +∞ where none is set */
@@ -1328,6 +1309,11 @@ public final class KinematicTree {
     /** After {@link #update()}: element {@code (row, column)} of effector {@code effector}'s orientation. */
     public double effectorRotation(int effector, int row, int column) {
         return effectorRotation[9 * effector + 3 * row + column];
+    }
+
+    /** After {@link #update()}: effector {@code effector}'s orientation, row-major, into {@code out} at {@code at}. */
+    public void copyEffectorRotation(int effector, double[] out, int at) {
+        System.arraycopy(effectorRotation, 9 * effector, out, at, 9);
     }
 
     /**

@@ -85,6 +85,14 @@ public final class Validation {
         }
     }
 
+    /** A goal on the centre of mass needs mass to aim at: {@code subject} ("the robot") has {@code mass}. */
+    public static void hasMass(String subject, double mass) {
+        if (!(mass > 0)) {
+            throw new IllegalStateException(subject + " has no mass, so no centre of mass to aim: give its links "
+                    + "<inertial> masses, or its bones Bone.setMass");
+        }
+    }
+
     public static int positiveCount(String name, int value) {
         if (value <= 0) {
             throw new IllegalArgumentException(name + " must be positive, was " + value);

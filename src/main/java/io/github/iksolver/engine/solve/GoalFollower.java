@@ -97,7 +97,6 @@ public final class GoalFollower {
     /** Whether plans come from an arm's closed form where it has one; the search for them, and its weights. */
     private boolean closedForm = true;
     private SolutionSearch closedForms;
-    private double[] ones = new double[0];
     private GoalSet lastTargets;
     private long lastTargetsRevision;
     private int windowFrames;
@@ -394,21 +393,13 @@ public final class GoalFollower {
         if (!closedForm) {
             return false;
         }
-        int n = planChain.size();
         if (closedForms == null) {
             closedForms = new SolutionSearch(planner, planStepper);
         }
-        if (!closedForms.answersByClosedForm(planChain, target, planSettings)) {
+        if (closedForms.nearestClosedForm(planChain, target, planSettings, start) == 0) {
             return false;
         }
-        if (ones.length < n) {
-            ones = new double[n];
-            java.util.Arrays.fill(ones, 1);
-        }
-        if (closedForms.searchClosedForm(planChain, target, planSettings, start, ones, 1) == 0) {
-            return false;
-        }
-        System.arraycopy(closedForms.solution(0), 0, plan, 0, n);
+        System.arraycopy(closedForms.solution(0), 0, plan, 0, planChain.size());
         solved = true;
         found = true;
         return true;

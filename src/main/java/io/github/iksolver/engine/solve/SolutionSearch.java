@@ -39,6 +39,8 @@ public final class SolutionSearch {
     private double[] start = new double[0];
     private double[] candidate = new double[0];
     private double[] reference = new double[0];
+    /** Every joint weighted alike, for {@link #nearestClosedForm}. */
+    private double[] unitWeights = new double[0];
     /** The closed form of the chain last searched (null where it has none), and what it was fitted to. */
     private ClosedForm arm;
     private KinematicTree fittedChain;
@@ -135,6 +137,23 @@ public final class SolutionSearch {
         System.arraycopy(near, 0, reference, 0, n);
         count = 0;
         return closedForm(chain, goals, settings, weights, most);
+    }
+
+    /**
+     * The closed form's solution nearest {@code near}, every joint weighted alike, then {@link #solution}(0): 1, or 0
+     * where the closed form does not answer these goals ({@link #answersByClosedForm}) or no solution lies within
+     * the limits.
+     */
+    public int nearestClosedForm(KinematicTree chain, GoalSet goals, SolverSettings settings, double[] near) {
+        if (!answersByClosedForm(chain, goals, settings)) {
+            return 0;
+        }
+        int n = chain.size();
+        if (unitWeights.length < n) {
+            unitWeights = new double[n];
+            Arrays.fill(unitWeights, 1);
+        }
+        return searchClosedForm(chain, goals, settings, near, unitWeights, 1);
     }
 
     /**

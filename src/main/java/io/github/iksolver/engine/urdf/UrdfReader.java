@@ -80,12 +80,7 @@ public final class UrdfReader {
      */
     public static UrdfChain read(Path file, String baseLink, String... tipLinks) throws IOException {
         Validation.notNull("file", file);
-        return read(model(file), file, baseLink, tipLinks);
-    }
-
-    /** {@link #read(Path, String, String...)} from a model already read. */
-    public static UrdfChain read(Model model, Path file, String baseLink, String... tipLinks) throws UrdfReadException {
-        return read(model, file, false, baseLink, tipLinks);
+        return read(model(file), file, false, baseLink, tipLinks);
     }
 
     /**
@@ -125,18 +120,10 @@ public final class UrdfReader {
         return build(model, spanned, file, baseLink, tipLinks, false, floating);
     }
 
-    /** The whole robot: from its root link (the one link no joint has as child) to every leaf link. */
-    public static UrdfChain readWhole(Path file) throws IOException {
-        Validation.notNull("file", file);
-        return readWhole(model(file), file);
-    }
-
-    /** {@link #readWhole(Path)} from a model already read. */
-    public static UrdfChain readWhole(Model model, Path file) throws UrdfReadException {
-        return readWhole(model, file, false);
-    }
-
-    /** {@link #readWhole(Path)} from a model already read, on a floating base where {@code floating} is true. */
+    /**
+     * The whole robot: from its root link (the one link no joint has as child) to every leaf link, on a floating
+     * base where {@code floating} is true.
+     */
     public static UrdfChain readWhole(Model model, Path file, boolean floating) throws UrdfReadException {
         List<String> roots = new ArrayList<>();
         List<String> leaves = new ArrayList<>();

@@ -3,10 +3,12 @@ package io.github.iksolver.viewer.app;
 import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.CenterOfMassGoal;
 import io.github.iksolver.ik.JointSystem;
+import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.Camera;
 
 import java.util.List;
+import java.util.Locale;
 
 /**
  * How a robot stands in the robot window: the tips held as contacts where they stand (a humanoid's
@@ -68,10 +70,9 @@ final class Stance {
         return new Stance(held, balance, footLength, footWidth);
     }
 
-    /** Whether {@code method} can keep this stance: CCD and FABRIK pursue no goal on the centre of mass. */
-    boolean takes(io.github.iksolver.ik.SolverMethod method) {
-        return !balance || method != io.github.iksolver.ik.SolverMethod.CYCLIC_COORDINATE_DESCENT
-                && method != io.github.iksolver.ik.SolverMethod.FABRIK;
+    /** Whether {@code method} can keep this stance: balance needs a method that pursues the centre of mass. */
+    boolean takes(SolverMethod method) {
+        return !balance || method.pursuesCenterOfMass();
     }
 
     boolean isHeld(int k) {
@@ -141,7 +142,7 @@ final class Stance {
         double by = insideBy(centre[0], centre[1]);
         String state = by < -goal.getTolerance() ? "outside the support polygon" : by < EDGE
                 ? "held at the support polygon's edge" : "over the support polygon";
-        return String.format(java.util.Locale.ROOT, "balance %s (centre of mass over %.3f, %.3f)", state, centre[0],
+        return String.format(Locale.ROOT, "balance %s (centre of mass over %.3f, %.3f)", state, centre[0],
                 centre[1]);
     }
 
