@@ -38,7 +38,8 @@ class StanceTest {
         RobotScene scene = standing();
         Point3Df[] feet = {scene.effectorPosition(0), scene.effectorPosition(1)};
         Point3Df hand = scene.effectorPosition(2);
-        scene.setTarget(2, Point3Df.of(hand.getX() + 0.8, hand.getY(), hand.getZ() - 0.3), scene.targetOrientation(2));
+        Point3Df target = Point3Df.of(hand.getX() + 0.8, hand.getY(), hand.getZ() - 0.3);
+        scene.setTarget(2, target, scene.targetOrientation(2));
         StepStatus status = null;
         for (int frame = 0; frame < 600 && status != StepStatus.REACHED && status != StepStatus.UNREACHABLE; frame++) {
             status = scene.step();
@@ -47,6 +48,9 @@ class StanceTest {
                         "foot " + k + " held, frame " + frame);
             }
         }
+        // The hand went most of its way out, the feet and the balance holding it back from the rest.
+        double reached = scene.effectorPosition(2).distance(target);
+        assertTrue(reached < 0.2 * hand.distance(target), "the hand " + reached + " from its target, " + status);
         double[] centre = scene.system().getCenterOfMass();
         assertTrue(scene.stance().insideBy(centre[0], centre[1]) >= -1e-5, "over the feet: " + centre[0]);
         String balance = scene.hudLines(Double.NaN).get(scene.hudLines(Double.NaN).size() - 1);
