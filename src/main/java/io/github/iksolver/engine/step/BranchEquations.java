@@ -118,47 +118,29 @@ public final class BranchEquations {
         if (k == 1) {
             // One shared joint (a torso): S is the number 1 + u·w.
             int o = rows * shared[0];
-            double dot = 0;
             double sum = 0;
             for (int i = first; i < end; i++) {
-                dot += c[o + i] * y[i];
                 sum += c[o + i] * w[i];
             }
             oneShared = 1 + sum;
-            double coefficient = dot / (1 + sum);
-            for (int i = first; i < end; i++) {
-                y[i] -= w[i] * coefficient;
-            }
-            return true;
-        }
-        double[] matrix = capacitance.matrix(k);
-        for (int p = 0; p < k; p++) {
-            int o = rows * shared[p];
-            double dot = 0;
-            for (int i = first; i < end; i++) {
-                dot += c[o + i] * y[i];
-            }
-            t[p] = dot;
-            for (int q = p; q < k; q++) {
-                int base = q * rows;
-                double sum = 0;
-                for (int i = first; i < end; i++) {
-                    sum += c[o + i] * w[base + i];
+        } else {
+            double[] matrix = capacitance.matrix(k);
+            for (int p = 0; p < k; p++) {
+                int o = rows * shared[p];
+                for (int q = p; q < k; q++) {
+                    int base = q * rows;
+                    double sum = 0;
+                    for (int i = first; i < end; i++) {
+                        sum += c[o + i] * w[base + i];
+                    }
+                    matrix[p * k + q] = (p == q ? 1 : 0) + sum;
                 }
-                matrix[p * k + q] = (p == q ? 1 : 0) + sum;
+            }
+            if (!capacitance.factor(0)) {
+                return false;
             }
         }
-        if (!capacitance.factor(0)) {
-            return false;
-        }
-        capacitance.solve(t, 0, s);
-        for (int p = 0; p < k; p++) {
-            int base = p * rows;
-            double coefficient = s[p];
-            for (int i = first; i < end; i++) {
-                y[i] -= w[base + i] * coefficient;
-            }
-        }
+        correct(equations, y);
         return true;
     }
 
@@ -176,25 +158,32 @@ public final class BranchEquations {
      * blocks, {@code W} and {@code S} already factored.
      */
     void solveAgain(StepEquations equations, double[] rhs, double[] out) {
+        System.arraycopy(rhs, lastFirst, out, lastFirst, lastEnd - lastFirst);
+        blockSolve(equations, lastFirstGoal, lastLastGoal, out, 0);
+        if (lastShared > 0) {
+            correct(equations, out);
+        }
+    }
+
+    /**
+     * {@code v ← v − W S⁻¹ Uᵀ v} over the last solve's rows, with its {@code W} and {@code S}
+     * factored: the shared joints' part of the Woodbury identity, once {@code v} is {@code D⁻¹ r}.
+     */
+    private void correct(StepEquations equations, double[] v) {
         int first = lastFirst;
         int end = lastEnd;
         int k = lastShared;
-        System.arraycopy(rhs, first, out, first, end - first);
-        blockSolve(equations, lastFirstGoal, lastLastGoal, out, 0);
-        if (k == 0) {
-            return;
-        }
         double[] c = equations.columns;
         int rows = equations.rows;
         if (k == 1) {
             int o = rows * shared[0];
             double dot = 0;
             for (int i = first; i < end; i++) {
-                dot += c[o + i] * out[i];
+                dot += c[o + i] * v[i];
             }
             double coefficient = dot / oneShared;
             for (int i = first; i < end; i++) {
-                out[i] -= w[i] * coefficient;
+                v[i] -= w[i] * coefficient;
             }
             return;
         }
@@ -202,7 +191,7 @@ public final class BranchEquations {
             int o = rows * shared[p];
             double dot = 0;
             for (int i = first; i < end; i++) {
-                dot += c[o + i] * out[i];
+                dot += c[o + i] * v[i];
             }
             t[p] = dot;
         }
@@ -211,7 +200,7 @@ public final class BranchEquations {
             int base = p * rows;
             double coefficient = s[p];
             for (int i = first; i < end; i++) {
-                out[i] -= w[base + i] * coefficient;
+                v[i] -= w[base + i] * coefficient;
             }
         }
     }
