@@ -48,9 +48,9 @@ public final class CenterOfMassGoal {
      * @throws IllegalArgumentException if a coordinate is not finite or beyond the float range
      */
     public static CenterOfMassGoal at(double x, double y, double z) {
-        coordinate("x", x);
-        coordinate("y", y);
-        coordinate("z", z);
+        Goal.coordinate("x", x);
+        Goal.coordinate("y", y);
+        Goal.coordinate("z", z);
         return new CenterOfMassGoal(x, y, z, false, null, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
     }
 
@@ -61,8 +61,8 @@ public final class CenterOfMassGoal {
      * @throws IllegalArgumentException if a coordinate is not finite or beyond the float range
      */
     public static CenterOfMassGoal over(double x, double y) {
-        coordinate("x", x);
-        coordinate("y", y);
+        Goal.coordinate("x", x);
+        Goal.coordinate("y", y);
         return new CenterOfMassGoal(x, y, 0, true, null, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
     }
 
@@ -83,17 +83,10 @@ public final class CenterOfMassGoal {
                     + groundPoints.length + " values");
         }
         for (int i = 0; i < groundPoints.length; i++) {
-            coordinate("groundPoints[" + i + "]", groundPoints[i]);
+            Goal.coordinate("groundPoints[" + i + "]", groundPoints[i]);
         }
         double[] hull = SupportPolygon.hull(groundPoints.clone());
         return new CenterOfMassGoal(hull[0], hull[1], 0, true, hull, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
-    }
-
-    /** As a {@link Goal}'s coordinates: finite and within the float range, so that no square overflows. */
-    private static void coordinate(String name, double value) {
-        if (!(Math.abs(value) <= Float.MAX_VALUE)) {
-            throw new IllegalArgumentException(name + " must be finite and within the float range, was " + value);
-        }
     }
 
     /**
@@ -103,9 +96,7 @@ public final class CenterOfMassGoal {
      * @throws IllegalArgumentException if the tolerance is not positive and finite
      */
     public CenterOfMassGoal withTolerance(double distance) {
-        if (!(distance > 0) || distance == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException("distance must be positive and finite, was " + distance);
-        }
+        Validation.positive("distance", distance);
         return new CenterOfMassGoal(x, y, z, onGround, support, distance, weight, priority);
     }
 
@@ -116,9 +107,7 @@ public final class CenterOfMassGoal {
      * @throws IllegalArgumentException if the weight is not positive and finite
      */
     public CenterOfMassGoal withWeight(double weight) {
-        if (!(weight > 0) || weight == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException("weight must be positive and finite, was " + weight);
-        }
+        Validation.positive("weight", weight);
         return new CenterOfMassGoal(x, y, z, onGround, support, tolerance, weight, priority);
     }
 
@@ -128,10 +117,7 @@ public final class CenterOfMassGoal {
      * @throws IllegalArgumentException if the priority is not from 0 to {@link Goal#MAX_PRIORITY}
      */
     public CenterOfMassGoal withPriority(int priority) {
-        if (priority < 0 || priority > Goal.MAX_PRIORITY) {
-            throw new IllegalArgumentException("priority must be from 0 to " + Goal.MAX_PRIORITY + ", was "
-                    + priority);
-        }
+        Goal.checkPriority(priority);
         return new CenterOfMassGoal(x, y, z, onGround, support, tolerance, weight, priority);
     }
 

@@ -179,7 +179,8 @@ public final class Goal {
         return pose(x, y, z, q[0], q[1], q[2], q[3]);
     }
 
-    private static double coordinate(String name, double value) {
+    /** A goal's coordinate (this one's, a {@link CenterOfMassGoal}'s): finite and within the float range. */
+    static double coordinate(String name, double value) {
         if (!(Math.abs(value) <= Float.MAX_VALUE)) {
             throw new IllegalArgumentException(name + " must be finite and within the float range, was " + value);
         }
@@ -187,6 +188,13 @@ public final class Goal {
     }
 
     /** The unit float quaternion nearest {@code (w, x, y, z)}, for {@link #getOrientation()}. */
+    /** A goal's priority level (this one's, a {@link CenterOfMassGoal}'s): from 0 to {@link #MAX_PRIORITY}. */
+    static void checkPriority(int priority) {
+        if (priority < 0 || priority > MAX_PRIORITY) {
+            throw new IllegalArgumentException("priority must be from 0 to " + MAX_PRIORITY + ", was " + priority);
+        }
+    }
+
     private static Quaternion rounded(double w, double x, double y, double z) {
         double length = Math.sqrt(w * w + x * x + y * y + z * z);
         return new Quaternion((float) (w / length), (float) (x / length), (float) (y / length), (float) (z / length));
@@ -236,9 +244,7 @@ public final class Goal {
      * @throws IllegalArgumentException if the weight is not positive and finite
      */
     public Goal withWeight(double weight) {
-        if (!(weight > 0) || weight == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException("weight must be positive and finite, was " + weight);
-        }
+        Validation.positive("weight", weight);
         return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, axisTolerances,
                 weight,
                 priority);
@@ -252,9 +258,7 @@ public final class Goal {
      * @throws IllegalArgumentException if the priority is out of that range
      */
     public Goal withPriority(int priority) {
-        if (priority < 0 || priority > MAX_PRIORITY) {
-            throw new IllegalArgumentException("priority must be from 0 to " + MAX_PRIORITY + ", was " + priority);
-        }
+        checkPriority(priority);
         return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, axisTolerances,
                 weight,
                 priority);
