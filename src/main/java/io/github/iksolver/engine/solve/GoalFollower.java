@@ -28,6 +28,10 @@ import io.github.iksolver.engine.step.TaskStepper;
  * helped and holding still where they had stalled outright. Deterministic (the plans use a work
  * bound and a fixed seed, never the clock) and allocation-free per frame once its arrays fit the
  * chain; a plan is sought at most once per stall.
+ *
+ * <p>Longer than most classes here because a frame's decision is one state machine: stepping,
+ * seeking a plan in slices, heading along it, resting, with the speed limits and the held goals
+ * applied to whichever frame it is; split, each part would need the whole state.
  */
 public final class GoalFollower {
     /** What a frame did: the API's {@code StepStatus}, one for one. */

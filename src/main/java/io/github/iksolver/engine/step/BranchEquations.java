@@ -12,6 +12,10 @@ import io.github.iksolver.engine.linalg.DenseCholesky;
  * eigenvalues are at least 1 and {@code D ≥ λ²I}, so the solve is as well conditioned as the
  * dense one. Used for a damped step ({@code λ > 0}) when the shared joints are fewer than half
  * the rows; otherwise the caller solves the dense system. Allocation-free once grown.
+ *
+ * <p>Longer than most classes here for its unrolled kernels: the Gram sums, factorings and solves
+ * of the 3 × 3 and 6 × 6 blocks written out in registers (by {@code src/test/scripts/unrolled-blocks.py}),
+ * which the step's hot path needs and which belong with the one structure they serve.
  */
 public final class BranchEquations {
     private double[] blocks = new double[0];

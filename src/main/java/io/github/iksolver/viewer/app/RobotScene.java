@@ -30,6 +30,10 @@ import java.util.Locale;
  * Each frame moves the robot one {@code moveToTarget()} step toward all its targets.
  *
  * <p>Confined to one thread (the window's event thread, or the thread that renders an image).
+ *
+ * <p>Longer than most classes here as the one owner of what the window shows and the keys change:
+ * the robot, its targets and selection, the view and the heads-up lines; the shapes
+ * ({@link RobotShapes}), the stance ({@code Stance}) and the options stand apart.
  */
 public final class RobotScene implements SimulatedScene {
     static final int WIDTH = 800;
