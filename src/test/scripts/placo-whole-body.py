@@ -38,22 +38,15 @@ solver = placo.KinematicsSolver(robot)
 solver.mask_fbase(False)
 solver.enable_joint_limits(True)
 tasks = {}
-for frame in held:
-    if points:
-        t = solver.add_position_task(frame, np.zeros(3))
-        t.configure(frame, "hard", 1.0)
-    else:
-        t = solver.add_frame_task(frame, np.eye(4))
-        t.configure(frame, "hard", 1.0, 1.0)
-    tasks[frame] = t
-for frame in placed:
-    if points:
-        t = solver.add_position_task(frame, np.zeros(3))
-        t.configure(frame, "soft", 1.0)
-    else:
-        t = solver.add_frame_task(frame, np.eye(4))
-        t.configure(frame, "soft", 1.0, 1.0)
-    tasks[frame] = t
+for frames, kind in ((held, "hard"), (placed, "soft")):
+    for frame in frames:
+        if points:
+            t = solver.add_position_task(frame, np.zeros(3))
+            t.configure(frame, kind, 1.0)
+        else:
+            t = solver.add_frame_task(frame, np.eye(4))
+            t.configure(frame, kind, 1.0, 1.0)
+        tasks[frame] = t
 com = solver.add_com_polygon_constraint(clockwise, 0.0)
 com.configure("com", "hard", 1.0)
 solver.add_regularization_task(1e-6)
