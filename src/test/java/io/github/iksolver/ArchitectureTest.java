@@ -36,8 +36,8 @@ class ArchitectureTest {
      * engine lies between {@code math} and the API package {@code ik} that faces it; the viewer's
      * helpers below its API package, its applications above.
      */
-    static final List<String> LAYERS = List.of("math", "engine.linalg", "engine.kinematics", "engine.closedform",
-            "engine.goals",
+    static final List<String> LAYERS = List.of("math", "engine.numbers", "engine.linalg", "engine.kinematics",
+            "engine.closedform", "engine.goals",
             "engine.step", "engine.coordinatedescent", "engine.fabrik", "engine.solve", "engine.xml", "engine.urdf",
             "ik", "viewer.arrays", "viewer.files", "viewer.text", "viewer.projection", "viewer.collada", "viewer",
             "viewer.app", "cli");

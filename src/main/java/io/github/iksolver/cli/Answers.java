@@ -1,8 +1,12 @@
 package io.github.iksolver.cli;
 
+import io.github.iksolver.engine.numbers.ShortestDecimal;
 import io.github.iksolver.ik.IkSolver;
 
-/** How an answer is written: a line of {@code name=value} words, or a JSON object. */
+/**
+ * How an answer is written: a line of {@code name=value} words, or a JSON object; each number the
+ * shortest decimal that reads back as the same double ({@link ShortestDecimal}).
+ */
 final class Answers {
     private Answers() {
     }
@@ -30,21 +34,29 @@ final class Answers {
         if (json) {
             out.append("{\"status\":\"").append(status).append("\",\"joints\":{");
             for (int j = 0; j < names.length; j++) {
-                out.append(j == 0 ? "" : ",").append(names[j]).append(':').append(values[j]);
+                ShortestDecimal.append(out.append(j == 0 ? "" : ",").append(names[j]).append(':'), values[j]);
             }
-            out.append("},\"values\":[");
-            for (int j = 0; j < values.length; j++) {
-                out.append(j == 0 ? "" : ",").append(values[j]);
-            }
-            out.append("],\"position_error\":").append(positionError).append(",\"orientation_error\":")
-                    .append(orientationError).append('}');
+            out.append("},\"values\":");
+            list(out, values);
+            ShortestDecimal.append(out.append(",\"position_error\":"), positionError);
+            ShortestDecimal.append(out.append(",\"orientation_error\":"), orientationError).append('}');
             return;
         }
         out.append(status);
         for (int j = 0; j < names.length; j++) {
-            out.append(' ').append(names[j]).append('=').append(values[j]);
+            ShortestDecimal.append(out.append(' ').append(names[j]).append('='), values[j]);
         }
-        out.append(" position_error=").append(positionError).append(" orientation_error=").append(orientationError);
+        ShortestDecimal.append(out.append(" position_error="), positionError);
+        ShortestDecimal.append(out.append(" orientation_error="), orientationError);
+    }
+
+    /** Appends a JSON array of numbers. */
+    static void list(StringBuilder out, double[] numbers) {
+        out.append('[');
+        for (int i = 0; i < numbers.length; i++) {
+            ShortestDecimal.append(out.append(i == 0 ? "" : ","), numbers[i]);
+        }
+        out.append(']');
     }
 
     /**

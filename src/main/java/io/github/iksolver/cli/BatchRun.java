@@ -3,7 +3,6 @@ package io.github.iksolver.cli;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
@@ -74,7 +73,7 @@ final class BatchRun {
      *
      * @return how many lines got an error line instead of an answer
      */
-    static int run(JointSystem robot, IkSolver solver, BufferedReader reader, String source, int threads,
+    static int run(JointSystem robot, IkSolver solver, LineReader reader, String source, int threads,
                    boolean json, OutputStream out) throws IOException {
         BatchRun batch = new BatchRun(robot, solver, source, json);
         Thread[] started = new Thread[threads];
@@ -100,12 +99,12 @@ final class BatchRun {
         return batch.failed.get();
     }
 
-    private void read(BufferedReader reader, List<Chunk> chunks) throws IOException {
+    private void read(LineReader reader, List<Chunk> chunks) throws IOException {
         int number = 0;
         String[] lines = new String[CHUNK];
         int[] numbers = new int[CHUNK];
         int count = 0;
-        for (String line = reader.readLine(); line != null; line = reader.readLine()) {
+        for (String line = reader.next(); line != null; line = reader.next()) {
             number++;
             String text = line.strip();
             if (text.isEmpty() || text.startsWith("#")) {

@@ -1,5 +1,6 @@
 package io.github.iksolver.cli;
 
+import io.github.iksolver.engine.numbers.ShortestDecimal;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 
@@ -76,15 +77,18 @@ final class ForwardCommand {
 
     private static void write(StringBuilder out, boolean json, String tip, double[] position, double[] quaternion) {
         if (json) {
-            out.append("{\"tip\":").append(Answers.name(tip, true)).append(",\"position\":[").append(position[0])
-                    .append(',').append(position[1]).append(',').append(position[2]).append("],\"orientation\":[")
-                    .append(quaternion[0]).append(',').append(quaternion[1]).append(',').append(quaternion[2])
-                    .append(',').append(quaternion[3]).append("]}");
+            out.append("{\"tip\":").append(Answers.name(tip, true)).append(",\"position\":");
+            Answers.list(out, position);
+            out.append(",\"orientation\":");
+            Answers.list(out, quaternion);
+            out.append('}');
             return;
         }
-        out.append(Answers.name(tip, false)).append(" x=").append(position[0]).append(" y=").append(position[1])
-                .append(" z=").append(position[2]).append(" qw=").append(quaternion[0]).append(" qx=")
-                .append(quaternion[1]).append(" qy=").append(quaternion[2]).append(" qz=").append(quaternion[3]);
+        out.append(Answers.name(tip, false));
+        String[] names = {" x=", " y=", " z=", " qw=", " qx=", " qy=", " qz="};
+        for (int i = 0; i < names.length; i++) {
+            ShortestDecimal.append(out.append(names[i]), i < 3 ? position[i] : quaternion[i - 3]);
+        }
     }
 
     private static Options parse(String[] args) throws UsageException {

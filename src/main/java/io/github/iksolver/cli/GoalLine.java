@@ -1,5 +1,6 @@
 package io.github.iksolver.cli;
 
+import io.github.iksolver.engine.numbers.DecimalNumbers;
 import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 
@@ -114,11 +115,11 @@ record GoalLine(Goal[] goals, double[] start) {
         int i = 0;
         int length = text.length();
         while (i < length) {
-            while (i < length && Character.isWhitespace(text.charAt(i))) {
+            while (i < length && space(text.charAt(i))) {
                 i++;
             }
             int start = i;
-            while (i < length && !Character.isWhitespace(text.charAt(i))) {
+            while (i < length && !space(text.charAt(i))) {
                 i++;
             }
             if (i > start) {
@@ -126,6 +127,11 @@ record GoalLine(Goal[] goals, double[] start) {
             }
         }
         return words.toArray(new String[0]);
+    }
+
+    /** {@link Character#isWhitespace}, with the printable ASCII letters a batch is made of told apart at once. */
+    private static boolean space(char c) {
+        return (c <= ' ' || c >= 0x80) && Character.isWhitespace(c);
     }
 
     private static void requireOneGoal(Goal goal, String option, String tip) throws UsageException {
@@ -146,14 +152,21 @@ record GoalLine(Goal[] goals, double[] start) {
 
     /** Comma-separated finite numbers, {@code count} of them (any number for -1), each within ±{@code limit}. */
     static double[] numbers(String option, String value, int count, double limit) throws UsageException {
-        String[] parts = value.split(",", -1);
-        if (count >= 0 && parts.length != count) {
+        int parts = 1;
+        for (int i = value.indexOf(','); i >= 0; i = value.indexOf(',', i + 1)) {
+            parts++;
+        }
+        if (count >= 0 && parts != count) {
             throw new UsageException(option + " takes " + count + " comma-separated numbers, was " + value);
         }
-        double[] numbers = new double[parts.length];
-        for (int i = 0; i < parts.length; i++) {
+        double[] numbers = new double[parts];
+        int from = 0;
+        for (int i = 0; i < parts; i++) {
+            int end = value.indexOf(',', from);
+            String part = value.substring(from, end < 0 ? value.length() : end).trim();
+            from = end + 1;
             try {
-                numbers[i] = Double.parseDouble(parts[i].trim());
+                numbers[i] = DecimalNumbers.parse(part);
             } catch (NumberFormatException e) {
                 throw new UsageException(option + " takes numbers, was " + value);
             }

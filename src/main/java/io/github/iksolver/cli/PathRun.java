@@ -4,7 +4,6 @@ import io.github.iksolver.ik.CartesianPath;
 import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.util.ArrayList;
@@ -28,12 +27,12 @@ final class PathRun {
      * @return whether the path was complete
      * @throws UsageException for a line that is not a goal (naming its number), or no waypoint
      */
-    static boolean run(IkSolver solver, String[] names, BufferedReader reader, double[] start, double[] steps,
+    static boolean run(IkSolver solver, String[] names, LineReader reader, double[] start, double[] steps,
             double jointStep, boolean json, PrintStream out) throws IOException, UsageException {
         List<Goal> waypoints = new ArrayList<>();
         String line;
         int number = 0;
-        while ((line = reader.readLine()) != null) {
+        while ((line = reader.next()) != null) {
             number++;
             int hash = line.indexOf('#');
             String[] words = GoalLine.words(hash >= 0 ? line.substring(0, hash) : line);

@@ -3,12 +3,9 @@ package io.github.iksolver.cli;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -217,14 +214,17 @@ public final class SolveCommand {
     private static int batch(JointSystem robot, IkSolver solver, Options options, InputStream in, PrintStream out)
             throws UsageException {
         String source = options.batch;
-        try (BufferedReader reader = source.equals("-")
-                ? new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8), 1 << 16)
-                : Files.newBufferedReader(Path.of(source), StandardCharsets.UTF_8)) {
-            return BatchRun.run(robot, solver, reader, source, options.threads, options.json, out);
+        try (InputStream lines = open(source, in)) {
+            return BatchRun.run(robot, solver, new LineReader(lines), source, options.threads, options.json, out);
         } catch (IOException e) {
             throw new UsageException("--batch " + source + ": " + (e instanceof java.nio.file.NoSuchFileException
                     ? "no such file" : e.getMessage()));
         }
+    }
+
+    /** The file named, or standard input for {@code -}. */
+    private static InputStream open(String source, InputStream in) throws IOException {
+        return source.equals("-") ? in : Files.newInputStream(Path.of(source));
     }
 
     /** Follows a path; returns whether it was complete. */
@@ -244,10 +244,8 @@ public final class SolveCommand {
             names[j] = Answers.name(robot.get(j).getName(), options.json);
         }
         String source = options.path;
-        try (BufferedReader reader = source.equals("-")
-                ? new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8), 1 << 16)
-                : Files.newBufferedReader(Path.of(source), StandardCharsets.UTF_8)) {
-            return PathRun.run(solver, names, reader, start, steps, jointStep, options.json, out);
+        try (InputStream lines = open(source, in)) {
+            return PathRun.run(solver, names, new LineReader(lines), start, steps, jointStep, options.json, out);
         } catch (IOException e) {
             throw new UsageException("--path " + source + ": " + (e instanceof java.nio.file.NoSuchFileException
                     ? "no such file" : e.getMessage()));

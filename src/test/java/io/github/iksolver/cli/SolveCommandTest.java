@@ -277,6 +277,26 @@ class SolveCommandTest {
     }
 
     @Test
+    void aByteThatIsNotUtf8SpoilsOnlyItsOwnLineAndEveryLineEndIsRead() throws Exception {
+        String good = "--position 0.3,0.1,0.4";
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        bytes.writeBytes((good + "\r\n" + good + ",0.5").getBytes(StandardCharsets.US_ASCII));
+        bytes.write(0xff);
+        bytes.writeBytes(("\r" + good + "\n\n" + good).getBytes(StandardCharsets.US_ASCII));
+        Path file = folder.resolve("windows.txt");
+        Files.write(file, bytes.toByteArray());
+        String[] result = run("", with(UR5, "--batch", file.toString()));
+        assertEquals("1", result[0], result[2]);
+        String[] lines = result[1].split("\n");
+        String single = run("", with(UR5, good.split(" ")))[1].trim();
+        assertEquals(4, lines.length, result[1]);
+        assertEquals(single, lines[0]);
+        assertTrue(lines[1].startsWith("ERROR line=2 ") && lines[1].contains("--position takes"), lines[1]);
+        assertEquals(single, lines[2], "line 3, after a lone carriage return");
+        assertEquals(single, lines[3], "line 5, after a blank line 4, with no line end of its own");
+    }
+
+    @Test
     void aBatchWritesTheSameBytesOnOneThreadOrTwo() throws Exception {
         IkSolver solver = Robots.ur5().newSolver();
         Random random = new Random(12);

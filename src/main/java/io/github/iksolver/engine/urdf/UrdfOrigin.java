@@ -1,5 +1,7 @@
 package io.github.iksolver.engine.urdf;
 
+import io.github.iksolver.engine.numbers.DecimalNumbers;
+
 /**
  * The rotation of a URDF {@code <origin>}, as both readers take it: {@code rpy} (roll about x, then
  * pitch about y, then yaw about z, in fixed axes) or, from {@code <robot version="1.1">} on,

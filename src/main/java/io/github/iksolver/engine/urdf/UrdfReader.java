@@ -3,6 +3,7 @@ package io.github.iksolver.engine.urdf;
 import io.github.iksolver.engine.kinematics.BallRotation;
 import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.kinematics.Validation;
+import io.github.iksolver.engine.numbers.DecimalNumbers;
 
 import java.io.FileInputStream;
 import java.io.FileNotFoundException;

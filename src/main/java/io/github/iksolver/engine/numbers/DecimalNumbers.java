@@ -1,4 +1,4 @@
-package io.github.iksolver.engine.urdf;
+package io.github.iksolver.engine.numbers;
 
 /**
  * Reads decimal numbers as {@link Double#parseDouble} does, to the same bit, faster for the plain
@@ -25,7 +25,7 @@ public final class DecimalNumbers {
     }
 
     /** @throws NumberFormatException as {@link Double#parseDouble} does */
-    static double parse(String text) {
+    public static double parse(String text) {
         int length = text.length();
         int i = 0;
         boolean negative = false;

@@ -1,4 +1,4 @@
-package io.github.iksolver.engine.urdf;
+package io.github.iksolver.engine.numbers;
 
 import org.junit.jupiter.api.Test;
 
