@@ -4,6 +4,7 @@ import io.github.iksolver.engine.numbers.DecimalNumbers;
 import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 
+import java.nio.charset.StandardCharsets;
 import java.util.List;
 
 /**
@@ -160,13 +161,23 @@ record GoalLine(Goal[] goals, double[] start) {
             throw new UsageException(option + " takes " + count + " comma-separated numbers, was " + value);
         }
         double[] numbers = new double[parts];
+        // Read from bytes: a character beyond Latin-1 becomes '?', no number either way.
+        byte[] bytes = value.getBytes(StandardCharsets.ISO_8859_1);
         int from = 0;
         for (int i = 0; i < parts; i++) {
             int end = value.indexOf(',', from);
-            String part = value.substring(from, end < 0 ? value.length() : end).trim();
+            int to = end < 0 ? bytes.length : end;
+            int start = from;
             from = end + 1;
+            // Trimmed as String.trim trims.
+            while (start < to && (bytes[start] & 0xff) <= ' ') {
+                start++;
+            }
+            while (to > start && (bytes[to - 1] & 0xff) <= ' ') {
+                to--;
+            }
             try {
-                numbers[i] = DecimalNumbers.parse(part);
+                numbers[i] = DecimalNumbers.parse(bytes, start, to);
             } catch (NumberFormatException e) {
                 throw new UsageException(option + " takes numbers, was " + value);
             }

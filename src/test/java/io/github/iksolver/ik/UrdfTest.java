@@ -186,7 +186,8 @@ class UrdfTest {
         assertRefused(IllegalArgumentException.class, "'nowhere'", links + ab, "a", "nowhere");
         assertRefused(IllegalArgumentException.class, "no chain", links + ab + joint("j2", "revolute", "a", "c", limit),
                 "b", "c");
-        assertRefused(IllegalArgumentException.class, "cycle", links + joint("j1", "revolute", "b", "c", limit)
+        assertRefused(IllegalArgumentException.class, "cycle through link 'c'", links
+                + joint("j1", "revolute", "b", "c", limit)
                 + joint("j2", "revolute", "c", "b", limit), "a", "c");
     }
 

@@ -17,15 +17,25 @@ import java.util.Map;
  */
 public final class LinkPlacements {
     /** No links: a system built from bones. */
-    public static final LinkPlacements NONE = new LinkPlacements();
+    public static final LinkPlacements NONE = new LinkPlacements(0);
 
-    private final List<String> names = new ArrayList<>();
+    private final List<String> names;
     /** The names in the file's order, for {@link #names()}; the placing order until {@link #orderAs} is called. */
-    private List<String> ordered = names;
-    private final Map<String, Integer> index = new HashMap<>();
-    private int[] joints = new int[8];
+    private List<String> ordered;
+    private final Map<String, Integer> index;
+    private int[] joints;
     /** Per link: a row-major rotation (9) and a translation (3), from the link to its joint's frame. */
-    private double[] offsets = new double[96];
+    private double[] offsets;
+
+    /** Room for {@code links} links at once, so that a robot of thousands is not placed into growing tables. */
+    LinkPlacements(int links) {
+        int room = Math.max(8, links);
+        names = new ArrayList<>(room);
+        ordered = names;
+        index = new HashMap<>(2 * room);
+        joints = new int[room];
+        offsets = new double[12 * room];
+    }
 
     /**
      * Places {@code link} on {@code joint}'s frame (-1: the base) at {@code rotation} and {@code translation}; a link

@@ -41,6 +41,10 @@ public final class UrdfOrigin {
      * @throws IllegalArgumentException saying what is wrong with the rotation's attributes
      */
     public static double[] rotation(XmlElement origin, boolean quaternions) {
+        double[] angles = new double[3];
+        if (origin.numbers("rpy", angles) == 3 && origin.numbers("quat_xyzw", new double[4]) == 0) {
+            return UrdfReader.rollPitchYaw(angles);
+        }
         String rpy = origin.attribute("rpy").trim();
         String quaternion = origin.attribute("quat_xyzw").trim();
         if (quaternion.isEmpty()) {
@@ -77,6 +81,12 @@ public final class UrdfOrigin {
      *     another count, or a value that is not a finite number
      */
     public static double[] numbers(XmlElement element, String attribute, int count, double[] fallback) {
+        double[] read = new double[count];
+        int found = element.numbers(attribute, read);
+        if (found == count || found == 0 && fallback != null) {
+            return found == count ? read : fallback;
+        }
+        // Missing without a fallback, or not that many finite numbers: the text says which.
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             if (fallback == null) {

@@ -107,7 +107,7 @@ public final class UrdfReader {
                 throw new IllegalArgumentException("link '" + link + "' is not in " + file);
             }
         }
-        Set<JointElement> spanned = jointSet();
+        Set<JointElement> spanned = jointSet(model);
         for (String tip : tipLinks) {
             for (JointElement joint : path(model.parentJointOf(), baseLink, tip)) {
                 if (isFree(joint)) {
@@ -150,7 +150,7 @@ public final class UrdfReader {
         // Another floating or planar joint and what hangs from it are left out (placed at rest,
         // like links a system does not span): the rest of the robot is still a robot. One walk
         // down, not one up from every link: a chain of thousands would make that quadratic.
-        Set<JointElement> all = jointSet();
+        Set<JointElement> all = jointSet(model);
         Set<String> tips = new HashSet<>();
         java.util.ArrayDeque<String> stack = new java.util.ArrayDeque<>();
         stack.push(base);
@@ -187,8 +187,9 @@ public final class UrdfReader {
      * A set of joints by identity: a record's own hashCode is bootstrapped through invokedynamic
      * on first use, which costs a cold load tens of milliseconds.
      */
-    private static Set<JointElement> jointSet() {
-        return Collections.newSetFromMap(new IdentityHashMap<>());
+    /** A set of joints by identity, sized for every joint of the model at once (growing one of ten thousand cost). */
+    private static Set<JointElement> jointSet(Model model) {
+        return Collections.newSetFromMap(new IdentityHashMap<>(model.joints().size()));
     }
 
     private static List<String> concat(String first, String[] rest) {
@@ -370,12 +371,12 @@ public final class UrdfReader {
     /** The joints from the base to the tip, in order. */
     private static List<JointElement> path(Map<String, JointElement> parentJointOf, String base, String tip) {
         List<JointElement> path = new ArrayList<>();
-        Set<String> seen = new HashSet<>();
         String link = tip;
         while (!link.equals(base)) {
-            if (!seen.add(link)) {
+            if (path.size() > parentJointOf.size()) {
+                // More joints than the file has: some link came round again (each link has one parent joint).
                 throw new IllegalArgumentException("the joints above link '" + tip + "' form a cycle through link '"
-                        + link + "'");
+                        + cycleLink(parentJointOf, tip) + "'");
             }
             JointElement joint = parentJointOf.get(link);
             if (joint == null) {
@@ -387,6 +388,16 @@ public final class UrdfReader {
         }
         Collections.reverse(path);
         return path;
+    }
+
+    /** The first link met twice going up from {@code tip}: where the cycle above it closes. */
+    private static String cycleLink(Map<String, JointElement> parentJointOf, String tip) {
+        Set<String> seen = new HashSet<>();
+        String link = tip;
+        while (seen.add(link)) {
+            link = parentJointOf.get(link).parent();
+        }
+        return link;
     }
 
     /**
@@ -476,9 +487,9 @@ public final class UrdfReader {
         final List<String> names = new ArrayList<>();
         final Map<String, Integer> tipIndex = new HashMap<>();
         final Step[] tipSteps;
-        final LinkPlacements placements = new LinkPlacements();
+        final LinkPlacements placements;
         final java.util.ArrayDeque<Step> stack = new java.util.ArrayDeque<>();
-        final Set<String> visited = new HashSet<>();
+        final Set<String> visited;
         public final Model model;
         final Set<JointElement> spanned;
         final Path file;
@@ -489,6 +500,10 @@ public final class UrdfReader {
             this.spanned = spanned;
             this.file = file;
             this.base = base;
+            // Sized for every link at once: growing sets of ten thousand was a good part of a big robot's read.
+            int links = model.links().size();
+            visited = new HashSet<>(2 * links);
+            placements = new LinkPlacements(links);
             tipSteps = new Step[tips.length];
             for (int i = 0; i < tips.length; i++) {
                 tipIndex.put(tips[i], i);
@@ -700,6 +715,12 @@ public final class UrdfReader {
 
     private static double number(XmlElement element, String attribute, double fallback, String where, String part)
             throws UrdfReadException {
+        double[] value = new double[1];
+        int read = element.numbers(attribute, value);
+        if (read != -1) {
+            return read == 1 ? value[0] : fallback;
+        }
+        // Not one finite number: the text says what it is instead.
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
@@ -709,6 +730,12 @@ public final class UrdfReader {
 
     private static double[] triple(XmlElement element, String attribute, double[] fallback, String where, String part)
             throws UrdfReadException {
+        double[] values = new double[3];
+        int read = element.numbers(attribute, values);
+        if (read != -1) {
+            return read == 3 ? values : fallback;
+        }
+        // Not three finite numbers: the text says what it is instead.
         String text = element.attribute(attribute).trim();
         if (text.isEmpty()) {
             return fallback;
@@ -717,7 +744,6 @@ public final class UrdfReader {
         if (parts.length != 3) {
             throw new UrdfReadException(where + part + " " + attribute + " needs three numbers, was '" + text + "'");
         }
-        double[] values = new double[3];
         for (int i = 0; i < 3; i++) {
             values[i] = parse(parts[i], where, part, text, attribute);
         }

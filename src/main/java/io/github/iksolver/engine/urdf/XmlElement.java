@@ -34,6 +34,14 @@ public final class XmlElement {
     }
 
     /**
+     * {@link XmlTree#attributeNumbers}: the attribute's numbers read from its bytes; 0 without it,
+     * -1 if it is not {@code into.length} finite numbers.
+     */
+    public int numbers(String name, double[] into) {
+        return tree.attributeNumbers(element, name, into);
+    }
+
+    /**
      * @return the child elements, in order: views made afresh at each call (nothing is cached, so that an element is
      *     as safe to share between threads as the tree it views, which nothing changes after it is read)
      */

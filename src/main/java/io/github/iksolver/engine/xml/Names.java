@@ -75,10 +75,29 @@ final class Names {
         return hash ^ (hash >>> 16);
     }
 
+    /** A string looked up and its number. */
+    private record Found(String text, int id) {
+    }
+
+    /**
+     * The strings last looked up, by the string's hash: a reader asks for the same few names (its
+     * literals, the same objects each time) tens of thousands of times, and an identity hit skips
+     * the map. Each slot is one immutable pair, so threads that query one tree at once (the links
+     * of a robot read by several) each see a whole pair or another, never a text with the wrong number.
+     */
+    private final Found[] recent = new Found[32];
+
     /** @return the number of the name, or {@link #UNUSED} */
     int find(String text) {
+        int slot = text.hashCode() & (recent.length - 1);
+        Found last = recent[slot];
+        if (last != null && last.text == text) {
+            return last.id;
+        }
         Integer id = byText.get(text);
-        return id == null ? UNUSED : id;
+        int found = id == null ? UNUSED : id;
+        recent[slot] = new Found(text, found);
+        return found;
     }
 
     String name(int id) {

@@ -1,5 +1,7 @@
 package io.github.iksolver.engine.xml;
 
+import io.github.iksolver.engine.numbers.DecimalNumbers;
+
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
@@ -176,6 +178,56 @@ public final class XmlTree {
             return new String(data, valueStartOf[index], end - valueStartOf[index], charset);
         }
         return decode(valueStartOf[index], ~end, false);
+    }
+
+    /**
+     * Reads the attribute's white-space separated numbers straight from its bytes into
+     * {@code into}, as {@link DecimalNumbers} reads them: a robot description is mostly such
+     * attributes, and making a string of each value and of each of its words was a good part of
+     * reading one in a fresh JVM.
+     *
+     * @return {@code into.length} when the value is that many finite numbers; 0 when the element
+     *     has no such attribute or its value is blank; -1 for anything else (another count, a word
+     *     that is not a finite number, a reference), which the caller reads from the
+     *     {@link #attribute} text to say what is wrong
+     */
+    public int attributeNumbers(int element, String name, double[] into) {
+        int index = attributeIndex(element, name);
+        if (index < 0) {
+            return 0;
+        }
+        int end = valueEndOf[index];
+        if (end < 0) {
+            return -1;
+        }
+        int count = 0;
+        int i = valueStartOf[index];
+        while (true) {
+            while (i < end && (data[i] == ' ' || data[i] == '\t' || data[i] == '\n' || data[i] == '\r')) {
+                i++;
+            }
+            if (i == end) {
+                return count == into.length || count == 0 ? count : -1;
+            }
+            int start = i;
+            while (i < end && data[i] > ' ') {
+                i++;
+            }
+            if (count == into.length) {
+                return -1;
+            }
+            double value;
+            try {
+                value = DecimalNumbers.parse(data, start, i);
+            } catch (NumberFormatException e) {
+                return -1;
+            }
+            if (!Double.isFinite(value) || i < end && data[i] != ' ' && data[i] != '\t' && data[i] != '\n'
+                    && data[i] != '\r') {
+                return -1;
+            }
+            into[count++] = value;
+        }
     }
 
     /** @return how many attributes the element has */
@@ -404,6 +456,11 @@ public final class XmlTree {
 
     /** Skips a comment, processing instruction or CDATA section at {@code at}: @return false if it is none. */
     private boolean markupOtherThanElement(int depth) throws XmlFormatException {
+        byte next = at + 1 < limit ? data[at + 1] : 0;
+        if (next != '!' && next != '?') {
+            // A start tag, as most are: none of the markup below begins otherwise.
+            return false;
+        }
         if (startsWith("<!--", at)) {
             at = end(find("-->", at), 3, "a comment");
         } else if (startsWith("<?", at)) {

@@ -6,6 +6,7 @@
  * <h2>Conventions</h2>
  * Elements are numbers in document order ({@code XmlTree.NONE} for none); content is a byte
  * range, turned into text only when asked. Malformed input is refused with an
- * {@code XmlFormatException} naming the line and column. Uses only the JDK.
+ * {@code XmlFormatException} naming the line and column. Uses {@code engine.numbers} and the
+ * JDK.
  */
 package io.github.iksolver.engine.xml;

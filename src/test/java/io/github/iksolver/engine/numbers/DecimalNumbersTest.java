@@ -8,7 +8,7 @@ import java.util.Random;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
-/** The fast decimal reader gives the JDK's double to the bit, on every form a number can take. */
+/** The fast decimal reader gives the JDK's double to the bit, on every form a number can take, from text or bytes. */
 class DecimalNumbersTest {
     private static void same(String text) {
         double expected;
@@ -16,10 +16,16 @@ class DecimalNumbersTest {
             expected = Double.parseDouble(text);
         } catch (NumberFormatException e) {
             assertThrows(NumberFormatException.class, () -> DecimalNumbers.parse(text), text);
+            byte[] bytes = text.getBytes(java.nio.charset.StandardCharsets.ISO_8859_1);
+            assertThrows(NumberFormatException.class, () -> DecimalNumbers.parse(bytes, 0, bytes.length), text);
             return;
         }
         assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(DecimalNumbers.parse(text)),
                 text);
+        // The same characters as a file's bytes, amid others.
+        byte[] bytes = ("x" + text + "y").getBytes(java.nio.charset.StandardCharsets.ISO_8859_1);
+        assertEquals(Double.doubleToRawLongBits(expected),
+                Double.doubleToRawLongBits(DecimalNumbers.parse(bytes, 1, bytes.length - 1)), text);
     }
 
     @Test

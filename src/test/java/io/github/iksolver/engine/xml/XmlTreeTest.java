@@ -56,6 +56,23 @@ class XmlTreeTest {
     }
 
     @Test
+    void anAttributesNumbersAreReadFromItsBytesOrLeftToItsText() throws Exception {
+        XmlTree tree = parse("<r a=' 0.1 -2\t3e-1\n' blank='  ' two='1 2' word='1 x 3' four='1 2 3 4' comma='1,2,3'"
+                + " reference='1 &#x32; 3' nan='NaN 1 2' huge='1e400 0 0' utf='1 2 \u00b3'/>");
+        double[] three = new double[3];
+        assertEquals(3, tree.attributeNumbers(0, "a", three));
+        assertEquals(Double.parseDouble("0.1"), three[0]);
+        assertEquals(-2.0, three[1]);
+        assertEquals(Double.parseDouble("3e-1"), three[2]);
+        assertEquals(0, tree.attributeNumbers(0, "missing", three), "no attribute");
+        assertEquals(0, tree.attributeNumbers(0, "blank", three), "white space only, as the text trimmed is empty");
+        for (String name : new String[] {"two", "word", "four", "comma", "reference", "nan", "huge", "utf"}) {
+            assertEquals(-1, tree.attributeNumbers(0, name, three), name + ": the text decides");
+        }
+        assertEquals(2, tree.attributeNumbers(0, "two", new double[2]));
+    }
+
+    @Test
     void anEmptyElementHasAnEmptyContentRange() throws Exception {
         XmlTree tree = parse("<a><b/></a>");
         assertEquals(tree.contentStart(1), tree.contentEnd(1));
