@@ -8,8 +8,9 @@ import java.nio.charset.StandardCharsets;
 import java.util.List;
 
 /**
- * The goals of one solve as the command line states them: for each tip, {@code --position x,y,z}
- * or {@code --pose x,y,z,qw,qx,qy,qz} with an optional {@code --tolerance METRES,RADIANS} after it,
+ * The goals of one solve as the command line states them: for each tip, {@code --position x,y,z},
+ * {@code --pose x,y,z,qw,qx,qy,qz} or {@code --gaze x,y,z,ax,ay,az} (the tip's own axis
+ * {@code a} pointed at the point) with an optional {@code --tolerance METRES,RADIANS} after it,
  * and an optional {@code --start v1,...}; on the command line itself, or as one line of a batch.
  * A robot of one tip takes its goal as it comes; with several, {@code --tip NAME} says whose goal
  * follows, and a tip without one is left free.
@@ -22,7 +23,7 @@ record GoalLine(Goal[] goals, double[] start) {
     static final double MAX_COORDINATE = 1e6;
 
     /** Options that belong to a goal, each taking one value. */
-    static final List<String> OPTIONS = List.of("--position", "--pose", "--start", "--tolerance");
+    static final List<String> OPTIONS = List.of("--position", "--pose", "--gaze", "--start", "--tolerance");
     /** The option that says whose goal follows, on a robot of several tips. */
     static final String TIP = "--tip";
 
@@ -78,6 +79,14 @@ record GoalLine(Goal[] goals, double[] start) {
                     // In double, as given: a float would round a target by up to ~6e-8 m at 1 m.
                     goals[tip] = Goal.pose(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
                 }
+                case "--gaze" -> {
+                    requireOneGoal(goals[tip], option, tips.get(tip));
+                    double[] p = numbers(option, value, 6, MAX_COORDINATE);
+                    if (p[3] == 0 && p[4] == 0 && p[5] == 0) {
+                        throw new UsageException("--gaze needs a non-zero axis ax,ay,az, was " + value);
+                    }
+                    goals[tip] = Goal.gaze(p[0], p[1], p[2], p[3], p[4], p[5]);
+                }
                 case "--start" -> {
                     UsageException.once(start != null, option);
                     start = numbers(option, value, -1, Double.MAX_VALUE);
@@ -105,7 +114,8 @@ record GoalLine(Goal[] goals, double[] start) {
             }
         }
         if (!any) {
-            throw new UsageException("a goal needs --position x,y,z or --pose x,y,z,qw,qx,qy,qz");
+            throw new UsageException(
+                    "a goal needs --position x,y,z, --pose x,y,z,qw,qx,qy,qz or --gaze x,y,z,ax,ay,az");
         }
         return new GoalLine(goals, start);
     }

@@ -38,7 +38,8 @@ public final class SolveCommand {
             "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK GOAL --tip LINK GOAL ... [--json]",
             "       java -jar iksolver.jar solve --urdf FILE --base LINK --tip LINK ... --batch FILE|- [--threads N] "
                     + "[--json]",
-            "  GOAL is --position x,y,z | --pose x,y,z,qw,qx,qy,qz (metres; a quaternion w first; read in double),",
+            "  GOAL is --position x,y,z | --pose x,y,z,qw,qx,qy,qz (metres; a quaternion w first; read in double)",
+            "          | --gaze x,y,z,ax,ay,az (the tip's own axis a pointed at the point; not on a --path),",
             "          with optional --tolerance METRES,RADIANS after it (default 1e-5,1e-4)",
             "          and --start v1,... (radians or metres, one per joint; default zeros within the limits)",
             "  --tip LINK      a tip; with several, each one's GOAL follows it, and a tip without one is free",

@@ -5,12 +5,14 @@ import io.github.iksolver.engine.kinematics.Orientations;
 import io.github.iksolver.engine.kinematics.Validation;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
 
 import java.util.Arrays;
 
 /**
  * What the end effector should reach: a position, an orientation, or both (a pose), in world
- * coordinates, and how close counts as reached. Immutable; build goals ahead and reuse them, so
+ * coordinates, or where it should look ({@link #gaze}: one of its axes pointed at a point), and
+ * how close counts as reached. Immutable; build goals ahead and reuse them, so
  * that solving allocates nothing.
  *
  * <p>Errors are measured in the world frame: the position error is {@code target − effector}; the
@@ -28,7 +30,7 @@ import java.util.Arrays;
  */
 public final class Goal {
     /** Default distance tolerance, in length units (metres for a URDF robot). */
-    public static final double DEFAULT_DISTANCE_TOLERANCE = 1e-5;
+    public static final double DEFAULT_DISTANCE_TOLERANCE = EffectorGoal.DEFAULT_DISTANCE_TOLERANCE;
     /** Default angle tolerance, in radians. */
     public static final double DEFAULT_ANGLE_TOLERANCE = EffectorGoal.DEFAULT_ANGLE_TOLERANCE;
     /** The lowest priority level a goal may have (levels run from 0, the highest, to this). */
@@ -46,13 +48,15 @@ public final class Goal {
     private final double[] axisTolerances;
     private final double weight;
     private final int priority;
+    /** A gaze's axis, unit, in the effector's frame; null for any other goal (then x, y, z are the position). */
+    private final double[] gazeAxis;
 
     /**
      * A new goal of the default tolerances, weight and priority; {@code rotation} is {@code orientation}'s, row-major.
      */
     private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double[] rotation) {
         this(hasPosition, x, y, z, orientation, rotation, DEFAULT_DISTANCE_TOLERANCE, DEFAULT_ANGLE_TOLERANCE, free(),
-                1, 0);
+                1, 0, null);
     }
 
     /**
@@ -61,7 +65,8 @@ public final class Goal {
      */
     private Goal(boolean hasPosition, double x, double y, double z, Quaternion orientation, double[] rotation,
                  double distanceTolerance, double angleTolerance, double[] axisTolerances, double weight,
-                         int priority) {
+                         int priority, double[] gazeAxis) {
+        this.gazeAxis = gazeAxis;
         this.weight = weight;
         this.priority = priority;
         this.hasPosition = hasPosition;
@@ -179,6 +184,50 @@ public final class Goal {
         return pose(x, y, z, q[0], q[1], q[2], q[3]);
     }
 
+    /**
+     * A gaze: the end effector's own axis {@code axis} pointed at {@code target}, wherever the
+     * effector stands and however it turns about that axis (a head or a camera looking at a point,
+     * a torch aimed). Reached when the angle between the axis and the direction from the effector's
+     * origin to the target is within the angle tolerance ({@link #withTolerances}; the distance
+     * tolerance plays no part); a target at the effector's origin counts as met. Solved by every
+     * {@link IkSolver} solve but {@link IkSolver#solvePath}, at the goal's priority and weight like
+     * any other (two rows' worth of freedom: the turn about the axis is left free).
+     *
+     * @param target the point to look at, world frame
+     * @param axis the axis that looks, in the end effector's frame (any non-zero length; normalised)
+     * @return the goal
+     * @throws IllegalArgumentException if an argument is null, or the axis is zero
+     */
+    public static Goal gaze(Point3Df target, Vector3f axis) {
+        Validation.notNull("target", target);
+        Validation.notNull("axis", axis);
+        return gaze(target.getX(), target.getY(), target.getZ(), axis.getX(), axis.getY(), axis.getZ());
+    }
+
+    /**
+     * {@link #gaze(Point3Df, Vector3f)} in double precision.
+     *
+     * @param x the target's x, world frame
+     * @param y the target's y
+     * @param z the target's z
+     * @param axisX the looking axis's x, in the end effector's frame
+     * @param axisY its y
+     * @param axisZ its z
+     * @return the goal
+     * @throws IllegalArgumentException if a value is not finite, a coordinate lies beyond the float
+     *     range, or the axis is zero
+     */
+    public static Goal gaze(double x, double y, double z, double axisX, double axisY, double axisZ) {
+        double length = Math.sqrt(axisX * axisX + axisY * axisY + axisZ * axisZ);
+        if (!(length > 0) || !Double.isFinite(length)) {
+            throw new IllegalArgumentException("axis must be a finite, non-zero vector, was (" + axisX + ", " + axisY
+                    + ", " + axisZ + ")");
+        }
+        double[] axis = {axisX / length, axisY / length, axisZ / length};
+        return new Goal(false, coordinate("x", x), coordinate("y", y), coordinate("z", z), null, null,
+                DEFAULT_DISTANCE_TOLERANCE, DEFAULT_ANGLE_TOLERANCE, free(), 1, 0, axis);
+    }
+
     /** A goal's coordinate (this one's, a {@link CenterOfMassGoal}'s): finite and within the float range. */
     static double coordinate(String name, double value) {
         if (!(Math.abs(value) <= Float.MAX_VALUE)) {
@@ -209,7 +258,8 @@ public final class Goal {
     public Goal withTolerances(double distance, double angle) {
         positiveOrInfinite("distance", distance);
         positiveOrInfinite("angle", angle);
-        return new Goal(hasPosition, x, y, z, orientation, rotation, distance, angle, axisTolerances, weight, priority);
+        return new Goal(hasPosition, x, y, z, orientation, rotation, distance, angle, axisTolerances, weight, priority,
+                gazeAxis);
     }
 
     /**
@@ -224,17 +274,21 @@ public final class Goal {
      * @param rotationZ the tolerance about z, radians
      * @return this goal with those tolerances
      * @throws IllegalArgumentException if a tolerance is not positive, or NaN
+     * @throws IllegalStateException for a gaze, which is judged by its angle alone
      */
     public Goal withAxisTolerances(double positionX, double positionY, double positionZ, double rotationX,
                                    double rotationY, double rotationZ) {
+        if (gazeAxis != null) {
+            throw new IllegalStateException("a gaze is judged by the angle between its axis and the target alone: "
+                    + "give it withTolerances(distance, angle)");
+        }
         double[] tolerances = {positionX, positionY, positionZ, rotationX, rotationY, rotationZ};
         String[] names = {"positionX", "positionY", "positionZ", "rotationX", "rotationY", "rotationZ"};
         for (int i = 0; i < 6; i++) {
             positiveOrInfinite(names[i], tolerances[i]);
         }
         return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, tolerances,
-                weight,
-                priority);
+                weight, priority, gazeAxis);
     }
 
     /**
@@ -246,8 +300,7 @@ public final class Goal {
     public Goal withWeight(double weight) {
         Validation.positive("weight", weight);
         return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, axisTolerances,
-                weight,
-                priority);
+                weight, priority, gazeAxis);
     }
 
     /**
@@ -260,8 +313,7 @@ public final class Goal {
     public Goal withPriority(int priority) {
         checkPriority(priority);
         return new Goal(hasPosition, x, y, z, orientation, rotation, distanceTolerance, angleTolerance, axisTolerances,
-                weight,
-                priority);
+                weight, priority, gazeAxis);
     }
 
     /** @return the weight within its priority level, 1 unless set */
@@ -290,7 +342,22 @@ public final class Goal {
         return hasOrientation;
     }
 
-    /** @return the target position, or null for an orientation goal */
+    /** @return whether the goal is a gaze ({@link #gaze}) */
+    public boolean isGaze() {
+        return gazeAxis != null;
+    }
+
+    /** @return the point a gaze looks at, world frame, or null for any other goal */
+    public Point3Df getGazeTarget() {
+        return gazeAxis != null ? Point3Df.of(x, y, z) : null;
+    }
+
+    /** @return a gaze's looking axis, unit, in the end effector's frame, or null for any other goal */
+    public Vector3f getGazeAxis() {
+        return gazeAxis != null ? new Vector3f((float) gazeAxis[0], (float) gazeAxis[1], (float) gazeAxis[2]) : null;
+    }
+
+    /** @return the target position, or null for an orientation goal or a gaze */
     public Point3Df getPosition() {
         return hasPosition ? Point3Df.of(x, y, z) : null;
     }
@@ -312,12 +379,20 @@ public final class Goal {
 
     /** Hands this goal's terms to the engine's form of a goal. */
     void writeTo(EffectorGoal target) {
+        if (gazeAxis != null) {
+            target.setGaze(x, y, z, gazeAxis, angleTolerance, weight, priority);
+            return;
+        }
         target.set(hasPosition, hasOrientation, x, y, z, rotation, distanceTolerance, angleTolerance, axisTolerances,
                 weight, priority);
     }
 
     @Override
     public String toString() {
+        if (gazeAxis != null) {
+            return "Goal(gaze at " + getGazeTarget() + " along " + getGazeAxis()
+                    + (weight != 1 ? ", weight " + weight : "") + (priority != 0 ? ", priority " + priority : "") + ")";
+        }
         return "Goal(" + (hasPosition ? "position " + getPosition() : "") + (hasPosition && hasOrientation ? ", " : "")
                 + (hasOrientation ? "orientation " + orientation : "")
                 + (weight != 1 ? ", weight " + weight : "") + (priority != 0 ? ", priority " + priority : "") + ")";
@@ -351,7 +426,7 @@ public final class Goal {
             turned = rounded(q[0], q[1], q[2], q[3]);
         }
         return new Goal(hasPosition, px, py, pz, turned, turnedRotation, distanceTolerance, angleTolerance,
-                axisTolerances, weight, priority);
+                axisTolerances, weight, priority, gazeAxis);
     }
 
     /** @return how far this goal lies from {@code other}: metres between positions, and radians between rotations */
@@ -373,6 +448,7 @@ public final class Goal {
 
     /** @return whether this goal aims at what {@code other} aims at: a position, an orientation, or both */
     boolean sameKindAs(Goal other) {
-        return hasPosition == other.hasPosition && hasOrientation == other.hasOrientation;
+        return hasPosition == other.hasPosition && hasOrientation == other.hasOrientation
+                && (gazeAxis == null) == (other.gazeAxis == null);
     }
 }

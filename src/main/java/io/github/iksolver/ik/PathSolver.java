@@ -24,6 +24,10 @@ final class PathSolver {
         }
         for (int i = 0; i < waypoints.length; i++) {
             Validation.notNull("waypoints[" + i + "]", waypoints[i]);
+            if (waypoints[i].isGaze()) {
+                throw new IllegalArgumentException("waypoints[" + i + "] is a gaze: a path follows positions, "
+                        + "orientations or poses");
+            }
             if (!waypoints[i].sameKindAs(waypoints[0])) {
                 throw new IllegalArgumentException("waypoints must all be of one kind: waypoints[" + i + "] is "
                         + waypoints[i] + ", waypoints[0] " + waypoints[0]);

@@ -5,6 +5,7 @@ import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
 import io.github.iksolver.testing.Robots;
 
 import java.util.Arrays;
@@ -103,6 +104,15 @@ public final class TreeBenchmark {
         }
         for (int k = 0; k < goals.length; k++) {
             if (goals[k] == null) {
+                continue;
+            }
+            if (goals[k].isGaze()) {
+                Point3Df target = goals[k].getGazeTarget();
+                Vector3f axis = goals[k].getGazeAxis();
+                if (Robots.gazeAngle(solver, out, k, new double[] {axis.getX(), axis.getY(), axis.getZ()},
+                        new double[] {target.getX(), target.getY(), target.getZ()}) >= 1e-3) {
+                    return false;
+                }
                 continue;
             }
             if (solver.getEndEffectorPos(out, k).distance(goals[k].getPosition()) >= 1e-4) {

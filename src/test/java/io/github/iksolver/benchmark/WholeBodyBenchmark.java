@@ -5,6 +5,9 @@ import io.github.iksolver.ik.Goal;
 import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.RobotBase;
+import io.github.iksolver.ik.UrdfRobot;
+import io.github.iksolver.math.Quaternion;
+import io.github.iksolver.math.Vector3f;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -33,6 +36,9 @@ import java.util.regex.Pattern;
  *     -Dbenchmark.include="FILE SRDF STATE HELD,HELD PLACED,PLACED LENGTH WIDTH; ..."</pre>
  *
  * {@code LENGTH WIDTH}: each held contact's rectangle on the ground in metres (0 0 for point feet).
+ * {@code -Dgaze="LINK ax,ay,az"}: that link (a head) also gazes, beside the placed effectors and
+ * at their priority, at the point 2 m along its axis {@code a} in the configuration that made the
+ * target (so every gaze can be met); the link becomes a tip beside the robot's default ones.
  */
 public final class WholeBodyBenchmark {
     private static final int TARGETS = Integer.getInteger("targets", 1_000);
@@ -59,7 +65,16 @@ public final class WholeBodyBenchmark {
 
     private static void run(Path file, Path srdf, String state, String[] held, String[] placed, double length,
             double width) throws IOException {
+        String[] gaze = System.getProperty("gaze", "").isBlank() ? null : System.getProperty("gaze").trim().split(
+                "\\s+");
         JointSystem robot = JointSystem.fromUrdf(file, RobotBase.FLOATING);
+        if (gaze != null) {
+            List<String> tips = new ArrayList<>(robot.getEndEffectorNames());
+            tips.add(gaze[0]);
+            UrdfRobot description = UrdfRobot.read(file);
+            robot = description.newJointSystem(RobotBase.FLOATING, description.getRootLinks().get(0),
+                    tips.toArray(new String[0]));
+        }
         IkSolver solver = robot.newSolver();
         List<String> tips = solver.getEffectorNames();
         double[] standing = standing(solver, Files.readString(srdf), state);
@@ -89,6 +104,11 @@ public final class WholeBodyBenchmark {
             for (int k : placedTips) {
                 goals[k] = goalOf(maker, made, k, points).withPriority(Integer.getInteger("placedPriority", 2));
             }
+            if (gaze != null) {
+                int k = tips.indexOf(gaze[0]);
+                double[] axis = Arrays.stream(gaze[1].split(",")).mapToDouble(Double::parseDouble).toArray();
+                goals[k] = gazeOf(maker, made, k, axis).withPriority(Integer.getInteger("placedPriority", 2));
+            }
             targets.add(goals);
             makers.add(made.clone());
         }
@@ -96,7 +116,7 @@ public final class WholeBodyBenchmark {
             solver.setCenterOfMassGoal(balance);
         }
         String label = file.getFileName().toString();
-        String kinds = held.length + " held, " + placed.length + " placed";
+        String kinds = held.length + " held, " + placed.length + " placed" + (gaze != null ? ", 1 gazing" : "");
         measure(label, kinds, "standing", solver, targets, i -> standing, balance);
         Random far = new Random(43);
         double[][] starts = new double[targets.size()][];
@@ -105,6 +125,9 @@ public final class WholeBodyBenchmark {
         }
         measure(label, kinds, "farther", solver, targets, i -> starts[i], balance);
         String export = System.getProperty("export");
+        if (export != null && gaze != null) {
+            throw new IllegalArgumentException("the peers' protocol has no gaze: export without -Dgaze");
+        }
         if (export != null) {
             export(Path.of(export).resolve(label + ".txt"), solver, tips, held, placed, points,
                     balance.getSupportPolygon(), standing, starts, makers);
@@ -256,6 +279,20 @@ public final class WholeBodyBenchmark {
             }
         }
         return corners;
+    }
+
+    /** Effector {@code k}'s gaze along its own {@code axis} at the point 2 m along it, at {@code values}. */
+    private static Goal gazeOf(IkSolver solver, double[] values, int k, double[] axis) {
+        double[] p = new double[3];
+        double[] q = new double[4];
+        solver.getEndEffectorPosition(values, k, p);
+        solver.getEndEffectorOrientation(values, k, q);
+        Vector3f along = new Quaternion((float) q[0], (float) q[1], (float) q[2], (float) q[3])
+                .rotate(new Vector3f((float) axis[0], (float) axis[1], (float) axis[2]));
+        double length = Math.sqrt(along.getX() * along.getX() + along.getY() * along.getY()
+                + along.getZ() * along.getZ());
+        return Goal.gaze(p[0] + 2 * along.getX() / length, p[1] + 2 * along.getY() / length,
+                p[2] + 2 * along.getZ() / length, axis[0], axis[1], axis[2]);
     }
 
     /** Effector {@code k}'s pose at {@code values}, or its position alone for a point foot. */

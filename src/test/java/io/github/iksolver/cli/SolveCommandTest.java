@@ -166,6 +166,22 @@ class SolveCommandTest {
     }
 
     @Test
+    void aGazePointsTheTipsAxisAtThePointAndIsRefusedWithoutAnAxis() {
+        JointSystem robot = Robots.ur5();
+        IkSolver solver = robot.newSolver();
+        double[] target = {0.9, -1.2, 0.4};
+        double[] axis = {0, 0.6, 0.8};
+        String[] result = run("", with(UR5, "--gaze", "0.9,-1.2,0.4,0,0.6,0.8"));
+        assertEquals("0", result[0], result[2]);
+        String line = result[1].trim();
+        assertTrue(line.startsWith("SOLVED ") && line.contains(" position_error=0.0 "), line);
+        assertTrue(Robots.gazeAngle(solver, values(line, robot), 0, axis, target) <= 1.000001e-4, line);
+        String[] zero = run("", with(UR5, "--gaze", "0.9,-1.2,0.4,0,0,0"));
+        assertEquals("2", zero[0]);
+        assertTrue(zero[2].contains("--gaze needs a non-zero axis"), zero[2]);
+    }
+
+    @Test
     void aBatchAnswersEveryLineInOrderAsSingleSolvesWould() throws Exception {
         IkSolver solver = Robots.ur5().newSolver();
         Random random = new Random(8);

@@ -7,9 +7,13 @@ package io.github.iksolver.engine.goals;
  * <p>A goal is on an end effector ({@link #effector}), or on the tree's centre of mass
  * ({@link #centerOfMass}): a point, its ground projection alone ({@link #onGround}: the z row's
  * error and Jacobian are zero), or, for balance, the projection kept inside a support polygon
- * ({@link #support}: aimed at the polygon's nearest point, so the error is zero inside).
+ * ({@link #support}: aimed at the polygon's nearest point, so the error is zero inside). Or a
+ * gaze ({@link #gaze}): the effector's own axis {@link #gazeAxis} pointed at the point
+ * {@code (x, y, z)}, judged by the angle between them alone.
  */
 public final class EffectorGoal {
+    /** The default distance tolerance, in length units (the public {@code Goal.DEFAULT_DISTANCE_TOLERANCE}). */
+    public static final double DEFAULT_DISTANCE_TOLERANCE = 1e-5;
     /** The default angle tolerance, in radians (the public {@code Goal.DEFAULT_ANGLE_TOLERANCE}). */
     public static final double DEFAULT_ANGLE_TOLERANCE = 1e-4;
     /** The lowest priority level (the public {@code Goal.MAX_PRIORITY}): levels run from 0, the highest, to this. */
@@ -37,6 +41,10 @@ public final class EffectorGoal {
     public boolean onGround;
     /** For balance: the support polygon, x, y pairs counter-clockwise ({@link SupportPolygon}); else null. */
     public double[] support;
+    /** A gaze: the effector's axis {@link #gazeAxis} points at {@code (x, y, z)}; neither position nor orientation. */
+    public boolean gaze;
+    /** A gaze's axis, a unit vector in the effector's frame. */
+    public final double[] gazeAxis = new double[3];
     public double weight = 1;
     int priority;
     /** Counts changes, so that an evaluation against this target can be reused. */
@@ -45,7 +53,7 @@ public final class EffectorGoal {
     long shape;
 
     public int rows() {
-        return (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
+        return gaze ? 3 : (hasPosition ? 3 : 0) + (hasOrientation ? 3 : 0);
     }
 
     /**
@@ -55,12 +63,13 @@ public final class EffectorGoal {
     public void set(boolean position, boolean orientation, double targetX, double targetY, double targetZ,
              double[] targetRotation, double distance, double angle, double[] axes, double goalWeight, int level) {
         revision++;
-        if (hasPosition != position || hasOrientation != orientation || priority != level || centerOfMass) {
+        if (hasPosition != position || hasOrientation != orientation || priority != level || centerOfMass || gaze) {
             shape++;
         }
         centerOfMass = false;
         onGround = false;
         support = null;
+        gaze = false;
         hasPosition = position;
         hasOrientation = orientation;
         x = targetX;
@@ -103,12 +112,13 @@ public final class EffectorGoal {
     public void setCenterOfMass(double targetX, double targetY, double targetZ, boolean ground,
             double[] supportPolygon, double tolerance, double goalWeight, int level) {
         revision++;
-        if (!centerOfMass || !hasPosition || hasOrientation || priority != level) {
+        if (!centerOfMass || !hasPosition || hasOrientation || priority != level || gaze) {
             shape++;
         }
         hasPosition = true;
         hasOrientation = false;
         centerOfMass = true;
+        gaze = false;
         onGround = ground || supportPolygon != null;
         support = supportPolygon;
         effector = CENTER_OF_MASS;
@@ -123,6 +133,35 @@ public final class EffectorGoal {
         priority = level;
     }
 
+    /**
+     * Becomes a gaze: the effector's unit axis {@code axis} (its own frame) pointed at
+     * {@code (targetX, targetY, targetZ)}, within {@code angle} radians.
+     */
+    public void setGaze(double targetX, double targetY, double targetZ, double[] axis, double angle,
+            double goalWeight, int level) {
+        revision++;
+        if (!gaze || priority != level) {
+            shape++;
+        }
+        centerOfMass = false;
+        onGround = false;
+        support = null;
+        gaze = true;
+        hasPosition = false;
+        hasOrientation = false;
+        x = targetX;
+        y = targetY;
+        z = targetZ;
+        System.arraycopy(axis, 0, gazeAxis, 0, 3);
+        // A gaze has no distance to judge; the default keeps the smallest tolerance of a solve finite.
+        distanceTolerance = DEFAULT_DISTANCE_TOLERANCE;
+        angleTolerance = angle;
+        java.util.Arrays.fill(axisTolerances, Double.POSITIVE_INFINITY);
+        axesFree = true;
+        weight = goalWeight;
+        priority = level;
+    }
+
     /** A position, in any orientation, within {@code tolerance}. */
     public void setPosition(double targetX, double targetY, double targetZ, double tolerance) {
         setPosition(targetX, targetY, targetZ, tolerance, 0);
@@ -131,12 +170,13 @@ public final class EffectorGoal {
     /** A position, in any orientation, within {@code tolerance}, at priority {@code level}. */
     public void setPosition(double targetX, double targetY, double targetZ, double tolerance, int level) {
         revision++;
-        if (!hasPosition || hasOrientation || priority != level || centerOfMass) {
+        if (!hasPosition || hasOrientation || priority != level || centerOfMass || gaze) {
             shape++;
         }
         centerOfMass = false;
         onGround = false;
         support = null;
+        gaze = false;
         hasPosition = true;
         hasOrientation = false;
         x = targetX;
@@ -167,10 +207,12 @@ public final class EffectorGoal {
     public void copyFrom(EffectorGoal other) {
         revision++;
         if (hasPosition != other.hasPosition || hasOrientation != other.hasOrientation || priority != other.priority
-                || centerOfMass != other.centerOfMass) {
+                || centerOfMass != other.centerOfMass || gaze != other.gaze) {
             shape++;
         }
         centerOfMass = other.centerOfMass;
+        gaze = other.gaze;
+        System.arraycopy(other.gazeAxis, 0, gazeAxis, 0, 3);
         onGround = other.onGround;
         support = other.support;
         hasPosition = other.hasPosition;

@@ -227,6 +227,9 @@ public final class GoalErrors {
         if (goal.centerOfMass) {
             return centerOfMassError(chain, goal, row);
         }
+        if (goal.gaze) {
+            return gazeError(chain, goal, row, rotationScale);
+        }
         if (goal.hasPosition) {
             double ex = goal.x - chain.effector(e, 0);
             double ey = goal.y - chain.effector(e, 1);
@@ -243,6 +246,57 @@ public final class GoalErrors {
             own += error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
         }
         return own;
+    }
+
+    /** Scratch of {@link #gazeError}: the gaze's axis in the world. */
+    private final double[] gazeAxis = new double[3];
+
+    /** A gaze's axis turned into the world by its effector's present rotation, into {@code out}. */
+    public static void gazeAxisInWorld(KinematicTree chain, EffectorGoal goal, double[] out) {
+        double[] a = goal.gazeAxis;
+        for (int r = 0; r < 3; r++) {
+            out[r] = chain.effectorRotation(goal.effector, r, 0) * a[0]
+                    + chain.effectorRotation(goal.effector, r, 1) * a[1]
+                    + chain.effectorRotation(goal.effector, r, 2) * a[2];
+        }
+    }
+
+    /** A gaze's target closer than this to the effector's origin (length units) has no direction: it counts as met. */
+    public static final double GAZE_NEAREST = 1e-9;
+
+    /**
+     * A gaze: the rows {@code u − a}, scaled as an orientation's, where {@code a} is the gaze axis
+     * in the world and {@code u} the unit direction from the effector to the target; about the
+     * angle between them, which {@code lastAngle} holds exactly. Zero when the target lies at the
+     * effector ({@link #GAZE_NEAREST}).
+     */
+    private double gazeError(KinematicTree chain, EffectorGoal goal, int row, double rotationScale) {
+        int e = goal.effector;
+        double dx = goal.x - chain.effector(e, 0);
+        double dy = goal.y - chain.effector(e, 1);
+        double dz = goal.z - chain.effector(e, 2);
+        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        if (!(distance >= GAZE_NEAREST)) {
+            error[row] = 0;
+            error[row + 1] = 0;
+            error[row + 2] = 0;
+            return 0;
+        }
+        gazeAxisInWorld(chain, goal, gazeAxis);
+        double ax = gazeAxis[0];
+        double ay = gazeAxis[1];
+        double az = gazeAxis[2];
+        double ux = dx / distance;
+        double uy = dy / distance;
+        double uz = dz / distance;
+        double cx = ay * uz - az * uy;
+        double cy = az * ux - ax * uz;
+        double cz = ax * uy - ay * ux;
+        lastAngle = Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * ux + ay * uy + az * uz);
+        error[row] = rotationScale * (ux - ax);
+        error[row + 1] = rotationScale * (uy - ay);
+        error[row + 2] = rotationScale * (uz - az);
+        return error[row] * error[row] + error[row + 1] * error[row + 1] + error[row + 2] * error[row + 2];
     }
 
     /** Scratch of {@link #centerOfMassError}: the centre, and the support polygon's point nearest its projection. */

@@ -1,6 +1,6 @@
 /**
  * Goals inside the engine: one mutable goal an end effector ({@code EffectorGoal}: a position, an
- * orientation or both, tolerances, a weight and a priority level) or the centre of mass has (a
+ * orientation or both, or a gaze; tolerances, a weight and a priority level) or the centre of mass has (a
  * point, its ground projection, or balance inside a {@code SupportPolygon}), the set a solve aims
  * at, how their rows lie in a step's linear problem ({@code GoalLayout}), the error of a pose
  * against them ({@code GoalErrors}), and the desired goals of the manual's face kept per bone,

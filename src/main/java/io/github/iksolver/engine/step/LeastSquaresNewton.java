@@ -68,8 +68,8 @@ public final class LeastSquaresNewton {
         int n = chain.size();
         double error = errors.evaluate(chain, goals, rotationScale);
         for (int k = 0; k < errors.goalCount(); k++) {
-            if (errors.goal(k).centerOfMass) {
-                // Its second derivatives are not the effectors' this method builds.
+            if (errors.goal(k).centerOfMass || errors.goal(k).gaze) {
+                // Their second derivatives are not the effectors' this method builds.
                 return -1;
             }
         }

@@ -190,6 +190,18 @@ public final class TaskStepper {
         return equations.delta;
     }
 
+    /**
+     * The weighted Jacobian of {@code goals} at the chain's values, as a step fills it (a column of
+     * {@link GoalErrors#layout} rows a joint): how a goal kind's rows are checked against its
+     * errors' finite differences. The array is the stepper's own, valid until its next step.
+     */
+    double[] jacobian(KinematicTree chain, GoalSet goals, double rotationScale) {
+        errors.evaluate(chain, goals, rotationScale);
+        equations.resize(chain.size(), layout.rows);
+        fillJacobian(chain, rotationScale);
+        return equations.columns;
+    }
+
     /** The weighted Jacobian rows of every goal, and where each joint's nonzero rows lie. */
     private void fillJacobian(KinematicTree chain, double rotationScale) {
         int rows = layout.rows;
@@ -200,6 +212,9 @@ public final class TaskStepper {
             int first = row;
             if (goal.centerOfMass) {
                 centerOfMassRows(chain, goal, columns, rows, row, errors);
+                row += 3;
+            } else if (goal.gaze) {
+                gazeRows(chain, goal, columns, rows, row, rotationScale);
                 row += 3;
             } else if (goal.hasPosition) {
                 chain.positionJacobian(goal.effector, columns, rows, row);
@@ -244,6 +259,56 @@ public final class TaskStepper {
         equations.bodyRow = layout.balancePlace >= 0 && !apart ? layout.rowStart[layout.balancePlace] : -1;
         equations.rowFromApart = layout.rowFromApart;
         equations.rowToApart = layout.rowToApart;
+    }
+
+    /** Scratch of {@link #gazeRows}: each joint's world axis of rotation, three to a joint; the gaze's axis. */
+    private double[] spin = new double[0];
+    private final double[] gazeAxis = new double[3];
+
+    /**
+     * The rows of a gaze, the derivative of {@code a − u} (see {@code GoalErrors}): a joint turning
+     * at {@code ω} turns the axis by {@code ω × a}, and moving the effector by {@code ṗ} turns
+     * the direction to the target by {@code −(I − u uᵀ) ṗ / d}; scaled as an orientation's rows.
+     */
+    private void gazeRows(KinematicTree chain, EffectorGoal goal, double[] columns, int rows, int row, double scale) {
+        int e = goal.effector;
+        int n = chain.size();
+        chain.positionJacobian(e, columns, rows, row);
+        if (spin.length < 3 * n) {
+            spin = new double[3 * n];
+        }
+        chain.orientationJacobian(e, spin, 3, 0, 1);
+        double dx = goal.x - chain.effector(e, 0);
+        double dy = goal.y - chain.effector(e, 1);
+        double dz = goal.z - chain.effector(e, 2);
+        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        GoalErrors.gazeAxisInWorld(chain, goal, gazeAxis);
+        double ax = gazeAxis[0];
+        double ay = gazeAxis[1];
+        double az = gazeAxis[2];
+        boolean none = !(distance >= GoalErrors.GAZE_NEAREST);
+        double ux = none ? 0 : dx / distance;
+        double uy = none ? 0 : dy / distance;
+        double uz = none ? 0 : dz / distance;
+        for (int j = 0; j < n; j++) {
+            int o = rows * j + row;
+            if (none) {
+                columns[o] = 0;
+                columns[o + 1] = 0;
+                columns[o + 2] = 0;
+                continue;
+            }
+            double px = columns[o];
+            double py = columns[o + 1];
+            double pz = columns[o + 2];
+            double along = ux * px + uy * py + uz * pz;
+            double wx = spin[3 * j];
+            double wy = spin[3 * j + 1];
+            double wz = spin[3 * j + 2];
+            columns[o] = scale * (wy * az - wz * ay + (px - ux * along) / distance);
+            columns[o + 1] = scale * (wz * ax - wx * az + (py - uy * along) / distance);
+            columns[o + 2] = scale * (wx * ay - wy * ax + (pz - uz * along) / distance);
+        }
     }
 
     /** Whether the three error rows from {@code row} are all zero. */
