@@ -10,7 +10,8 @@ import java.util.Arrays;
  * A goal on a robot's centre of mass (the mass-weighted mean of its links' {@code <inertial>}
  * masses, or of its bones' masses), in the world frame, z up: a point ({@link #at}), a point of its
  * ground projection with its height free ({@link #over}), or balance ({@link #inside}): its ground
- * projection anywhere inside the support polygon, the convex hull of the contact points given.
+ * projection anywhere inside the support polygon, the convex hull of the contact points given
+ * (or of the links in contact, from their collision geometry: {@link #insideContacts}).
  * Balance is an inequality: inactive while the projection lies inside, it holds the projection at
  * the polygon's edge when the other goals would take it out, and is not a pull toward the middle.
  * Set it on a solver with {@link IkSolver#setCenterOfMassGoal}; like a {@link Goal} it has a
@@ -87,6 +88,63 @@ public final class CenterOfMassGoal {
         }
         double[] hull = SupportPolygon.hull(groundPoints.clone());
         return new CenterOfMassGoal(hull[0], hull[1], 0, true, hull, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
+    }
+
+    /**
+     * Balance over links in contact as they stand: {@link #inside} the contact points of each
+     * link's body (the link and the links fixed to it, such as a foot under its sole frame), taken
+     * from its URDF collision geometry at the system's present pose: of its boxes' corners, its
+     * cylinders' rims and its spheres' lowest points, those within 5 mm of the body's lowest. Call
+     * it with the robot standing; a collision mesh is not read here (give its points to
+     * {@link #inside}; the viewer's robot window takes them from the meshes it draws).
+     *
+     * @param robot the URDF the system was read from
+     * @param system the system, in its present pose (world frame, z up)
+     * @param links the links in contact: at least one
+     * @return the balance goal over those contacts
+     * @throws IllegalArgumentException if an argument is null, {@code links} is empty, a link is not
+     *     the system's, or a contact's body has no collision box, cylinder or sphere
+     */
+    public static CenterOfMassGoal insideContacts(UrdfRobot robot, JointSystem system, String... links) {
+        Validation.notNull("robot", robot);
+        Validation.notNull("system", system);
+        Validation.notNull("links", links);
+        if (links.length == 0) {
+            throw new IllegalArgumentException("links must name at least one link in contact, was empty");
+        }
+        for (int i = 0; i < links.length; i++) {
+            Validation.notNull("links[" + i + "]", links[i]);
+        }
+        return insideLowestPoints(ContactPoints.of(robot, system, links));
+    }
+
+    /**
+     * Balance over bodies in contact given by points of their surfaces (a foot mesh's vertices,
+     * say): of each body, the points within 5 mm of its lowest touch the ground, and the goal is
+     * {@link #inside} them all.
+     *
+     * @param bodies per body in contact, x, y, z triples, world frame, z up: at least one body, each
+     *     with at least one point
+     * @return the balance goal over those contacts
+     * @throws IllegalArgumentException if an argument is null or empty, a body's length is not a
+     *     positive multiple of 3, or a value is not finite or beyond the float range
+     */
+    public static CenterOfMassGoal insideLowestPoints(double[]... bodies) {
+        Validation.notNull("bodies", bodies);
+        if (bodies.length == 0) {
+            throw new IllegalArgumentException("bodies must hold at least one body in contact, was empty");
+        }
+        for (int b = 0; b < bodies.length; b++) {
+            Validation.notNull("bodies[" + b + "]", bodies[b]);
+            if (bodies[b].length == 0 || bodies[b].length % 3 != 0) {
+                throw new IllegalArgumentException("bodies[" + b + "] must hold x, y, z triples, at least one, had "
+                        + bodies[b].length + " values");
+            }
+            for (int i = 0; i < bodies[b].length; i++) {
+                Goal.coordinate("bodies[" + b + "][" + i + "]", bodies[b][i]);
+            }
+        }
+        return inside(ContactPoints.lowest(bodies));
     }
 
     /**

@@ -329,6 +329,31 @@ public final class JointSystem {
         return links.transform(chain, link);
     }
 
+    /**
+     * The links that ride on the same joint's frame as {@code link}, itself among them: one rigid
+     * body, as a foot with the sole frame fixed below it (links the system does not span ride,
+     * at rest, on the nearest joint it spans above them).
+     *
+     * @param link one of {@link #getLinkNames()}
+     * @return the body's links, in the file's order; a new list
+     * @throws IllegalArgumentException if the system has no such link (a system built from bones has none)
+     */
+    public List<String> getBodyLinks(String link) {
+        Validation.notNull("link", link);
+        if (!links.names().contains(link)) {
+            throw new IllegalArgumentException("link '" + link + "' is not one of the system's links"
+                    + (links.names().isEmpty() ? " (a system built from bones has none)" : ""));
+        }
+        int joint = links.joint(link);
+        List<String> body = new ArrayList<>();
+        for (String other : links.names()) {
+            if (links.joint(other) == joint) {
+                body.add(other);
+            }
+        }
+        return body;
+    }
+
     /** @return the root bone: the first joint */
     public Bone getRoot() {
         return bones.get(0);

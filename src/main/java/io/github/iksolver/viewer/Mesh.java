@@ -394,6 +394,14 @@ public final class Mesh implements BoneShape {
         return assembled().positions.length / 3;
     }
 
+    /**
+     * @return the positions of the distinct vertices drawn ({@link #vertexCount()} of them), x, y, z
+     *     triples in the mesh's coordinates; a new array
+     */
+    public float[] vertexPositions() {
+        return positions().clone();
+    }
+
     /** @return the box of the finite positions in the file; at the origin for a file without any */
     public Bounds bounds() {
         return bounds;

@@ -61,7 +61,8 @@ public final class LinkPlacements {
         return index.containsKey(link);
     }
 
-    int joint(String link) {
+    /** The joint whose frame {@code link} rides on (-1: the base); links of one joint move as one body. */
+    public int joint(String link) {
         return joints[index.get(link)];
     }
 

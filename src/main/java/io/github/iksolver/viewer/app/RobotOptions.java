@@ -50,7 +50,8 @@ public record RobotOptions(Path urdf, String base, List<String> tips, List<Path>
             "  --floating           the base floats and moves with the joints (a humanoid, a legged robot)",
             "  --hold LINK          a tip held as a contact where it stands (a sole, a foot); repeat for several",
             "  --balance            keep the centre of mass over the held tips (drawn, with the support polygon)",
-            "  --foot L,W           each held tip's rectangle on the ground for --balance, metres (default: a point)",
+            "  --foot L,W           each held tip's rectangle on the ground for --balance, metres (default: where",
+            "                       the shapes drawn for its body touch the ground; its point if they draw nothing)",
             "Without --png or --gif: the window (drag a red handle to move a target, Shift-drag to turn it); without a",
             "display, the robot is rendered to " + RobotMain.HEADLESS_FILE + ".");
 

@@ -151,7 +151,7 @@ public final class RobotScene implements SimulatedScene {
      * @throws IllegalArgumentException if a link is not a tip, or balance cannot be kept
      */
     void stand(List<String> links, boolean balance, double footLength, double footWidth) {
-        stance = Stance.of(system, links, balance, footLength, footWidth);
+        stance = Stance.of(system, links, balance, footLength, footWidth, shapes);
         holdHere();
     }
 

@@ -192,6 +192,11 @@ public final class RobotShapes {
         return null;
     }
 
+    /** Whether {@code shape} stands in for a link's geometry that could not be read: a box about its frame. */
+    static boolean isStandIn(LinkShape shape) {
+        return shape.mesh() == Primitives.CUBE && shape.rgb() == FALLBACK_RGB;
+    }
+
     /** @return the shapes of a link; empty for a link that draws nothing */
     List<LinkShape> of(String link) {
         return byLink.getOrDefault(link, List.of());

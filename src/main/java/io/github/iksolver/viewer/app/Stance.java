@@ -4,6 +4,7 @@ import io.github.iksolver.ik.Bone;
 import io.github.iksolver.ik.CenterOfMassGoal;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.SolverMethod;
+import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.Camera;
 
@@ -13,8 +14,10 @@ import java.util.Locale;
 /**
  * How a robot stands in the robot window: the tips held as contacts where they stand (a humanoid's
  * soles, a quadruped's feet), and optionally balance, the centre of mass's ground projection kept
- * inside the support polygon (each held tip's rectangle of the given length and width on the
- * ground, or its point). Draws the contacts, the polygon on the floor, the centre of mass and its
+ * inside the support polygon: each held tip's rectangle of the given length and width on the
+ * ground or, without one, where the shapes drawn for its body touch the ground (their vertices
+ * within 5 mm of the body's lowest, {@code CenterOfMassGoal.insideLowestPoints}), or its point
+ * where its body draws nothing. Draws the contacts, the polygon on the floor, the centre of mass and its
  * projection. A robot with no held tips has no stance, and draws nothing of it.
  */
 final class Stance {
@@ -35,14 +38,17 @@ final class Stance {
     private double[] polygon = new double[0];
     private final double footLength;
     private final double footWidth;
+    /** The shapes drawn, whose vertices give a held body's contact points without a foot size; null for none. */
+    private final RobotShapes shapes;
 
-    static final Stance NONE = new Stance(new int[0], false, 0, 0);
+    static final Stance NONE = new Stance(new int[0], false, 0, 0, null);
 
-    private Stance(int[] held, boolean balance, double footLength, double footWidth) {
+    private Stance(int[] held, boolean balance, double footLength, double footWidth, RobotShapes shapes) {
         this.held = held;
         this.balance = balance;
         this.footLength = footLength;
         this.footWidth = footWidth;
+        this.shapes = shapes;
     }
 
     /**
@@ -51,7 +57,8 @@ final class Stance {
      * @throws IllegalArgumentException if a link is not an end effector, or balance is asked of a robot without mass
      *     or without held tips
      */
-    static Stance of(JointSystem system, List<String> links, boolean balance, double footLength, double footWidth) {
+    static Stance of(JointSystem system, List<String> links, boolean balance, double footLength, double footWidth,
+            RobotShapes shapes) {
         List<String> names = system.getEndEffectorNames();
         int[] held = new int[links.size()];
         for (int i = 0; i < held.length; i++) {
@@ -67,7 +74,7 @@ final class Stance {
             throw new IllegalArgumentException("--balance needs the links' masses, and " + names
                     + " belong to a robot whose URDF gives none (<inertial> <mass>)");
         }
-        return new Stance(held, balance, footLength, footWidth);
+        return new Stance(held, balance, footLength, footWidth, shapes);
     }
 
     /** Whether {@code method} can keep this stance: balance needs a method that pursues the centre of mass. */
@@ -90,24 +97,63 @@ final class Stance {
             return;
         }
         List<Bone> tips = system.getEndEffectors();
-        double[] corners = new double[8 * held.length];
-        int c = 0;
-        for (int k : held) {
-            system.holdEndEffector(tips.get(k));
-            Point3Df p = system.getEndEffectorPos(tips.get(k));
-            for (int sx = -1; sx <= 1; sx += 2) {
-                for (int sy = -1; sy <= 1; sy += 2) {
-                    corners[c++] = p.getX() + sx * footLength / 2;
-                    corners[c++] = p.getY() + sy * footWidth / 2;
-                }
-            }
+        double[][] bodies = new double[held.length][];
+        for (int h = 0; h < held.length; h++) {
+            system.holdEndEffector(tips.get(held[h]));
+            bodies[h] = contactBody(system, held[h]);
         }
         if (balance) {
-            CenterOfMassGoal goal = CenterOfMassGoal.inside(corners);
+            CenterOfMassGoal goal = CenterOfMassGoal.insideLowestPoints(bodies);
             system.setDesiredCenterOfMass(goal);
             polygon = goal.getSupportPolygon();
             this.goal = goal;
         }
+    }
+
+    /**
+     * Held tip {@code k}'s body as points, x, y, z triples: the corners of its foot rectangle on
+     * its level; without a foot size, the vertices drawn for its body's links, in the present pose;
+     * its point where they draw nothing.
+     */
+    private double[] contactBody(JointSystem system, int k) {
+        Point3Df p = system.getEndEffectorPos(system.getEndEffectors().get(k));
+        if (footLength > 0 || footWidth > 0 || shapes == null) {
+            double[] corners = new double[12];
+            int c = 0;
+            for (int sx = -1; sx <= 1; sx += 2) {
+                for (int sy = -1; sy <= 1; sy += 2) {
+                    corners[c++] = p.getX() + sx * footLength / 2;
+                    corners[c++] = p.getY() + sy * footWidth / 2;
+                    corners[c++] = p.getZ();
+                }
+            }
+            return corners;
+        }
+        List<Float> points = new java.util.ArrayList<>();
+        for (String link : system.getBodyLinks(system.getEndEffectorNames().get(k))) {
+            Matrix4f frame = system.getLinkTransform(link);
+            for (LinkShape shape : shapes.of(link)) {
+                if (RobotShapes.isStandIn(shape)) {
+                    continue;
+                }
+                Matrix4f placed = frame.multiply(shape.placement());
+                float[] vertices = shape.mesh().vertexPositions();
+                for (int v = 0; v + 2 < vertices.length; v += 3) {
+                    Point3Df world = placed.transformPoint(Point3Df.of(vertices[v], vertices[v + 1], vertices[v + 2]));
+                    points.add(world.getX());
+                    points.add(world.getY());
+                    points.add(world.getZ());
+                }
+            }
+        }
+        if (points.isEmpty()) {
+            return new double[] {p.getX(), p.getY(), p.getZ()};
+        }
+        double[] body = new double[points.size()];
+        for (int i = 0; i < body.length; i++) {
+            body[i] = points.get(i);
+        }
+        return body;
     }
 
     /** Draws the contacts, and with balance the polygon on the floor and the centre of mass over it. */

@@ -83,6 +83,41 @@ class StanceTest {
     }
 
     @Test
+    void withoutAFootSizeThePolygonIsWhereTheShapesDrawnForTheFeetTouchTheGround() throws Exception {
+        Path file = Biped.write(folder);
+        String box = "<visual><origin xyz=\"0.02 0 -0.04\"/><geometry><box size=\"0.2 0.1 0.02\"/></geometry>"
+                + "</visual>";
+        String text = java.nio.file.Files.readString(file);
+        for (String side : new String[] {"left", "right"}) {
+            text = text.replace("<link name=\"" + side + "_sole\"/>", "<link name=\"" + side + "_sole\">" + box
+                    + "</link>");
+        }
+        java.nio.file.Files.writeString(file, text);
+        RobotScene scene = RobotScene.load(file, "pelvis", List.of("left_foot", "right_foot", "hand"), List.of(),
+                false, RobotBase.FLOATING);
+        scene.stand(List.of("left_foot", "right_foot"), true, 0, 0);
+        // Each box's bottom face (z -0.05 in its sole's frame), its top 2 cm up left out: the hull of both.
+        List<double[]> expected = new java.util.ArrayList<>();
+        for (String side : new String[] {"left", "right"}) {
+            var sole = scene.system().getLinkTransform(side + "_sole");
+            for (double x : new double[] {-0.08, 0.12}) {
+                for (double y : new double[] {-0.05, 0.05}) {
+                    Point3Df corner = sole.transformPoint(Point3Df.of(x, y, -0.05));
+                    expected.add(new double[] {corner.getX(), corner.getY()});
+                }
+            }
+        }
+        double[] polygon = scene.stance().polygon();
+        assertEquals(8, polygon.length, java.util.Arrays.toString(polygon));
+        for (int i = 0; i < polygon.length; i += 2) {
+            double x = polygon[i];
+            double y = polygon[i + 1];
+            assertTrue(expected.stream().anyMatch(c -> Math.abs(c[0] - x) < 1e-5 && Math.abs(c[1] - y) < 1e-5),
+                    "(" + x + ", " + y + ") is an outer bottom corner of a foot's box");
+        }
+    }
+
+    @Test
     void theMethodKeyPassesOverMethodsThatCannotKeepBalanceAndBadStancesAreRefused() throws Exception {
         RobotScene scene = standing();
         for (int i = 0; i < 10; i++) {
