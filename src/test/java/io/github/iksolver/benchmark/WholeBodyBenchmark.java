@@ -38,7 +38,8 @@ import java.util.regex.Pattern;
  * {@code LENGTH WIDTH}: each held contact's rectangle on the ground in metres (0 0 for point feet).
  * {@code -Dgaze="LINK ax,ay,az"}: that link (a head) also gazes, beside the placed effectors and
  * at their priority, at the point 2 m along its axis {@code a} in the configuration that made the
- * target (so every gaze can be met); the link becomes a tip beside the robot's default ones.
+ * target (so every gaze can be met); the link becomes a tip beside the robot's default ones, where
+ * it is not one of them.
  */
 public final class WholeBodyBenchmark {
     private static final int TARGETS = Integer.getInteger("targets", 1_000);
@@ -70,7 +71,9 @@ public final class WholeBodyBenchmark {
         JointSystem robot = JointSystem.fromUrdf(file, RobotBase.FLOATING);
         if (gaze != null) {
             List<String> tips = new ArrayList<>(robot.getEndEffectorNames());
-            tips.add(gaze[0]);
+            if (!tips.contains(gaze[0])) {
+                tips.add(gaze[0]);
+            }
             UrdfRobot description = UrdfRobot.read(file);
             robot = description.newJointSystem(RobotBase.FLOATING, description.getRootLinks().get(0),
                     tips.toArray(new String[0]));
