@@ -50,6 +50,8 @@ public final class GoalLayout {
     /** Whether every goal is taken as one level, whatever its priority (see {@link GoalErrors#mergeLevels}). */
     boolean merged;
     private boolean arrangedMerged;
+    /** Counts the arrangements: while it stands, so do the rows each goal holds. */
+    public long arrangements;
     /** {@link GoalSet#shape()} at the last arrangement: while it stands, rows and levels do. */
     private long arrangedShape;
 
@@ -70,6 +72,7 @@ public final class GoalLayout {
 
     /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
     private void rearrange(KinematicTree chain, GoalSet set, long revision) {
+        arrangements++;
         arrangedRevision = revision;
         arrangedShape = set.shape();
         arrangedMerged = merged;

@@ -86,9 +86,16 @@ final class ForwardKinematics {
             tree.rotation[r + 6] = a20; tree.rotation[r + 7] = a21; tree.rotation[r + 8] = a22;
             return;
         }
-        tree.trigonometry.compute(tree.value[j]);
-        double c = tree.trigonometry.cosine();
-        double s = tree.trigonometry.sine();
+        double q = tree.value[j];
+        long bits = Double.doubleToRawLongBits(q);
+        if (tree.trigonometryOf[j] != bits) {
+            tree.trigonometry.compute(q);
+            tree.sine[j] = tree.trigonometry.sine();
+            tree.cosine[j] = tree.trigonometry.cosine();
+            tree.trigonometryOf[j] = bits;
+        }
+        double c = tree.cosine[j];
+        double s = tree.sine[j];
         int kind = tree.axisKind[j];
         if (kind != 0) {
             // R = A · Rot(axis, q) about a coordinate axis: the axis's column stays, the other two turn.

@@ -94,6 +94,14 @@ public final class KinematicTree {
     boolean valuesPending;
     boolean framesPending;
     final SineCosine trigonometry = new SineCosine();
+    /**
+     * Each joint's sine and cosine, for the value whose bits {@link #trigonometryOf} holds: a line
+     * search moves some components and not others, and a quarter of the frames it computes are of
+     * joints whose values did not change (the same bits give the same sine and cosine).
+     */
+    double[] sine = new double[4];
+    double[] cosine = new double[4];
+    long[] trigonometryOf = unknownTrigonometry(4);
 
     TreeModel model = new TreeModel();
     /**
@@ -147,6 +155,9 @@ public final class KinematicTree {
         copy.bind();
         modelShared = true;
         copy.value = value.clone();
+        copy.sine = new double[value.length];
+        copy.cosine = new double[value.length];
+        copy.trigonometryOf = unknownTrigonometry(value.length);
         copy.reach = reach;
         copy.rotation = new double[rotation.length];
         copy.worldAxis = new double[worldAxis.length];
@@ -155,6 +166,15 @@ public final class KinematicTree {
         copy.effectorRotation = new double[effectorRotation.length];
         copy.staleTo = size;
         return copy;
+    }
+
+    /** The bits of a NaN no joint value has (values are checked finite): no sine and cosine known. */
+    private static final long UNKNOWN = 0x7ff8dead00000000L;
+
+    private static long[] unknownTrigonometry(int length) {
+        long[] bits = new long[length];
+        Arrays.fill(bits, UNKNOWN);
+        return bits;
     }
 
     /** The model, this tree's own: copied first if a copy of the tree shares it. */
@@ -441,6 +461,11 @@ public final class KinematicTree {
         ownModel().grow(capacity);
         bind();
         value = Arrays.copyOf(value, capacity);
+        sine = Arrays.copyOf(sine, capacity);
+        cosine = Arrays.copyOf(cosine, capacity);
+        int known = trigonometryOf.length;
+        trigonometryOf = Arrays.copyOf(trigonometryOf, capacity);
+        Arrays.fill(trigonometryOf, known, capacity, UNKNOWN);
         rotation = Arrays.copyOf(rotation, 9 * capacity);
         worldAxis = Arrays.copyOf(worldAxis, 3 * capacity);
         position = Arrays.copyOf(position, 3 * capacity);
@@ -1323,12 +1348,21 @@ public final class KinematicTree {
      * prismatic joint; zero for a joint that does not move the effector.
      */
     public void positionJacobian(double[] columns, int stride, int offset) {
-        TreeJacobians.positionJacobian(this, 0, columns, stride, offset);
+        TreeJacobians.positionJacobian(this, 0, columns, stride, offset, false);
     }
 
     /** The same for effector {@code effector}. */
     public void positionJacobian(int effector, double[] columns, int stride, int offset) {
-        TreeJacobians.positionJacobian(this, effector, columns, stride, offset);
+        TreeJacobians.positionJacobian(this, effector, columns, stride, offset, false);
+    }
+
+    /**
+     * The same, where the columns of the joints that do not move the effector are zero already
+     * ({@code offPathZero}: a step's rows refilled in place, whose zeros stand while the rows'
+     * goals do) and are left as they are. Not for a tree with followers, whose columns fold.
+     */
+    public void positionJacobian(int effector, double[] columns, int stride, int offset, boolean offPathZero) {
+        TreeJacobians.positionJacobian(this, effector, columns, stride, offset, offPathZero && !hasFollowers());
     }
 
     /**
@@ -1336,6 +1370,13 @@ public final class KinematicTree {
      * {@code scale · worldAxis_j} for the joints that turn it, 0 for the rest and for prismatic joints.
      */
     public void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale) {
-        TreeJacobians.orientationJacobian(this, effector, columns, stride, offset, scale);
+        TreeJacobians.orientationJacobian(this, effector, columns, stride, offset, scale, false);
+    }
+
+    /** The same, leaving the columns of the joints that do not turn the effector as they are (zero already). */
+    public void orientationJacobian(int effector, double[] columns, int stride, int offset, double scale,
+            boolean offPathZero) {
+        TreeJacobians.orientationJacobian(this, effector, columns, stride, offset, scale,
+                offPathZero && !hasFollowers());
     }
 }

@@ -13,8 +13,13 @@ final class TreeJacobians {
     private TreeJacobians() {
     }
 
-    /** {@link KinematicTree#positionJacobian(int, double[], int, int)}. */
-    static void positionJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset) {
+    /**
+     * {@link KinematicTree#positionJacobian(int, double[], int, int, boolean)}: with
+     * {@code offPathZero}, the columns of the joints that do not move the effector are left as they
+     * are (zero already).
+     */
+    static void positionJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset,
+            boolean offPathZero) {
         if (tree.framesPending || tree.ballAxesStale) {
             tree.settle();
         }
@@ -26,7 +31,9 @@ final class TreeJacobians {
                 positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
             }
         } else {
-            clearColumns(tree, columns, stride, offset);
+            if (!offPathZero) {
+                clearColumns(tree, columns, stride, offset);
+            }
             for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
                 positionColumn(tree, j, ex, ey, ez, columns, stride * j + offset);
             }
@@ -64,9 +71,9 @@ final class TreeJacobians {
         }
     }
 
-    /** {@link KinematicTree#orientationJacobian(int, double[], int, int, double)}. */
+    /** {@link KinematicTree#orientationJacobian(int, double[], int, int, double, boolean)}. */
     static void orientationJacobian(KinematicTree tree, int effector, double[] columns, int stride, int offset,
-            double scale) {
+            double scale, boolean offPathZero) {
         if (tree.framesPending || tree.ballAxesStale) {
             tree.settle();
         }
@@ -75,7 +82,9 @@ final class TreeJacobians {
                 orientationColumn(tree, j, columns, stride * j + offset, scale);
             }
         } else {
-            clearColumns(tree, columns, stride, offset);
+            if (!offPathZero) {
+                clearColumns(tree, columns, stride, offset);
+            }
             for (int j = tree.effectorJoint(effector); j >= 0; j = tree.parent[j]) {
                 orientationColumn(tree, j, columns, stride * j + offset, scale);
             }

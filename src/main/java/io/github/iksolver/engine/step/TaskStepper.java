@@ -206,6 +206,14 @@ public final class TaskStepper {
     private void fillJacobian(KinematicTree chain, double rotationScale) {
         int rows = layout.rows;
         double[] columns = equations.columns;
+        // The rows are refilled in place: while their goals stand, the zeros of the joints that do
+        // not move a goal's effector stand too, and clearing them each step cost a step a twentieth.
+        boolean offPathZero = columns == filledColumns && layout.arrangements == filledArrangement
+                && chain == filledChain && chain.structureRevision() == filledStructure;
+        filledColumns = columns;
+        filledArrangement = layout.arrangements;
+        filledChain = chain;
+        filledStructure = chain.structureRevision();
         for (int k = 0; k < layout.count; k++) {
             EffectorGoal goal = layout.target(k);
             int row = layout.rowStart[k];
@@ -217,11 +225,11 @@ public final class TaskStepper {
                 gazeRows(chain, goal, columns, rows, row, rotationScale);
                 row += 3;
             } else if (goal.hasPosition) {
-                chain.positionJacobian(goal.effector, columns, rows, row);
+                chain.positionJacobian(goal.effector, columns, rows, row, offPathZero);
                 row += 3;
             }
             if (goal.hasOrientation) {
-                chain.orientationJacobian(goal.effector, columns, rows, row, rotationScale);
+                chain.orientationJacobian(goal.effector, columns, rows, row, rotationScale, offPathZero);
                 row += 3;
             }
             if (goal.weight != 1) {
@@ -261,6 +269,11 @@ public final class TaskStepper {
         equations.rowToApart = layout.rowToApart;
     }
 
+    /** What the last {@link #fillJacobian} filled: the array, the goals' arrangement, the tree and its structure. */
+    private double[] filledColumns;
+    private long filledArrangement = -1;
+    private KinematicTree filledChain;
+    private long filledStructure;
     /** Scratch of {@link #gazeRows}: each joint's world axis of rotation, three to a joint; the gaze's axis. */
     private double[] spin = new double[0];
     private final double[] gazeAxis = new double[3];
