@@ -1,9 +1,9 @@
 package io.github.iksolver.engine.numbers;
 
 /**
- * Reads decimal numbers as {@link Double#parseDouble} does, to the same bit, from text or from
- * a file's ASCII bytes, faster for the plain
- * ones robot descriptions are made of ({@code -1.5708}, {@code 0.01}, {@code 1e-5}): at most 19
+ * Reads decimal numbers as {@link Double#parseDouble} does, to the same bit, from text or from a
+ * file's ASCII bytes, faster for the plain ones robot descriptions and batches are made of
+ * ({@code -1.5708}, {@code 0.01}, {@code 1e-5}): at most 19
  * digits whose value is below 2⁵³, and a power of ten within ±22, are read as one exact long
  * multiplied or divided by one exact power of ten, a single correctly rounded operation (Clinger's
  * fast path); anything else goes to the JDK. A 10,000-link description has over 100,000 numbers,
@@ -16,6 +16,8 @@ public final class DecimalNumbers {
         1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
     };
     private static final long EXACT = 1L << 53;
+    /** Texts longer than this are rare enough to leave to the JDK. */
+    private static final int SHORT = 64;
 
     private DecimalNumbers() {
     }
@@ -49,9 +51,6 @@ public final class DecimalNumbers {
     public static double parse(byte[] bytes, int from, int to) {
         return parse(bytes, from, to, null);
     }
-
-    /** Numbers longer than this are rare enough to leave to the JDK. */
-    private static final int SHORT = 64;
 
     /** {@code text}: the same characters as a string, or null to make one if the JDK must decide. */
     private static double parse(byte[] bytes, int from, int to, String text) {
