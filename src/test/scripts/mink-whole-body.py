@@ -22,7 +22,7 @@ import mink
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from whole_body_export import Protocol, angle_between  # noqa: E402
+from whole_body_export import Protocol, angle_between, measure  # noqa: E402
 
 urdf, exported = sys.argv[1], sys.argv[2]
 warmup = int(sys.argv[3]) if len(sys.argv) > 3 else 2
@@ -97,20 +97,4 @@ def solve(goals, start):
     return took, goals_met(goals), protocol.inside(com[0], com[1]) >= -1e-6
 
 
-for kind in ["standing", "farther"]:
-    for _ in range(warmup):
-        for goals, starts in targets[:100]:
-            solve(goals, starts[kind])
-    times, ok, balanced = [], 0, 0
-    for goals, starts in targets:
-        t, met, inside_polygon = solve(goals, starts[kind])
-        times.append(t)
-        ok += met and t <= 0.005
-        balanced += met and t <= 0.005 and inside_polygon
-    times.sort()
-    n = len(times)
-    print(kind, FAILS)
-    FAILS.clear()
-    print(f"| {exported.split('/')[-1]} | mink | {kind} | goals met {ok} of {n} ({100 * ok / n:.1f}%), "
-          f"also balanced {balanced} ({100 * balanced / n:.1f}%) | {times[n // 2] * 1e6:.0f} | "
-          f"{times[n * 95 // 100] * 1e6:.0f} |")
+measure(f"{exported.split('/')[-1]} | mink", targets, solve, warmup, FAILS)

@@ -14,7 +14,7 @@ import os
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from whole_body_export import Protocol, angle_between, quat_matrix  # noqa: E402
+from whole_body_export import Protocol, angle_between, measure, quat_matrix  # noqa: E402
 import pinocchio as pin
 import pink
 from pink import solve_ik, Configuration
@@ -78,18 +78,4 @@ def solve(goals, start):
     com = pin.centerOfMass(model, data, configuration.q)
     return took, goals_met(configuration, goals), protocol.inside(com[0], com[1]) >= -1e-6
 
-for kind in ["standing", "farther"]:
-    for _ in range(warmup):
-        for goals, starts in targets[:100]:
-            solve(goals, starts[kind])
-    times, ok, balanced = [], 0, 0
-    for goals, starts in targets:
-        t, met, inside_polygon = solve(goals, starts[kind])
-        times.append(t)
-        ok += met and t <= 0.005
-        balanced += met and t <= 0.005 and inside_polygon
-    times.sort()
-    n = len(times)
-    print(kind, FAILS); FAILS.clear()
-    print(f"| {exported.split('/')[-1]} | pink {pink.__version__} | {kind} | goals met {ok} of {n} ({100 * ok / n:.1f}%), "
-          f"also balanced {balanced} ({100 * balanced / n:.1f}%) | {times[n // 2] * 1e6:.0f} | {times[n * 95 // 100] * 1e6:.0f} |")
+measure(f"{exported.split('/')[-1]} | pink {pink.__version__}", targets, solve, warmup, FAILS)

@@ -54,3 +54,27 @@ def angle_between(wanted, rotation):
     """The angle of the rotation from a goal's quaternion (w x y z) to a 3 x 3 rotation."""
     r = quat_matrix(*wanted).T @ rotation
     return np.arccos(np.clip((np.trace(r) - 1) / 2, -1, 1))
+
+
+def measure(label, targets, solve, warmup, fails):
+    """Times solve(goals, start) -> (seconds, goals met, centre of mass inside) over every target, from
+    standing and from farther, after `warmup` passes over the first 100, and prints a table row each:
+    goals met within 5 ms, and met with the centre of mass inside the polygon too; `fails` counts the
+    solver's exceptions by kind, printed and cleared after each start."""
+    for kind in ["standing", "farther"]:
+        for _ in range(warmup):
+            for goals, starts in targets[:100]:
+                solve(goals, starts[kind])
+        times, ok, balanced = [], 0, 0
+        for goals, starts in targets:
+            t, met, inside_polygon = solve(goals, starts[kind])
+            times.append(t)
+            ok += met and t <= 0.005
+            balanced += met and t <= 0.005 and inside_polygon
+        times.sort()
+        n = len(times)
+        print(kind, fails)
+        fails.clear()
+        print(f"| {label} | {kind} | goals met {ok} of {n} ({100 * ok / n:.1f}%), "
+              f"also balanced {balanced} ({100 * balanced / n:.1f}%) | {times[n // 2] * 1e6:.0f} | "
+              f"{times[n * 95 // 100] * 1e6:.0f} |")
