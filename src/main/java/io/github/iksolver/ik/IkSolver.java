@@ -593,27 +593,32 @@ public final class IkSolver {
     /** Makes {@code goal} (for effector 0) this solve's goal, with the goal on the centre of mass if one is set. */
     private void aimAt(Goal goal) {
         goal.writeTo(target);
-        targets.setOnly(target);
-        addBodyGoal();
+        targets.set(0, target);
+        keepWithBodyGoal(1);
     }
 
-    /** Makes {@code goals} (one per effector, null for none) this solve's goals, with the centre of mass's. */
+    /**
+     * Makes {@code goals} (one per effector, null for none) this solve's goals, with the centre of
+     * mass's; the set changes only where its members do, so that solves of the same kind of goals
+     * in a row keep their rows' arrangement.
+     */
     private void aimAt(Goal[] goals) {
-        targets.clear();
+        int count = 0;
         for (int k = 0; k < goals.length; k++) {
             if (goals[k] != null) {
                 goals[k].writeTo(effectorTargets[k]);
-                targets.add(effectorTargets[k]);
+                targets.set(count++, effectorTargets[k]);
             }
         }
-        addBodyGoal();
+        keepWithBodyGoal(count);
     }
 
-    /** Adds the goal on the centre of mass, if one is set, to this solve's goals. */
-    private void addBodyGoal() {
+    /** Ends this solve's goals after the first {@code count}, and the goal on the centre of mass if one is set. */
+    private void keepWithBodyGoal(int count) {
         if (bodyGoal != null) {
-            targets.add(bodyTarget);
+            targets.set(count++, bodyTarget);
         }
+        targets.keepFirst(count);
     }
 
     /** Removes the posture objective: a solve stops as soon as its goals are met (the default). */

@@ -40,6 +40,31 @@ public final class GoalSet {
         revision++;
     }
 
+    /**
+     * Makes {@code target} goal {@code i}, {@code i} at most {@link #count()} (then it is added):
+     * where it is that goal already, nothing changes, so a solver that refills the same goals for
+     * every solve keeps its arrangement of their rows ({@link GoalLayout}) from one solve to the next.
+     */
+    public void set(int i, EffectorGoal target) {
+        if (i < count && targets[i] == target) {
+            return;
+        }
+        if (i == count) {
+            add(target);
+            return;
+        }
+        targets[i] = target;
+        revision++;
+    }
+
+    /** Keeps the first {@code n} goals (at most {@link #count()}); nothing changes where there are that many. */
+    public void keepFirst(int n) {
+        if (n != count) {
+            count = n;
+            revision++;
+        }
+    }
+
     /** Counts additions and removals (not changes to the goals themselves). */
     long membershipRevision() {
         return revision;
