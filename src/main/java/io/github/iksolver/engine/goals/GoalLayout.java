@@ -50,7 +50,7 @@ public final class GoalLayout {
     /** Whether every goal is taken as one level, whatever its priority (see {@link GoalErrors#mergeLevels}). */
     boolean merged;
     private boolean arrangedMerged;
-    /** Counts the arrangements: while it stands, so do the rows each goal holds. */
+    /** Counts the arrangements of rows: while it stands, so do the rows each goal holds and their joints' ranges. */
     public long arrangements;
     /** {@link GoalSet#shape()} at the last arrangement: while it stands, rows and levels do. */
     private long arrangedShape;
@@ -72,7 +72,10 @@ public final class GoalLayout {
 
     /** The work of {@link #arrange}, apart so that the check above stays small enough to inline. */
     private void rearrange(KinematicTree chain, GoalSet set, long revision) {
-        arrangements++;
+        // Only the levels change where the goals' shapes and the tree stand (a solve taking its
+        // levels merged, then apart): the rows, components and the joints' row ranges stay.
+        boolean rowsStand = set == goals && set.shape() == arrangedShape && chain == rangedChain
+                && chain.structureRevision() == rangedStructure;
         arrangedRevision = revision;
         arrangedShape = set.shape();
         arrangedMerged = merged;
@@ -125,8 +128,17 @@ public final class GoalLayout {
             level[k] = denseLevel[merged ? 0 : goal.priority];
         }
         componentRow[components] = rows;
-        rowRanges(chain);
+        if (!rowsStand) {
+            rowRanges(chain);
+            arrangements++;
+            rangedChain = chain;
+            rangedStructure = chain.structureRevision();
+        }
     }
+
+    /** The tree and its structure the joints' row ranges were last worked out for. */
+    private KinematicTree rangedChain;
+    private long rangedStructure;
 
     /**
      * Per joint: the rows of the goals whose effectors it moves (see {@link StepEquations#rowFrom}), and their
