@@ -147,7 +147,7 @@ record GoalLine(Goal[] goals, double[] start) {
 
     private static void requireOneGoal(Goal goal, String option, String tip) throws UsageException {
         if (goal != null) {
-            throw new UsageException(option + ": one goal a tip (--position or --pose, once), and tip " + tip
+            throw new UsageException(option + ": one goal a tip (--position, --pose or --gaze, once), and tip " + tip
                     + " has one");
         }
     }

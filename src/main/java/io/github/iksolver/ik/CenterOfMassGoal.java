@@ -83,9 +83,7 @@ public final class CenterOfMassGoal {
             throw new IllegalArgumentException("groundPoints must hold x, y pairs, at least one, had "
                     + groundPoints.length + " values");
         }
-        for (int i = 0; i < groundPoints.length; i++) {
-            Goal.coordinate("groundPoints[" + i + "]", groundPoints[i]);
-        }
+        Goal.coordinates("groundPoints", groundPoints);
         double[] hull = SupportPolygon.hull(groundPoints.clone());
         return new CenterOfMassGoal(hull[0], hull[1], 0, true, hull, Goal.DEFAULT_DISTANCE_TOLERANCE, 1, 0);
     }
@@ -140,9 +138,7 @@ public final class CenterOfMassGoal {
                 throw new IllegalArgumentException("bodies[" + b + "] must hold x, y, z triples, at least one, had "
                         + bodies[b].length + " values");
             }
-            for (int i = 0; i < bodies[b].length; i++) {
-                Goal.coordinate("bodies[" + b + "][" + i + "]", bodies[b][i]);
-            }
+            Goal.coordinates("bodies[" + b + "]", bodies[b]);
         }
         return inside(ContactPoints.lowest(bodies));
     }

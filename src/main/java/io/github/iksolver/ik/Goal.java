@@ -236,6 +236,18 @@ public final class Goal {
         return value;
     }
 
+    /**
+     * Each of {@code values} a {@link #coordinate}, named {@code name[i]} when it is not: the name
+     * is made only for the value refused (a mesh's vertices are tens of thousands).
+     */
+    static void coordinates(String name, double[] values) {
+        for (int i = 0; i < values.length; i++) {
+            if (!(Math.abs(values[i]) <= Float.MAX_VALUE)) {
+                coordinate(name + "[" + i + "]", values[i]);
+            }
+        }
+    }
+
     /** The unit float quaternion nearest {@code (w, x, y, z)}, for {@link #getOrientation()}. */
     /** A goal's priority level (this one's, a {@link CenterOfMassGoal}'s): from 0 to {@link #MAX_PRIORITY}. */
     static void checkPriority(int priority) {
@@ -448,7 +460,6 @@ public final class Goal {
 
     /** @return whether this goal aims at what {@code other} aims at: a position, an orientation, or both */
     boolean sameKindAs(Goal other) {
-        return hasPosition == other.hasPosition && hasOrientation == other.hasOrientation
-                && (gazeAxis == null) == (other.gazeAxis == null);
+        return hasPosition == other.hasPosition && hasOrientation == other.hasOrientation;
     }
 }

@@ -340,13 +340,14 @@ public final class JointSystem {
      */
     public List<String> getBodyLinks(String link) {
         Validation.notNull("link", link);
-        if (!links.names().contains(link)) {
+        List<String> names = links.names();
+        if (!names.contains(link)) {
             throw new IllegalArgumentException("link '" + link + "' is not one of the system's links"
-                    + (links.names().isEmpty() ? " (a system built from bones has none)" : ""));
+                    + (names.isEmpty() ? " (a system built from bones has none)" : ""));
         }
         int joint = links.joint(link);
         List<String> body = new ArrayList<>();
-        for (String other : links.names()) {
+        for (String other : names) {
             if (links.joint(other) == joint) {
                 body.add(other);
             }

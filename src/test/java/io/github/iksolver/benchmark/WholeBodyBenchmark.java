@@ -6,8 +6,7 @@ import io.github.iksolver.ik.IkSolver;
 import io.github.iksolver.ik.JointSystem;
 import io.github.iksolver.ik.RobotBase;
 import io.github.iksolver.ik.UrdfRobot;
-import io.github.iksolver.math.Quaternion;
-import io.github.iksolver.math.Vector3f;
+import io.github.iksolver.testing.Robots;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -68,13 +67,13 @@ public final class WholeBodyBenchmark {
             double width) throws IOException {
         String[] gaze = System.getProperty("gaze", "").isBlank() ? null : System.getProperty("gaze").trim().split(
                 "\\s+");
-        JointSystem robot = JointSystem.fromUrdf(file, RobotBase.FLOATING);
+        UrdfRobot description = UrdfRobot.read(file);
+        JointSystem robot = description.newJointSystem(RobotBase.FLOATING);
         if (gaze != null) {
             List<String> tips = new ArrayList<>(robot.getEndEffectorNames());
             if (!tips.contains(gaze[0])) {
                 tips.add(gaze[0]);
             }
-            UrdfRobot description = UrdfRobot.read(file);
             robot = description.newJointSystem(RobotBase.FLOATING, description.getRootLinks().get(0),
                     tips.toArray(new String[0]));
         }
@@ -287,15 +286,11 @@ public final class WholeBodyBenchmark {
     /** Effector {@code k}'s gaze along its own {@code axis} at the point 2 m along it, at {@code values}. */
     private static Goal gazeOf(IkSolver solver, double[] values, int k, double[] axis) {
         double[] p = new double[3];
-        double[] q = new double[4];
         solver.getEndEffectorPosition(values, k, p);
-        solver.getEndEffectorOrientation(values, k, q);
-        Vector3f along = new Quaternion((float) q[0], (float) q[1], (float) q[2], (float) q[3])
-                .rotate(new Vector3f((float) axis[0], (float) axis[1], (float) axis[2]));
-        double length = Math.sqrt(along.getX() * along.getX() + along.getY() * along.getY()
-                + along.getZ() * along.getZ());
-        return Goal.gaze(p[0] + 2 * along.getX() / length, p[1] + 2 * along.getY() / length,
-                p[2] + 2 * along.getZ() / length, axis[0], axis[1], axis[2]);
+        double[] along = Robots.axisInWorld(solver, values, k, axis);
+        double length = Math.sqrt(along[0] * along[0] + along[1] * along[1] + along[2] * along[2]);
+        return Goal.gaze(p[0] + 2 * along[0] / length, p[1] + 2 * along[1] / length, p[2] + 2 * along[2] / length,
+                axis[0], axis[1], axis[2]);
     }
 
     /** Effector {@code k}'s pose at {@code values}, or its position alone for a point foot. */

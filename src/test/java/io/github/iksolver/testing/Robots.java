@@ -234,25 +234,33 @@ public final class Robots {
 
     /** The angle between effector {@code k}'s axis {@code axis} at {@code values} and the way to {@code target}. */
     public static double gazeAngle(IkSolver solver, double[] values, int k, double[] axis, double[] target) {
-        double[] q = new double[4];
         double[] p = new double[3];
-        solver.getEndEffectorOrientation(values, k, q);
         solver.getEndEffectorPosition(values, k, p);
-        // v' = v + 2w (q × v) + 2 q × (q × v), for the unit quaternion (w, q).
-        double w = q[0];
-        double[] u = {q[1], q[2], q[3]};
-        double[] t = cross(u, axis);
-        double[] tt = cross(u, t);
-        double[] turned = new double[3];
+        double[] turned = axisInWorld(solver, values, k, axis);
         double[] toward = new double[3];
         for (int i = 0; i < 3; i++) {
-            turned[i] = axis[i] + 2 * w * t[i] + 2 * tt[i];
             toward[i] = target[i] - p[i];
         }
         double[] c = cross(turned, toward);
         double sine = Math.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
         double cosine = turned[0] * toward[0] + turned[1] * toward[1] + turned[2] * toward[2];
         return Math.atan2(sine, cosine);
+    }
+
+    /** Effector {@code k}'s own axis {@code axis} turned into the world at {@code values}, by its quaternion. */
+    public static double[] axisInWorld(IkSolver solver, double[] values, int k, double[] axis) {
+        double[] q = new double[4];
+        solver.getEndEffectorOrientation(values, k, q);
+        // v' = v + 2w (q × v) + 2 q × (q × v), for the unit quaternion (w, q).
+        double w = q[0];
+        double[] u = {q[1], q[2], q[3]};
+        double[] t = cross(u, axis);
+        double[] tt = cross(u, t);
+        double[] turned = new double[3];
+        for (int i = 0; i < 3; i++) {
+            turned[i] = axis[i] + 2 * w * t[i] + 2 * tt[i];
+        }
+        return turned;
     }
 
     private static double[] cross(double[] a, double[] b) {

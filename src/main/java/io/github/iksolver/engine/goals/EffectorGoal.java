@@ -66,10 +66,7 @@ public final class EffectorGoal {
         if (hasPosition != position || hasOrientation != orientation || priority != level || centerOfMass || gaze) {
             shape++;
         }
-        centerOfMass = false;
-        onGround = false;
-        support = null;
-        gaze = false;
+        onEffector(false);
         hasPosition = position;
         hasOrientation = orientation;
         x = targetX;
@@ -133,6 +130,14 @@ public final class EffectorGoal {
         priority = level;
     }
 
+    /** A goal on the effector again, not on the centre of mass: a gaze or not. */
+    private void onEffector(boolean gazing) {
+        centerOfMass = false;
+        onGround = false;
+        support = null;
+        gaze = gazing;
+    }
+
     /**
      * Becomes a gaze: the effector's unit axis {@code axis} (its own frame) pointed at
      * {@code (targetX, targetY, targetZ)}, within {@code angle} radians.
@@ -143,10 +148,7 @@ public final class EffectorGoal {
         if (!gaze || priority != level) {
             shape++;
         }
-        centerOfMass = false;
-        onGround = false;
-        support = null;
-        gaze = true;
+        onEffector(true);
         hasPosition = false;
         hasOrientation = false;
         x = targetX;
@@ -173,10 +175,7 @@ public final class EffectorGoal {
         if (!hasPosition || hasOrientation || priority != level || centerOfMass || gaze) {
             shape++;
         }
-        centerOfMass = false;
-        onGround = false;
-        support = null;
-        gaze = false;
+        onEffector(false);
         hasPosition = true;
         hasOrientation = false;
         x = targetX;

@@ -248,8 +248,26 @@ public final class GoalErrors {
         return own;
     }
 
-    /** Scratch of {@link #gazeError}: the gaze's axis in the world. */
+    /** Scratch of {@link #gazeError}: the gaze's axis in the world, and the way to its target. */
     private final double[] gazeAxis = new double[3];
+    private final double[] gazeToward = new double[3];
+
+    /**
+     * The unit direction from a gaze's effector to its target, into {@code out}; returns their
+     * distance. Below {@link #GAZE_NEAREST} the direction is none, and {@code out} is left as it was.
+     */
+    public static double gazeDirection(KinematicTree chain, EffectorGoal goal, double[] out) {
+        double dx = goal.x - chain.effector(goal.effector, 0);
+        double dy = goal.y - chain.effector(goal.effector, 1);
+        double dz = goal.z - chain.effector(goal.effector, 2);
+        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        if (distance >= GAZE_NEAREST) {
+            out[0] = dx / distance;
+            out[1] = dy / distance;
+            out[2] = dz / distance;
+        }
+        return distance;
+    }
 
     /** A gaze's axis turned into the world by its effector's present rotation, into {@code out}. */
     public static void gazeAxisInWorld(KinematicTree chain, EffectorGoal goal, double[] out) {
@@ -271,12 +289,7 @@ public final class GoalErrors {
      * effector ({@link #GAZE_NEAREST}).
      */
     private double gazeError(KinematicTree chain, EffectorGoal goal, int row, double rotationScale) {
-        int e = goal.effector;
-        double dx = goal.x - chain.effector(e, 0);
-        double dy = goal.y - chain.effector(e, 1);
-        double dz = goal.z - chain.effector(e, 2);
-        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        if (!(distance >= GAZE_NEAREST)) {
+        if (!(gazeDirection(chain, goal, gazeToward) >= GAZE_NEAREST)) {
             error[row] = 0;
             error[row + 1] = 0;
             error[row + 2] = 0;
@@ -286,9 +299,9 @@ public final class GoalErrors {
         double ax = gazeAxis[0];
         double ay = gazeAxis[1];
         double az = gazeAxis[2];
-        double ux = dx / distance;
-        double uy = dy / distance;
-        double uz = dz / distance;
+        double ux = gazeToward[0];
+        double uy = gazeToward[1];
+        double uz = gazeToward[2];
         double cx = ay * uz - az * uy;
         double cy = az * ux - ax * uz;
         double cz = ax * uy - ay * ux;

@@ -74,10 +74,11 @@ public final class GoalLayout {
     private void rearrange(KinematicTree chain, GoalSet set, long revision) {
         // Only the levels change where the goals' shapes and the tree stand (a solve taking its
         // levels merged, then apart): the rows, components and the joints' row ranges stay.
-        boolean rowsStand = set == goals && set.shape() == arrangedShape && chain == rangedChain
+        long shape = set.shape();
+        boolean rowsStand = set == goals && shape == arrangedShape && chain == rangedChain
                 && chain.structureRevision() == rangedStructure;
         arrangedRevision = revision;
-        arrangedShape = set.shape();
+        arrangedShape = shape;
         arrangedMerged = merged;
         goals = set;
         count = set.count();

@@ -208,12 +208,10 @@ public final class TaskStepper {
         double[] columns = equations.columns;
         // The rows are refilled in place: while their goals stand, the zeros of the joints that do
         // not move a goal's effector stand too, and clearing them each step cost a step a twentieth.
-        boolean offPathZero = columns == filledColumns && layout.arrangements == filledArrangement
-                && chain == filledChain && chain.structureRevision() == filledStructure;
+        // The arrangement counts every new tree or structure too (the layout ranges its rows again).
+        boolean offPathZero = columns == filledColumns && layout.arrangements == filledArrangement;
         filledColumns = columns;
         filledArrangement = layout.arrangements;
-        filledChain = chain;
-        filledStructure = chain.structureRevision();
         for (int k = 0; k < layout.count; k++) {
             EffectorGoal goal = layout.target(k);
             int row = layout.rowStart[k];
@@ -269,14 +267,13 @@ public final class TaskStepper {
         equations.rowToApart = layout.rowToApart;
     }
 
-    /** What the last {@link #fillJacobian} filled: the array, the goals' arrangement, the tree and its structure. */
+    /** What the last {@link #fillJacobian} filled: the array and the goals' arrangement of rows. */
     private double[] filledColumns;
     private long filledArrangement = -1;
-    private KinematicTree filledChain;
-    private long filledStructure;
-    /** Scratch of {@link #gazeRows}: each joint's world axis of rotation, three to a joint; the gaze's axis. */
+    /** Scratch of {@link #gazeRows}: each joint's world axis of rotation, three to a joint; the gaze's axis and way. */
     private double[] spin = new double[0];
     private final double[] gazeAxis = new double[3];
+    private final double[] gazeToward = new double[3];
 
     /**
      * The rows of a gaze, the derivative of {@code a − u} (see {@code GoalErrors}): a joint turning
@@ -284,33 +281,28 @@ public final class TaskStepper {
      * the direction to the target by {@code −(I − u uᵀ) ṗ / d}; scaled as an orientation's rows.
      */
     private void gazeRows(KinematicTree chain, EffectorGoal goal, double[] columns, int rows, int row, double scale) {
-        int e = goal.effector;
         int n = chain.size();
+        double distance = GoalErrors.gazeDirection(chain, goal, gazeToward);
+        if (!(distance >= GoalErrors.GAZE_NEAREST)) {
+            // A target at the effector: met, its rows zero, as its error is.
+            zeroRows(columns, rows, row, n);
+            return;
+        }
+        int e = goal.effector;
         chain.positionJacobian(e, columns, rows, row);
         if (spin.length < 3 * n) {
             spin = new double[3 * n];
         }
         chain.orientationJacobian(e, spin, 3, 0, 1);
-        double dx = goal.x - chain.effector(e, 0);
-        double dy = goal.y - chain.effector(e, 1);
-        double dz = goal.z - chain.effector(e, 2);
-        double distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
         GoalErrors.gazeAxisInWorld(chain, goal, gazeAxis);
         double ax = gazeAxis[0];
         double ay = gazeAxis[1];
         double az = gazeAxis[2];
-        boolean none = !(distance >= GoalErrors.GAZE_NEAREST);
-        double ux = none ? 0 : dx / distance;
-        double uy = none ? 0 : dy / distance;
-        double uz = none ? 0 : dz / distance;
+        double ux = gazeToward[0];
+        double uy = gazeToward[1];
+        double uz = gazeToward[2];
         for (int j = 0; j < n; j++) {
             int o = rows * j + row;
-            if (none) {
-                columns[o] = 0;
-                columns[o + 1] = 0;
-                columns[o + 2] = 0;
-                continue;
-            }
             double px = columns[o];
             double py = columns[o + 1];
             double pz = columns[o + 2];
@@ -321,6 +313,16 @@ public final class TaskStepper {
             columns[o] = scale * (wy * az - wz * ay + (px - ux * along) / distance);
             columns[o + 1] = scale * (wz * ax - wx * az + (py - uy * along) / distance);
             columns[o + 2] = scale * (wx * ay - wy * ax + (pz - uz * along) / distance);
+        }
+    }
+
+    /** Zeroes the three rows from {@code row} in every one of the {@code n} joints' columns. */
+    private static void zeroRows(double[] columns, int rows, int row, int n) {
+        for (int j = 0; j < n; j++) {
+            int o = rows * j + row;
+            columns[o] = 0;
+            columns[o + 1] = 0;
+            columns[o + 2] = 0;
         }
     }
 
@@ -344,12 +346,7 @@ public final class TaskStepper {
             double nx = errors.balanceDirectionX;
             double ny = errors.balanceDirectionY;
             if (errors.error[row] == 0) {
-                for (int j = 0; j < n; j++) {
-                    int o = rows * j + row;
-                    columns[o] = 0;
-                    columns[o + 1] = 0;
-                    columns[o + 2] = 0;
-                }
+                zeroRows(columns, rows, row, n);
                 return;
             }
             chain.centerOfMassJacobian(columns, rows, row);

@@ -184,10 +184,10 @@ public final class UrdfReader {
     }
 
     /**
-     * A set of joints by identity: a record's own hashCode is bootstrapped through invokedynamic
-     * on first use, which costs a cold load tens of milliseconds.
+     * A set of joints by identity (a record's own hashCode is bootstrapped through invokedynamic
+     * on first use, which costs a cold load tens of milliseconds), sized for every joint of the
+     * model at once (growing one of ten thousand cost).
      */
-    /** A set of joints by identity, sized for every joint of the model at once (growing one of ten thousand cost). */
     private static Set<JointElement> jointSet(Model model) {
         return Collections.newSetFromMap(new IdentityHashMap<>(model.joints().size()));
     }

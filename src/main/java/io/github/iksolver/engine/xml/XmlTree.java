@@ -203,7 +203,7 @@ public final class XmlTree {
         int count = 0;
         int i = valueStartOf[index];
         while (true) {
-            while (i < end && (data[i] == ' ' || data[i] == '\t' || data[i] == '\n' || data[i] == '\r')) {
+            while (i < end && isSpace(data[i])) {
                 i++;
             }
             if (i == end) {
@@ -222,8 +222,7 @@ public final class XmlTree {
             } catch (NumberFormatException e) {
                 return -1;
             }
-            if (!Double.isFinite(value) || i < end && data[i] != ' ' && data[i] != '\t' && data[i] != '\n'
-                    && data[i] != '\r') {
+            if (!Double.isFinite(value) || i < end && !isSpace(data[i])) {
                 return -1;
             }
             into[count++] = value;

@@ -7,6 +7,7 @@ import io.github.iksolver.ik.SolverMethod;
 import io.github.iksolver.math.Matrix4f;
 import io.github.iksolver.math.Point3Df;
 import io.github.iksolver.viewer.Camera;
+import io.github.iksolver.viewer.arrays.FloatList;
 
 import java.util.List;
 import java.util.Locale;
@@ -97,10 +98,11 @@ final class Stance {
             return;
         }
         List<Bone> tips = system.getEndEffectors();
+        List<String> links = system.getEndEffectorNames();
         double[][] bodies = new double[held.length][];
         for (int h = 0; h < held.length; h++) {
             system.holdEndEffector(tips.get(held[h]));
-            bodies[h] = contactBody(system, held[h]);
+            bodies[h] = contactBody(system, tips.get(held[h]), links.get(held[h]));
         }
         if (balance) {
             CenterOfMassGoal goal = CenterOfMassGoal.insideLowestPoints(bodies);
@@ -111,12 +113,12 @@ final class Stance {
     }
 
     /**
-     * Held tip {@code k}'s body as points, x, y, z triples: the corners of its foot rectangle on
-     * its level; without a foot size, the vertices drawn for its body's links, in the present pose;
-     * its point where they draw nothing.
+     * A held tip's body (its link's) as points, x, y, z triples: the corners of its foot rectangle on its level;
+     * without a foot size, the vertices drawn for its body's links, in the present pose; its point
+     * where they draw nothing.
      */
-    private double[] contactBody(JointSystem system, int k) {
-        Point3Df p = system.getEndEffectorPos(system.getEndEffectors().get(k));
+    private double[] contactBody(JointSystem system, Bone tip, String link) {
+        Point3Df p = system.getEndEffectorPos(tip);
         if (footLength > 0 || footWidth > 0 || shapes == null) {
             double[] corners = new double[12];
             int c = 0;
@@ -129,15 +131,16 @@ final class Stance {
             }
             return corners;
         }
-        List<Float> points = new java.util.ArrayList<>();
-        for (String link : system.getBodyLinks(system.getEndEffectorNames().get(k))) {
-            Matrix4f frame = system.getLinkTransform(link);
-            for (LinkShape shape : shapes.of(link)) {
+        FloatList points = new FloatList(0);
+        for (String part : system.getBodyLinks(link)) {
+            Matrix4f frame = system.getLinkTransform(part);
+            for (LinkShape shape : shapes.of(part)) {
                 if (RobotShapes.isStandIn(shape)) {
                     continue;
                 }
                 Matrix4f placed = frame.multiply(shape.placement());
                 float[] vertices = shape.mesh().vertexPositions();
+                points.reserve(vertices.length);
                 for (int v = 0; v + 2 < vertices.length; v += 3) {
                     Point3Df world = placed.transformPoint(Point3Df.of(vertices[v], vertices[v + 1], vertices[v + 2]));
                     points.add(world.getX());
@@ -146,7 +149,7 @@ final class Stance {
                 }
             }
         }
-        if (points.isEmpty()) {
+        if (points.size() == 0) {
             return new double[] {p.getX(), p.getY(), p.getZ()};
         }
         double[] body = new double[points.size()];
