@@ -18,12 +18,12 @@ import java.util.Random;
  * configuration seen. It stops at the goal, at the iteration cap, at the time budget, or when a
  * position is out of reach and the chain already points straight at it.
  *
- * <p>With a goal clearly out of reach ({@link OutOfReachGoals}), the goals' independent components
- * are solved one after another, each on its share of the work bound, so that no other component
- * trades anything for that goal; the component's steps aim the far goal near, each rest is taken
- * to the true weighted optimum ({@link LeastSquaresNewton}), and the search ends when the best rest
- * is found again ({@value #REPEATED_MINIMA} more time) or {@value #FRUITLESS_RESTS} rests in a row
- * do no better.
+ * <p>Goals of one priority level in several independent components ({@link IndependentComponents})
+ * are solved one component after another, each on what the ones before it left of the work bound.
+ * With a goal clearly out of reach ({@link OutOfReachGoals}), its component's steps aim the far
+ * goal near, each rest is taken to the true weighted optimum ({@link LeastSquaresNewton}), and the
+ * search ends when the best rest is found again ({@value #REPEATED_MINIMA} more time) or
+ * {@value #FRUITLESS_RESTS} rests in a row do no better.
  *
  * <p>A solve can be carried out a few steps at a time ({@link #begin}, {@link #advance}): the main
  * loop's plans, spread over frames. {@link #solve} is the same steps at once.
@@ -141,13 +141,13 @@ public final class RestartingSolver {
         prioritised = false;
         if (errors.levels() == 1) {
             solving = goals;
-            parts = errors.allReached() ? 0 : outOfReachGoals.split(chain, goals, errors);
+            parts = errors.allReached() ? 0 : components.split(chain, errors);
             part = 0;
             partIterations = 0;
             partRestarts = 0;
             if (parts > 0) {
-                solving = outOfReachGoals.part(0);
-                beginOnce(settings.maxIterations / parts);
+                solving = components.part(0);
+                beginOnce(partShare());
                 return;
             }
             beginOnce(settings.maxIterations);
@@ -186,19 +186,22 @@ public final class RestartingSolver {
             if (phase == Phase.STEPPING || phase == Phase.POLISHING) {
                 return 0;
             }
-            finishOnce();
             if (parts > 0) {
                 partIterations += iterations;
                 partRestarts += restarts;
                 if (++part < parts) {
-                    // Each component its share of what the earlier ones left.
-                    solving = outOfReachGoals.part(part);
-                    beginOnce(Math.max(1, (settings.maxIterations - partIterations) / (parts - part)));
+                    solving = components.part(part);
+                    beginOnce(partShare());
                     continue;
                 }
                 iterations = partIterations;
                 restarts = partRestarts;
-            } else if (merged) {
+                finishOnce();
+                phase = Phase.DONE;
+                continue;
+            }
+            finishOnce();
+            if (merged) {
                 merged = false;
                 stepper.errors().mergeLevels(false);
                 if (!reached) {
@@ -216,6 +219,18 @@ public final class RestartingSolver {
             phase = Phase.DONE;
         }
         return left;
+    }
+
+    /**
+     * The work bound of the next component: what the earlier ones left, less a reserve for each
+     * one after it of half an even share of the whole. A component takes only the steps it needs,
+     * most far fewer than its even share, while one at its restarts may need more: so each may
+     * take most of what is left, and none is left without steps by the ones before it.
+     */
+    private int partShare() {
+        int left = settings.maxIterations - partIterations;
+        int reserve = settings.maxIterations / (2 * parts);
+        return Math.max(Math.max(1, left / (parts - part)), left - reserve * (parts - part - 1));
     }
 
     /** The share of the work bound, one part in this many, that the goals get as one level first. */
@@ -238,7 +253,7 @@ public final class RestartingSolver {
     private boolean prioritised;
     private int mergedIterations;
     private int mergedRestarts;
-    /** The goals the present descent solves: all, or one independent component's ({@link OutOfReachGoals#split}). */
+    /** The goals the present descent solves: all, or one independent component's ({@link IndependentComponents}). */
     private GoalSet solving;
     /** How many components are solved apart (0: none), which one is under way, and their work so far. */
     private int parts;
@@ -262,6 +277,7 @@ public final class RestartingSolver {
      */
     private boolean outOfReach;
     private final OutOfReachGoals outOfReachGoals = new OutOfReachGoals();
+    private final IndependentComponents components = new IndependentComponents();
     /** The most joints a rest's Newton polish solves for, in this solve. */
     private int newtonJoints = LeastSquaresNewton.MOST_JOINTS;
     /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */

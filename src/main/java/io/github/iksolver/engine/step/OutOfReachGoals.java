@@ -2,7 +2,6 @@ package io.github.iksolver.engine.step;
 
 import io.github.iksolver.engine.goals.EffectorGoal;
 import io.github.iksolver.engine.goals.GoalErrors;
-import io.github.iksolver.engine.goals.GoalLayout;
 import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
 
@@ -168,51 +167,5 @@ public final class OutOfReachGoals {
      */
     public int polish(KinematicTree chain, double rotationScale, double tolerance, int mostJoints) {
         return newton.polish(chain, goals, rotationScale, tolerance, mostJoints);
-    }
-
-    /** The goals of each independent component, when a solve is split: see {@link #split}. */
-    private GoalSet[] parts = new GoalSet[0];
-
-    /**
-     * With some goal clearly out of reach and the goals in several independent components (no
-     * joint moves goals of two), returns how many components there are, each then a solve of its
-     * own ({@link #part}): a component's best is then its own, never traded for a hair's gain on
-     * the goal out of reach, whose error dwarfs every other. Returns 0 otherwise (solve as one).
-     *
-     * @param evaluated an evaluation of {@code solveGoals}, for its components
-     */
-    public int split(KinematicTree chain, GoalSet solveGoals, GoalErrors evaluated) {
-        GoalLayout layout = evaluated.layout;
-        if (layout.components < 2 || layout.levels > 1) {
-            return 0;
-        }
-        boolean any = false;
-        for (int i = 0; i < solveGoals.count() && !any; i++) {
-            any = floor(chain, solveGoals.get(i)) > 0;
-        }
-        if (!any) {
-            return 0;
-        }
-        int components = layout.components;
-        if (parts.length < components) {
-            GoalSet[] grown = new GoalSet[components];
-            System.arraycopy(parts, 0, grown, 0, parts.length);
-            for (int c = parts.length; c < components; c++) {
-                grown[c] = new GoalSet();
-            }
-            parts = grown;
-        }
-        for (int c = 0; c < components; c++) {
-            parts[c].clear();
-        }
-        for (int k = 0; k < layout.count; k++) {
-            parts[layout.componentOf[k]].add(layout.target(k));
-        }
-        return components;
-    }
-
-    /** After {@link #split}: the goals of component {@code c}. */
-    public GoalSet part(int c) {
-        return parts[c];
     }
 }
