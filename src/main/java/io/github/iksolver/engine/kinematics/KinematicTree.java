@@ -457,6 +457,16 @@ public final class KinematicTree {
         return changed;
     }
 
+    /**
+     * Makes room for {@code joints} joints at once (a reader that knows how many it will add):
+     * growing by doubling from a few copies every array about twice over.
+     */
+    public void reserve(int joints) {
+        if (joints > type.length) {
+            grow(joints);
+        }
+    }
+
     private void grow(int capacity) {
         ownModel().grow(capacity);
         bind();

@@ -504,6 +504,7 @@ public final class UrdfReader {
             int links = model.links().size();
             visited = new HashSet<>(2 * links);
             placements = new LinkPlacements(links);
+            chain.reserve(spanned.size());
             tipSteps = new Step[tips.length];
             for (int i = 0; i < tips.length; i++) {
                 tipIndex.put(tips[i], i);

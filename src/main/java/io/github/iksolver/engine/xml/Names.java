@@ -85,11 +85,12 @@ final class Names {
      * the map. Each slot is one immutable pair, so threads that query one tree at once (the links
      * of a robot read by several) each see a whole pair or another, never a text with the wrong number.
      */
-    private final Found[] recent = new Found[32];
+    private final Found[] recent = new Found[128];
 
     /** @return the number of the name, or {@link #UNUSED} */
     int find(String text) {
-        int slot = text.hashCode() & (recent.length - 1);
+        int hash = text.hashCode();
+        int slot = (hash ^ hash >>> 7 ^ hash >>> 16) & (recent.length - 1);
         Found last = recent[slot];
         if (last != null && last.text == text) {
             return last.id;

@@ -35,22 +35,30 @@ public final class XmlTree {
     private final Names names = new Names();
 
     private int count;
-    private int[] nameOf = new int[64];
-    private int[] parentOf = new int[64];
-    private int[] firstChildOf = new int[64];
-    private int[] lastChildOf = new int[64];
-    private int[] nextSiblingOf = new int[64];
-    private int[] contentStartOf = new int[64];
-    private int[] contentEndOf = new int[64];
-    private int[] offsetOf = new int[64];
+    private int[] nameOf;
+    private int[] parentOf;
+    private int[] firstChildOf;
+    private int[] lastChildOf;
+    private int[] nextSiblingOf;
+    private int[] contentStartOf;
+    private int[] contentEndOf;
+    private int[] offsetOf;
     /** The first attribute of each element; its attributes run to the next element's first. */
-    private int[] firstAttributeOf = new int[64];
+    private int[] firstAttributeOf;
 
     private int attributeCount;
-    private int[] attributeNameOf = new int[64];
-    private int[] valueStartOf = new int[64];
+    private int[] attributeNameOf;
+    private int[] valueStartOf;
     /** The end of each value, bit-inverted where the value holds a reference to replace. */
-    private int[] valueEndOf = new int[64];
+    private int[] valueEndOf;
+
+    /**
+     * Bytes of a document per element and per attribute, about, in robot descriptions (a big one's
+     * elements are some 30 bytes each): the tables start at the size the document asks for, since
+     * doubling them from a few dozen allocated as much again as they hold.
+     */
+    private static final int BYTES_PER_ELEMENT = 24;
+    private static final int BYTES_PER_ATTRIBUTE = 12;
 
     /** Offsets of line starts, built the first time a line is asked for. */
     private int[] lineStarts;
@@ -62,6 +70,20 @@ public final class XmlTree {
         this.limit = limit;
         this.charset = charset;
         this.at = start;
+        int elements = 64 + (limit - start) / BYTES_PER_ELEMENT;
+        nameOf = new int[elements];
+        parentOf = new int[elements];
+        firstChildOf = new int[elements];
+        lastChildOf = new int[elements];
+        nextSiblingOf = new int[elements];
+        contentStartOf = new int[elements];
+        contentEndOf = new int[elements];
+        offsetOf = new int[elements];
+        firstAttributeOf = new int[elements];
+        int attributes = 64 + (limit - start) / BYTES_PER_ATTRIBUTE;
+        attributeNameOf = new int[attributes];
+        valueStartOf = new int[attributes];
+        valueEndOf = new int[attributes];
     }
 
     /**
