@@ -19,6 +19,8 @@ import java.util.Random;
  * median with one goal pushed away and their ratio, and how many of the other goals were met
  * (every one, on branches that share no joint with the pushed one; on shared joints, those the
  * least-squares best leaves met). Warm: the targets are solved {@link #WARM_UP_PASSES} times first.
+ * With {@code -Dlower=true} the pushed goal comes last, at priority 1 below the others' 0: then
+ * every other goal is to be met, shared joints or not.
  *
  * <pre>mvn -q -P benchmark -DskipTests test
  * -Dbenchmark.main=io.github.iksolver.benchmark.UnreachableGoalBenchmark</pre>
@@ -28,6 +30,8 @@ import java.util.Random;
 public final class UnreachableGoalBenchmark {
     private static final int TARGETS = 200;
     private static final int WARM_UP_PASSES = Integer.getInteger("warmup", 5);
+    /** Whether the pushed goal is of a lower priority than the others. */
+    private static final boolean LOWER = Boolean.getBoolean("lower");
 
     private UnreachableGoalBenchmark() {
     }
@@ -51,6 +55,10 @@ public final class UnreachableGoalBenchmark {
         }
     }
 
+    private static Goal pushedAway(Point3Df far) {
+        return LOWER ? Goal.position(far).withPriority(1) : Goal.position(far);
+    }
+
     static void run(String label, JointSystem robot) {
         IkSolver solver = robot.newSolver();
         int count = solver.getNumEffectors();
@@ -71,7 +79,7 @@ public final class UnreachableGoalBenchmark {
             for (Goal[] goals : targets) {
                 solver.solve(start, goals, out);
                 Goal[] pushed = goals.clone();
-                pushed[pass % count] = Goal.position(far);
+                pushed[pass % count] = pushedAway(far);
                 solver.solve(start, pushed, out);
             }
         }
@@ -88,7 +96,7 @@ public final class UnreachableGoalBenchmark {
             solved += status == IkSolver.Status.SOLVED ? 1 : 0;
             for (int k = 0; k < count; k++) {
                 Goal[] pushed = goals.clone();
-                pushed[k] = Goal.position(far);
+                pushed[k] = pushedAway(far);
                 begin = System.nanoTime();
                 solver.solve(start, pushed, out);
                 unreachable[i * count + k] = System.nanoTime() - begin;

@@ -53,6 +53,28 @@ class IndependentBranchesTest {
         }
     }
 
+    @Test
+    void branchesKeepTheirOwnPrioritiesAndEndAsAlone() {
+        IkSolver solver = Robots.humanoid().newSolver();
+        Random random = new Random(13);
+        double[] start = Robots.zerosWithinLimits(solver);
+        for (int t = 0; t < 10; t++) {
+            Goal[] goals = poses(solver, Robots.randomValues(random, solver));
+            // The soles first; the hands, which share the torso, after, the right one beyond reach:
+            // the hands' branch goes on to the prioritised solve, the left hand met whatever the right asks.
+            goals[0] = goals[0].withPriority(1);
+            goals[1] = Goal.position(new Point3Df(-10, -10, 10)).withPriority(2);
+            goals[2] = goals[2].withPriority(0);
+            goals[3] = goals[3].withPriority(0);
+            double[] together = new double[start.length];
+            assertEquals(IkSolver.Status.BEST_EFFORT, solver.solve(start, goals, together));
+            for (int k : new int[] {0, 2, 3}) {
+                assertTrue(solver.isReached(k), "target " + t + ", effector " + k);
+            }
+            assertBranchesAsAlone(solver, start, goals, together, "target " + t);
+        }
+    }
+
     private static Goal[] poses(IkSolver solver, double[] values) {
         Goal[] goals = new Goal[solver.getNumEffectors()];
         for (int k = 0; k < goals.length; k++) {

@@ -112,6 +112,27 @@ class TreeGoalsTest {
         assertTrue(elbow.distance(outOfReach) <= best + 1e-6, elbow.distance(outOfReach) + " against " + best);
     }
 
+    @Test
+    void aLowerGoalOutOfReachLeavesTheHigherOneOnSharedJointsMetAndEndsLongBeforeTheWorkBound() {
+        // The two arms share the torso: the left hand's pose first, the right hand reaching for a
+        // point 17 m away in what the pose leaves free.
+        IkSolver solver = Robots.workBounded(Robots.twoArms().newSolver(), 2_000);
+        java.util.Random random = new java.util.Random(21);
+        double[] start = Robots.zerosWithinLimits(solver);
+        double[] out = new double[start.length];
+        for (int t = 0; t < 20; t++) {
+            Goal pose = solver.poseGoal(Robots.randomValues(random, solver), 0);
+            Goal far = Goal.position(Point3Df.of(-10, -10, 10)).withPriority(1);
+            assertEquals(IkSolver.Status.BEST_EFFORT, solver.solve(start, new Goal[] {pose, far}, out));
+            assertTrue(solver.isReached(0), "target " + t);
+            assertFalse(solver.isReached(1));
+            assertTrue(solver.getIterations() <= 1_000, "target " + t + " took " + solver.getIterations() + " steps");
+            // Never at the cost of the higher level: met as if it were alone, by forward kinematics.
+            assertTrue(solver.getEndEffectorPos(out, 0).distance(pose.getPosition()) < 1e-4);
+            assertTrue(Robots.angleBetween(pose.getOrientation(), solver.getEndEffectorOrientation(out, 0)) < 1e-3);
+        }
+    }
+
     private static Point3Df toward(Point3Df from, Point3Df to, double distance) {
         double dx = to.getX() - from.getX();
         double dy = to.getY() - from.getY();

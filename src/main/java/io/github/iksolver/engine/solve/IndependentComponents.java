@@ -23,15 +23,15 @@ final class IndependentComponents {
     private boolean[] beyondReach = new boolean[0];
 
     /**
-     * With one priority level and the goals in several components, returns how many there are,
-     * each then a solve of its own ({@link #part}); returns 0 otherwise (solve as one).
+     * With the goals in several components, returns how many there are, each then a solve of its
+     * own ({@link #part}) at its own priority levels; returns 0 otherwise (solve as one).
      *
      * @param evaluated an evaluation of the solve's goals, for their components
      */
     int split(KinematicTree chain, GoalErrors evaluated) {
         GoalLayout layout = evaluated.layout;
         int components = layout.components;
-        if (components < 2 || layout.levels > 1) {
+        if (components < 2) {
             return 0;
         }
         if (parts.length < components) {

@@ -18,8 +18,10 @@ import java.util.Random;
  * configuration seen. It stops at the goal, at the iteration cap, at the time budget, or when a
  * position is out of reach and the chain already points straight at it.
  *
- * <p>Goals of one priority level in several independent components ({@link IndependentComponents})
- * are solved one component after another, each on what the ones before it left of the work bound.
+ * <p>Goals in several independent components ({@link IndependentComponents}) are solved one
+ * component after another, each on what the ones before it left of the work bound, each with its
+ * own priority levels: a component shares no joint with another, so no priority of one can
+ * conflict with a goal of another.
  * With a goal clearly out of reach ({@link OutOfReachGoals}), its component's steps aim the far
  * goal near, each rest is taken to the true weighted optimum ({@link LeastSquaresNewton}), and the
  * search ends when the best rest is found again ({@value #REPEATED_MINIMA} more time) or
@@ -137,24 +139,33 @@ public final class RestartingSolver {
         }
         iterations = 0;
         restarts = 0;
+        parts = errors.allReached() ? 0 : components.split(chain, errors);
+        part = 0;
+        partIterations = 0;
+        partRestarts = 0;
+        if (parts > 0) {
+            beginComponent(components.part(0), partShare());
+        } else {
+            beginComponent(goals, settings.maxIterations);
+        }
+    }
+
+    /**
+     * Starts the solve of one component's goals (or of all the goals, solved as one), within
+     * {@code bound} steps: at once where they have one priority level.
+     */
+    private void beginComponent(GoalSet ofComponent, int bound) {
+        componentGoals = ofComponent;
+        componentBound = bound;
+        solving = ofComponent;
         merged = false;
         prioritised = false;
+        GoalErrors errors = stepper.errors();
+        errors.evaluate(chain, ofComponent, settings.rotationScale(chain));
         if (errors.levels() == 1) {
-            solving = goals;
-            parts = errors.allReached() ? 0 : components.split(chain, errors);
-            part = 0;
-            partIterations = 0;
-            partRestarts = 0;
-            if (parts > 0) {
-                solving = components.part(0);
-                beginOnce(partShare());
-                return;
-            }
-            beginOnce(settings.maxIterations);
+            beginOnce(bound);
             return;
         }
-        solving = goals;
-        parts = 0;
         // Several priority levels. Goals that can all be met are met whatever their priorities, and
         // as one level they converge in a fraction of the steps (the hand's fingertips, prioritised,
         // took 94 steps on average against 17), so that comes first, on a quarter of the work bound;
@@ -166,7 +177,7 @@ public final class RestartingSolver {
         chain.copyValuesTo(start);
         errors.mergeLevels(true);
         merged = true;
-        beginOnce(Math.max(1, settings.maxIterations / MERGED_SHARE));
+        beginOnce(Math.max(1, bound / MERGED_SHARE));
     }
 
     /**
@@ -186,21 +197,7 @@ public final class RestartingSolver {
             if (phase == Phase.STEPPING || phase == Phase.POLISHING) {
                 return 0;
             }
-            if (parts > 0) {
-                partIterations += iterations;
-                partRestarts += restarts;
-                if (++part < parts) {
-                    solving = components.part(part);
-                    beginOnce(partShare());
-                    continue;
-                }
-                iterations = partIterations;
-                restarts = partRestarts;
-                finishOnce();
-                phase = Phase.DONE;
-                continue;
-            }
-            finishOnce();
+            finishOnce(componentGoals);
             if (merged) {
                 merged = false;
                 stepper.errors().mergeLevels(false);
@@ -209,12 +206,24 @@ public final class RestartingSolver {
                     mergedRestarts = restarts;
                     prioritised = true;
                     chain.setValues(start);
-                    beginOnce(Math.max(1, settings.maxIterations - mergedIterations));
+                    beginOnce(Math.max(1, componentBound - mergedIterations));
                     continue;
                 }
             } else if (prioritised) {
                 iterations += mergedIterations;
                 restarts += mergedRestarts;
+            }
+            if (parts > 0) {
+                partIterations += iterations;
+                partRestarts += restarts;
+                if (++part < parts) {
+                    beginComponent(components.part(part), partShare());
+                    continue;
+                }
+                iterations = partIterations;
+                restarts = partRestarts;
+                // The report is of every goal.
+                finishOnce(goals);
             }
             phase = Phase.DONE;
         }
@@ -255,6 +264,9 @@ public final class RestartingSolver {
     private int mergedRestarts;
     /** The goals the present descent solves: all, or one independent component's ({@link IndependentComponents}). */
     private GoalSet solving;
+    /** The goals of the component under way (all the goals where they are not solved apart), and its work bound. */
+    private GoalSet componentGoals;
+    private int componentBound;
     /** How many components are solved apart (0: none), which one is under way, and their work so far. */
     private int parts;
     private int part;
@@ -278,6 +290,9 @@ public final class RestartingSolver {
     private boolean outOfReach;
     private final OutOfReachGoals outOfReachGoals = new OutOfReachGoals();
     private final IndependentComponents components = new IndependentComponents();
+    /** Whether the goals have priority levels and one lies clearly out of reach: then {@link FarGoalLevels} judges. */
+    private boolean farLevels;
+    private final FarGoalLevels farGoalLevels = new FarGoalLevels();
     /** The most joints a rest's Newton polish solves for, in this solve. */
     private int newtonJoints = LeastSquaresNewton.MOST_JOINTS;
     /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */
@@ -319,6 +334,10 @@ public final class RestartingSolver {
             levels = new double[levelCount];
         }
         stepper.errors().levelErrors(bestLevels);
+        farLevels = levelCount > 1 && !reachedAtStart && farGoalLevels.begin(chain, stepper.errors());
+        if (farLevels) {
+            farGoalLevels.startWindow(bestLevels);
+        }
         chain.copyValuesTo(best);
         atBest = true;
         windowError = bestError;
@@ -365,6 +384,7 @@ public final class RestartingSolver {
             }
             boolean windowEnds = iterations % WINDOW == 0;
             boolean slow = windowEnds && (outOfReach ? !outOfReachGoals.progressed(MINIMUM_PROGRESS, rotationScale)
+                    : farLevels ? farGoalLevels.slow(levels, MINIMUM_PROGRESS)
                     : error > (1 - MINIMUM_PROGRESS) * windowError);
             boolean resting = outcome == TaskStepper.Outcome.STALLED || slow;
             if (settling) {
@@ -393,7 +413,8 @@ public final class RestartingSolver {
                 }
             }
             if (resting) {
-                if (outOfReach && restedAtTheBestAgain(error)) {
+                if (outOfReach && restedAtTheBestAgain(error)
+                        || farLevels && farGoalLevels.restedAtTheBestAgain(levels, sameMinimum)) {
                     // Descents from other configurations come to rest at the best error again: the
                     // least-squares best, most likely, of goals that cannot all be met.
                     break;
@@ -405,6 +426,9 @@ public final class RestartingSolver {
                 if (outOfReach) {
                     outOfReachGoals.error(chain, rotationScale);
                     outOfReachGoals.startWindow();
+                } else if (farLevels) {
+                    stepper.errors().levelErrors(levels);
+                    farGoalLevels.startWindow(levels);
                 }
             } else if (windowEnds) {
                 windowError = error;
@@ -450,8 +474,8 @@ public final class RestartingSolver {
     /** Two descents that come to rest at errors within this fraction of each other found the same minimum. */
     static final double SAME_REST = 1e-6;
 
-    private void finishOnce() {
-        stepper.errors().evaluate(chain, goals, rotationScale);
+    private void finishOnce(GoalSet judged) {
+        stepper.errors().evaluate(chain, judged, rotationScale);
         reached = stepper.errors().allReached();
         positionError = stepper.errors().positionError();
         orientationError = stepper.errors().orientationError();

@@ -1,0 +1,117 @@
+package io.github.iksolver.engine.solve;
+
+import io.github.iksolver.engine.goals.GoalErrors;
+import io.github.iksolver.engine.goals.GoalLayout;
+import io.github.iksolver.engine.kinematics.KinematicTree;
+import io.github.iksolver.engine.step.OutOfReachGoals;
+
+/**
+ * A prioritised search with a goal clearly out of reach ({@link OutOfReachGoals#floor}): its
+ * total error is that goal's, metres long, so a window judged by the total never shows the
+ * progress of the levels above it, and every window ended in a restart (a hand of priority 1 left
+ * unmet beside a far one of priority 2, after the whole work bound). Here a window is judged by
+ * the first level not yet met, and the search ends once descents come to rest with every level
+ * above the far goal's met and the same level errors again ({@value RestartingSolver#REPEATED_MINIMA}
+ * more time), or {@value RestartingSolver#FRUITLESS_RESTS} such rests in a row do no better: the
+ * far goal's best below the levels it must not disturb. Allocation-free once grown; confined to
+ * its solver's thread.
+ */
+final class FarGoalLevels {
+    /** Per level: whether it holds a goal clearly out of reach. */
+    private boolean[] far = new boolean[1];
+    /** The level errors of the best rest so far. */
+    private double[] restLevels = new double[1];
+    private int levels;
+    private int windowLevel;
+    private double windowError;
+    private boolean rested;
+    private int repeats;
+    private int fruitless;
+
+    /** Looks at a prioritised solve's goals as evaluated; returns whether one lies clearly out of reach. */
+    boolean begin(KinematicTree chain, GoalErrors evaluated) {
+        GoalLayout layout = evaluated.layout;
+        levels = layout.levels;
+        if (far.length < levels) {
+            far = new boolean[levels];
+            restLevels = new double[levels];
+        }
+        java.util.Arrays.fill(far, 0, levels, false);
+        boolean any = false;
+        for (int k = 0; k < layout.count; k++) {
+            if (OutOfReachGoals.floor(chain, layout.target(k)) > 0) {
+                far[layout.level[k]] = true;
+                any = true;
+            }
+        }
+        rested = false;
+        return any;
+    }
+
+    /** The first level not yet met in {@code levelErrors} (a met level's error is 0), {@code levels} for none. */
+    private int firstUnmet(double[] levelErrors) {
+        int l = 0;
+        while (l < levels && levelErrors[l] == 0) {
+            l++;
+        }
+        return l;
+    }
+
+    /**
+     * Whether {@code levelErrors} have every level met but the last, which holds a far goal: a
+     * rest that counts toward the end. A far goal above other levels is not judged so: their
+     * goals live in what its optimum leaves free, so it is searched for as before.
+     */
+    boolean atFarLevel(double[] levelErrors) {
+        int level = firstUnmet(levelErrors);
+        return level == levels - 1 && far[level];
+    }
+
+    /** Starts a window of progress at the level errors of the present pose. */
+    void startWindow(double[] levelErrors) {
+        windowLevel = firstUnmet(levelErrors);
+        windowError = windowLevel < levels ? levelErrors[windowLevel] : 0;
+    }
+
+    /**
+     * At a window's end: whether the first level not yet met removed less than {@code fraction}
+     * of its error since the window began (or a level above it came unmet); starts the next window.
+     */
+    boolean slow(double[] levelErrors, double fraction) {
+        int level = firstUnmet(levelErrors);
+        double error = level < levels ? levelErrors[level] : 0;
+        boolean slow = level < windowLevel || level == windowLevel && error > (1 - fraction) * windowError;
+        windowLevel = level;
+        windowError = error;
+        return slow;
+    }
+
+    /**
+     * Counts a descent's rest at {@code levelErrors}: only a rest whose first unmet level holds a
+     * far goal counts (one short of a goal that can be met searches on); returns whether the
+     * search should end.
+     */
+    boolean restedAtTheBestAgain(double[] levelErrors, double sameMinimum) {
+        if (!atFarLevel(levelErrors)) {
+            return false;
+        }
+        int differs = -1;
+        for (int l = 0; l < levels && differs < 0; l++) {
+            double same = Math.max(sameMinimum, RestartingSolver.SAME_REST * Math.min(levelErrors[l], restLevels[l]));
+            if (Math.abs(levelErrors[l] - restLevels[l]) > same) {
+                differs = l;
+            }
+        }
+        if (!rested || differs >= 0 && levelErrors[differs] < restLevels[differs]) {
+            System.arraycopy(levelErrors, 0, restLevels, 0, levels);
+            rested = true;
+            repeats = 0;
+            fruitless = 0;
+        } else if (differs < 0) {
+            repeats++;
+        } else {
+            fruitless++;
+        }
+        return repeats >= RestartingSolver.REPEATED_MINIMA || fruitless >= RestartingSolver.FRUITLESS_RESTS;
+    }
+}
