@@ -19,8 +19,9 @@ import java.util.Random;
  * median with one goal pushed away and their ratio, and how many of the other goals were met
  * (every one, on branches that share no joint with the pushed one; on shared joints, those the
  * least-squares best leaves met). Warm: the targets are solved {@link #WARM_UP_PASSES} times first.
- * With {@code -Dlower=true} the pushed goal comes last, at priority 1 below the others' 0: then
- * every other goal is to be met, shared joints or not.
+ * With {@code -Dpushed=lower} the pushed goal comes last, at priority 1 below the others' 0: then
+ * every other goal is to be met, shared joints or not; with {@code -Dpushed=higher} it comes
+ * first, at priority 0 above the others' 1.
  *
  * <pre>mvn -q -P benchmark -DskipTests test
  * -Dbenchmark.main=io.github.iksolver.benchmark.UnreachableGoalBenchmark</pre>
@@ -30,8 +31,8 @@ import java.util.Random;
 public final class UnreachableGoalBenchmark {
     private static final int TARGETS = 200;
     private static final int WARM_UP_PASSES = Integer.getInteger("warmup", 5);
-    /** Whether the pushed goal is of a lower priority than the others. */
-    private static final boolean LOWER = Boolean.getBoolean("lower");
+    /** The pushed goal's priority against the others': {@code same}, {@code lower} or {@code higher}. */
+    private static final String PUSHED = System.getProperty("pushed", "same");
 
     private UnreachableGoalBenchmark() {
     }
@@ -56,7 +57,7 @@ public final class UnreachableGoalBenchmark {
     }
 
     private static Goal pushedAway(Point3Df far) {
-        return LOWER ? Goal.position(far).withPriority(1) : Goal.position(far);
+        return Goal.position(far).withPriority(PUSHED.equals("lower") ? 1 : 0);
     }
 
     static void run(String label, JointSystem robot) {
@@ -68,7 +69,8 @@ public final class UnreachableGoalBenchmark {
             double[] values = Robots.randomValues(random, solver);
             Goal[] goals = new Goal[count];
             for (int k = 0; k < count; k++) {
-                goals[k] = Goal.position(solver.getEndEffectorPos(values, k));
+                goals[k] = Goal.position(solver.getEndEffectorPos(values, k))
+                        .withPriority(PUSHED.equals("higher") ? 1 : 0);
             }
             targets.add(goals);
         }
