@@ -8,13 +8,16 @@ import io.github.iksolver.engine.step.OutOfReachGoals;
 /**
  * A prioritised search with a goal clearly out of reach ({@link OutOfReachGoals#floor}): its
  * total error is that goal's, metres long, so a window judged by the total never shows the
- * progress of the levels above it, and every window ended in a restart (a hand of priority 1 left
- * unmet beside a far one of priority 2, after the whole work bound). Here a window is judged by
- * the first level not yet met, and the search ends once descents come to rest with every level
- * above the far goal's met and the same level errors again ({@value RestartingSolver#REPEATED_MINIMA}
- * more time), or {@value RestartingSolver#FRUITLESS_RESTS} such rests in a row do no better: the
- * far goal's best below the levels it must not disturb. Allocation-free once grown; confined to
- * its solver's thread.
+ * progress of the levels above it, and every window ended in a restart (a hand of priority 0 left
+ * unmet beside a far one of priority 1 on the same torso, after the whole work bound). Here a
+ * window is judged by the first level not yet met. Where the far goal is of the last level, the
+ * search ends once descents come to rest with every level above it met and the same level errors
+ * again ({@value RestartingSolver#REPEATED_MINIMA} more time), or
+ * {@value RestartingSolver#FRUITLESS_RESTS} such rests in a row do no better: the far goal's best
+ * below the levels it must not disturb. A far goal above other levels is searched for until the
+ * work bound, as before: its best is often a stretched, singular pose the steps approach only
+ * linearly, and the levels below live in what that best leaves free. Allocation-free once grown;
+ * confined to its solver's thread.
  */
 final class FarGoalLevels {
     /** Per level: whether it holds a goal clearly out of reach. */

@@ -21,11 +21,11 @@ import java.util.Random;
  * <p>Goals in several independent components ({@link IndependentComponents}) are solved one
  * component after another, each on what the ones before it left of the work bound, each with its
  * own priority levels: a component shares no joint with another, so no priority of one can
- * conflict with a goal of another.
- * With a goal clearly out of reach ({@link OutOfReachGoals}), its component's steps aim the far
- * goal near, each rest is taken to the true weighted optimum ({@link LeastSquaresNewton}), and the
- * search ends when the best rest is found again ({@value #REPEATED_MINIMA} more time) or
- * {@value #FRUITLESS_RESTS} rests in a row do no better.
+ * conflict with a goal of another. With a goal clearly out of reach ({@link OutOfReachGoals})
+ * and one level, its component's steps aim the far goal near, each rest is taken to the true
+ * weighted optimum ({@link LeastSquaresNewton}), and the search ends when the best rest is found
+ * again ({@value #REPEATED_MINIMA} more time) or {@value #FRUITLESS_RESTS} rests in a row do no
+ * better; with priority levels, {@link FarGoalLevels} judges the windows and the rests.
  *
  * <p>A solve can be carried out a few steps at a time ({@link #begin}, {@link #advance}): the main
  * loop's plans, spread over frames. {@link #solve} is the same steps at once.
