@@ -133,6 +133,27 @@ class TreeGoalsTest {
         }
     }
 
+    @Test
+    void aHigherGoalOutOfReachOnSharedJointsGetsItsBestAndTheSearchEndsLongBeforeTheWorkBound() {
+        // The right hand first, reaching for a point 17 m away; the left hand's pose after, in
+        // what the right one's best leaves free of the shared torso.
+        IkSolver solver = Robots.workBounded(Robots.twoArms().newSolver(), 2_000);
+        java.util.Random random = new java.util.Random(23);
+        double[] start = Robots.zerosWithinLimits(solver);
+        double[] out = new double[start.length];
+        double[] alone = new double[start.length];
+        Goal far = Goal.position(Point3Df.of(-10, -10, 10));
+        solver.solve(start, new Goal[] {null, far}, alone);
+        double best = solver.getEndEffectorPos(alone, 1).distance(far.getPosition());
+        for (int t = 0; t < 20; t++) {
+            Goal pose = solver.poseGoal(Robots.randomValues(random, solver), 0).withPriority(1);
+            assertEquals(IkSolver.Status.BEST_EFFORT, solver.solve(start, new Goal[] {pose, far}, out));
+            assertTrue(solver.getIterations() <= 1_000, "target " + t + " took " + solver.getIterations() + " steps");
+            double distance = solver.getEndEffectorPos(out, 1).distance(far.getPosition());
+            assertEquals(best, distance, 1e-3, "target " + t);
+        }
+    }
+
     private static Point3Df toward(Point3Df from, Point3Df to, double distance) {
         double dx = to.getX() - from.getX();
         double dy = to.getY() - from.getY();

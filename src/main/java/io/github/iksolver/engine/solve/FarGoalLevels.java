@@ -2,6 +2,7 @@ package io.github.iksolver.engine.solve;
 
 import io.github.iksolver.engine.goals.GoalErrors;
 import io.github.iksolver.engine.goals.GoalLayout;
+import io.github.iksolver.engine.goals.GoalSet;
 import io.github.iksolver.engine.kinematics.KinematicTree;
 import io.github.iksolver.engine.step.OutOfReachGoals;
 
@@ -10,18 +11,21 @@ import io.github.iksolver.engine.step.OutOfReachGoals;
  * total error is that goal's, metres long, so a window judged by the total never shows the
  * progress of the levels above it, and every window ended in a restart (a hand of priority 0 left
  * unmet beside a far one of priority 1 on the same torso, after the whole work bound). Here a
- * window is judged by the first level not yet met. Where the far goal is of the last level, the
- * search ends once descents come to rest with every level above it met and the same level errors
- * again ({@value RestartingSolver#REPEATED_MINIMA} more time), or
- * {@value RestartingSolver#FRUITLESS_RESTS} such rests in a row do no better: the far goal's best
- * below the levels it must not disturb. A far goal above other levels is searched for until the
- * work bound, as before: its best is often a stretched, singular pose the steps approach only
- * linearly, and the levels below live in what that best leaves free. Allocation-free once grown;
- * confined to its solver's thread.
+ * window is judged by the first level not yet met, and the search ends once descents come to rest
+ * with every level above the far goal's met and the same level errors again
+ * ({@value RestartingSolver#REPEATED_MINIMA} more time), or {@value RestartingSolver#FRUITLESS_RESTS}
+ * such rests in a row do no better. Two kinds of rest count: with the far goal in the last level,
+ * its best below the levels it must not disturb; with it in the first level above others, its
+ * rest taken to that level's own optimum by Newton's method first ({@link #topGoals}), since that
+ * best is often a stretched, singular pose the steps approach only linearly, and the levels below
+ * live in what it leaves free. A far goal of a level between others is searched for until the
+ * work bound. Allocation-free once grown; confined to its solver's thread.
  */
 final class FarGoalLevels {
     /** Per level: whether it holds a goal clearly out of reach. */
     private boolean[] far = new boolean[1];
+    /** The goals of the first level. */
+    private final GoalSet topGoals = new GoalSet();
     /** The level errors of the best rest so far. */
     private double[] restLevels = new double[1];
     private int levels;
@@ -41,10 +45,14 @@ final class FarGoalLevels {
         }
         java.util.Arrays.fill(far, 0, levels, false);
         boolean any = false;
+        topGoals.clear();
         for (int k = 0; k < layout.count; k++) {
             if (OutOfReachGoals.floor(chain, layout.target(k)) > 0) {
                 far[layout.level[k]] = true;
                 any = true;
+            }
+            if (layout.level[k] == 0) {
+                topGoals.add(layout.target(k));
             }
         }
         rested = false;
@@ -61,13 +69,28 @@ final class FarGoalLevels {
     }
 
     /**
-     * Whether {@code levelErrors} have every level met but the last, which holds a far goal: a
-     * rest that counts toward the end. A far goal above other levels is not judged so: their
-     * goals live in what its optimum leaves free, so it is searched for as before.
+     * Whether {@code levelErrors} have every level met but the last, which holds a far goal, or
+     * the first level (then {@code firstPolished}: taken to its own optimum, {@link #topGoals})
+     * holds one: a rest that counts toward the end.
      */
-    boolean atFarLevel(double[] levelErrors) {
+    boolean atFarLevel(double[] levelErrors, boolean firstPolished) {
         int level = firstUnmet(levelErrors);
-        return level == levels - 1 && far[level];
+        return level == levels - 1 && far[level] || level == 0 && far[0] && firstPolished;
+    }
+
+    /**
+     * Whether a rest at {@code levelErrors} is one of the first level, holding a far goal, above
+     * others: its best is often a stretched, singular pose the steps approach only linearly, and
+     * the levels below live in what that best leaves free, so it is taken there by Newton's method
+     * ({@link #topGoals}) before it is judged.
+     */
+    boolean firstToPolish(double[] levelErrors) {
+        return levels > 1 && far[0] && firstUnmet(levelErrors) == 0;
+    }
+
+    /** The goals of the first priority level. */
+    GoalSet topGoals() {
+        return topGoals;
     }
 
     /** Starts a window of progress at the level errors of the present pose. */
@@ -94,8 +117,8 @@ final class FarGoalLevels {
      * far goal counts (one short of a goal that can be met searches on); returns whether the
      * search should end.
      */
-    boolean restedAtTheBestAgain(double[] levelErrors, double sameMinimum) {
-        if (!atFarLevel(levelErrors)) {
+    boolean restedAtTheBestAgain(double[] levelErrors, double sameMinimum, boolean firstPolished) {
+        if (!atFarLevel(levelErrors, firstPolished)) {
             return false;
         }
         int differs = -1;

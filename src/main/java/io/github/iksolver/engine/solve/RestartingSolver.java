@@ -293,6 +293,10 @@ public final class RestartingSolver {
     /** Whether the goals have priority levels and one lies clearly out of reach: then {@link FarGoalLevels} judges. */
     private boolean farLevels;
     private final FarGoalLevels farGoalLevels = new FarGoalLevels();
+    /** Newton's method on the first level's goals, where one of them lies far ({@link FarGoalLevels#firstToPolish}). */
+    private final LeastSquaresNewton firstLevelNewton = new LeastSquaresNewton();
+    /** Whether the rest under judgement had its first level taken to its optimum. */
+    private boolean firstPolished;
     /** The most joints a rest's Newton polish solves for, in this solve. */
     private int newtonJoints = LeastSquaresNewton.MOST_JOINTS;
     /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */
@@ -387,6 +391,7 @@ public final class RestartingSolver {
                     : farLevels ? farGoalLevels.slow(levels, MINIMUM_PROGRESS)
                     : error > (1 - MINIMUM_PROGRESS) * windowError);
             boolean resting = outcome == TaskStepper.Outcome.STALLED || slow;
+            firstPolished = false;
             if (settling) {
                 // A rest of a search with a goal out of reach goes on until a step gains less than the tolerance.
                 resting = outcome == TaskStepper.Outcome.STALLED || settledError - error < sameMinimum;
@@ -411,10 +416,25 @@ public final class RestartingSolver {
                     chain.copyValuesTo(best);
                     atBest = true;
                 }
+            } else if (resting && farLevels && farGoalLevels.firstToPolish(levels)) {
+                int polished = firstLevelNewton.polish(chain, farGoalLevels.topGoals(), rotationScale, sameMinimum,
+                        newtonJoints);
+                firstPolished = polished >= 0;
+                if (polished > 0) {
+                    iterations += polished;
+                    error = stepper.errors().evaluate(chain, solving, rotationScale);
+                    stepper.errors().levelErrors(levels);
+                    atBest = TaskStepper.lexicographicallyBelow(levels, bestLevels, levelCount);
+                    if (atBest) {
+                        System.arraycopy(levels, 0, bestLevels, 0, levelCount);
+                        bestError = error;
+                        chain.copyValuesTo(best);
+                    }
+                }
             }
             if (resting) {
                 if (outOfReach && restedAtTheBestAgain(error)
-                        || farLevels && farGoalLevels.restedAtTheBestAgain(levels, sameMinimum)) {
+                        || farLevels && farGoalLevels.restedAtTheBestAgain(levels, sameMinimum, firstPolished)) {
                     // Descents from other configurations come to rest at the best error again: the
                     // least-squares best, most likely, of goals that cannot all be met.
                     break;

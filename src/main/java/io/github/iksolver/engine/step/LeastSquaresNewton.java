@@ -64,7 +64,7 @@ public final class LeastSquaresNewton {
      * mass) or more than {@code mostJoints}
      * (at most {@link #MOST_JOINTS}) joints move the goals.
      */
-    int polish(KinematicTree chain, GoalSet goals, double rotationScale, double tolerance, int mostJoints) {
+    public int polish(KinematicTree chain, GoalSet goals, double rotationScale, double tolerance, int mostJoints) {
         int n = chain.size();
         double error = errors.evaluate(chain, goals, rotationScale);
         for (int k = 0; k < errors.goalCount(); k++) {
