@@ -162,14 +162,16 @@ public final class RestartingSolver {
         prioritised = false;
         GoalErrors errors = stepper.errors();
         errors.evaluate(chain, ofComponent, settings.rotationScale(chain));
-        if (errors.levels() == 1) {
-            beginOnce(bound);
-            return;
-        }
         // Several priority levels. Goals that can all be met are met whatever their priorities, and
         // as one level they converge in a fraction of the steps (the hand's fingertips, prioritised,
         // took 94 steps on average against 17), so that comes first, on a quarter of the work bound;
-        // only goals that conflict go on to the prioritised solve, from the same start.
+        // only goals that conflict go on to the prioritised solve, from the same start. With a goal
+        // clearly out of reach they cannot all be met: straight to the prioritised solve, whose
+        // answer is the same (it starts afresh from the same start), a third to a half sooner.
+        if (errors.levels() == 1 || anyClearlyOutOfReach(ofComponent)) {
+            beginOnce(bound);
+            return;
+        }
         int n = chain.size();
         if (start.length < n) {
             start = new double[n];
@@ -240,6 +242,16 @@ public final class RestartingSolver {
         int left = settings.maxIterations - partIterations;
         int reserve = settings.maxIterations / (2 * parts);
         return Math.max(Math.max(1, left / (parts - part)), left - reserve * (parts - part - 1));
+    }
+
+    /** Whether one of {@code goals} lies clearly out of reach ({@link OutOfReachGoals#floor}): not all can be met. */
+    private boolean anyClearlyOutOfReach(GoalSet goals) {
+        for (int i = 0; i < goals.count(); i++) {
+            if (OutOfReachGoals.floor(chain, goals.get(i)) > 0) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** The share of the work bound, one part in this many, that the goals get as one level first. */
