@@ -415,7 +415,10 @@ public final class IkSolver {
      * Solves for several end effectors at once: {@code goals[k]} for effector {@code k} (see
      * {@link #getEffectorNames()}), null for an effector left free. Reached goals are met to their
      * tolerances; goals that cannot all be met get their weighted least-squares best at their
-     * priority level, never at the cost of a higher level. Allocates nothing.
+     * priority level, never at the cost of a higher level. Goals whose effectors share no joint
+     * (a humanoid's legs and arms) are solved apart: each such group ends where a solve of its
+     * goals alone would, whatever the others ask (to the bit, unless the work bound or a time
+     * budget cuts a search short). Allocates nothing.
      *
      * @param start the joint values to start from (see {@link #solve(double[], Goal, double[])})
      * @param goals one entry per end effector, at least one of them not null
