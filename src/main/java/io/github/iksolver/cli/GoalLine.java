@@ -163,22 +163,24 @@ record GoalLine(Goal[] goals, double[] start) {
 
     /** Comma-separated finite numbers, {@code count} of them (any number for -1), each within ±{@code limit}. */
     static double[] numbers(String option, String value, int count, double limit) throws UsageException {
+        // Read from bytes: a character beyond Latin-1 becomes '?', no comma and no number.
+        byte[] bytes = value.getBytes(StandardCharsets.ISO_8859_1);
         int parts = 1;
-        for (int i = value.indexOf(','); i >= 0; i = value.indexOf(',', i + 1)) {
-            parts++;
+        for (byte b : bytes) {
+            parts += b == ',' ? 1 : 0;
         }
         if (count >= 0 && parts != count) {
             throw new UsageException(option + " takes " + count + " comma-separated numbers, was " + value);
         }
         double[] numbers = new double[parts];
-        // Read from bytes: a character beyond Latin-1 becomes '?', no number either way.
-        byte[] bytes = value.getBytes(StandardCharsets.ISO_8859_1);
         int from = 0;
         for (int i = 0; i < parts; i++) {
-            int end = value.indexOf(',', from);
-            int to = end < 0 ? bytes.length : end;
+            int to = from;
+            while (to < bytes.length && bytes[to] != ',') {
+                to++;
+            }
             int start = from;
-            from = end + 1;
+            from = to + 1;
             // Trimmed as String.trim trims.
             while (start < to && (bytes[start] & 0xff) <= ' ') {
                 start++;

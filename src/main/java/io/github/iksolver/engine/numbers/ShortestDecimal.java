@@ -189,23 +189,24 @@ public final class ShortestDecimal {
             decimal /= 10;
             power++;
         }
-        char[] text = new char[20];
-        int count = 0;
-        for (long rest = decimal; rest != 0; rest /= 10) {
-            text[text.length - ++count] = (char) ('0' + rest % 10);
+        // The digits are read off from the first by powers of ten: no array a number.
+        int count = 1;
+        long unit = 1;
+        while (decimal / unit >= 10) {
+            unit *= 10;
+            count++;
         }
-        int first = text.length - count;
         // The exponent of the first digit: decimal·10^power = d.ddd·10^scientific.
         int scientific = power + count - 1;
         if (scientific >= 0 && scientific < 7) {
             int whole = scientific + 1;
-            out.append(text, first, Math.min(whole, count));
+            unit = append(out, decimal, unit, Math.min(whole, count));
             for (int i = count; i < whole; i++) {
                 out.append('0');
             }
             out.append('.');
             if (count > whole) {
-                out.append(text, first + whole, count - whole);
+                append(out, decimal, unit, count - whole);
             } else {
                 out.append('0');
             }
@@ -214,16 +215,29 @@ public final class ShortestDecimal {
             for (int i = -1; i > scientific; i--) {
                 out.append('0');
             }
-            out.append(text, first, count);
+            append(out, decimal, unit, count);
         } else {
-            out.append(text[first]).append('.');
+            unit = append(out, decimal, unit, 1);
+            out.append('.');
             if (count > 1) {
-                out.append(text, first + 1, count - 1);
+                append(out, decimal, unit, count - 1);
             } else {
                 out.append('0');
             }
             out.append('E').append(scientific);
         }
         return out;
+    }
+
+    /**
+     * Appends the next {@code n} digits of {@code decimal}, the first of them the one of weight
+     * {@code unit}; returns the weight of the digit after them.
+     */
+    private static long append(StringBuilder out, long decimal, long unit, int n) {
+        for (int i = 0; i < n; i++) {
+            out.append((char) ('0' + decimal / unit % 10));
+            unit /= 10;
+        }
+        return unit;
     }
 }

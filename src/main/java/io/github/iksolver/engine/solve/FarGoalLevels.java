@@ -12,9 +12,9 @@ import io.github.iksolver.engine.step.OutOfReachGoals;
  * progress of the levels above it, and every window ended in a restart (a hand of priority 0 left
  * unmet beside a far one of priority 1 on the same torso, after the whole work bound). Here a
  * window is judged by the first level not yet met, and the search ends once descents come to rest
- * with every level above the far goal's met and the same level errors again
- * ({@value RestartingSolver#REPEATED_MINIMA} more time), or {@value RestartingSolver#FRUITLESS_RESTS}
- * such rests in a row do no better. Two kinds of rest count: with the far goal in the last level,
+ * with every level above the far goal's met and the same level errors again, or such rests in a
+ * row do no better ({@link RepeatedRests}, which counts the rests this says count; one short of a
+ * goal that can be met searches on). Two kinds of rest count: with the far goal in the last level,
  * its best below the levels it must not disturb; with it in the first level above others, its
  * rest taken to that level's own optimum by Newton's method first ({@link #topGoals}), since that
  * best is often a stretched, singular pose the steps approach only linearly, and the levels below
@@ -26,14 +26,9 @@ final class FarGoalLevels {
     private boolean[] far = new boolean[1];
     /** The goals of the first level. */
     private final GoalSet topGoals = new GoalSet();
-    /** The level errors of the best rest so far. */
-    private double[] restLevels = new double[1];
     private int levels;
     private int windowLevel;
     private double windowError;
-    private boolean rested;
-    private int repeats;
-    private int fruitless;
 
     /** Looks at a prioritised solve's goals as evaluated; returns whether one lies clearly out of reach. */
     boolean begin(KinematicTree chain, GoalErrors evaluated) {
@@ -41,7 +36,6 @@ final class FarGoalLevels {
         levels = layout.levels;
         if (far.length < levels) {
             far = new boolean[levels];
-            restLevels = new double[levels];
         }
         java.util.Arrays.fill(far, 0, levels, false);
         boolean any = false;
@@ -55,7 +49,6 @@ final class FarGoalLevels {
                 topGoals.add(layout.target(k));
             }
         }
-        rested = false;
         return any;
     }
 
@@ -110,34 +103,5 @@ final class FarGoalLevels {
         windowLevel = level;
         windowError = error;
         return slow;
-    }
-
-    /**
-     * Counts a descent's rest at {@code levelErrors}: only a rest whose first unmet level holds a
-     * far goal counts (one short of a goal that can be met searches on); returns whether the
-     * search should end.
-     */
-    boolean restedAtTheBestAgain(double[] levelErrors, double sameMinimum, boolean firstPolished) {
-        if (!atFarLevel(levelErrors, firstPolished)) {
-            return false;
-        }
-        int differs = -1;
-        for (int l = 0; l < levels && differs < 0; l++) {
-            double same = Math.max(sameMinimum, RestartingSolver.SAME_REST * Math.min(levelErrors[l], restLevels[l]));
-            if (Math.abs(levelErrors[l] - restLevels[l]) > same) {
-                differs = l;
-            }
-        }
-        if (!rested || differs >= 0 && levelErrors[differs] < restLevels[differs]) {
-            System.arraycopy(levelErrors, 0, restLevels, 0, levels);
-            rested = true;
-            repeats = 0;
-            fruitless = 0;
-        } else if (differs < 0) {
-            repeats++;
-        } else {
-            fruitless++;
-        }
-        return repeats >= RestartingSolver.REPEATED_MINIMA || fruitless >= RestartingSolver.FRUITLESS_RESTS;
     }
 }

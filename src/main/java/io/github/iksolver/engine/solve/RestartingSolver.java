@@ -24,8 +24,8 @@ import java.util.Random;
  * conflict with a goal of another. With a goal clearly out of reach ({@link OutOfReachGoals})
  * and one level, its component's steps aim the far goal near, each rest is taken to the true
  * weighted optimum ({@link LeastSquaresNewton}), and the search ends when the best rest is found
- * again ({@value #REPEATED_MINIMA} more time) or {@value #FRUITLESS_RESTS} rests in a row do no
- * better; with priority levels, {@link FarGoalLevels} judges the windows and the rests.
+ * again or rests in a row do no better ({@link RepeatedRests}); with priority levels,
+ * {@link FarGoalLevels} judges the windows and which rests count.
  *
  * <p>A solve can be carried out a few steps at a time ({@link #begin}, {@link #advance}): the main
  * loop's plans, spread over frames. {@link #solve} is the same steps at once.
@@ -50,18 +50,6 @@ public final class RestartingSolver {
      */
     static final int WINDOW = 4;
     static final double MINIMUM_PROGRESS = 0.2;
-    /**
-     * With a goal clearly out of reach, a search ends when descents have come to rest this many
-     * more times at the best error seen (within the smallest distance tolerance): restarts that keep
-     * finding the same least-squares best would spend the whole work bound to find it again.
-     * See also {@link #FRUITLESS_RESTS}.
-     */
-    static final int REPEATED_MINIMA = 1;
-    /**
-     * With a goal out of reach, a search also ends after this many rests in a row at minima worse
-     * than the best: where the limits leave many, finding the best twice would take many more.
-     */
-    static final int FRUITLESS_RESTS = 2;
 
     private final TaskStepper stepper;
     private final Random random = new Random();
@@ -155,9 +143,8 @@ public final class RestartingSolver {
      * {@code bound} steps: at once where they have one priority level.
      */
     private void beginComponent(GoalSet ofComponent, int bound) {
-        componentGoals = ofComponent;
-        componentBound = bound;
         solving = ofComponent;
+        componentBound = bound;
         merged = false;
         prioritised = false;
         GoalErrors errors = stepper.errors();
@@ -199,7 +186,7 @@ public final class RestartingSolver {
             if (phase == Phase.STEPPING || phase == Phase.POLISHING) {
                 return 0;
             }
-            finishOnce(componentGoals);
+            finishOnce(solving);
             if (merged) {
                 merged = false;
                 stepper.errors().mergeLevels(false);
@@ -276,8 +263,7 @@ public final class RestartingSolver {
     private int mergedRestarts;
     /** The goals the present descent solves: all, or one independent component's ({@link IndependentComponents}). */
     private GoalSet solving;
-    /** The goals of the component under way (all the goals where they are not solved apart), and its work bound. */
-    private GoalSet componentGoals;
+    /** The work bound of the goals being solved (all of it where they are not solved apart). */
     private int componentBound;
     /** How many components are solved apart (0: none), which one is under way, and their work so far. */
     private int parts;
@@ -311,11 +297,10 @@ public final class RestartingSolver {
     private boolean firstPolished;
     /** The most joints a rest's Newton polish solves for, in this solve. */
     private int newtonJoints = LeastSquaresNewton.MOST_JOINTS;
-    /** The least error a descent has come to rest at, and how often one has again, within {@link #sameMinimum}. */
-    private double restingBest;
-    private int repeats;
-    /** How many rests since the best came no nearer it. */
-    private int fruitless;
+    /** The rests of a search with a goal clearly out of reach, which end it once they repeat. */
+    private final RepeatedRests rests = new RepeatedRests();
+    /** A one-level rest's error, as {@link #rests} takes errors. */
+    private final double[] restError = new double[1];
     /** Whether a descent that came to rest goes on until a step gains less than the tolerance; the error it had. */
     private boolean settling;
     private double settledError;
@@ -357,8 +342,7 @@ public final class RestartingSolver {
         chain.copyValuesTo(best);
         atBest = true;
         windowError = bestError;
-        repeats = 0;
-        fruitless = 0;
+        rests.begin(levelCount);
         settling = false;
         sameMinimum = Double.POSITIVE_INFINITY;
         for (int i = 0; i < solving.count(); i++) {
@@ -446,7 +430,8 @@ public final class RestartingSolver {
             }
             if (resting) {
                 if (outOfReach && restedAtTheBestAgain(error)
-                        || farLevels && farGoalLevels.restedAtTheBestAgain(levels, sameMinimum, firstPolished)) {
+                        || farLevels && farGoalLevels.atFarLevel(levels, firstPolished)
+                        && rests.endsSearch(levels, sameMinimum)) {
                     // Descents from other configurations come to rest at the best error again: the
                     // least-squares best, most likely, of goals that cannot all be met.
                     break;
@@ -483,28 +468,11 @@ public final class RestartingSolver {
         return left;
     }
 
-    /**
-     * Counts a descent's rest: the first sets the best, a later one that is clearly better starts
-     * the count again; returns whether the best has been found {@value #REPEATED_MINIMA} more times.
-     */
+    /** Counts a one-level descent's rest at {@code error} ({@link RepeatedRests}); returns whether the search ends. */
     private boolean restedAtTheBestAgain(double error) {
-        // Rests are settled to within the tolerance; rounding of a large error aside, two rests
-        // that close are the same minimum.
-        double same = Math.max(sameMinimum, SAME_REST * Math.min(error, restingBest));
-        if (restarts == 0 || error < restingBest - same) {
-            restingBest = error;
-            repeats = 0;
-            fruitless = 0;
-        } else if (error <= restingBest + same) {
-            repeats++;
-        } else {
-            fruitless++;
-        }
-        return repeats >= REPEATED_MINIMA || fruitless >= FRUITLESS_RESTS;
+        restError[0] = error;
+        return rests.endsSearch(restError, sameMinimum);
     }
-
-    /** Two descents that come to rest at errors within this fraction of each other found the same minimum. */
-    static final double SAME_REST = 1e-6;
 
     private void finishOnce(GoalSet judged) {
         stepper.errors().evaluate(chain, judged, rotationScale);

@@ -42,7 +42,7 @@ public final class UrdfOrigin {
      */
     public static double[] rotation(XmlElement origin, boolean quaternions) {
         double[] angles = new double[3];
-        if (origin.numbers("rpy", angles) == 3 && origin.numbers("quat_xyzw", new double[4]) == 0) {
+        if (origin.numbers("rpy", angles) == 3 && origin.attribute("quat_xyzw").isBlank()) {
             return UrdfReader.rollPitchYaw(angles);
         }
         String rpy = origin.attribute("rpy").trim();
