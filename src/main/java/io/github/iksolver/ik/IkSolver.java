@@ -483,13 +483,46 @@ public final class IkSolver {
      * @throws IndexOutOfBoundsException if {@code effector} is out of range
      */
     public boolean isReached(int effector) {
+        int goal = lastGoalOf(effector);
+        return goal >= 0 && stepper.errors().reached(goal);
+    }
+
+    /**
+     * After a solve: the distance from end effector {@code effector} to its goal's position, in
+     * the chain's length unit ({@link #getPositionError()} is the largest of these).
+     *
+     * @param effector the end effector's index
+     * @return the distance; 0 for an effector that had no goal, or a goal without a position
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public double getPositionError(int effector) {
+        int goal = lastGoalOf(effector);
+        return goal < 0 ? 0 : stepper.errors().positionError(goal);
+    }
+
+    /**
+     * After a solve: the angle in radians between end effector {@code effector}'s orientation and
+     * its goal's (for a gaze, between its axis and the direction to the point;
+     * {@link #getOrientationError()} is the largest of these).
+     *
+     * @param effector the end effector's index
+     * @return the angle; 0 for an effector that had no goal, or a goal without an orientation
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public double getOrientationError(int effector) {
+        int goal = lastGoalOf(effector);
+        return goal < 0 ? 0 : stepper.errors().orientationError(goal);
+    }
+
+    /** The last solve's goal of an effector, in its evaluation's order; -1 for none. */
+    private int lastGoalOf(int effector) {
         Validation.index("effector", effector, chain.effectorCount());
         for (int i = 0; i < stepper.errors().goalCount(); i++) {
             if (stepper.errors().goal(i).effector == effector) {
-                return stepper.errors().reached(i);
+                return i;
             }
         }
-        return false;
+        return -1;
     }
 
     /**
@@ -646,8 +679,8 @@ public final class IkSolver {
     }
 
     /**
-     * Measures a configuration against a goal, in double precision (the float points of
-     * {@link #getEndEffectorPos} would round small errors away).
+     * Measures a configuration against a goal for the first end effector, in double precision
+     * (the float points of {@link #getEndEffectorPos} would round small errors away).
      *
      * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
      * @param goal the goal to measure against
@@ -656,11 +689,29 @@ public final class IkSolver {
      *     non-finite value, or the goal is null
      */
     public double getPositionError(double[] values, Goal goal) {
-        measure(values, goal);
+        return getPositionError(values, 0, goal);
+    }
+
+    /**
+     * Measures a configuration against a goal for end effector {@code effector}, in double
+     * precision; the last solve's report ({@link #isReached}, the errors) stays as it was.
+     *
+     * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
+     * @param effector the end effector's index
+     * @param goal the goal to measure against
+     * @return the distance from that end effector at {@code values} to the goal's position; 0 for a goal without one
+     * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
+     *     non-finite value, or the goal is null
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public double getPositionError(double[] values, int effector, Goal goal) {
+        measure(values, effector, goal);
         return measured.positionError();
     }
 
     /**
+     * Measures a configuration against a goal for the first end effector.
+     *
      * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
      * @param goal the goal to measure against
      * @return the angle in radians between the end effector's orientation at {@code values} and the goal's; 0 for a
@@ -669,7 +720,24 @@ public final class IkSolver {
      *     non-finite value, or the goal is null
      */
     public double getOrientationError(double[] values, Goal goal) {
-        measure(values, goal);
+        return getOrientationError(values, 0, goal);
+    }
+
+    /**
+     * Measures a configuration against a goal for end effector {@code effector}; the last solve's
+     * report stays as it was.
+     *
+     * @param values a configuration, one value per joint (radians, metres for a prismatic joint)
+     * @param effector the end effector's index
+     * @param goal the goal to measure against
+     * @return the angle in radians between that end effector's orientation at {@code values} and the goal's (for a
+     *     gaze, between its axis and the direction to the point); 0 for a goal without an orientation
+     * @throws IllegalArgumentException if the array is null, of the wrong length, or holds a
+     *     non-finite value, or the goal is null
+     * @throws IndexOutOfBoundsException if {@code effector} is out of range
+     */
+    public double getOrientationError(double[] values, int effector, Goal goal) {
+        measure(values, effector, goal);
         return measured.orientationError();
     }
 
@@ -677,11 +745,13 @@ public final class IkSolver {
      * Measures with an evaluation of its own, never the solver's: the last solve's report
      * ({@link #isReached}, the errors) stays as the solve left it.
      */
-    private void measure(double[] values, Goal goal) {
+    private void measure(double[] values, int effector, Goal goal) {
         Validation.values("values", values, chain.independentCount());
+        Validation.index("effector", effector, chain.effectorCount());
         Validation.notNull("goal", goal);
         chain.setIndependentValues(values);
         goal.writeTo(measuredTarget);
+        measuredTarget.effector = effector;
         measuredTargets.setOnly(measuredTarget);
         measured.evaluate(chain, measuredTargets, settings.rotationScale(chain));
     }
