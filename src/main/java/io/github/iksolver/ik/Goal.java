@@ -248,7 +248,6 @@ public final class Goal {
         }
     }
 
-    /** The unit float quaternion nearest {@code (w, x, y, z)}, for {@link #getOrientation()}. */
     /** A goal's priority level (this one's, a {@link CenterOfMassGoal}'s): from 0 to {@link #MAX_PRIORITY}. */
     static void checkPriority(int priority) {
         if (priority < 0 || priority > MAX_PRIORITY) {
@@ -256,6 +255,7 @@ public final class Goal {
         }
     }
 
+    /** The unit float quaternion nearest {@code (w, x, y, z)}, for {@link #getOrientation()}. */
     private static Quaternion rounded(double w, double x, double y, double z) {
         double length = Math.sqrt(w * w + x * x + y * y + z * z);
         return new Quaternion((float) (w / length), (float) (x / length), (float) (y / length), (float) (z / length));

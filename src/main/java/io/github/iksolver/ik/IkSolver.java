@@ -89,8 +89,9 @@ public final class IkSolver {
     private final EffectorGoal target = new EffectorGoal();
     /** What {@link #getPositionError(double[], Goal)} and its kin measure with, apart from the solver's. */
     private final GoalErrors measured = new GoalErrors();
-    private final EffectorGoal measuredTarget = new EffectorGoal();
-    private final GoalSet measuredTargets = new GoalSet();
+    /** One measured target per effector: an effector is part of a goal's arrangement, never changed on it. */
+    private final EffectorGoal[] measuredTargets;
+    private final GoalSet measuredSet = new GoalSet();
     private final List<String> jointNames;
     private final List<String> effectorNames;
     /** One target per effector, and the set of those with a goal in the current solve. */
@@ -113,11 +114,17 @@ public final class IkSolver {
         this.jointNames = List.copyOf(jointNames);
         this.effectorNames = List.copyOf(effectorNames);
         settings.seed = seed;
-        effectorTargets = new EffectorGoal[chain.effectorCount()];
-        for (int k = 0; k < effectorTargets.length; k++) {
-            effectorTargets[k] = new EffectorGoal();
-            effectorTargets[k].effector = k;
+        effectorTargets = targetsByEffector(chain.effectorCount());
+        measuredTargets = targetsByEffector(chain.effectorCount());
+    }
+
+    private static EffectorGoal[] targetsByEffector(int count) {
+        EffectorGoal[] made = new EffectorGoal[count];
+        for (int k = 0; k < count; k++) {
+            made[k] = new EffectorGoal();
+            made[k].effector = k;
         }
+        return made;
     }
 
     /**
@@ -750,10 +757,9 @@ public final class IkSolver {
         Validation.index("effector", effector, chain.effectorCount());
         Validation.notNull("goal", goal);
         chain.setIndependentValues(values);
-        goal.writeTo(measuredTarget);
-        measuredTarget.effector = effector;
-        measuredTargets.setOnly(measuredTarget);
-        measured.evaluate(chain, measuredTargets, settings.rotationScale(chain));
+        goal.writeTo(measuredTargets[effector]);
+        measuredSet.setOnly(measuredTargets[effector]);
+        measured.evaluate(chain, measuredSet, settings.rotationScale(chain));
     }
 
     /** @return the steps the last solve took */

@@ -155,7 +155,7 @@ public final class RestartingSolver {
         // only goals that conflict go on to the prioritised solve, from the same start. With a goal
         // clearly out of reach they cannot all be met: straight to the prioritised solve, whose
         // answer is the same (it starts afresh from the same start), a third to a half sooner.
-        if (errors.levels() == 1 || anyClearlyOutOfReach(ofComponent)) {
+        if (errors.levels() == 1 || OutOfReachGoals.anyClearly(chain, ofComponent)) {
             beginOnce(bound);
             return;
         }
@@ -229,16 +229,6 @@ public final class RestartingSolver {
         int left = settings.maxIterations - partIterations;
         int reserve = settings.maxIterations / (2 * parts);
         return Math.max(Math.max(1, left / (parts - part)), left - reserve * (parts - part - 1));
-    }
-
-    /** Whether one of {@code goals} lies clearly out of reach ({@link OutOfReachGoals#floor}): not all can be met. */
-    private boolean anyClearlyOutOfReach(GoalSet goals) {
-        for (int i = 0; i < goals.count(); i++) {
-            if (OutOfReachGoals.floor(chain, goals.get(i)) > 0) {
-                return true;
-            }
-        }
-        return false;
     }
 
     /** The share of the work bound, one part in this many, that the goals get as one level first. */

@@ -59,6 +59,16 @@ public final class OutOfReachGoals {
         return by > goal.distanceTolerance ? by : 0;
     }
 
+    /** Whether one of {@code goals} lies clearly out of reach ({@link #floor}): not all of them can be met. */
+    public static boolean anyClearly(KinematicTree chain, GoalSet goals) {
+        for (int i = 0; i < goals.count(); i++) {
+            if (floor(chain, goals.get(i)) > 0) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     /** Looks at a solve's goals; returns whether some lies clearly (beyond its tolerance) out of reach. */
     public boolean begin(KinematicTree chain, GoalSet solveGoals, double rotationScale) {
         int count = solveGoals.count();
